@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because VTK's config (pulled in by PCL) needs it; see DESIGN.md.
+project(srps VERSION 0.1.0 DESCRIPTION "images in, verified dextrous grasp and robot program out"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(SRPS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SRPS_BUILD_BENCHMARKS "Build the Google Benchmark targets (never run by ctest)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings are errors on our own targets only; third-party headers come in as SYSTEM.
+# GCC 12 reports false -Wrestrict overlaps inside libstdc++'s string concatenation at -O3
+# (GCC bug 105329), so that one warning is off.
+function(srps_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+endfunction()
+
+# srps_library(NAME module SOURCES ... DEPS ...) defines srps_<module> and its alias srps::<module>.
+function(srps_library module)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(srps_${module} ${ARG_SOURCES})
+  add_library(srps::${module} ALIAS srps_${module})
+  target_include_directories(srps_${module} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(srps_${module} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  srps_warnings(srps_${module})
+endfunction()
+
+add_subdirectory(modeling)
+add_subdirectory(apps/srps)
+
+if(SRPS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

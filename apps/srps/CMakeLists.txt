@@ -1,0 +1,9 @@
+add_executable(srps
+  main.cpp
+  json_output.cpp
+  mesh_report_json.cpp
+  mesh_info_command.cpp
+  demo_command.cpp)
+target_link_libraries(srps PRIVATE srps::modeling CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
+srps_warnings(srps)

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace srps::app {
+
+// A subcommand registered on the parser; `run` is called after a successful parse and returns
+// the process exit code. It may throw: main turns exceptions into a message and exit code 1.
+struct Command {
+  CLI::App* parser = nullptr;
+  std::function<int()> run;
+};
+
+// One per file in apps/srps/.
+Command addMeshInfoCommand(CLI::App& app);
+Command addDemoCommand(CLI::App& app);
+
+}  // namespace srps::app

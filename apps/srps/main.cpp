@@ -1,0 +1,35 @@
+#include "apps/srps/command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <new>
+#include <vector>
+
+int main(int argc, char** argv) {
+  CLI::App app{"srps: calibrated images in, a verified dextrous grasp and robot program out"};
+  app.set_version_flag("--version", std::string("srps ") + SRPS_VERSION);
+  app.require_subcommand(1);
+
+  std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addDemoCommand(app)};
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // --help and --version exit 0; usage errors 2
+  }
+  for (auto& command : commands) {
+    if (!command.parser->parsed()) continue;
+    try {
+      return command.run();
+    } catch (const std::bad_alloc&) {
+      std::cerr << "srps " << command.parser->get_name() << ": out of memory\n";
+    } catch (const std::exception& e) {
+      std::cerr << "srps " << command.parser->get_name() << ": " << e.what() << '\n';
+    }
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,20 @@
+srps_library(modeling
+  SOURCES
+    atomic_file.cpp
+    geometry/mesh_io.cpp
+    geometry/off_format.cpp
+    geometry/ply_format.cpp
+    geometry/obj_format.cpp
+    geometry/stl_format.cpp
+    geometry/polygon_triangulation.cpp
+    geometry/text_cursor.cpp
+    geometry/mesh_topology.cpp
+    geometry/mesh_measures.cpp
+    geometry/vertex_normals.cpp
+    geometry/concave_corners.cpp
+    geometry/ray_caster.cpp
+    geometry/fingertip_contact.cpp
+    geometry/primitive_meshes.cpp
+    geometry/mesh_report.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS embree)

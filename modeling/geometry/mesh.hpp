@@ -1,0 +1,34 @@
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <vector>
+
+namespace srps::modeling {
+
+// The paper's B-Rep: an object is a set of flat triangles over shared vertices (§2).
+// Triangles are wound counter-clockwise seen from outside once `orientOutward` has run.
+struct Mesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+
+  std::size_t vertexCount() const { return vertices.size(); }
+  std::size_t triangleCount() const { return triangles.size(); }
+  bool empty() const { return triangles.empty(); }
+
+  const Eigen::Vector3d& corner(std::size_t triangle, int k) const {
+    return vertices[static_cast<std::size_t>(triangles[triangle][k])];
+  }
+  // Un-normalised face normal: its length is twice the triangle's area.
+  Eigen::Vector3d areaNormal(std::size_t triangle) const {
+    return (corner(triangle, 1) - corner(triangle, 0)).cross(corner(triangle, 2) - corner(triangle, 0));
+  }
+};
+
+struct AlignedBox {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+};
+
+}  // namespace srps::modeling

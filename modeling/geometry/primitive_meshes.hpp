@@ -1,0 +1,37 @@
+#pragma once
+
+#include "modeling/geometry/mesh.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace srps::modeling {
+
+// Closed, outward-oriented meshes of simple solids, built exactly; the embedded demo object and
+// synthetic tests use them where an analytic answer is known.
+
+// Axis-aligned box, 8 vertices and 12 triangles.
+Mesh makeBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
+
+// Sphere by subdividing an icosahedron `subdivisions` times (20·4^s triangles), every vertex on
+// the sphere.
+Mesh makeIcosphere(const Eigen::Vector3d& centre, double radius, int subdivisions);
+
+// The boundary of a union of unit voxels of edge `voxel_size`, with vertices shared across
+// faces. `occupied(i, j, k)` for 0 ≤ i < nx etc. Every boundary square becomes two triangles.
+// Voxels that touch only along an edge or a corner give a non-manifold surface; callers that
+// need a manifold pass shapes without such contacts.
+struct VoxelGrid {
+  int nx = 0, ny = 0, nz = 0;
+  double voxel_size = 1.0;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  std::vector<bool> occupied;  // index i + nx * (j + ny * k)
+
+  VoxelGrid(int nx_, int ny_, int nz_, double size, const Eigen::Vector3d& origin_);
+  bool at(int i, int j, int k) const;
+  void set(int i, int j, int k, bool value);
+};
+Mesh makeVoxelSurface(const VoxelGrid& grid);
+
+}  // namespace srps::modeling

@@ -1,0 +1,64 @@
+#pragma once
+
+#include "modeling/geometry/mesh.hpp"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace srps::modeling {
+
+// A ray hit: the triangle, the distance along the (unit) ray direction and the barycentric
+// weights of the triangle's three corners at the hit point.
+struct RayHit {
+  double distance = 0.0;
+  int triangle = -1;
+  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+// The point of the mesh nearest a query point.
+struct ClosestPoint {
+  double distance = 0.0;
+  int triangle = -1;
+  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+// Ray and nearest-point queries against one mesh through a bounding-volume hierarchy.
+// The caster keeps its own copy of the geometry: the mesh may change or go away afterwards.
+// Queries are const and may run concurrently from several threads.
+class RayCaster {
+ public:
+  explicit RayCaster(const Mesh& mesh);
+  ~RayCaster();
+  RayCaster(RayCaster&&) noexcept;
+  RayCaster& operator=(RayCaster&&) noexcept;
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+  // Nearest hit with distance in (0, max_distance]; `direction` need not be unit length,
+  // distances are in the mesh's units along the normalised direction.
+  std::optional<RayHit> firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                 double max_distance = kUnbounded) const;
+
+  // Every crossing of the surface along the ray, nearest first. The grasp star (§4) takes the
+  // last one as the farthest penetration point P'.
+  std::vector<RayHit> allHits(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                              double max_distance = kUnbounded) const;
+
+  // Nearest surface point within max_distance, if any.
+  std::optional<ClosestPoint> closestPoint(const Eigen::Vector3d& query,
+                                           double max_distance = kUnbounded) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace srps::modeling

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian (bookworm) package srps needs to build, test and run.
+# Idempotent: when everything is present it only checks and returns.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev        # linear algebra, poses
+  libembree-dev        # BVH ray casting and closest-point queries on meshes
+  nlohmann-json3-dev   # JSON input and output
+  libcli11-dev         # command-line parsing
+  libgtest-dev libgmock-dev libbenchmark-dev
+  opencv-doc           # real chessboard images and clouds read in place by tests
+  libcgal-demo         # real meshes (data.tar.gz) read in place by tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}" >&2
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real meshes from libcgal-demo are read in place from its tarball, unpacked once per build tree.
+set(SRPS_CGAL_DATA_TARBALL /usr/share/doc/libcgal-dev/data.tar.gz)
+set(SRPS_TEST_DATA_DIR ${PROJECT_BINARY_DIR}/test-data)
+if(EXISTS ${SRPS_CGAL_DATA_TARBALL} AND NOT EXISTS ${SRPS_TEST_DATA_DIR}/cgal/data/meshes)
+  file(MAKE_DIRECTORY ${SRPS_TEST_DATA_DIR}/cgal)
+  file(ARCHIVE_EXTRACT INPUT ${SRPS_CGAL_DATA_TARBALL} DESTINATION ${SRPS_TEST_DATA_DIR}/cgal
+       PATTERNS data/meshes)
+endif()
+
+# srps_test(NAME SOURCES ... DEPS ...): one GoogleTest executable, its cases registered in ctest.
+function(srps_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} srps_test_support GTest::gtest_main GTest::gmock)
+  srps_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_library(srps_test_support STATIC support/test_data.cpp)
+target_include_directories(srps_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(srps_test_support PUBLIC GTest::gtest)
+# Defaults baked in so that a test binary run by hand finds its data too; the environment
+# variables SRPS_CGAL_MESHES and SRPS_DATA override them.
+target_compile_definitions(srps_test_support PRIVATE
+  SRPS_DEFAULT_CGAL_MESHES="${SRPS_TEST_DATA_DIR}/cgal/data/meshes"
+  SRPS_DEFAULT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+srps_warnings(srps_test_support)
+
+add_subdirectory(modeling)
+add_subdirectory(apps)
+if(SRPS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,177 @@
+// The srps command line as a user meets it: real processes, real files, exit codes and messages.
+#include "tests/support/test_data.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+
+namespace srps {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProcessResult {
+  int exit_code = -1;
+  bool signalled = false;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+ProcessResult srps(const std::string& args, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string command = std::string(SRPS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(command.c_str());
+  ProcessResult run;
+  // The shell reports a child killed by a signal as 128 + signal.
+  run.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = slurp(out);
+  run.err = slurp(err);
+  return run;
+}
+
+void write(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+
+const char* kCubeOff =
+    "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n";
+
+class SrpsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = test::scratchDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(scratch_); }
+  fs::path scratch_;
+};
+
+TEST_F(SrpsCli, HelpAndVersion) {
+  ProcessResult help = srps("--help", scratch_);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("mesh-info"), std::string::npos);
+  ProcessResult version = srps("--version", scratch_);
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("srps "), std::string::npos);
+  ProcessResult sub_help = srps("mesh-info --help", scratch_);
+  EXPECT_EQ(sub_help.exit_code, 0);
+  EXPECT_NE(sub_help.out.find("MESH"), std::string::npos);
+}
+
+TEST_F(SrpsCli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(srps("", scratch_).exit_code, 2);
+  EXPECT_EQ(srps("no-such-command", scratch_).exit_code, 2);
+  EXPECT_EQ(srps("mesh-info", scratch_).exit_code, 2);
+}
+
+TEST_F(SrpsCli, MeshInfoOfAUnitCube) {
+  write(scratch_ / "cube.off", kCubeOff);
+  ProcessResult run = srps("mesh-info " + (scratch_ / "cube.off").string() + " --out " + (scratch_ / "info.json").string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto info = nlohmann::json::parse(run.out);
+  EXPECT_EQ(info["vertices"], 8);
+  EXPECT_EQ(info["triangles"], 12);
+  EXPECT_EQ(info["closed"], true);
+  EXPECT_NEAR(info["volume"].get<double>(), 1.0, 1e-15);
+  EXPECT_NEAR(info["area"].get<double>(), 6.0, 1e-15);
+  EXPECT_EQ(info["bbox"]["min"], nlohmann::json({0.0, 0.0, 0.0}));
+  EXPECT_EQ(info["bbox"]["max"], nlohmann::json({1.0, 1.0, 1.0}));
+  EXPECT_TRUE(info["concave_corners"].empty());
+  EXPECT_EQ(nlohmann::json::parse(slurp(scratch_ / "info.json")), info);
+  for (const auto& entry : fs::directory_iterator(scratch_))
+    EXPECT_EQ(entry.path().extension() == ".tmp", false) << "temporary file left behind: " << entry.path();
+}
+
+TEST_F(SrpsCli, OpenMeshIsReportedNotRejected) {
+  std::string open = kCubeOff;
+  open.replace(open.find("8 6 0"), 5, "8 5 0");
+  open = open.substr(0, open.rfind("4 0 4 7 3"));
+  write(scratch_ / "open.off", open);
+  ProcessResult run = srps("mesh-info " + (scratch_ / "open.off").string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto info = nlohmann::json::parse(run.out);
+  EXPECT_EQ(info["closed"], false);
+  EXPECT_TRUE(info["volume"].is_null());
+  EXPECT_EQ(info["boundary_edges"], 4);
+  EXPECT_NE(run.err.find("boundary edges"), std::string::npos);
+}
+
+TEST_F(SrpsCli, ConcaveCornerOfACubeWithAnOctantRemoved) {
+  // Written independently of the library: a 2×2×2 cube without the octant at (1..2)³, as
+  // polygons (L-shaped hexagons and squares).
+  write(scratch_ / "notch.obj",
+        "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\n"                          // 1-4 bottom corners
+        "v 0 0 2\nv 2 0 2\nv 2 1 2\nv 1 1 2\nv 1 2 2\nv 0 2 2\n"      // 5-10 top L
+        "v 2 1 1\nv 2 2 1\nv 1 2 1\nv 1 1 1\n"                          // 11-14, 14 the inner corner
+        "f 1 4 3 2\n"                // z = 0, facing -z
+        "f 5 6 7 8 9 10\n"           // z = 2, L-shaped, +z
+        "f 1 2 6 5\n"                // y = 0, -y
+        "f 4 1 5 10\n"               // x = 0, -x
+        "f 2 3 12 11 7 6\n"          // x = 2, L-shaped, +x
+        "f 3 4 10 9 13 12\n"         // y = 2, L-shaped, +y
+        "f 14 11 12 13\n"            // inner z = 1, +z
+        "f 14 8 7 11\n"              // inner y = 1, +y
+        "f 14 13 9 8\n");            // inner x = 1, +x
+  ProcessResult run = srps("mesh-info " + (scratch_ / "notch.obj").string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto info = nlohmann::json::parse(run.out);
+  EXPECT_EQ(info["closed"], true) << run.out;
+  EXPECT_EQ(info["flipped_triangles"], 0);  // written outward, so nothing to re-wind
+  EXPECT_NEAR(info["volume"].get<double>(), 7.0, 1e-12);
+  EXPECT_NEAR(info["area"].get<double>(), 24.0, 1e-12);
+  ASSERT_EQ(info["concave_corners"].size(), 1u) << run.out;
+  const auto& corner = info["concave_corners"][0];
+  EXPECT_EQ(corner["vertex"], 13);
+  EXPECT_EQ(corner["position"], nlohmann::json({1.0, 1.0, 1.0}));
+  const auto n = corner["normal"].get<std::vector<double>>();
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (double c : n) EXPECT_NEAR(c / len, 1.0 / std::sqrt(3.0), 1e-12);
+}
+
+TEST_F(SrpsCli, BadInputNamesTheFileAndNeverCrashes) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n"},
+      {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"},
+      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"},
+      {"empty.ply", ""},
+      {"garbage.stl", "solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 zero\n"},
+      {"mesh.xyz", "0 0 0\n"},
+  };
+  for (const auto& [name, text] : cases) {
+    write(scratch_ / name, text);
+    ProcessResult run = srps("mesh-info " + (scratch_ / name).string(), scratch_);
+    EXPECT_FALSE(run.signalled) << name;
+    EXPECT_EQ(run.exit_code, 1) << name << ": " << run.err;
+    EXPECT_NE(run.err.find(name), std::string::npos) << name << ": " << run.err;
+    EXPECT_TRUE(run.out.empty()) << name;
+  }
+  ProcessResult missing = srps("mesh-info " + (scratch_ / "absent.off").string(), scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("absent.off"), std::string::npos);
+}
+
+TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
+  ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(scratch_ / "demo" / "object.ply"));
+  const auto info = nlohmann::json::parse(slurp(scratch_ / "demo" / "mesh-info.json"));
+  EXPECT_EQ(info["closed"], true);
+  EXPECT_NEAR(info["volume"].get<double>(), 7 * 0.03 * 0.03 * 0.03, 1e-15);
+  ASSERT_EQ(info["concave_corners"].size(), 1u);
+  ASSERT_EQ(info["fingertip_contacts"].size(), 1u);
+  EXPECT_NEAR(info["fingertip_contacts"][0]["depth"].get<double>(), 0.001, 1e-6);
+}
+
+}  // namespace
+}  // namespace srps
