@@ -1,49 +1,74 @@
 #include "modeling/atomic_file.hpp"
 
-#include <fstream>
-#include <random>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <string>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace srps::modeling {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec))
-    throw FileWriteError(path.string() + ": cannot write: folder " + folder.string() + " does not exist");
-  // The process id and a random suffix keep concurrent writers of the same file apart.
-  std::random_device entropy;
-  std::string name = ".";
-  name += path.filename().string();
-  name += '.';
-  name += std::to_string(::getpid());
-  name += '.';
-  name += std::to_string(entropy());
-  name += ".tmp";
-  const fs::path temp = folder / name;
-  try {
-    {
-      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      if (!out) throw FileWriteError(path.string() + ": cannot create a temporary file in " + folder.string());
-      write(out);
-      out.flush();
-      if (!out) throw FileWriteError(path.string() + ": write failed (disk full?)");
-    }
-    fs::rename(temp, path, ec);
-    if (ec) throw FileWriteError(path.string() + ": cannot replace the file: " + ec.message());
-  } catch (...) {
-    fs::remove(temp, ec);
-    throw;
-  }
+namespace {
+
+[[noreturn]] void fail(const fs::path& path, const std::string& why) {
+  throw FileWriteError(path.string() + ": cannot write: " + why);
 }
 
+}  // namespace
+
 void writeFileAtomically(const fs::path& path, std::string_view content) {
-  writeFileAtomically(path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
+  static std::atomic<unsigned> counter{0};
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  fs::path temp;
+  int fd = -1;
+  // O_EXCL with the pid and a counter keeps concurrent writers (threads or processes) apart.
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    std::string name = ".";
+    name += path.filename().string();
+    name += ".tmp-";
+    name += std::to_string(::getpid());
+    name += '-';
+    name += std::to_string(counter.fetch_add(1));
+    temp = folder / name;
+    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) fail(path, std::strerror(errno));
+
+  auto abandon = [&](const std::string& why) {
+    ::close(fd);
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    fail(path, why);
+  };
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t put = ::write(fd, content.data() + written, content.size() - written);
+    if (put < 0) {
+      if (errno == EINTR) continue;
+      abandon(std::strerror(errno));
+    }
+    written += static_cast<std::size_t>(put);
+  }
+  // Without the sync a crash soon after the rename could leave an empty file under `path`.
+  if (::fsync(fd) != 0) abandon(std::strerror(errno));
+  if (::close(fd) != 0) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    fail(path, std::strerror(errno));
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    fail(path, ec.message());
+  }
 }
 
 }  // namespace srps::modeling

@@ -1,8 +1,6 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
-#include <ostream>
 #include <stdexcept>
 #include <string_view>
 
@@ -14,9 +12,9 @@ class FileWriteError : public std::runtime_error {
 };
 
 // Writes a file so that readers see either the old content or the complete new one, never a
-// part: `write` fills a temporary file beside `path`, which is flushed and renamed over it.
-// On any failure the temporary file is removed and FileWriteError names `path`.
-void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
+// part: the bytes go to a fresh file beside `path` (same file system, so the rename is atomic),
+// which is synced to disk and renamed over `path`. On failure the temporary file is removed and
+// FileWriteError says "<path>: cannot write: <reason>".
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace srps::modeling

@@ -1,5 +1,7 @@
 #include "modeling/geometry/mesh_io.hpp"
 
+#include "modeling/atomic_file.hpp"
+
 #include "modeling/geometry/mesh_formats.hpp"
 #include "modeling/geometry/polygon_triangulation.hpp"
 #include "modeling/geometry/text_cursor.hpp"
@@ -51,7 +53,9 @@ std::string lowerExtension(const fs::path& path) {
   return ext;
 }
 
-std::string errnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+std::string errnoText(int error) {
+  return std::error_code(error, std::generic_category()).message();
+}
 
 // Closes the descriptor on every exit path, including exceptions.
 class FileDescriptor {
@@ -123,8 +127,8 @@ bool isBlankText(std::string_view bytes) {
 
 void checkSavable(const Mesh& mesh, const std::string& shown) {
   if (mesh.vertices.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw MeshFileError(cat(shown, ": cannot save: ", mesh.vertices.size(),
-                            " vertices do not fit 32-bit indices"));
+    throw MeshFileError(
+        cat(shown, ": cannot save: ", mesh.vertices.size(), " vertices do not fit 32-bit indices"));
   }
   const auto vertex_count = static_cast<int>(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
@@ -161,11 +165,11 @@ void putLittleEndian(char*& out, T value) {
 }
 
 std::string encodePly(const Mesh& mesh) {
-  std::string data = cat("ply\nformat binary_little_endian 1.0\ncomment written by srps\n",
-                         "element vertex ", mesh.vertices.size(),
-                         "\nproperty double x\nproperty double y\nproperty double z\n",
-                         "element face ", mesh.triangles.size(),
-                         "\nproperty list uchar int vertex_indices\nend_header\n");
+  std::string data =
+      cat("ply\nformat binary_little_endian 1.0\ncomment written by srps\n", "element vertex ",
+          mesh.vertices.size(), "\nproperty double x\nproperty double y\nproperty double z\n",
+          "element face ", mesh.triangles.size(),
+          "\nproperty list uchar int vertex_indices\nend_header\n");
   const std::size_t header = data.size();
   data.resize(header + mesh.vertices.size() * 24 + mesh.triangles.size() * 13);
   char* out = data.data() + header;
@@ -207,44 +211,6 @@ std::string encodeObj(const Mesh& mesh) {
   return data;
 }
 
-// Writes `data` to a fresh file beside `path` and renames it over `path`, so readers see either
-// the old file or the complete new one, never a partial write.
-void writeAtomically(const fs::path& path, const std::string& shown, std::string_view data) {
-  static std::atomic<unsigned> counter{0};
-  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  fs::path temp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    temp = folder / cat('.', path.filename().string(), ".tmp-", static_cast<long>(::getpid()), '-',
-                        counter.fetch_add(1));
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) throw MeshFileError(cat(shown, ": cannot save: ", errnoText(errno)));
-
-  FileDescriptor file(fd);
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw MeshFileError(cat(shown, ": cannot save: ", why));
-  };
-  std::size_t written = 0;
-  while (written < data.size()) {
-    const ssize_t put = ::write(file.get(), data.data() + written, data.size() - written);
-    if (put < 0) {
-      if (errno == EINTR) continue;
-      fail(errnoText(errno));
-    }
-    written += static_cast<std::size_t>(put);
-  }
-  // Without the sync a crash soon after the rename could leave an empty file under `path`.
-  if (::fsync(file.get()) != 0) fail(errnoText(errno));
-  if (file.release() != 0) fail(errnoText(errno));
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) fail(ec.message());
-}
-
 }  // namespace
 
 Mesh loadMesh(const std::filesystem::path& path) {
@@ -260,8 +226,8 @@ Mesh loadMesh(const std::filesystem::path& path) {
   } else if (ext == ".stl") {
     reader = detail::readStl;
   } else {
-    throw MeshFileError(cat(shown, ": unsupported mesh format '", ext,
-                            "'; expected .off, .ply, .obj or .stl"));
+    throw MeshFileError(
+        cat(shown, ": unsupported mesh format '", ext, "'; expected .off, .ply, .obj or .stl"));
   }
   const FileBytes file(path, shown);
   const std::string_view bytes = file.view();
@@ -277,7 +243,11 @@ void saveMesh(const Mesh& mesh, const std::filesystem::path& path) {
         cat(shown, ": cannot save: unsupported mesh format '", ext, "'; expected .ply or .obj"));
   }
   checkSavable(mesh, shown);
-  writeAtomically(path, shown, ext == ".ply" ? encodePly(mesh) : encodeObj(mesh));
+  try {
+    writeFileAtomically(path, ext == ".ply" ? encodePly(mesh) : encodeObj(mesh));
+  } catch (const FileWriteError& e) {
+    throw MeshFileError(e.what());
+  }
 }
 
 }  // namespace srps::modeling

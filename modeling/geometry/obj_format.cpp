@@ -65,8 +65,8 @@ Mesh readObj(const std::string& path, std::string_view bytes) {
       while (!in.atLineEnd()) {
         std::int64_t index = 0;
         if (in.scanIntBeforeSlash(index) != Scan::kOk) {
-          in.fail(cat("face ", face_number, ": expected a vertex index but found ",
-                      in.describeNext()));
+          in.fail(
+              cat("face ", face_number, ": expected a vertex index but found ", in.describeNext()));
         }
         in.skipTokenRest();  // texture and normal indices
         std::int64_t resolved = 0;

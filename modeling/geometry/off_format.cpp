@@ -17,7 +17,7 @@ namespace {
 using Scan = TextCursor::Scan;
 
 struct OffLayout {
-  bool homogeneous = false;  // "4OFF": x y z w, meaning (x/w, y/w, z/w)
+  bool homogeneous = false;    // "4OFF": x y z w, meaning (x/w, y/w, z/w)
   bool has_dimension = false;  // "nOFF": the dimension precedes the counts
 };
 
@@ -73,8 +73,8 @@ Mesh readOff(const std::string& path, std::string_view bytes) {
   if (layout.has_dimension) {
     const int dimension = readCount(in, "dimension");
     if (dimension != 3) {
-      in.fail(cat("only 3-dimensional nOFF files are supported, this one has dimension ",
-                  dimension));
+      in.fail(
+          cat("only 3-dimensional nOFF files are supported, this one has dimension ", dimension));
     }
   }
   const int vertex_count = readCount(in, "vertex");
@@ -83,12 +83,13 @@ Mesh readOff(const std::string& path, std::string_view bytes) {
 
   Mesh mesh;
   // A count from a corrupt header must not allocate more than the file could hold.
-  mesh.vertices.reserve(std::min<std::size_t>(static_cast<std::size_t>(vertex_count),
-                                              bytes.size() / 6 + 1));
+  mesh.vertices.reserve(
+      std::min<std::size_t>(static_cast<std::size_t>(vertex_count), bytes.size() / 6 + 1));
   const int coordinates = layout.homogeneous ? 4 : 3;
   for (int i = 0; i < vertex_count; ++i) {
     if (!in.skipToToken()) {
-      in.fail(cat("file ends after ", i, " of the ", vertex_count, " vertices the header announces"));
+      in.fail(
+          cat("file ends after ", i, " of the ", vertex_count, " vertices the header announces"));
     }
     double c[4] = {0.0, 0.0, 0.0, 1.0};
     for (int k = 0; k < coordinates; ++k) {

@@ -20,7 +20,16 @@ namespace {
 
 using Scan = TextCursor::Scan;
 
-enum class Type : std::uint8_t { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kFloat32, kFloat64 };
+enum class Type : std::uint8_t {
+  kInt8,
+  kUInt8,
+  kInt16,
+  kUInt16,
+  kInt32,
+  kUInt32,
+  kFloat32,
+  kFloat64
+};
 
 std::optional<Type> typeNamed(std::string_view name) {
   struct Named {
@@ -28,11 +37,11 @@ std::optional<Type> typeNamed(std::string_view name) {
     Type type;
   };
   static constexpr Named kNames[] = {
-      {"char", Type::kInt8},     {"int8", Type::kInt8},       {"uchar", Type::kUInt8},
-      {"uint8", Type::kUInt8},   {"short", Type::kInt16},     {"int16", Type::kInt16},
-      {"ushort", Type::kUInt16}, {"uint16", Type::kUInt16},   {"int", Type::kInt32},
-      {"int32", Type::kInt32},   {"uint", Type::kUInt32},     {"uint32", Type::kUInt32},
-      {"float", Type::kFloat32}, {"float32", Type::kFloat32}, {"double", Type::kFloat64},
+      {"char", Type::kInt8},      {"int8", Type::kInt8},       {"uchar", Type::kUInt8},
+      {"uint8", Type::kUInt8},    {"short", Type::kInt16},     {"int16", Type::kInt16},
+      {"ushort", Type::kUInt16},  {"uint16", Type::kUInt16},   {"int", Type::kInt32},
+      {"int32", Type::kInt32},    {"uint", Type::kUInt32},     {"uint32", Type::kUInt32},
+      {"float", Type::kFloat32},  {"float32", Type::kFloat32}, {"double", Type::kFloat64},
       {"float64", Type::kFloat64}};
   for (const Named& n : kNames) {
     if (n.name == name) return n.type;
@@ -112,7 +121,8 @@ Header readHeader(const std::string& path, std::string_view bytes, TextCursor& i
       if (element.name.empty()) in.fail("element without a name");
       std::int64_t count = 0;
       if (in.scanInt(count) != Scan::kOk) {
-        in.fail(cat("element '", element.name, "': expected a count but found ", in.describeNext()));
+        in.fail(
+            cat("element '", element.name, "': expected a count but found ", in.describeNext()));
       }
       if (count < 0) in.fail(cat("element '", element.name, "' has a negative count ", count));
       element.count = static_cast<std::uint64_t>(count);
@@ -130,7 +140,8 @@ Header readHeader(const std::string& path, std::string_view bytes, TextCursor& i
         const auto count_type = typeNamed(count_name);
         if (!count_type) in.fail(cat("unknown property type ", TextCursor::quote(count_name)));
         if (!isInteger(*count_type)) {
-          in.fail(cat("list length type ", TextCursor::quote(count_name), " is not an integer type"));
+          in.fail(
+              cat("list length type ", TextCursor::quote(count_name), " is not an integer type"));
         }
         property.count_type = *count_type;
         type_name = in.token();
@@ -175,7 +186,8 @@ Layout findLayout(const std::string& path, const Header& header) {
   static constexpr const char* kAxes[3] = {"x", "y", "z"};
   for (int axis = 0; axis < 3; ++axis) {
     for (std::size_t p = 0; p < vertex.properties.size(); ++p) {
-      if (vertex.properties[p].name == kAxes[axis]) layout.coordinate_of[axis] = static_cast<int>(p);
+      if (vertex.properties[p].name == kAxes[axis])
+        layout.coordinate_of[axis] = static_cast<int>(p);
     }
     const int found = layout.coordinate_of[axis];
     if (found < 0) {
@@ -183,14 +195,16 @@ Layout findLayout(const std::string& path, const Header& header) {
           cat(path, ':', vertex.line, ": the vertex element has no '", kAxes[axis], "' property"));
     }
     if (vertex.properties[static_cast<std::size_t>(found)].is_list) {
-      throwMeshError(cat(path, ':', vertex.line, ": vertex property '", kAxes[axis], "' is a list"));
+      throwMeshError(
+          cat(path, ':', vertex.line, ": vertex property '", kAxes[axis], "' is a list"));
     }
   }
   if (layout.face != nullptr) {
     const Element& face = *layout.face;
     for (std::size_t p = 0; p < face.properties.size(); ++p) {
       const Property& property = face.properties[p];
-      if (property.is_list && (property.name == "vertex_indices" || property.name == "vertex_index")) {
+      if (property.is_list &&
+          (property.name == "vertex_indices" || property.name == "vertex_index")) {
         layout.indices = static_cast<int>(p);
         if (!isInteger(property.type)) {
           throwMeshError(cat(path, ':', face.line, ": face property '", property.name,
@@ -222,7 +236,8 @@ class AsciiSource {
     double value = 0.0;
     next();
     if (in_.scanDouble(value) != Scan::kOk) {
-      fail(cat(item_.element, ' ', item_.index, ": expected a number but found ", in_.describeNext()));
+      fail(cat(item_.element, ' ', item_.index, ": expected a number but found ",
+               in_.describeNext()));
     }
     return value;
   }
@@ -343,9 +358,9 @@ class BinarySource {
     if constexpr (sizeof(T) == 1) {
       return static_cast<T>(static_cast<unsigned char>(*p));
     } else {
-      using Bits = std::conditional_t<
-          sizeof(T) == 2, std::uint16_t,
-          std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>;
+      using Bits =
+          std::conditional_t<sizeof(T) == 2, std::uint16_t,
+                             std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>;
       Bits bits;
       std::memcpy(&bits, p, sizeof bits);
       if constexpr (kSwap) {

@@ -20,9 +20,14 @@
 // candidate triangles, and the distance, barycentric weights and point of a hit (and all of a
 // closest point) come from double arithmetic. Decisions Embree makes in float (is the triangle hit
 // at all, is it inside the search radius) get a float-sized safety margin ("slack") so that no
-// candidate the double test would accept is culled; what remains float-limited is which of two
-// triangles sharing an edge is reported when the ray passes within float noise of that edge, and
-// such hits are clamped onto the triangle so the reported point is always on the surface.
+// candidate the double test would accept is culled. What remains float-limited:
+//  - which of two triangles sharing an edge is reported when the ray passes within float noise of
+//    that edge; such hits are snapped onto the reported triangle so the point is on the surface,
+//    and a snapped hit within float noise of the origin counts as the surface the ray starts on;
+//  - ROBUST makes Embree's test watertight across shared edges, but a ray passing within float
+//    noise of a vertex can still, rarely, slip between all the triangles of its fan (seen for
+//    ~0.2% of rays aimed exactly at a vertex from a point on the surface of a unit-scale mesh).
+// So geometric detail below ~1e-7 of the coordinate magnitude is not resolved.
 
 namespace srps::modeling {
 namespace {

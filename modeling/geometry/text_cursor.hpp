@@ -16,7 +16,7 @@ namespace srps::modeling::detail {
 inline void appendPart(std::string& out, std::string_view text) { out.append(text); }
 inline void appendPart(std::string& out, char c) { out.push_back(c); }
 template <class T>
-  requires std::is_arithmetic_v<T>
+requires std::is_arithmetic_v<T>
 void appendPart(std::string& out, T value) {
   char buffer[40];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
@@ -93,7 +93,9 @@ class TextCursor {
   [[noreturn]] void fail(std::string_view message) const;
 
  private:
-  static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+  static bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+  }
   bool isComment(char c) const { return comment_ != '\0' && c == comment_; }
   bool isDelimiter(const char* p) const {
     return p == end_ || isBlank(*p) || *p == '\n' || isComment(*p);

@@ -51,8 +51,12 @@ void loadRepeatedly(benchmark::State& state, const std::optional<fs::path>& file
                  std::to_string(triangles) + " triangles");
 }
 
-void BM_LoadBunnyOff(benchmark::State& state) { loadRepeatedly(state, cgalFolder() / "bunny00.off"); }
-void BM_LoadPigBinaryStl(benchmark::State& state) { loadRepeatedly(state, cgalFolder() / "pig.stl"); }
+void BM_LoadBunnyOff(benchmark::State& state) {
+  loadRepeatedly(state, cgalFolder() / "bunny00.off");
+}
+void BM_LoadPigBinaryStl(benchmark::State& state) {
+  loadRepeatedly(state, cgalFolder() / "pig.stl");
+}
 void BM_LoadStanfordBunnyAsciiPly(benchmark::State& state) {
   loadRepeatedly(state, sharedFile("stanford_bunny/bun_zipper.ply"));
 }

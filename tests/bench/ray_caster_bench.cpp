@@ -82,6 +82,11 @@ struct Bunny {
   Vector3d upper;
 };
 
+std::string& loadError() {
+  static std::string message;
+  return message;
+}
+
 // Loaded and built once for all benchmarks: the BVH build is not what is measured.
 const Bunny* bunny(std::string& error) {
   static const std::optional<Bunny> loaded = []() -> std::optional<Bunny> {
@@ -89,7 +94,11 @@ const Bunny* bunny(std::string& error) {
     const std::filesystem::path folder =
         env != nullptr && env[0] != '\0' ? env : "build/test-data/cgal/data/meshes";
     std::optional<Mesh> mesh = readOff(folder / "bunny00.off");
-    if (!mesh || mesh->empty()) return std::nullopt;
+    if (!mesh || mesh->empty()) {
+      loadError() = (folder / "bunny00.off").string() +
+                    " is missing or unreadable; set SRPS_CGAL_MESHES to the CGAL mesh folder";
+      return std::nullopt;
+    }
     Bunny result;
     result.mesh = std::move(*mesh);
     result.caster = std::make_unique<RayCaster>(result.mesh);
@@ -101,7 +110,7 @@ const Bunny* bunny(std::string& error) {
     return result;
   }();
   if (!loaded) {
-    error = "bunny00.off not found or unreadable; set SRPS_CGAL_MESHES to the CGAL mesh folder";
+    error = loadError();
     return nullptr;
   }
   return &*loaded;

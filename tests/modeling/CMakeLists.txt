@@ -1,5 +1,6 @@
 srps_test(modeling_tests
   SOURCES
+    atomic_file_test.cpp
     mesh_io_test.cpp
     ray_caster_test.cpp
     mesh_topology_test.cpp

@@ -3,8 +3,8 @@
 #include "modeling/geometry/polygon_triangulation.hpp"
 #include "tests/support/test_data.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -105,8 +105,9 @@ std::string loadError(const fs::path& path) {
   return {};
 }
 
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "\"" << (text) << "\" lacks \"" << (part) << "\""
+#define EXPECT_CONTAINS(text, part)                          \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) \
+      << "\"" << (text) << "\" lacks \"" << (part) << "\""
 
 double totalArea(const Mesh& mesh) {
   double area = 0.0;
@@ -201,7 +202,8 @@ bool insideLShape(const Vector3d& p) {
 // Polygon triangulation
 
 TEST(PolygonTriangulation, TriangleAndConvexPolygonPassAsFan) {
-  const std::vector<Vector3d> vertices = {{0, 0, 0}, {1, 0, 0}, {1.5, 1, 0}, {0.5, 1.8, 0}, {-0.5, 1, 0}};
+  const std::vector<Vector3d> vertices = {
+      {0, 0, 0}, {1, 0, 0}, {1.5, 1, 0}, {0.5, 1.8, 0}, {-0.5, 1, 0}};
   std::vector<Vector3i> out;
   const std::vector<int> triangle = {2, 0, 1};
   srps::modeling::triangulatePolygon(vertices, triangle, out);
@@ -227,8 +229,8 @@ void expectTilesLShape(const std::vector<Vector3d>& vertices, const std::vector<
     const Vector3d n = (b - a).cross(c - a);
     EXPECT_GT(n.dot(normal), 1e-9) << "triangle " << t.transpose() << " is flipped or degenerate";
     area += 0.5 * n.norm();
-    EXPECT_TRUE(insideLShape(to_plane * ((a + b + c) / 3.0))) << "triangle " << t.transpose()
-                                                              << " leaves the polygon";
+    EXPECT_TRUE(insideLShape(to_plane * ((a + b + c) / 3.0)))
+        << "triangle " << t.transpose() << " leaves the polygon";
   }
   EXPECT_NEAR(area, 3.0, 1e-12);
 }
@@ -268,9 +270,9 @@ TEST(PolygonTriangulation, TiltedNonConvexPolygonFarFromOrigin) {
 
 TEST(PolygonTriangulation, CombWithSeveralNotches) {
   // A comb with three teeth pointing up: area = 3 * 1 (base) + 2 * ... computed by shoelace.
-  const std::vector<Vector3d> comb = {{0, 0, 0}, {5, 0, 0}, {5, 2, 0}, {4, 2, 0}, {4, 1, 0},
-                                      {3, 1, 0}, {3, 2, 0}, {2, 2, 0}, {2, 1, 0}, {1, 1, 0},
-                                      {1, 2, 0}, {0, 2, 0}};
+  const std::vector<Vector3d> comb = {{0, 0, 0}, {5, 0, 0}, {5, 2, 0}, {4, 2, 0},
+                                      {4, 1, 0}, {3, 1, 0}, {3, 2, 0}, {2, 2, 0},
+                                      {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
   double shoelace = 0.0;
   for (std::size_t i = 0; i < comb.size(); ++i) {
     const Vector3d& a = comb[i];
@@ -322,24 +324,29 @@ TEST_F(MeshIoTest, OffVariantsAndNumberForms) {
   ASSERT_EQ(counts_on_keyword_line.vertexCount(), 3u);
   EXPECT_EQ(counts_on_keyword_line.vertices[0], Vector3d(1.5, -2e-3, 0.25));
 
-  const Mesh coff = loadMesh(write("b.off", "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
-                                            "0 1 0 0 0 255 255\n3 0 1 2 10 20 30\n"));
+  const Mesh coff = loadMesh(write("b.off",
+                                   "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
+                                   "0 1 0 0 0 255 255\n3 0 1 2 10 20 30\n"));
   EXPECT_EQ(coff.vertices[1], Vector3d(1, 0, 0));
   EXPECT_EQ(coff.triangleCount(), 1u);
 
-  const Mesh noff = loadMesh(write("c.off", "NOFF\n3 1\n0 0 0 0 0 1\n2 0 0 0 0 1\n0 2 0 0 0 1\n3 0 1 2\n"));
+  const Mesh noff =
+      loadMesh(write("c.off", "NOFF\n3 1\n0 0 0 0 0 1\n2 0 0 0 0 1\n0 2 0 0 0 1\n3 0 1 2\n"));
   EXPECT_EQ(noff.vertices[2], Vector3d(0, 2, 0));
 
-  const Mesh stoff = loadMesh(write("d.off", "STOFF\n3 1 0\n0 0 0 0.1 0.2\n1 0 0 0.3 0.4\n0 1 0 0.5 0.6\n3 2 1 0\n"));
+  const Mesh stoff = loadMesh(
+      write("d.off", "STOFF\n3 1 0\n0 0 0 0.1 0.2\n1 0 0 0.3 0.4\n0 1 0 0.5 0.6\n3 2 1 0\n"));
   EXPECT_EQ(stoff.triangles[0], Vector3i(2, 1, 0));
 
-  const Mesh homogeneous = loadMesh(write("e.off", "4OFF\n3 1 0\n2 4 6 2\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"));
+  const Mesh homogeneous =
+      loadMesh(write("e.off", "4OFF\n3 1 0\n2 4 6 2\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"));
   EXPECT_EQ(homogeneous.vertices[0], Vector3d(1, 2, 3));
 
   const Mesh no_keyword = loadMesh(write("f.off", "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
   EXPECT_EQ(no_keyword.triangleCount(), 1u);
 
-  const Mesh upper_case_extension = loadMesh(write("G.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  const Mesh upper_case_extension =
+      loadMesh(write("G.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
   EXPECT_EQ(upper_case_extension.triangleCount(), 1u);
 }
 
@@ -436,10 +443,11 @@ std::string plyFile(std::string_view format, std::string_view header_body,
   for (const PlyValue& v : values) {
     if (ascii) {
       char buffer[64];
-      const bool is_float = v.type == "float" || v.type == "float32" || v.type == "double" ||
-                            v.type == "float64";
-      char* end = is_float ? std::to_chars(buffer, buffer + 64, v.value).ptr
-                           : std::to_chars(buffer, buffer + 64, static_cast<long long>(v.value)).ptr;
+      const bool is_float =
+          v.type == "float" || v.type == "float32" || v.type == "double" || v.type == "float64";
+      char* end = is_float
+                      ? std::to_chars(buffer, buffer + 64, v.value).ptr
+                      : std::to_chars(buffer, buffer + 64, static_cast<long long>(v.value)).ptr;
       if (!line_start) bytes.text(" ");
       bytes.text(std::string_view(buffer, static_cast<std::size_t>(end - buffer)));
       if (v.last) bytes.text("\n");
@@ -447,15 +455,24 @@ std::string plyFile(std::string_view format, std::string_view header_body,
       continue;
     }
     const std::string& t = v.type;
-    if (t == "char" || t == "int8") bytes.put(static_cast<std::int8_t>(v.value), big);
-    else if (t == "uchar" || t == "uint8") bytes.put(static_cast<std::uint8_t>(v.value), big);
-    else if (t == "short" || t == "int16") bytes.put(static_cast<std::int16_t>(v.value), big);
-    else if (t == "ushort" || t == "uint16") bytes.put(static_cast<std::uint16_t>(v.value), big);
-    else if (t == "int" || t == "int32") bytes.put(static_cast<std::int32_t>(v.value), big);
-    else if (t == "uint" || t == "uint32") bytes.put(static_cast<std::uint32_t>(v.value), big);
-    else if (t == "float" || t == "float32") bytes.put(static_cast<float>(v.value), big);
-    else if (t == "double" || t == "float64") bytes.put(v.value, big);
-    else ADD_FAILURE() << "bad type in test: " << t;
+    if (t == "char" || t == "int8")
+      bytes.put(static_cast<std::int8_t>(v.value), big);
+    else if (t == "uchar" || t == "uint8")
+      bytes.put(static_cast<std::uint8_t>(v.value), big);
+    else if (t == "short" || t == "int16")
+      bytes.put(static_cast<std::int16_t>(v.value), big);
+    else if (t == "ushort" || t == "uint16")
+      bytes.put(static_cast<std::uint16_t>(v.value), big);
+    else if (t == "int" || t == "int32")
+      bytes.put(static_cast<std::int32_t>(v.value), big);
+    else if (t == "uint" || t == "uint32")
+      bytes.put(static_cast<std::uint32_t>(v.value), big);
+    else if (t == "float" || t == "float32")
+      bytes.put(static_cast<float>(v.value), big);
+    else if (t == "double" || t == "float64")
+      bytes.put(v.value, big);
+    else
+      ADD_FAILURE() << "bad type in test: " << t;
   }
   return bytes.str();
 }
@@ -493,13 +510,33 @@ std::vector<PlyValue> richBody() {
     v.insert(v.end(), {{"uchar", 200.0 + m}, {"uchar", 2}, {"float", 0.5}, {"float", 0.25, true}});
   }
   for (const Vector3d& p : kRichVertices) {
-    v.insert(v.end(), {{"float", -0.5}, {"double", p.x()}, {"short", p.y()}, {"float32", p.z()},
-                       {"uint8", 255}, {"uchar", 2}, {"int", 1}, {"int", 3}, {"ushort", 65535, true}});
+    v.insert(v.end(), {{"float", -0.5},
+                       {"double", p.x()},
+                       {"short", p.y()},
+                       {"float32", p.z()},
+                       {"uint8", 255},
+                       {"uchar", 2},
+                       {"int", 1},
+                       {"int", 3},
+                       {"ushort", 65535, true}});
   }
-  v.insert(v.end(), {{"char", -3}, {"uchar", 4}, {"int", 0}, {"int", 1}, {"int", 2}, {"int", 3},
-                     {"uint8", 2}, {"float", 0.5}, {"float", 1}, {"uint32", 4000000000.0, true}});
-  v.insert(v.end(), {{"char", 7}, {"uchar", 3}, {"int", 3}, {"int", 2}, {"int", 4},
-                     {"uint8", 0}, {"uint32", 1, true}});
+  v.insert(v.end(), {{"char", -3},
+                     {"uchar", 4},
+                     {"int", 0},
+                     {"int", 1},
+                     {"int", 2},
+                     {"int", 3},
+                     {"uint8", 2},
+                     {"float", 0.5},
+                     {"float", 1},
+                     {"uint32", 4000000000.0, true}});
+  v.insert(v.end(), {{"char", 7},
+                     {"uchar", 3},
+                     {"int", 3},
+                     {"int", 2},
+                     {"int", 4},
+                     {"uint8", 0},
+                     {"uint32", 1, true}});
   v.insert(v.end(), {{"int", 0}, {"int32", 1, true}});
   return v;
 }
@@ -510,7 +547,8 @@ TEST_F(MeshIoTest, PlyAllThreeEncodingsWithExtraElementsAndProperties) {
     const Mesh mesh = loadMesh(write(format + ".ply", plyFile(format, kRichHeader, richBody())));
     ASSERT_EQ(mesh.vertexCount(), 5u);
     ASSERT_EQ(mesh.triangleCount(), 3u);
-    for (std::size_t i = 0; i < kRichVertices.size(); ++i) EXPECT_EQ(mesh.vertices[i], kRichVertices[i]);
+    for (std::size_t i = 0; i < kRichVertices.size(); ++i)
+      EXPECT_EQ(mesh.vertices[i], kRichVertices[i]);
     EXPECT_EQ(mesh.triangles[0], Vector3i(0, 1, 2));
     EXPECT_EQ(mesh.triangles[1], Vector3i(0, 2, 3));
     EXPECT_EQ(mesh.triangles[2], Vector3i(3, 2, 4));
@@ -525,8 +563,10 @@ TEST_F(MeshIoTest, PlyFacesBeforeVerticesWithVertexIndexName) {
       "property int8 x\n"
       "property uint16 y\n"
       "property float64 z\n";
-  std::vector<PlyValue> body = {{"ushort", 4}, {"uint", 0}, {"uint", 1}, {"uint", 2}, {"uint", 3, true}};
-  for (const Vector3d& p : {Vector3d(-1, 0, 0), Vector3d(1, 0, 0), Vector3d(1, 1, 0), Vector3d(-1, 1, 0)}) {
+  std::vector<PlyValue> body = {
+      {"ushort", 4}, {"uint", 0}, {"uint", 1}, {"uint", 2}, {"uint", 3, true}};
+  for (const Vector3d& p :
+       {Vector3d(-1, 0, 0), Vector3d(1, 0, 0), Vector3d(1, 1, 0), Vector3d(-1, 1, 0)}) {
     body.insert(body.end(), {{"int8", p.x()}, {"uint16", p.y()}, {"float64", p.z(), true}});
   }
   for (std::string format : {"ascii", "binary_big_endian"}) {
@@ -554,7 +594,8 @@ std::string simpleAsciiPly(std::string_view vertex_lines, std::string_view face_
 TEST_F(MeshIoTest, PlyErrorsNameFileLineOrByteAndElement) {
   const std::string good_vertices = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
   // Header lines 1..9, vertices on lines 10..13, the face on 14.
-  std::string msg = loadError(write("nan.ply", simpleAsciiPly("0 0 0\n1 0 0\n1 1 0\n0 nan 0\n", "3 0 1 2\n")));
+  std::string msg =
+      loadError(write("nan.ply", simpleAsciiPly("0 0 0\n1 0 0\n1 1 0\n0 nan 0\n", "3 0 1 2\n")));
   EXPECT_CONTAINS(msg, "nan.ply:13: vertex 3 has a non-finite coordinate (nan)");
 
   msg = loadError(write("inf.ply", simpleAsciiPly("0 0 0\ninf 0 0\n1 1 0\n0 1 0\n", "3 0 1 2\n")));
@@ -566,23 +607,27 @@ TEST_F(MeshIoTest, PlyErrorsNameFileLineOrByteAndElement) {
   msg = loadError(write("two.ply", simpleAsciiPly(good_vertices, "2 0 1\n")));
   EXPECT_CONTAINS(msg, "two.ply:14: face 0 has 2 vertices; a face needs at least 3");
 
-  msg = loadError(write("garbage.ply", simpleAsciiPly("0 0 0\n1 0 0\n1 x 0\n0 1 0\n", "3 0 1 2\n")));
+  msg =
+      loadError(write("garbage.ply", simpleAsciiPly("0 0 0\n1 0 0\n1 x 0\n0 1 0\n", "3 0 1 2\n")));
   EXPECT_CONTAINS(msg, "garbage.ply:12: vertex 2: expected a number but found 'x'");
 
   msg = loadError(write("short.ply", simpleAsciiPly(good_vertices, "3 0 1\n")));
   EXPECT_CONTAINS(msg, "short.ply:15: file ends in face 0; the header announces 1");
 
-  msg = loadError(write("novertex.ply", "ply\nformat ascii 1.0\nelement face 0\n"
-                                        "property list uchar int vertex_indices\nend_header\n"));
+  msg = loadError(write("novertex.ply",
+                        "ply\nformat ascii 1.0\nelement face 0\n"
+                        "property list uchar int vertex_indices\nend_header\n"));
   EXPECT_CONTAINS(msg, "novertex.ply: the PLY header has no vertex element");
 
-  msg = loadError(write("noz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                   "property float y\nend_header\n0 0\n"));
+  msg = loadError(write("noz.ply",
+                        "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                        "property float y\nend_header\n0 0\n"));
   EXPECT_CONTAINS(msg, "noz.ply:3: the vertex element has no 'z' property");
 
-  msg = loadError(write("nolist.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
-                                      "property float y\nproperty float z\nelement face 0\n"
-                                      "property int flags\nend_header\n"));
+  msg = loadError(write("nolist.ply",
+                        "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+                        "property float y\nproperty float z\nelement face 0\n"
+                        "property int flags\nend_header\n"));
   EXPECT_CONTAINS(msg, "nolist.ply:7: the face element has no 'vertex_indices' list");
 
   msg = loadError(write("type.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty real x\n"));
@@ -623,7 +668,8 @@ TEST_F(MeshIoTest, PlyErrorsNameFileLineOrByteAndElement) {
   std::vector<PlyValue> range_body(nan_body.begin(), nan_body.begin() + 12);
   for (auto& v : range_body) v.value = 0.0;
   range_body.insert(range_body.end(), {{"uchar", 3}, {"int", 0}, {"int", 9}, {"int", 2, true}});
-  msg = loadError(write("range_binary.ply", plyFile("binary_big_endian", double_header, range_body)));
+  msg =
+      loadError(write("range_binary.ply", plyFile("binary_big_endian", double_header, range_body)));
   EXPECT_CONTAINS(msg, "face 0 refers to vertex 9 but the file has 4 vertices");
 }
 
@@ -712,7 +758,8 @@ TEST_F(MeshIoTest, AsciiStlTetrahedronMergesCorners) {
   std::string text = "solid tetra made by hand\n";
   for (std::size_t f = 0; f < facets.size(); ++f) {
     // Mixed case and odd spacing are accepted, as are both line endings.
-    text += f == 1 ? "  FACET NORMAL 0 0 0\r\n    OUTER LOOP\r\n" : "facet normal 0 0 0\n outer loop\n";
+    text +=
+        f == 1 ? "  FACET NORMAL 0 0 0\r\n    OUTER LOOP\r\n" : "facet normal 0 0 0\n outer loop\n";
     for (const Vector3d& p : facets[f]) {
       text += "   vertex " + std::to_string(p.x()) + " " + std::to_string(p.y()) + "\t" +
               std::to_string(p.z()) + "\n";
@@ -754,13 +801,15 @@ TEST_F(MeshIoTest, StlNegativeZeroMergesWithZero) {
 TEST_F(MeshIoTest, StlErrorsNameFileAndByteOrLine) {
   const std::string cube = binaryStl("solid cube", cubeFacets());
   std::string msg = loadError(write("cut.stl", cube.substr(0, 600)));
-  EXPECT_CONTAINS(msg, "cut.stl: truncated at byte 600: header announces 12 facets (684 bytes), file has 600");
+  EXPECT_CONTAINS(
+      msg, "cut.stl: truncated at byte 600: header announces 12 facets (684 bytes), file has 600");
 
   msg = loadError(write("header.stl", binaryStl("binary cube", cubeFacets()).substr(0, 50)));
   EXPECT_CONTAINS(msg, "header.stl: truncated at byte 50");
 
   msg = loadError(write("long.stl", cube + std::string(10, '\0')));
-  EXPECT_CONTAINS(msg, "long.stl: header announces 12 facets (684 bytes) but the file has 694 bytes");
+  EXPECT_CONTAINS(msg,
+                  "long.stl: header announces 12 facets (684 bytes) but the file has 694 bytes");
 
   std::vector<Facet> facets = cubeFacets();
   facets[3][1].y() = std::numeric_limits<double>::infinity();
@@ -777,20 +826,22 @@ TEST_F(MeshIoTest, StlErrorsNameFileAndByteOrLine) {
   msg = loadError(write("no_end.stl", one_facet));
   EXPECT_CONTAINS(msg, "no_end.stl:9: file ends without 'endsolid'");
 
-  msg = loadError(write("garbage.stl",
-                        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 oops 0\n"));
+  msg = loadError(write(
+      "garbage.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 oops 0\n"));
   EXPECT_CONTAINS(msg, "garbage.stl:5: facet 0: expected a number but found 'oops'");
 
-  msg = loadError(write("nan.stl",
-                        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\n"));
+  msg = loadError(
+      write("nan.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 nan 0\n"));
   EXPECT_CONTAINS(msg, "nan.stl:5: facet 0 vertex 1 has a non-finite coordinate (nan)");
 
-  msg = loadError(write("two.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
-                                   "vertex 1 0 0\nendloop\nendfacet\nendsolid\n"));
+  msg = loadError(write("two.stl",
+                        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                        "vertex 1 0 0\nendloop\nendfacet\nendsolid\n"));
   EXPECT_CONTAINS(msg, "two.stl:6: facet 0 has 2 vertices; a facet needs 3");
 
   msg = loadError(write("keyword.stl", "solid t\nfacet normal 0 0 1\ninner loop\n"));
-  EXPECT_CONTAINS(msg, "keyword.stl:3: facet 0: expected 'outer' after the facet normal but found 'inner'");
+  EXPECT_CONTAINS(
+      msg, "keyword.stl:3: facet 0: expected 'outer' after the facet normal but found 'inner'");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -821,9 +872,10 @@ TEST_F(MeshIoTest, MissingFileUnknownExtensionDirectoryAndEmptyFiles) {
 TEST_F(MeshIoTest, ValidEmptyMeshesLoad) {
   EXPECT_TRUE(loadMesh(write("none.off", "OFF\n0 0 0\n")).empty());
   EXPECT_TRUE(loadMesh(write("points.obj", "v 1 2 3\n")).empty());
-  const Mesh points = loadMesh(write("points.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
-                                                   "property float x\nproperty float y\n"
-                                                   "property float z\nend_header\n1 2 3\n"));
+  const Mesh points = loadMesh(write("points.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                     "property float x\nproperty float y\n"
+                                     "property float z\nend_header\n1 2 3\n"));
   EXPECT_EQ(points.vertexCount(), 1u);
   EXPECT_TRUE(points.empty());
 }
@@ -833,11 +885,12 @@ TEST_F(MeshIoTest, ValidEmptyMeshesLoad) {
 
 Mesh awkwardMesh() {
   Mesh mesh;
-  mesh.vertices = {{1.0 / 3.0, -2.0 / 7.0, 1e-300},
-                   {12345.678901234567, -0.0, std::numbers::pi},
-                   {std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min(), -1e300},
-                   {0.1, 0.2, 0.30000000000000004},
-                   {-7.0, 8.5, 1e22}};
+  mesh.vertices = {
+      {1.0 / 3.0, -2.0 / 7.0, 1e-300},
+      {12345.678901234567, -0.0, std::numbers::pi},
+      {std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min(), -1e300},
+      {0.1, 0.2, 0.30000000000000004},
+      {-7.0, 8.5, 1e22}};
   mesh.triangles = {{0, 1, 2}, {2, 3, 4}, {4, 0, 1}};
   return mesh;
 }
@@ -867,7 +920,8 @@ TEST_F(MeshIoTest, PlyRoundTripIsExact) {
   std::ifstream in(path, std::ios::binary);
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   EXPECT_TRUE(bytes.starts_with("ply\nformat binary_little_endian 1.0\n"));
-  EXPECT_CONTAINS(bytes, "element vertex 5\nproperty double x\nproperty double y\nproperty double z\n");
+  EXPECT_CONTAINS(bytes,
+                  "element vertex 5\nproperty double x\nproperty double y\nproperty double z\n");
   EXPECT_CONTAINS(bytes, "element face 3\nproperty list uchar int vertex_indices\nend_header\n");
   EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + 5 * 24 + 3 * 13);
   expectSameMesh(mesh, loadMesh(path), 0.0);
@@ -905,7 +959,7 @@ TEST_F(MeshIoTest, SaveOverwritesAtomicallyAndReportsFailures) {
   };
   const fs::path nowhere = dir_ / "no" / "such" / "folder.obj";
   std::string msg = saveError(second, nowhere);
-  EXPECT_CONTAINS(msg, nowhere.string() + ": cannot save:");
+  EXPECT_CONTAINS(msg, nowhere.string() + ": cannot write:");
 
   msg = saveError(second, dir_ / "mesh.stl");
   EXPECT_CONTAINS(msg, "mesh.stl: cannot save: unsupported mesh format '.stl'");
@@ -913,12 +967,13 @@ TEST_F(MeshIoTest, SaveOverwritesAtomicallyAndReportsFailures) {
   // Renaming over a non-empty folder fails after the data is written: the temporary must go.
   fs::create_directories(dir_ / "busy.obj" / "child");
   msg = saveError(second, dir_ / "busy.obj");
-  EXPECT_CONTAINS(msg, "busy.obj: cannot save:");
+  EXPECT_CONTAINS(msg, "busy.obj: cannot write:");
 
   Mesh broken = second;
   broken.triangles.push_back({0, 1, 9});
   msg = saveError(broken, dir_ / "broken.ply");
-  EXPECT_CONTAINS(msg, "broken.ply: cannot save: triangle 2 refers to vertex 9 but the mesh has 4 vertices");
+  EXPECT_CONTAINS(
+      msg, "broken.ply: cannot save: triangle 2 refers to vertex 9 but the mesh has 4 vertices");
 
   broken = second;
   broken.vertices[1].y() = std::numeric_limits<double>::quiet_NaN();

@@ -442,6 +442,33 @@ TEST_F(RayCasterSphere, RaysThroughPolesAndRingVerticesCrossTwice) {
   }
 }
 
+// Far from the origin Embree's float noise (~1e-4 here) dwarfs the 1e-9 near bound, and a ray
+// restarted on the surface near an edge can see the neighbouring triangle "at" its origin.
+TEST(RayCasterFarSphere, RayRestartedOnTheSurfaceFindsOnlyTheExit) {
+  const Vector3d centre(1000.3, 2000.1, -500.7);
+  const double radius = 2.0;
+  const Mesh sphere = uvSphere(centre, radius, 40, 80);
+  const RayCaster caster(sphere);
+  std::mt19937 random(5u);
+  std::normal_distribution<double> gaussian;
+  for (int i = 0; i < 2000; ++i) {
+    const Vector3d origin =
+        centre + 8.0 * Vector3d(gaussian(random), gaussian(random), gaussian(random)).normalized();
+    const Vector3d target =
+        centre + 1.5 * Vector3d(gaussian(random), gaussian(random), gaussian(random)).normalized();
+    const Vector3d direction = target - origin;
+    const auto hits = caster.allHits(origin, direction);
+    ASSERT_EQ(hits.size(), 2u) << "ray " << i;
+    const double chord = hits[1].distance - hits[0].distance;
+    const auto onward = caster.allHits(hits[0].point, direction);
+    ASSERT_EQ(onward.size(), 1u) << "ray " << i;
+    EXPECT_NEAR(onward[0].distance, chord, 1e-3) << "ray " << i;
+    const auto next = caster.firstHit(hits[0].point, direction);
+    ASSERT_TRUE(next) << "ray " << i;
+    EXPECT_NEAR(next->distance, chord, 1e-3) << "ray " << i;
+  }
+}
+
 TEST_F(RayCasterSphere, MissesPassingOutsideTheSphere) {
   const Vector3d origin = centre_ + Vector3d(0, 0, 10);
   EXPECT_FALSE(caster_.firstHit(origin + Vector3d(radius_ * 1.01, 0, 0), Vector3d(0, 0, -1)));

@@ -1,0 +1,54 @@
+#include "modeling/atomic_file.hpp"
+
+#include "tests/support/test_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace srps::modeling {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
+  const fs::path dir = test::scratchDir("atomic");
+  const fs::path file = dir / "result.json";
+  writeFileAtomically(file, "first");
+  EXPECT_EQ(slurp(file), "first");
+  writeFileAtomically(file, std::string(100000, 'x'));
+  EXPECT_EQ(slurp(file), std::string(100000, 'x'));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, AMissingFolderIsNamedAndTheOldFileSurvives) {
+  const fs::path dir = test::scratchDir("atomic-missing");
+  const fs::path nowhere = dir / "no" / "such" / "out.json";
+  try {
+    writeFileAtomically(nowhere, "data");
+    FAIL() << "expected FileWriteError";
+  } catch (const FileWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find(nowhere.string() + ": cannot write:"), std::string::npos) << e.what();
+  }
+  // A folder in the way of the target: the rename fails, the temporary file is cleaned up.
+  fs::create_directories(dir / "taken" / "inner");
+  EXPECT_THROW(writeFileAtomically(dir / "taken", "data"), FileWriteError);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace srps::modeling
