@@ -39,6 +39,7 @@ function(srps_library module)
 endfunction()
 
 add_subdirectory(modeling)
+add_subdirectory(grasping)
 add_subdirectory(apps/srps)
 
 if(SRPS_BUILD_TESTS)

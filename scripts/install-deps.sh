@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev        # linear algebra, poses
   libembree-dev        # BVH ray casting and closest-point queries on meshes
+  libqhull-dev         # convex hulls of grasp wrench spaces
   nlohmann-json3-dev   # JSON input and output
   libcli11-dev         # command-line parsing
   libgtest-dev libgmock-dev libbenchmark-dev

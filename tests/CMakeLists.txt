@@ -30,6 +30,7 @@ target_compile_definitions(srps_test_support PRIVATE
 srps_warnings(srps_test_support)
 
 add_subdirectory(modeling)
+add_subdirectory(grasping)
 add_subdirectory(apps)
 if(SRPS_BUILD_BENCHMARKS)
   add_subdirectory(bench)

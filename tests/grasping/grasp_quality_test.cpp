@@ -1,0 +1,54 @@
+#include "grasping/grasp_quality.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace srps::grasping {
+namespace {
+
+// Three contacts 120° apart on the equator of a unit sphere, pushing towards its centre.
+Grasp equatorGrasp(double mu) {
+  Grasp grasp;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 3.0;
+    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
+    grasp.contacts.push_back({p, -p, mu});
+  }
+  return grasp;
+}
+
+TEST(GraspQualityOneCall, ReproducesThePublishedEquatorReference) {
+  const GraspQuality q = evaluateGraspOneCall(equatorGrasp(0.5), {});
+  EXPECT_TRUE(q.force_closure);
+  EXPECT_NEAR(q.epsilon, 0.246795, 5e-7);
+  EXPECT_DOUBLE_EQ(q.lambda, 1.0);
+  EXPECT_GT(q.volume, 0.0);
+  EXPECT_GT(q.facets, 0u);
+}
+
+TEST(GraspQualityOneCall, TwoAntipodalPointContactsAreNeverForceClosure) {
+  Grasp grasp;
+  grasp.contacts = {{{1, 0, 0}, {-1, 0, 0}, 0.8}, {{-1, 0, 0}, {1, 0, 0}, 0.8}};
+  const GraspQuality q = evaluateGraspOneCall(grasp, {});
+  EXPECT_FALSE(q.force_closure);
+  EXPECT_EQ(q.epsilon, 0.0);
+}
+
+TEST(GraspQualityOneCall, DegenerateGraspsAreReportedNotThrown) {
+  Grasp none;
+  EXPECT_FALSE(evaluateGraspOneCall(none, {}).degenerate.empty());
+  Grasp zero = equatorGrasp(0.5);
+  zero.contacts[1].normal = Eigen::Vector3d::Zero();
+  const GraspQuality q = evaluateGraspOneCall(zero, {});
+  EXPECT_FALSE(q.force_closure);
+  EXPECT_NE(q.degenerate.find("contact 1"), std::string::npos) << q.degenerate;
+  Grasp frictionless = equatorGrasp(0.0);  // all wrenches in a 3-D subspace: a flat hull
+  const GraspQuality f = evaluateGraspOneCall(frictionless, {});
+  EXPECT_FALSE(f.force_closure);
+  EXPECT_FALSE(f.degenerate.empty());
+}
+
+}  // namespace
+}  // namespace srps::grasping
