@@ -6,5 +6,7 @@ srps_library(grasping
     wrench_space.cpp
     convex_hull.cpp
     grasp_quality.cpp
-  PUBLIC_DEPS srps::modeling Eigen3::Eigen
+    star_equilibrium.cpp
+    grasp_file.cpp
+  PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

@@ -2,4 +2,6 @@ srps_test(grasping_tests
   SOURCES
     friction_cone_test.cpp
     grasp_quality_test.cpp
-  DEPS srps::grasping)
+    grasp_file_test.cpp
+    star_equilibrium_test.cpp
+  DEPS srps::grasping nlohmann_json::nlohmann_json)

@@ -1,0 +1,110 @@
+#include "grasping/grasp_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace srps::grasping {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& why) {
+  throw GraspFileError(source + ": " + field + ": " + why);
+}
+
+Eigen::Vector3d vector3(const nlohmann::json& json, const std::string& source, const std::string& field) {
+  if (!json.is_array() || json.size() != 3) fail(source, field, "expected an array of 3 numbers");
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    const auto& x = json[static_cast<std::size_t>(k)];
+    if (!x.is_number()) fail(source, field, "expected an array of 3 numbers");
+    v[k] = x.get<double>();
+    if (!std::isfinite(v[k])) fail(source, field, "non-finite value");
+  }
+  return v;
+}
+
+double number(const nlohmann::json& json, const std::string& source, const std::string& field) {
+  if (!json.is_number()) fail(source, field, "expected a number");
+  const double x = json.get<double>();
+  if (!std::isfinite(x)) fail(source, field, "non-finite value");
+  return x;
+}
+
+// nlohmann reports the byte offset of a syntax error; users want the line and column.
+std::string lineColumn(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+}  // namespace
+
+Grasp graspFromJson(const nlohmann::json& json, const std::string& source) {
+  if (!json.is_object()) fail(source, "top level", "expected a JSON object");
+  if (!json.contains("contacts")) fail(source, "contacts", "missing");
+  const auto& contacts = json["contacts"];
+  if (!contacts.is_array()) fail(source, "contacts", "expected an array");
+  Grasp grasp;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const std::string field = "contacts[" + std::to_string(i) + "]";
+    const auto& c = contacts[i];
+    if (!c.is_object()) fail(source, field, "expected an object with p, n and mu");
+    for (const char* key : {"p", "n", "mu"})
+      if (!c.contains(key)) fail(source, field + "." + key, "missing");
+    Contact contact;
+    contact.position = vector3(c["p"], source, field + ".p");
+    contact.normal = vector3(c["n"], source, field + ".n");
+    const double length = contact.normal.norm();
+    if (length > 0.0) contact.normal /= length;
+    contact.mu = number(c["mu"], source, field + ".mu");
+    if (contact.mu < 0.0) fail(source, field + ".mu", "friction coefficient must not be negative");
+    grasp.contacts.push_back(contact);
+  }
+  if (!json.contains("com")) fail(source, "com", "missing (the centre of gravity, torque reference)");
+  grasp.centre_of_mass = vector3(json["com"], source, "com");
+  if (json.contains("lambda") && !json["lambda"].is_null()) {
+    grasp.lambda = number(json["lambda"], source, "lambda");
+    if (!(*grasp.lambda > 0.0)) fail(source, "lambda", "must be positive");
+  }
+  if (json.contains("star_centre") && !json["star_centre"].is_null())
+    grasp.star_centre = vector3(json["star_centre"], source, "star_centre");
+  return grasp;
+}
+
+Grasp readGraspFile(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw GraspFileError(source + ": cannot open the file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    const auto colon = what.find("]: ");  // drop nlohmann's "[json.exception.parse_error.101] "
+    throw GraspFileError(source + ":" + lineColumn(text, e.byte) + ": " +
+                         (colon == std::string::npos ? what : what.substr(colon + 3)));
+  }
+  return graspFromJson(json, source);
+}
+
+nlohmann::json graspToJson(const Grasp& grasp) {
+  auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const Contact& c : grasp.contacts)
+    contacts.push_back({{"p", vec(c.position)}, {"n", vec(c.normal)}, {"mu", c.mu}});
+  nlohmann::json json{{"contacts", contacts}, {"com", vec(grasp.centre_of_mass)}};
+  if (grasp.lambda) json["lambda"] = *grasp.lambda;
+  if (grasp.star_centre) json["star_centre"] = vec(*grasp.star_centre);
+  return json;
+}
+
+}  // namespace srps::grasping

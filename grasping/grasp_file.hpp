@@ -1,0 +1,27 @@
+#pragma once
+
+#include "grasping/contact.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace srps::grasping {
+
+// A grasp file that cannot be used; the message names the file and the line:column or the
+// field: "g.json: contacts[1].n: expected an array of 3 numbers".
+class GraspFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The grasp file of DESIGN.md: {"contacts": [{"p": [x,y,z], "n": [nx,ny,nz], "mu": 0.5}],
+// "com": [x,y,z], "lambda": 10.0}, "lambda" and "star_centre" optional. Normals are normalised;
+// a zero normal is kept as it is so that the evaluator reports the grasp as degenerate.
+Grasp readGraspFile(const std::filesystem::path& path);
+Grasp graspFromJson(const nlohmann::json& json, const std::string& source);
+nlohmann::json graspToJson(const Grasp& grasp);
+
+}  // namespace srps::grasping
