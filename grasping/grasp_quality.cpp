@@ -34,19 +34,16 @@ Grasp normalizedGrasp(const Grasp& grasp) {
   return out;
 }
 
-GraspQuality evaluateGraspOneCall(const Grasp& grasp, const EvaluationOptions& options) {
+GraspQuality evaluateWrenchesOneCall(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space_kind,
+                                     bool hull_measures) {
   GraspQuality quality;
-  quality.degenerate = degeneracyOf(grasp);
-  if (!quality.degenerate.empty()) return quality;
-  quality.lambda = torqueScale(grasp);
-  const WrenchSpacePoints space =
-      wrenchSpacePoints(primitiveWrenches(grasp, options.edges, quality.lambda), options.space);
-  const ConvexHull6 hull = convexHull6(space.points, options.hull_measures);
+  const WrenchSpacePoints space = wrenchSpacePoints(primitive, space_kind);
+  const ConvexHull6 hull = convexHull6(space.points, hull_measures);
   if (hull.status != ConvexHull6::Status::ok) {
     quality.degenerate = "the wrench space is not full-dimensional: " + hull.message;
     return quality;
   }
-  if (options.hull_measures) {
+  if (hull_measures) {
     quality.volume = hull.volume;
     quality.facets = hull.facets.size();
   }
@@ -62,6 +59,20 @@ GraspQuality evaluateGraspOneCall(const Grasp& grasp, const EvaluationOptions& o
   }
   quality.force_closure = nearest > kStrictlyInside;
   quality.epsilon = quality.force_closure ? nearest : 0.0;
+  return quality;
+}
+
+GraspQuality evaluateGraspOneCall(const Grasp& grasp, const EvaluationOptions& options) {
+  const std::string degenerate = degeneracyOf(grasp);
+  if (!degenerate.empty()) {
+    GraspQuality quality;
+    quality.degenerate = degenerate;
+    return quality;
+  }
+  const double lambda = torqueScale(grasp);
+  GraspQuality quality = evaluateWrenchesOneCall(primitiveWrenches(grasp, options.edges, lambda), options.space,
+                                                 options.hull_measures);
+  quality.lambda = lambda;
   return quality;
 }
 

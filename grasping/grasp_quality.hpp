@@ -36,6 +36,11 @@ inline constexpr double kStrictlyInside = 1e-12;
 // three contacts, (m+1)³ for L∞). Never throws on degenerate grasps.
 GraspQuality evaluateGraspOneCall(const Grasp& grasp, const EvaluationOptions& options);
 
+// The same on given primitive wrenches, any number per contact (cone refinement and bounds use
+// other force sets than the m inscribed ones). `lambda` is only reported back.
+GraspQuality evaluateWrenchesOneCall(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
+                                     bool hull_measures);
+
 // Why a grasp is degenerate before any hull is built (no contacts, a zero or non-finite normal,
 // negative or non-finite μ, non-finite positions), or empty when it is well-formed. Normals are
 // expected to be unit length; `normalizedGrasp` makes them so.
