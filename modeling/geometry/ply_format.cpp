@@ -286,48 +286,33 @@ class BinarySource {
     item_start_ = pos_;
   }
 
-  double real(Type type) {
+  template <class T>
+  T scalar(Type type) {
     switch (type) {
       case Type::kInt8:
-        return load<std::int8_t>();
+        return static_cast<T>(load<std::int8_t>());
       case Type::kUInt8:
-        return load<std::uint8_t>();
+        return static_cast<T>(load<std::uint8_t>());
       case Type::kInt16:
-        return load<std::int16_t>();
+        return static_cast<T>(load<std::int16_t>());
       case Type::kUInt16:
-        return load<std::uint16_t>();
+        return static_cast<T>(load<std::uint16_t>());
       case Type::kInt32:
-        return load<std::int32_t>();
+        return static_cast<T>(load<std::int32_t>());
       case Type::kUInt32:
-        return load<std::uint32_t>();
+        return static_cast<T>(load<std::uint32_t>());
       case Type::kFloat32:
-        return load<float>();
+        return static_cast<T>(load<float>());
       case Type::kFloat64:
-        return load<double>();
+        return static_cast<T>(load<double>());
     }
-    return 0.0;
+    return T{};
   }
-  // Only called for integer types (the header check makes sure of it).
-  std::int64_t integer(Type type) {
-    switch (type) {
-      case Type::kInt8:
-        return load<std::int8_t>();
-      case Type::kUInt8:
-        return load<std::uint8_t>();
-      case Type::kInt16:
-        return load<std::int16_t>();
-      case Type::kUInt16:
-        return load<std::uint16_t>();
-      case Type::kInt32:
-        return load<std::int32_t>();
-      case Type::kUInt32:
-        return load<std::uint32_t>();
-      case Type::kFloat32:
-      case Type::kFloat64:
-        break;
-    }
-    return 0;
-  }
+
+  double real(Type type) { return scalar<double>(type); }
+  // Only called for integer types (the header check makes sure of it): a float converted to an
+  // integer could be out of range.
+  std::int64_t integer(Type type) { return scalar<std::int64_t>(type); }
   void skip(Type type) { advance(sizeOf(type)); }
   void skipItems(Type type, std::int64_t n) {
     const std::size_t size = sizeOf(type);
