@@ -16,5 +16,8 @@ srps_library(modeling
     geometry/fingertip_contact.cpp
     geometry/primitive_meshes.cpp
     geometry/mesh_report.cpp
+    robots/dh_chain.cpp
+    robots/puma560.cpp
+    robots/robot_description.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS embree)
+  PRIVATE_DEPS embree yaml-cpp)

@@ -9,6 +9,7 @@ packages=(
   libembree-dev        # BVH ray casting and closest-point queries on meshes
   libqhull-dev         # convex hulls of grasp wrench spaces
   nlohmann-json3-dev   # JSON input and output
+  libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing
   libgtest-dev libgmock-dev libbenchmark-dev
   opencv-doc           # real chessboard images and clouds read in place by tests

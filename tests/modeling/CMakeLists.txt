@@ -9,4 +9,9 @@ srps_test(modeling_tests
     concave_corners_test.cpp
     fingertip_contact_test.cpp
     mesh_corpus_test.cpp
+    dh_chain_test.cpp
+    puma560_test.cpp
+    robot_description_test.cpp
   DEPS srps::modeling)
+# The robot description test reads the shipped data/robots/*.yaml.
+target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
