@@ -8,5 +8,8 @@ srps_library(grasping
     grasp_quality.cpp
     star_equilibrium.cpp
     grasp_file.cpp
+    l1_three_contacts.cpp
+    linf_incremental.cpp
+    grasp_evaluator.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

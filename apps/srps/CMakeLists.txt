@@ -3,7 +3,9 @@ add_executable(srps
   json_output.cpp
   mesh_report_json.cpp
   mesh_info_command.cpp
+  eval_command.cpp
+  robot_command.cpp
   demo_command.cpp)
-target_link_libraries(srps PRIVATE srps::modeling CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(srps PRIVATE srps::modeling srps::grasping CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)

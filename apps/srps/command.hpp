@@ -16,5 +16,7 @@ struct Command {
 // One per file in apps/srps/.
 Command addMeshInfoCommand(CLI::App& app);
 Command addDemoCommand(CLI::App& app);
+Command addEvalCommand(CLI::App& app);
+Command addRobotCommand(CLI::App& app);
 
 }  // namespace srps::app

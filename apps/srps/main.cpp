@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("srps ") + SRPS_VERSION);
   app.require_subcommand(1);
 
-  std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addDemoCommand(app)};
+  std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addEvalCommand(app),
+                                          srps::app::addRobotCommand(app), srps::app::addDemoCommand(app)};
 
   try {
     app.parse(argc, argv);

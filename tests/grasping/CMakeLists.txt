@@ -4,4 +4,6 @@ srps_test(grasping_tests
     grasp_quality_test.cpp
     grasp_file_test.cpp
     star_equilibrium_test.cpp
+    l1_three_contacts_test.cpp
+    linf_incremental_test.cpp
   DEPS srps::grasping nlohmann_json::nlohmann_json)

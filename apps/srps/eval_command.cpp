@@ -1,0 +1,104 @@
+#include "apps/srps/command.hpp"
+#include "apps/srps/json_output.hpp"
+
+#include "grasping/grasp_evaluator.hpp"
+#include "grasping/grasp_file.hpp"
+#include "grasping/star_equilibrium.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace srps::app {
+
+namespace {
+
+struct EvalOptions {
+  std::string grasp_file;
+  int edges = 8;
+  grasping::WrenchSpaceKind space = grasping::WrenchSpaceKind::l1;
+  int repeat = 0;
+};
+
+nlohmann::json equilibriumJson(const grasping::Grasp& grasp) {
+  const auto check = grasping::checkStarEquilibrium(grasp);
+  if (!check) return nullptr;
+  return {{"holds", check->holds()},
+          {"balanced", check->balanced},
+          {"within_friction_cones", check->within_friction_cones},
+          {"coplanar", check->coplanar},
+          {"balance_terms", check->balance_terms},
+          {"cone_angles", check->cone_angles},
+          {"cone_limits", check->cone_limits}};
+}
+
+// Median wall time of one ε evaluation (what a planner pays per candidate), microseconds.
+double medianMicroseconds(const grasping::Grasp& grasp, const grasping::EvaluationOptions& options, int repeat) {
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(repeat));
+  for (int i = 0; i < repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const grasping::GraspQuality q = grasping::evaluateGrasp(grasp, options);
+    const auto stop = std::chrono::steady_clock::now();
+    if (q.epsilon < 0.0) return -1.0;  // keeps the call from being optimised away
+    times.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+  }
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+
+Command addEvalCommand(CLI::App& app) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "eval", "Evaluate a grasp file (§5): force closure, epsilon (the largest origin-centred ball in the grasp "
+              "wrench space), its volume and facets, and the star-centre equilibrium of eq. (4)");
+  sub->add_option("GRASP", options->grasp_file, "grasp file (JSON: contacts with p, n, mu; com; lambda)")->required();
+  sub->add_option("--edges", options->edges, "primitive forces per friction cone (m)")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 256));
+  const std::map<std::string, grasping::WrenchSpaceKind> spaces{{"l1", grasping::WrenchSpaceKind::l1},
+                                                                 {"linf", grasping::WrenchSpaceKind::linf}};
+  sub->add_option("--gws", options->space, "grasp wrench space: l1 (eq. 7) or linf (eq. 8)")
+      ->transform(CLI::CheckedTransformer(spaces, CLI::ignore_case))
+      ->default_str("l1");
+  sub->add_option("--repeat", options->repeat, "time N evaluations of epsilon and report the median as time_us")
+      ->check(CLI::Range(1, 10'000'000));
+
+  auto run = [options, spaces]() {
+    const grasping::Grasp grasp = grasping::readGraspFile(options->grasp_file);
+    grasping::EvaluationOptions evaluation;
+    evaluation.edges = options->edges;
+    evaluation.space = options->space;
+    evaluation.hull_measures = true;
+    const grasping::GraspQuality quality = grasping::evaluateGrasp(grasp, evaluation);
+
+    std::string gws;
+    for (const auto& [name, kind] : spaces)
+      if (kind == options->space) gws = name;
+    nlohmann::json result{{"file", options->grasp_file},
+                          {"force_closure", quality.force_closure},
+                          {"epsilon", quality.epsilon},
+                          {"volume", quality.volume},
+                          {"facets", quality.facets},
+                          {"weakest_contacts", quality.weakest_contacts},
+                          {"lambda", quality.lambda},
+                          {"equilibrium", equilibriumJson(grasp)},
+                          {"options", {{"edges", options->edges}, {"gws", gws}}}};
+    if (!quality.degenerate.empty()) result["degenerate"] = quality.degenerate;
+    if (options->repeat > 0) {
+      evaluation.hull_measures = false;
+      result["time_us"] = medianMicroseconds(grasp, evaluation, options->repeat);
+      result["options"]["repeat"] = options->repeat;
+    }
+    emitJson(result);
+    return 0;
+  };
+  return {sub, run};
+}
+
+}  // namespace srps::app

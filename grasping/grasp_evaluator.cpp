@@ -1,0 +1,35 @@
+#include "grasping/grasp_evaluator.hpp"
+
+#include "grasping/contact_wrenches.hpp"
+#include "grasping/l1_three_contacts.hpp"
+#include "grasping/linf_incremental.hpp"
+
+#include <optional>
+
+namespace srps::grasping {
+
+GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
+                              bool hull_measures, EpsilonMethod method) {
+  if (method == EpsilonMethod::one_call || hull_measures) return evaluateWrenchesOneCall(primitive, space, hull_measures);
+  std::optional<EpsilonResult> fast;
+  if (space == WrenchSpaceKind::l1 && primitive.size() == 3) fast = l1ThreeContactEpsilon(primitive);
+  if (space == WrenchSpaceKind::linf) fast = linfIncrementalEpsilon(primitive);
+  if (!fast) return evaluateWrenchesOneCall(primitive, space, false);
+  GraspQuality quality;
+  quality.force_closure = fast->force_closure;
+  quality.epsilon = fast->epsilon;
+  quality.weakest_contacts = fast->weakest_contacts;
+  return quality;
+}
+
+GraspQuality evaluateGrasp(const Grasp& grasp, const EvaluationOptions& options, EpsilonMethod method) {
+  GraspQuality quality;
+  quality.degenerate = degeneracyOf(grasp);
+  if (!quality.degenerate.empty()) return quality;
+  const double lambda = torqueScale(grasp);
+  quality = evaluateWrenches(primitiveWrenches(grasp, options.edges, lambda), options.space, options.hull_measures, method);
+  quality.lambda = lambda;
+  return quality;
+}
+
+}  // namespace srps::grasping

@@ -1,0 +1,23 @@
+#pragma once
+
+#include "grasping/grasp_quality.hpp"
+
+namespace srps::grasping {
+
+// Which algorithm computes ε.
+enum class EpsilonMethod {
+  automatic,  // the fastest exact method for the grasp, falling back to the one-call hull
+  one_call,   // one Qhull call on every wrench of the space (the reference)
+};
+
+// Evaluates a grasp by §5. With options.hull_measures the whole hull is built (volume and facet
+// count need it); otherwise ε comes from the fastest exact method: facet enumeration for L1
+// with three contacts, incremental support sums for L∞. Every method gives the one-call ε.
+GraspQuality evaluateGrasp(const Grasp& grasp, const EvaluationOptions& options,
+                           EpsilonMethod method = EpsilonMethod::automatic);
+
+// The same on given primitive wrenches (contact i's in primitive[i], in cone order).
+GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
+                              bool hull_measures, EpsilonMethod method = EpsilonMethod::automatic);
+
+}  // namespace srps::grasping
