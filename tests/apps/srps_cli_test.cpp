@@ -161,6 +161,65 @@ TEST_F(SrpsCli, BadInputNamesTheFileAndNeverCrashes) {
   EXPECT_NE(missing.err.find("absent.off"), std::string::npos);
 }
 
+const char* kEquatorGrasp = R"({"contacts": [
+  {"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5},
+  {"p": [-0.5, 0.8660254037844386, 0], "n": [0.5, -0.8660254037844386, 0], "mu": 0.5},
+  {"p": [-0.5, -0.8660254037844386, 0], "n": [0.5, 0.8660254037844386, 0], "mu": 0.5}],
+  "com": [0, 0, 0], "star_centre": [0, 0, 0]})";
+
+TEST_F(SrpsCli, EvalReproducesTheEquatorReference) {
+  write(scratch_ / "grasp.json", kEquatorGrasp);
+  ProcessResult run = srps("eval " + (scratch_ / "grasp.json").string() + " --repeat 5", scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto result = nlohmann::json::parse(run.out);
+  EXPECT_EQ(result["force_closure"], true);
+  EXPECT_NEAR(result["epsilon"].get<double>(), 0.246795, 5e-7);
+  EXPECT_GT(result["volume"].get<double>(), 0.0);
+  EXPECT_GT(result["facets"].get<int>(), 0);
+  EXPECT_EQ(result["equilibrium"]["holds"], true);
+  EXPECT_EQ(result["options"]["edges"], 8);
+  EXPECT_EQ(result["options"]["gws"], "l1");
+  EXPECT_GT(result["time_us"].get<double>(), 0.0);
+  ProcessResult linf = srps("eval " + (scratch_ / "grasp.json").string() + " --gws linf --edges 4", scratch_);
+  ASSERT_EQ(linf.exit_code, 0) << linf.err;
+  EXPECT_GE(nlohmann::json::parse(linf.out)["epsilon"].get<double>(), result["epsilon"].get<double>());
+}
+
+TEST_F(SrpsCli, EvalLocatesErrorsInTheGraspFile) {
+  write(scratch_ / "broken.json", "{\n  \"contacts\": [\n    {\"p\": [1, 0, 0],, }\n");
+  ProcessResult syntax = srps("eval " + (scratch_ / "broken.json").string(), scratch_);
+  EXPECT_EQ(syntax.exit_code, 1);
+  EXPECT_NE(syntax.err.find("broken.json:3:"), std::string::npos) << syntax.err;
+  write(scratch_ / "field.json", R"({"contacts": [{"p": [1, 0], "n": [1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  ProcessResult field = srps("eval " + (scratch_ / "field.json").string(), scratch_);
+  EXPECT_EQ(field.exit_code, 1);
+  EXPECT_NE(field.err.find("field.json: contacts[0].p"), std::string::npos) << field.err;
+  // A well-formed but degenerate grasp is a result, not an error.
+  write(scratch_ / "one.json", R"({"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  ProcessResult one = srps("eval " + (scratch_ / "one.json").string(), scratch_);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(nlohmann::json::parse(one.out)["force_closure"], false);
+}
+
+TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
+  // Corke's toolbox: at qz the PUMA 560 flange sits at (a2 + a3, −d3, d4).
+  ProcessResult fk = srps("robot fk 0 0 0 0 0 0", scratch_);
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  const auto pose = nlohmann::json::parse(fk.out)["base_T_flange"]["position"];
+  EXPECT_NEAR(pose[0].get<double>(), 0.4521, 1e-12);
+  EXPECT_NEAR(pose[1].get<double>(), -0.15005, 1e-12);
+  EXPECT_NEAR(pose[2].get<double>(), 0.4318, 1e-12);
+  ProcessResult ik = srps("robot ik 0.4521 -0.15005 0.4318 0 0 0 --near 10 10 10 0 10 0", scratch_);
+  ASSERT_EQ(ik.exit_code, 0) << ik.err;
+  const auto solved = nlohmann::json::parse(ik.out);
+  EXPECT_EQ(solved["solutions"].size(), 8u);
+  EXPECT_EQ(solved["nearest"]["within_limits"], true);
+  ProcessResult far = srps("robot ik 2 0 0 0 0 0", scratch_);
+  EXPECT_EQ(far.exit_code, 3);
+  EXPECT_EQ(nlohmann::json::parse(far.out)["reachable"], false);
+  EXPECT_EQ(srps("robot fk 0 0 0", scratch_).exit_code, 2);
+}
+
 TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
