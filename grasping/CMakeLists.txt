@@ -11,5 +11,6 @@ srps_library(grasping
     l1_three_contacts.cpp
     linf_incremental.cpp
     grasp_evaluator.cpp
+    grasp_star.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

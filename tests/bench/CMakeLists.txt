@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(modeling_bench mesh_io_bench.cpp ray_caster_bench.cpp)
 target_link_libraries(modeling_bench PRIVATE srps::modeling srps_test_support benchmark::benchmark_main)
 srps_warnings(modeling_bench)
+
+# Grasp evaluation: each fast exact method timed against the one-Qhull-call baseline in the same binary.
+add_executable(grasping_bench l1_eval_bench.cpp)
+target_link_libraries(grasping_bench PRIVATE srps::grasping benchmark::benchmark_main)
+srps_warnings(grasping_bench)

@@ -6,4 +6,5 @@ srps_test(grasping_tests
     star_equilibrium_test.cpp
     l1_three_contacts_test.cpp
     linf_incremental_test.cpp
+    grasp_star_test.cpp
   DEPS srps::grasping nlohmann_json::nlohmann_json)

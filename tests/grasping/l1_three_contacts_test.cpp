@@ -433,7 +433,8 @@ TEST(L1ThreeContacts, RandomBatteryMatchesTheOneCallHull) {
   }
   EXPECT_EQ(failures, 0);
 
-  int generic = 0, generic_nullopt = 0, closures = 0;
+  // hull-degenerate counts the grasps compared: every generic one, only those answered otherwise.
+  int generic_cases = 0, generic_nullopt = 0, closures = 0;
   std::cout << std::left << std::setw(14) << "kind" << std::right << std::setw(7) << "cases"
             << std::setw(9) << "nullopt" << std::setw(17) << "hull-degenerate" << std::setw(15)
             << "force-closure" << '\n';
@@ -442,11 +443,11 @@ TEST(L1ThreeContacts, RandomBatteryMatchesTheOneCallHull) {
     std::cout << std::left << std::setw(14) << kKindNames[k] << std::right << std::setw(7)
               << t.cases << std::setw(9) << t.nullopt << std::setw(17) << t.degenerate
               << std::setw(15) << t.closures << '\n';
-    if (k < kGenericKinds) generic += t.cases, generic_nullopt += t.nullopt;
+    if (k < kGenericKinds) generic_cases += t.cases, generic_nullopt += t.nullopt;
     closures += t.closures;
   }
-  EXPECT_LT(generic_nullopt * 100, generic)
-      << "nullopt on " << generic_nullopt << " of " << generic << " generic grasps";
+  EXPECT_LT(generic_nullopt * 100, generic_cases)
+      << "nullopt on " << generic_nullopt << " of " << generic_cases << " generic grasps";
   EXPECT_GE(closures, 1000) << "too few force-closure grasps to test ε";
   // Without friction every wrench of a contact is the same point: never the polygon structure.
   EXPECT_EQ(tally[static_cast<std::size_t>(Kind::frictionless)].nullopt,

@@ -160,8 +160,8 @@ TEST(LinfIncremental, MatchesTheOneCallHullOnTwoThousandRandomGrasps) {
   };
   // Mostly three contacts at m = 3 and 4, where the one-call reference is cheap; a few m = 8
   // cases, each of which costs the reference about 100 ms.
-  const Batch batches[] = {{3, 3, 1300}, {3, 4, 250}, {3, 6, 20}, {3, 8, 5},  {2, 3, 150},
-                           {2, 4, 120},  {2, 6, 80},  {2, 8, 50}, {4, 3, 40}, {4, 4, 6}};
+  const Batch batches[] = {{3, 3, 1150}, {3, 4, 200}, {3, 6, 20}, {3, 8, 5},  {2, 3, 220},
+                           {2, 4, 180},  {2, 6, 120}, {2, 8, 80}, {4, 3, 30}, {4, 4, 6}};
   GraspSource source(20240611u);
   Tally tally;
   for (const Batch& batch : batches)
