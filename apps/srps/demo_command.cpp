@@ -2,6 +2,11 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/mesh_report_json.hpp"
 
+#include "grasping/grasp_evaluator.hpp"
+#include "grasping/grasp_file.hpp"
+#include "grasping/grasp_star.hpp"
+#include "grasping/star_equilibrium.hpp"
+#include "modeling/atomic_file.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_report.hpp"
@@ -10,6 +15,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace srps::app {
@@ -38,7 +44,7 @@ Command addDemoCommand(CLI::App& app) {
   auto options = std::make_shared<DemoOptions>();
   CLI::App* sub = app.add_subcommand(
       "demo", "Run what srps can do on its embedded default data: build the demo object, write and reload it, "
-              "inspect it, and seat a fingertip in each concave corner");
+              "inspect it, seat a fingertip in each concave corner, and evaluate a grasp star cast on a ball");
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
 
   auto run = [options]() {
@@ -84,8 +90,31 @@ Command addDemoCommand(CLI::App& app) {
       contacts.push_back(entry);
     }
     result["fingertip_contacts"] = contacts;
-    emitJson(result, out / "mesh-info.json");
+    modeling::writeFileAtomically(out / "mesh-info.json", result.dump(2) + "\n");
     std::cerr << "demo: wrote " << (out / "mesh-info.json").string() << '\n';
+
+    // A grasp star (§4, Fig. 2) cast from the centre of a 3 cm ball, evaluated by §5: the
+    // tessellated version of the three-contact equator grasp (ε = 0.246795 on the true sphere).
+    const modeling::ContactSurface ball(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.03, 4));
+    const auto star = grasping::regularStar(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+    const auto grasp = grasping::castStar(ball, star, 0.5, Eigen::Vector3d::Zero());
+    if (!grasp) throw std::logic_error("demo: the grasp star missed the demo ball");
+    const std::filesystem::path grasp_file = out / "grasp.json";
+    modeling::writeFileAtomically(grasp_file, grasping::graspToJson(*grasp).dump(2) + "\n");
+    std::cerr << "demo: wrote " << grasp_file.string() << '\n';
+    const grasping::GraspQuality quality = grasping::evaluateGrasp(*grasp, {});
+    const auto equilibrium = grasping::checkStarEquilibrium(*grasp);
+
+    const nlohmann::json summary{
+        {"block", result},
+        {"ball_grasp",
+         {{"file", grasp_file.string()},
+          {"force_closure", quality.force_closure},
+          {"epsilon", quality.epsilon},
+          {"volume", quality.volume},
+          {"facets", quality.facets},
+          {"equilibrium", equilibrium && equilibrium->holds()}}}};
+    emitJson(summary, out / "demo.json");
     return 0;
   };
   return {sub, run};

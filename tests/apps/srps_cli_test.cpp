@@ -230,6 +230,15 @@ TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   ASSERT_EQ(info["concave_corners"].size(), 1u);
   ASSERT_EQ(info["fingertip_contacts"].size(), 1u);
   EXPECT_NEAR(info["fingertip_contacts"][0]["depth"].get<double>(), 0.001, 1e-6);
+  const auto summary = nlohmann::json::parse(run.out);
+  EXPECT_EQ(summary, nlohmann::json::parse(slurp(scratch_ / "demo" / "demo.json")));
+  EXPECT_EQ(summary["ball_grasp"]["force_closure"], true);
+  EXPECT_NEAR(summary["ball_grasp"]["epsilon"].get<double>(), 0.246795, 5e-3);
+  EXPECT_EQ(summary["ball_grasp"]["equilibrium"], true);
+  // The grasp file it wrote evaluates the same through srps eval.
+  ProcessResult eval = srps("eval " + (scratch_ / "demo" / "grasp.json").string(), scratch_);
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_NEAR(nlohmann::json::parse(eval.out)["epsilon"].get<double>(), summary["ball_grasp"]["epsilon"].get<double>(), 1e-12);
 }
 
 }  // namespace

@@ -5,6 +5,6 @@ target_link_libraries(modeling_bench PRIVATE srps::modeling srps_test_support be
 srps_warnings(modeling_bench)
 
 # Grasp evaluation: each fast exact method timed against the one-Qhull-call baseline in the same binary.
-add_executable(grasping_bench l1_eval_bench.cpp)
+add_executable(grasping_bench l1_eval_bench.cpp linf_eval_bench.cpp)
 target_link_libraries(grasping_bench PRIVATE srps::grasping benchmark::benchmark_main)
 srps_warnings(grasping_bench)
