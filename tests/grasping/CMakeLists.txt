@@ -7,4 +7,5 @@ srps_test(grasping_tests
     l1_three_contacts_test.cpp
     linf_incremental_test.cpp
     grasp_star_test.cpp
+    grasp_evaluator_test.cpp
   DEPS srps::grasping nlohmann_json::nlohmann_json)
