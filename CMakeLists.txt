@@ -40,7 +40,9 @@ function(srps_library module)
 endfunction()
 
 add_subdirectory(modeling)
+add_subdirectory(perception)
 add_subdirectory(grasping)
+add_subdirectory(control)
 add_subdirectory(apps/srps)
 
 if(SRPS_BUILD_TESTS)

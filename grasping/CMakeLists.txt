@@ -12,5 +12,6 @@ srps_library(grasping
     linf_incremental.cpp
     grasp_evaluator.cpp
     grasp_star.cpp
+    cone_refinement.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

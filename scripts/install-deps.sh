@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev        # linear algebra, poses
   libembree-dev        # BVH ray casting and closest-point queries on meshes
   libqhull-dev         # convex hulls of grasp wrench spaces
+  libopencv-dev        # cameras, calibration, images and silhouettes
   nlohmann-json3-dev   # JSON input and output
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing

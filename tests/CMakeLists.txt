@@ -30,7 +30,9 @@ target_compile_definitions(srps_test_support PRIVATE
 srps_warnings(srps_test_support)
 
 add_subdirectory(modeling)
+add_subdirectory(perception)
 add_subdirectory(grasping)
+add_subdirectory(control)
 add_subdirectory(apps)
 if(SRPS_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -18,5 +18,7 @@ Command addMeshInfoCommand(CLI::App& app);
 Command addDemoCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addRobotCommand(CLI::App& app);
+Command addCheckCommand(CLI::App& app);
+Command addDatasetInfoCommand(CLI::App& app);
 
 }  // namespace srps::app

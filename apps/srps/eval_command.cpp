@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 
+#include "grasping/cone_refinement.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/grasp_file.hpp"
 #include "grasping/star_equilibrium.hpp"
@@ -21,7 +22,21 @@ struct EvalOptions {
   int edges = 8;
   grasping::WrenchSpaceKind space = grasping::WrenchSpaceKind::l1;
   int repeat = 0;
+  std::string cone = "linear";
+  bool bracket = false;
+  double tolerance = 1e-6;
 };
+
+std::string statusName(grasping::ExactConeStatus status) {
+  switch (status) {
+    case grasping::ExactConeStatus::converged: return "converged";
+    case grasping::ExactConeStatus::no_force_closure: return "no_force_closure";
+    case grasping::ExactConeStatus::undecided: return "undecided";
+    case grasping::ExactConeStatus::not_converged: return "not_converged";
+    case grasping::ExactConeStatus::degenerate: return "degenerate";
+  }
+  return "unknown";
+}
 
 nlohmann::json equilibriumJson(const grasping::Grasp& grasp) {
   const auto check = grasping::checkStarEquilibrium(grasp);
@@ -66,6 +81,15 @@ Command addEvalCommand(CLI::App& app) {
   sub->add_option("--gws", options->space, "grasp wrench space: l1 (eq. 7) or linf (eq. 8)")
       ->transform(CLI::CheckedTransformer(spaces, CLI::ignore_case))
       ->default_str("l1");
+  sub->add_option("--cone", options->cone,
+                  "friction cones: linear (the m-edge pyramid) or exact (the circular cones to --tolerance, certified)")
+      ->check(CLI::IsMember({"linear", "exact"}, CLI::ignore_case))
+      ->capture_default_str();
+  sub->add_option("--tolerance", options->tolerance, "width of the certified interval for --cone exact")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-12, 1.0));
+  sub->add_flag("--bracket", options->bracket,
+                "also report the certified interval of the true-cone epsilon at this m (inscribed and circumscribed pyramids)");
   sub->add_option("--repeat", options->repeat, "time N evaluations of epsilon and report the median as time_us")
       ->check(CLI::Range(1, 10'000'000));
 
@@ -90,6 +114,25 @@ Command addEvalCommand(CLI::App& app) {
                           {"equilibrium", equilibriumJson(grasp)},
                           {"options", {{"edges", options->edges}, {"gws", gws}}}};
     if (!quality.degenerate.empty()) result["degenerate"] = quality.degenerate;
+    result["options"]["cone"] = options->cone;
+    if (options->cone == "exact") {
+      const grasping::ExactConeResult exact = grasping::exactConeEpsilon(grasp, options->space, options->tolerance);
+      // The answer for the true cones replaces the pyramid's; the pyramid's stays for reference.
+      result["pyramid_epsilon"] = quality.epsilon;
+      result["force_closure"] = exact.force_closure;
+      result["epsilon"] = exact.epsilon;
+      result["exact_cone"] = {{"status", statusName(exact.status)}, {"lower", exact.lower}, {"upper", exact.upper},
+                              {"primitives", exact.primitives}, {"iterations", exact.iterations},
+                              {"tolerance", options->tolerance}};
+      if (!exact.reason.empty()) result["exact_cone"]["reason"] = exact.reason;
+    }
+    if (options->bracket) {
+      const grasping::EpsilonBracket bracket = grasping::epsilonBracket(grasp, options->edges, options->space);
+      result["bracket"] = {{"lower", bracket.lower}, {"upper", bracket.upper},
+                           {"lower_force_closure", bracket.lower_force_closure},
+                           {"upper_force_closure", bracket.upper_force_closure}};
+      if (!bracket.reason.empty()) result["bracket"]["reason"] = bracket.reason;
+    }
     if (options->repeat > 0) {
       evaluation.hull_measures = false;
       result["time_us"] = medianMicroseconds(grasp, evaluation, options->repeat);

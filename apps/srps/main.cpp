@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addEvalCommand(app),
-                                          srps::app::addRobotCommand(app), srps::app::addDemoCommand(app)};
+                                          srps::app::addRobotCommand(app), srps::app::addCheckCommand(app),
+                                          srps::app::addDatasetInfoCommand(app), srps::app::addDemoCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,92 @@
+#include "apps/srps/command.hpp"
+#include "apps/srps/json_output.hpp"
+
+#include "control/checker.hpp"
+#include "control/parser.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace srps::app {
+
+namespace {
+
+struct CheckOptions {
+  std::string program;
+  std::string out;
+};
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the program");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path + ": cannot read the program");
+  return text.str();
+}
+
+nlohmann::json diagnosticJson(const control::Diagnostic& d) {
+  return {{"file", d.location.file},
+          {"line", d.location.line},
+          {"column", d.location.column},
+          {"severity", std::string(control::severityName(d.severity))},
+          {"message", d.message}};
+}
+
+}  // namespace
+
+Command addCheckCommand(CLI::App& app) {
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "check",
+      "Parse and check an SRPS program before anything moves: syntax, names, frame "
+      "stack, joint limits, forces, hand segments, IK reachability; diagnostics on "
+      "stderr, a JSON summary on stdout; exit 1 when there are errors");
+  sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
+  sub->add_option("--out", options->out, "also write the JSON summary to this file");
+
+  auto run = [options]() {
+    const std::string text = readText(options->program);
+    const control::ParseResult parsed = control::parseProgram(text, options->program);
+    std::vector<control::Diagnostic> diagnostics = parsed.diagnostics;
+    if (parsed.ok()) {
+      const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program);
+      diagnostics.insert(diagnostics.end(), checked.begin(), checked.end());
+    } else {
+      // The checks would see a program with lines missing and report their names as unknown.
+      control::Diagnostic skipped;
+      skipped.severity = control::Severity::Note;
+      skipped.location.file = options->program;
+      skipped.message = "the program has syntax errors; the checks run once it parses";
+      diagnostics.push_back(std::move(skipped));
+    }
+
+    int errors = 0, warnings = 0, notes = 0;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& d : diagnostics) {
+      std::cerr << control::formatDiagnostic(d) << '\n';
+      errors += d.severity == control::Severity::Error;
+      warnings += d.severity == control::Severity::Warning;
+      notes += d.severity == control::Severity::Note;
+      list.push_back(diagnosticJson(d));
+    }
+    const nlohmann::json summary{
+        {"file", options->program}, {"statements", parsed.program.statements.size()},
+        {"errors", errors},         {"warnings", warnings},
+        {"notes", notes},           {"diagnostics", list}};
+    emitJson(summary, options->out.empty() ? std::nullopt
+                                           : std::optional<std::filesystem::path>(options->out));
+    return errors == 0 ? 0 : 1;
+  };
+  return {sub, run};
+}
+
+}  // namespace srps::app

@@ -1,0 +1,130 @@
+#include "perception/camera_yaml.hpp"
+
+#include "modeling/atomic_file.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace srps::perception {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& path, const std::string& why) {
+  throw CameraFileError(path.string() + ": " + why);
+}
+
+cv::Mat toMat(const Eigen::MatrixXd& m) {
+  cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);
+  for (int r = 0; r < out.rows; ++r)
+    for (int c = 0; c < out.cols; ++c) out.at<double>(r, c) = m(r, c);
+  return out;
+}
+
+cv::Mat readMatrix(const cv::FileStorage& fs, const fs::path& path, const char* key, bool required) {
+  const cv::FileNode node = fs[key];
+  if (node.empty() || node.isNone()) {
+    if (required) fail(path, std::string("missing '") + key + "'");
+    return {};
+  }
+  cv::Mat m;
+  try {
+    node >> m;
+  } catch (const cv::Exception& e) {
+    fail(path, std::string("'") + key + "' is not a matrix: " + e.msg);
+  }
+  if (m.empty()) fail(path, std::string("'") + key + "' is not a matrix (expected an opencv-matrix node)");
+  if (m.channels() != 1) fail(path, std::string("'") + key + "' has more than one channel");
+  cv::Mat d;
+  m.convertTo(d, CV_64F);
+  return d;
+}
+
+int readSize(const cv::FileStorage& fs, const fs::path& path, const char* key) {
+  const cv::FileNode node = fs[key];
+  if (node.empty() || node.isNone()) fail(path, std::string("missing '") + key + "'");
+  if (!node.isInt()) fail(path, std::string("'") + key + "' is not an integer");
+  return static_cast<int>(node);
+}
+
+}  // namespace
+
+void saveCameraYaml(const Camera& camera, const fs::path& path) {
+  std::string text;
+  try {
+    cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    fs << "image_width" << camera.width;
+    fs << "image_height" << camera.height;
+    fs << "camera_matrix" << toMat(camera.K);
+    fs << "distortion_coefficients" << toMat(camera.distortion.transpose());
+    fs << "world_T_camera" << toMat(camera.world_T_camera.matrix());
+    text = fs.releaseAndGetString();
+  } catch (const cv::Exception& e) {
+    throw modeling::FileWriteError(path.string() + ": cannot write: " + e.msg);
+  }
+  modeling::writeFileAtomically(path, text);
+}
+
+Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  if (text.empty()) fail(path, "empty file");
+
+  Camera camera;
+  try {
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) fail(path, "not an OpenCV YAML file");
+    camera.width = readSize(fs, path, "image_width");
+    camera.height = readSize(fs, path, "image_height");
+
+    const cv::Mat K = readMatrix(fs, path, "camera_matrix", true);
+    if (K.rows != 3 || K.cols != 3)
+      fail(path, "'camera_matrix' is " + std::to_string(K.rows) + "x" + std::to_string(K.cols) + ", expected 3x3");
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) camera.K(r, c) = K.at<double>(r, c);
+
+    const cv::Mat dist = readMatrix(fs, path, "distortion_coefficients", false);
+    if (!dist.empty()) {
+      if (dist.rows != 1 && dist.cols != 1) fail(path, "'distortion_coefficients' is not a vector");
+      const int n = static_cast<int>(dist.total());
+      if (n < 4) fail(path, "'distortion_coefficients' has " + std::to_string(n) + " entries, expected 4 or 5");
+      for (int i = 0; i < n; ++i) {
+        const double value = dist.at<double>(i);
+        if (i < 5) {
+          camera.distortion[i] = value;
+        } else if (value != 0) {
+          fail(path, "'distortion_coefficients' entry " + std::to_string(i) +
+                         " is non-zero; only k1 k2 p1 p2 k3 are supported");
+        }
+      }
+    }
+
+    const cv::Mat pose = readMatrix(fs, path, "world_T_camera", false);
+    if (!pose.empty()) {
+      if (pose.rows != 4 || pose.cols != 4)
+        fail(path, "'world_T_camera' is " + std::to_string(pose.rows) + "x" + std::to_string(pose.cols) +
+                       ", expected 4x4");
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) camera.world_T_camera.matrix()(r, c) = pose.at<double>(r, c);
+    }
+  } catch (const cv::Exception& e) {
+    // FileStorage's parser reports the line of a syntax error in its message.
+    fail(path, "cannot parse: " + e.msg);
+  }
+
+  try {
+    validateCamera(camera, check);
+  } catch (const CameraError& e) {
+    fail(path, e.what());
+  }
+  return camera;
+}
+
+}  // namespace srps::perception

@@ -1,0 +1,9 @@
+# The tests use OpenCV directly as an independent reference (projectPoints, decomposeProjectionMatrix,
+# FileStorage, drawing synthetic scenes).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+srps_test(perception_tests
+  SOURCES
+    camera_test.cpp
+    multiview_dataset_test.cpp
+    silhouette_test.cpp
+  DEPS srps::perception ${OpenCV_LIBS})
