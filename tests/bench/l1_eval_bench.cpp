@@ -8,6 +8,8 @@
 #include "grasping/grasp_quality.hpp"
 #include "grasping/l1_three_contacts.hpp"
 
+#include "tests/grasping/reference_grasps.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -18,17 +20,7 @@
 namespace srps::grasping {
 namespace {
 
-// The published reference: three contacts 120° apart on the equator of a unit sphere, pushing
-// towards its centre, μ = 0.5 (ε = 0.246795 at m = 8).
-Grasp equatorGrasp() {
-  Grasp grasp;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
-    grasp.contacts.push_back({p, -p, 0.5});
-  }
-  return grasp;
-}
+Grasp equatorGrasp() { return test::equatorGrasp(0.5); }
 
 // No symmetry at all: tilted normals and an off-centre reference point (force closure for m ≥ 4,
 // ε ≈ 0.06; the hull has 208 facets at m = 8 and 1466 at m = 16).

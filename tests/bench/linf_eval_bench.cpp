@@ -9,6 +9,8 @@
 #include "grasping/grasp_quality.hpp"
 #include "grasping/linf_incremental.hpp"
 
+#include "tests/grasping/reference_grasps.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -22,17 +24,7 @@ namespace {
 
 using Primitive = std::vector<std::vector<Wrench>>;
 
-// Three contacts 120° apart on the unit sphere's equator, pushing to its centre, λ = 1.
-Grasp equatorGrasp(double mu) {
-  Grasp grasp;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
-    grasp.contacts.push_back({p, -p, mu});
-  }
-  grasp.lambda = 1.0;
-  return grasp;
-}
+using test::equatorGrasp;
 
 // The first force-closure grasp (at m = 3) from a fixed seed: `contacts` points anywhere on a
 // sphere of radius 0.7 with normals near the inward ones and μ in [0.3, 1]. No symmetry.

@@ -1,5 +1,7 @@
 #include "grasping/grasp_quality.hpp"
 
+#include "tests/grasping/reference_grasps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,16 +10,7 @@
 namespace srps::grasping {
 namespace {
 
-// Three contacts 120° apart on the equator of a unit sphere, pushing towards its centre.
-Grasp equatorGrasp(double mu) {
-  Grasp grasp;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
-    grasp.contacts.push_back({p, -p, mu});
-  }
-  return grasp;
-}
+using test::equatorGrasp;
 
 TEST(GraspQualityOneCall, ReproducesThePublishedEquatorReference) {
   const GraspQuality q = evaluateGraspOneCall(equatorGrasp(0.5), {});

@@ -7,6 +7,8 @@
 #include "grasping/friction_cone.hpp"
 #include "grasping/grasp_quality.hpp"
 
+#include "tests/grasping/reference_grasps.hpp"
+
 #include <gtest/gtest.h>
 #include <Eigen/SVD>
 
@@ -31,16 +33,7 @@ namespace {
 
 using Primitive = std::vector<std::vector<Wrench>>;
 
-// Three contacts 120° apart on the equator of a unit sphere, pushing towards its centre.
-Grasp equatorGrasp(double mu) {
-  Grasp grasp;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
-    grasp.contacts.push_back({p, -p, mu});
-  }
-  return grasp;
-}
+using test::equatorGrasp;
 
 Primitive wrenchesOf(const Grasp& grasp, int m) {
   return primitiveWrenches(grasp, m, torqueScale(grasp));

@@ -3,6 +3,8 @@
 #include "grasping/contact_wrenches.hpp"
 #include "grasping/grasp_quality.hpp"
 
+#include "tests/grasping/reference_grasps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,17 +24,7 @@ namespace {
 
 using Primitive = std::vector<std::vector<Wrench>>;
 
-// Three contacts 120° apart on the equator of the unit sphere, pushing towards its centre.
-Grasp equatorGrasp(double mu) {
-  Grasp grasp;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
-    grasp.contacts.push_back({p, -p, mu});
-  }
-  grasp.lambda = 1.0;
-  return grasp;
-}
+using test::equatorGrasp;
 
 Primitive primitiveOf(const Grasp& grasp, int m) { return primitiveWrenches(grasp, m, torqueScale(grasp)); }
 
