@@ -8,6 +8,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,8 +31,8 @@ namespace srps::grasping {
 // sets, and so does ε (a ball about the origin inside the smaller space is inside the larger).
 //
 // The issue's generators n + (μ / cos(π/m)) u(θ_j) leave the factor c out. They still bound ε
-// from above: with s = 1/c > 1 they are s times a polygon holding D_i, and s·P holds P whenever
-// its hull holds 0 (L∞ always does; in L1 it does when it has force closure, and when it has none
+// from above: with s = 1/c > 1 they are s times a polygon P holding D_i, and a hull that holds
+// s·P and 0 holds P (L∞ always has 0; L1 has it when it has force closure, and when it has none
 // the halfspace through 0 that holds s·P holds P and D_i too, so the true ε is 0). But they sit at
 // f·n = 1 instead of c: for a common μ the whole space is exactly √(1 + μ²) times the tight one
 // (11.8 % at μ = 0.5) at every m, so the gap never closes and no tolerance is ever certified.
@@ -48,16 +49,17 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kFlatRatio = 1e-12;
 
 // convexHull6's fixed options merge nearly coplanar facets, and on these inputs (each contact's
-// points in one 2-plane, bisection making exactly symmetric subsets) Qhull stops with topology
-// errors ("wide merge due to dupridge") from about 280 points on, measured on the equator grasp.
-// Every point is therefore scaled about the origin by its own random factor within this relative
-// size: inwards for a lower bound, outwards for an upper one. Inwards, a point stays inside
-// conv(set ∪ {0}), which lies in the true space whenever the scaled set has force closure (its
-// hull then holds 0 strictly, and so does the unscaled one's). Outwards, the scaled hull holds
-// the unscaled one whenever it holds 0, and a halfspace through 0 that holds the scaled points
-// holds the unscaled ones, so "no force closure" stays certain. The bounds move by about 1e-8.
-constexpr double kJoggle = 1e-8;
-constexpr double kRetryJoggle = 1e-6;  // once more, when Qhull still fails
+// points in one 2-plane, L∞'s parallelograms, bisection making exactly symmetric subsets) Qhull
+// at times stops with a topology error ("wide merge due to dupridge"): on the equator grasp from
+// about 280 L1 points on, and on some L∞ spaces of 64 points. Which input it accepts is erratic,
+// so the hull is tried with these joggles in turn, each scaling every point about the origin by
+// its own random factor within that relative size: inwards for a lower bound, outwards for an
+// upper one. Inwards, a point stays inside conv(set ∪ {0}), which lies in the true space whenever
+// the scaled set has force closure (its hull then holds 0 strictly, and so does the unscaled
+// one's). Outwards, the scaled hull holds the unscaled one whenever it holds 0, and a halfspace
+// through 0 that holds the scaled points holds the unscaled ones, so "no force closure" stays
+// certain. Either way the bound stays certified and moves by at most that relative size.
+constexpr std::array<double, 4> kJoggles = {1e-8, 0.0, 1e-10, 1e-6};
 
 // One contact's cone with its current angular partition. A frictionless contact has one force, n.
 struct ConeState {
@@ -67,7 +69,9 @@ struct ConeState {
   std::vector<double> angles;  // sorted in [0, 2π), empty when μ = 0
 
   int forceCount() const { return angles.empty() ? 1 : static_cast<int>(angles.size()); }
-  double gapEnd(std::size_t j) const { return j + 1 < angles.size() ? angles[j + 1] : angles[0] + kTwoPi; }
+  double gapEnd(std::size_t j) const {
+    return j + 1 < angles.size() ? angles[j + 1] : angles[0] + kTwoPi;
+  }
   Eigen::Vector3d rimForce(double theta, double radius) const {
     const TangentBasis& b = cone.basis();
     return scale * (cone.normal() + radius * (std::cos(theta) * b.t1 + std::sin(theta) * b.t2));
@@ -97,20 +101,23 @@ ConeSupport supportOf(const ConeState& s, const Wrench& d, double lambda) {
   double theta = std::atan2(b, a);
   if (theta < 0.0) theta += kTwoPi;
   const auto next = std::upper_bound(s.angles.begin(), s.angles.end(), theta);
-  const std::size_t j =
-      next == s.angles.begin() ? s.angles.size() - 1 : static_cast<std::size_t>(next - s.angles.begin()) - 1;
+  const std::size_t j = next == s.angles.begin()
+                            ? s.angles.size() - 1
+                            : static_cast<std::size_t>(next - s.angles.begin()) - 1;
   if (theta < s.angles[j]) theta += kTwoPi;  // the gap that wraps past 2π
   const double gap = s.gapEnd(j) - s.angles[j];
   const double nearest = std::min(theta - s.angles[j], s.gapEnd(j) - theta);
   support.inscribed = s.scale * (along + mu * tangential * std::cos(nearest));
   support.circumscribed =
-      s.scale * (along + mu * tangential * std::cos(theta - s.angles[j] - 0.5 * gap) / std::cos(0.5 * gap));
+      s.scale *
+      (along + mu * tangential * std::cos(theta - s.angles[j] - 0.5 * gap) / std::cos(0.5 * gap));
   support.gap = static_cast<int>(j);
   return support;
 }
 
-std::vector<std::vector<Wrench>> boundSets(const std::vector<ConeState>& cones, const Eigen::Vector3d& centre,
-                                           double lambda, bool upper) {
+std::vector<std::vector<Wrench>> boundSets(const std::vector<ConeState>& cones,
+                                           const Eigen::Vector3d& centre, double lambda,
+                                           bool upper) {
   std::vector<std::vector<Wrench>> sets;
   sets.reserve(cones.size());
   for (const ConeState& s : cones) {
@@ -119,8 +126,9 @@ std::vector<std::vector<Wrench>> boundSets(const std::vector<ConeState>& cones, 
     if (s.angles.empty()) own.push_back(contactWrench(p, centre, lambda, s.cone.normal()));
     for (std::size_t j = 0; j < s.angles.size(); ++j) {
       const double gap = s.gapEnd(j) - s.angles[j];
-      const Eigen::Vector3d f = upper ? s.rimForce(s.angles[j] + 0.5 * gap, s.cone.mu() / std::cos(0.5 * gap))
-                                      : s.rimForce(s.angles[j], s.cone.mu());
+      const Eigen::Vector3d f =
+          upper ? s.rimForce(s.angles[j] + 0.5 * gap, s.cone.mu() / std::cos(0.5 * gap))
+                : s.rimForce(s.angles[j], s.cone.mu());
       own.push_back(contactWrench(p, centre, lambda, f));
     }
     sets.push_back(std::move(own));
@@ -150,8 +158,8 @@ bool isFlat(const std::vector<Wrench>& points) {
 // One bound's wrench space: its ε and the facets the refinement follows.
 struct BoundHull {
   bool ok = false;
-  bool flat = false;       // certified: the points span less than R⁶
-  double distance = 0.0;   // signed distance of the nearest facet; ≤ 0 when the origin is not inside
+  bool flat = false;      // certified: the points span less than R⁶
+  double distance = 0.0;  // signed distance of the nearest facet; ≤ 0 when the origin is not inside
   std::size_t weakest = 0;  // that facet's index
   std::vector<HullFacet> facets;
   std::string message;  // Qhull's reason when it failed
@@ -172,7 +180,8 @@ BoundHull hullOf(std::vector<Wrench> points, double joggle) {
   bound.facets = std::move(hull.facets);
   bound.distance = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < bound.facets.size(); ++f)
-    if (-bound.facets[f].offset < bound.distance) bound.distance = -bound.facets[f].offset, bound.weakest = f;
+    if (-bound.facets[f].offset < bound.distance)
+      bound.distance = -bound.facets[f].offset, bound.weakest = f;
   return bound;
 }
 
@@ -183,11 +192,17 @@ BoundHull hullOf(std::vector<Wrench> points, double joggle) {
 // facet alone left the gap at 1e-4 after 80 hulls (120 s), and doubling its cones grows the hull
 // like m³ (12 s at m = 96, gap 1.5e-4). A faster evaluator can take this place if it reports the
 // facets nearer than a given distance, with their normals.
-BoundHull evaluateBound(const std::vector<std::vector<Wrench>>& sets, WrenchSpaceKind space, bool upper) {
-  const WrenchSpacePoints points = wrenchSpacePoints(sets, space);
+BoundHull evaluateBound(const std::vector<std::vector<Wrench>>& sets, WrenchSpaceKind space,
+                        bool upper) {
+  // ConeRefinementOptions::max_points is the limit here, not wrenchSpacePoints' own.
+  const WrenchSpacePoints points =
+      wrenchSpacePoints(sets, space, std::numeric_limits<std::size_t>::max());
   const double sign = upper ? 1.0 : -1.0;
-  BoundHull bound = hullOf(points.points, sign * kJoggle);
-  if (!bound.ok && !bound.flat) bound = hullOf(points.points, sign * kRetryJoggle);
+  BoundHull bound;
+  for (double joggle : kJoggles) {
+    bound = hullOf(points.points, sign * joggle);
+    if (bound.ok || bound.flat) break;
+  }
   return bound;
 }
 
@@ -205,10 +220,12 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, doub
   return exactConeEpsilon(grasp, space, options);
 }
 
-ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, const ConeRefinementOptions& options) {
+ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space,
+                                 const ConeRefinementOptions& options) {
   if (!(options.tolerance > 0.0) || options.max_primitives < 3 || options.max_iterations < 1)
-    throw std::invalid_argument("exact cone epsilon: tolerance must be positive, max_primitives at least 3 and "
-                                "max_iterations at least 1");
+    throw std::invalid_argument(
+        "exact cone epsilon: tolerance must be positive, max_primitives at least 3 and "
+        "max_iterations at least 1");
   ExactConeResult result;
   result.reason = degeneracyOf(grasp);
   if (!result.reason.empty()) return result;
@@ -218,7 +235,9 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, cons
   // wrenches": the DESIGN.md primitives for m = 3.
   std::vector<ConeState> cones;
   for (const Contact& c : grasp.contacts) {
-    ConeState s{FrictionCone(c.normal, c.mu), c.position - grasp.centre_of_mass, 1.0 / std::sqrt(1.0 + c.mu * c.mu),
+    ConeState s{FrictionCone(c.normal, c.mu),
+                c.position - grasp.centre_of_mass,
+                1.0 / std::sqrt(1.0 + c.mu * c.mu),
                 {}};
     if (c.mu > 0.0) s.angles = {0.0, kTwoPi / 3.0, 2.0 * kTwoPi / 3.0};
     cones.push_back(std::move(s));
@@ -234,37 +253,45 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, cons
     return result;
   };
   const auto capped = [&](std::string why) {
-    return stop(result.lower > 0.0 ? ExactConeStatus::not_converged : ExactConeStatus::undecided, std::move(why));
+    return stop(result.lower > 0.0 ? ExactConeStatus::not_converged : ExactConeStatus::undecided,
+                std::move(why));
   };
 
   // A cone's gap is bisected for a direction only when its two polygons differ there by more than
   // this share of the tolerance: L1 takes the largest contact's support, L∞ adds all k of them.
-  const double worth = options.tolerance / (space == WrenchSpaceKind::l1 ? 4.0 : 4.0 * static_cast<double>(k));
+  const double worth =
+      options.tolerance / (space == WrenchSpaceKind::l1 ? 4.0 : 4.0 * static_cast<double>(k));
   double predicted_facets = 0.0;  // of the next hull, from the last one's count
   for (;;) {
     if (result.iterations == options.max_iterations)
       return capped("stopped after " + std::to_string(result.iterations) + " iterations");
     if (pointCount(cones, space) > static_cast<double>(options.max_points))
-      return capped("the next hull would have more than " + std::to_string(options.max_points) + " points");
+      return capped("the next hull would have more than " + std::to_string(options.max_points) +
+                    " points");
     if (predicted_facets > static_cast<double>(options.max_facets))
-      return capped("the next hull would have about " + std::to_string(static_cast<long long>(predicted_facets)) +
-                    " facets (limit " + std::to_string(options.max_facets) + ")");
+      return capped("the next hull would have about " +
+                    std::to_string(static_cast<long long>(predicted_facets)) + " facets (limit " +
+                    std::to_string(options.max_facets) + ")");
     ++result.iterations;
 
     // The upper bound first: when even the circumscribed cones miss force closure, the true ones
     // do too (their wrench space is inside), and ε = 0 with no refinement at all.
-    const BoundHull up = evaluateBound(boundSets(cones, grasp.centre_of_mass, result.lambda, true), space, true);
+    const BoundHull up =
+        evaluateBound(boundSets(cones, grasp.centre_of_mass, result.lambda, true), space, true);
     if (up.flat || (up.ok && up.distance <= kStrictlyInside)) {
       result.lower = result.upper = 0.0;
-      return stop(ExactConeStatus::no_force_closure, up.flat ? "the circumscribed wrench space is flat"
-                                                             : "the circumscribed cones miss force closure");
+      return stop(ExactConeStatus::no_force_closure,
+                  up.flat ? "the circumscribed wrench space is flat"
+                          : "the circumscribed cones miss force closure");
     }
     if (!up.ok) return capped("Qhull failed on the upper bound: " + up.message);
-    const BoundHull low = evaluateBound(boundSets(cones, grasp.centre_of_mass, result.lambda, false), space, false);
+    const BoundHull low =
+        evaluateBound(boundSets(cones, grasp.centre_of_mass, result.lambda, false), space, false);
     if (!low.ok && !low.flat) return capped("Qhull failed on the lower bound: " + low.message);
     // Bisection nests the polygons, so both bounds are monotone; min/max only absorb round-off.
     result.upper = std::min(result.upper, up.distance);
-    if (low.ok && low.distance > kStrictlyInside) result.lower = std::max(result.lower, low.distance);
+    if (low.ok && low.distance > kStrictlyInside)
+      result.lower = std::max(result.lower, low.distance);
     if (result.lower > 0.0 && result.upper - result.lower <= options.tolerance)
       return stop(ExactConeStatus::converged, {});
 
@@ -272,6 +299,9 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, cons
     // gap holding each cone's support angle where the cone's two polygons still differ. In L1 a
     // cone whose circumscribed support lies below the inscribed level cannot move either bound in
     // d, whether it spans the facet or not; in L∞ only the positive parts of the supports count.
+    // Until the lower bound has force closure the question is whether the true cones have it,
+    // and a difference of a quarter of the upper bound can still decide it.
+    const double threshold = result.lower > 0.0 ? worth : std::min(worth, 0.25 * result.upper);
     std::vector<std::vector<char>> marked(k);
     for (std::size_t i = 0; i < k; ++i) marked[i].assign(cones[i].angles.size(), 0);
     bool any = false;
@@ -288,7 +318,7 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, cons
         const double differ = space == WrenchSpaceKind::l1
                                   ? (s.circumscribed > level ? s.circumscribed - s.inscribed : 0.0)
                                   : std::max(0.0, s.circumscribed) - std::max(0.0, s.inscribed);
-        if (differ > worth) marked[i][static_cast<std::size_t>(s.gap)] = 1, any = true;
+        if (differ > threshold) marked[i][static_cast<std::size_t>(s.gap)] = 1, any = true;
       }
     };
     // Every lower facet nearer than the upper bound holds the lower bound down (with 3-fold
@@ -302,7 +332,8 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, cons
     refineAlong(up.facets[up.weakest].normal);
     if (!low.ok || !any) {
       // A lower hull still flat has no facet to follow, and round-off can hide every difference
-      // (the weakest lower facet alone always has one above `worth` otherwise): refine everywhere.
+      // (the weakest lower facet alone always has one above `threshold` otherwise): refine
+      // everywhere.
       for (auto& m : marked) std::fill(m.begin(), m.end(), 1);
     }
 
@@ -331,7 +362,8 @@ ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, cons
 }
 
 EpsilonBracket epsilonBracket(const Grasp& grasp, int m, WrenchSpaceKind space) {
-  if (m < 3) throw std::invalid_argument("epsilon bracket: a circumscribed pyramid needs at least 3 edges");
+  if (m < 3)
+    throw std::invalid_argument("epsilon bracket: a circumscribed pyramid needs at least 3 edges");
   EpsilonBracket bracket;
   bracket.edges = m;
   bracket.reason = degeneracyOf(grasp);
@@ -341,7 +373,8 @@ EpsilonBracket epsilonBracket(const Grasp& grasp, int m, WrenchSpaceKind space) 
   std::vector<std::vector<Wrench>> lower, upper;
   for (const Contact& c : grasp.contacts) {
     const FrictionCone cone(c.normal, c.mu);
-    std::vector<Eigen::Vector3d> inscribed = cone.inscribedForces(m), circumscribed = cone.circumscribedForces(m);
+    std::vector<Eigen::Vector3d> inscribed = cone.inscribedForces(m),
+                                 circumscribed = cone.circumscribedForces(m);
     if (c.mu == 0.0) inscribed.resize(1), circumscribed.resize(1);  // m copies of n: the same hull
     const double scale = 1.0 / std::sqrt(1.0 + c.mu * c.mu);
     std::vector<Wrench> in, out;

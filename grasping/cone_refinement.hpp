@@ -22,10 +22,10 @@ namespace srps::grasping {
 // upper bound (ε is monotone under inclusion of the wrench space). Both errors are O(δ²).
 
 struct ConeRefinementOptions {
-  double tolerance = 1e-6;  // stop when upper − lower ≤ tolerance
+  double tolerance = 1e-6;             // stop when upper − lower ≤ tolerance
   int max_primitives = 1024;           // per cone
   std::size_t max_points = 20'000;     // of one hull: Σ k_i for L1, ∏ (k_i + 1) for L∞
-  std::size_t max_facets = 3'000'000;  // of one hull, predicted from the last (Qhull: ≈ 0.7 kB each)
+  std::size_t max_facets = 3'000'000;  // of one hull, predicted (Qhull: ≈ 0.7 kB each)
   int max_iterations = 1000;
 };
 
@@ -42,9 +42,9 @@ struct ExactConeResult {
   bool force_closure = false;  // certified: the inscribed (lower) wrench space has force closure
   // The certified interval (each hull's points are scaled by < 1e-8 towards the safe side to
   // keep Qhull working, see the .cpp). upper is infinite when no circumscribed hull was built.
-  double lower = 0.0;  // ε of the inscribed polygons, ≤ true ε
-  double upper = 0.0;  // ε of the circumscribed polygons, ≥ true ε
-  double epsilon = 0.0;        // the estimate: the midpoint when force closure is certified, else 0
+  double lower = 0.0;    // ε of the inscribed polygons, ≤ true ε
+  double upper = 0.0;    // ε of the circumscribed polygons, ≥ true ε
+  double epsilon = 0.0;  // the estimate: the midpoint when force closure is certified, else 0
   std::vector<int> primitives;  // primitive forces per contact at the end
   int iterations = 0;           // bound evaluations (one lower and one upper hull each)
   double lambda = 0.0;          // the torque scale used
@@ -55,8 +55,10 @@ struct ExactConeResult {
 // starts with three primitive forces, and a cone is refined only where a facet that keeps the
 // bounds apart touches it: the angular gap holding the facet normal's support point is bisected.
 // Degenerate grasps are reported, never thrown; std::invalid_argument on a non-positive tolerance.
-ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, double tolerance = 1e-6);
-ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space, const ConeRefinementOptions& options);
+ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space,
+                                 double tolerance = 1e-6);
+ExactConeResult exactConeEpsilon(const Grasp& grasp, WrenchSpaceKind space,
+                                 const ConeRefinementOptions& options);
 
 // The certified interval of the true-cone ε at a fixed m.
 struct EpsilonBracket {

@@ -8,4 +8,5 @@ srps_test(grasping_tests
     linf_incremental_test.cpp
     grasp_star_test.cpp
     grasp_evaluator_test.cpp
+    cone_refinement_test.cpp
   DEPS srps::grasping nlohmann_json::nlohmann_json)

@@ -4,6 +4,8 @@
 #include "grasping/friction_cone.hpp"
 #include "grasping/grasp_quality.hpp"
 
+#include "tests/grasping/reference_grasps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,16 +17,7 @@
 namespace srps::grasping {
 namespace {
 
-// Three contacts 120° apart on the equator of a unit sphere, pushing towards its centre.
-Grasp equatorGrasp(double mu) {
-  Grasp grasp;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / 3.0;
-    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
-    grasp.contacts.push_back({p, -p, mu});
-  }
-  return grasp;
-}
+using test::equatorGrasp;
 
 // Contacts at random points of the unit sphere, pushing towards its centre, with μ in [0.3, 1]
 // and the centre of mass somewhat off the centre.
@@ -33,7 +26,8 @@ Grasp randomGrasp(std::mt19937& random, int contacts) {
   std::uniform_real_distribution<double> mu(0.3, 1.0), offset(-0.2, 0.2);
   Grasp grasp;
   for (int i = 0; i < contacts; ++i) {
-    const Eigen::Vector3d p = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+    const Eigen::Vector3d p =
+        Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
     grasp.contacts.push_back({p, -p, mu(random)});
   }
   grasp.centre_of_mass = Eigen::Vector3d(offset(random), offset(random), offset(random));
@@ -140,10 +134,14 @@ TEST(EpsilonBracket, ContainsTheTrueConeEpsilonOnRandomGrasps) {
   int closures = 0;
   for (int t = 0; t < 8; ++t) {
     const Grasp grasp = randomGrasp(random, t % 2 == 0 ? 3 : 4);
-    const ExactConeResult exact = exactConeEpsilon(grasp, WrenchSpaceKind::l1, 1e-3);
-    ASSERT_TRUE(exact.status == ExactConeStatus::converged || exact.status == ExactConeStatus::no_force_closure)
+    const ExactConeResult exact = exactConeEpsilon(grasp, WrenchSpaceKind::l1, 1e-6);
+    ASSERT_TRUE(exact.status == ExactConeStatus::converged ||
+                exact.status == ExactConeStatus::no_force_closure)
         << "grasp " << t << ": " << exact.reason;
     closures += exact.force_closure;
+    if (exact.force_closure) {
+      EXPECT_LE(exact.upper - exact.lower, 1e-6);
+    }
     for (int m : {3, 4, 6, 8}) {
       const EpsilonBracket bracket = epsilonBracket(grasp, m, WrenchSpaceKind::l1);
       EXPECT_TRUE(bracket.reason.empty()) << bracket.reason;
@@ -158,31 +156,38 @@ TEST(EpsilonBracket, ContainsTheTrueConeEpsilonOnRandomGrasps) {
       }
     }
     for (int s = 0; s < 50; ++s)
-      EXPECT_LE(exact.lower, trueSupport(grasp, randomDirection(random), WrenchSpaceKind::l1) + 1e-12);
+      EXPECT_LE(exact.lower,
+                trueSupport(grasp, randomDirection(random), WrenchSpaceKind::l1) + 1e-12);
   }
   EXPECT_GE(closures, 3);  // the check must see force-closure grasps, not only ε = 0
 }
 
 TEST(EpsilonBracket, ContainsTheTrueConeEpsilonOnRandomGraspsLinf) {
   // L∞ hulls have (m + 1)^k points: three contacts and small m only.
-  std::mt19937 random(99);
-  int closures = 0;
-  for (int t = 0; t < 3; ++t) {
+  std::mt19937 random(7);
+  int closures = 0, decided = 0;
+  for (int t = 0; t < 6; ++t) {
     const Grasp grasp = randomGrasp(random, 3);
     const ExactConeResult exact = exactConeEpsilon(grasp, WrenchSpaceKind::linf, 1e-2);
-    ASSERT_TRUE(exact.status == ExactConeStatus::converged || exact.status == ExactConeStatus::no_force_closure)
+    ASSERT_TRUE(exact.status == ExactConeStatus::converged ||
+                exact.status == ExactConeStatus::no_force_closure)
         << "grasp " << t << ": " << exact.reason;
     closures += exact.force_closure;
     for (int m : {3, 4}) {
       const EpsilonBracket bracket = epsilonBracket(grasp, m, WrenchSpaceKind::linf);
+      if (m == 3 && !bracket.lower_force_closure && exact.force_closure) ++decided;
       EXPECT_LE(bracket.lower, bracket.upper + 1e-12);
       EXPECT_LE(bracket.lower, exact.upper + 1e-9) << "grasp " << t << ", m = " << m;
       EXPECT_LE(exact.lower, bracket.upper + 1e-9) << "grasp " << t << ", m = " << m;
     }
     for (int s = 0; s < 50; ++s)
-      EXPECT_LE(exact.lower, trueSupport(grasp, randomDirection(random), WrenchSpaceKind::linf) + 1e-12);
+      EXPECT_LE(exact.lower,
+                trueSupport(grasp, randomDirection(random), WrenchSpaceKind::linf) + 1e-12);
   }
-  EXPECT_GE(closures, 1);
+  EXPECT_GE(closures, 2);
+  // Grasps whose coarse inscribed pyramid misses force closure while the upper bound has it:
+  // the refinement had to decide them.
+  EXPECT_GE(decided, 1);
 }
 
 TEST(EpsilonBracket, UnscaledCircumscribedGeneratorsAreLooseByTheNormalisation) {
@@ -239,15 +244,15 @@ TEST(TrueConeEpsilon, DoublingTheInscribedPyramidApproachesItFromBelow) {
   }
   EXPECT_GT(previous, l1.lower - 2e-3);  // m = 32 is close to the true cone from below
 
-  const ExactConeResult linf = exactConeEpsilon(grasp, WrenchSpaceKind::linf, 1e-6);
-  ASSERT_EQ(linf.status, ExactConeStatus::converged) << linf.reason;
+  // L∞: the true value is 3/5 (LinfEquatorIsThreeFifths), reached at m = 8.
   previous = 0.0;
   for (int m : {2, 4, 8}) {
     const double eps = inscribedEpsilon(grasp, m, WrenchSpaceKind::linf);
     EXPECT_GE(eps, previous - 1e-12) << "m = " << m;
-    EXPECT_LE(eps, linf.upper + 1e-12) << "m = " << m;
+    EXPECT_LE(eps, 0.6 + 1e-12) << "m = " << m;
     previous = eps;
   }
+  EXPECT_LT(inscribedEpsilon(grasp, 4, WrenchSpaceKind::linf), 0.6 - 1e-3);
 }
 
 TEST(TrueConeEpsilon, TwoAntipodalContactsNeverForceClosure) {
@@ -302,7 +307,8 @@ TEST(TrueConeEpsilon, DegenerateGraspsAreReportedNotThrown) {
       EXPECT_FALSE(bracket.upper_force_closure);
     }
   }
-  EXPECT_NE(exactConeEpsilon(zero, WrenchSpaceKind::l1).reason.find("contact 1"), std::string::npos);
+  EXPECT_NE(exactConeEpsilon(zero, WrenchSpaceKind::l1).reason.find("contact 1"),
+            std::string::npos);
 
   // Frictionless contacts push along their normals only: every wrench lies in a 3-D subspace.
   const ExactConeResult frictionless = exactConeEpsilon(equatorGrasp(0.0), WrenchSpaceKind::l1);
