@@ -220,6 +220,36 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
   EXPECT_EQ(srps("robot fk 0 0 0", scratch_).exit_code, 2);
 }
 
+TEST_F(SrpsCli, CheckAcceptsTheExampleProgramAndLocatesErrors) {
+  ProcessResult good = srps(std::string("check ") + SRPS_SOURCE_DIR + "/data/programs/pick.srps", scratch_);
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  const auto summary = nlohmann::json::parse(good.out);
+  EXPECT_GT(summary["statements"].get<int>(), 10);
+  EXPECT_EQ(summary["errors"], 0);
+  write(scratch_ / "bad.srps", "; two mistakes\nUNFRAME\nGOS\n");
+  ProcessResult bad = srps("check " + (scratch_ / "bad.srps").string(), scratch_);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("bad.srps:3:"), std::string::npos) << bad.err;
+  EXPECT_FALSE(bad.signalled);
+}
+
+TEST_F(SrpsCli, DatasetInfoReadsTheMiddleburyRing) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
+  if (!fs::exists(*data / "middlebury_dinoSparseRing")) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  ProcessResult run = srps("dataset-info " + (*data / "middlebury_dinoSparseRing").string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto info = nlohmann::json::parse(run.out);
+  ASSERT_EQ(info["views"].size(), 16u);
+  for (const auto& view : info["views"]) {
+    EXPECT_EQ(view["K"].size(), 3u);
+    EXPECT_GT(view["silhouette_fraction"].get<double>(), 0.0);
+  }
+  ProcessResult missing = srps("dataset-info " + (scratch_ / "nowhere").string(), scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
+}
+
 TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
