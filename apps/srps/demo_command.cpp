@@ -36,7 +36,6 @@ modeling::Mesh demoObject() {
   return modeling::makeVoxelSurface(grid);
 }
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 

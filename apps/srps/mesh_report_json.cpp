@@ -1,10 +1,8 @@
 #include "apps/srps/mesh_report_json.hpp"
 
-namespace srps::app {
+#include "apps/srps/json_output.hpp"
 
-namespace {
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-}  // namespace
+namespace srps::app {
 
 nlohmann::json toJson(const modeling::MeshReport& report) {
   nlohmann::json corners = nlohmann::json::array();
