@@ -3,6 +3,8 @@
 // The SRPS program model (paper §3, grammar in docs/srps-language.md): where text came from,
 // what is wrong with it, the quantities it holds and one struct per command.
 
+#include "modeling/geometry/roll_pitch_yaw.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -188,10 +190,7 @@ struct CartesianPose {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() =
         Eigen::Vector3d(position[0].value.si(), position[1].value.si(), position[2].value.si());
-    t.linear() = (Eigen::AngleAxisd(rpy[2].value.si(), Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(rpy[1].value.si(), Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(rpy[0].value.si(), Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+    t.linear() = modeling::rotationFromRpy(rpy[0].value.si(), rpy[1].value.si(), rpy[2].value.si());
     return t;
   }
 };

@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 
+#include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/robots/puma560.hpp"
 #include "modeling/robots/robot_description.hpp"
 
@@ -34,11 +35,8 @@ nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d r = pose.linear();
   nlohmann::json rows = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) rows.push_back({r(i, 0), r(i, 1), r(i, 2)});
-  // Roll-pitch-yaw of R = Rz(yaw) Ry(pitch) Rx(roll), the convention the ik command reads.
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  const double roll = std::atan2(r(2, 1), r(2, 2)), yaw = std::atan2(r(1, 0), r(0, 0));
-  return {{"position", {t.x(), t.y(), t.z()}}, {"rotation", rows},
-          {"rpy_deg", {roll / kDegree, pitch / kDegree, yaw / kDegree}}};
+  const Eigen::Vector3d rpy = modeling::rpyFromRotation(r) / kDegree;
+  return {{"position", {t.x(), t.y(), t.z()}}, {"rotation", rows}, {"rpy_deg", {rpy[0], rpy[1], rpy[2]}}};
 }
 
 nlohmann::json degrees(const modeling::PumaJoints& q) {
@@ -102,10 +100,7 @@ Command addRobotCommand(CLI::App& app) {
     const auto& p = options->pose;
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     target.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-    target.linear() = (Eigen::AngleAxisd(p[5] * kDegree, Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(p[4] * kDegree, Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(p[3] * kDegree, Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
+    target.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
     const modeling::IkResult result = robot.inverseKinematics(target);
     nlohmann::json solutions = nlohmann::json::array();
     for (const auto& s : result.solutions) solutions.push_back(solutionJson(s));

@@ -1,5 +1,6 @@
 #include "modeling/robots/robot_description.hpp"
 
+#include "modeling/geometry/roll_pitch_yaw.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -111,10 +112,7 @@ class DescriptionReader {
     const std::vector<double> rpy =
         numbers(required(node, "rpy", field + ".rpy"), field + ".rpy", 3);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = (Eigen::AngleAxisd(rpy[2] * kDegree, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(rpy[1] * kDegree, Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(rpy[0] * kDegree, Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
+    pose.linear() = rotationFromRpy(rpy[0] * kDegree, rpy[1] * kDegree, rpy[2] * kDegree);
     pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
     return pose;
   }
