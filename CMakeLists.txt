@@ -20,6 +20,7 @@ find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(fcl 0.7 REQUIRED)
 
 # Warnings are errors on our own targets only; third-party headers come in as SYSTEM.
 # GCC 12 reports false -Wrestrict overlaps inside libstdc++'s string concatenation at -O3

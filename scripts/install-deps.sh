@@ -9,6 +9,8 @@ packages=(
   libembree-dev        # BVH ray casting and closest-point queries on meshes
   libqhull-dev         # convex hulls of grasp wrench spaces
   libopencv-dev        # cameras, calibration, images and silhouettes
+  libfcl-dev           # collision and distance queries (hand, robot links, scene)
+  liboctomap-dev       # occupancy octrees of visual hulls and carved models
   nlohmann-json3-dev   # JSON input and output
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing
