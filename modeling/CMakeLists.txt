@@ -18,6 +18,11 @@ srps_library(modeling
     geometry/mesh_report.cpp
     robots/dh_chain.cpp
     robots/puma560.cpp
+    robots/description_reader.cpp
     robots/robot_description.cpp
+    robots/hand_model.cpp
+    robots/hand_description.cpp
+    robots/finger_ik.cpp
+    world/collision_world.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS embree yaml-cpp)
+  PRIVATE_DEPS embree yaml-cpp fcl)

@@ -12,6 +12,9 @@ srps_test(modeling_tests
     dh_chain_test.cpp
     puma560_test.cpp
     robot_description_test.cpp
+    hand_model_test.cpp
+    finger_ik_test.cpp
+    collision_world_test.cpp
   DEPS srps::modeling)
 # The robot description test reads the shipped data/robots/*.yaml.
 target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,28 @@
+#include "modeling/robots/description_reader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+namespace srps::modeling {
+
+YAML::Node loadDescriptionDocument(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw RobotDescriptionError(file + ": cannot read: is a directory");
+  std::ifstream in(path);
+  if (!in) throw RobotDescriptionError(file + ": cannot open: " + std::strerror(errno));
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::ParserException& error) {
+    std::string message = file + ": invalid YAML: " + error.msg;
+    if (!error.mark.is_null())
+      message += " (line " + std::to_string(error.mark.line + 1) + ", column " +
+                 std::to_string(error.mark.column + 1) + ")";
+    throw RobotDescriptionError(message);
+  }
+}
+
+}  // namespace srps::modeling

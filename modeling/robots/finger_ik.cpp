@@ -1,0 +1,151 @@
+#include "modeling/robots/finger_ik.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace srps::modeling {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double wrapAngle(double angle) {
+  angle = std::remainder(angle, 2.0 * kPi);
+  return angle <= -kPi ? angle + 2.0 * kPi : angle;
+}
+
+// The flexion plane after abduction: u along the finger's curl direction x, v along the
+// abducted z from the knuckle. A link at angle φ points along (sin φ, cos φ).
+struct PlanarTask {
+  double u = 0.0, v = 0.0;
+  std::array<double, 3> lengths{};  // proximal, middle, distal
+};
+
+struct PlanarSolution {
+  std::array<double, 3> q{};
+  bool within_limits = false;
+};
+
+// The flexions reaching the target with the distal phalanx at absolute angle phi; both elbow
+// branches, the better one (within limits if possible).
+std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi, const FingerDescription& finger) {
+  const double wu = task.u - task.lengths[2] * std::sin(phi);
+  const double wv = task.v - task.lengths[2] * std::cos(phi);
+  const double l1 = task.lengths[0], l2 = task.lengths[1];
+  const double cosine = (wu * wu + wv * wv - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+  if (!(std::abs(cosine) <= 1.0 + 1e-12)) return std::nullopt;
+  const double base = std::acos(std::clamp(cosine, -1.0, 1.0));
+  std::optional<PlanarSolution> best;
+  for (const double q2 : {base, -base}) {
+    PlanarSolution solution;
+    const double q1 = std::atan2(wu, wv) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    solution.q = {wrapAngle(q1), wrapAngle(q2), wrapAngle(phi - q1 - q2)};
+    solution.within_limits = true;
+    for (std::size_t k = 0; k < 3; ++k)
+      solution.within_limits = solution.within_limits && solution.q[k] >= finger.q_min[k + 1] &&
+                               solution.q[k] <= finger.q_max[k + 1];
+    if (!best || (solution.within_limits && !best->within_limits)) best = solution;
+  }
+  return best;
+}
+
+// The best flexions for one abduction root: the distal angle φ is the redundancy; the best is
+// the approach projected into the flexion plane, else the feasible φ nearest it (the approach
+// angle grows with |φ − φ*|).
+std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger, double q0, const Eigen::Vector3d& c,
+                                                 const Eigen::Vector3d& d, bool& reachable) {
+  const Eigen::Matrix3d abducted = Eigen::AngleAxisd(q0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d planar_target = abducted.transpose() * c;
+  const Eigen::Vector3d planar_approach = abducted.transpose() * d;
+  const PlanarTask task{planar_target.x(), planar_target.z() - finger.lengths[0],
+                        {finger.lengths[1], finger.lengths[2], finger.lengths[3]}};
+  const double preferred = std::atan2(planar_approach.x(), planar_approach.z());
+  constexpr int kSteps = 360;
+  constexpr double kStep = 2.0 * kPi / kSteps;
+  std::optional<double> best_offset;
+  for (int step = 0; step <= kSteps && !best_offset; ++step) {
+    // Offsets in order of size: 0, +δ, −δ, +2δ, …
+    const double offset = (step % 2 == 1 ? 1.0 : -1.0) * kStep * ((step + 1) / 2);
+    const auto planar = solvePlanar(task, preferred + offset, finger);
+    if (!planar) continue;
+    reachable = true;
+    if (planar->within_limits) best_offset = offset;
+  }
+  if (!best_offset) return std::nullopt;
+  // Bisect between the first feasible offset and its infeasible neighbour towards φ*.
+  double feasible = *best_offset;
+  if (feasible != 0.0) {
+    double infeasible = feasible - std::copysign(kStep, feasible);
+    for (int i = 0; i < 40; ++i) {
+      const double middle = 0.5 * (feasible + infeasible);
+      const auto planar = solvePlanar(task, preferred + middle, finger);
+      if (planar && planar->within_limits)
+        feasible = middle;
+      else
+        infeasible = middle;
+    }
+  }
+  const auto planar = solvePlanar(task, preferred + feasible, finger);
+  FingerIkResult result;
+  result.q = FingerJoints(q0, planar->q[0], planar->q[1], planar->q[2]);
+  const double phi = preferred + feasible;
+  const Eigen::Vector3d axis = abducted * Eigen::Vector3d(std::sin(phi), 0.0, std::cos(phi));
+  result.approach_angle = std::acos(std::clamp(axis.dot(d), -1.0, 1.0));
+  return result;
+}
+
+}  // namespace
+
+const char* describe(FingerIkStatus status) {
+  switch (status) {
+    case FingerIkStatus::reached:
+      return "reached";
+    case FingerIkStatus::out_of_reach:
+      return "out of reach";
+    case FingerIkStatus::joint_limits:
+      return "beyond the joint limits";
+    case FingerIkStatus::approach_angle:
+      return "approach angle too large";
+  }
+  return "unknown";
+}
+
+FingerIkResult solveFingerIk(const HandModel& hand, std::size_t index, const Eigen::Vector3d& palm_tip_centre,
+                             const Eigen::Vector3d& palm_approach, const FingerIkOptions& options) {
+  const FingerDescription& finger = hand.finger(index);
+  FingerIkResult result;
+  if (!palm_tip_centre.allFinite() || !(palm_approach.norm() > 0.0)) return result;
+  const Eigen::Isometry3d base_T_palm = finger.palm_T_base.inverse();
+  const Eigen::Vector3d c = base_T_palm * palm_tip_centre;
+  const Eigen::Vector3d d = (base_T_palm.linear() * palm_approach).normalized();
+
+  // Abduction turns about x, so it must bring the target into the x–z plane of the abducted
+  // frame: the point fixes it up to a half turn (a finger curled past the palm plane reaches
+  // its tip through the second root).
+  const double first_root = (std::hypot(c.y(), c.z()) < 1e-12) ? 0.0 : std::atan2(-c.y(), c.z());
+  bool any_reachable = false;
+  std::optional<FingerIkResult> best;
+  for (const double q0 : {first_root, wrapAngle(first_root + kPi)}) {
+    if (q0 < finger.q_min[0] || q0 > finger.q_max[0]) continue;
+    bool reachable = false;
+    const auto candidate = solveWithAbduction(finger, q0, c, d, reachable);
+    any_reachable = any_reachable || reachable;
+    if (candidate && (!best || candidate->approach_angle < best->approach_angle)) best = candidate;
+  }
+  if (!best) {
+    result.status = any_reachable ? FingerIkStatus::joint_limits : FingerIkStatus::out_of_reach;
+    // A point no abduction within the limits brings into a flexion plane is a limit problem.
+    if (!any_reachable && !(first_root >= finger.q_min[0] && first_root <= finger.q_max[0]) &&
+        !(wrapAngle(first_root + kPi) >= finger.q_min[0] && wrapAngle(first_root + kPi) <= finger.q_max[0]))
+      result.status = FingerIkStatus::joint_limits;
+    return result;
+  }
+  result = *best;
+  result.status =
+      result.approach_angle <= options.max_approach_angle ? FingerIkStatus::reached : FingerIkStatus::approach_angle;
+  return result;
+}
+
+}  // namespace srps::modeling

@@ -1,0 +1,15 @@
+#pragma once
+
+#include "modeling/robots/hand_model.hpp"
+#include "modeling/robots/robot_description.hpp"
+
+#include <filesystem>
+
+namespace srps::modeling {
+
+// Reads a hand from its YAML description (the format is documented in data/robots/hand.yaml):
+// lengths in metres, angles in degrees, converted to radians here once. Unknown fields are
+// errors. Throws RobotDescriptionError naming the file, the field and the line.
+HandModel loadHandModel(const std::filesystem::path& path);
+
+}  // namespace srps::modeling

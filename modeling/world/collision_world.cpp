@@ -1,0 +1,192 @@
+#include "modeling/world/collision_world.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/halfspace.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace srps::modeling {
+namespace {
+
+using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+void requirePositive(double value, const std::string& what) {
+  if (!(std::isfinite(value) && value > 0.0))
+    throw std::invalid_argument(what + " must be positive and finite, got " + std::to_string(value));
+}
+
+void requireFinite(const Eigen::Isometry3d& pose, const std::string& what) {
+  if (!pose.matrix().allFinite()) throw std::invalid_argument(what + ": the pose is not finite");
+}
+
+// FCL's capsule is centred at its frame's origin along z.
+fcl::CollisionObjectd capsuleObject(const Capsule& capsule) {
+  const Eigen::Vector3d axis = capsule.b - capsule.a;
+  const double length = axis.norm();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = 0.5 * (capsule.a + capsule.b);
+  if (length > 0.0)
+    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
+  return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(capsule.radius, length), pose);
+}
+
+fcl::CollisionObjectd probeObject(const ProbeShape& probe) {
+  if (const auto* capsule = std::get_if<Capsule>(&probe)) {
+    if (!capsule->a.allFinite() || !capsule->b.allFinite() || !(capsule->radius > 0.0))
+      throw std::invalid_argument("collision probe: a capsule needs finite ends and a positive radius");
+    return capsuleObject(*capsule);
+  }
+  if (const auto* sphere = std::get_if<Sphere>(&probe)) {
+    if (!sphere->centre.allFinite() || !(sphere->radius > 0.0))
+      throw std::invalid_argument("collision probe: a sphere needs a finite centre and a positive radius");
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = sphere->centre;
+    return fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(sphere->radius), pose);
+  }
+  const auto& box = std::get<OrientedBox>(probe);
+  if (!box.world_T_box.matrix().allFinite() || !(box.half_extents.minCoeff() > 0.0))
+    throw std::invalid_argument("collision probe: a box needs a finite pose and positive extents");
+  return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(2.0 * box.half_extents), box.world_T_box);
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  struct Body {
+    std::string name;
+    Geometry geometry;
+    Eigen::Isometry3d world_T_body;
+    bool is_half_space = false;
+  };
+  std::vector<Body> bodies;
+
+  std::size_t add(const std::string& name, Geometry geometry, const Eigen::Isometry3d& pose, bool half_space = false) {
+    geometry->computeLocalAABB();
+    bodies.push_back({name, std::move(geometry), pose, half_space});
+    return bodies.size() - 1;
+  }
+};
+
+CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh, const Eigen::Isometry3d& world_T_mesh) {
+  if (mesh.triangles.empty()) throw std::invalid_argument("collision body '" + name + "': the mesh has no triangles");
+  requireFinite(world_T_mesh, "collision body '" + name + "'");
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  model->beginModel(static_cast<int>(mesh.triangles.size()), static_cast<int>(mesh.vertices.size()));
+  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
+      if (tri[k] < 0 || static_cast<std::size_t>(tri[k]) >= mesh.vertices.size())
+        throw std::invalid_argument("collision body '" + name + "': triangle " + std::to_string(t) +
+                                    " has a vertex index out of range");
+    triangles.emplace_back(tri[0], tri[1], tri[2]);
+  }
+  for (const auto& p : points)
+    if (!p.allFinite()) throw std::invalid_argument("collision body '" + name + "': a vertex is not finite");
+  model->addSubModel(points, triangles);
+  model->endModel();
+  return impl_->add(name, model, world_T_mesh);
+}
+
+std::size_t CollisionWorld::addBox(const std::string& name, const OrientedBox& box) {
+  for (int k = 0; k < 3; ++k) requirePositive(box.half_extents[k], "collision body '" + name + "': box half extent");
+  requireFinite(box.world_T_box, "collision body '" + name + "'");
+  return impl_->add(name, std::make_shared<fcl::Boxd>(2.0 * box.half_extents), box.world_T_box);
+}
+
+std::size_t CollisionWorld::addCylinder(const std::string& name, const Cylinder& cylinder) {
+  requirePositive(cylinder.radius, "collision body '" + name + "': cylinder radius");
+  requirePositive(cylinder.length, "collision body '" + name + "': cylinder length");
+  requireFinite(cylinder.world_T_cylinder, "collision body '" + name + "'");
+  return impl_->add(name, std::make_shared<fcl::Cylinderd>(cylinder.radius, cylinder.length),
+                    cylinder.world_T_cylinder);
+}
+
+std::size_t CollisionWorld::addHalfSpace(const std::string& name, const HalfSpace& half_space) {
+  const double length = half_space.normal.norm();
+  if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(half_space.offset))
+    throw std::invalid_argument("collision body '" + name + "': a half-space needs a non-zero finite normal");
+  return impl_->add(name, std::make_shared<fcl::Halfspaced>(half_space.normal / length, half_space.offset / length),
+                    Eigen::Isometry3d::Identity(), true);
+}
+
+std::size_t CollisionWorld::size() const { return impl_->bodies.size(); }
+
+const std::string& CollisionWorld::name(std::size_t body) const { return impl_->bodies.at(body).name; }
+
+bool CollisionWorld::overlaps(const ProbeShape& probe, std::size_t body) const {
+  const Impl::Body& b = impl_->bodies.at(body);
+  const fcl::CollisionObjectd probe_object = probeObject(probe);
+  const fcl::CollisionObjectd body_object(b.geometry, b.world_T_body);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&probe_object, &body_object, request, result);
+  return result.isCollision();
+}
+
+Proximity CollisionWorld::proximity(const ProbeShape& probe, std::size_t body) const {
+  const Impl::Body& b = impl_->bodies.at(body);
+  Proximity proximity;
+  proximity.body = body;
+  if (b.is_half_space) {
+    // FCL has no distance to a half-space; it is the probe's lowest point above the plane.
+    const auto& plane = static_cast<const fcl::Halfspaced&>(*b.geometry);
+    double lowest = 0.0;
+    if (const auto* capsule = std::get_if<Capsule>(&probe)) {
+      lowest = std::min(plane.n.dot(capsule->a), plane.n.dot(capsule->b)) - capsule->radius;
+    } else if (const auto* sphere = std::get_if<Sphere>(&probe)) {
+      lowest = plane.n.dot(sphere->centre) - sphere->radius;
+    } else {
+      const auto& box = std::get<OrientedBox>(probe);
+      const Eigen::Vector3d local = box.world_T_box.linear().transpose() * plane.n;
+      lowest = plane.n.dot(box.world_T_box.translation()) - local.cwiseAbs().dot(box.half_extents);
+    }
+    const double clearance = lowest - plane.d;
+    proximity.overlapping = clearance <= 0.0;
+    proximity.distance = std::max(clearance, 0.0);
+    return proximity;
+  }
+  const fcl::CollisionObjectd probe_object = probeObject(probe);
+  const fcl::CollisionObjectd body_object(b.geometry, b.world_T_body);
+  if (overlaps(probe, body)) {
+    proximity.overlapping = true;
+    proximity.distance = 0.0;
+    return proximity;
+  }
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(&probe_object, &body_object, request, result);
+  proximity.distance = std::max(result.min_distance, 0.0);
+  return proximity;
+}
+
+Proximity CollisionWorld::nearest(const ProbeShape& probe) const {
+  Proximity best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (std::size_t body = 0; body < impl_->bodies.size(); ++body) {
+    const Proximity candidate = proximity(probe, body);
+    if (candidate.distance < best.distance || (candidate.overlapping && !best.overlapping)) best = candidate;
+    if (best.overlapping) break;
+  }
+  return best;
+}
+
+}  // namespace srps::modeling

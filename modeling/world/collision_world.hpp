@@ -1,0 +1,59 @@
+#pragma once
+
+#include "modeling/geometry/mesh.hpp"
+#include "modeling/world/shapes.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <variant>
+
+namespace srps::modeling {
+
+// A moving shape tested against the world: a robot link, a phalanx, a fingertip, the palm.
+using ProbeShape = std::variant<Capsule, Sphere, OrientedBox>;
+
+// How near a probe is to one body, or to the nearest of several.
+struct Proximity {
+  double distance = 0.0;  // ≥ 0; 0 when the shapes overlap
+  bool overlapping = false;
+  std::size_t body = 0;  // index in the world
+};
+
+// The static bodies of a scene (objects as triangle meshes, obstacles, the table) behind FCL's
+// bounding-volume hierarchies, queried with probe shapes for overlap and clearance. FCL types
+// stay in the .cpp. Queries are const and may run concurrently.
+class CollisionWorld {
+ public:
+  CollisionWorld();
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  // Each returns the new body's index. A mesh with no triangles, a non-positive size or a
+  // non-finite value throws std::invalid_argument naming the body.
+  std::size_t addMesh(const std::string& name, const Mesh& mesh,
+                      const Eigen::Isometry3d& world_T_mesh = Eigen::Isometry3d::Identity());
+  std::size_t addBox(const std::string& name, const OrientedBox& box);
+  std::size_t addCylinder(const std::string& name, const Cylinder& cylinder);
+  std::size_t addHalfSpace(const std::string& name, const HalfSpace& half_space);
+
+  std::size_t size() const;
+  const std::string& name(std::size_t body) const;
+
+  // Clearance between the probe and one body.
+  Proximity proximity(const ProbeShape& probe, std::size_t body) const;
+  // The nearest body; distance +∞ in an empty world.
+  Proximity nearest(const ProbeShape& probe) const;
+  bool overlaps(const ProbeShape& probe, std::size_t body) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace srps::modeling

@@ -1,0 +1,68 @@
+// The FCL-backed collision world against distances worked out by hand.
+#include "modeling/geometry/primitive_meshes.hpp"
+#include "modeling/world/collision_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace srps::modeling {
+namespace {
+
+TEST(CollisionWorld, DistancesToAMeshBoxMatchTheGeometry) {
+  CollisionWorld world;
+  const std::size_t cube = world.addMesh("cube", makeBox(Eigen::Vector3d(-0.5, -0.5, -0.5), Eigen::Vector3d(0.5, 0.5, 0.5)));
+  EXPECT_EQ(world.name(cube), "cube");
+  EXPECT_NEAR(world.proximity(Sphere{{2.0, 0.0, 0.0}, 0.5}, cube).distance, 1.0, 1e-9);
+  // Past a corner the nearest point is the corner itself.
+  EXPECT_NEAR(world.proximity(Sphere{{1.5, 1.5, 1.5}, 0.1}, cube).distance, std::sqrt(3.0) - 0.1, 1e-9);
+  // A capsule lying parallel to a face.
+  EXPECT_NEAR(world.proximity(Capsule{{-0.3, 0.0, 0.8}, {0.3, 0.0, 0.8}, 0.1}, cube).distance, 0.2, 1e-6);  // GJK tolerance
+  const Proximity touching = world.proximity(Capsule{{0.0, 0.0, 0.4}, {0.0, 0.0, 1.4}, 0.05}, cube);
+  EXPECT_TRUE(touching.overlapping);
+  EXPECT_EQ(touching.distance, 0.0);
+  // A box probe turned by 45° about z: its edge is √2·0.1 from its centre.
+  OrientedBox probe;
+  probe.world_T_box.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+  probe.world_T_box.linear() = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  probe.half_extents = Eigen::Vector3d(0.1, 0.1, 0.1);
+  EXPECT_NEAR(world.proximity(probe, cube).distance, 0.5 - std::sqrt(2.0) * 0.1, 1e-9);
+}
+
+TEST(CollisionWorld, PrimitivesAndTheTable) {
+  CollisionWorld world;
+  const std::size_t table = world.addHalfSpace("table", HalfSpace{{0.0, 0.0, 2.0}, 0.2});  // z ≤ 0.1
+  Cylinder post;
+  post.world_T_cylinder.translation() = Eigen::Vector3d(1.0, 0.0, 0.5);
+  post.radius = 0.1;
+  post.length = 1.0;
+  const std::size_t column = world.addCylinder("post", post);
+  EXPECT_NEAR(world.proximity(Sphere{{0.0, 0.0, 0.5}, 0.1}, table).distance, 0.3, 1e-12);
+  EXPECT_TRUE(world.proximity(Capsule{{0.0, 0.0, 0.5}, {0.0, 0.0, 0.05}, 0.01}, table).overlapping);
+  EXPECT_NEAR(world.proximity(Sphere{{0.5, 0.0, 0.5}, 0.1}, column).distance, 0.3, 1e-6);
+  const Proximity nearest = world.nearest(Sphere{{0.5, 0.0, 0.6}, 0.1});  // table 0.4 away
+  EXPECT_EQ(nearest.body, column);
+  EXPECT_NEAR(nearest.distance, 0.3, 1e-6);
+  EXPECT_TRUE(std::isinf(CollisionWorld().nearest(Sphere{{0, 0, 0}, 1.0}).distance));
+}
+
+TEST(CollisionWorld, RejectsBodiesThatCannotExist) {
+  CollisionWorld world;
+  EXPECT_THROW(world.addMesh("empty", Mesh{}), std::invalid_argument);
+  Mesh broken = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  broken.triangles[3] = Eigen::Vector3i(0, 1, 99);
+  try {
+    world.addMesh("broken", broken);
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'broken': triangle 3"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(world.addBox("flat", OrientedBox{Eigen::Isometry3d::Identity(), {1.0, 0.0, 1.0}}), std::invalid_argument);
+  EXPECT_THROW(world.addHalfSpace("none", HalfSpace{{0.0, 0.0, 0.0}, 1.0}), std::invalid_argument);
+  const std::size_t cube = world.addBox("cube", OrientedBox{Eigen::Isometry3d::Identity(), {1.0, 1.0, 1.0}});
+  EXPECT_THROW(world.proximity(Sphere{{5.0, 0.0, 0.0}, -1.0}, cube), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace srps::modeling
