@@ -24,5 +24,7 @@ srps_library(modeling
     robots/hand_description.cpp
     robots/finger_ik.cpp
     world/collision_world.cpp
+    world/shape_distance.cpp
+    geometry/sharp_edges.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS embree yaml-cpp fcl)

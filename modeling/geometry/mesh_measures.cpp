@@ -26,6 +26,21 @@ double signedVolume(const Mesh& mesh) {
   return volume;
 }
 
+std::optional<Eigen::Vector3d> volumeCentroid(const Mesh& mesh) {
+  if (mesh.triangles.empty()) return std::nullopt;
+  const Eigen::Vector3d apex = mesh.corner(0, 0);
+  double volume = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    // A tetrahedron's centroid is the mean of its four corners.
+    const double v = signedVolumeTerm(mesh, t, apex);
+    volume += v;
+    moment += v * (apex + mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 4.0;
+  }
+  if (!(volume > 0.0)) return std::nullopt;
+  return moment / volume;
+}
+
 AlignedBox boundingBox(const Mesh& mesh) {
   if (mesh.triangles.empty()) return {};
   AlignedBox box{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),

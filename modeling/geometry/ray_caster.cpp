@@ -334,6 +334,15 @@ struct RayCaster::Impl {
   static void filterCollect(const RTCFilterFunctionNArguments* args);
   static bool visitTriangle(RTCPointQueryFunctionArguments* args);
 
+  struct RadiusQuery {
+    const Impl* impl;
+    Vector3d query;
+    double radius;
+    std::vector<ClosestPoint>* found;
+  };
+  static bool collectTriangle(RTCPointQueryFunctionArguments* args);
+  std::vector<ClosestPoint> pointsWithin(const Vector3d& query, double radius) const;
+
   // The double-precision corners of every triangle, side by side: the closest-point callback runs
   // hundreds of times per query and one contiguous record beats an index plus three vertex loads.
   struct Corners {
@@ -704,6 +713,44 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
   return result;
 }
 
+bool RayCaster::Impl::collectTriangle(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<RadiusQuery*>(args->userPtr);
+  const auto& [a, b, c] = state->impl->corners_[args->primID];
+  const Vector3d weights = closestTriangleWeights(state->query, a, b, c);
+  const Vector3d point = weights[0] * a + weights[1] * b + weights[2] * c;
+  const double distance = (point - state->query).norm();
+  if (distance <= state->radius) {
+    // Spatial splits may offer a triangle more than once.
+    for (const ClosestPoint& seen : *state->found)
+      if (seen.triangle == static_cast<int>(args->primID)) return false;
+    state->found->push_back({distance, static_cast<int>(args->primID), weights, point});
+  }
+  return false;  // the search sphere never shrinks: every triangle within the radius counts
+}
+
+std::vector<ClosestPoint> RayCaster::Impl::pointsWithin(const Vector3d& query, double radius) const {
+  std::vector<ClosestPoint> found;
+  if (!scene_ || !(radius >= 0.0) || !std::isfinite(radius) || !query.allFinite() ||
+      query.cwiseAbs().maxCoeff() > kFloatRange) {
+    return found;
+  }
+  RadiusQuery state{this, query, radius, &found};
+  RTCPointQuery embreeQuery;
+  embreeQuery.x = toFloat(query.x());
+  embreeQuery.y = toFloat(query.y());
+  embreeQuery.z = toFloat(query.z());
+  embreeQuery.time = 0.0f;
+  embreeQuery.radius = toFloatUp(radius + slackFor(query));
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene_.get(), &embreeQuery, &context, &Impl::collectTriangle, &state);
+  checkEmbreeQuery("run a radius query");
+  std::sort(found.begin(), found.end(), [](const ClosestPoint& l, const ClosestPoint& r) {
+    return l.distance < r.distance || (l.distance == r.distance && l.triangle < r.triangle);
+  });
+  return found;
+}
+
 // ---- Public interface --------------------------------------------------------------------------
 
 RayCaster::RayCaster(const Mesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
@@ -730,6 +777,11 @@ std::optional<ClosestPoint> RayCaster::closestPoint(const Eigen::Vector3d& query
                                                     double max_distance) const {
   if (!impl_) return std::nullopt;
   return impl_->closestPoint(query, max_distance);
+}
+
+std::vector<ClosestPoint> RayCaster::pointsWithin(const Eigen::Vector3d& query, double radius) const {
+  if (!impl_) return {};
+  return impl_->pointsWithin(query, radius);
 }
 
 }  // namespace srps::modeling

@@ -56,6 +56,10 @@ class RayCaster {
   std::optional<ClosestPoint> closestPoint(const Eigen::Vector3d& query,
                                            double max_distance = kUnbounded) const;
 
+  // The nearest point of every triangle within `radius` of the query, nearest first: where a
+  // fingertip sphere seated in a concave corner touches the faces around it.
+  std::vector<ClosestPoint> pointsWithin(const Eigen::Vector3d& query, double radius) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -15,6 +15,7 @@ srps_test(modeling_tests
     hand_model_test.cpp
     finger_ik_test.cpp
     collision_world_test.cpp
+    sharp_edges_test.cpp
   DEPS srps::modeling)
 # The robot description test reads the shipped data/robots/*.yaml.
 target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,10 +1,12 @@
 // The FCL-backed collision world against distances worked out by hand.
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/world/collision_world.hpp"
+#include "modeling/world/shape_distance.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace srps::modeling {
@@ -62,6 +64,26 @@ TEST(CollisionWorld, RejectsBodiesThatCannotExist) {
   EXPECT_THROW(world.addHalfSpace("none", HalfSpace{{0.0, 0.0, 0.0}, 1.0}), std::invalid_argument);
   const std::size_t cube = world.addBox("cube", OrientedBox{Eigen::Isometry3d::Identity(), {1.0, 1.0, 1.0}});
   EXPECT_THROW(world.proximity(Sphere{{5.0, 0.0, 0.0}, -1.0}, cube), std::invalid_argument);
+}
+
+TEST(ShapeDistance, SegmentsAgainstDenseSampling) {
+  std::mt19937 random(5u);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto point = [&] { return Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random)); };
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector3d a0 = point(), a1 = trial % 10 == 0 ? a0 : point(), b0 = point(), b1 = point();
+    double sampled = 1e9;
+    for (int i = 0; i <= 200; ++i)
+      for (int j = 0; j <= 200; ++j)
+        sampled = std::min(sampled, (a0 + (a1 - a0) * (i / 200.0) - b0 - (b1 - b0) * (j / 200.0)).norm());
+    const double exact = segmentDistance(a0, a1, b0, b1);
+    EXPECT_LE(exact, sampled + 1e-12);
+    EXPECT_GT(exact, sampled - 0.02);
+  }
+  // Parallel segments side by side, and crossing ones.
+  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {2, 1, 0}), 1.0, 1e-15);
+  EXPECT_NEAR(segmentDistance({-1, 0, 0}, {1, 0, 0}, {0, -1, 0.25}, {0, 1, 0.25}), 0.25, 1e-15);
+  EXPECT_NEAR(clearance(Capsule{{-1, 0, 0}, {1, 0, 0}, 0.1}, Capsule{{0, -1, 0.25}, {0, 1, 0.25}, 0.05}), 0.1, 1e-15);
 }
 
 }  // namespace

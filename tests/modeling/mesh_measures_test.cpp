@@ -41,6 +41,21 @@ TEST(MeshMeasures, CubeWithAnOctantRemoved) {
   EXPECT_DOUBLE_EQ(surfaceArea(mesh), 24.0);  // three unit squares move inside, none are lost
 }
 
+TEST(MeshMeasures, CentroidOfTheLShapedCube) {
+  // Seven unit cubes of the 2×2×2 block: the missing octant's centre (1.5,1.5,1.5) pulls the
+  // centroid to (8·1 − 1.5) / 7 on every axis.
+  VoxelGrid grid(2, 2, 2, 1.0, Eigen::Vector3d::Zero());
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) grid.set(i, j, k, !(i && j && k));
+  const auto centroid = volumeCentroid(makeVoxelSurface(grid));
+  ASSERT_TRUE(centroid);
+  EXPECT_LT((*centroid - Eigen::Vector3d::Constant(6.5 / 7.0)).norm(), 1e-14);
+  Mesh inside_out = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+  EXPECT_FALSE(volumeCentroid(inside_out));
+}
+
 TEST(MeshMeasures, TessellatedSphereConvergesToTheAnalyticMeasures) {
   const double r = 0.7;
   const double area = 4 * std::numbers::pi * r * r, volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -1,6 +1,7 @@
 #include "modeling/geometry/ray_caster.hpp"
 
 #include "modeling/geometry/mesh.hpp"
+#include "modeling/geometry/primitive_meshes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -567,6 +568,32 @@ TEST(RayCasterCubeClosest, MatchesBruteForceOnRandomBattery) {
     EXPECT_NEAR(closest->distance, bruteForceDistance(cube, query), kTight);
     expectConsistent(cube, *closest);
   }
+}
+
+TEST(RayCasterCubeClosest, PointsWithinMatchBruteForceTriangleByTriangle) {
+  const Mesh sphere = makeIcosphere(Vector3d(0.1, -0.2, 0.3), 1.0, 3);
+  const RayCaster caster(sphere);
+  std::mt19937 random(7u);
+  std::uniform_real_distribution<double> box(-1.5, 1.5);
+  for (int i = 0; i < 200; ++i) {
+    const Vector3d query(box(random), box(random), box(random));
+    const double radius = 0.05 + 0.3 * std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    std::vector<int> expected;
+    for (std::size_t t = 0; t < sphere.triangles.size(); ++t) {
+      Mesh one;
+      for (int k = 0; k < 3; ++k) one.vertices.push_back(sphere.vertices[static_cast<std::size_t>(sphere.triangles[t][k])]);
+      one.triangles.push_back(Eigen::Vector3i(0, 1, 2));
+      if (bruteForceDistance(one, query) <= radius) expected.push_back(static_cast<int>(t));
+    }
+    std::vector<int> found;
+    for (const ClosestPoint& point : caster.pointsWithin(query, radius)) {
+      EXPECT_LE(point.distance, radius);
+      found.push_back(point.triangle);
+    }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, expected) << query.transpose() << " r " << radius;
+  }
+  EXPECT_TRUE(caster.pointsWithin(Vector3d(5, 5, 5), 1.0).empty());
 }
 
 // ---- Edge cases ---------------------------------------------------------------------------------

@@ -1,0 +1,70 @@
+#include "modeling/geometry/sharp_edges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace srps::modeling {
+namespace {
+
+double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+SharpEdges::SharpEdges(const Mesh& mesh, const MeshTopology& topology, double crease_angle, double cell)
+    : cell_(cell) {
+  if (!(cell > 0.0) || !std::isfinite(cell)) throw std::invalid_argument("sharp edges: the grid cell must be positive");
+  const double cos_crease = std::cos(crease_angle);
+  for (const MeshTopology::Edge& edge : topology.edges) {
+    bool sharp = edge.triangles.size() != 2;
+    if (!sharp) {
+      const Eigen::Vector3d n0 = mesh.areaNormal(static_cast<std::size_t>(edge.triangles[0]));
+      const Eigen::Vector3d n1 = mesh.areaNormal(static_cast<std::size_t>(edge.triangles[1]));
+      const double lengths = n0.norm() * n1.norm();
+      sharp = lengths > 0.0 && n0.dot(n1) < cos_crease * lengths;
+    }
+    if (!sharp) continue;
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(edge.a)];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(edge.b)];
+    const int index = static_cast<int>(segments_.size());
+    segments_.emplace_back(a, b);
+    // Register the segment in every cell its bounding box touches.
+    const Eigen::Vector3i lo = cellOf(a.cwiseMin(b)), hi = cellOf(a.cwiseMax(b));
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) grid_[key({x, y, z})].push_back(index);
+  }
+}
+
+SharpEdges::CellKey SharpEdges::key(const Eigen::Vector3i& cell) const {
+  constexpr std::int64_t kSpan = 1 << 20;
+  return ((static_cast<std::int64_t>(cell.x()) + kSpan) * 2 * kSpan + (cell.y() + kSpan)) * 2 * kSpan + (cell.z() + kSpan);
+}
+
+Eigen::Vector3i SharpEdges::cellOf(const Eigen::Vector3d& point) const {
+  return (point / cell_).array().floor().cast<int>();
+}
+
+double SharpEdges::distanceToNearest(const Eigen::Vector3d& point, double limit) const {
+  double best = limit;
+  const int reach = static_cast<int>(std::ceil(limit / cell_));
+  const Eigen::Vector3i centre = cellOf(point);
+  for (int x = -reach; x <= reach; ++x)
+    for (int y = -reach; y <= reach; ++y)
+      for (int z = -reach; z <= reach; ++z) {
+        const auto found = grid_.find(key(centre + Eigen::Vector3i(x, y, z)));
+        if (found == grid_.end()) continue;
+        for (const int index : found->second) {
+          const auto& [a, b] = segments_[static_cast<std::size_t>(index)];
+          best = std::min(best, segmentDistance(point, a, b));
+        }
+      }
+  return best;
+}
+
+}  // namespace srps::modeling

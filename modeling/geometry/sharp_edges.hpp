@@ -1,0 +1,39 @@
+#pragma once
+
+#include "modeling/geometry/mesh.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace srps::modeling {
+
+// The edges where a contact normal is ill-defined: creases sharper than a dihedral angle,
+// boundary and non-manifold edges. The grasp planner keeps contacts away from them (§4,
+// criterion c). A uniform grid over the edges answers "how far is the nearest one" in time
+// independent of the mesh size.
+class SharpEdges {
+ public:
+  // `cell` is the grid spacing, about the distances that will be asked for.
+  SharpEdges(const Mesh& mesh, const MeshTopology& topology, double crease_angle, double cell);
+
+  std::size_t size() const { return segments_.size(); }
+
+  // Distance from `point` to the nearest sharp edge, or `limit` when none is nearer than it.
+  double distanceToNearest(const Eigen::Vector3d& point, double limit) const;
+
+ private:
+  using CellKey = std::int64_t;
+  CellKey key(const Eigen::Vector3i& cell) const;
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& point) const;
+
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segments_;
+  double cell_ = 1.0;
+  std::unordered_map<CellKey, std::vector<int>> grid_;
+};
+
+}  // namespace srps::modeling

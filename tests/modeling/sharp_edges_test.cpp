@@ -1,0 +1,43 @@
+// Sharp edges: a cube's twelve creases (not its face diagonals), distances to them, and a
+// finely tessellated sphere that has none.
+#include "modeling/geometry/sharp_edges.hpp"
+
+#include "modeling/geometry/primitive_meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace srps::modeling {
+namespace {
+
+TEST(SharpEdges, CubeCreasesAndTheirDistances) {
+  const Mesh cube = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  const SharpEdges edges(cube, analyzeTopology(cube), std::numbers::pi / 6, 0.1);
+  EXPECT_EQ(edges.size(), 12u);
+  EXPECT_NEAR(edges.distanceToNearest({0.5, 0.5, 1.0}, 2.0), 0.5, 1e-15);  // face centre
+  EXPECT_NEAR(edges.distanceToNearest({0.9, 0.5, 1.0}, 2.0), 0.1, 1e-15);
+  EXPECT_NEAR(edges.distanceToNearest({0.5, 0.5, 1.0}, 0.2), 0.2, 0.0);  // nothing nearer than the limit
+  // Against the analytic distance to the cube's edges at random points on its faces.
+  std::mt19937 random(3u);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const double x = u(random), y = u(random);
+    const double expected = std::min({x, y, 1.0 - x, 1.0 - y});
+    EXPECT_NEAR(edges.distanceToNearest({x, y, 0.0}, 1.0), expected, 1e-15);
+  }
+}
+
+TEST(SharpEdges, SmoothSphereHasNoneAndOpenMeshHasItsBoundary) {
+  const Mesh sphere = makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 3);
+  EXPECT_EQ(SharpEdges(sphere, analyzeTopology(sphere), std::numbers::pi / 6, 0.2).size(), 0u);
+  Mesh open = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  open.triangles.pop_back();
+  // The removed triangle leaves three boundary edges; creases are counted at any angle below π.
+  EXPECT_EQ(SharpEdges(open, analyzeTopology(open), std::numbers::pi, 0.2).size(), 3u);
+}
+
+}  // namespace
+}  // namespace srps::modeling
