@@ -13,5 +13,10 @@ srps_library(grasping
     grasp_evaluator.cpp
     grasp_star.cpp
     cone_refinement.cpp
+    fingertip_seat.cpp
+    corner_triplets.cpp
+    star_search.cpp
+    palm_placement.cpp
+    grasp_planner.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

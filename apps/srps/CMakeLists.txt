@@ -1,3 +1,8 @@
+# The default hand is built into the program, so that planning works from any directory.
+file(READ ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml SRPS_HAND_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml)
+configure_file(embedded_hand.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp @ONLY)
+
 add_executable(srps
   main.cpp
   json_output.cpp
@@ -7,7 +12,9 @@ add_executable(srps
   robot_command.cpp
   check_command.cpp
   dataset_info_command.cpp
-  demo_command.cpp)
+  demo_command.cpp
+  plan_command.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
 target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)

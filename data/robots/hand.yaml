@@ -16,7 +16,7 @@
 #                turn about y, positive values curling towards x, each followed by its phalanx:
 #                base_T_tip = Rx(q0) Tz(l0) Ry(q1) Tz(l1) Ry(q2) Tz(l2) Ry(q3) Tz(l3).
 #                The fingertip sphere is centred at the end of the distal phalanx.
-#   Here the bases sit on a circle of radius 0.035 m at 0, 120 and 240 degrees, each facing the
+#   Here the bases sit on a circle of radius 0.05 m at 0, 120 and 240 degrees, each facing the
 #   palm centre (yaw = position angle + 180).
 #
 # Fields: name; palm.half_extents [m]; tip_radius [m]; phalanx_radius [m] (capsules around the
@@ -26,7 +26,7 @@
 
 name: three-fingered hand (TUB-PC-like)
 palm:
-  half_extents: [0.05, 0.05, 0.015]
+  half_extents: [0.065, 0.065, 0.015]
 tip_radius: 0.012
 phalanx_radius: 0.009
 mount:
@@ -34,14 +34,14 @@ mount:
   rpy: [0.0, 0.0, 0.0]
 fingers:
   - name: F1
-    base: {translation: [0.035, 0.0, 0.0], rpy: [0.0, 0.0, 180.0]}
+    base: {translation: [0.05, 0.0, 0.0], rpy: [0.0, 0.0, 180.0]}
     lengths: [0.0164, 0.054, 0.0384, 0.0387]
     limits: [[-32.7, 32.7], [-17.2, 97.4], [-17.2, 97.4], [-17.2, 97.4]]
   - name: F2
-    base: {translation: [-0.0175, 0.0303109, 0.0], rpy: [0.0, 0.0, 300.0]}
+    base: {translation: [-0.025, 0.0433013, 0.0], rpy: [0.0, 0.0, 300.0]}
     lengths: [0.0164, 0.054, 0.0384, 0.0387]
     limits: [[-32.7, 32.7], [-17.2, 97.4], [-17.2, 97.4], [-17.2, 97.4]]
   - name: F3
-    base: {translation: [-0.0175, -0.0303109, 0.0], rpy: [0.0, 0.0, 60.0]}
+    base: {translation: [-0.025, -0.0433013, 0.0], rpy: [0.0, 0.0, 60.0]}
     lengths: [0.0164, 0.054, 0.0384, 0.0387]
     limits: [[-32.7, 32.7], [-17.2, 97.4], [-17.2, 97.4], [-17.2, 97.4]]

@@ -127,5 +127,7 @@ class DescriptionReader {
 // Parses the YAML document in `path`; unreadable files and syntax errors throw
 // RobotDescriptionError with the position.
 YAML::Node loadDescriptionDocument(const std::filesystem::path& path);
+// The same for a document held in memory; `source` names it in messages.
+YAML::Node parseDescriptionDocument(const std::string& text, const std::string& source);
 
 }  // namespace srps::modeling

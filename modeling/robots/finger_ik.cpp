@@ -55,17 +55,18 @@ std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi, co
 // the approach projected into the flexion plane, else the feasible φ nearest it (the approach
 // angle grows with |φ − φ*|).
 std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger, double q0, const Eigen::Vector3d& c,
-                                                 const Eigen::Vector3d& d, bool& reachable) {
+                                                 const Eigen::Vector3d& d, double window, bool& reachable) {
   const Eigen::Matrix3d abducted = Eigen::AngleAxisd(q0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Vector3d planar_target = abducted.transpose() * c;
   const Eigen::Vector3d planar_approach = abducted.transpose() * d;
   const PlanarTask task{planar_target.x(), planar_target.z() - finger.lengths[0],
                         {finger.lengths[1], finger.lengths[2], finger.lengths[3]}};
   const double preferred = std::atan2(planar_approach.x(), planar_approach.z());
-  constexpr int kSteps = 360;
-  constexpr double kStep = 2.0 * kPi / kSteps;
+  constexpr double kStep = kPi / 180.0;
+  // The approach angle is at least |φ − φ*|, so only offsets within the window can do.
+  const int steps = 2 * static_cast<int>(std::ceil(std::min(window, kPi) / kStep));
   std::optional<double> best_offset;
-  for (int step = 0; step <= kSteps && !best_offset; ++step) {
+  for (int step = 0; step <= steps && !best_offset; ++step) {
     // Offsets in order of size: 0, +δ, −δ, +2δ, …
     const double offset = (step % 2 == 1 ? 1.0 : -1.0) * kStep * ((step + 1) / 2);
     const auto planar = solvePlanar(task, preferred + offset, finger);
@@ -130,16 +131,25 @@ FingerIkResult solveFingerIk(const HandModel& hand, std::size_t index, const Eig
   for (const double q0 : {first_root, wrapAngle(first_root + kPi)}) {
     if (q0 < finger.q_min[0] || q0 > finger.q_max[0]) continue;
     bool reachable = false;
-    const auto candidate = solveWithAbduction(finger, q0, c, d, reachable);
+    const auto candidate = solveWithAbduction(finger, q0, c, d, options.max_approach_angle, reachable);
     any_reachable = any_reachable || reachable;
     if (candidate && (!best || candidate->approach_angle < best->approach_angle)) best = candidate;
   }
   if (!best) {
     result.status = any_reachable ? FingerIkStatus::joint_limits : FingerIkStatus::out_of_reach;
-    // A point no abduction within the limits brings into a flexion plane is a limit problem.
-    if (!any_reachable && !(first_root >= finger.q_min[0] && first_root <= finger.q_max[0]) &&
-        !(wrapAngle(first_root + kPi) >= finger.q_min[0] && wrapAngle(first_root + kPi) <= finger.q_max[0]))
+    const auto allowed = [&](double q0) { return q0 >= finger.q_min[0] && q0 <= finger.q_max[0]; };
+    if (!allowed(first_root) && !allowed(wrapAngle(first_root + kPi))) {
+      // No abduction within the limits brings the point into a flexion plane.
       result.status = FingerIkStatus::joint_limits;
+    } else if (options.classify_failures) {
+      // Would the finger get there with the distal phalanx pointing anywhere at all?
+      for (const double q0 : {first_root, wrapAngle(first_root + kPi)}) {
+        if (!allowed(q0)) continue;
+        bool reachable = false;
+        if (solveWithAbduction(finger, q0, c, d, kPi, reachable)) result.status = FingerIkStatus::approach_angle;
+        if (reachable && result.status == FingerIkStatus::out_of_reach) result.status = FingerIkStatus::joint_limits;
+      }
+    }
     return result;
   }
   result = *best;

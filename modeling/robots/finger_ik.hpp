@@ -21,6 +21,9 @@ struct FingerIkOptions {
   // The largest angle between the distal phalanx and the direction the fingertip pushes in:
   // past it the contact moves off the hemispherical tip towards the side of the phalanx.
   double max_approach_angle = 1.2217304763960306;  // 70°
+  // Whether a failure is told apart (out of reach, limits, approach) by a second, coarse scan of
+  // every distal angle; a search that only needs "reached or not" turns it off.
+  bool classify_failures = true;
 };
 
 struct FingerIkResult {

@@ -66,14 +66,25 @@ class HandReader : public DescriptionReader {
 
 }  // namespace
 
-HandModel loadHandModel(const std::filesystem::path& path) {
-  const YAML::Node root = loadDescriptionDocument(path);
-  const HandReader reader(path.string());
+namespace {
+
+HandModel readHand(const YAML::Node& root, const std::string& source) {
+  const HandReader reader(source);
   try {
     return reader.hand(root);
   } catch (const YAML::Exception& error) {
-    throw RobotDescriptionError(path.string() + ": " + error.what());
+    throw RobotDescriptionError(source + ": " + error.what());
   }
+}
+
+}  // namespace
+
+HandModel loadHandModel(const std::filesystem::path& path) {
+  return readHand(loadDescriptionDocument(path), path.string());
+}
+
+HandModel parseHandModel(const std::string& text, const std::string& source) {
+  return readHand(parseDescriptionDocument(text, source), source);
 }
 
 }  // namespace srps::modeling

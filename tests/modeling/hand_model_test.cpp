@@ -32,9 +32,9 @@ TEST(HandModel, ShippedDescriptionHasThreeAnthropomorphicFingers) {
     EXPECT_DOUBLE_EQ(f.lengths[3], 0.0387);
     EXPECT_NEAR(f.q_min[0], -0.5707, 1e-3);
     EXPECT_NEAR(f.q_max[1], 1.7000, 1e-3);
-    // Bases on a circle of 35 mm, 120° apart, each curling towards the palm centre.
+    // Bases on a circle of 50 mm, 120° apart, each curling towards the palm centre.
     const Eigen::Vector3d base = f.palm_T_base.translation();
-    EXPECT_NEAR(base.norm(), 0.035, 1e-6);
+    EXPECT_NEAR(base.norm(), 0.05, 1e-6);
     EXPECT_NEAR(std::atan2(base.y(), base.x()), std::remainder(2.0 * kPi * static_cast<double>(i) / 3.0, 2.0 * kPi), 1e-5);
     const Eigen::Vector3d curl = f.palm_T_base.linear().col(0);
     EXPECT_NEAR(curl.dot(-base.normalized()), 1.0, 1e-6);

@@ -1,0 +1,91 @@
+#include "grasping/fingertip_seat.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace srps::grasping {
+namespace {
+
+double clearanceOf(const modeling::ContactSurface& surface, const Eigen::Vector3d& centre, double radius) {
+  const auto closest = surface.caster().closestPoint(centre, 2.0 * radius);
+  return closest ? closest->distance - radius : radius;
+}
+
+}  // namespace
+
+std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
+                                           const SeatOptions& options) {
+  // Start one radius out along the contact's (smoothed) normal, then let the sphere settle on the
+  // faceted surface: the nearest surface point is where it touches, and the sphere sits one
+  // radius from it along the line between them. On a flat face this is the start itself.
+  const double r = options.tip_radius;
+  Eigen::Vector3d centre = contact.position - r * contact.normal.normalized();
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const auto closest = surface.caster().closestPoint(centre, 2.0 * r);
+    if (!closest) return std::nullopt;
+    const Eigen::Vector3d offset = centre - closest->point;
+    if (!(offset.norm() > 0.0)) return std::nullopt;
+    if (std::abs(closest->distance - r) <= options.touch_tolerance) {
+      if (!options.touchable(closest->triangle)) return std::nullopt;
+      FingertipSeat seat;
+      seat.centre = centre;
+      seat.approach = -offset.normalized();
+      seat.contacts = {{closest->point, seat.approach, contact.mu}};
+      return seat;
+    }
+    centre = closest->point + r * offset.normalized();
+  }
+  return std::nullopt;
+}
+
+std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surface,
+                                          const modeling::ConcaveCorner& corner, const SeatOptions& options) {
+  const double r = options.tip_radius;
+  const double normal_length = corner.normal.norm();
+  if (!(normal_length > 0.0)) return std::nullopt;
+  const Eigen::Vector3d out = corner.normal / normal_length;
+  const auto centreAt = [&](double t) -> Eigen::Vector3d { return corner.position + t * out; };
+
+  // March out of the corner, then bisect to where the sphere just stops cutting into the faces.
+  const double step = r / 8.0, reach = 4.0 * r;
+  double inside = 0.0, outside = -1.0;
+  for (double t = step; t <= reach + 1e-12; t += step) {
+    if (clearanceOf(surface, centreAt(t), r) >= 0.0) {
+      outside = t;
+      break;
+    }
+    inside = t;
+  }
+  if (outside < 0.0) return std::nullopt;
+  for (int i = 0; i < 50 && outside - inside > 1e-3 * options.touch_tolerance; ++i) {
+    const double middle = 0.5 * (inside + outside);
+    (clearanceOf(surface, centreAt(middle), r) >= 0.0 ? outside : inside) = middle;
+  }
+  FingertipSeat seat;
+  seat.centre = centreAt(outside);
+  seat.approach = -out;
+  seat.corner_vertex = corner.vertex;
+
+  // Every face within the tolerance is touched; faces sharing the touching edge or vertex
+  // report the same point once.
+  for (const modeling::ClosestPoint& point : surface.caster().pointsWithin(seat.centre, r + options.touch_tolerance)) {
+    if (!options.touchable(point.triangle)) return std::nullopt;
+    const Eigen::Vector3d normal = (point.point - seat.centre).normalized();
+    const bool seen = std::any_of(seat.contacts.begin(), seat.contacts.end(), [&](const Contact& c) {
+      return (c.position - point.point).norm() <= 10.0 * options.touch_tolerance;
+    });
+    if (!seen) seat.contacts.push_back({point.point, normal, options.mu});
+  }
+  double spread = 0.0;
+  for (std::size_t i = 0; i < seat.contacts.size(); ++i)
+    for (std::size_t j = i + 1; j < seat.contacts.size(); ++j)
+      spread = std::max(spread, std::acos(std::clamp(seat.contacts[i].normal.dot(seat.contacts[j].normal), -1.0, 1.0)));
+  if (seat.contacts.size() < 2 || spread < options.min_corner_spread) return std::nullopt;
+
+  // The finger comes in along the normal: the way out must be free.
+  for (double s = r / 2.0; s <= options.withdrawal + 1e-12; s += r / 2.0)
+    if (clearanceOf(surface, seat.centre + s * out, r) < -options.touch_tolerance) return std::nullopt;
+  return seat;
+}
+
+}  // namespace srps::grasping

@@ -1,0 +1,205 @@
+#include "grasping/grasp_planner.hpp"
+
+#include "grasping/corner_triplets.hpp"
+#include "grasping/grasp_evaluator.hpp"
+#include "modeling/geometry/concave_corners.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "modeling/geometry/sharp_edges.hpp"
+#include "modeling/geometry/vertex_normals.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace srps::grasping {
+namespace {
+
+double contactSpread(const FingertipSeat& seat) {
+  double spread = 0.0;
+  for (std::size_t i = 0; i < seat.contacts.size(); ++i)
+    for (std::size_t j = i + 1; j < seat.contacts.size(); ++j)
+      spread = std::max(spread, std::acos(std::clamp(seat.contacts[i].normal.dot(seat.contacts[j].normal), -1.0, 1.0)));
+  return spread;
+}
+
+// The planner's bookkeeping of accepted grasps.
+class Collector {
+ public:
+  Collector(const GraspPlanningProblem& problem, const GraspPlanningOptions& options, GraspPlanStatistics& statistics)
+      : problem_(problem), options_(options), statistics_(statistics) {}
+
+  bool full() const { return grasps_.size() >= options_.count; }
+
+  // Evaluates, deduplicates and places one candidate; true when it was accepted.
+  bool offer(GraspType type, const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre,
+             std::optional<double> irregularity) {
+    Grasp grasp;
+    grasp.centre_of_mass = problem_.centre_of_gravity;
+    grasp.star_centre = star_centre;
+    for (const FingertipSeat& seat : seats) grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    EvaluationOptions evaluation;
+    evaluation.edges = options_.friction_edges;
+    evaluation.space = WrenchSpaceKind::l1;
+    evaluation.hull_measures = false;
+    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
+    if (!quality.force_closure) return false;
+    ++statistics_.force_closure;
+    if (duplicate(seats)) {
+      ++statistics_.duplicates;
+      return false;
+    }
+    const auto placement = placeHand(problem_.hand, problem_.world, problem_.object_body, seats, options_.palm);
+    if (!placement) return false;
+    ++statistics_.hand_placed;
+    PlannedGrasp planned;
+    planned.type = type;
+    planned.quality = quality;
+    planned.hand = *placement;
+    planned.irregularity = irregularity;
+    // Contacts and seats in finger order, so that finger k's joints go with seats[k].
+    for (const int seat : placement->seat_of_finger) planned.seats.push_back(seats[static_cast<std::size_t>(seat)]);
+    planned.grasp = grasp;
+    planned.grasp.contacts.clear();
+    for (const FingertipSeat& seat : planned.seats)
+      planned.grasp.contacts.insert(planned.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    grasps_.push_back(std::move(planned));
+    return true;
+  }
+
+  std::vector<PlannedGrasp> take() { return std::move(grasps_); }
+
+ private:
+  bool duplicate(const std::vector<FingertipSeat>& seats) const {
+    for (const PlannedGrasp& other : grasps_) {
+      bool all_near = other.seats.size() == seats.size();
+      for (const FingertipSeat& seat : seats) {
+        bool near = false;
+        for (const FingertipSeat& o : other.seats) near = near || (o.centre - seat.centre).norm() <= options_.duplicate_distance;
+        all_near = all_near && near;
+      }
+      if (all_near) return true;
+    }
+    return false;
+  }
+
+  const GraspPlanningProblem& problem_;
+  const GraspPlanningOptions& options_;
+  GraspPlanStatistics& statistics_;
+  std::vector<PlannedGrasp> grasps_;
+};
+
+}  // namespace
+
+const char* toString(GraspType type) {
+  switch (type) {
+    case GraspType::form:
+      return "form";
+    case GraspType::force:
+      return "force";
+    case GraspType::mixed:
+      return "mixed";
+  }
+  return "unknown";
+}
+
+GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  GraspPlan plan;
+  GraspPlanStatistics& statistics = plan.statistics;
+  const modeling::Mesh& mesh = problem.object.mesh();
+
+  // The fingertip's seat options, shared by both algorithms.
+  StarSearchOptions star_options = options.star;
+  SeatOptions& seat_options = star_options.seat;
+  seat_options.tip_radius = problem.hand.tipRadius();
+  seat_options.mu = options.mu;
+  seat_options.excluded_triangles.assign(mesh.triangles.size(), false);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    bool excluded = t < options.untouchable_triangles.size() && options.untouchable_triangles[t];
+    if (options.support_z) {
+      const double lowest = std::min({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
+      excluded = excluded || lowest < *options.support_z + options.support_exclusion;
+    }
+    seat_options.excluded_triangles[t] = excluded;
+  }
+  star_options.support_z = options.support_z;
+
+  const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
+  const modeling::SharpEdges sharp_edges(mesh, topology, modeling::ContactSurface::kDefaultCreaseAngle,
+                                         std::max(star_options.min_edge_distance, 1e-6));
+  const StarSearch search(problem.object, sharp_edges, problem.centre_of_gravity, star_options);
+  Collector collector(problem, options, statistics);
+  std::mt19937_64 random(options.seed);
+
+  // Concave corners accessible to the fingertip, most distinct first; one seat per place.
+  const std::vector<modeling::ConcaveCorner> corners =
+      modeling::findConcaveCorners(mesh, topology, modeling::areaWeightedVertexNormals(mesh));
+  statistics.concave_corners = corners.size();
+  std::vector<FingertipSeat> seats;
+  for (const modeling::ConcaveCorner& corner : corners) {
+    auto seat = seatInCorner(problem.object, corner, seat_options);
+    if (!seat) continue;
+    if (options.support_z && seat->centre.z() - seat_options.tip_radius < *options.support_z + star_options.support_clearance)
+      continue;
+    const bool repeated = std::any_of(seats.begin(), seats.end(), [&](const FingertipSeat& s) {
+      return (s.centre - seat->centre).norm() < 0.5 * seat_options.tip_radius;
+    });
+    if (!repeated) seats.push_back(std::move(*seat));
+  }
+  statistics.accessible_corners = seats.size();
+  std::stable_sort(seats.begin(), seats.end(),
+                   [](const FingertipSeat& l, const FingertipSeat& r) { return contactSpread(l) > contactSpread(r); });
+  if (seats.size() > options.max_corner_seats) seats.resize(options.max_corner_seats);
+
+  // Algorithm 1: triplets of corners by eq. (3).
+  const std::vector<CornerTriplet> triplets = cornerTriplets(seats, options.w_max, star_options.min_tip_separation);
+  statistics.triplets = triplets.size();
+  for (std::size_t i = 0; i < triplets.size() && i < options.max_triplets && !collector.full(); ++i) {
+    const CornerTriplet& triplet = triplets[i];
+    collector.offer(GraspType::form,
+                    {seats[static_cast<std::size_t>(triplet.seats[0])], seats[static_cast<std::size_t>(triplet.seats[1])],
+                     seats[static_cast<std::size_t>(triplet.seats[2])]},
+                    std::nullopt, triplet.w);
+  }
+
+  std::uniform_real_distribution<double> roll(0.0, 2.0 * std::numbers::pi);
+  const auto tryStar = [&](GraspType type, const std::optional<GraspStar>& start,
+                           const std::optional<FingertipSeat>& fixed) {
+    ++statistics.star_starts;
+    if (!start) return;
+    const auto found = search.anneal(*start, random, fixed);
+    if (!found) return;
+    ++statistics.star_candidates;
+    collector.offer(type, {found->seats[0], found->seats[1], found->seats[2]}, found->star.centre, std::nullopt);
+  };
+
+  // Mixed grasps: stars from the corners.
+  for (std::size_t i = 0; i < seats.size() && i < options.max_mixed_starts && !collector.full(); ++i) {
+    const double turn = roll(random);
+    tryStar(GraspType::mixed, search.startAtSeat(seats[i], turn), seats[i]);
+  }
+
+  // Algorithm 2 from faces picked in proportion to their area among the touchable ones.
+  std::vector<double> weights(mesh.triangles.size(), 0.0);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (seat_options.touchable(static_cast<int>(t))) weights[t] = mesh.areaNormal(t).norm();
+  if (std::any_of(weights.begin(), weights.end(), [](double w) { return w > 0.0; })) {
+    std::discrete_distribution<int> face(weights.begin(), weights.end());
+    for (std::size_t start = 0; start < options.max_star_starts && !collector.full(); ++start) {
+      const int triangle = face(random);
+      const double turn = roll(random);
+      tryStar(GraspType::force, search.startAtFace(triangle, turn), std::nullopt);
+    }
+  }
+
+  plan.grasps = collector.take();
+  std::stable_sort(plan.grasps.begin(), plan.grasps.end(), [](const PlannedGrasp& l, const PlannedGrasp& r) {
+    return l.quality.epsilon > r.quality.epsilon;
+  });
+  statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return plan;
+}
+
+}  // namespace srps::grasping

@@ -1,0 +1,91 @@
+#pragma once
+
+#include "grasping/contact.hpp"
+#include "grasping/fingertip_seat.hpp"
+#include "grasping/grasp_quality.hpp"
+#include "grasping/palm_placement.hpp"
+#include "grasping/star_search.hpp"
+#include "modeling/geometry/fingertip_contact.hpp"
+#include "modeling/robots/hand_model.hpp"
+#include "modeling/world/collision_world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace srps::grasping {
+
+// §4's three kinds: every fingertip in a concave corner (Algorithm 1), none (the grasp star,
+// Algorithm 2), or a star started from a corner.
+enum class GraspType { form, force, mixed };
+const char* toString(GraspType type);
+
+struct PlannedGrasp {
+  GraspType type = GraspType::force;
+  Grasp grasp;                       // every contact of every fingertip, the centre of gravity, C
+  std::vector<FingertipSeat> seats;  // finger k rests in seats[k]
+  GraspQuality quality;              // L1 wrench space of the grasp's contacts
+  HandPlacement hand;
+  std::optional<double> irregularity;  // w of eq. (3), for form grasps
+};
+
+struct GraspPlanningOptions {
+  double mu = 0.5;
+  std::size_t count = 10;  // grasps to return
+  std::uint64_t seed = 1;
+  double w_max = 1.0;      // eq. (3) bound of Algorithm 1
+  int friction_edges = 8;  // m of the ranking's L1 evaluation
+  // Faces whose lowest corner is within this height of the support are excluded (m).
+  double support_exclusion = 0.015;
+  // The fingertip's own seat options (tip radius, μ, excluded faces) are filled in from the
+  // hand, `mu` and the support; the rest of `star` and `palm` is used as given.
+  StarSearchOptions star;
+  PalmPlacementOptions palm;
+  std::vector<bool> untouchable_triangles;  // empty: every face may be touched
+  std::optional<double> support_z;
+  std::size_t max_corner_seats = 40;   // best-spread accessible corners kept for Algorithm 1
+  std::size_t max_triplets = 200;      // Algorithm 1 candidates tried
+  std::size_t max_mixed_starts = 20;   // stars started from corners
+  std::size_t max_star_starts = 400;   // stars started from faces
+  // Two grasps whose fingertips are all within this distance of each other are one (m).
+  double duplicate_distance = 0.005;
+};
+
+struct GraspPlanStatistics {
+  std::size_t concave_corners = 0;
+  std::size_t accessible_corners = 0;
+  std::size_t triplets = 0;
+  std::size_t star_starts = 0;
+  std::size_t star_candidates = 0;  // stars whose arms all reached their cones
+  std::size_t force_closure = 0;    // candidates with force closure
+  std::size_t duplicates = 0;
+  std::size_t hand_placed = 0;
+  double seconds = 0.0;
+};
+
+struct GraspPlan {
+  std::vector<PlannedGrasp> grasps;  // best ε first
+  GraspPlanStatistics statistics;
+};
+
+// What is planned on: the object's surface (in the world frame, metres), its centre of gravity,
+// the hand and everything the hand must stay clear of (`world` holds the object as body
+// `object_body`, the support and obstacles).
+struct GraspPlanningProblem {
+  const modeling::ContactSurface& object;
+  Eigen::Vector3d centre_of_gravity = Eigen::Vector3d::Zero();
+  const modeling::HandModel& hand;
+  const modeling::CollisionWorld& world;
+  std::size_t object_body = 0;
+};
+
+// §4: Algorithm 1 on the accessible concave corners first, then grasp stars from corners (mixed)
+// and from faces, each candidate with force closure placed by the hand; the first `count` that
+// the hand can take, ranked by ε. Deterministic for a given seed.
+GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOptions& options);
+
+}  // namespace srps::grasping

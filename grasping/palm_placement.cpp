@@ -1,0 +1,225 @@
+#include "grasping/palm_placement.hpp"
+
+#include "modeling/world/shape_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+
+namespace srps::grasping {
+namespace {
+
+using modeling::HandBodies;
+using modeling::HandConfiguration;
+using modeling::HandModel;
+
+constexpr double kPi = std::numbers::pi;
+
+struct PoseCandidate {
+  Eigen::Isometry3d world_T_palm;
+  HandConfiguration configuration;
+  std::vector<int> seat_of_finger;
+};
+
+// Any unit vector perpendicular to `axis`.
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d other = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return axis.cross(other).normalized();
+}
+
+// Clearances between parts of different fingers, and between the outer phalanges and the palm
+// (the proximal ones start on it). The smallest, or +∞.
+double selfClearance(const HandModel& hand, const HandBodies& bodies) {
+  double nearest = std::numeric_limits<double>::infinity();
+  const std::size_t per_finger = bodies.phalanges.size() / hand.fingerCount();
+  std::vector<modeling::Capsule> parts;  // per finger: its phalanges, then its tip as a capsule
+  for (std::size_t f = 0; f < hand.fingerCount(); ++f) {
+    for (std::size_t k = 0; k < per_finger; ++k) parts.push_back(bodies.phalanges[f * per_finger + k].capsule);
+    const modeling::Sphere& tip = bodies.fingertips[f].sphere;
+    parts.push_back({tip.centre, tip.centre, tip.radius});
+  }
+  const std::size_t stride = per_finger + 1;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    for (std::size_t j = i + 1; j < parts.size(); ++j)
+      if (i / stride != j / stride) nearest = std::min(nearest, modeling::clearance(parts[i], parts[j]));
+  modeling::CollisionWorld palm;
+  palm.addBox("palm", bodies.palm);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i % stride < 2) continue;  // knuckle + proximal segment and its neighbour start at the palm
+    const modeling::Proximity p = palm.proximity(parts[i], 0);
+    nearest = std::min(nearest, p.overlapping ? -1.0 : p.distance);
+  }
+  return nearest;
+}
+
+// The score of a placement (accumulated capped clearance) and its smallest clearance, or
+// nullopt as soon as something comes closer than the minimum.
+std::optional<std::pair<double, double>> scorePlacement(const HandModel& hand, const modeling::CollisionWorld& world,
+                                                        std::size_t object_body, const HandBodies& bodies,
+                                                        const PalmPlacementOptions& options) {
+  double score = 0.0, nearest = std::numeric_limits<double>::infinity();
+  const auto add = [&](const modeling::ProbeShape& probe) {
+    for (std::size_t body = 0; body < world.size(); ++body) {
+      const modeling::Proximity p = world.proximity(probe, body);
+      if (p.overlapping || p.distance < options.min_clearance) return false;
+      nearest = std::min(nearest, p.distance);
+      score += std::min(p.distance, options.clearance_cap);
+    }
+    return true;
+  };
+  if (selfClearance(hand, bodies) < 0.0) return std::nullopt;
+  if (!add(bodies.palm)) return std::nullopt;
+  for (const auto& phalanx : bodies.phalanges)
+    if (!add(phalanx.capsule)) return std::nullopt;
+  for (const auto& tip : bodies.fingertips)
+    for (std::size_t body = 0; body < world.size(); ++body) {
+      if (body == object_body) continue;
+      const modeling::Proximity p = world.proximity(tip.sphere, body);
+      if (p.overlapping || p.distance < options.min_clearance) return std::nullopt;
+    }
+  return std::make_pair(score, nearest);
+}
+
+// Kinematically feasible palm poses with the approach axis `axis` towards the seats' plane.
+void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats, const Eigen::Vector3d& centre,
+                  const Eigen::Vector3d& axis, const PalmPlacementOptions& options, std::vector<PoseCandidate>& out) {
+  const std::size_t fingers = hand.fingerCount();
+  modeling::FingerIkOptions ik = options.ik;
+  ik.classify_failures = false;  // only "reached or not" matters here
+  std::vector<double> reach(fingers);
+  for (std::size_t k = 0; k < fingers; ++k) {
+    const auto& lengths = hand.finger(k).lengths;
+    reach[k] = lengths[0] + lengths[1] + lengths[2] + lengths[3];
+  }
+  const Eigen::Vector3d e1 = perpendicular(axis), e2 = axis.cross(e1);
+  std::vector<double> seat_angle(seats.size());
+  for (std::size_t i = 0; i < seats.size(); ++i) {
+    const Eigen::Vector3d r = seats[i].centre - centre;
+    seat_angle[i] = std::atan2(r.dot(e2), r.dot(e1));
+  }
+  std::vector<double> finger_angle(fingers);
+  for (std::size_t k = 0; k < fingers; ++k) {
+    const Eigen::Vector3d base = hand.finger(k).palm_T_base.translation();
+    finger_angle[k] = std::atan2(base.y(), base.x());
+  }
+  // Both counter-clockwise: the fingers about the palm's z, the seats about the approach axis.
+  std::vector<int> seat_order(seats.size()), finger_order(fingers);
+  std::iota(seat_order.begin(), seat_order.end(), 0);
+  std::iota(finger_order.begin(), finger_order.end(), 0);
+  std::sort(seat_order.begin(), seat_order.end(), [&](int a, int b) { return seat_angle[static_cast<std::size_t>(a)] < seat_angle[static_cast<std::size_t>(b)]; });
+  std::sort(finger_order.begin(), finger_order.end(), [&](int a, int b) { return finger_angle[static_cast<std::size_t>(a)] < finger_angle[static_cast<std::size_t>(b)]; });
+
+  for (std::size_t shift = 0; shift < fingers; ++shift) {
+    std::vector<int> seat_of_finger(fingers);
+    double sin_sum = 0.0, cos_sum = 0.0;
+    for (std::size_t k = 0; k < fingers; ++k) {
+      const int finger = finger_order[k];
+      const int seat = seat_order[(k + shift) % fingers];
+      seat_of_finger[static_cast<std::size_t>(finger)] = seat;
+      const double turn = seat_angle[static_cast<std::size_t>(seat)] - finger_angle[static_cast<std::size_t>(finger)];
+      sin_sum += std::sin(turn);
+      cos_sum += std::cos(turn);
+    }
+    const double roll = std::atan2(sin_sum, cos_sum);
+    for (const double offset : options.roll_offsets)
+      for (const double standoff : options.standoffs) {
+        PoseCandidate candidate;
+        const double psi = roll + offset;
+        Eigen::Matrix3d rotation;
+        rotation.col(0) = std::cos(psi) * e1 + std::sin(psi) * e2;
+        rotation.col(2) = axis;
+        rotation.col(1) = axis.cross(rotation.col(0));
+        candidate.world_T_palm = Eigen::Isometry3d::Identity();
+        candidate.world_T_palm.linear() = rotation;
+        candidate.world_T_palm.translation() = centre - standoff * axis;
+        const Eigen::Isometry3d palm_T_world = candidate.world_T_palm.inverse();
+        bool reached = true;
+        for (std::size_t k = 0; k < fingers && reached; ++k) {
+          const FingertipSeat& seat = seats[static_cast<std::size_t>(seat_of_finger[k])];
+          const Eigen::Vector3d tip = palm_T_world * seat.centre;
+          if ((tip - hand.finger(k).palm_T_base.translation()).norm() > reach[k]) {
+            reached = false;
+            break;
+          }
+          const modeling::FingerIkResult solution =
+              modeling::solveFingerIk(hand, k, tip, palm_T_world.linear() * seat.approach, ik);
+          reached = solution.status == modeling::FingerIkStatus::reached;
+          candidate.configuration.fingers.push_back(solution.q);
+        }
+        if (!reached) continue;
+        candidate.seat_of_finger = seat_of_finger;
+        out.push_back(std::move(candidate));
+      }
+  }
+}
+
+}  // namespace
+
+double handClearance(const HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
+                     const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) {
+  const HandBodies bodies = hand.bodies(world_T_palm, configuration);
+  double nearest = selfClearance(hand, bodies);
+  const auto probe = [&](const modeling::ProbeShape& shape, bool skip_object) {
+    for (std::size_t body = 0; body < world.size(); ++body) {
+      if (skip_object && body == object_body) continue;
+      const modeling::Proximity p = world.proximity(shape, body);
+      nearest = std::min(nearest, p.overlapping ? -1.0 : p.distance);
+    }
+  };
+  probe(bodies.palm, false);
+  for (const auto& phalanx : bodies.phalanges) probe(phalanx.capsule, false);
+  for (const auto& tip : bodies.fingertips) probe(tip.sphere, true);
+  return nearest;
+}
+
+std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::CollisionWorld& world,
+                                       std::size_t object_body, const std::vector<FingertipSeat>& seats,
+                                       const PalmPlacementOptions& options) {
+  if (seats.size() != hand.fingerCount() || seats.empty()) return std::nullopt;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const FingertipSeat& seat : seats) centre += seat.centre / static_cast<double>(seats.size());
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  if (seats.size() >= 3) normal = (seats[1].centre - seats[0].centre).cross(seats[2].centre - seats[0].centre);
+  if (!(normal.norm() > 1e-12)) {
+    // Fingertips in a line: any plane through it; face it along the mean approach's normal part.
+    const Eigen::Vector3d line = (seats.back().centre - seats.front().centre).normalized();
+    normal = perpendicular(line);
+  }
+  normal.normalize();
+
+  std::optional<HandPlacement> best;
+  const auto evaluate = [&](std::vector<PoseCandidate>& poses) {
+    if (poses.empty()) return;
+    const std::size_t checks = std::min(poses.size(), options.max_collision_checks);
+    for (std::size_t i = 0; i < checks; ++i) {
+      const PoseCandidate& pose = poses[i * poses.size() / checks];
+      const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);
+      const auto score = scorePlacement(hand, world, object_body, bodies, options);
+      if (!score || (best && score->first <= best->accumulated_clearance)) continue;
+      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score->first, score->second};
+    }
+  };
+
+  std::vector<PoseCandidate> poses;
+  for (const double side : {1.0, -1.0}) collectPoses(hand, seats, centre, side * normal, options, poses);
+  evaluate(poses);
+  if (best) return best;
+  for (const double tilt : options.tilts) {
+    poses.clear();
+    for (const double side : {1.0, -1.0})
+      for (int azimuth = 0; azimuth < 4; ++azimuth) {
+        const Eigen::Vector3d axis0 = side * normal;
+        const Eigen::Vector3d e1 = perpendicular(axis0), e2 = axis0.cross(e1);
+        const double a = kPi / 2.0 * azimuth;
+        const Eigen::Vector3d pivot = std::cos(a) * e1 + std::sin(a) * e2;
+        collectPoses(hand, seats, centre, Eigen::AngleAxisd(tilt, pivot) * axis0, options, poses);
+      }
+    evaluate(poses);
+    if (best) return best;
+  }
+  return best;
+}
+
+}  // namespace srps::grasping

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "grasping/fingertip_seat.hpp"
+#include "modeling/robots/finger_ik.hpp"
+#include "modeling/robots/hand_model.hpp"
+#include "modeling/world/collision_world.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace srps::grasping {
+
+struct PalmPlacementOptions {
+  // The least distance between the hand (all but its fingertips on their seats) and anything
+  // else, the object included (m).
+  double min_clearance = 0.002;
+  // A body farther than this from a hand part adds no more to the placement's score (m): the
+  // score rewards room around the hand, not distance to a far wall.
+  double clearance_cap = 0.05;
+  // Distances from the palm face to the plane of the fingertip centres tried (m).
+  std::vector<double> standoffs{0.02, 0.035, 0.05, 0.065, 0.08, 0.095, 0.11, 0.125, 0.14, 0.155};
+  // Turns of the palm about its approach axis tried around the one that faces each finger at its
+  // seat (rad), and tilts of the approach axis away from the fingertip plane's normal, tried
+  // only when no untilted placement works.
+  std::vector<double> roll_offsets{0.0, -0.1745, 0.1745, -0.349, 0.349};
+  std::vector<double> tilts{0.35};
+  // At most this many kinematically feasible placements are checked for collision (evenly
+  // spread over all found), which bounds the time per grasp.
+  std::size_t max_collision_checks = 16;
+  modeling::FingerIkOptions ik;
+};
+
+// Where the hand goes for a grasp: its palm pose, its joints, which seat each finger holds.
+struct HandPlacement {
+  Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
+  modeling::HandConfiguration configuration;
+  std::vector<int> seat_of_finger;     // finger k holds seats[seat_of_finger[k]]
+  double accumulated_clearance = 0.0;  // the score maximised (m, summed over hand parts and bodies)
+  double min_clearance = 0.0;          // the nearest any non-fingertip part comes to a body (m)
+};
+
+// §4: "the palm position is selected so that the accumulated distance of the palm and the
+// surrounding objects is maximal", then the fingers by inverse kinematics. Palm poses face the
+// plane of the fingertip centres from either side; each must put every fingertip on its seat
+// within the joint limits, keep the palm, the phalanges and the fingertips clear of every body of
+// `world` (the fingertips may touch only `object_body`, where they rest) and the fingers clear of
+// each other. nullopt when no pose tried does.
+std::optional<HandPlacement> placeHand(const modeling::HandModel& hand, const modeling::CollisionWorld& world,
+                                       std::size_t object_body, const std::vector<FingertipSeat>& seats,
+                                       const PalmPlacementOptions& options = {});
+
+// The checks placeHand makes, for a given placement: the nearest distance from any non-fingertip
+// part of the hand to any body, from the fingertips to any body but the object, and between parts
+// of different fingers (negative when they overlap).
+double handClearance(const modeling::HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
+                     const Eigen::Isometry3d& world_T_palm, const modeling::HandConfiguration& configuration);
+
+}  // namespace srps::grasping

@@ -1,0 +1,220 @@
+#include "grasping/star_search.hpp"
+
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/vertex_normals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace srps::grasping {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d other = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return axis.cross(other).normalized();
+}
+
+Eigen::Vector3d randomUnit(std::mt19937_64& random) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::Vector3d v(gauss(random), gauss(random), gauss(random));
+  return v.norm() > 1e-12 ? v.normalized() : Eigen::Vector3d::UnitX();
+}
+
+// The star with arm 0 along `first` and the others 120° on in the plane turned by `roll` about it.
+GraspStar starAround(const Eigen::Vector3d& centre, const Eigen::Vector3d& first, double roll) {
+  const Eigen::Vector3d arm = first.normalized();
+  const Eigen::Vector3d plane_normal = Eigen::AngleAxisd(roll, arm) * perpendicular(arm);
+  return regularStar(centre, plane_normal, arm);
+}
+
+}  // namespace
+
+struct StarSearch::Evaluation {
+  std::array<FingertipSeat, 3> seats;
+  std::array<double, 3> deviation{};  // angle of each arm's force from its seat's approach
+  std::array<double, 3> limit{};      // the largest deviation the arm's cone allows
+  int violations = 0;                 // criteria a) and c), the support, untouchable faces
+  double cost = 0.0;
+
+  bool inCones() const {
+    for (std::size_t i = 0; i < 3; ++i)
+      if (deviation[i] > limit[i]) return false;
+    return true;
+  }
+  bool acceptable() const { return violations == 0 && inCones(); }
+};
+
+StarSearch::StarSearch(const modeling::ContactSurface& surface, const modeling::SharpEdges& sharp_edges,
+                       const Eigen::Vector3d& centre_of_gravity, StarSearchOptions options)
+    : surface_(surface), sharp_edges_(sharp_edges), centre_of_gravity_(centre_of_gravity), options_(std::move(options)) {
+  const modeling::AlignedBox box = modeling::boundingBox(surface_.mesh());
+  size_ = std::max((box.max - box.min).norm(), 1e-9);
+}
+
+std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) const {
+  const modeling::Mesh& mesh = surface_.mesh();
+  const auto t = static_cast<std::size_t>(triangle);
+  if (triangle < 0 || t >= mesh.triangles.size()) return std::nullopt;
+  const Eigen::Vector3d area_normal = mesh.areaNormal(t);
+  if (!(area_normal.norm() > 0.0)) return std::nullopt;
+  const Eigen::Vector3d outward = area_normal.normalized();
+  const Eigen::Vector3d p = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+  const auto hits = surface_.caster().allHits(p, -outward);
+  if (hits.empty()) return std::nullopt;
+  // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.
+  const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
+  return starAround(centre, p - centre, roll);
+}
+
+std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, double roll) const {
+  const Eigen::Vector3d p = seat.centre + options_.seat.tip_radius * seat.approach;
+  const auto hits = surface_.caster().allHits(seat.centre, seat.approach);
+  if (hits.size() < 2) return std::nullopt;
+  const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
+  return starAround(centre, seat.centre - centre, roll);
+}
+
+std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
+                                                           const std::optional<FingertipSeat>& fixed_first) const {
+  Evaluation e;
+  const double mu = options_.seat.mu;
+  const double cone = options_.cone_fraction * std::atan(mu);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (i == 0 && fixed_first) {
+      // A fingertip in a corner pushes along any direction its contacts' cones span; its widest
+      // contact normal bounds how far from its approach that reaches.
+      e.seats[0] = *fixed_first;
+      double spread = 0.0;
+      for (const Contact& c : fixed_first->contacts) spread = std::max(spread, angleBetween(c.normal, fixed_first->approach));
+      e.deviation[0] = angleBetween(star.centre - fixed_first->centre, fixed_first->approach);
+      e.limit[0] = spread + cone;
+      continue;
+    }
+    const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
+    // Inside a closed object every ray crosses the surface an odd number of times.
+    if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
+    const modeling::RayHit& exit = hits.back();
+    const Eigen::Vector3d s =
+        modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), exit.triangle, exit.barycentric);
+    const auto seat = seatOnContact(surface_, Contact{exit.point, -s, mu}, options_.seat);
+    if (!seat) return std::nullopt;
+    e.seats[i] = *seat;
+    e.deviation[i] = angleBetween(-star.directions[i], seat->approach);
+    e.limit[i] = cone;
+    if (!options_.seat.touchable(exit.triangle)) ++e.violations;
+    const Eigen::Vector3d& q = seat->contacts.front().position;
+    if (sharp_edges_.distanceToNearest(q, options_.min_edge_distance) < options_.min_edge_distance) ++e.violations;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (options_.support_z &&
+        e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
+      ++e.violations;
+    for (std::size_t j = i + 1; j < 3; ++j)
+      if ((e.seats[i].centre - e.seats[j].centre).norm() < options_.min_tip_separation) ++e.violations;
+  }
+
+  // §4's compensation criteria: a) the accumulated deviation from the normals (outside the cone
+  // heavily), b) C near the centre of gravity, c) a regular PQR triangle.
+  double cost = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double outside = std::max(0.0, e.deviation[i] - e.limit[i]);
+    cost += 10.0 * outside * outside + 0.5 * e.deviation[i] * e.deviation[i];
+  }
+  const double offset = (star.centre - centre_of_gravity_).norm() / size_;
+  cost += options_.gravity_weight * offset * offset;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Eigen::Vector3d& a = e.seats[k].centre;
+    const Eigen::Vector3d& b = e.seats[(k + 1) % 3].centre;
+    const Eigen::Vector3d& c = e.seats[(k + 2) % 3].centre;
+    const double corner = angleBetween(b - a, c - a) - kPi / 3.0;
+    cost += options_.regularity_weight * corner * corner;
+  }
+  e.cost = cost + 1.0 * e.violations;
+  return e;
+}
+
+std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937_64& random,
+                                            const std::optional<FingertipSeat>& fixed_first) const {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  GraspStar star = start;
+  const auto aimFirst = [&](GraspStar& s) {
+    if (fixed_first) s.directions[0] = (fixed_first->centre - s.centre).normalized();
+  };
+  aimFirst(star);
+  std::optional<Evaluation> current = evaluate(star, fixed_first);
+  if (!current) return std::nullopt;
+  double temperature = options_.initial_temperature;
+
+  for (int iteration = 0; iteration <= options_.iterations; ++iteration) {
+    if (current->acceptable()) {
+      StarGrasp found{star, current->seats, current->cost, iteration};
+      return found;
+    }
+    if (iteration == options_.iterations) break;
+    GraspStar proposal = star;
+    // Arms re-aimed at the present contacts after C moves, so that the contacts stay put while
+    // the angles of the star change.
+    const auto reaim = [&](GraspStar& s) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Eigen::Vector3d to = current->seats[i].contacts.front().position - s.centre;
+        if (to.norm() > 1e-12) s.directions[i] = to.normalized();
+      }
+    };
+    const double move = uniform(random);
+    if (move < 0.35) {
+      // Compensation a): towards the point nearest every contact's force line (the line through
+      // the fingertip centre along its approach), where all three arms would follow the normals.
+      Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      for (const FingertipSeat& seat : current->seats) {
+        const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - seat.approach * seat.approach.transpose();
+        a += projector;
+        b += projector * seat.centre;
+      }
+      if (std::abs(a.determinant()) < 1e-9) continue;
+      const Eigen::Vector3d target = a.ldlt().solve(b);
+      proposal.centre += (0.3 + 0.7 * uniform(random)) * (target - star.centre);
+      reaim(proposal);
+    } else if (move < 0.5) {
+      // Compensation b): centre-of-gravity tropism.
+      proposal.centre += (0.1 + 0.4 * uniform(random)) * (centre_of_gravity_ - star.centre);
+      reaim(proposal);
+    } else if (move < 0.6) {
+      // Compensation c): the arms back to 120° in their mean plane, arm 0 kept.
+      Eigen::Vector3d normal = star.directions[0].cross(star.directions[1]) +
+                               star.directions[1].cross(star.directions[2]) +
+                               star.directions[2].cross(star.directions[0]);
+      if (!(normal.norm() > 1e-9)) continue;
+      proposal = regularStar(star.centre, normal, star.directions[0]);
+    } else {
+      // Random moves: shift C, turn the whole star, bend one arm.
+      const double heat = temperature / options_.initial_temperature + 0.2;
+      proposal.centre += 0.03 * size_ * heat * Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
+      const Eigen::AngleAxisd turn(0.15 * heat * gauss(random), randomUnit(random));
+      for (auto& d : proposal.directions) d = turn * d;
+      const auto arm = static_cast<std::size_t>(std::min(2, static_cast<int>(3 * uniform(random))));
+      proposal.directions[arm] = (Eigen::AngleAxisd(0.1 * heat * gauss(random), randomUnit(random)) *
+                                  proposal.directions[arm]).normalized();
+    }
+    aimFirst(proposal);
+    temperature *= options_.cooling;
+    const std::optional<Evaluation> next = evaluate(proposal, fixed_first);
+    if (!next) continue;
+    const double change = next->cost - current->cost;
+    if (change < 0.0 || uniform(random) < std::exp(-change / std::max(temperature, 1e-12))) {
+      star = proposal;
+      current = next;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace srps::grasping

@@ -1,0 +1,82 @@
+#pragma once
+
+#include "grasping/fingertip_seat.hpp"
+#include "grasping/grasp_star.hpp"
+#include "modeling/geometry/fingertip_contact.hpp"
+#include "modeling/geometry/sharp_edges.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace srps::grasping {
+
+// Algorithm 2 of §4 with its criteria.
+struct StarSearchOptions {
+  SeatOptions seat;
+  // Each arm CP, CQ, CR must lie within this fraction of the friction cone's half-angle atan μ
+  // around its contact's normal: the margin keeps the grasp in closure when the contact slips a
+  // little.
+  double cone_fraction = 0.85;
+  // a) fingertip centres at least this far apart (m); they are spheres of the tip radius.
+  double min_tip_separation = 0.03;
+  // c) contacts at least this far from a crease, a boundary or a non-manifold edge (m).
+  double min_edge_distance = 0.004;
+  // The supporting plane z = support_z, if any: fingertips keep `support_clearance` above it.
+  std::optional<double> support_z;
+  double support_clearance = 0.005;
+  // Simulated annealing: moves tried, the initial temperature (in units of the cost) and its
+  // cooling factor per move.
+  int iterations = 60;
+  double initial_temperature = 0.05;
+  double cooling = 0.93;
+  // Weights of the compensation criteria in the cost: b) distance of C from the centre of
+  // gravity (relative to the object's size), c) irregularity of the PQR triangle.
+  double gravity_weight = 0.2;
+  double regularity_weight = 0.05;
+};
+
+// A star whose arms all lie in their friction cones, seated fingertips at its tips.
+struct StarGrasp {
+  GraspStar star;
+  std::array<FingertipSeat, 3> seats;
+  double cost = 0.0;
+  int iterations = 0;  // moves it took
+};
+
+// The search over one object: its surface, centre of gravity and sharp edges, built once.
+class StarSearch {
+ public:
+  StarSearch(const modeling::ContactSurface& surface, const modeling::SharpEdges& sharp_edges,
+             const Eigen::Vector3d& centre_of_gravity, StarSearchOptions options);
+
+  // Fig. 2 start: a ray from the centre P of `triangle` along its inward normal to the farthest
+  // penetration P′, C on it with PC = 2 P′C, the other two arms at 120° in a plane turned by
+  // `roll` about CP. nullopt when the ray does not pass through the object.
+  std::optional<GraspStar> startAtFace(int triangle, double roll) const;
+  // The same from a concave corner's fingertip seat (a mixed grasp): P is the seat's centre.
+  std::optional<GraspStar> startAtSeat(const FingertipSeat& seat, double roll) const;
+
+  // Anneals the star until all three arms are in their cones and the criteria hold, or the moves
+  // run out. With `fixed_first`, arm 0 ends in that seat whatever C does (a mixed grasp).
+  std::optional<StarGrasp> anneal(const GraspStar& start, std::mt19937_64& random,
+                                  const std::optional<FingertipSeat>& fixed_first = std::nullopt) const;
+
+  const StarSearchOptions& options() const { return options_; }
+  double objectSize() const { return size_; }
+
+ private:
+  struct Evaluation;
+  std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first) const;
+
+  const modeling::ContactSurface& surface_;
+  const modeling::SharpEdges& sharp_edges_;
+  Eigen::Vector3d centre_of_gravity_;
+  StarSearchOptions options_;
+  double size_ = 1.0;
+};
+
+}  // namespace srps::grasping
