@@ -46,10 +46,11 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
   const Eigen::Vector3d out = corner.normal / normal_length;
   const auto centreAt = [&](double t) -> Eigen::Vector3d { return corner.position + t * out; };
 
-  // March out of the corner, then bisect to where the sphere just stops cutting into the faces.
+  // The corner is the lowest point of its pit, so the sphere rests at least one radius out; march
+  // on from there, then bisect to where it just stops cutting into the faces.
   const double step = r / 8.0, reach = 4.0 * r;
-  double inside = 0.0, outside = -1.0;
-  for (double t = step; t <= reach + 1e-12; t += step) {
+  double inside = r - step, outside = -1.0;
+  for (double t = r; t <= reach + 1e-12; t += step) {
     if (clearanceOf(surface, centreAt(t), r) >= 0.0) {
       outside = t;
       break;
@@ -57,7 +58,7 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
     inside = t;
   }
   if (outside < 0.0) return std::nullopt;
-  for (int i = 0; i < 50 && outside - inside > 1e-3 * options.touch_tolerance; ++i) {
+  for (int i = 0; i < 40 && outside - inside > 0.25 * options.touch_tolerance; ++i) {
     const double middle = 0.5 * (inside + outside);
     (clearanceOf(surface, centreAt(middle), r) >= 0.0 ? outside : inside) = middle;
   }

@@ -16,6 +16,12 @@
 namespace srps::grasping {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 double contactSpread(const FingertipSeat& seat) {
   double spread = 0.0;
   for (std::size_t i = 0; i < seat.contacts.size(); ++i)
@@ -43,14 +49,18 @@ class Collector {
     evaluation.edges = options_.friction_edges;
     evaluation.space = WrenchSpaceKind::l1;
     evaluation.hull_measures = false;
+    const auto evaluated = Clock::now();
     const GraspQuality quality = evaluateGrasp(grasp, evaluation);
+    statistics_.evaluation_seconds += secondsSince(evaluated);
     if (!quality.force_closure) return false;
     ++statistics_.force_closure;
     if (duplicate(seats)) {
       ++statistics_.duplicates;
       return false;
     }
+    const auto placed = Clock::now();
     const auto placement = placeHand(problem_.hand, problem_.world, problem_.object_body, seats, options_.palm);
+    statistics_.placement_seconds += secondsSince(placed);
     if (!placement) return false;
     ++statistics_.hand_placed;
     PlannedGrasp planned;
@@ -105,7 +115,7 @@ const char* toString(GraspType type) {
 }
 
 GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
+  const auto started = Clock::now();
   GraspPlan plan;
   GraspPlanStatistics& statistics = plan.statistics;
   const modeling::Mesh& mesh = problem.object.mesh();
@@ -126,6 +136,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   }
   star_options.support_z = options.support_z;
 
+  const auto cornered = Clock::now();
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
   const modeling::SharpEdges sharp_edges(mesh, topology, modeling::ContactSurface::kDefaultCreaseAngle,
                                          std::max(star_options.min_edge_distance, 1e-6));
@@ -138,7 +149,14 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
       modeling::findConcaveCorners(mesh, topology, modeling::areaWeightedVertexNormals(mesh));
   statistics.concave_corners = corners.size();
   std::vector<FingertipSeat> seats;
+  // Corners closer together than a fraction of the fingertip seat it in the same place: try one.
+  std::vector<Eigen::Vector3d> tried;
+  const double same_place = 0.25 * seat_options.tip_radius;
   for (const modeling::ConcaveCorner& corner : corners) {
+    if (std::any_of(tried.begin(), tried.end(),
+                    [&](const Eigen::Vector3d& p) { return (p - corner.position).norm() < same_place; }))
+      continue;
+    tried.push_back(corner.position);
     auto seat = seatInCorner(problem.object, corner, seat_options);
     if (!seat) continue;
     if (options.support_z && seat->centre.z() - seat_options.tip_radius < *options.support_z + star_options.support_clearance)
@@ -152,6 +170,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   std::stable_sort(seats.begin(), seats.end(),
                    [](const FingertipSeat& l, const FingertipSeat& r) { return contactSpread(l) > contactSpread(r); });
   if (seats.size() > options.max_corner_seats) seats.resize(options.max_corner_seats);
+  statistics.corner_seconds = secondsSince(cornered);
 
   // Algorithm 1: triplets of corners by eq. (3).
   const std::vector<CornerTriplet> triplets = cornerTriplets(seats, options.w_max, star_options.min_tip_separation);
@@ -169,7 +188,9 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
                            const std::optional<FingertipSeat>& fixed) {
     ++statistics.star_starts;
     if (!start) return;
+    const auto annealed = Clock::now();
     const auto found = search.anneal(*start, random, fixed);
+    statistics.star_seconds += secondsSince(annealed);
     if (!found) return;
     ++statistics.star_candidates;
     collector.offer(type, {found->seats[0], found->seats[1], found->seats[2]}, found->star.centre, std::nullopt);
@@ -198,7 +219,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   std::stable_sort(plan.grasps.begin(), plan.grasps.end(), [](const PlannedGrasp& l, const PlannedGrasp& r) {
     return l.quality.epsilon > r.quality.epsilon;
   });
-  statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  statistics.seconds = secondsSince(started);
   return plan;
 }
 

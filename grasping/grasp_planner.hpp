@@ -64,7 +64,11 @@ struct GraspPlanStatistics {
   std::size_t force_closure = 0;    // candidates with force closure
   std::size_t duplicates = 0;
   std::size_t hand_placed = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;            // wall time of the whole plan
+  double corner_seconds = 0.0;     // finding and seating the concave corners
+  double star_seconds = 0.0;       // annealing grasp stars
+  double evaluation_seconds = 0.0;  // ε of the candidates
+  double placement_seconds = 0.0;  // palm placement and finger IK
 };
 
 struct GraspPlan {

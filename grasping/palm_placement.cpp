@@ -54,32 +54,44 @@ double selfClearance(const HandModel& hand, const HandBodies& bodies) {
   return nearest;
 }
 
-// The score of a placement (accumulated capped clearance) and its smallest clearance, or
-// nullopt as soon as something comes closer than the minimum.
-std::optional<std::pair<double, double>> scorePlacement(const HandModel& hand, const modeling::CollisionWorld& world,
-                                                        std::size_t object_body, const HandBodies& bodies,
-                                                        const PalmPlacementOptions& options) {
+// Whether every part of the hand keeps the minimum clearance: each probe grown by it must not
+// overlap anything (a box grown along its axes contains the box's rounded offset, so the test
+// is conservative). Overlap tests prune far more of a mesh's hierarchy than distances do.
+bool keepsClear(const HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
+                const HandBodies& bodies, double clearance) {
+  if (selfClearance(hand, bodies) < 0.0) return false;
+  const auto clear = [&](modeling::ProbeShape probe, bool skip_object) {
+    if (auto* capsule = std::get_if<modeling::Capsule>(&probe)) capsule->radius += clearance;
+    if (auto* sphere = std::get_if<modeling::Sphere>(&probe)) sphere->radius += clearance;
+    if (auto* box = std::get_if<modeling::OrientedBox>(&probe)) box->half_extents.array() += clearance;
+    for (std::size_t body = 0; body < world.size(); ++body)
+      if (!(skip_object && body == object_body) && world.overlaps(probe, body)) return false;
+    return true;
+  };
+  if (!clear(bodies.palm, false)) return false;
+  for (const auto& phalanx : bodies.phalanges)
+    if (!clear(phalanx.capsule, false)) return false;
+  for (const auto& tip : bodies.fingertips)
+    if (!clear(tip.sphere, true)) return false;
+  return true;
+}
+
+// The accumulated capped clearance of the palm and phalanges to every body, and the smallest,
+// as CollisionWorld::estimateClearance tells them (exact distances to a large mesh cost
+// milliseconds per part).
+std::pair<double, double> estimateClearance(const modeling::CollisionWorld& world, const HandBodies& bodies,
+                                            const PalmPlacementOptions& options) {
   double score = 0.0, nearest = std::numeric_limits<double>::infinity();
   const auto add = [&](const modeling::ProbeShape& probe) {
     for (std::size_t body = 0; body < world.size(); ++body) {
-      const modeling::Proximity p = world.proximity(probe, body);
-      if (p.overlapping || p.distance < options.min_clearance) return false;
-      nearest = std::min(nearest, p.distance);
-      score += std::min(p.distance, options.clearance_cap);
+      const double estimate = world.estimateClearance(probe, body, options.clearance_cap);
+      nearest = std::min(nearest, estimate);
+      score += estimate;
     }
-    return true;
   };
-  if (selfClearance(hand, bodies) < 0.0) return std::nullopt;
-  if (!add(bodies.palm)) return std::nullopt;
-  for (const auto& phalanx : bodies.phalanges)
-    if (!add(phalanx.capsule)) return std::nullopt;
-  for (const auto& tip : bodies.fingertips)
-    for (std::size_t body = 0; body < world.size(); ++body) {
-      if (body == object_body) continue;
-      const modeling::Proximity p = world.proximity(tip.sphere, body);
-      if (p.overlapping || p.distance < options.min_clearance) return std::nullopt;
-    }
-  return std::make_pair(score, nearest);
+  add(bodies.palm);
+  for (const auto& phalanx : bodies.phalanges) add(phalanx.capsule);
+  return {score, nearest};
 }
 
 // Kinematically feasible palm poses with the approach axis `axis` towards the seats' plane.
@@ -190,15 +202,26 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
   normal.normalize();
 
   std::optional<HandPlacement> best;
+  // Rank an even spread of the feasible poses by a quick clearance estimate, then check them
+  // exactly in that order: the first that passes has the largest accumulated clearance the
+  // estimate can tell apart, at the price of a few exact checks instead of one per pose.
   const auto evaluate = [&](std::vector<PoseCandidate>& poses) {
     if (poses.empty()) return;
-    const std::size_t checks = std::min(poses.size(), options.max_collision_checks);
-    for (std::size_t i = 0; i < checks; ++i) {
-      const PoseCandidate& pose = poses[i * poses.size() / checks];
+    const std::size_t count = std::min(poses.size(), options.max_collision_checks);
+    std::vector<std::pair<double, std::size_t>> ranked;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t index = i * poses.size() / count;
+      const HandBodies bodies = hand.bodies(poses[index].world_T_palm, poses[index].configuration);
+      ranked.emplace_back(-estimateClearance(world, bodies, options).first, index);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (const auto& [negative_estimate, index] : ranked) {
+      const PoseCandidate& pose = poses[index];
       const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);
-      const auto score = scorePlacement(hand, world, object_body, bodies, options);
-      if (!score || (best && score->first <= best->accumulated_clearance)) continue;
-      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score->first, score->second};
+      if (!keepsClear(hand, world, object_body, bodies, options.min_clearance)) continue;
+      const auto [score, nearest] = estimateClearance(world, bodies, options);
+      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score, nearest};
+      return;
     }
   };
 

@@ -26,10 +26,11 @@ struct PalmPlacementOptions {
   // Turns of the palm about its approach axis tried around the one that faces each finger at its
   // seat (rad), and tilts of the approach axis away from the fingertip plane's normal, tried
   // only when no untilted placement works.
-  std::vector<double> roll_offsets{0.0, -0.1745, 0.1745, -0.349, 0.349};
+  std::vector<double> roll_offsets{0.0, -0.2618, 0.2618};
   std::vector<double> tilts{0.35};
-  // At most this many kinematically feasible placements are checked for collision (evenly
-  // spread over all found), which bounds the time per grasp.
+  // At most this many kinematically feasible placements (evenly spread over all found) are
+  // ranked by estimated clearance and checked exactly in that order, which bounds the time per
+  // grasp.
   std::size_t max_collision_checks = 16;
   modeling::FingerIkOptions ik;
 };
@@ -39,8 +40,11 @@ struct HandPlacement {
   Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
   modeling::HandConfiguration configuration;
   std::vector<int> seat_of_finger;     // finger k holds seats[seat_of_finger[k]]
-  double accumulated_clearance = 0.0;  // the score maximised (m, summed over hand parts and bodies)
-  double min_clearance = 0.0;          // the nearest any non-fingertip part comes to a body (m)
+  // The score maximised: clearance of the palm and each phalanx to each body, capped and summed
+  // (m), and the smallest of those clearances, both as CollisionWorld::estimateClearance gives
+  // them; the placement is guaranteed to keep PalmPlacementOptions::min_clearance.
+  double accumulated_clearance = 0.0;
+  double min_clearance = 0.0;
 };
 
 // §4: "the palm position is selected so that the accumulated distance of the palm and the

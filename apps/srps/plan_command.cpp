@@ -93,7 +93,9 @@ int runPlan(const PlanOptions& options) {
   std::cerr << "srps plan: " << plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners
             << " concave corners, " << s.accessible_corners << " accessible, " << s.triplets << " triplets, "
             << s.star_starts << " star starts, " << s.star_candidates << " stars in their cones, " << s.force_closure
-            << " force closure, " << s.hand_placed << " placed)\n";
+            << " force closure, " << s.hand_placed << " placed; seconds: corners " << s.corner_seconds << ", stars "
+            << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement " << s.placement_seconds
+            << ")\n";
   nlohmann::json grasps = nlohmann::json::array();
   for (const auto& planned : plan.grasps) grasps.push_back(plannedGraspJson(planned, hand));
   // Only what the inputs and the seed determine: the same call writes the same bytes.

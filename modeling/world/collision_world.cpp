@@ -66,14 +66,19 @@ struct CollisionWorld::Impl {
   struct Body {
     std::string name;
     Geometry geometry;
-    Eigen::Isometry3d world_T_body;
+    // Built once: FCL recomputes a geometry's bounding box (every vertex of a mesh) whenever a
+    // collision object is made of it.
+    std::unique_ptr<fcl::CollisionObjectd> object;
     bool is_half_space = false;
+    // Meshes only: their triangles in their own frame, for estimateClearance.
+    std::unique_ptr<RayCaster> caster;
+    Eigen::Isometry3d body_T_world = Eigen::Isometry3d::Identity();
   };
   std::vector<Body> bodies;
 
   std::size_t add(const std::string& name, Geometry geometry, const Eigen::Isometry3d& pose, bool half_space = false) {
-    geometry->computeLocalAABB();
-    bodies.push_back({name, std::move(geometry), pose, half_space});
+    auto object = std::make_unique<fcl::CollisionObjectd>(geometry, pose);
+    bodies.push_back({name, std::move(geometry), std::move(object), half_space, nullptr, Eigen::Isometry3d::Identity()});
     return bodies.size() - 1;
   }
 };
@@ -103,7 +108,10 @@ std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh, c
     if (!p.allFinite()) throw std::invalid_argument("collision body '" + name + "': a vertex is not finite");
   model->addSubModel(points, triangles);
   model->endModel();
-  return impl_->add(name, model, world_T_mesh);
+  const std::size_t index = impl_->add(name, model, world_T_mesh);
+  impl_->bodies[index].caster = std::make_unique<RayCaster>(mesh);
+  impl_->bodies[index].body_T_world = world_T_mesh.inverse();
+  return index;
 }
 
 std::size_t CollisionWorld::addBox(const std::string& name, const OrientedBox& box) {
@@ -135,10 +143,10 @@ const std::string& CollisionWorld::name(std::size_t body) const { return impl_->
 bool CollisionWorld::overlaps(const ProbeShape& probe, std::size_t body) const {
   const Impl::Body& b = impl_->bodies.at(body);
   const fcl::CollisionObjectd probe_object = probeObject(probe);
-  const fcl::CollisionObjectd body_object(b.geometry, b.world_T_body);
   fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
   fcl::CollisionResultd result;
-  fcl::collide(&probe_object, &body_object, request, result);
+  fcl::collide(&probe_object, b.object.get(), request, result);
   return result.isCollision();
 }
 
@@ -165,17 +173,44 @@ Proximity CollisionWorld::proximity(const ProbeShape& probe, std::size_t body) c
     return proximity;
   }
   const fcl::CollisionObjectd probe_object = probeObject(probe);
-  const fcl::CollisionObjectd body_object(b.geometry, b.world_T_body);
   if (overlaps(probe, body)) {
     proximity.overlapping = true;
     proximity.distance = 0.0;
     return proximity;
   }
   fcl::DistanceRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
   fcl::DistanceResultd result;
-  fcl::distance(&probe_object, &body_object, request, result);
+  fcl::distance(&probe_object, b.object.get(), request, result);
   proximity.distance = std::max(result.min_distance, 0.0);
   return proximity;
+}
+
+double CollisionWorld::estimateClearance(const ProbeShape& probe, std::size_t body, double cap) const {
+  const Impl::Body& b = impl_->bodies.at(body);
+  if (!b.caster) {
+    const Proximity exact = proximity(probe, body);
+    return exact.overlapping ? -1.0 : std::min(exact.distance, cap);
+  }
+  double margin = 0.0;
+  std::vector<Eigen::Vector3d> points;
+  if (const auto* capsule = std::get_if<Capsule>(&probe)) {
+    points = {capsule->a, capsule->b, 0.5 * (capsule->a + capsule->b)};
+    margin = capsule->radius;
+  } else if (const auto* sphere = std::get_if<Sphere>(&probe)) {
+    points = {sphere->centre};
+    margin = sphere->radius;
+  } else {
+    const auto& box = std::get<OrientedBox>(probe);
+    points = {box.world_T_box.translation()};
+    margin = box.half_extents.norm();
+  }
+  double nearest = cap;
+  for (const Eigen::Vector3d& point : points) {
+    const auto closest = b.caster->closestPoint(b.body_T_world * point, nearest + margin);
+    if (closest) nearest = std::min(nearest, closest->distance - margin);
+  }
+  return nearest;
 }
 
 Proximity CollisionWorld::nearest(const ProbeShape& probe) const {

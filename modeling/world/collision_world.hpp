@@ -1,6 +1,7 @@
 #pragma once
 
 #include "modeling/geometry/mesh.hpp"
+#include "modeling/geometry/ray_caster.hpp"
 #include "modeling/world/shapes.hpp"
 
 #include <Eigen/Geometry>
@@ -50,6 +51,13 @@ class CollisionWorld {
   // The nearest body; distance +∞ in an empty world.
   Proximity nearest(const ProbeShape& probe) const;
   bool overlaps(const ProbeShape& probe, std::size_t body) const;
+
+  // A quick estimate of proximity(probe, body).distance for ranking many candidate poses before
+  // the exact check: against a mesh, the distance from a few points of the probe (a capsule's
+  // ends and middle, a sphere's centre, a box's centre less its half-diagonal) found through a
+  // ray-casting hierarchy, less the probe's radius, never more than `cap`; against the other
+  // bodies the exact distance. Negative values mean "probably overlapping".
+  double estimateClearance(const ProbeShape& probe, std::size_t body, double cap) const;
 
  private:
   struct Impl;
