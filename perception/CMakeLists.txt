@@ -1,9 +1,12 @@
 # OpenCV stays private: perception's headers expose only Eigen and our own types.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+# aruco (ChArUco boards) comes from the contrib modules (libopencv-contrib-dev).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 srps_library(perception
   SOURCES
+    calibration.cpp
     camera.cpp
     camera_yaml.cpp
+    image.cpp
     multiview_dataset.cpp
     silhouette.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen

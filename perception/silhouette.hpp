@@ -1,5 +1,6 @@
 #pragma once
 
+#include "perception/image.hpp"
 #include "perception/multiview_dataset.hpp"
 
 #include <cstdint>
@@ -73,13 +74,7 @@ struct Silhouette {
 // SilhouetteError when a file cannot be read, sizes disagree or a needed input is missing.
 Silhouette extractSilhouette(const View& view, const SilhouetteOptions& options = {});
 
-// The individual steps, for callers that already hold the pixels. `bgr` is 8-bit, 3 channels,
-// row-major, width*height*3 bytes.
-struct ColorImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> bgr;
-};
+// The individual steps, for callers that already hold the pixels (see perception/image.hpp).
 ColorImage loadColorImage(const std::filesystem::path& file);
 Mask loadMask(const std::filesystem::path& file);  // any non-zero pixel is object
 Mask thresholdSilhouette(const ColorImage& image, const SilhouetteOptions& options = {});

@@ -9,6 +9,7 @@ packages=(
   libembree-dev        # BVH ray casting and closest-point queries on meshes
   libqhull-dev         # convex hulls of grasp wrench spaces
   libopencv-dev        # cameras, calibration, images and silhouettes
+  libopencv-contrib-dev # ArUco / ChArUco board detection (also pulled in by libopencv-dev)
   libfcl-dev           # collision and distance queries (hand, robot links, scene)
   liboctomap-dev       # occupancy octrees of visual hulls and carved models
   nlohmann-json3-dev   # JSON input and output

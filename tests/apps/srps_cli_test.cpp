@@ -250,6 +250,38 @@ TEST_F(SrpsCli, DatasetInfoReadsTheMiddleburyRing) {
   EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
 }
 
+TEST_F(SrpsCli, CalibrateOpenCvsChessboardSample) {
+  const fs::path data = "/usr/share/doc/opencv-doc/examples/data";
+  if (!fs::exists(data / "left01.jpg")) GTEST_SKIP() << "opencv-doc chessboard images not found; install them with scripts/install-deps.sh";
+  std::string images;
+  for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
+    images += " " + (data / ("left" + std::string(n) + ".jpg")).string();
+  const fs::path yaml = scratch_ / "camera.yaml";
+  ProcessResult run = srps("calibrate --board 9x6 --square 0.025" + images + " --out " + yaml.string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  EXPECT_NEAR(summary["fx"].get<double>(), 535.9157, 0.005 * 535.9157);  // left_intrinsics.yml
+  EXPECT_NEAR(summary["fy"].get<double>(), 535.9157, 0.005 * 535.9157);
+  EXPECT_LE(summary["rms"].get<double>(), 0.41);
+  EXPECT_EQ(summary["distortion"].size(), 5u);
+  EXPECT_EQ(summary["per_view"].size(), 13u);
+  EXPECT_EQ(summary["views_used"].size(), 13u);
+  EXPECT_EQ(summary["views_rejected"].size(), 0u);
+  const std::string text = slurp(yaml);
+  EXPECT_NE(text.find("camera_matrix"), std::string::npos);
+  EXPECT_NE(text.find("distortion_coefficients"), std::string::npos);
+
+  ProcessResult missing = srps("calibrate " + (scratch_ / "nothere.jpg").string(), scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("nothere.jpg: image not found"), std::string::npos) << missing.err;
+  ProcessResult wrong = srps("calibrate --board 7x5" + images, scratch_);
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("left14.jpg: board not found"), std::string::npos) << wrong.err;
+  ProcessResult usage = srps("calibrate --board 9by6" + images, scratch_);
+  EXPECT_EQ(usage.exit_code, 1);
+  EXPECT_NE(usage.err.find("'9by6'"), std::string::npos) << usage.err;
+}
+
 TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace srps::perception {
+
+// An 8-bit colour image, 3 channels in OpenCV's order (blue, green, red), row-major,
+// width*height*3 bytes. The pixel buffer is ours, so headers need no OpenCV.
+struct ColorImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> bgr;
+
+  ColorImage() = default;
+  ColorImage(int w, int h, std::uint8_t fill = 0)
+      : width(w), height(h), bgr(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3, fill) {}
+  bool empty() const { return width <= 0 || height <= 0; }
+  std::uint8_t* pixel(int x, int y) { return bgr.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
+  const std::uint8_t* pixel(int x, int y) const { return bgr.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
+};
+
+// An image that cannot be encoded or written; the message starts with the path.
+class ImageWriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The image encoded in the format of `extension` (".png", ".jpg", ...). Throws ImageWriteError
+// on an inconsistent buffer or an unknown format.
+std::string encodeImage(const ColorImage& image, const std::string& extension = ".png");
+
+// Encodes by the path's extension and writes the bytes atomically.
+void saveImage(const ColorImage& image, const std::filesystem::path& path);
+
+// Area-averaged downscale (or bilinear upscale) to width × height.
+ColorImage resizeImage(const ColorImage& image, int width, int height);
+
+}  // namespace srps::perception
