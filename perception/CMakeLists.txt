@@ -8,6 +8,8 @@ srps_library(perception
     camera_yaml.cpp
     image.cpp
     multiview_dataset.cpp
+    overlay_meshes.cpp
+    overlay_renderer.cpp
     silhouette.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen
   PRIVATE_DEPS ${OpenCV_LIBS})

@@ -6,5 +6,6 @@ srps_test(perception_tests
     calibration_test.cpp
     camera_test.cpp
     multiview_dataset_test.cpp
+    overlay_renderer_test.cpp
     silhouette_test.cpp
   DEPS srps::perception ${OpenCV_LIBS})

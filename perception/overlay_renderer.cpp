@@ -1,0 +1,425 @@
+#include "perception/overlay_renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace srps::perception {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+// Split deep enough that a triangle filling a distorted image still follows the lens's curvature
+// (4^6 pieces), shallow enough that a degenerate input cannot explode.
+constexpr int kMaxSubdivision = 6;
+// Same item, neighbouring pixels whose depths differ by more than this share: one surface passes
+// in front of another (a self-occluding silhouette), outlined like an edge against the photo.
+constexpr double kDepthJump = 0.03;
+
+// The pinhole-plus-distortion projection of Camera::project, for points already in the camera
+// frame, with the guard the polynomial model needs: beyond the radius where r·(1 + k1 r² + …)
+// stops growing, the model folds back and would put far-off points into the image.
+class Projector {
+ public:
+  explicit Projector(const Camera& camera)
+      : fx_(camera.K(0, 0)), fy_(camera.K(1, 1)), skew_(camera.K(0, 1)), cx_(camera.K(0, 2)), cy_(camera.K(1, 2)),
+        k1_(camera.distortion[0]), k2_(camera.distortion[1]), p1_(camera.distortion[2]), p2_(camera.distortion[3]),
+        k3_(camera.distortion[4]) {
+    distorted_ = camera.distortion.cwiseAbs().maxCoeff() > 0;
+    if (distorted_) {
+      for (double r = 0; r < 20; r += 1e-3) {
+        const double r2 = r * r;
+        if (1 + r2 * (3 * k1_ + r2 * (5 * k2_ + r2 * 7 * k3_)) <= 0) {
+          r2_limit_ = r2;
+          break;
+        }
+      }
+    }
+  }
+
+  bool distorted() const { return distorted_; }
+
+  // False when the point cannot be imaged (behind the near plane or beyond the lens model).
+  bool project(const Vec3& p, double near, Vec2& pixel) const {
+    if (!(p.z() >= near)) return false;
+    const double x = p.x() / p.z(), y = p.y() / p.z();
+    double xd = x, yd = y;
+    if (distorted_) {
+      const double r2 = x * x + y * y;
+      if (!(r2 < r2_limit_)) return false;
+      const double radial = 1 + r2 * (k1_ + r2 * (k2_ + r2 * k3_));
+      xd = x * radial + 2 * p1_ * x * y + p2_ * (r2 + 2 * x * x);
+      yd = y * radial + p1_ * (r2 + 2 * y * y) + 2 * p2_ * x * y;
+    }
+    pixel = Vec2(fx_ * xd + skew_ * yd + cx_, fy_ * yd + cy_);
+    return std::isfinite(pixel.x()) && std::isfinite(pixel.y());
+  }
+
+ private:
+  double fx_, fy_, skew_, cx_, cy_, k1_, k2_, p1_, p2_, k3_;
+  bool distorted_ = false;
+  double r2_limit_ = std::numeric_limits<double>::infinity();
+};
+
+// Per-pixel fragments of one layer: inverse depth (0 where empty), item and face.
+struct Layer {
+  std::vector<float> inv_z;
+  std::vector<int> item;
+  std::vector<int> face;
+  void reset(std::size_t n) {
+    inv_z.assign(n, 0.0f);
+    item.assign(n, -1);
+    face.assign(n, -1);
+  }
+};
+
+struct PreparedItem {
+  std::vector<Vec3> points;        // camera frame
+  std::vector<Vec2> pixels;
+  std::vector<std::uint8_t> ok;    // projectable
+  std::vector<Vec3> normals;       // unit face normals, camera frame (zero when degenerate)
+  std::vector<float> intensity;    // flat shading per face
+  double centre_z = 0;
+};
+
+struct Box {
+  int x0, y0, x1, y1;  // inclusive; empty when x0 > x1
+  void add(int x, int y) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  }
+};
+
+double edgeFunction(const Vec2& a, const Vec2& b, double px, double py) {
+  return (b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x());
+}
+
+// Whether a fragment exactly on edge a→b belongs to this triangle (top-left rule for the
+// orientation with positive edgeFunction inside, image y pointing down).
+bool ownsEdge(const Vec2& a, const Vec2& b) {
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  return dy < 0 || (dy == 0 && dx > 0);
+}
+
+// Calls fragment(x, y, inv_z) for every pixel centre inside the triangle, inv_z interpolated
+// linearly in the image (exact for a pinhole; the subdivision keeps it close under distortion).
+template <typename Fragment>
+void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int width, int height, Box& touched,
+               Fragment&& fragment) {
+  double area = edgeFunction(p0, p1, p2.x(), p2.y());
+  if (!(std::abs(area) > 1e-12)) return;
+  if (area < 0) {
+    std::swap(p1, p2);
+    std::swap(w1, w2);
+    area = -area;
+  }
+  const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.x(), p1.x(), p2.x()}))));
+  const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({p0.x(), p1.x(), p2.x()}))));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.y(), p1.y(), p2.y()}))));
+  const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({p0.y(), p1.y(), p2.y()}))));
+  if (x0 > x1 || y0 > y1) return;
+  const bool own0 = ownsEdge(p1, p2), own1 = ownsEdge(p2, p0), own2 = ownsEdge(p0, p1);
+  // Edge functions step linearly along a row.
+  const double dx0 = -(p2.y() - p1.y()), dx1 = -(p0.y() - p2.y()), dx2 = -(p1.y() - p0.y());
+  const double inv_area = 1.0 / area;
+  for (int y = y0; y <= y1; ++y) {
+    double e0 = edgeFunction(p1, p2, x0, y), e1 = edgeFunction(p2, p0, x0, y), e2 = edgeFunction(p0, p1, x0, y);
+    for (int x = x0; x <= x1; ++x, e0 += dx0, e1 += dx1, e2 += dx2) {
+      if (e0 < 0 || e1 < 0 || e2 < 0) continue;
+      if ((e0 == 0 && !own0) || (e1 == 0 && !own1) || (e2 == 0 && !own2)) continue;
+      const double w = (e0 * w0 + e1 * w1 + e2 * w2) * inv_area;
+      touched.add(x, y);
+      fragment(x, y, static_cast<float>(w));
+    }
+  }
+}
+
+class Renderer {
+ public:
+  Renderer(const Camera& camera, const RenderOptions& options, int width, int height)
+      : projector_(camera), options_(options), width_(width), height_(height) {}
+
+  PreparedItem prepare(const OverlayItem& item, const Eigen::Isometry3d& camera_T_world) const {
+    const modeling::Mesh& mesh = *item.mesh;
+    const Eigen::Isometry3d camera_T_mesh = camera_T_world * item.world_T_mesh;
+    PreparedItem out;
+    out.points.resize(mesh.vertices.size());
+    out.pixels.resize(mesh.vertices.size());
+    out.ok.resize(mesh.vertices.size());
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+      out.points[i] = camera_T_mesh * mesh.vertices[i];
+      out.ok[i] = projector_.project(out.points[i], options_.near, out.pixels[i]) ? 1 : 0;
+      lo = lo.cwiseMin(out.points[i]);
+      hi = hi.cwiseMax(out.points[i]);
+    }
+    out.centre_z = mesh.vertices.empty() ? 0 : (lo.z() + hi.z()) / 2;
+    out.normals.resize(mesh.triangles.size());
+    out.intensity.resize(mesh.triangles.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const auto& t = mesh.triangles[f];
+      const Vec3& a = out.points[t[0]];
+      const Vec3& b = out.points[t[1]];
+      const Vec3& c = out.points[t[2]];
+      const Vec3 n = (b - a).cross(c - a);
+      const double length = n.norm();
+      out.normals[f] = length > 0 ? Vec3(n / length) : Vec3::Zero();
+      const Vec3 centre = (a + b + c) / 3;
+      const double distance = centre.norm();
+      const double facing = distance > 0 ? std::abs(out.normals[f].dot(centre) / distance) : 1.0;
+      out.intensity[f] = static_cast<float>(options_.ambient + (1 - options_.ambient) * facing);
+    }
+    return out;
+  }
+
+  // Every face of the item through `fragment(x, y, inv_z, face)`.
+  template <typename Fragment>
+  void drawItem(const modeling::Mesh& mesh, const PreparedItem& prepared, Box& touched, Fragment&& fragment) const {
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const auto& t = mesh.triangles[f];
+      const int face = static_cast<int>(f);
+      auto emit = [&](int x, int y, float w) { fragment(x, y, w, face); };
+      if (prepared.ok[t[0]] && prepared.ok[t[1]] && prepared.ok[t[2]]) {
+        const Vec2& a = prepared.pixels[t[0]];
+        const Vec2& b = prepared.pixels[t[1]];
+        const Vec2& c = prepared.pixels[t[2]];
+        if (std::max({a.x(), b.x(), c.x()}) < -1 || std::min({a.x(), b.x(), c.x()}) > width_ ||
+            std::max({a.y(), b.y(), c.y()}) < -1 || std::min({a.y(), b.y(), c.y()}) > height_) {
+          if (!projector_.distorted()) continue;
+        }
+        if (!projector_.distorted() || longestEdge(a, b, c) <= options_.max_edge_px) {
+          rasterise(a, b, c, 1 / prepared.points[t[0]].z(), 1 / prepared.points[t[1]].z(),
+                    1 / prepared.points[t[2]].z(), width_, height_, touched, emit);
+          continue;
+        }
+      }
+      drawClipped(prepared.points[t[0]], prepared.points[t[1]], prepared.points[t[2]], touched, emit);
+    }
+  }
+
+ private:
+  static double longestEdge(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return std::sqrt(std::max({(a - b).squaredNorm(), (b - c).squaredNorm(), (c - a).squaredNorm()}));
+  }
+
+  // Sutherland–Hodgman against the near plane, then a fan of triangles.
+  template <typename Emit>
+  void drawClipped(const Vec3& a, const Vec3& b, const Vec3& c, Box& touched, Emit& emit) const {
+    const double near = options_.near;
+    const std::array<Vec3, 3> in{a, b, c};
+    std::array<Vec3, 4> poly;
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3& p = in[i];
+      const Vec3& q = in[(i + 1) % 3];
+      const bool p_in = p.z() >= near, q_in = q.z() >= near;
+      if (p_in) poly[n++] = p;
+      if (p_in != q_in) {
+        const double s = (near - p.z()) / (q.z() - p.z());
+        Vec3 cut = p + s * (q - p);
+        cut.z() = near;
+        poly[n++] = cut;
+      }
+    }
+    for (int i = 1; i + 1 < n; ++i) subdivide(poly[0], poly[i], poly[i + 1], 0, touched, emit);
+  }
+
+  template <typename Emit>
+  void subdivide(const Vec3& a, const Vec3& b, const Vec3& c, int level, Box& touched, Emit& emit) const {
+    Vec2 pa, pb, pc;
+    const bool ok = projector_.project(a, options_.near * (1 - 1e-12), pa) &&
+                    projector_.project(b, options_.near * (1 - 1e-12), pb) &&
+                    projector_.project(c, options_.near * (1 - 1e-12), pc);
+    const bool split = !ok || (projector_.distorted() && longestEdge(pa, pb, pc) > options_.max_edge_px);
+    if (split && level < kMaxSubdivision) {
+      const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+      subdivide(a, ab, ca, level + 1, touched, emit);
+      subdivide(ab, b, bc, level + 1, touched, emit);
+      subdivide(ca, bc, c, level + 1, touched, emit);
+      subdivide(ab, bc, ca, level + 1, touched, emit);
+      return;
+    }
+    if (!ok) return;
+    if (std::max({pa.x(), pb.x(), pc.x()}) < -1 || std::min({pa.x(), pb.x(), pc.x()}) > width_ ||
+        std::max({pa.y(), pb.y(), pc.y()}) < -1 || std::min({pa.y(), pb.y(), pc.y()}) > height_)
+      return;
+    rasterise(pa, pb, pc, 1 / a.z(), 1 / b.z(), 1 / c.z(), width_, height_, touched, emit);
+  }
+
+  Projector projector_;
+  RenderOptions options_;
+  int width_, height_;
+};
+
+std::uint8_t scaled(std::uint8_t c, double s) {
+  return static_cast<std::uint8_t>(std::clamp(std::lround(c * s), 0L, 255L));
+}
+
+void writeShaded(std::uint8_t* bgr, const Rgb& colour, float intensity) {
+  bgr[0] = scaled(colour.b, intensity);
+  bgr[1] = scaled(colour.g, intensity);
+  bgr[2] = scaled(colour.r, intensity);
+}
+
+// Pixels of a layer on a silhouette (next to nothing, or to another item behind) or on a crease
+// or self-occlusion edge of an item that asks for outlines. A pixel is marked only when it is the
+// nearer of the pair, so that the line lies on the object that makes the edge.
+void markOutlines(const Layer& layer, const std::vector<const PreparedItem*>& prepared,
+                  const std::vector<OverlayItem>& items, double cos_crease, const Box& box, int width, int height,
+                  std::vector<std::uint8_t>& marks) {
+  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  for (int y = box.y0; y <= box.y1; ++y) {
+    for (int x = box.x0; x <= box.x1; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      const int item = layer.item[p];
+      if (item < 0 || !items[static_cast<std::size_t>(item)].outline) continue;
+      bool edge = false;
+      for (int k = 0; k < 4 && !edge; ++k) {
+        const int qx = x + dx[k], qy = y + dy[k];
+        if (qx < 0 || qy < 0 || qx >= width || qy >= height) continue;
+        const std::size_t q = static_cast<std::size_t>(qy) * width + qx;
+        if (layer.item[q] != item) {
+          edge = layer.item[q] < 0 || layer.inv_z[p] >= layer.inv_z[q];
+          continue;
+        }
+        if (layer.face[q] == layer.face[p]) continue;
+        const auto& normals = prepared[static_cast<std::size_t>(item)]->normals;
+        const double cosine = normals[static_cast<std::size_t>(layer.face[p])].dot(normals[static_cast<std::size_t>(layer.face[q])]);
+        const double zp = 1.0 / layer.inv_z[p], zq = 1.0 / layer.inv_z[q];
+        edge = cosine < cos_crease || (zq - zp > kDepthJump * zp);
+      }
+      if (edge) marks[p] = 1;
+    }
+  }
+}
+
+}  // namespace
+
+RenderResult renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
+                           const RenderOptions& options) {
+  if (background.empty() ||
+      background.bgr.size() != static_cast<std::size_t>(background.width) * background.height * 3)
+    throw std::invalid_argument("renderOverlay: background image has inconsistent size " +
+                                std::to_string(background.width) + "x" + std::to_string(background.height));
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (!items[i].mesh) throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has no mesh");
+    if (!(items[i].alpha >= 0 && items[i].alpha <= 1))
+      throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has alpha " +
+                                  std::to_string(items[i].alpha) + " outside [0, 1]");
+    if (!items[i].world_T_mesh.matrix().allFinite())
+      throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has a non-finite pose");
+  }
+  if (!(options.near > 0)) throw std::invalid_argument("renderOverlay: the near plane must be in front of the camera");
+
+  const int width = background.width, height = background.height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  RenderResult result;
+  result.image = background;
+  const Renderer renderer(camera, options, width, height);
+  const Eigen::Isometry3d camera_T_world = camera.cameraTWorld();
+  const double cos_crease = std::cos(options.crease_degrees * M_PI / 180.0);
+
+  std::vector<PreparedItem> prepared(items.size());
+  std::vector<const PreparedItem*> prepared_ptr(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].alpha > 0) prepared[i] = renderer.prepare(items[i], camera_T_world);
+    prepared_ptr[i] = &prepared[i];
+  }
+
+  // Opaque items share one z-buffer.
+  Layer opaque;
+  opaque.reset(n);
+  Box opaque_box{width, height, -1, -1};
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].alpha < 1) continue;
+    const int id = static_cast<int>(i);
+    const PreparedItem& item = prepared[i];
+    const Rgb colour = items[i].colour;
+    renderer.drawItem(*items[i].mesh, item, opaque_box, [&](int x, int y, float w, int face) {
+      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      if (!(w > opaque.inv_z[p])) return;
+      opaque.inv_z[p] = w;
+      opaque.item[p] = id;
+      opaque.face[p] = face;
+      writeShaded(result.image.pixel(x, y), colour, item.intensity[static_cast<std::size_t>(face)]);
+    });
+  }
+  std::vector<std::uint8_t> marks(n, 0);
+  if (opaque_box.x0 <= opaque_box.x1) {
+    markOutlines(opaque, prepared_ptr, items, cos_crease, opaque_box, width, height, marks);
+    for (int y = opaque_box.y0; y <= opaque_box.y1; ++y)
+      for (int x = opaque_box.x0; x <= opaque_box.x1; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * width + x;
+        if (!marks[p]) continue;
+        marks[p] = 0;
+        writeShaded(result.image.pixel(x, y), items[static_cast<std::size_t>(opaque.item[p])].colour,
+                    static_cast<float>(options.outline_darkness));
+      }
+  }
+  std::vector<float> nearest = opaque.inv_z;
+  result.item = opaque.item;
+
+  // Transparent items, farthest first, each as its own nearest surface over what is behind it.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].alpha > 0 && items[i].alpha < 1) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return prepared[a].centre_z > prepared[b].centre_z; });
+  Layer layer;
+  if (!order.empty()) layer.reset(n);
+  for (std::size_t i : order) {
+    const int id = static_cast<int>(i);
+    Box box{width, height, -1, -1};
+    renderer.drawItem(*items[i].mesh, prepared[i], box, [&](int x, int y, float w, int face) {
+      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      if (!(w > layer.inv_z[p]) || !(w > opaque.inv_z[p])) return;
+      layer.inv_z[p] = w;
+      layer.item[p] = id;
+      layer.face[p] = face;
+    });
+    if (box.x0 > box.x1) continue;
+    if (items[i].outline) markOutlines(layer, prepared_ptr, items, cos_crease, box, width, height, marks);
+    const double alpha = items[i].alpha;
+    const Rgb colour = items[i].colour;
+    const Rgb dark{scaled(colour.r, options.outline_darkness), scaled(colour.g, options.outline_darkness),
+                   scaled(colour.b, options.outline_darkness)};
+    for (int y = box.y0; y <= box.y1; ++y) {
+      for (int x = box.x0; x <= box.x1; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * width + x;
+        if (layer.item[p] < 0) continue;
+        std::uint8_t* bgr = result.image.pixel(x, y);
+        if (marks[p]) {
+          writeShaded(bgr, dark, 1.0f);
+        } else {
+          const float s = prepared[i].intensity[static_cast<std::size_t>(layer.face[p])];
+          const double shaded[3] = {colour.b * s, colour.g * s, colour.r * s};
+          for (int c = 0; c < 3; ++c)
+            bgr[c] = static_cast<std::uint8_t>(
+                std::clamp(std::lround((1 - alpha) * bgr[c] + alpha * std::min(shaded[c], 255.0)), 0L, 255L));
+        }
+        if (layer.inv_z[p] > nearest[p]) {
+          nearest[p] = layer.inv_z[p];
+          result.item[p] = id;
+        }
+        marks[p] = 0;
+        layer.inv_z[p] = 0;
+        layer.item[p] = -1;
+        layer.face[p] = -1;
+      }
+    }
+  }
+
+  result.depth.resize(n);
+  for (std::size_t p = 0; p < n; ++p)
+    result.depth[p] = nearest[p] > 0 ? 1.0f / nearest[p] : std::numeric_limits<float>::infinity();
+  return result;
+}
+
+}  // namespace srps::perception
