@@ -8,6 +8,7 @@ add_executable(srps
   check_command.cpp
   dataset_info_command.cpp
   calibrate_command.cpp
+  overlay_command.cpp
   demo_command.cpp)
 target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")

@@ -21,5 +21,6 @@ Command addRobotCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addDatasetInfoCommand(CLI::App& app);
 Command addCalibrateCommand(CLI::App& app);
+Command addOverlayCommand(CLI::App& app);
 
 }  // namespace srps::app

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addEvalCommand(app),
                                           srps::app::addRobotCommand(app), srps::app::addCheckCommand(app),
                                           srps::app::addDatasetInfoCommand(app), srps::app::addCalibrateCommand(app),
+                                          srps::app::addOverlayCommand(app),
                                           srps::app::addDemoCommand(app)};
 
   try {

@@ -282,6 +282,44 @@ TEST_F(SrpsCli, CalibrateOpenCvsChessboardSample) {
   EXPECT_NE(usage.err.find("'9by6'"), std::string::npos) << usage.err;
 }
 
+TEST_F(SrpsCli, OverlayDrawsTheDinoBoxInEveryView) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
+  const fs::path dino = *data / "middlebury_dinoSparseRing";
+  if (!fs::exists(dino)) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  // The README's tight bounding box, drawn as a box and, shifted back by --object-pose, as a mesh.
+  write(scratch_ / "cube.off",
+        "OFF\n8 6 0\n0 0 0\n0.05 0 0\n0.05 0.05 0\n0 0.05 0\n0 0 0.05\n0.05 0 0.05\n0.05 0.05 0.05\n0 0.05 0.05\n"
+        "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
+  const fs::path out = scratch_ / "overlay";
+  ProcessResult run = srps("overlay " + dino.string() +
+                               " --bbox -0.061897 -0.018874 -0.057845 0.010897 0.068227 0.015495 --object " +
+                               (scratch_ / "cube.off").string() + " --object-pose -0.04 0.01 -0.03 0 0 0 --out " +
+                               out.string(),
+                           scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  ASSERT_EQ(summary["views"].size(), 16u);
+  for (const auto& view : summary["views"]) {
+    const fs::path png = view["out"].get<std::string>();
+    ASSERT_TRUE(fs::exists(png)) << png;
+    EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+    // The box fills a good part of every image (the object is framed in all 16 views).
+    EXPECT_GT(view["fraction_drawn"].get<double>(), 0.2) << png;
+    EXPECT_LT(view["fraction_drawn"].get<double>(), 0.95) << png;
+  }
+  EXPECT_EQ(slurp(out / "contact_sheet.png").substr(1, 3), "PNG");
+
+  ProcessResult nothing = srps("overlay " + dino.string() + " --out " + out.string(), scratch_);
+  EXPECT_EQ(nothing.exit_code, 1);
+  EXPECT_NE(nothing.err.find("nothing to draw"), std::string::npos) << nothing.err;
+  ProcessResult missing = srps("overlay " + dino.string() + " --object " + (scratch_ / "none.off").string() +
+                                   " --out " + out.string(),
+                               scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("none.off"), std::string::npos) << missing.err;
+}
+
 TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
