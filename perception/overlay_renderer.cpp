@@ -20,6 +20,8 @@ constexpr int kMaxSubdivision = 6;
 // Same item, neighbouring pixels whose depths differ by more than this share: one surface passes
 // in front of another (a self-occluding silhouette), outlined like an edge against the photo.
 constexpr double kDepthJump = 0.03;
+// Between different items a pixel is on the nearer one's outline when it is this much nearer.
+constexpr double kItemDepthGap = 0.005;
 
 // The pinhole-plus-distortion projection of Camera::project, for points already in the camera
 // frame, with the guard the polynomial model needs: beyond the radius where r·(1 + k1 r² + …)
@@ -146,10 +148,9 @@ class Renderer {
   Renderer(const Camera& camera, const RenderOptions& options, int width, int height)
       : projector_(camera), options_(options), width_(width), height_(height) {}
 
-  PreparedItem prepare(const OverlayItem& item, const Eigen::Isometry3d& camera_T_world) const {
+  void prepare(const OverlayItem& item, const Eigen::Isometry3d& camera_T_world, PreparedItem& out) const {
     const modeling::Mesh& mesh = *item.mesh;
     const Eigen::Isometry3d camera_T_mesh = camera_T_world * item.world_T_mesh;
-    PreparedItem out;
     out.points.resize(mesh.vertices.size());
     out.pixels.resize(mesh.vertices.size());
     out.ok.resize(mesh.vertices.size());
@@ -176,7 +177,6 @@ class Renderer {
       const double facing = distance > 0 ? std::abs(out.normals[f].dot(centre) / distance) : 1.0;
       out.intensity[f] = static_cast<float>(options_.ambient + (1 - options_.ambient) * facing);
     }
-    return out;
   }
 
   // Every face of the item through `fragment(x, y, inv_z, face)`.
@@ -194,7 +194,11 @@ class Renderer {
             std::max({a.y(), b.y(), c.y()}) < -1 || std::min({a.y(), b.y(), c.y()}) > height_) {
           if (!projector_.distorted()) continue;
         }
-        if (!projector_.distorted() || longestEdge(a, b, c) <= options_.max_edge_px) {
+        const Vec3& pa = prepared.points[t[0]];
+        const Vec3& pb = prepared.points[t[1]];
+        const Vec3& pc = prepared.points[t[2]];
+        if (!projector_.distorted() || longestEdge(a, b, c) <= options_.min_curved_edge_px ||
+            (!edgeNeedsSplit(pa, pb) && !edgeNeedsSplit(pb, pc) && !edgeNeedsSplit(pc, pa))) {
           rasterise(a, b, c, 1 / prepared.points[t[0]].z(), 1 / prepared.points[t[1]].z(),
                     1 / prepared.points[t[2]].z(), width_, height_, touched, emit);
           continue;
@@ -205,6 +209,24 @@ class Renderer {
   }
 
  private:
+  // Whether an edge must be split: an end cannot be imaged, or, under distortion, the image of
+  // its midpoint lies more than max_curve_error_px across the straight chord (a pinhole maps lines
+  // to lines, so any bow is the lens's). A function of the edge alone, with its ends taken in a
+  // fixed order, so that the two triangles sharing an edge split it alike and leave no crack.
+  bool edgeNeedsSplit(Vec3 a, Vec3 b) const {
+    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3)) std::swap(a, b);
+    const double near = options_.near * (1 - 1e-12);
+    Vec2 pa, pb, mid;
+    if (!projector_.project(a, near, pa) || !projector_.project(b, near, pb)) return true;
+    if (!projector_.distorted()) return false;
+    const Vec2 chord = pb - pa;
+    const double length = chord.norm();
+    if (!(length > options_.min_curved_edge_px)) return false;
+    if (!projector_.project((a + b) / 2, near, mid)) return true;
+    const Vec2 offset = mid - pa;
+    return !(std::abs(chord.x() * offset.y() - chord.y() * offset.x()) / length <= options_.max_curve_error_px);
+  }
+
   static double longestEdge(const Vec2& a, const Vec2& b, const Vec2& c) {
     return std::sqrt(std::max({(a - b).squaredNorm(), (b - c).squaredNorm(), (c - a).squaredNorm()}));
   }
@@ -233,24 +255,51 @@ class Renderer {
 
   template <typename Emit>
   void subdivide(const Vec3& a, const Vec3& b, const Vec3& c, int level, Box& touched, Emit& emit) const {
-    Vec2 pa, pb, pc;
-    const bool ok = projector_.project(a, options_.near * (1 - 1e-12), pa) &&
-                    projector_.project(b, options_.near * (1 - 1e-12), pb) &&
-                    projector_.project(c, options_.near * (1 - 1e-12), pc);
-    const bool split = !ok || (projector_.distorted() && longestEdge(pa, pb, pc) > options_.max_edge_px);
-    if (split && level < kMaxSubdivision) {
-      const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-      subdivide(a, ab, ca, level + 1, touched, emit);
-      subdivide(ab, b, bc, level + 1, touched, emit);
-      subdivide(ca, bc, c, level + 1, touched, emit);
-      subdivide(ab, bc, ca, level + 1, touched, emit);
+    const std::array<Vec3, 3> v{a, b, c};
+    std::array<bool, 3> split{false, false, false};  // edge k runs from v[k] to v[k + 1]
+    int splits = 0;
+    if (level < kMaxSubdivision)
+      for (int k = 0; k < 3; ++k) splits += (split[k] = edgeNeedsSplit(v[k], v[(k + 1) % 3]));
+    if (splits == 0) {
+      Vec2 pa, pb, pc;
+      const double near = options_.near * (1 - 1e-12);
+      if (!projector_.project(a, near, pa) || !projector_.project(b, near, pb) || !projector_.project(c, near, pc))
+        return;
+      if (std::max({pa.x(), pb.x(), pc.x()}) < -1 || std::min({pa.x(), pb.x(), pc.x()}) > width_ ||
+          std::max({pa.y(), pb.y(), pc.y()}) < -1 || std::min({pa.y(), pb.y(), pc.y()}) > height_)
+        return;
+      rasterise(pa, pb, pc, 1 / a.z(), 1 / b.z(), 1 / c.z(), width_, height_, touched, emit);
       return;
     }
-    if (!ok) return;
-    if (std::max({pa.x(), pb.x(), pc.x()}) < -1 || std::min({pa.x(), pb.x(), pc.x()}) > width_ ||
-        std::max({pa.y(), pb.y(), pc.y()}) < -1 || std::min({pa.y(), pb.y(), pc.y()}) > height_)
+    const int next = level + 1;
+    if (splits == 3) {
+      const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+      subdivide(a, ab, ca, next, touched, emit);
+      subdivide(ab, b, bc, next, touched, emit);
+      subdivide(ca, bc, c, next, touched, emit);
+      subdivide(ab, bc, ca, next, touched, emit);
       return;
-    rasterise(pa, pb, pc, 1 / a.z(), 1 / b.z(), 1 / c.z(), width_, height_, touched, emit);
+    }
+    // Rotate so that edge 0 (v0 v1) is split and, with two splits, edge 1 (v1 v2) too.
+    int r = 0;
+    if (splits == 1) {
+      while (!split[r]) ++r;
+    } else {
+      while (!(split[r] && split[(r + 1) % 3])) ++r;
+    }
+    const Vec3& p0 = v[r];
+    const Vec3& p1 = v[(r + 1) % 3];
+    const Vec3& p2 = v[(r + 2) % 3];
+    const Vec3 m01 = (p0 + p1) / 2;
+    if (splits == 1) {
+      subdivide(p0, m01, p2, next, touched, emit);
+      subdivide(m01, p1, p2, next, touched, emit);
+      return;
+    }
+    const Vec3 m12 = (p1 + p2) / 2;
+    subdivide(m01, p1, m12, next, touched, emit);
+    subdivide(p0, m01, m12, next, touched, emit);
+    subdivide(p0, m12, p2, next, touched, emit);
   }
 
   Projector projector_;
@@ -286,7 +335,9 @@ void markOutlines(const Layer& layer, const std::vector<const PreparedItem*>& pr
         if (qx < 0 || qy < 0 || qx >= width || qy >= height) continue;
         const std::size_t q = static_cast<std::size_t>(qy) * width + qx;
         if (layer.item[q] != item) {
-          edge = layer.item[q] < 0 || layer.inv_z[p] >= layer.inv_z[q];
+          // Coincident or interpenetrating surfaces of two items (a link inside its joint) meet
+          // at nearly equal depth: no line there, or z-fighting would draw noise.
+          edge = layer.item[q] < 0 || layer.inv_z[p] > layer.inv_z[q] * (1 + kItemDepthGap);
           continue;
         }
         if (layer.face[q] == layer.face[p]) continue;
@@ -300,10 +351,38 @@ void markOutlines(const Layer& layer, const std::vector<const PreparedItem*>& pr
   }
 }
 
+// Scratch memory kept between calls on a thread: fresh multi-megabyte buffers per frame would cost
+// more in page faults than the drawing itself. Contents never carry over (layers are cleared).
+struct Workspace {
+  Layer opaque, layer;
+  std::vector<std::uint8_t> marks;
+  std::vector<float> nearest;
+  std::vector<PreparedItem> prepared;
+  void fit(std::size_t pixels, std::size_t items) {
+    if (layer.inv_z.size() != pixels) {
+      layer.reset(pixels);
+      marks.assign(pixels, 0);
+    }
+    if (prepared.size() < items) prepared.resize(items);
+  }
+};
+
+Workspace& workspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
 }  // namespace
 
 RenderResult renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
                            const RenderOptions& options) {
+  RenderResult result;
+  renderOverlay(background, camera, items, result, options);
+  return result;
+}
+
+void renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
+                   RenderResult& result, const RenderOptions& options) {
   if (background.empty() ||
       background.bgr.size() != static_cast<std::size_t>(background.width) * background.height * 3)
     throw std::invalid_argument("renderOverlay: background image has inconsistent size " +
@@ -320,21 +399,22 @@ RenderResult renderOverlay(const ColorImage& background, const Camera& camera, c
 
   const int width = background.width, height = background.height;
   const std::size_t n = static_cast<std::size_t>(width) * height;
-  RenderResult result;
+  Workspace& ws = workspace();
+  ws.fit(n, items.size());
   result.image = background;
   const Renderer renderer(camera, options, width, height);
   const Eigen::Isometry3d camera_T_world = camera.cameraTWorld();
   const double cos_crease = std::cos(options.crease_degrees * M_PI / 180.0);
 
-  std::vector<PreparedItem> prepared(items.size());
+  std::vector<PreparedItem>& prepared = ws.prepared;
   std::vector<const PreparedItem*> prepared_ptr(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
-    if (items[i].alpha > 0) prepared[i] = renderer.prepare(items[i], camera_T_world);
+    if (items[i].alpha > 0) renderer.prepare(items[i], camera_T_world, prepared[i]);
     prepared_ptr[i] = &prepared[i];
   }
 
   // Opaque items share one z-buffer.
-  Layer opaque;
+  Layer& opaque = ws.opaque;
   opaque.reset(n);
   Box opaque_box{width, height, -1, -1};
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -351,7 +431,7 @@ RenderResult renderOverlay(const ColorImage& background, const Camera& camera, c
       writeShaded(result.image.pixel(x, y), colour, item.intensity[static_cast<std::size_t>(face)]);
     });
   }
-  std::vector<std::uint8_t> marks(n, 0);
+  std::vector<std::uint8_t>& marks = ws.marks;  // all zero between uses
   if (opaque_box.x0 <= opaque_box.x1) {
     markOutlines(opaque, prepared_ptr, items, cos_crease, opaque_box, width, height, marks);
     for (int y = opaque_box.y0; y <= opaque_box.y1; ++y)
@@ -363,8 +443,9 @@ RenderResult renderOverlay(const ColorImage& background, const Camera& camera, c
                     static_cast<float>(options.outline_darkness));
       }
   }
-  std::vector<float> nearest = opaque.inv_z;
-  result.item = opaque.item;
+  std::vector<float>& nearest = ws.nearest;
+  nearest.assign(opaque.inv_z.begin(), opaque.inv_z.end());
+  result.item.assign(opaque.item.begin(), opaque.item.end());
 
   // Transparent items, farthest first, each as its own nearest surface over what is behind it.
   std::vector<std::size_t> order;
@@ -372,8 +453,7 @@ RenderResult renderOverlay(const ColorImage& background, const Camera& camera, c
     if (items[i].alpha > 0 && items[i].alpha < 1) order.push_back(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return prepared[a].centre_z > prepared[b].centre_z; });
-  Layer layer;
-  if (!order.empty()) layer.reset(n);
+  Layer& layer = ws.layer;  // empty between uses: each item clears what it drew
   for (std::size_t i : order) {
     const int id = static_cast<int>(i);
     Box box{width, height, -1, -1};
@@ -419,7 +499,6 @@ RenderResult renderOverlay(const ColorImage& background, const Camera& camera, c
   result.depth.resize(n);
   for (std::size_t p = 0; p < n; ++p)
     result.depth[p] = nearest[p] > 0 ? 1.0f / nearest[p] : std::numeric_limits<float>::infinity();
-  return result;
 }
 
 }  // namespace srps::perception

@@ -30,9 +30,11 @@ struct RenderOptions {
   double ambient = 0.3;          // share of the colour a face seen edge-on keeps
   double crease_degrees = 35;    // faces meeting at more than this angle draw an edge between them
   double outline_darkness = 0.35;  // outline colour = item colour × this
-  // With lens distortion a straight edge images as a curve: triangles whose projection has an
-  // edge longer than this are split (in the camera frame) before rasterising.
-  double max_edge_px = 16;
+  // With lens distortion a straight edge images as a curve: a triangle is split (in the camera
+  // frame) until the image of each edge's midpoint lies within this distance of the straight
+  // chord between its ends. Edges shorter than min_curved_edge_px are taken as straight.
+  double max_curve_error_px = 0.2;
+  double min_curved_edge_px = 6;
 };
 
 struct RenderResult {
@@ -52,5 +54,9 @@ struct RenderResult {
 // std::invalid_argument on a null mesh, an alpha outside [0, 1] or an inconsistent background.
 RenderResult renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
                            const RenderOptions& options = {});
+
+// The same into `result`, reusing its buffers (for rendering many frames).
+void renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
+                   RenderResult& result, const RenderOptions& options = {});
 
 }  // namespace srps::perception

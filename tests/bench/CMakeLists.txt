@@ -8,3 +8,8 @@ srps_warnings(modeling_bench)
 add_executable(grasping_bench l1_eval_bench.cpp linf_eval_bench.cpp)
 target_link_libraries(grasping_bench PRIVATE srps::grasping benchmark::benchmark_main)
 srps_warnings(grasping_bench)
+
+# Overlay rendering and silhouettes at camera resolution (goals in the file's header).
+add_executable(perception_bench overlay_bench.cpp)
+target_link_libraries(perception_bench PRIVATE srps::perception srps_test_support benchmark::benchmark_main)
+srps_warnings(perception_bench)
