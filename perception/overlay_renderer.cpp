@@ -86,6 +86,7 @@ struct PreparedItem {
   std::vector<std::uint8_t> ok;    // projectable
   std::vector<Vec3> normals;       // unit face normals, camera frame (zero when degenerate)
   std::vector<float> intensity;    // flat shading per face
+  std::vector<std::array<std::uint8_t, 3>> shaded;  // the item's colour so shaded, B G R
   double centre_z = 0;
 };
 
@@ -115,6 +116,14 @@ bool ownsEdge(const Vec2& a, const Vec2& b) {
 template <typename Fragment>
 void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int width, int height, Box& touched,
                Fragment&& fragment) {
+  // Most triangles of a detailed mesh cover no pixel centre at all: test the box first.
+  const double min_x = std::max(0.0, std::ceil(std::min({p0.x(), p1.x(), p2.x()})));
+  const double max_x = std::min(width - 1.0, std::floor(std::max({p0.x(), p1.x(), p2.x()})));
+  const double min_y = std::max(0.0, std::ceil(std::min({p0.y(), p1.y(), p2.y()})));
+  const double max_y = std::min(height - 1.0, std::floor(std::max({p0.y(), p1.y(), p2.y()})));
+  if (!(min_x <= max_x) || !(min_y <= max_y)) return;
+  const int x0 = static_cast<int>(min_x), x1 = static_cast<int>(max_x);
+  const int y0 = static_cast<int>(min_y), y1 = static_cast<int>(max_y);
   double area = edgeFunction(p0, p1, p2.x(), p2.y());
   if (!(std::abs(area) > 1e-12)) return;
   if (area < 0) {
@@ -122,18 +131,34 @@ void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int w
     std::swap(w1, w2);
     area = -area;
   }
-  const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.x(), p1.x(), p2.x()}))));
-  const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({p0.x(), p1.x(), p2.x()}))));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({p0.y(), p1.y(), p2.y()}))));
-  const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({p0.y(), p1.y(), p2.y()}))));
-  if (x0 > x1 || y0 > y1) return;
   const bool own0 = ownsEdge(p1, p2), own1 = ownsEdge(p2, p0), own2 = ownsEdge(p0, p1);
   // Edge functions step linearly along a row.
   const double dx0 = -(p2.y() - p1.y()), dx1 = -(p0.y() - p2.y()), dx2 = -(p1.y() - p0.y());
   const double inv_area = 1.0 / area;
   for (int y = y0; y <= y1; ++y) {
-    double e0 = edgeFunction(p1, p2, x0, y), e1 = edgeFunction(p2, p0, x0, y), e2 = edgeFunction(p0, p1, x0, y);
-    for (int x = x0; x <= x1; ++x, e0 += dx0, e1 += dx1, e2 += dx2) {
+    const double f0 = edgeFunction(p1, p2, x0, y), f1 = edgeFunction(p2, p0, x0, y), f2 = edgeFunction(p0, p1, x0, y);
+    // The row's span from the three half-planes, widened by a pixel each side; the exact test
+    // below decides every pixel, so the span only saves work on large triangles.
+    double lo = x0, hi = x1;
+    bool empty = false;
+    const auto limit = [&](double f, double d) {
+      if (d > 0) {
+        lo = std::max(lo, x0 - f / d);
+      } else if (d < 0) {
+        hi = std::min(hi, x0 - f / d);
+      } else if (f < 0) {
+        empty = true;
+      }
+    };
+    limit(f0, dx0);
+    limit(f1, dx1);
+    limit(f2, dx2);
+    if (empty || !(lo <= x1 + 1.0) || !(hi >= x0 - 1.0) || hi < lo - 1) continue;
+    const int xs = std::max(x0, static_cast<int>(std::floor(lo)) - 1);
+    const int xe = std::min(x1, static_cast<int>(std::ceil(hi)) + 1);
+    for (int x = xs; x <= xe; ++x) {
+      const double k = x - x0;
+      const double e0 = f0 + k * dx0, e1 = f1 + k * dx1, e2 = f2 + k * dx2;
       if (e0 < 0 || e1 < 0 || e2 < 0) continue;
       if ((e0 == 0 && !own0) || (e1 == 0 && !own1) || (e2 == 0 && !own2)) continue;
       const double w = (e0 * w0 + e1 * w1 + e2 * w2) * inv_area;
@@ -141,6 +166,10 @@ void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int w
       fragment(x, y, static_cast<float>(w));
     }
   }
+}
+
+std::uint8_t scaled(std::uint8_t c, double s) {
+  return static_cast<std::uint8_t>(std::clamp(c * s + 0.5, 0.0, 255.0));  // round half up
 }
 
 class Renderer {
@@ -164,6 +193,7 @@ class Renderer {
     out.centre_z = mesh.vertices.empty() ? 0 : (lo.z() + hi.z()) / 2;
     out.normals.resize(mesh.triangles.size());
     out.intensity.resize(mesh.triangles.size());
+    out.shaded.resize(mesh.triangles.size());
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const auto& t = mesh.triangles[f];
       const Vec3& a = out.points[t[0]];
@@ -176,6 +206,8 @@ class Renderer {
       const double distance = centre.norm();
       const double facing = distance > 0 ? std::abs(out.normals[f].dot(centre) / distance) : 1.0;
       out.intensity[f] = static_cast<float>(options_.ambient + (1 - options_.ambient) * facing);
+      out.shaded[f] = {scaled(item.colour.b, out.intensity[f]), scaled(item.colour.g, out.intensity[f]),
+                       scaled(item.colour.r, out.intensity[f])};
     }
   }
 
@@ -307,9 +339,6 @@ class Renderer {
   int width_, height_;
 };
 
-std::uint8_t scaled(std::uint8_t c, double s) {
-  return static_cast<std::uint8_t>(std::clamp(std::lround(c * s), 0L, 255L));
-}
 
 void writeShaded(std::uint8_t* bgr, const Rgb& colour, float intensity) {
   bgr[0] = scaled(colour.b, intensity);
@@ -394,7 +423,23 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
                                   std::to_string(items[i].alpha) + " outside [0, 1]");
     if (!items[i].world_T_mesh.matrix().allFinite())
       throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has a non-finite pose");
+    const modeling::Mesh& mesh = *items[i].mesh;
+    const int vertices = static_cast<int>(mesh.vertices.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (mesh.triangles[f][k] < 0 || mesh.triangles[f][k] >= vertices)
+          throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " triangle " + std::to_string(f) +
+                                      " refers to vertex " + std::to_string(mesh.triangles[f][k]) + " of " +
+                                      std::to_string(vertices));
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+      if (!mesh.vertices[v].allFinite())
+        throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " vertex " + std::to_string(v) +
+                                    " is not finite");
   }
+  if (camera.width > 0 && (camera.width != background.width || camera.height != background.height))
+    throw std::invalid_argument("renderOverlay: the camera is calibrated for " + std::to_string(camera.width) + "x" +
+                                std::to_string(camera.height) + " but the image is " +
+                                std::to_string(background.width) + "x" + std::to_string(background.height));
   if (!(options.near > 0)) throw std::invalid_argument("renderOverlay: the near plane must be in front of the camera");
 
   const int width = background.width, height = background.height;
@@ -420,17 +465,22 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (items[i].alpha < 1) continue;
     const int id = static_cast<int>(i);
-    const PreparedItem& item = prepared[i];
-    const Rgb colour = items[i].colour;
-    renderer.drawItem(*items[i].mesh, item, opaque_box, [&](int x, int y, float w, int face) {
+    renderer.drawItem(*items[i].mesh, prepared[i], opaque_box, [&](int x, int y, float w, int face) {
       const std::size_t p = static_cast<std::size_t>(y) * width + x;
       if (!(w > opaque.inv_z[p])) return;
       opaque.inv_z[p] = w;
       opaque.item[p] = id;
       opaque.face[p] = face;
-      writeShaded(result.image.pixel(x, y), colour, item.intensity[static_cast<std::size_t>(face)]);
     });
   }
+  // Colour once per pixel after the depth test has settled (overdraw costs no shading).
+  for (int y = opaque_box.y0; y <= opaque_box.y1; ++y)
+    for (int x = opaque_box.x0; x <= opaque_box.x1; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      if (opaque.item[p] < 0) continue;
+      const auto& bgr = prepared[static_cast<std::size_t>(opaque.item[p])].shaded[static_cast<std::size_t>(opaque.face[p])];
+      std::copy(bgr.begin(), bgr.end(), result.image.pixel(x, y));
+    }
   std::vector<std::uint8_t>& marks = ws.marks;  // all zero between uses
   if (opaque_box.x0 <= opaque_box.x1) {
     markOutlines(opaque, prepared_ptr, items, cos_crease, opaque_box, width, height, marks);
@@ -482,7 +532,7 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
           const double shaded[3] = {colour.b * s, colour.g * s, colour.r * s};
           for (int c = 0; c < 3; ++c)
             bgr[c] = static_cast<std::uint8_t>(
-                std::clamp(std::lround((1 - alpha) * bgr[c] + alpha * std::min(shaded[c], 255.0)), 0L, 255L));
+                std::clamp((1 - alpha) * bgr[c] + alpha * std::min(shaded[c], 255.0) + 0.5, 0.0, 255.0));
         }
         if (layer.inv_z[p] > nearest[p]) {
           nearest[p] = layer.inv_z[p];

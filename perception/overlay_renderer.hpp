@@ -45,13 +45,14 @@ struct RenderResult {
   std::vector<float> depth;
 };
 
-// Draws the items over `background` (which fixes the image size; it should match the camera's)
+// Draws the items over `background` (which fixes the image size; a camera with a size must match)
 // through `camera`, lens distortion included, with a z-buffer. Software rasteriser: pixel centres
 // at integer coordinates, top-left fill rule, flat shading by the face normal against the view
 // ray, both sides of a face drawn. Opaque items first; then transparent ones from the farthest to
 // the nearest (by their centre's depth), each blended where its nearest surface is in front of
 // the opaque depth. Deterministic: the same input gives the same bytes. Throws
-// std::invalid_argument on a null mesh, an alpha outside [0, 1] or an inconsistent background.
+// std::invalid_argument naming the item on a null mesh, a triangle index out of range, a
+// non-finite vertex or pose, an alpha outside [0, 1], or a background of another size.
 RenderResult renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
                            const RenderOptions& options = {});
 

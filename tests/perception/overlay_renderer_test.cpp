@@ -324,6 +324,15 @@ TEST(OverlayRenderer, BadItemsAreRefused) {
   EXPECT_THROW(renderOverlay(ColorImage(640, 480), camera, {no_mesh}), std::invalid_argument);
   EXPECT_THROW(renderOverlay(ColorImage(640, 480), camera, {item(box, {1, 1, 1}, 1.5)}), std::invalid_argument);
   EXPECT_THROW(renderOverlay(ColorImage(), camera, {item(box, {1, 1, 1})}), std::invalid_argument);
+  EXPECT_THROW(renderOverlay(ColorImage(320, 240), camera, {item(box, {1, 1, 1})}), std::invalid_argument);
+  modeling::Mesh broken = box;
+  broken.triangles[5][1] = 8;
+  try {
+    renderOverlay(ColorImage(640, 480), camera, {item(box, {1, 1, 1}), item(broken, {1, 1, 1})});
+    ADD_FAILURE() << "no error for a triangle index out of range";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("item 1 triangle 5 refers to vertex 8 of 8"), std::string::npos) << e.what();
+  }
 }
 
 // Signed volume by the divergence theorem, written here independently of the mesh library.
