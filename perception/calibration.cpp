@@ -119,6 +119,30 @@ void checkDetection(const BoardDetection& detection, const CalibrationBoard& boa
   }
 }
 
+// findChessboardCorners may list the corners from either end. When the number of squares
+// along x plus along y is odd, the two outer corner squares at the ends of the list differ in
+// colour, which fixes the order: the first corner is the one next to the black outer square (as
+// renderBoardImage draws it). Each outer square is sampled at its centre, half a diagonal step
+// beyond its corner; when either lies off the image the order is left as found. OpenCV 4.6
+// already reports asymmetric boards in this order; the check pins the convention the board frame
+// is defined by, whatever the detector's version.
+bool firstCornerOnWhite(const cv::Mat& grey, const std::vector<cv::Point2f>& corners, const CalibrationBoard& board) {
+  const int nx = board.cornersX(), ny = board.cornersY();
+  if ((nx + ny) % 2 == 0 || nx < 2 || ny < 2) return false;  // (nx + 1) + (ny + 1) squares: odd sum ⇔ asymmetric
+  const auto outside = [&](int corner, int inner) -> std::optional<double> {
+    const cv::Point2f p = corners[static_cast<std::size_t>(corner)];
+    const cv::Point2f q = corners[static_cast<std::size_t>(inner)];
+    const cv::Point2f s = p + 0.5f * (p - q);
+    const int x = static_cast<int>(std::lround(s.x)), y = static_cast<int>(std::lround(s.y));
+    if (x < 1 || y < 1 || x >= grey.cols - 1 || y >= grey.rows - 1) return std::nullopt;
+    return cv::mean(grey(cv::Rect(x - 1, y - 1, 3, 3)))[0];
+  };
+  const int last = nx * ny - 1;
+  const auto first_square = outside(0, nx + 1);
+  const auto last_square = outside(last, last - nx - 1);
+  return first_square && last_square && *first_square > *last_square;
+}
+
 }  // namespace
 
 int CalibrationBoard::cornersX() const { return type == BoardType::chessboard ? columns : columns - 1; }
@@ -172,6 +196,7 @@ std::optional<BoardDetection> detectBoard(const ColorImage& image, const Calibra
     if (!found) return std::nullopt;
     cv::cornerSubPix(grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-4));
+    if (firstCornerOnWhite(grey, corners, board)) std::reverse(corners.begin(), corners.end());
     for (std::size_t i = 0; i < corners.size(); ++i) {
       detection.ids.push_back(static_cast<int>(i));
       detection.image_points.emplace_back(corners[i].x, corners[i].y);

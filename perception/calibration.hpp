@@ -61,7 +61,10 @@ struct BoardDetection {
 
 // Finds the board and refines its corners (cornerSubPix, an 11 × 11 window as in OpenCV's
 // calibration sample). nullopt when the board is not found (a chessboard must be seen whole;
-// ChArUco needs at least 4 corners).
+// ChArUco needs at least 4 corners). A chessboard whose inner-corner counts differ in parity
+// (9 × 6) has its corners ordered from the end next to the black outer square, so that the
+// board's pose is unambiguous; with equal parity (9 × 7) a half turn cannot be told apart: use
+// ChArUco for extrinsics then.
 std::optional<BoardDetection> detectBoard(const ColorImage& image, const CalibrationBoard& board);
 
 struct CalibrationOptions {

@@ -162,16 +162,23 @@ TEST(Calibration, SyntheticChessboardGivesTheTrueCamera) {
     const auto detection = detectBoard(fromMat(syntheticView(board_image, K, poses[v], 640, 480)), board);
     ASSERT_TRUE(detection) << "view " << v;
     ASSERT_EQ(detection->ids.size(), 40u);
-    // Independent check of every corner against the pinhole projection of the board.
+    // Independent check of every corner against the pinhole projection of the board: 8x5 inner
+    // corners (9x6 squares) are told apart from a half turn by the colour of the corner squares.
     for (std::size_t i = 0; i < detection->ids.size(); ++i) {
-      const Eigen::Vector3d c = poses[v] * board.corner(detection->ids[i]);
-      const Eigen::Vector2d truth = (K * c).hnormalized();
-      // A chessboard is symmetric under a half turn when both sizes are even; 8x5 is not, but the
-      // detector may still report the rows in either direction, so compare with both orders.
-      const Eigen::Vector3d flipped = poses[v] * board.corner(static_cast<int>(detection->ids.size()) - 1 - detection->ids[i]);
-      const double error = std::min((detection->image_points[i] - truth).norm(),
-                                    (detection->image_points[i] - (K * flipped).hnormalized()).norm());
-      EXPECT_LT(error, 0.3) << "view " << v << " corner " << i;
+      const Eigen::Vector2d truth = (K * (poses[v] * board.corner(detection->ids[i]))).hnormalized();
+      EXPECT_LT((detection->image_points[i] - truth).norm(), 0.3) << "view " << v << " corner " << i;
+    }
+    // The same view turned by half a turn in the image is found in the same board order.
+    const cv::Mat turned = [&] {
+      cv::Mat t;
+      cv::rotate(syntheticView(board_image, K, poses[v], 640, 480), t, cv::ROTATE_180);
+      return t;
+    }();
+    const auto again = detectBoard(fromMat(turned), board);
+    ASSERT_TRUE(again);
+    for (std::size_t i = 0; i < again->ids.size(); ++i) {
+      const Eigen::Vector2d truth = (K * (poses[v] * board.corner(again->ids[i]))).hnormalized();
+      EXPECT_LT((Eigen::Vector2d(639, 479) - again->image_points[i] - truth).norm(), 0.3) << "turned view " << v;
     }
     views.push_back({"view" + std::to_string(v), *detection});
   }
