@@ -12,6 +12,8 @@ add_executable(srps
   robot_command.cpp
   check_command.cpp
   dataset_info_command.cpp
+  calibrate_command.cpp
+  overlay_command.cpp
   demo_command.cpp
   plan_command.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
