@@ -20,13 +20,17 @@ std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surfa
   // radius from it along the line between them. On a flat face this is the start itself.
   const double r = options.tip_radius;
   Eigen::Vector3d centre = contact.position - r * contact.normal.normalized();
-  for (int iteration = 0; iteration < 8; ++iteration) {
+  for (int iteration = 0; iteration < 16; ++iteration) {
     const auto closest = surface.caster().closestPoint(centre, 2.0 * r);
     if (!closest) return std::nullopt;
     const Eigen::Vector3d offset = centre - closest->point;
     if (!(offset.norm() > 0.0)) return std::nullopt;
     if (std::abs(closest->distance - r) <= options.touch_tolerance) {
-      if (!options.touchable(closest->triangle)) return std::nullopt;
+      // Settling only smooths out the facets; a sphere that slid away (into an inside corner)
+      // rests somewhere else than the contact asked for.
+      if (!options.touchable(closest->triangle) ||
+          (closest->point - contact.position).norm() > options.max_settling)
+        return std::nullopt;
       FingertipSeat seat;
       seat.centre = centre;
       seat.approach = -offset.normalized();
@@ -58,7 +62,7 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
     inside = t;
   }
   if (outside < 0.0) return std::nullopt;
-  for (int i = 0; i < 40 && outside - inside > 0.25 * options.touch_tolerance; ++i) {
+  for (int i = 0; i < 60 && outside - inside > 0.25 * options.touch_tolerance; ++i) {
     const double middle = 0.5 * (inside + outside);
     (clearanceOf(surface, centreAt(middle), r) >= 0.0 ? outside : inside) = middle;
   }

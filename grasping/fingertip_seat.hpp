@@ -25,10 +25,12 @@ struct SeatOptions {
   double tip_radius = 0.012;
   double mu = 0.5;
   // A face within this distance of the sphere is touched (m).
-  double touch_tolerance = 1e-6;
+  double touch_tolerance = 1e-8;
   // A corner seat must touch faces whose normals differ by at least this much (rad): otherwise
   // the sphere rests on one smooth patch and the "corner" is scan noise at the fingertip's scale.
   double min_corner_spread = 0.35;  // 20°
+  // How far a fingertip settling onto a faceted surface may move its contact (m).
+  double max_settling = 0.005;
   // How far the fingertip must be able to back out along the corner's normal unobstructed (m).
   double withdrawal = 0.04;
   // Faces the fingertip may not touch (near the support, marked untouchable); empty: none.

@@ -9,4 +9,10 @@ srps_test(grasping_tests
     grasp_star_test.cpp
     grasp_evaluator_test.cpp
     cone_refinement_test.cpp
+    corner_triplets_test.cpp
+    grasp_planner_test.cpp
+    planning_fixture.cpp
+    pitted_prism.cpp
   DEPS srps::grasping nlohmann_json::nlohmann_json)
+# The planning tests read the shipped hand description.
+target_compile_definitions(grasping_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,147 @@
+// The grasp planner on analytic objects and on a corpus of real meshes: every grasp it returns
+// passes independent checks (tests/grasping/planning_fixture.cpp), a pitted prism gives form
+// grasps by eq. (3), a sphere none, and the same seed gives the same grasps.
+#include "grasping/grasp_file.hpp"
+#include "grasping/grasp_planner.hpp"
+#include "modeling/geometry/mesh_io.hpp"
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/primitive_meshes.hpp"
+#include "tests/grasping/pitted_prism.hpp"
+#include "tests/grasping/planning_fixture.hpp"
+#include "tests/support/test_data.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace srps::grasping {
+namespace {
+
+using test::PlanningScene;
+
+GraspPlanningOptions fewGrasps(std::size_t count) {
+  GraspPlanningOptions options;
+  options.count = count;
+  options.seed = 7;
+  return options;
+}
+
+TEST(GraspPlanner, PittedPrismGivesFormGraspsAtItsThreeCorners) {
+  const PlanningScene scene(test::makePittedPrism(0.025, 0.012));
+  const GraspPlanningOptions options = fewGrasps(3);
+  const GraspPlan plan = scene.plan(options);
+  EXPECT_EQ(plan.statistics.concave_corners, 3u);
+  EXPECT_EQ(plan.statistics.accessible_corners, 3u);
+  EXPECT_EQ(plan.statistics.triplets, 1u);
+  ASSERT_FALSE(plan.grasps.empty());
+  const PlannedGrasp& form = plan.grasps.front();
+  EXPECT_EQ(form.type, GraspType::form);
+  ASSERT_TRUE(form.irregularity);
+  EXPECT_LT(*form.irregularity, options.w_max);
+  EXPECT_NEAR(*form.irregularity, 0.0, 1e-6);  // normals exactly 120° apart
+  // Each fingertip sits in a pit and touches its four faces: twelve contacts.
+  for (const FingertipSeat& seat : form.seats) {
+    EXPECT_GE(seat.corner_vertex, 0);
+    EXPECT_EQ(seat.contacts.size(), 4u);
+  }
+  EXPECT_EQ(form.grasp.contacts.size(), 12u);
+  for (const PlannedGrasp& planned : plan.grasps) test::expectValidGrasp(scene, planned, options, "pitted prism");
+}
+
+TEST(GraspPlanner, SphereHasNoCornersAndGetsForceGrasps) {
+  const PlanningScene scene(modeling::makeIcosphere(Eigen::Vector3d(0.1, 0.0, 0.2), 0.03, 3));
+  const GraspPlanningOptions options = fewGrasps(5);
+  const GraspPlan plan = scene.plan(options);
+  EXPECT_EQ(plan.statistics.concave_corners, 0u);
+  EXPECT_EQ(plan.statistics.triplets, 0u);
+  ASSERT_EQ(plan.grasps.size(), 5u);
+  for (std::size_t i = 0; i < plan.grasps.size(); ++i) {
+    EXPECT_EQ(plan.grasps[i].type, GraspType::force);
+    ASSERT_TRUE(plan.grasps[i].grasp.star_centre);
+    if (i > 0) {
+      EXPECT_GE(plan.grasps[i - 1].quality.epsilon, plan.grasps[i].quality.epsilon);
+    }
+    test::expectValidGrasp(scene, plan.grasps[i], options, "sphere grasp " + std::to_string(i));
+  }
+}
+
+TEST(GraspPlanner, SameSeedSameGraspsOtherSeedOtherGrasps) {
+  const PlanningScene scene(test::scaledTo(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 2), 0.05));
+  const auto serialised = [&](std::uint64_t seed) {
+    GraspPlanningOptions options = fewGrasps(4);
+    options.seed = seed;
+    nlohmann::json all = nlohmann::json::array();
+    for (const PlannedGrasp& planned : scene.plan(options).grasps) {
+      nlohmann::json json = graspToJson(planned.grasp);
+      for (const auto& q : planned.hand.configuration.fingers) json["q"].push_back({q[0], q[1], q[2], q[3]});
+      json["palm"] = std::vector<double>(planned.hand.world_T_palm.data(), planned.hand.world_T_palm.data() + 16);
+      all.push_back(json);
+    }
+    return all.dump();
+  };
+  EXPECT_EQ(serialised(3), serialised(3));
+  EXPECT_NE(serialised(3), serialised(4));
+}
+
+TEST(GraspPlanner, SupportPlaneKeepsFingertipsOffTheTable) {
+  // A can standing on the table: faces near the table are excluded, nothing touches it.
+  modeling::Mesh can = test::scaledTo(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 3), 0.06);
+  const double bottom = modeling::boundingBox(can).min.z();
+  const PlanningScene scene(can, bottom);
+  const GraspPlanningOptions options = fewGrasps(5);
+  const GraspPlan plan = scene.plan(options);
+  ASSERT_FALSE(plan.grasps.empty());
+  for (std::size_t i = 0; i < plan.grasps.size(); ++i)
+    test::expectValidGrasp(scene, plan.grasps[i], options, "on the table " + std::to_string(i));
+}
+
+// ---- Real meshes ---------------------------------------------------------------------------------
+
+struct CorpusMesh {
+  std::string name;
+  bool shared;        // from ../shared/data (metres) rather than libcgal-demo (unitless)
+  double size = 0.0;  // longest side a libcgal-demo mesh is scaled to (m)
+};
+
+class GraspPlannerCorpus : public ::testing::TestWithParam<CorpusMesh> {};
+
+TEST_P(GraspPlannerCorpus, EveryGraspPassesTheIndependentChecks) {
+  const CorpusMesh& entry = GetParam();
+  modeling::Mesh mesh;
+  if (entry.shared) {
+    const auto data = srps::test::sharedDataDir();
+    SRPS_REQUIRE_DATA(data, "the shared data folder");
+    const auto path = *data / "ycb_meshes" / entry.name;
+    SRPS_REQUIRE_DATA(std::filesystem::exists(path) ? std::optional(path) : std::nullopt, path.string());
+    mesh = modeling::loadMesh(path);
+  } else {
+    const auto path = srps::test::cgalMesh(entry.name);
+    SRPS_REQUIRE_DATA(path, "libcgal-demo's " + entry.name);
+    mesh = test::scaledTo(modeling::loadMesh(*path), entry.size);
+  }
+  const PlanningScene scene(std::move(mesh));
+  const GraspPlanningOptions options = fewGrasps(4);
+  const GraspPlan plan = scene.plan(options);
+  EXPECT_EQ(plan.grasps.size(), options.count) << entry.name;
+  for (std::size_t i = 0; i < plan.grasps.size(); ++i)
+    test::expectValidGrasp(scene, plan.grasps[i], options, entry.name + " grasp " + std::to_string(i));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal, GraspPlannerCorpus,
+                         // Sizes a three-fingered hand with 15 cm fingers takes in one hand; the
+                         // elephant's legs and trunk need 10 cm to be fingertip-sized.
+                         ::testing::Values(CorpusMesh{"cube.off", false, 0.07}, CorpusMesh{"sphere.off", false, 0.06},
+                                           CorpusMesh{"joint.off", false, 0.08}, CorpusMesh{"fandisk.off", false, 0.1},
+                                           CorpusMesh{"elephant.off", false, 0.1},
+                                           CorpusMesh{"bunny00.off", false, 0.1}),
+                         [](const auto& info) { return info.param.name.substr(0, info.param.name.find('.')); });
+INSTANTIATE_TEST_SUITE_P(Ycb, GraspPlannerCorpus,
+                         ::testing::Values(CorpusMesh{"YcbBanana.obj", true}, CorpusMesh{"YcbCrackerBox.obj", true},
+                                           CorpusMesh{"YcbMustardBottle.obj", true},
+                                           CorpusMesh{"YcbPowerDrill.obj", true},
+                                           CorpusMesh{"YcbTomatoSoupCan.obj", true}),
+                         [](const auto& info) { return info.param.name.substr(0, info.param.name.find('.')); });
+
+}  // namespace
+}  // namespace srps::grasping
