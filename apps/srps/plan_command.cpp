@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/embedded_hand.hpp"
+#include "apps/srps/grasp_picture.hpp"
 #include "apps/srps/json_output.hpp"
 
 #include "grasping/grasp_file.hpp"
@@ -28,6 +29,7 @@ struct PlanOptions {
   double scale = 1.0;
   std::string hand;
   std::optional<std::string> out;
+  std::optional<std::string> picture;
 };
 
 nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
@@ -117,6 +119,7 @@ int runPlan(const PlanOptions& options) {
                         {"grasps", grasps}};
   if (options.support_z) result["support_z"] = *options.support_z;
   emitJson(result, options.out ? std::optional<std::filesystem::path>(*options.out) : std::nullopt);
+  if (options.picture) writeGraspPicture(*options.picture, surface.mesh(), hand, plan.grasps, options.mu);
   return 0;
 }
 
@@ -136,6 +139,8 @@ Command addPlanCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   plan->add_option("--hand", options->hand, "hand description YAML (default: the built-in data/robots/hand.yaml)");
   plan->add_option("--out", options->out, "write the grasps to this file as well");
+  plan->add_option("--picture", options->picture,
+                   "PNG of the best grasps (up to four): object, contacts, friction cones and hand");
   return {plan, [options] { return runPlan(*options); }};
 }
 

@@ -320,6 +320,63 @@ TEST_F(SrpsCli, OverlayDrawsTheDinoBoxInEveryView) {
   EXPECT_NE(missing.err.find("none.off"), std::string::npos) << missing.err;
 }
 
+TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
+  write(scratch_ / "cube.off", kCubeOff);
+  const std::string args = "plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --count 3 --seed 5 --mu 0.6";
+  ProcessResult run = srps(args + " --out " + (scratch_ / "a.json").string() + " --picture " +
+                               (scratch_ / "grasps.png").string(),
+                           scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json plan = nlohmann::json::parse(slurp(scratch_ / "a.json"));
+  ASSERT_EQ(plan["grasps"].size(), 3u);
+  double previous = 1e9;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const nlohmann::json& grasp = plan["grasps"][i];
+    EXPECT_EQ(grasp["type"], "force");
+    EXPECT_EQ(grasp["joints"].size(), 12u);
+    EXPECT_EQ(grasp["palm_pose"].size(), 4u);
+    EXPECT_EQ(grasp["fingertips"].size(), 3u);
+    EXPECT_LE(grasp["epsilon"].get<double>(), previous);
+    previous = grasp["epsilon"].get<double>();
+    // Each grasp is a grasp file as it is: `srps eval` confirms its force closure and ε.
+    const fs::path file = scratch_ / ("grasp" + std::to_string(i) + ".json");
+    write(file, grasp.dump());
+    ProcessResult eval = srps("eval " + file.string(), scratch_);
+    ASSERT_EQ(eval.exit_code, 0) << eval.err;
+    const nlohmann::json quality = nlohmann::json::parse(eval.out);
+    EXPECT_TRUE(quality["force_closure"].get<bool>());
+    EXPECT_NEAR(quality["epsilon"].get<double>(), grasp["epsilon"].get<double>(), 1e-9);
+    for (const auto& contact : grasp["contacts"]) EXPECT_DOUBLE_EQ(contact["mu"].get<double>(), 0.6);
+  }
+  // The same inputs and seed write the same bytes.
+  ASSERT_EQ(srps(args + " --out " + (scratch_ / "b.json").string(), scratch_).exit_code, 0);
+  EXPECT_EQ(slurp(scratch_ / "a.json"), slurp(scratch_ / "b.json"));
+  // The picture is a PNG of two tiles by two (the last one empty).
+  const std::string png = slurp(scratch_ / "grasps.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 960);
+  EXPECT_EQ(be32(20), 720);
+}
+
+TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
+  ProcessResult missing = srps("plan " + (scratch_ / "none.off").string(), scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("none.off"), std::string::npos) << missing.err;
+  // A cube with its top missing is no solid.
+  write(scratch_ / "open.off",
+        "OFF\n8 5 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+        "4 0 3 2 1\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
+  ProcessResult open = srps("plan " + (scratch_ / "open.off").string() + " --scale 0.05", scratch_);
+  EXPECT_EQ(open.exit_code, 1);
+  EXPECT_NE(open.err.find("open.off: the mesh is not closed (4 boundary"), std::string::npos) << open.err;
+  EXPECT_EQ(srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_).exit_code, 2);
+}
+
 TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
