@@ -5,8 +5,11 @@ target_link_libraries(modeling_bench PRIVATE srps::modeling srps_test_support be
 srps_warnings(modeling_bench)
 
 # Grasp evaluation: each fast exact method timed against the one-Qhull-call baseline in the same binary.
-add_executable(grasping_bench l1_eval_bench.cpp linf_eval_bench.cpp)
-target_link_libraries(grasping_bench PRIVATE srps::grasping benchmark::benchmark_main)
+# Grasp planning against random contact triples, on the meshes the planning tests use.
+add_executable(grasping_bench l1_eval_bench.cpp linf_eval_bench.cpp grasp_planning_bench.cpp
+               ${PROJECT_SOURCE_DIR}/tests/grasping/planning_scene.cpp)
+target_link_libraries(grasping_bench PRIVATE srps::grasping srps_test_support benchmark::benchmark_main)
+target_compile_definitions(grasping_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srps_warnings(grasping_bench)
 
 # Overlay rendering and silhouettes at camera resolution (goals in the file's header).

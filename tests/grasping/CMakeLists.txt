@@ -12,6 +12,7 @@ srps_test(grasping_tests
     corner_triplets_test.cpp
     grasp_planner_test.cpp
     planning_fixture.cpp
+    planning_scene.cpp
     pitted_prism.cpp
   DEPS srps::grasping nlohmann_json::nlohmann_json)
 # The planning tests read the shipped hand description.

@@ -1,0 +1,137 @@
+// Grasp planning speed (issue goals), side by side in one process on bunny00 (scaled to 10 cm)
+// and the YCB meshes of ../shared/data:
+//   BM_PlanTenGrasps      time to the first 10 ranked force-closure grasps the hand can take
+//                         (goal ≤ 0.3 s on one core); counter `grasps` per second.
+//   BM_RandomTriples      the baseline: three random surface points (area-weighted), eq. (1)
+//                         normals, evaluated (L1, m = 8); counters `force_closure` per second, and
+//                         `hand_placed` per second for those a fingertip can rest on and the hand
+//                         can take, as the planner's grasps can.
+//   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
+//                         normals, collision BVH), not part of the planner's time.
+// Run by hand:
+//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Prepare' --benchmark_min_time=2
+#include "grasping/fingertip_seat.hpp"
+#include "grasping/grasp_evaluator.hpp"
+#include "grasping/palm_placement.hpp"
+#include "modeling/geometry/mesh_io.hpp"
+#include "modeling/geometry/vertex_normals.hpp"
+#include "tests/grasping/planning_scene.hpp"
+#include "tests/support/test_data.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+namespace srps::grasping {
+namespace {
+
+using test::PlanningScene;
+
+struct BenchMesh {
+  std::string name;
+  modeling::Mesh mesh;
+};
+
+std::vector<BenchMesh> benchMeshes() {
+  std::vector<BenchMesh> meshes;
+  if (const auto bunny = srps::test::cgalMesh("bunny00.off"))
+    meshes.push_back({"bunny00", test::scaledTo(modeling::loadMesh(*bunny), 0.1)});
+  if (const auto data = srps::test::sharedDataDir())
+    for (const char* name : {"YcbBanana", "YcbCrackerBox", "YcbMustardBottle", "YcbPowerDrill", "YcbTomatoSoupCan"}) {
+      const auto path = *data / "ycb_meshes" / (std::string(name) + ".obj");
+      if (std::filesystem::exists(path)) meshes.push_back({name, modeling::loadMesh(path)});
+    }
+  return meshes;
+}
+
+const PlanningScene& sceneOf(const BenchMesh& entry) {
+  static std::map<std::string, std::unique_ptr<PlanningScene>> scenes;
+  auto& scene = scenes[entry.name];
+  if (!scene) scene = std::make_unique<PlanningScene>(entry.mesh);
+  return *scene;
+}
+
+void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
+  const PlanningScene& scene = sceneOf(entry);
+  GraspPlanningOptions options;
+  options.count = 10;
+  std::uint64_t seed = 1;
+  std::size_t grasps = 0;
+  for (auto _ : state) {
+    options.seed = seed++;
+    const GraspPlan plan = scene.plan(options);
+    grasps += plan.grasps.size();
+    benchmark::DoNotOptimize(plan);
+  }
+  state.counters["grasps"] = benchmark::Counter(static_cast<double>(grasps), benchmark::Counter::kIsRate);
+}
+
+void randomTriples(benchmark::State& state, const BenchMesh& entry) {
+  const PlanningScene& scene = sceneOf(entry);
+  const modeling::Mesh& mesh = scene.surface->mesh();
+  std::vector<double> areas;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) areas.push_back(mesh.areaNormal(t).norm());
+  std::discrete_distribution<int> face(areas.begin(), areas.end());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::mt19937_64 random(1);
+  EvaluationOptions evaluation;
+  evaluation.hull_measures = false;
+  SeatOptions seat_options;
+  seat_options.tip_radius = scene.hand.tipRadius();
+  const double min_separation = StarSearchOptions().min_tip_separation;
+  std::size_t force_closure = 0, placed = 0;
+  for (auto _ : state) {
+    Grasp grasp;
+    grasp.centre_of_mass = scene.centre_of_gravity;
+    for (int k = 0; k < 3; ++k) {
+      const int t = face(random);
+      double a = unit(random), b = unit(random);
+      if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+      const Eigen::Vector3d weights(1.0 - a - b, a, b);
+      const Eigen::Vector3d p = weights[0] * mesh.corner(static_cast<std::size_t>(t), 0) +
+                                weights[1] * mesh.corner(static_cast<std::size_t>(t), 1) +
+                                weights[2] * mesh.corner(static_cast<std::size_t>(t), 2);
+      const Eigen::Vector3d s = modeling::interpolatedNormal(mesh, scene.surface->cornerNormals(), t, weights);
+      grasp.contacts.push_back({p, -s, 0.5});
+    }
+    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
+    benchmark::DoNotOptimize(quality);
+    if (!quality.force_closure) continue;
+    ++force_closure;
+    std::vector<FingertipSeat> seats;
+    for (const Contact& contact : grasp.contacts)
+      if (auto seat = seatOnContact(*scene.surface, contact, seat_options)) seats.push_back(std::move(*seat));
+    if (seats.size() != 3) continue;
+    bool apart = true;
+    for (int i = 0; i < 3; ++i) apart = apart && (seats[i].centre - seats[(i + 1) % 3].centre).norm() >= min_separation;
+    if (apart && placeHand(scene.hand, scene.world, scene.object_body, seats)) ++placed;
+  }
+  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+  state.counters["hand_placed"] = benchmark::Counter(static_cast<double>(placed), benchmark::Counter::kIsRate);
+}
+
+void prepareObject(benchmark::State& state, const BenchMesh& entry) {
+  for (auto _ : state) {
+    PlanningScene scene(entry.mesh);
+    benchmark::DoNotOptimize(scene);
+  }
+}
+
+const bool registered = [] {
+  static const std::vector<BenchMesh> meshes = benchMeshes();
+  for (const BenchMesh& entry : meshes) {
+    benchmark::RegisterBenchmark(("BM_PlanTenGrasps/" + entry.name).c_str(), planTenGrasps, entry)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_RandomTriples/" + entry.name).c_str(), randomTriples, entry)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
+        ->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace srps::grasping
