@@ -21,6 +21,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl 0.7 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings are errors on our own targets only; third-party headers come in as SYSTEM.
 # GCC 12 reports false -Wrestrict overlaps inside libstdc++'s string concatenation at -O3
@@ -42,6 +43,7 @@ endfunction()
 
 add_subdirectory(modeling)
 add_subdirectory(perception)
+add_subdirectory(carving)
 add_subdirectory(grasping)
 add_subdirectory(control)
 add_subdirectory(apps/srps)

@@ -11,6 +11,7 @@ packages=(
   libopencv-dev        # cameras, calibration, images and silhouettes
   libfcl-dev           # collision and distance queries (hand, robot links, scene)
   liboctomap-dev       # occupancy octrees of visual hulls and carved models
+  libopenmesh-dev      # quadric mesh decimation that keeps carved meshes closed and manifold
   nlohmann-json3-dev   # JSON input and output
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing

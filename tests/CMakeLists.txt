@@ -31,6 +31,7 @@ srps_warnings(srps_test_support)
 
 add_subdirectory(modeling)
 add_subdirectory(perception)
+add_subdirectory(carving)
 add_subdirectory(grasping)
 add_subdirectory(control)
 add_subdirectory(apps)

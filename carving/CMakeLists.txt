@@ -1,0 +1,9 @@
+# OctoMap and OpenCV stay private: carving's headers expose only Eigen and our own types.
+find_package(octomap 1.9 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+srps_library(carving
+  SOURCES
+    visual_hull.cpp
+  PUBLIC_DEPS srps::perception srps::modeling Eigen3::Eigen
+  PRIVATE_DEPS ${OCTOMAP_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)
+target_include_directories(srps_carving SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
