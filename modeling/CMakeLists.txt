@@ -1,3 +1,5 @@
+# OpenMesh (quadric decimation) stays private, inside mesh_from_occupancy.cpp.
+find_package(OpenMesh REQUIRED)
 srps_library(modeling
   SOURCES
     atomic_file.cpp
@@ -15,9 +17,10 @@ srps_library(modeling
     geometry/ray_caster.cpp
     geometry/fingertip_contact.cpp
     geometry/primitive_meshes.cpp
+    geometry/mesh_from_occupancy.cpp
     geometry/mesh_report.cpp
     robots/dh_chain.cpp
     robots/puma560.cpp
     robots/robot_description.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS embree yaml-cpp)
+  PRIVATE_DEPS embree yaml-cpp OpenMeshTools)

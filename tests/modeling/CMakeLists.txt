@@ -7,6 +7,7 @@ srps_test(modeling_tests
     mesh_measures_test.cpp
     vertex_normals_test.cpp
     concave_corners_test.cpp
+    mesh_from_occupancy_test.cpp
     fingertip_contact_test.cpp
     mesh_corpus_test.cpp
     dh_chain_test.cpp

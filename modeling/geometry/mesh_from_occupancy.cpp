@@ -1,0 +1,179 @@
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+
+#include "modeling/geometry/mesh_topology.hpp"
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace srps::modeling {
+
+namespace {
+
+struct DoubleTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OpenTriMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
+
+// One pass over every 2×2 square and 2×2×2 block; returns the voxels it filled.
+std::size_t repairPass(VoxelGrid& grid) {
+  std::size_t filled = 0;
+  auto fill = [&](int i, int j, int k) {
+    if (!grid.at(i, j, k)) {
+      grid.set(i, j, k, true);
+      ++filled;
+    }
+  };
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        // Squares around the edges along each axis that start at voxel (i, j, k).
+        for (int axis = 0; axis < 3; ++axis) {
+          std::array<int, 3> p{i, j, k}, u{0, 0, 0}, v{0, 0, 0};
+          u[(axis + 1) % 3] = 1;
+          v[(axis + 2) % 3] = 1;
+          auto at = [&](int a, int b) { return grid.at(p[0] + a * u[0] + b * v[0], p[1] + a * u[1] + b * v[1], p[2] + a * u[2] + b * v[2]); };
+          const bool s00 = at(0, 0), s10 = at(1, 0), s01 = at(0, 1), s11 = at(1, 1);
+          if (s00 && s11 && !s10 && !s01) fill(p[0] + u[0], p[1] + u[1], p[2] + u[2]);
+          if (s10 && s01 && !s00 && !s11) fill(p[0], p[1], p[2]);
+        }
+        // The 2×2×2 block starting at (i, j, k): two opposite corners alone, or all but them.
+        if (i + 1 >= grid.nx || j + 1 >= grid.ny || k + 1 >= grid.nz) continue;
+        std::array<bool, 8> b{};
+        int count = 0;
+        for (int c = 0; c < 8; ++c) count += b[c] = grid.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        if (count != 2 && count != 6) continue;
+        for (int c = 0; c < 4; ++c) {
+          const int d = 7 - c;  // the opposite corner
+          const auto corner = [&](int q) { return std::array<int, 3>{i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1)}; };
+          if (count == 2 && b[c] && b[d]) {
+            // Join them through two face neighbours: c → c ^ 1 → c ^ 3 (= d ^ 4) → d.
+            const auto a1 = corner(c ^ 1), a2 = corner(c ^ 3);
+            fill(a1[0], a1[1], a1[2]);
+            fill(a2[0], a2[1], a2[2]);
+          } else if (count == 6 && !b[c] && !b[d]) {
+            const auto a = corner(c);
+            fill(a[0], a[1], a[2]);
+          }
+        }
+      }
+  return filled;
+}
+
+}  // namespace
+
+std::size_t makeWellComposed(VoxelGrid& grid) {
+  std::size_t total = 0;
+  for (;;) {
+    const std::size_t filled = repairPass(grid);
+    total += filled;
+    if (filled == 0) return total;
+  }
+}
+
+void taubinSmooth(Mesh& mesh, int iterations, double lambda, double mu) {
+  if (iterations <= 0 || mesh.empty()) return;
+  std::vector<std::vector<int>> neighbours(mesh.vertexCount());
+  for (const auto& t : mesh.triangles)
+    for (int c = 0; c < 3; ++c) {
+      neighbours[static_cast<std::size_t>(t[c])].push_back(t[(c + 1) % 3]);
+      neighbours[static_cast<std::size_t>(t[(c + 1) % 3])].push_back(t[c]);
+    }
+  for (auto& n : neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  std::vector<Eigen::Vector3d> moved(mesh.vertexCount());
+  auto step = [&](double factor) {
+    for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+      if (neighbours[v].empty()) {
+        moved[v] = mesh.vertices[v];
+        continue;
+      }
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const int n : neighbours[v]) mean += mesh.vertices[static_cast<std::size_t>(n)];
+      mean /= static_cast<double>(neighbours[v].size());
+      moved[v] = mesh.vertices[v] + factor * (mean - mesh.vertices[v]);
+    }
+    mesh.vertices.swap(moved);
+  };
+  for (int i = 0; i < iterations; ++i) {
+    step(lambda);
+    step(mu);
+  }
+}
+
+Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
+  if (target_triangles == 0 || mesh.triangleCount() <= target_triangles) return mesh;
+  OpenTriMesh om;
+  std::vector<OpenTriMesh::VertexHandle> handles;
+  handles.reserve(mesh.vertexCount());
+  for (const auto& v : mesh.vertices) handles.push_back(om.add_vertex(OpenTriMesh::Point(v.x(), v.y(), v.z())));
+  // OpenMesh prints refused faces on its own error stream; our error says which one instead.
+  omerr().disable();
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const auto face = om.add_face(handles[static_cast<std::size_t>(tri[0])], handles[static_cast<std::size_t>(tri[1])],
+                                  handles[static_cast<std::size_t>(tri[2])]);
+    if (!face.is_valid()) {
+      omerr().enable();
+      throw std::invalid_argument("decimateMesh: triangle " + std::to_string(t) +
+                                  " makes a non-manifold edge or vertex; decimation needs a manifold mesh");
+    }
+  }
+  omerr().enable();
+  om.request_face_normals();
+  om.update_face_normals();
+  OpenMesh::Decimater::DecimaterT<OpenTriMesh> decimater(om);
+  OpenMesh::Decimater::ModQuadricT<OpenTriMesh>::Handle quadric;
+  OpenMesh::Decimater::ModNormalFlippingT<OpenTriMesh>::Handle flipping;
+  decimater.add(quadric);
+  decimater.add(flipping);
+  decimater.module(quadric).unset_max_err();  // priority only: the target count decides
+  decimater.module(flipping).set_max_normal_deviation(60.0);
+  decimater.initialize();
+  decimater.decimate_to_faces(0, target_triangles);
+  om.garbage_collection();
+
+  Mesh out;
+  out.vertices.reserve(om.n_vertices());
+  for (const auto vh : om.vertices()) {
+    const auto& p = om.point(vh);
+    out.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  out.triangles.reserve(om.n_faces());
+  for (const auto fh : om.faces()) {
+    Eigen::Vector3i tri;
+    int c = 0;
+    for (const auto vh : om.fv_range(fh)) tri[c++] = vh.idx();
+    out.triangles.push_back(tri);
+  }
+  return out;
+}
+
+Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options, OccupancyMeshReport* report) {
+  VoxelGrid composed = grid;
+  OccupancyMeshReport r;
+  r.filled_voxels = makeWellComposed(composed);
+  Mesh mesh = makeVoxelSurface(composed);
+  r.voxel_triangles = mesh.triangleCount();
+  taubinSmooth(mesh, options.smoothing_iterations, options.taubin_lambda, options.taubin_mu);
+  mesh = decimateMesh(mesh, options.target_triangles);
+  r.flipped_triangles = orientOutward(mesh).flipped_triangles;
+  const MeshTopology topology = analyzeTopology(mesh);
+  r.triangles = mesh.triangleCount();
+  r.closed = topology.closed();
+  r.manifold = topology.manifold();
+  if (report) *report = r;
+  return mesh;
+}
+
+}  // namespace srps::modeling

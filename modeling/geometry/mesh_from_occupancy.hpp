@@ -1,0 +1,53 @@
+#pragma once
+
+#include "modeling/geometry/mesh.hpp"
+#include "modeling/geometry/primitive_meshes.hpp"
+
+#include <cstddef>
+
+namespace srps::modeling {
+
+// The B-Rep of an occupancy grid (a carved model): a closed, outward-wound, edge-manifold
+// triangle mesh, smoothed and decimated, ready for the grasp planner.
+
+// Fills voxels until the set is well-composed (Latecki): no 2×2 square of voxels around an edge
+// holds exactly two diagonal voxels, and no 2×2×2 block holds exactly two opposite voxels or all
+// but two opposite ones. The boundary of a well-composed union of voxels is a 2-manifold, so
+// makeVoxelSurface of the result is closed with exactly two triangles on every edge. Only adds
+// voxels (a carved model stays conservative), each inside the bounding box of the occupied ones.
+// Returns the number of voxels added.
+std::size_t makeWellComposed(VoxelGrid& grid);
+
+// Taubin's λ|μ smoothing (a low-pass filter that does not shrink the way plain Laplacian
+// smoothing does): each iteration moves every vertex by λ then by μ times the mean offset to its
+// edge neighbours. Connectivity is unchanged.
+void taubinSmooth(Mesh& mesh, int iterations, double lambda = 0.5, double mu = -0.53);
+
+// Quadric-error edge collapses (OpenMesh's Decimater with ModQuadric, and ModNormalFlipping so
+// that no triangle turns over) down to about `target_triangles`. OpenMesh accepts a collapse only
+// when the link condition holds, so a closed manifold input stays closed and manifold. Throws
+// std::invalid_argument when the input has a non-manifold edge or vertex OpenMesh cannot take.
+Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles);
+
+struct OccupancyMeshOptions {
+  int smoothing_iterations = 10;  // Taubin iterations; 0 keeps the voxel staircase
+  double taubin_lambda = 0.5;
+  double taubin_mu = -0.53;
+  std::size_t target_triangles = 0;  // 0: no decimation
+};
+
+struct OccupancyMeshReport {
+  std::size_t filled_voxels = 0;    // added by makeWellComposed
+  std::size_t voxel_triangles = 0;  // of the voxel surface, before decimation
+  std::size_t triangles = 0;        // of the result
+  std::size_t flipped_triangles = 0;
+  bool closed = false;
+  bool manifold = false;
+};
+
+// Well-composed fill, voxel surface, Taubin smoothing, decimation, orientOutward, and a check by
+// analyzeTopology reported in `report`. An empty grid gives an empty mesh.
+Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options = {},
+                       OccupancyMeshReport* report = nullptr);
+
+}  // namespace srps::modeling

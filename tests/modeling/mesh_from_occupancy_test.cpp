@@ -1,0 +1,131 @@
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace srps::modeling {
+namespace {
+
+// Brute-force well-composedness, written from the definition: no critical 2×2 square around an
+// edge, no critical 2×2×2 block (voxels outside the grid are empty).
+bool wellComposed(const VoxelGrid& g) {
+  for (int k = -1; k < g.nz; ++k)
+    for (int j = -1; j < g.ny; ++j)
+      for (int i = -1; i < g.nx; ++i) {
+        int on[8];
+        int count = 0;
+        for (int c = 0; c < 8; ++c) count += on[c] = g.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        // Every square of the block: faces x = const, y = const, z = const.
+        const int squares[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+        for (const auto& s : squares) {
+          const int n = on[s[0]] + on[s[1]] + on[s[2]] + on[s[3]];
+          if (n == 2 && on[s[0]] == on[s[2]]) return false;
+        }
+        for (int c = 0; c < 4; ++c) {
+          if (count == 2 && on[c] && on[7 - c]) return false;
+          if (count == 6 && !on[c] && !on[7 - c]) return false;
+        }
+      }
+  return true;
+}
+
+VoxelGrid randomGrid(int n, double density, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution on(density);
+  VoxelGrid grid(n, n, n, 0.1, Eigen::Vector3d(-1, 0.5, 2));
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) grid.set(i, j, k, on(rng));
+  return grid;
+}
+
+TEST(MeshFromOccupancy, WellComposedFillGivesAClosedManifoldVoxelSurfaceOnRandomGrids) {
+  for (const unsigned seed : {1u, 2u, 3u, 4u}) {
+    for (const double density : {0.2, 0.5, 0.8}) {
+      const VoxelGrid original = randomGrid(9, density, seed);
+      VoxelGrid grid = original;
+      ASSERT_FALSE(wellComposed(grid) && density == 0.5) << "the random grid should need repairs";
+      const std::size_t added = makeWellComposed(grid);
+      EXPECT_TRUE(wellComposed(grid)) << "seed " << seed << " density " << density;
+      std::size_t kept = 0, extra = 0;
+      for (std::size_t p = 0; p < grid.occupied.size(); ++p) {
+        kept += original.occupied[p] && grid.occupied[p];
+        extra += !original.occupied[p] && grid.occupied[p];
+        EXPECT_FALSE(original.occupied[p] && !grid.occupied[p]);
+      }
+      EXPECT_EQ(extra, added);
+      const Mesh mesh = makeVoxelSurface(grid);
+      const MeshTopology topology = analyzeTopology(mesh);
+      EXPECT_TRUE(topology.closed()) << topology.boundary_edges.size() << " boundary, "
+                                     << topology.nonmanifold_edges.size() << " non-manifold edges";
+      EXPECT_TRUE(topology.consistentlyOriented());
+    }
+  }
+}
+
+VoxelGrid ball(int n, double radius_cells) {
+  VoxelGrid grid(n, n, n, 1.0 / n, Eigen::Vector3d::Zero());
+  const double c = n / 2.0;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        grid.set(i, j, k, std::hypot(i + 0.5 - c, j + 0.5 - c, k + 0.5 - c) <= radius_cells);
+  return grid;
+}
+
+TEST(MeshFromOccupancy, BallBecomesAClosedOutwardMeshOfTheRequestedSizeAndVolume) {
+  const int n = 40;
+  const VoxelGrid grid = ball(n, 15.0);
+  std::size_t voxels = 0;
+  for (const bool v : grid.occupied) voxels += v;
+  const double voxel_volume = static_cast<double>(voxels) / (n * n * n);
+  OccupancyMeshOptions options;
+  options.target_triangles = 2000;
+  OccupancyMeshReport report;
+  const Mesh mesh = meshFromOccupancy(grid, options, &report);
+  const MeshTopology topology = analyzeTopology(mesh);
+  EXPECT_TRUE(topology.closed());
+  EXPECT_TRUE(topology.consistentlyOriented());
+  EXPECT_TRUE(topology.degenerate_triangles.empty()) << topology.degenerate_triangles.size();
+  EXPECT_EQ(topology.components, 1);
+  EXPECT_TRUE(report.closed && report.manifold);
+  EXPECT_GT(report.voxel_triangles, 8000u);
+  EXPECT_LE(mesh.triangleCount(), 2000u);
+  EXPECT_GE(mesh.triangleCount(), 1900u);
+  // Outward and not shrunk: within 3 % of the voxels' volume and of the true ball's.
+  const double volume = signedVolume(mesh);
+  EXPECT_NEAR(volume / voxel_volume, 1.0, 0.03);
+  EXPECT_NEAR(volume / (4.0 / 3.0 * std::numbers::pi * std::pow(15.0 / n, 3)), 1.0, 0.03);
+  // Smoothing took the staircase off: every vertex close to the sphere of radius 15 cells.
+  for (const auto& v : mesh.vertices)
+    EXPECT_NEAR((v - Eigen::Vector3d::Constant(0.5)).norm() * n, 15.0, 1.0);
+}
+
+TEST(MeshFromOccupancy, DiagonalVoxelsAreJoinedNotLeftTouchingAlongAnEdge) {
+  VoxelGrid grid(3, 3, 3, 1.0, Eigen::Vector3d::Zero());
+  grid.set(0, 0, 0, true);
+  grid.set(1, 1, 0, true);
+  ASSERT_FALSE(analyzeTopology(makeVoxelSurface(grid)).closed());
+  OccupancyMeshReport report;
+  const Mesh mesh = meshFromOccupancy(grid, {}, &report);
+  EXPECT_EQ(report.filled_voxels, 1u);
+  EXPECT_TRUE(analyzeTopology(mesh).closed());
+  EXPECT_GT(signedVolume(mesh), 0);
+}
+
+TEST(MeshFromOccupancy, DecimationRefusesANonManifoldMeshWithAClearError) {
+  VoxelGrid grid(2, 2, 1, 1.0, Eigen::Vector3d::Zero());
+  grid.set(0, 0, 0, true);
+  grid.set(1, 1, 0, true);
+  EXPECT_THROW(decimateMesh(makeVoxelSurface(grid), 4), std::invalid_argument);
+  EXPECT_TRUE(meshFromOccupancy(VoxelGrid(2, 2, 2, 1.0, Eigen::Vector3d::Zero())).empty());
+}
+
+}  // namespace
+}  // namespace srps::modeling
