@@ -4,6 +4,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 srps_library(carving
   SOURCES
     visual_hull.cpp
+    carving_input.cpp
+    octree_export.cpp
+    cross_sections.cpp
   PUBLIC_DEPS srps::perception srps::modeling Eigen3::Eigen
   PRIVATE_DEPS ${OCTOMAP_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(srps_carving SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -273,7 +273,8 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   std::vector<Carver> carvers;
   carvers.reserve(threads);
   for (unsigned t = 0; t < threads; ++t) carvers.push_back(Carver{lattice, testers, {}, {}});
-  std::atomic<int> next{0}, done{0};
+  std::atomic<int> next{0};
+  int done = 0;  // guarded by progress_mutex
   std::mutex progress_mutex;
   auto work = [&](Carver& carver) {
     for (int b = next++; b < blocks; b = next++) {
@@ -282,10 +283,9 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
       const Eigen::Vector3i min =
           ((block_first + bi).cast<long>() * block - lattice.first.cast<long>()).cast<int>();
       carver.carve(lattice.block_level, min, all);
-      const int finished = ++done;
       if (options.progress) {
         std::lock_guard lock(progress_mutex);
-        options.progress(static_cast<double>(finished) / blocks);
+        options.progress(static_cast<double>(++done) / blocks);
       }
     }
   };

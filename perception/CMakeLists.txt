@@ -4,6 +4,7 @@ srps_library(perception
   SOURCES
     camera.cpp
     camera_yaml.cpp
+    contour_masks.cpp
     multiview_dataset.cpp
     silhouette.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen

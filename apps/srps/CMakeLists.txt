@@ -7,7 +7,8 @@ add_executable(srps
   robot_command.cpp
   check_command.cpp
   dataset_info_command.cpp
+  carve_command.cpp
   demo_command.cpp)
-target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)

@@ -20,5 +20,6 @@ Command addEvalCommand(CLI::App& app);
 Command addRobotCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addDatasetInfoCommand(CLI::App& app);
+Command addCarveCommand(CLI::App& app);
 
 }  // namespace srps::app

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
 
   std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addEvalCommand(app),
                                           srps::app::addRobotCommand(app), srps::app::addCheckCommand(app),
-                                          srps::app::addDatasetInfoCommand(app), srps::app::addDemoCommand(app)};
+                                          srps::app::addDatasetInfoCommand(app), srps::app::addCarveCommand(app),
+                                          srps::app::addDemoCommand(app)};
 
   try {
     app.parse(argc, argv);

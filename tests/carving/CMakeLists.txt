@@ -3,4 +3,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 srps_test(carving_tests
   SOURCES
     visual_hull_test.cpp
-  DEPS srps::carving ${OpenCV_LIBS})
+    carving_output_test.cpp
+    carving_regression_test.cpp
+  DEPS srps::carving ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+# The regression test reads data/regression/carving.json.
+target_compile_definitions(carving_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

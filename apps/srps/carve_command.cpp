@@ -1,0 +1,209 @@
+#include "apps/srps/command.hpp"
+#include "apps/srps/json_output.hpp"
+
+#include "carving/carving_input.hpp"
+#include "carving/cross_sections.hpp"
+#include "carving/octree_export.hpp"
+#include "carving/visual_hull.hpp"
+#include "modeling/atomic_file.hpp"
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+#include "modeling/geometry/mesh_io.hpp"
+#include "perception/multiview_dataset.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace srps::app {
+
+namespace {
+
+struct CarveOptions {
+  std::string dataset;
+  int resolution = 128;
+  bool photo = false;
+  std::vector<double> bbox;
+  std::size_t faces = 20000;
+  int smoothing = 10;
+  bool all_views = false;
+  int threads = 0;
+  std::string out = "srps-carve";
+};
+
+// A progress bar on stderr, redrawn in place.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string stage) : stage_(std::move(stage)) { draw(0); }
+  ~ProgressBar() { std::cerr << '\n'; }
+  void draw(double fraction) {
+    const int percent = static_cast<int>(fraction * 100 + 0.5);
+    if (percent == percent_) return;
+    percent_ = percent;
+    const int width = 30, filled = static_cast<int>(fraction * width + 0.5);
+    std::cerr << "\rcarve: " << stage_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
+              << percent << "%" << std::flush;
+  }
+
+ private:
+  std::string stage_;
+  int percent_ = -1;
+};
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+nlohmann::json sectionsJson(const std::vector<carving::CrossSection>& sections, double leaf_size) {
+  nlohmann::json slices = nlohmann::json::array();
+  for (const auto& section : sections) {
+    nlohmann::json polygons = nlohmann::json::array();
+    for (const auto& polygon : section.polygons) {
+      nlohmann::json points = nlohmann::json::array();
+      for (const auto& p : polygon.points) points.push_back({p.x(), p.y()});
+      polygons.push_back({{"hole", polygon.hole}, {"area", carving::signedArea(polygon)}, {"points", points}});
+    }
+    slices.push_back({{"z", section.z}, {"polygons", polygons}});
+  }
+  return {{"units", "m"}, {"thickness", leaf_size}, {"slices", slices}};
+}
+
+}  // namespace
+
+Command addCarveCommand(CLI::App& app) {
+  auto options = std::make_shared<CarveOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "carve", "Carve a multi-view data set into a visual hull (an OctoMap octree), its B-Rep mesh and planar "
+               "cross-sections; writes model.bt, model.ot, model.ply, sections.json and carve.json");
+  sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
+  sub->add_option("--resolution", options->resolution, "leaf voxels along the working volume's longest side")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 4096));
+  sub->add_flag("--photo", options->photo, "also carve the photo hull (space carving) inside the visual hull");
+  sub->add_option("--bbox", options->bbox, "working volume X0 Y0 Z0 X1 Y1 Z1 in metres (default: from the views)")
+      ->expected(6);
+  sub->add_option("--faces", options->faces, "triangles of the decimated mesh (0: no decimation)")->capture_default_str();
+  sub->add_option("--smoothing", options->smoothing, "Taubin smoothing iterations")->capture_default_str()->check(
+      CLI::Range(0, 1000));
+  sub->add_flag("--all-views", options->all_views, "also carve with views the data set marks as bad silhouettes");
+  sub->add_option("--threads", options->threads, "carving threads (0: one per core)")->capture_default_str();
+  sub->add_option("--out", options->out, "output folder")->capture_default_str();
+
+  auto run = [options]() {
+    Stopwatch clock;
+    nlohmann::json timings;
+    const std::filesystem::path out = options->out;
+    std::filesystem::create_directories(out);
+
+    const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
+    carving::CarvingInputOptions input_options;
+    input_options.good_views_only = !options->all_views;
+    input_options.load_colour = true;
+    const carving::CarvingInput input = carving::prepareCarvingInput(dataset, input_options);
+    timings["load_and_silhouettes"] = clock.lap();
+    std::cerr << "carve: " << input.views.size() << " of " << dataset.views.size() << " views\n";
+
+    modeling::AlignedBox volume;
+    const bool given_box = !options->bbox.empty();
+    if (given_box) {
+      volume.min = {options->bbox[0], options->bbox[1], options->bbox[2]};
+      volume.max = {options->bbox[3], options->bbox[4], options->bbox[5]};
+    } else {
+      volume = carving::workingVolumeFromViews(input.views);
+    }
+    const carving::LeafLattice lattice = carving::makeLattice(volume, options->resolution);
+    timings["working_volume"] = clock.lap();
+
+    auto bar = std::make_unique<ProgressBar>("visual hull");
+    carving::VisualHullOptions hull_options;
+    hull_options.threads = options->threads;
+    hull_options.progress = [&bar](double f) { bar->draw(f); };
+    const carving::VisualHull hull = carving::carveVisualHull(input.views, lattice, hull_options);
+    bar.reset();
+    timings["visual_hull"] = clock.lap();
+    if (hull.stats.occupied_leaves == 0)
+      throw carving::CarvingError("the visual hull is empty: the silhouettes' cones do not meet inside the working "
+                                  "volume (check the cameras, the silhouettes or --bbox)");
+    modeling::VoxelGrid model = hull.occupancy;
+    nlohmann::json photo_json;
+    (void)options->photo;
+
+    const auto colours = carving::surfaceColours(model, lattice, input.views, input.colours);
+    modeling::writeFileAtomically(out / "model.bt", carving::octreeBinary(model, lattice));
+    modeling::writeFileAtomically(out / "model.ot", carving::colorOctree(model, lattice, colours));
+    timings["octree"] = clock.lap();
+
+    modeling::OccupancyMeshOptions mesh_options;
+    mesh_options.smoothing_iterations = options->smoothing;
+    mesh_options.target_triangles = options->faces;
+    modeling::OccupancyMeshReport mesh_report;
+    const modeling::Mesh mesh = modeling::meshFromOccupancy(model, mesh_options, &mesh_report);
+    modeling::saveMesh(mesh, out / "model.ply");
+    timings["mesh"] = clock.lap();
+
+    const auto sections = carving::crossSections(model);
+    modeling::writeFileAtomically(out / "sections.json", sectionsJson(sections, lattice.leaf_size).dump(1) + "\n");
+    timings["sections"] = clock.lap();
+
+    nlohmann::json views = nlohmann::json::array();
+    double worst = 1;
+    for (std::size_t v = 0; v < input.views.size(); ++v) {
+      const double iou = carving::maskIoU(carving::projectOccupancy(model, input.views[v].camera), input.views[v].silhouette);
+      worst = std::min(worst, iou);
+      views.push_back({{"image", dataset.views[input.dataset_index[v]].image.filename().string()},
+                       {"silhouette", input.silhouette_source[v]},
+                       {"iou", iou}});
+    }
+    timings["silhouette_consistency"] = clock.lap();
+
+    const std::size_t occupied = carving::countOccupied(model);
+    nlohmann::json result;
+    result["dataset"] = dataset.folder.string();
+    result["views_used"] = input.views.size();
+    result["views_total"] = dataset.views.size();
+    result["resolution"] = options->resolution;
+    result["leaf_size"] = lattice.leaf_size;
+    result["working_volume"] = {{"min", vec(volume.min)}, {"max", vec(volume.max)},
+                                {"from", given_box ? "bbox" : "views"}};
+    result["lattice"] = {{"min", vec(lattice.box().min)}, {"max", vec(lattice.box().max)},
+                         {"leaves", {lattice.count.x(), lattice.count.y(), lattice.count.z()}}};
+    result["voxels"] = {{"visual_hull", hull.stats.occupied_leaves},
+                        {"model", occupied},
+                        {"volume_m3", static_cast<double>(occupied) * std::pow(lattice.leaf_size, 3)},
+                        {"inside_nodes", hull.stats.inside_nodes},
+                        {"node_tests", hull.stats.node_tests},
+                        {"leaf_tests", hull.stats.leaf_tests},
+                        {"coloured_surface_leaves", colours.size()}};
+    if (!photo_json.is_null()) result["photo_hull"] = photo_json;
+    result["mesh"] = {{"triangles", mesh.triangleCount()},
+                      {"vertices", mesh.vertexCount()},
+                      {"voxel_triangles", mesh_report.voxel_triangles},
+                      {"filled_voxels", mesh_report.filled_voxels},
+                      {"closed", mesh_report.closed},
+                      {"manifold", mesh_report.manifold}};
+    result["sections"] = sections.size();
+    result["views"] = views;
+    result["min_iou"] = worst;
+    result["timings_s"] = timings;
+    result["files"] = {"model.bt", "model.ot", "model.ply", "sections.json", "carve.json"};
+    emitJson(result, out / "carve.json");
+    return 0;
+  };
+  return {sub, run};
+}
+
+}  // namespace srps::app

@@ -1,0 +1,119 @@
+#include "carving/octree_export.hpp"
+
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace srps::carving {
+
+namespace {
+
+constexpr int kKeyOffset = 32768;  // OctoMap's key of world leaf index 0
+
+octomap::OcTreeKey keyOf(const LeafLattice& lattice, int i, int j, int k) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(lattice.first.x() + i + kKeyOffset),
+                            static_cast<octomap::key_type>(lattice.first.y() + j + kKeyOffset),
+                            static_cast<octomap::key_type>(lattice.first.z() + k + kKeyOffset));
+}
+
+template <typename Tree>
+void insertLeaves(Tree& tree, const modeling::VoxelGrid& occupancy, const LeafLattice& lattice) {
+  std::size_t index = 0;
+  for (int k = 0; k < occupancy.nz; ++k)
+    for (int j = 0; j < occupancy.ny; ++j)
+      for (int i = 0; i < occupancy.nx; ++i, ++index)
+        if (occupancy.occupied[index]) tree.updateNode(keyOf(lattice, i, j, k), true, true);
+  tree.updateInnerOccupancy();
+}
+
+bool isSurface(const modeling::VoxelGrid& g, int i, int j, int k) {
+  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) || !g.at(i, j + 1, k) ||
+                           !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
+}
+
+}  // namespace
+
+std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                                       const std::vector<CarvingView>& views,
+                                       const std::vector<perception::ColorImage>& colours) {
+  std::vector<LeafColour> out;
+  if (colours.size() != views.size()) return out;
+  std::size_t index = 0;
+  for (int k = 0; k < occupancy.nz; ++k)
+    for (int j = 0; j < occupancy.ny; ++j)
+      for (int i = 0; i < occupancy.nx; ++i, ++index) {
+        if (!isSurface(occupancy, i, j, k)) continue;
+        const Eigen::Vector3d normal(!occupancy.at(i + 1, j, k) - !occupancy.at(i - 1, j, k),
+                                     !occupancy.at(i, j + 1, k) - !occupancy.at(i, j - 1, k),
+                                     !occupancy.at(i, j, k + 1) - !occupancy.at(i, j, k - 1));
+        const Eigen::Vector3d centre = lattice.leafCentre(i, j, k);
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        int seen = 0;
+        for (std::size_t v = 0; v < views.size(); ++v) {
+          const auto& camera = views[v].camera;
+          if (normal.squaredNorm() > 0 && normal.dot(camera.world_T_camera.translation() - centre) <= 0) continue;
+          const auto pixel = camera.project(centre);
+          if (!pixel || !camera.inImage(*pixel)) continue;
+          const auto& image = colours[v];
+          const int x = static_cast<int>(std::floor(pixel->x() + 0.5)), y = static_cast<int>(std::floor(pixel->y() + 0.5));
+          if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+          const std::uint8_t* bgr = &image.bgr[3 * (static_cast<std::size_t>(y) * image.width + x)];
+          sum += Eigen::Vector3d(bgr[2], bgr[1], bgr[0]);
+          ++seen;
+        }
+        if (seen == 0) continue;
+        const Eigen::Vector3d mean = sum / seen;
+        out.push_back({index,
+                       {static_cast<std::uint8_t>(std::lround(mean.x())), static_cast<std::uint8_t>(std::lround(mean.y())),
+                        static_cast<std::uint8_t>(std::lround(mean.z()))}});
+      }
+  return out;
+}
+
+std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice) {
+  octomap::OcTree tree(lattice.leaf_size);
+  insertLeaves(tree, occupancy, lattice);
+  tree.prune();
+  std::ostringstream out(std::ios::binary);
+  out.precision(17);  // the header's "res" line: the default 6 digits would move the leaves
+  tree.writeBinary(out);
+  return out.str();
+}
+
+std::string colorOctree(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                        const std::vector<LeafColour>& colours) {
+  octomap::ColorOcTree tree(lattice.leaf_size);
+  insertLeaves(tree, occupancy, lattice);
+  const std::size_t nx = static_cast<std::size_t>(occupancy.nx), ny = static_cast<std::size_t>(occupancy.ny);
+  for (const auto& c : colours) {
+    const int i = static_cast<int>(c.leaf % nx), j = static_cast<int>((c.leaf / nx) % ny),
+              k = static_cast<int>(c.leaf / (nx * ny));
+    tree.setNodeColor(keyOf(lattice, i, j, k), c.rgb[0], c.rgb[1], c.rgb[2]);
+  }
+  tree.updateInnerOccupancy();
+  std::ostringstream out(std::ios::binary);
+  out.precision(17);
+  tree.write(out);
+  return out.str();
+}
+
+modeling::VoxelGrid readOctreeBinary(const std::string& bytes, const LeafLattice& lattice) {
+  std::istringstream in(bytes, std::ios::binary);
+  octomap::OcTree tree(lattice.leaf_size);
+  if (!tree.readBinary(in)) throw CarvingError("not an OctoMap binary tree");
+  if (std::abs(tree.getResolution() - lattice.leaf_size) > 1e-12 * lattice.leaf_size)
+    throw CarvingError("the tree's resolution " + std::to_string(tree.getResolution()) +
+                       " differs from the lattice's leaf size " + std::to_string(lattice.leaf_size));
+  modeling::VoxelGrid grid = lattice.emptyGrid();
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        const octomap::OcTreeNode* node = tree.search(keyOf(lattice, i, j, k));
+        if (node && tree.isNodeOccupied(node)) grid.set(i, j, k, true);
+      }
+  return grid;
+}
+
+}  // namespace srps::carving

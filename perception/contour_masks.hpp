@@ -1,0 +1,33 @@
+#pragma once
+
+#include "perception/multiview_dataset.hpp"
+#include "perception/silhouette.hpp"
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace srps::perception {
+
+// Polygon silhouettes given as text (the EPVH data sets' *contour.txt): for each view a header
+// line "VIEW COUNT" (0-based view index, number of vertices), then one line of COUNT x y pairs in
+// pixels. A view may have several polygons (several headers with its index); their union is the
+// silhouette, holes are not represented.
+struct ContourPolygons {
+  int view = 0;
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+};
+
+// Throws DatasetError naming the file and line for a malformed header, a count that disagrees
+// with the coordinates, or a non-finite coordinate.
+std::vector<ContourPolygons> loadContours(const std::filesystem::path& file);
+
+// The *contour.txt file of a data set folder, when it has exactly one.
+std::optional<std::filesystem::path> findContourFile(const std::filesystem::path& folder);
+
+// Filled polygons as a mask of the given size (pixel centres at integer coordinates).
+Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width, int height);
+
+}  // namespace srps::perception

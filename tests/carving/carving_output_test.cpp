@@ -1,0 +1,130 @@
+#include "carving/cross_sections.hpp"
+#include "carving/octree_export.hpp"
+#include "carving/visual_hull.hpp"
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+#include "modeling/geometry/mesh_io.hpp"
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "perception/contour_masks.hpp"
+#include "tests/carving/synthetic_views.hpp"
+#include "tests/support/test_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+namespace srps::carving {
+namespace {
+
+modeling::VoxelGrid randomBlob(unsigned seed) {
+  const LeafLattice lattice = makeLattice({{-0.31, 0.2, 1.0}, {0.1, 0.5, 1.3}}, 24);
+  modeling::VoxelGrid grid = lattice.emptyGrid();
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution on(0.4);
+  for (auto&& v : grid.occupied) v = on(rng);
+  return grid;
+}
+
+TEST(OctreeExport, BinaryTreeHoldsExactlyTheOccupiedLeaves) {
+  const LeafLattice lattice = makeLattice({{-0.31, 0.2, 1.0}, {0.1, 0.5, 1.3}}, 24);
+  const modeling::VoxelGrid grid = randomBlob(7);
+  ASSERT_EQ(grid.occupied.size(), lattice.leafCount());
+  const std::string bytes = octreeBinary(grid, lattice);
+  EXPECT_EQ(bytes.rfind("# Octomap OcTree binary file", 0), 0u);
+  const modeling::VoxelGrid back = readOctreeBinary(bytes, lattice);
+  EXPECT_EQ(back.occupied, grid.occupied);
+  // A lattice shifted by one leaf reads different leaves: the keys are the world grid's.
+  LeafLattice shifted = lattice;
+  shifted.first.x() += 1;
+  EXPECT_NE(readOctreeBinary(bytes, shifted).occupied, grid.occupied);
+  const std::string colour = colorOctree(grid, lattice, {{0, {10, 20, 30}}});
+  EXPECT_EQ(colour.rfind("# Octomap OcTree file", 0), 0u);
+  EXPECT_NE(colour.find("ColorOcTree"), std::string::npos);
+}
+
+TEST(CrossSections, AreasAddUpToTheVolumeAndDiagonalLeavesStayApart) {
+  const modeling::VoxelGrid grid = randomBlob(3);
+  const auto sections = crossSections(grid);
+  double area = 0;
+  std::size_t polygons = 0;
+  for (const auto& s : sections)
+    for (const auto& p : s.polygons) {
+      area += signedArea(p);
+      ++polygons;
+      EXPECT_EQ(p.hole, signedArea(p) < 0);
+      EXPECT_GE(p.points.size(), 4u);
+    }
+  EXPECT_NEAR(area * grid.voxel_size, countOccupied(grid) * std::pow(grid.voxel_size, 3), 1e-12);
+
+  // A ring of 8 leaves around a hole, and a leaf touching it only at a corner.
+  modeling::VoxelGrid ring(5, 5, 1, 0.5, Eigen::Vector3d(1, 2, 3));
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) ring.set(i, j, 0, !(i == 1 && j == 1));
+  ring.set(3, 3, 0, true);
+  const auto one = crossSections(ring);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_DOUBLE_EQ(one[0].z, 3.25);
+  ASSERT_EQ(one[0].polygons.size(), 3u);
+  std::vector<double> areas;
+  for (const auto& p : one[0].polygons) areas.push_back(signedArea(p));
+  std::sort(areas.begin(), areas.end());
+  EXPECT_DOUBLE_EQ(areas[0], -0.25);  // the hole
+  EXPECT_DOUBLE_EQ(areas[1], 0.25);   // the corner leaf
+  EXPECT_DOUBLE_EQ(areas[2], 2.25);   // the ring's outline
+}
+
+TEST(ContourMasks, PolygonsAreReadAndFilledAndBadLinesNamed) {
+  const auto dir = srps::test::scratchDir("contours");
+  {
+    std::ofstream out(dir / "x-contour.txt");
+    out << "0 4\n1 1 8 1 8 6 1 6\n\n1 3\n0 0 5 0 0 5\n1 3\n9 9 5 9 9 5\n";
+  }
+  ASSERT_TRUE(perception::findContourFile(dir));
+  const auto contours = perception::loadContours(dir / "x-contour.txt");
+  ASSERT_EQ(contours.size(), 2u);
+  EXPECT_EQ(contours[1].polygons.size(), 2u);
+  const perception::Mask mask = perception::rasterizePolygons(contours[0].polygons, 10, 8);
+  int on = 0;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 10; ++x) {
+      on += mask.at(x, y);
+      EXPECT_EQ(mask.at(x, y), x >= 1 && x <= 8 && y >= 1 && y <= 6) << x << "," << y;
+    }
+  EXPECT_EQ(on, 48);
+  {
+    std::ofstream out(dir / "x-contour.txt");
+    out << "0 4\n1 1 8 1 8 6 1\n";
+  }
+  try {
+    perception::loadContours(dir / "x-contour.txt");
+    FAIL() << "no error";
+  } catch (const perception::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("x-contour.txt:2:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshOfTheHull, ElephantHullGivesAClosedOutwardMeshThatCoversTheSolid) {
+  const auto file = srps::test::cgalMesh("elephant.off");
+  SRPS_REQUIRE_DATA(file, "libcgal-demo's elephant.off");
+  const modeling::Mesh elephant = test::normalised(modeling::loadMesh(*file), 1.0);
+  const auto views = test::renderViews(elephant, test::ringAndSphere(12, 12, 3.0));
+  modeling::AlignedBox box = modeling::boundingBox(elephant);
+  box.min.array() -= 0.02;
+  box.max.array() += 0.02;
+  const VisualHull hull = carveVisualHull(views, makeLattice(box, 64));
+  modeling::OccupancyMeshOptions options;
+  options.target_triangles = 4000;
+  modeling::OccupancyMeshReport report;
+  const modeling::Mesh mesh = modeling::meshFromOccupancy(hull.occupancy, options, &report);
+  const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
+  EXPECT_TRUE(topology.closed());
+  EXPECT_TRUE(topology.consistentlyOriented());
+  EXPECT_LE(mesh.triangleCount(), 4000u);
+  // The hull holds the elephant, so its mesh encloses at least the elephant's volume.
+  EXPECT_GT(modeling::signedVolume(mesh), modeling::signedVolume(elephant));
+  EXPECT_LT(modeling::signedVolume(mesh), 1.6 * modeling::signedVolume(elephant));
+}
+
+}  // namespace
+}  // namespace srps::carving

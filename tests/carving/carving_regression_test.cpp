@@ -1,0 +1,119 @@
+// Dataset-driven regression: every real data set of data/regression/carving.json is carved with
+// the working volume found from its views, and checked against the manifest's tolerances.
+
+#include "carving/carving_input.hpp"
+#include "carving/visual_hull.hpp"
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "perception/multiview_dataset.hpp"
+#include "tests/support/test_data.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+namespace srps::carving {
+namespace {
+
+nlohmann::json manifest() {
+  std::ifstream in(std::string(SRPS_SOURCE_DIR) + "/data/regression/carving.json");
+  return nlohmann::json::parse(in);
+}
+
+// Bounds of the occupied leaf cubes.
+modeling::AlignedBox occupiedBox(const modeling::VoxelGrid& g) {
+  Eigen::Vector3i lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max()), hi = -lo;
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        if (g.at(i, j, k)) {
+          lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
+          hi = hi.cwiseMax(Eigen::Vector3i(i, j, k));
+        }
+  return {g.origin + g.voxel_size * lo.cast<double>(), g.origin + g.voxel_size * (hi.array() + 1).matrix().cast<double>()};
+}
+
+TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
+  const auto data = srps::test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "the shared real data folder");
+  const nlohmann::json cases = manifest().at("datasets");
+  ASSERT_GE(cases.size(), 3u);
+  std::printf("%-16s %5s %5s %9s %8s %8s %10s %7s %6s\n", "data set", "views", "res", "leaves", "min IoU", "med IoU",
+              "box excess", "closed", "time");
+  for (const auto& entry : cases) {
+    const std::string name = entry.at("name");
+    const auto folder = *data / entry.at("folder").get<std::string>();
+    if (!std::filesystem::exists(folder)) {
+      std::printf("%-16s skipped: %s absent\n", name.c_str(), folder.string().c_str());
+      continue;
+    }
+    SCOPED_TRACE(name);
+    const auto start = std::chrono::steady_clock::now();
+    const perception::MultiViewDataset dataset = perception::loadDataset(folder);
+    const CarvingInput input = prepareCarvingInput(dataset);
+    const modeling::AlignedBox volume = workingVolumeFromViews(input.views);
+    const LeafLattice lattice = makeLattice(volume, entry.at("resolution").get<int>());
+    const VisualHull hull = carveVisualHull(input.views, lattice, {.threads = 2, .progress = {}});
+    ASSERT_GT(hull.stats.occupied_leaves, 1000u);
+
+    std::vector<double> ious;
+    for (const auto& view : input.views)
+      ious.push_back(maskIoU(projectOccupancy(hull.occupancy, view.camera), view.silhouette));
+    std::vector<double> sorted = ious;
+    std::sort(sorted.begin(), sorted.end());
+    const double min_iou = sorted.front(), median_iou = sorted[sorted.size() / 2];
+    for (std::size_t v = 0; v < ious.size(); ++v)
+      EXPECT_GE(ious[v], entry.at("min_iou").get<double>())
+          << dataset.views[input.dataset_index[v]].image.filename().string();
+    EXPECT_GE(median_iou, entry.at("median_iou").get<double>());
+
+    // Inside the tight box plus the margin, except on the side no view sees from outside.
+    double excess = 0;
+    if (entry.contains("tight_box")) {
+      const auto& b = entry.at("tight_box");
+      const Eigen::Vector3d tight_min(b[0][0], b[0][1], b[0][2]), tight_max(b[1][0], b[1][1], b[1][2]);
+      const double margin =
+          entry.at("box_margin_leaves").get<double>() * lattice.leaf_size + entry.value("box_margin_m", 0.0) + 1e-9;
+      const modeling::AlignedBox model = occupiedBox(hull.occupancy);
+      for (int a = 0; a < 3; ++a)
+        for (const bool low : {true, false}) {
+          const double beyond = low ? tight_min[a] - model.min[a] : model.max[a] - tight_max[a];
+          double allowed = margin;
+          if (entry.contains("unseen_side")) {
+            const auto& unseen = entry.at("unseen_side");
+            if (unseen.at("axis").get<int>() == a && (unseen.at("side").get<std::string>() == "min") == low)
+              allowed = unseen.at("margin_m").get<double>();
+          }
+          excess = std::max(excess, beyond);
+          EXPECT_LE(beyond, allowed) << "axis " << a << (low ? " min" : " max");
+        }
+    }
+
+    // The B-Rep at a moderate resolution: closed, manifold, outward.
+    const LeafLattice coarse = makeLattice(volume, entry.at("mesh_resolution").get<int>());
+    modeling::OccupancyMeshOptions mesh_options;
+    mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
+    modeling::OccupancyMeshReport report;
+    const modeling::Mesh mesh =
+        modeling::meshFromOccupancy(carveVisualHull(input.views, coarse).occupancy, mesh_options, &report);
+    const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
+    EXPECT_TRUE(topology.closed());
+    EXPECT_TRUE(topology.consistentlyOriented());
+    EXPECT_GT(modeling::signedVolume(mesh), 0);
+    EXPECT_LE(mesh.triangleCount(), mesh_options.target_triangles);
+
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%-16s %5zu %5d %9zu %8.4f %8.4f %9.4fm %7s %5.1fs\n", name.c_str(), input.views.size(),
+                entry.at("resolution").get<int>(), hull.stats.occupied_leaves, min_iou, median_iou, excess,
+                topology.closed() ? "yes" : "no", seconds);
+  }
+}
+
+}  // namespace
+}  // namespace srps::carving
