@@ -4,6 +4,7 @@
 #include "carving/carving_input.hpp"
 #include "carving/cross_sections.hpp"
 #include "carving/octree_export.hpp"
+#include "carving/photo_hull.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
@@ -27,6 +28,7 @@ struct CarveOptions {
   std::string dataset;
   int resolution = 128;
   bool photo = false;
+  double photo_threshold = carving::PhotoHullOptions{}.max_std_dev;
   std::vector<double> bbox;
   std::size_t faces = 20000;
   int smoothing = 10;
@@ -94,6 +96,10 @@ Command addCarveCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(2, 4096));
   sub->add_flag("--photo", options->photo, "also carve the photo hull (space carving) inside the visual hull");
+  sub->add_option("--photo-threshold", options->photo_threshold,
+                  "largest colour standard deviation (grey levels) of a photo-consistent leaf")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 255.0));
   sub->add_option("--bbox", options->bbox, "working volume X0 Y0 Z0 X1 Y1 Z1 in metres (default: from the views)")
       ->expected(6);
   sub->add_option("--faces", options->faces, "triangles of the decimated mesh (0: no decimation)")->capture_default_str();
@@ -140,7 +146,20 @@ Command addCarveCommand(CLI::App& app) {
                                   "volume (check the cameras, the silhouettes or --bbox)");
     modeling::VoxelGrid model = hull.occupancy;
     nlohmann::json photo_json;
-    (void)options->photo;
+    if (options->photo) {
+      std::cerr << "carve: photo hull...\n";
+      carving::PhotoHullOptions photo_options;
+      photo_options.max_std_dev = options->photo_threshold;
+      const carving::PhotoHull photo = carving::carvePhotoHull(model, lattice, input.views, input.colours, photo_options);
+      timings["photo_hull"] = clock.lap();
+      photo_json = {{"removed", photo.stats.removed}, {"checked", photo.stats.checked},
+                    {"sweeps", photo.stats.sweeps},   {"passes", photo.stats.passes},
+                    {"max_std_dev", photo_options.max_std_dev}};
+      model = photo.occupancy;
+      if (carving::countOccupied(model) == 0)
+        throw carving::CarvingError("the photo hull is empty: no leaf is photo-consistent at --photo-threshold " +
+                                    std::to_string(options->photo_threshold));
+    }
 
     const auto colours = carving::surfaceColours(model, lattice, input.views, input.colours);
     modeling::writeFileAtomically(out / "model.bt", carving::octreeBinary(model, lattice));

@@ -4,6 +4,7 @@ srps_test(carving_tests
   SOURCES
     visual_hull_test.cpp
     carving_output_test.cpp
+    photo_hull_test.cpp
     carving_regression_test.cpp
   DEPS srps::carving ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 # The regression test reads data/regression/carving.json.
