@@ -58,14 +58,48 @@ class ViewTester {
     width_ = mask.width;
     height_ = mask.height;
     distorted_ = hasDistortion(view.camera);
-    integral_.assign(static_cast<std::size_t>(width_ + 1) * (height_ + 1), 0);
+    // The integral image covers only the silhouette's bounding rectangle: outside it every sum is 0,
+    // and the smaller table is what keeps a carve's set-up cheap.
+    bx0_ = width_;
+    by0_ = height_;
+    bx1_ = -1;
+    by1_ = -1;
     for (int y = 0; y < height_; ++y) {
-      std::int32_t row = 0;
-      for (int x = 0; x < width_; ++x) {
-        row += mask.pixels[static_cast<std::size_t>(y) * width_ + x] != 0;
-        integral_[index(x + 1, y + 1)] = integral_[index(x + 1, y)] + row;
+      const std::uint8_t* row = &mask.pixels[static_cast<std::size_t>(y) * width_];
+      const std::uint8_t* end = row + width_;
+      const std::uint8_t* first = std::find_if(row, end, [](std::uint8_t p) { return p != 0; });
+      if (first == end) continue;
+      const std::uint8_t* last = end - 1;
+      while (*last == 0) --last;
+      bx0_ = std::min(bx0_, static_cast<int>(first - row));
+      bx1_ = std::max(bx1_, static_cast<int>(last - row));
+      by0_ = std::min(by0_, y);
+      by1_ = y;
+    }
+    if (bx1_ < 0) return;  // empty silhouette: every sum is 0
+    bw_ = bx1_ - bx0_ + 1;
+    const int bh = by1_ - by0_ + 1;
+    integral_.assign(static_cast<std::size_t>(bw_ + 1) * (bh + 1), 0);
+    for (int y = 0; y < bh; ++y) {
+      std::int32_t sum = 0;
+      const std::uint8_t* row = &mask.pixels[static_cast<std::size_t>(y + by0_) * width_ + bx0_];
+      for (int x = 0; x < bw_; ++x) {
+        sum += row[x] != 0;
+        integral_[index(x + 1, y + 1)] = integral_[index(x + 1, y)] + sum;
       }
     }
+  }
+
+  // Object pixels in [x0, x1] × [y0, y1] (inclusive, within the image).
+  long objectPixels(int x0, int y0, int x1, int y1) const {
+    if (bx1_ < 0) return 0;
+    x0 = std::max(x0, bx0_) - bx0_;
+    y0 = std::max(y0, by0_) - by0_;
+    x1 = std::min(x1, bx1_) - bx0_;
+    y1 = std::min(y1, by1_) - by0_;
+    if (x0 > x1 || y0 > y1) return 0;
+    return static_cast<long>(integral_[index(x1 + 1, y1 + 1)]) - integral_[index(x0, y1 + 1)] -
+           integral_[index(x1 + 1, y0)] + integral_[index(x0, y0)];
   }
 
   // The centre rule (leafInsideHull) for this view.
@@ -95,20 +129,20 @@ class ViewTester {
     const int cx1 = std::min(x1, width_ - 1), cy1 = std::min(y1, height_ - 1);
     if (cx0 > cx1 || cy0 > cy1) return Cover::inside;  // entirely off the image: this view cannot carve
     const long area = static_cast<long>(cx1 - cx0 + 1) * (cy1 - cy0 + 1);
-    const long sum = integral_[index(cx1 + 1, cy1 + 1)] - integral_[index(cx0, cy1 + 1)] -
-                     integral_[index(cx1 + 1, cy0)] + integral_[index(cx0, cy0)];
+    const long sum = objectPixels(cx0, cy0, cx1, cy1);
     if (sum == area) return Cover::inside;
     if (sum == 0 && on_image) return Cover::outside;
     return Cover::partial;
   }
 
  private:
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * (width_ + 1) + x; }
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * (bw_ + 1) + x; }
 
   const CarvingView* view_;
   perception::ProjectionMatrix P_;
   int width_ = 0, height_ = 0;
   bool distorted_ = false;
+  int bx0_ = 0, by0_ = 0, bx1_ = -1, by1_ = -1, bw_ = 0;  // the silhouette's bounding rectangle
   std::vector<std::int32_t> integral_;
 };
 
@@ -126,6 +160,13 @@ void checkViews(const std::vector<CarvingView>& views) {
   }
 }
 
+// The views still to test below a node, on the stack: no allocation per node.
+constexpr std::size_t kMaxViews = 1024;
+struct ViewList {
+  std::array<std::uint16_t, kMaxViews> views;
+  int count = 0;
+};
+
 // Per-thread carving state and output.
 struct Carver {
   const LeafLattice& lattice;
@@ -135,7 +176,7 @@ struct Carver {
 
   // Node of 2^level leaves at lattice index `min` (may stick out of the lattice), with the views
   // not yet known to contain it.
-  void carve(int level, const Eigen::Vector3i& min, const std::vector<int>& pending) {
+  void carve(int level, const Eigen::Vector3i& min, const ViewList& pending) {
     const int size = 1 << level;
     const Eigen::Vector3i max = min + Eigen::Vector3i::Constant(size - 1);
     const Eigen::Vector3i lo = min.cwiseMax(Eigen::Vector3i::Zero());
@@ -145,7 +186,8 @@ struct Carver {
 
     if (level == 0) {
       const Eigen::Vector3d centre = lattice.leafCentre(min.x(), min.y(), min.z());
-      for (const int v : pending) {
+      for (int p = 0; p < pending.count; ++p) {
+        const int v = pending.views[static_cast<std::size_t>(p)];
         ++stats.leaf_tests;
         if (!testers[static_cast<std::size_t>(v)].accepts(centre)) {
           ++stats.outside_nodes;
@@ -160,22 +202,22 @@ struct Carver {
     // The box spanned by the centres of the node's leaves inside the lattice.
     const Eigen::Vector3d c_lo = lattice.leafCentre(lo.x(), lo.y(), lo.z());
     const Eigen::Vector3d c_hi = lattice.leafCentre(hi.x(), hi.y(), hi.z());
-    std::vector<int> still;
-    still.reserve(pending.size());
-    for (const int v : pending) {
+    ViewList still;
+    for (int p = 0; p < pending.count; ++p) {
+      const int v = pending.views[static_cast<std::size_t>(p)];
       ++stats.node_tests;
       switch (testers[static_cast<std::size_t>(v)].classify(c_lo, c_hi)) {
         case ViewTester::Cover::outside:
           ++stats.outside_nodes;
           return;
         case ViewTester::Cover::partial:
-          still.push_back(v);
+          still.views[static_cast<std::size_t>(still.count++)] = static_cast<std::uint16_t>(v);
           break;
         case ViewTester::Cover::inside:
           break;
       }
     }
-    if (still.empty() && !clipped) {
+    if (still.count == 0 && !clipped) {
       ++stats.inside_nodes;
       inside.push_back({level, min});
       return;
@@ -187,7 +229,7 @@ struct Carver {
   }
 };
 
-void fill(modeling::VoxelGrid& grid, const LeafLattice& lattice, const HullNode& node) {
+std::size_t fill(modeling::VoxelGrid& grid, const LeafLattice& lattice, const HullNode& node) {
   const int size = 1 << node.level;
   const Eigen::Vector3i lo = node.min.cwiseMax(Eigen::Vector3i::Zero());
   const Eigen::Vector3i hi = (node.min + Eigen::Vector3i::Constant(size)).cwiseMin(lattice.count);
@@ -197,6 +239,8 @@ void fill(modeling::VoxelGrid& grid, const LeafLattice& lattice, const HullNode&
       std::fill(grid.occupied.begin() + static_cast<std::ptrdiff_t>(row + lo.x()),
                 grid.occupied.begin() + static_cast<std::ptrdiff_t>(row + hi.x()), true);
     }
+  return static_cast<std::size_t>(hi.x() - lo.x()) * static_cast<std::size_t>(hi.y() - lo.y()) *
+         static_cast<std::size_t>(hi.z() - lo.z());
 }
 
 long floorDiv(long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -265,8 +309,11 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
     block_count[a] = static_cast<int>(b1 - b0 + 1);
   }
   const int blocks = block_count.prod();
-  std::vector<int> all(views.size());
-  for (std::size_t v = 0; v < views.size(); ++v) all[v] = static_cast<int>(v);
+  if (views.size() > kMaxViews)
+    throw CarvingError("at most " + std::to_string(kMaxViews) + " views, got " + std::to_string(views.size()));
+  ViewList all;
+  for (std::size_t v = 0; v < views.size(); ++v) all.views[v] = static_cast<std::uint16_t>(v);
+  all.count = static_cast<int>(views.size());
 
   unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
   threads = std::clamp(threads, 1u, static_cast<unsigned>(blocks));
@@ -295,6 +342,9 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   for (auto& thread : pool) thread.join();
 
   VisualHull hull{lattice, {}, lattice.emptyGrid(), {}};
+  std::size_t nodes = 0;
+  for (const auto& carver : carvers) nodes += carver.inside.size();
+  hull.inside.reserve(nodes);
   for (auto& carver : carvers) {
     hull.inside.insert(hull.inside.end(), carver.inside.begin(), carver.inside.end());
     hull.stats.node_tests += carver.stats.node_tests;
@@ -303,8 +353,8 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
     hull.stats.outside_nodes += carver.stats.outside_nodes;
     hull.stats.partial_nodes += carver.stats.partial_nodes;
   }
-  for (const auto& node : hull.inside) fill(hull.occupancy, lattice, node);
-  hull.stats.occupied_leaves = countOccupied(hull.occupancy);
+  // The inside cubes are disjoint, so their leaves add up.
+  for (const auto& node : hull.inside) hull.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
   return hull;
 }
 
