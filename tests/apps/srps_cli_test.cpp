@@ -271,5 +271,37 @@ TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
   EXPECT_NEAR(nlohmann::json::parse(eval.out)["epsilon"].get<double>(), summary["ball_grasp"]["epsilon"].get<double>(), 1e-12);
 }
 
+TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
+  if (!fs::exists(*data / "middlebury_dinoSparseRing")) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  const fs::path out = scratch_ / "carved";
+  ProcessResult run = srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
+                               " --resolution 48 --faces 1500 --photo --out " + out.string(),
+                           scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("100%"), std::string::npos) << "no progress bar";
+  const auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report, nlohmann::json::parse(slurp(out / "carve.json")));
+  EXPECT_EQ(report["views_used"].get<int>(), 15);
+  EXPECT_TRUE(report["mesh"]["closed"].get<bool>());
+  EXPECT_LE(report["mesh"]["triangles"].get<int>(), 1500);
+  EXPECT_LE(report["voxels"]["model"].get<int>(), report["voxels"]["visual_hull"].get<int>());
+  EXPECT_EQ(report["views"].size(), 15u);
+  for (const char* stage : {"visual_hull", "photo_hull", "mesh", "sections"}) EXPECT_TRUE(report["timings_s"].contains(stage)) << stage;
+  for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  EXPECT_EQ(slurp(out / "model.bt").rfind("# Octomap OcTree binary file", 0), 0u);
+  EXPECT_FALSE(nlohmann::json::parse(slurp(out / "sections.json"))["slices"].empty());
+
+  ProcessResult bad_box = srps("carve " + (*data / "middlebury_dinoSparseRing").string() + " --bbox 0 0 0 0 1 1 --out " +
+                                   (scratch_ / "bad").string(),
+                               scratch_);
+  EXPECT_EQ(bad_box.exit_code, 1);
+  EXPECT_NE(bad_box.err.find("working volume"), std::string::npos) << bad_box.err;
+  ProcessResult missing = srps("carve " + (scratch_ / "nowhere").string() + " --out " + (scratch_ / "x").string(), scratch_);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
+}
+
 }  // namespace
 }  // namespace srps
