@@ -7,15 +7,16 @@
 
 namespace srps::carving {
 
-CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset, const CarvingInputOptions& options) {
+CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset,
+                                 const CarvingInputOptions& options) {
   std::map<int, std::vector<std::vector<Eigen::Vector2d>>> contours;
   bool have_contours = false;
   if (const auto file = perception::findContourFile(dataset.folder)) {
     for (auto& c : perception::loadContours(*file)) {
       if (c.view >= static_cast<int>(dataset.views.size()))
         throw perception::DatasetError(file->string() + ": view " + std::to_string(c.view) +
-                                       " has a contour but the data set has " + std::to_string(dataset.views.size()) +
-                                       " views");
+                                       " has a contour but the data set has " +
+                                       std::to_string(dataset.views.size()) + " views");
       contours[c.view] = std::move(c.polygons);
     }
     have_contours = true;
@@ -32,8 +33,10 @@ CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset, co
       input.silhouette_source.emplace_back("mask");
     } else if (have_contours) {
       const auto it = contours.find(static_cast<int>(v));
-      if (it == contours.end()) continue;  // a view without a contour has no silhouette to carve with
-      carving.silhouette = perception::rasterizePolygons(it->second, view.camera.width, view.camera.height);
+      if (it == contours.end())
+        continue;  // a view without a contour has no silhouette to carve with
+      carving.silhouette =
+          perception::rasterizePolygons(it->second, view.camera.width, view.camera.height);
       input.silhouette_source.emplace_back("contour");
     } else {
       perception::SilhouetteOptions threshold = options.silhouette;

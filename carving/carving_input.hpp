@@ -27,6 +27,7 @@ struct CarvingInput {
 // The silhouette of each view: its mask file when it has one, else the data set's polygon
 // contours (*contour.txt, see perception/contour_masks.hpp) when the folder has them, else the
 // threshold recipe on the image. Throws DatasetError / SilhouetteError naming the file.
-CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset, const CarvingInputOptions& options = {});
+CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset,
+                                 const CarvingInputOptions& options = {});
 
 }  // namespace srps::carving

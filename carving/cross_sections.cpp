@@ -51,7 +51,8 @@ std::vector<CrossSection> crossSections(const modeling::VoxelGrid& g) {
       }
     if (edges.empty()) continue;
     std::unordered_multimap<long, std::size_t> starting_at;
-    for (std::size_t e = 0; e < edges.size(); ++e) starting_at.emplace(edges[e].x0 + stride * edges[e].y0, e);
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      starting_at.emplace(edges[e].x0 + stride * edges[e].y0, e);
 
     CrossSection section;
     section.z = g.origin.z() + (k + 0.5) * g.voxel_size;
@@ -70,7 +71,8 @@ std::vector<CrossSection> crossSections(const modeling::VoxelGrid& g) {
         const auto range = starting_at.equal_range(edges[e].x1 + stride * edges[e].y1);
         for (auto it = range.first; it != range.second; ++it) {
           if (edges[it->second].used && it->second != first) continue;
-          const int turn = (direction(edges[it->second]) - d + 4) % 4;  // 1 left, 0 straight, 3 right
+          const int turn =
+              (direction(edges[it->second]) - d + 4) % 4;  // 1 left, 0 straight, 3 right
           const int rank = turn == 1 ? 0 : turn == 0 ? 1 : turn == 3 ? 2 : 3;
           if (rank < best_rank) {
             best_rank = rank;
@@ -88,7 +90,8 @@ std::vector<CrossSection> crossSections(const modeling::VoxelGrid& g) {
         const long cross = static_cast<long>(here[0] - prev[0]) * (next[1] - here[1]) -
                            static_cast<long>(here[1] - prev[1]) * (next[0] - here[0]);
         if (cross == 0) continue;  // collinear
-        polygon.points.emplace_back(g.origin.x() + here[0] * g.voxel_size, g.origin.y() + here[1] * g.voxel_size);
+        polygon.points.emplace_back(g.origin.x() + here[0] * g.voxel_size,
+                                    g.origin.y() + here[1] * g.voxel_size);
       }
       polygon.hole = signedArea(polygon) < 0;
       section.polygons.push_back(std::move(polygon));

@@ -29,13 +29,14 @@ void insertLeaves(Tree& tree, const modeling::VoxelGrid& occupancy, const LeafLa
 }
 
 bool isSurface(const modeling::VoxelGrid& g, int i, int j, int k) {
-  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) || !g.at(i, j + 1, k) ||
-                           !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
+  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) ||
+                           !g.at(i, j + 1, k) || !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
 }
 
 }  // namespace
 
-std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
+                                       const LeafLattice& lattice,
                                        const std::vector<CarvingView>& views,
                                        const std::vector<perception::ColorImage>& colours) {
   std::vector<LeafColour> out;
@@ -53,11 +54,14 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy, con
         int seen = 0;
         for (std::size_t v = 0; v < views.size(); ++v) {
           const auto& camera = views[v].camera;
-          if (normal.squaredNorm() > 0 && normal.dot(camera.world_T_camera.translation() - centre) <= 0) continue;
+          if (normal.squaredNorm() > 0 &&
+              normal.dot(camera.world_T_camera.translation() - centre) <= 0)
+            continue;
           const auto pixel = camera.project(centre);
           if (!pixel || !camera.inImage(*pixel)) continue;
           const auto& image = colours[v];
-          const int x = static_cast<int>(std::floor(pixel->x() + 0.5)), y = static_cast<int>(std::floor(pixel->y() + 0.5));
+          const int x = static_cast<int>(std::floor(pixel->x() + 0.5)),
+                    y = static_cast<int>(std::floor(pixel->y() + 0.5));
           if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
           const std::uint8_t* bgr = &image.bgr[3 * (static_cast<std::size_t>(y) * image.width + x)];
           sum += Eigen::Vector3d(bgr[2], bgr[1], bgr[0]);
@@ -66,7 +70,8 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy, con
         if (seen == 0) continue;
         const Eigen::Vector3d mean = sum / seen;
         out.push_back({index,
-                       {static_cast<std::uint8_t>(std::lround(mean.x())), static_cast<std::uint8_t>(std::lround(mean.y())),
+                       {static_cast<std::uint8_t>(std::lround(mean.x())),
+                        static_cast<std::uint8_t>(std::lround(mean.y())),
                         static_cast<std::uint8_t>(std::lround(mean.z()))}});
       }
   return out;
@@ -86,7 +91,8 @@ std::string colorOctree(const modeling::VoxelGrid& occupancy, const LeafLattice&
                         const std::vector<LeafColour>& colours) {
   octomap::ColorOcTree tree(lattice.leaf_size);
   insertLeaves(tree, occupancy, lattice);
-  const std::size_t nx = static_cast<std::size_t>(occupancy.nx), ny = static_cast<std::size_t>(occupancy.ny);
+  const std::size_t nx = static_cast<std::size_t>(occupancy.nx),
+                    ny = static_cast<std::size_t>(occupancy.ny);
   for (const auto& c : colours) {
     const int i = static_cast<int>(c.leaf % nx), j = static_cast<int>((c.leaf / nx) % ny),
               k = static_cast<int>(c.leaf / (nx * ny));
@@ -105,7 +111,8 @@ modeling::VoxelGrid readOctreeBinary(const std::string& bytes, const LeafLattice
   if (!tree.readBinary(in)) throw CarvingError("not an OctoMap binary tree");
   if (std::abs(tree.getResolution() - lattice.leaf_size) > 1e-12 * lattice.leaf_size)
     throw CarvingError("the tree's resolution " + std::to_string(tree.getResolution()) +
-                       " differs from the lattice's leaf size " + std::to_string(lattice.leaf_size));
+                       " differs from the lattice's leaf size " +
+                       std::to_string(lattice.leaf_size));
   modeling::VoxelGrid grid = lattice.emptyGrid();
   for (int k = 0; k < grid.nz; ++k)
     for (int j = 0; j < grid.ny; ++j)

@@ -22,7 +22,8 @@ struct LeafColour {
 // views whose image holds its centre's projection and that face it: the camera lies on the outer
 // side of the leaf's exposed faces (the sum of their outward normals). Occlusion by other parts of
 // the model is not tested. `colours` is parallel to `views`.
-std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
+                                       const LeafLattice& lattice,
                                        const std::vector<CarvingView>& views,
                                        const std::vector<perception::ColorImage>& colours);
 

@@ -19,15 +19,15 @@ struct SweepView {
 };
 
 bool surface(const modeling::VoxelGrid& g, int i, int j, int k) {
-  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) || !g.at(i, j + 1, k) ||
-                           !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
+  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) ||
+                           !g.at(i, j + 1, k) || !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
 }
 
 // Whether the ray from the leaf's centre towards the camera meets another occupied leaf before it
 // leaves the leaf's layer: the item buffer only knows the layers swept before, and a grazing ray
 // can cross its neighbours in the same layer.
-bool hiddenInLayer(const modeling::VoxelGrid& grid, const LeafLattice& lattice, const std::array<int, 3>& leaf,
-                   int axis, const Eigen::Vector3d& to_camera) {
+bool hiddenInLayer(const modeling::VoxelGrid& grid, const LeafLattice& lattice,
+                   const std::array<int, 3>& leaf, int axis, const Eigen::Vector3d& to_camera) {
   const Eigen::Vector3d direction = to_camera.normalized();
   const double along = std::abs(direction[axis]);
   const double h = 0.5 * lattice.leaf_size;
@@ -35,7 +35,8 @@ bool hiddenInLayer(const modeling::VoxelGrid& grid, const LeafLattice& lattice, 
   const double step = 0.25 * lattice.leaf_size;
   const Eigen::Vector3d start = lattice.leafCentre(leaf[0], leaf[1], leaf[2]);
   for (int s = 1; s * step < length && s < 256; ++s) {
-    const Eigen::Vector3d q = (start + s * step * direction - lattice.box().min) / lattice.leaf_size;
+    const Eigen::Vector3d q =
+        (start + s * step * direction - lattice.box().min) / lattice.leaf_size;
     const int i = static_cast<int>(std::floor(q.x())), j = static_cast<int>(std::floor(q.y())),
               k = static_cast<int>(std::floor(q.z()));
     if (i == leaf[0] && j == leaf[1] && k == leaf[2]) continue;
@@ -47,7 +48,8 @@ bool hiddenInLayer(const modeling::VoxelGrid& grid, const LeafLattice& lattice, 
 }  // namespace
 
 PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
-                         const std::vector<CarvingView>& views, const std::vector<perception::ColorImage>& colours,
+                         const std::vector<CarvingView>& views,
+                         const std::vector<perception::ColorImage>& colours,
                          const PhotoHullOptions& options) {
   if (colours.size() != views.size())
     throw CarvingError("photo hull: " + std::to_string(colours.size()) + " colour images for " +
@@ -55,16 +57,21 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
   for (std::size_t v = 0; v < views.size(); ++v)
     if (colours[v].width != views[v].camera.width || colours[v].height != views[v].camera.height ||
         colours[v].bgr.size() != static_cast<std::size_t>(colours[v].width) * colours[v].height * 3)
-      throw CarvingError("photo hull: the colour image of view " + std::to_string(v) + " does not match its camera");
-  if (occupancy.nx != lattice.count.x() || occupancy.ny != lattice.count.y() || occupancy.nz != lattice.count.z())
+      throw CarvingError("photo hull: the colour image of view " + std::to_string(v) +
+                         " does not match its camera");
+  if (occupancy.nx != lattice.count.x() || occupancy.ny != lattice.count.y() ||
+      occupancy.nz != lattice.count.z())
     throw CarvingError("photo hull: the occupancy grid does not match the lattice");
 
   PhotoHull result{occupancy, {}};
   modeling::VoxelGrid& grid = result.occupancy;
   std::vector<SweepView> sweep_views;
   for (std::size_t v = 0; v < views.size(); ++v)
-    sweep_views.push_back({&views[v], &colours[v], views[v].camera.projectionMatrix(),
-                           views[v].camera.world_T_camera.translation(), {}});
+    sweep_views.push_back({&views[v],
+                           &colours[v],
+                           views[v].camera.projectionMatrix(),
+                           views[v].camera.world_T_camera.translation(),
+                           {}});
   const double h = 0.5 * lattice.leaf_size;
   const int r = std::max(0, options.sample_radius_px);
   const double cos_max_angle = std::cos(options.max_view_angle);
@@ -74,12 +81,15 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
     for (int axis = 0; axis < 3; ++axis)
       for (const int step : {1, -1}) {
         ++result.stats.sweeps;
-        for (auto& sv : sweep_views) sv.covered.assign(static_cast<std::size_t>(sv.view->camera.width) * sv.view->camera.height, 0);
+        for (auto& sv : sweep_views)
+          sv.covered.assign(
+              static_cast<std::size_t>(sv.view->camera.width) * sv.view->camera.height, 0);
         const int n = lattice.count[axis];
         const int u = (axis + 1) % 3, w = (axis + 2) % 3;
         for (int s = 0; s < n; ++s) {
           const int layer = step > 0 ? s : n - 1 - s;
-          std::vector<std::pair<Eigen::Vector3d, std::vector<int>>> kept;  // centre, views that saw it
+          std::vector<std::pair<Eigen::Vector3d, std::vector<int>>>
+              kept;  // centre, views that saw it
           // Decided on the layer as it was when the sweep reached it, applied after: a removal does
           // not expose its neighbours in the same layer to views the layer's own leaves still hide.
           std::vector<std::array<int, 3>> removals;
@@ -104,10 +114,13 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
               Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
               for (std::size_t v = 0; v < sweep_views.size(); ++v) {
                 const auto& sv = sweep_views[v];
-                // Cameras behind the plane only: the leaves beyond it cannot hide this one from them.
+                // Cameras behind the plane only: the leaves beyond it cannot hide this one from
+                // them.
                 if (step > 0 ? !(sv.centre[axis] < front) : !(sv.centre[axis] > front)) continue;
                 const Eigen::Vector3d to_camera = sv.centre - centre;
-                if (normal_length > 0 && normal.dot(to_camera) < cos_max_angle * normal_length * to_camera.norm()) continue;
+                if (normal_length > 0 &&
+                    normal.dot(to_camera) < cos_max_angle * normal_length * to_camera.norm())
+                  continue;
                 const Eigen::Vector3d p = sv.P.leftCols<3>() * centre + sv.P.col(3);
                 if (!(p.z() > 0)) continue;
                 if (hiddenInLayer(grid, lattice, idx, axis, to_camera)) continue;
@@ -120,7 +133,8 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
                 Eigen::Vector3d mean = Eigen::Vector3d::Zero();
                 for (int dy = -r; dy <= r; ++dy)
                   for (int dx = -r; dx <= r; ++dx) {
-                    const std::uint8_t* bgr = &sv.colour->bgr[3 * (static_cast<std::size_t>(y + dy) * width + x + dx)];
+                    const std::uint8_t* bgr =
+                        &sv.colour->bgr[3 * (static_cast<std::size_t>(y + dy) * width + x + dx)];
                     mean += Eigen::Vector3d(bgr[2], bgr[1], bgr[0]);
                   }
                 mean /= (2 * r + 1) * (2 * r + 1);
@@ -131,7 +145,8 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
               if (static_cast<int>(seen_by.size()) >= options.min_views) {
                 ++result.stats.checked;
                 const double count = static_cast<double>(seen_by.size());
-                const Eigen::Vector3d variance = (sum2 / count - (sum / count).cwiseProduct(sum / count)).cwiseMax(0.0);
+                const Eigen::Vector3d variance =
+                    (sum2 / count - (sum / count).cwiseProduct(sum / count)).cwiseMax(0.0);
                 if (std::sqrt(variance.mean()) > options.max_std_dev) {
                   removals.push_back(idx);
                   continue;
@@ -149,7 +164,9 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
               double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
               bool behind = false;
               for (int c = 0; c < 8; ++c) {
-                const Eigen::Vector3d corner = centre + h * Eigen::Vector3d((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+                const Eigen::Vector3d corner =
+                    centre +
+                    h * Eigen::Vector3d((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
                 const Eigen::Vector3d p = sv.P.leftCols<3>() * corner + sv.P.col(3);
                 if (!(p.z() > 0)) {
                   behind = true;
@@ -167,8 +184,11 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
               const int y0 = std::max(0, static_cast<int>(std::floor(vmin + 0.5)));
               const int y1 = std::min(height - 1, static_cast<int>(std::floor(vmax + 0.5)));
               for (int y = y0; y <= y1; ++y)
-                std::fill(sv.covered.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * width + x0),
-                          sv.covered.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * width + x1 + 1), 1);
+                std::fill(sv.covered.begin() +
+                              static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * width + x0),
+                          sv.covered.begin() + static_cast<std::ptrdiff_t>(
+                                                   static_cast<std::size_t>(y) * width + x1 + 1),
+                          1);
             }
         }
       }

@@ -13,8 +13,8 @@ struct PhotoHullOptions {
   // A surface leaf is photo-consistent when the colours the views see at it have a standard
   // deviation (RMS over R, G, B, grey levels 0..255) of at most this.
   double max_std_dev = 35.0;
-  int min_views = 2;     // fewer visible views: no evidence, the leaf is kept
-  int max_passes = 4;    // passes of the six sweeps; stops early when a pass removes nothing
+  int min_views = 2;         // fewer visible views: no evidence, the leaf is kept
+  int max_passes = 4;        // passes of the six sweeps; stops early when a pass removes nothing
   int sample_radius_px = 1;  // colours are averaged over a (2r+1)² window at the centre's pixel
   // A view takes part only within this angle (radians) of the outward normal of the leaf's exposed
   // faces: a grazing view sees, at the centre's pixel, surface points far from the leaf.
@@ -22,9 +22,9 @@ struct PhotoHullOptions {
 };
 
 struct PhotoHullStats {
-  std::size_t removed = 0;   // leaves carved away
-  std::size_t checked = 0;   // consistency checks made
-  int sweeps = 0;            // plane sweeps run
+  std::size_t removed = 0;  // leaves carved away
+  std::size_t checked = 0;  // consistency checks made
+  int sweeps = 0;           // plane sweeps run
   int passes = 0;
 };
 
@@ -45,7 +45,8 @@ struct PhotoHull {
 // passes repeat until one removes nothing. Only removes leaves: the result lies inside the input.
 // `colours` is parallel to `views`; throws CarvingError when sizes disagree.
 PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
-                         const std::vector<CarvingView>& views, const std::vector<perception::ColorImage>& colours,
+                         const std::vector<CarvingView>& views,
+                         const std::vector<perception::ColorImage>& colours,
                          const PhotoHullOptions& options = {});
 
 }  // namespace srps::carving

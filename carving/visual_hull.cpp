@@ -24,7 +24,9 @@ constexpr long kKeyHalfRange = 32768;
 // before rounding to pixels, which can only make a node test more cautious.
 constexpr double kRoundingMarginPx = 1e-6;
 
-bool hasDistortion(const perception::Camera& camera) { return camera.distortion.cwiseAbs().maxCoeff() > 0; }
+bool hasDistortion(const perception::Camera& camera) {
+  return camera.distortion.cwiseAbs().maxCoeff() > 0;
+}
 
 // Pixel a coordinate rounds to: pixel x covers [x - 0.5, x + 0.5).
 int pixelOf(double u) { return static_cast<int>(std::floor(u + 0.5)); }
@@ -58,8 +60,8 @@ class ViewTester {
     width_ = mask.width;
     height_ = mask.height;
     distorted_ = hasDistortion(view.camera);
-    // The integral image covers only the silhouette's bounding rectangle: outside it every sum is 0,
-    // and the smaller table is what keeps a carve's set-up cheap.
+    // The integral image covers only the silhouette's bounding rectangle: outside it every sum is
+    // 0, and the smaller table is what keeps a carve's set-up cheap.
     bx0_ = width_;
     by0_ = height_;
     bx1_ = -1;
@@ -111,7 +113,8 @@ class ViewTester {
   Cover classify(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
     double umin = std::numeric_limits<double>::infinity(), vmin = umin, umax = -umin, vmax = -umin;
     for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3d p((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(), (c & 4) ? hi.z() : lo.z());
+      const Eigen::Vector3d p((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                              (c & 4) ? hi.z() : lo.z());
       const Eigen::Vector3d h = P_.leftCols<3>() * p + P_.col(3);
       if (!(h.z() > 0)) return Cover::partial;
       const double u = h.x() / h.z(), v = h.y() / h.z();
@@ -127,7 +130,8 @@ class ViewTester {
     const bool on_image = x0 >= 0 && y0 >= 0 && x1 < width_ && y1 < height_;
     const int cx0 = std::max(x0, 0), cy0 = std::max(y0, 0);
     const int cx1 = std::min(x1, width_ - 1), cy1 = std::min(y1, height_ - 1);
-    if (cx0 > cx1 || cy0 > cy1) return Cover::inside;  // entirely off the image: this view cannot carve
+    if (cx0 > cx1 || cy0 > cy1)
+      return Cover::inside;  // entirely off the image: this view cannot carve
     const long area = static_cast<long>(cx1 - cx0 + 1) * (cy1 - cy0 + 1);
     const long sum = objectPixels(cx0, cy0, cx1, cy1);
     if (sum == area) return Cover::inside;
@@ -151,12 +155,15 @@ void checkViews(const std::vector<CarvingView>& views) {
   for (std::size_t v = 0; v < views.size(); ++v) {
     const auto& view = views[v];
     if (view.silhouette.empty() ||
-        view.silhouette.pixels.size() != static_cast<std::size_t>(view.silhouette.width) * view.silhouette.height)
+        view.silhouette.pixels.size() !=
+            static_cast<std::size_t>(view.silhouette.width) * view.silhouette.height)
       throw CarvingError("view " + std::to_string(v) + ": empty or inconsistent silhouette mask");
     if (view.camera.width != view.silhouette.width || view.camera.height != view.silhouette.height)
-      throw CarvingError("view " + std::to_string(v) + ": the silhouette is " + std::to_string(view.silhouette.width) +
-                         "x" + std::to_string(view.silhouette.height) + " but the camera is " +
-                         std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height));
+      throw CarvingError("view " + std::to_string(v) + ": the silhouette is " +
+                         std::to_string(view.silhouette.width) + "x" +
+                         std::to_string(view.silhouette.height) + " but the camera is " +
+                         std::to_string(view.camera.width) + "x" +
+                         std::to_string(view.camera.height));
   }
 }
 
@@ -225,7 +232,9 @@ struct Carver {
     ++stats.partial_nodes;
     const int half = size / 2;
     for (int c = 0; c < 8; ++c)
-      carve(level - 1, min + Eigen::Vector3i((c & 1) ? half : 0, (c & 2) ? half : 0, (c & 4) ? half : 0), still);
+      carve(level - 1,
+            min + Eigen::Vector3i((c & 1) ? half : 0, (c & 2) ? half : 0, (c & 4) ? half : 0),
+            still);
   }
 };
 
@@ -235,7 +244,8 @@ std::size_t fill(modeling::VoxelGrid& grid, const LeafLattice& lattice, const Hu
   const Eigen::Vector3i hi = (node.min + Eigen::Vector3i::Constant(size)).cwiseMin(lattice.count);
   for (int k = lo.z(); k < hi.z(); ++k)
     for (int j = lo.y(); j < hi.y(); ++j) {
-      const std::size_t row = static_cast<std::size_t>(grid.nx) * (j + static_cast<std::size_t>(grid.ny) * k);
+      const std::size_t row =
+          static_cast<std::size_t>(grid.nx) * (j + static_cast<std::size_t>(grid.ny) * k);
       std::fill(grid.occupied.begin() + static_cast<std::ptrdiff_t>(row + lo.x()),
                 grid.occupied.begin() + static_cast<std::ptrdiff_t>(row + hi.x()), true);
     }
@@ -259,14 +269,16 @@ modeling::VoxelGrid LeafLattice::emptyGrid() const {
 }
 
 LeafLattice makeLattice(const modeling::AlignedBox& volume, int resolution) {
-  if (!volume.min.allFinite() || !volume.max.allFinite() || (volume.max.array() <= volume.min.array()).any()) {
+  if (!volume.min.allFinite() || !volume.max.allFinite() ||
+      (volume.max.array() <= volume.min.array()).any()) {
     std::ostringstream s;
     s.precision(17);
     s << "working volume (" << volume.min.transpose() << ") .. (" << volume.max.transpose()
       << ") is empty or not finite";
     throw CarvingError(s.str());
   }
-  if (resolution < 1) throw CarvingError("resolution must be at least 1, got " + std::to_string(resolution));
+  if (resolution < 1)
+    throw CarvingError("resolution must be at least 1, got " + std::to_string(resolution));
   LeafLattice lattice;
   lattice.leaf_size = (volume.max - volume.min).maxCoeff() / resolution;
   for (int a = 0; a < 3; ++a) {
@@ -274,7 +286,8 @@ LeafLattice makeLattice(const modeling::AlignedBox& volume, int resolution) {
     const double hi = std::ceil(volume.max[a] / lattice.leaf_size);
     if (lo < -kKeyHalfRange || hi > kKeyHalfRange)
       throw CarvingError("working volume is beyond the octree's key range at leaf size " +
-                         std::to_string(lattice.leaf_size) + " m (more than 32768 leaves from the origin)");
+                         std::to_string(lattice.leaf_size) +
+                         " m (more than 32768 leaves from the origin)");
     lattice.first[a] = static_cast<int>(lo);
     lattice.count[a] = std::max(1, static_cast<int>(hi - lo));
   }
@@ -288,7 +301,8 @@ LeafLattice makeLattice(const modeling::AlignedBox& volume, int resolution) {
 
 bool leafInsideHull(const std::vector<CarvingView>& views, const Eigen::Vector3d& centre) {
   for (const auto& view : views)
-    if (!viewAccepts(view, view.camera.projectionMatrix(), hasDistortion(view.camera), centre)) return false;
+    if (!viewAccepts(view, view.camera.projectionMatrix(), hasDistortion(view.camera), centre))
+      return false;
   return true;
 }
 
@@ -310,12 +324,14 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   }
   const int blocks = block_count.prod();
   if (views.size() > kMaxViews)
-    throw CarvingError("at most " + std::to_string(kMaxViews) + " views, got " + std::to_string(views.size()));
+    throw CarvingError("at most " + std::to_string(kMaxViews) + " views, got " +
+                       std::to_string(views.size()));
   ViewList all;
   for (std::size_t v = 0; v < views.size(); ++v) all.views[v] = static_cast<std::uint16_t>(v);
   all.count = static_cast<int>(views.size());
 
-  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
+  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
+                                         : std::thread::hardware_concurrency();
   threads = std::clamp(threads, 1u, static_cast<unsigned>(blocks));
   std::vector<Carver> carvers;
   carvers.reserve(threads);
@@ -354,11 +370,13 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
     hull.stats.partial_nodes += carver.stats.partial_nodes;
   }
   // The inside cubes are disjoint, so their leaves add up.
-  for (const auto& node : hull.inside) hull.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
+  for (const auto& node : hull.inside)
+    hull.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
   return hull;
 }
 
-modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views, const LeafLattice& lattice) {
+modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
+                                    const LeafLattice& lattice) {
   checkViews(views);
   std::vector<ViewTester> testers;
   testers.reserve(views.size());
@@ -398,7 +416,8 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
     centres_max = centres_max.cwiseMax(view.camera.world_T_camera.translation());
     const auto quality = perception::assessSilhouette(view.silhouette);
     if (quality.empty || quality.touches_border) continue;
-    Cone cone{view.camera.projectionMatrix(), view.silhouette.width, view.silhouette.height, -1, -1};
+    Cone cone{view.camera.projectionMatrix(), view.silhouette.width, view.silhouette.height, -1,
+              -1};
     for (int y = 0; y < view.silhouette.height; ++y)
       for (int x = 0; x < view.silhouette.width; ++x)
         if (view.silhouette.at(x, y)) {
@@ -410,12 +429,14 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
     cones.push_back(cone);
   }
   if (cones.size() < 2)
-    throw CarvingError("cannot find the working volume from the views: fewer than two silhouettes lie wholly "
-                       "inside their images; give it with --bbox");
+    throw CarvingError(
+        "cannot find the working volume from the views: fewer than two silhouettes lie wholly "
+        "inside their images; give it with --bbox");
   // The cameras look at the object, so it lies within the cameras' spread around their centroid.
   const Eigen::Vector3d middle = 0.5 * (centres_min + centres_max);
   const double reach = std::max((centres_max - centres_min).maxCoeff(), 1e-9);
-  modeling::AlignedBox box{middle - Eigen::Vector3d::Constant(reach), middle + Eigen::Vector3d::Constant(reach)};
+  modeling::AlignedBox box{middle - Eigen::Vector3d::Constant(reach),
+                           middle + Eigen::Vector3d::Constant(reach)};
   constexpr int kCells = 48;
   for (int round = 0; round < 6; ++round) {
     const Eigen::Vector3d cell = (box.max - box.min) / kCells;
@@ -427,10 +448,12 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
           const Eigen::Vector3d b = a + cell;
           bool possible = true;
           for (const auto& cone : cones) {
-            double umin = std::numeric_limits<double>::infinity(), vmin = umin, umax = -umin, vmax = -umin;
+            double umin = std::numeric_limits<double>::infinity(), vmin = umin, umax = -umin,
+                   vmax = -umin;
             bool behind = false;
             for (int c = 0; c < 8 && !behind; ++c) {
-              const Eigen::Vector3d p((c & 1) ? b.x() : a.x(), (c & 2) ? b.y() : a.y(), (c & 4) ? b.z() : a.z());
+              const Eigen::Vector3d p((c & 1) ? b.x() : a.x(), (c & 2) ? b.y() : a.y(),
+                                      (c & 4) ? b.z() : a.z());
               const Eigen::Vector3d h = cone.P.leftCols<3>() * p + cone.P.col(3);
               if (!(h.z() > 0)) {
                 behind = true;
@@ -442,7 +465,8 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
               vmax = std::max(vmax, h.y() / h.z());
             }
             if (behind) continue;  // straddles the camera plane: cannot be excluded by this cone
-            if (umax < cone.x0 - 1 || umin > cone.x1 + 1 || vmax < cone.y0 - 1 || vmin > cone.y1 + 1) {
+            if (umax < cone.x0 - 1 || umin > cone.x1 + 1 || vmax < cone.y0 - 1 ||
+                vmin > cone.y1 + 1) {
               possible = false;
               break;
             }
@@ -465,23 +489,28 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
   return box;
 }
 
-perception::Mask projectOccupancy(const modeling::VoxelGrid& grid, const perception::Camera& camera) {
+perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
+                                  const perception::Camera& camera) {
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
   const double s = grid.voxel_size;
   for (int k = 0; k < grid.nz; ++k)
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
         if (!grid.at(i, j, k)) continue;
-        if (grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) && grid.at(i, j + 1, k) &&
-            grid.at(i, j, k - 1) && grid.at(i, j, k + 1))
+        if (grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) &&
+            grid.at(i, j + 1, k) && grid.at(i, j, k - 1) && grid.at(i, j, k + 1))
           continue;
         std::vector<cv::Point2f> corners;
         bool behind = false;
         for (int c = 0; c < 8 && !behind; ++c) {
-          const Eigen::Vector3d p = grid.origin + s * Eigen::Vector3d(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+          const Eigen::Vector3d p =
+              grid.origin +
+              s * Eigen::Vector3d(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
           const auto pixel = camera.project(p);
-          if (!pixel) behind = true;
-          else corners.emplace_back(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
+          if (!pixel)
+            behind = true;
+          else
+            corners.emplace_back(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
         }
         if (behind) continue;
         std::vector<cv::Point2f> hull;
@@ -500,8 +529,9 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid, const percept
 
 double maskIoU(const perception::Mask& a, const perception::Mask& b) {
   if (a.width != b.width || a.height != b.height)
-    throw CarvingError("maskIoU: masks of different sizes " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                       " and " + std::to_string(b.width) + "x" + std::to_string(b.height));
+    throw CarvingError("maskIoU: masks of different sizes " + std::to_string(a.width) + "x" +
+                       std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+                       std::to_string(b.height));
   std::size_t both = 0, either = 0;
   for (std::size_t p = 0; p < a.pixels.size(); ++p) {
     const bool x = a.pixels[p] != 0, y = b.pixels[p] != 0;

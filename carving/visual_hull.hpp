@@ -45,7 +45,8 @@ struct LeafLattice {
   }
   // Centre of the leaf with lattice index (i, j, k), 0 ≤ i < count.x() etc.
   Eigen::Vector3d leafCentre(int i, int j, int k) const {
-    return leaf_size * Eigen::Vector3d(first.x() + i + 0.5, first.y() + j + 0.5, first.z() + k + 0.5);
+    return leaf_size *
+           Eigen::Vector3d(first.x() + i + 0.5, first.y() + j + 0.5, first.z() + k + 0.5);
   }
   modeling::AlignedBox box() const;
   // An all-empty occupancy grid over the lattice (VoxelGrid index i + nx (j + ny k)).
@@ -78,18 +79,18 @@ struct HullNode {
 };
 
 struct VisualHullStats {
-  std::size_t node_tests = 0;       // (node, view) rectangle tests
-  std::size_t leaf_tests = 0;       // (leaf, view) centre tests
-  std::size_t inside_nodes = 0;     // maximal inside cubes, leaves included
+  std::size_t node_tests = 0;    // (node, view) rectangle tests
+  std::size_t leaf_tests = 0;    // (leaf, view) centre tests
+  std::size_t inside_nodes = 0;  // maximal inside cubes, leaves included
   std::size_t outside_nodes = 0;
-  std::size_t partial_nodes = 0;    // nodes split
+  std::size_t partial_nodes = 0;  // nodes split
   std::size_t occupied_leaves = 0;
 };
 
 struct VisualHull {
   LeafLattice lattice;
-  std::vector<HullNode> inside;     // disjoint cubes whose union is the hull, clipped to the lattice
-  modeling::VoxelGrid occupancy;    // the same as leaves
+  std::vector<HullNode> inside;   // disjoint cubes whose union is the hull, clipped to the lattice
+  modeling::VoxelGrid occupancy;  // the same as leaves
   VisualHullStats stats;
 };
 
@@ -115,7 +116,8 @@ inline constexpr double kDistortionMarginPx = 2.0;
 
 // The naive baseline: every leaf centre tested with leafInsideHull, views in order, stopping at
 // the first that rejects it. Single-threaded; the reference for carveVisualHull.
-modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views, const LeafLattice& lattice);
+modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
+                                    const LeafLattice& lattice);
 
 // Leaves set in the grid.
 std::size_t countOccupied(const modeling::VoxelGrid& grid);
@@ -123,7 +125,8 @@ std::size_t countOccupied(const modeling::VoxelGrid& grid);
 // The model's silhouette in a view: the convex hull of the 8 projected corners of every occupied
 // leaf cube that has an empty face neighbour, filled. Same size as the camera's image; cubes with a
 // corner behind the camera are left out.
-perception::Mask projectOccupancy(const modeling::VoxelGrid& grid, const perception::Camera& camera);
+perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
+                                  const perception::Camera& camera);
 
 // Intersection over union of two masks of the same size (1 when both are empty).
 double maskIoU(const perception::Mask& a, const perception::Mask& b);

@@ -51,23 +51,27 @@ std::vector<ContourPolygons> loadContours(const fs::path& file) {
   std::vector<std::string> header, coordinates;
   while (nextLine(header)) {
     double view = 0, count = 0;
-    if (header.size() != 2 || !parse(header[0], view) || !parse(header[1], count) || view < 0 || count < 3 ||
-        view != std::floor(view) || count != std::floor(count))
-      fail(file, number, "expected a header 'VIEW COUNT' (view index, at least 3 vertices), got '" + text + "'");
+    if (header.size() != 2 || !parse(header[0], view) || !parse(header[1], count) || view < 0 ||
+        count < 3 || view != std::floor(view) || count != std::floor(count))
+      fail(file, number,
+           "expected a header 'VIEW COUNT' (view index, at least 3 vertices), got '" + text + "'");
     const int header_line = number;
     if (!nextLine(coordinates)) fail(file, header_line, "the polygon's coordinates are missing");
     if (coordinates.size() != 2 * static_cast<std::size_t>(count))
-      fail(file, number, "expected " + std::to_string(2 * static_cast<long>(count)) + " coordinates for " +
-                             std::to_string(static_cast<long>(count)) + " vertices, got " +
-                             std::to_string(coordinates.size()));
+      fail(file, number,
+           "expected " + std::to_string(2 * static_cast<long>(count)) + " coordinates for " +
+               std::to_string(static_cast<long>(count)) + " vertices, got " +
+               std::to_string(coordinates.size()));
     std::vector<Eigen::Vector2d> polygon(static_cast<std::size_t>(count));
     for (std::size_t p = 0; p < polygon.size(); ++p)
       for (int c = 0; c < 2; ++c)
         if (!parse(coordinates[2 * p + c], polygon[p][c]))
-          fail(file, number, "field " + std::to_string(2 * p + c + 1) + " '" + coordinates[2 * p + c] +
-                                 "' is not a finite number");
+          fail(file, number,
+               "field " + std::to_string(2 * p + c + 1) + " '" + coordinates[2 * p + c] +
+                   "' is not a finite number");
     const int index = static_cast<int>(view);
-    auto it = std::find_if(out.begin(), out.end(), [&](const ContourPolygons& c) { return c.view == index; });
+    auto it = std::find_if(out.begin(), out.end(),
+                           [&](const ContourPolygons& c) { return c.view == index; });
     if (it == out.end()) {
       out.push_back({index, {}});
       it = out.end() - 1;
@@ -91,18 +95,22 @@ std::optional<fs::path> findContourFile(const fs::path& folder) {
   return found;
 }
 
-Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width, int height) {
+Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width,
+                       int height) {
   cv::Mat image(height, width, CV_8U, cv::Scalar(0));
   constexpr int kShift = 8;  // fixed point: sub-pixel vertices
   std::vector<std::vector<cv::Point>> fixed;
   for (const auto& polygon : polygons) {
     std::vector<cv::Point> points;
     points.reserve(polygon.size());
-    for (const auto& p : polygon) points.emplace_back(cvRound(p.x() * (1 << kShift)), cvRound(p.y() * (1 << kShift)));
+    for (const auto& p : polygon)
+      points.emplace_back(cvRound(p.x() * (1 << kShift)), cvRound(p.y() * (1 << kShift)));
     fixed.push_back(std::move(points));
   }
   // One at a time: fillPoly of several contours at once leaves their overlaps empty (even-odd).
-  for (const auto& points : fixed) cv::fillPoly(image, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255), cv::LINE_8, kShift);
+  for (const auto& points : fixed)
+    cv::fillPoly(image, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(255), cv::LINE_8,
+                 kShift);
   Mask mask;
   mask.width = width;
   mask.height = height;

@@ -28,6 +28,7 @@ std::vector<ContourPolygons> loadContours(const std::filesystem::path& file);
 std::optional<std::filesystem::path> findContourFile(const std::filesystem::path& folder);
 
 // Filled polygons as a mask of the given size (pixel centres at integer coordinates).
-Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width, int height);
+Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width,
+                       int height);
 
 }  // namespace srps::perception

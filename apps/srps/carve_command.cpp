@@ -48,8 +48,8 @@ class ProgressBar {
     percent_ = percent;
     const int width = 30, filled = static_cast<int>(fraction * width + 0.5);
     std::cerr << "\rcarve: " << stage_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
-              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
-              << percent << "%" << std::flush;
+              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << percent
+              << "%" << std::flush;
   }
 
  private:
@@ -77,7 +77,8 @@ nlohmann::json sectionsJson(const std::vector<carving::CrossSection>& sections, 
     for (const auto& polygon : section.polygons) {
       nlohmann::json points = nlohmann::json::array();
       for (const auto& p : polygon.points) points.push_back({p.x(), p.y()});
-      polygons.push_back({{"hole", polygon.hole}, {"area", carving::signedArea(polygon)}, {"points", points}});
+      polygons.push_back(
+          {{"hole", polygon.hole}, {"area", carving::signedArea(polygon)}, {"points", points}});
     }
     slices.push_back({{"z", section.z}, {"polygons", polygons}});
   }
@@ -89,24 +90,33 @@ nlohmann::json sectionsJson(const std::vector<carving::CrossSection>& sections, 
 Command addCarveCommand(CLI::App& app) {
   auto options = std::make_shared<CarveOptions>();
   CLI::App* sub = app.add_subcommand(
-      "carve", "Carve a multi-view data set into a visual hull (an OctoMap octree), its B-Rep mesh and planar "
-               "cross-sections; writes model.bt, model.ot, model.ply, sections.json and carve.json");
+      "carve",
+      "Carve a multi-view data set into a visual hull (an OctoMap octree), its B-Rep mesh and "
+      "planar "
+      "cross-sections; writes model.bt, model.ot, model.ply, sections.json and carve.json");
   sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
-  sub->add_option("--resolution", options->resolution, "leaf voxels along the working volume's longest side")
+  sub->add_option("--resolution", options->resolution,
+                  "leaf voxels along the working volume's longest side")
       ->capture_default_str()
       ->check(CLI::Range(2, 4096));
-  sub->add_flag("--photo", options->photo, "also carve the photo hull (space carving) inside the visual hull");
+  sub->add_flag("--photo", options->photo,
+                "also carve the photo hull (space carving) inside the visual hull");
   sub->add_option("--photo-threshold", options->photo_threshold,
                   "largest colour standard deviation (grey levels) of a photo-consistent leaf")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 255.0));
-  sub->add_option("--bbox", options->bbox, "working volume X0 Y0 Z0 X1 Y1 Z1 in metres (default: from the views)")
+  sub->add_option("--bbox", options->bbox,
+                  "working volume X0 Y0 Z0 X1 Y1 Z1 in metres (default: from the views)")
       ->expected(6);
-  sub->add_option("--faces", options->faces, "triangles of the decimated mesh (0: no decimation)")->capture_default_str();
-  sub->add_option("--smoothing", options->smoothing, "Taubin smoothing iterations")->capture_default_str()->check(
-      CLI::Range(0, 1000));
-  sub->add_flag("--all-views", options->all_views, "also carve with views the data set marks as bad silhouettes");
-  sub->add_option("--threads", options->threads, "carving threads (0: one per core)")->capture_default_str();
+  sub->add_option("--faces", options->faces, "triangles of the decimated mesh (0: no decimation)")
+      ->capture_default_str();
+  sub->add_option("--smoothing", options->smoothing, "Taubin smoothing iterations")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  sub->add_flag("--all-views", options->all_views,
+                "also carve with views the data set marks as bad silhouettes");
+  sub->add_option("--threads", options->threads, "carving threads (0: one per core)")
+      ->capture_default_str();
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
 
   auto run = [options]() {
@@ -142,23 +152,28 @@ Command addCarveCommand(CLI::App& app) {
     bar.reset();
     timings["visual_hull"] = clock.lap();
     if (hull.stats.occupied_leaves == 0)
-      throw carving::CarvingError("the visual hull is empty: the silhouettes' cones do not meet inside the working "
-                                  "volume (check the cameras, the silhouettes or --bbox)");
+      throw carving::CarvingError(
+          "the visual hull is empty: the silhouettes' cones do not meet inside the working "
+          "volume (check the cameras, the silhouettes or --bbox)");
     modeling::VoxelGrid model = hull.occupancy;
     nlohmann::json photo_json;
     if (options->photo) {
       std::cerr << "carve: photo hull...\n";
       carving::PhotoHullOptions photo_options;
       photo_options.max_std_dev = options->photo_threshold;
-      const carving::PhotoHull photo = carving::carvePhotoHull(model, lattice, input.views, input.colours, photo_options);
+      const carving::PhotoHull photo =
+          carving::carvePhotoHull(model, lattice, input.views, input.colours, photo_options);
       timings["photo_hull"] = clock.lap();
-      photo_json = {{"removed", photo.stats.removed}, {"checked", photo.stats.checked},
-                    {"sweeps", photo.stats.sweeps},   {"passes", photo.stats.passes},
+      photo_json = {{"removed", photo.stats.removed},
+                    {"checked", photo.stats.checked},
+                    {"sweeps", photo.stats.sweeps},
+                    {"passes", photo.stats.passes},
                     {"max_std_dev", photo_options.max_std_dev}};
       model = photo.occupancy;
       if (carving::countOccupied(model) == 0)
-        throw carving::CarvingError("the photo hull is empty: no leaf is photo-consistent at --photo-threshold " +
-                                    std::to_string(options->photo_threshold));
+        throw carving::CarvingError(
+            "the photo hull is empty: no leaf is photo-consistent at --photo-threshold " +
+            std::to_string(options->photo_threshold));
     }
 
     const auto colours = carving::surfaceColours(model, lattice, input.views, input.colours);
@@ -175,13 +190,15 @@ Command addCarveCommand(CLI::App& app) {
     timings["mesh"] = clock.lap();
 
     const auto sections = carving::crossSections(model);
-    modeling::writeFileAtomically(out / "sections.json", sectionsJson(sections, lattice.leaf_size).dump(1) + "\n");
+    modeling::writeFileAtomically(out / "sections.json",
+                                  sectionsJson(sections, lattice.leaf_size).dump(1) + "\n");
     timings["sections"] = clock.lap();
 
     nlohmann::json views = nlohmann::json::array();
     double worst = 1;
     for (std::size_t v = 0; v < input.views.size(); ++v) {
-      const double iou = carving::maskIoU(carving::projectOccupancy(model, input.views[v].camera), input.views[v].silhouette);
+      const double iou = carving::maskIoU(carving::projectOccupancy(model, input.views[v].camera),
+                                          input.views[v].silhouette);
       worst = std::min(worst, iou);
       views.push_back({{"image", dataset.views[input.dataset_index[v]].image.filename().string()},
                        {"silhouette", input.silhouette_source[v]},
@@ -196,17 +213,19 @@ Command addCarveCommand(CLI::App& app) {
     result["views_total"] = dataset.views.size();
     result["resolution"] = options->resolution;
     result["leaf_size"] = lattice.leaf_size;
-    result["working_volume"] = {{"min", vec(volume.min)}, {"max", vec(volume.max)},
-                                {"from", given_box ? "bbox" : "views"}};
-    result["lattice"] = {{"min", vec(lattice.box().min)}, {"max", vec(lattice.box().max)},
+    result["working_volume"] = {
+        {"min", vec(volume.min)}, {"max", vec(volume.max)}, {"from", given_box ? "bbox" : "views"}};
+    result["lattice"] = {{"min", vec(lattice.box().min)},
+                         {"max", vec(lattice.box().max)},
                          {"leaves", {lattice.count.x(), lattice.count.y(), lattice.count.z()}}};
-    result["voxels"] = {{"visual_hull", hull.stats.occupied_leaves},
-                        {"model", occupied},
-                        {"volume_m3", static_cast<double>(occupied) * std::pow(lattice.leaf_size, 3)},
-                        {"inside_nodes", hull.stats.inside_nodes},
-                        {"node_tests", hull.stats.node_tests},
-                        {"leaf_tests", hull.stats.leaf_tests},
-                        {"coloured_surface_leaves", colours.size()}};
+    result["voxels"] = {
+        {"visual_hull", hull.stats.occupied_leaves},
+        {"model", occupied},
+        {"volume_m3", static_cast<double>(occupied) * std::pow(lattice.leaf_size, 3)},
+        {"inside_nodes", hull.stats.inside_nodes},
+        {"node_tests", hull.stats.node_tests},
+        {"leaf_tests", hull.stats.leaf_tests},
+        {"coloured_surface_leaves", colours.size()}};
     if (!photo_json.is_null()) result["photo_hull"] = photo_json;
     result["mesh"] = {{"triangles", mesh.triangleCount()},
                       {"vertices", mesh.vertexCount()},

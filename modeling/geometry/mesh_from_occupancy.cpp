@@ -40,7 +40,10 @@ std::size_t repairPass(VoxelGrid& grid) {
           std::array<int, 3> p{i, j, k}, u{0, 0, 0}, v{0, 0, 0};
           u[(axis + 1) % 3] = 1;
           v[(axis + 2) % 3] = 1;
-          auto at = [&](int a, int b) { return grid.at(p[0] + a * u[0] + b * v[0], p[1] + a * u[1] + b * v[1], p[2] + a * u[2] + b * v[2]); };
+          auto at = [&](int a, int b) {
+            return grid.at(p[0] + a * u[0] + b * v[0], p[1] + a * u[1] + b * v[1],
+                           p[2] + a * u[2] + b * v[2]);
+          };
           const bool s00 = at(0, 0), s10 = at(1, 0), s01 = at(0, 1), s11 = at(1, 1);
           if (s00 && s11 && !s10 && !s01) fill(p[0] + u[0], p[1] + u[1], p[2] + u[2]);
           if (s10 && s01 && !s00 && !s11) fill(p[0], p[1], p[2]);
@@ -49,11 +52,14 @@ std::size_t repairPass(VoxelGrid& grid) {
         if (i + 1 >= grid.nx || j + 1 >= grid.ny || k + 1 >= grid.nz) continue;
         std::array<bool, 8> b{};
         int count = 0;
-        for (int c = 0; c < 8; ++c) count += b[c] = grid.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        for (int c = 0; c < 8; ++c)
+          count += b[c] = grid.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
         if (count != 2 && count != 6) continue;
         for (int c = 0; c < 4; ++c) {
           const int d = 7 - c;  // the opposite corner
-          const auto corner = [&](int q) { return std::array<int, 3>{i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1)}; };
+          const auto corner = [&](int q) {
+            return std::array<int, 3>{i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1)};
+          };
           if (count == 2 && b[c] && b[d]) {
             // Join them through two face neighbours: c → c ^ 1 → c ^ 3 (= d ^ 4) → d.
             const auto a1 = corner(c ^ 1), a2 = corner(c ^ 3);
@@ -116,17 +122,20 @@ Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
   OpenTriMesh om;
   std::vector<OpenTriMesh::VertexHandle> handles;
   handles.reserve(mesh.vertexCount());
-  for (const auto& v : mesh.vertices) handles.push_back(om.add_vertex(OpenTriMesh::Point(v.x(), v.y(), v.z())));
+  for (const auto& v : mesh.vertices)
+    handles.push_back(om.add_vertex(OpenTriMesh::Point(v.x(), v.y(), v.z())));
   // OpenMesh prints refused faces on its own error stream; our error says which one instead.
   omerr().disable();
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
     const auto& tri = mesh.triangles[t];
-    const auto face = om.add_face(handles[static_cast<std::size_t>(tri[0])], handles[static_cast<std::size_t>(tri[1])],
+    const auto face = om.add_face(handles[static_cast<std::size_t>(tri[0])],
+                                  handles[static_cast<std::size_t>(tri[1])],
                                   handles[static_cast<std::size_t>(tri[2])]);
     if (!face.is_valid()) {
       omerr().enable();
-      throw std::invalid_argument("decimateMesh: triangle " + std::to_string(t) +
-                                  " makes a non-manifold edge or vertex; decimation needs a manifold mesh");
+      throw std::invalid_argument(
+          "decimateMesh: triangle " + std::to_string(t) +
+          " makes a non-manifold edge or vertex; decimation needs a manifold mesh");
     }
   }
   omerr().enable();
@@ -159,7 +168,8 @@ Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
   return out;
 }
 
-Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options, OccupancyMeshReport* report) {
+Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options,
+                       OccupancyMeshReport* report) {
   VoxelGrid composed = grid;
   OccupancyMeshReport r;
   r.filled_voxels = makeWellComposed(composed);

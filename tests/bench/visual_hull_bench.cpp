@@ -31,7 +31,8 @@ const Dino* dino() {
     CarvingInputOptions options;
     options.good_views_only = false;  // all 16 views
     options.load_colour = true;
-    d->input = prepareCarvingInput(perception::loadDataset(*data / "middlebury_dinoSparseRing"), options);
+    d->input =
+        prepareCarvingInput(perception::loadDataset(*data / "middlebury_dinoSparseRing"), options);
     return d;
   }();
   return loaded.get();
@@ -42,8 +43,9 @@ bool sameLeaves(int resolution) {
   static std::map<int, bool> checked;
   if (const auto it = checked.find(resolution); it != checked.end()) return it->second;
   const LeafLattice lattice = makeLattice(dino()->box, resolution);
-  const bool same = carveVisualHull(dino()->input.views, lattice, {.threads = 2, .progress = {}}).occupancy.occupied ==
-                    denseVisualHull(dino()->input.views, lattice).occupied;
+  const bool same =
+      carveVisualHull(dino()->input.views, lattice, {.threads = 2, .progress = {}})
+          .occupancy.occupied == denseVisualHull(dino()->input.views, lattice).occupied;
   return checked[resolution] = same;
 }
 
@@ -74,18 +76,36 @@ void BM_DenseHull(benchmark::State& state) {
 void BM_PhotoHull(benchmark::State& state) {
   if (!dino()) return state.SkipWithError("shared data absent");
   const LeafLattice lattice = makeLattice(dino()->box, static_cast<int>(state.range(0)));
-  const VisualHull hull = carveVisualHull(dino()->input.views, lattice, {.threads = 2, .progress = {}});
+  const VisualHull hull =
+      carveVisualHull(dino()->input.views, lattice, {.threads = 2, .progress = {}});
   for (auto _ : state) {
-    PhotoHull photo = carvePhotoHull(hull.occupancy, lattice, dino()->input.views, dino()->input.colours);
+    PhotoHull photo =
+        carvePhotoHull(hull.occupancy, lattice, dino()->input.views, dino()->input.colours);
     benchmark::DoNotOptimize(photo);
     state.counters["removed"] = static_cast<double>(photo.stats.removed);
     state.counters["sweeps"] = static_cast<double>(photo.stats.sweeps);
   }
 }
 
-BENCHMARK(BM_HierarchicalHull)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_DenseHull)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_PhotoHull)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_HierarchicalHull)
+    ->Arg(128)
+    ->Arg(256)
+    ->Arg(512)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_DenseHull)
+    ->Arg(128)
+    ->Arg(256)
+    ->Arg(512)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_PhotoHull)
+    ->Arg(64)
+    ->Arg(128)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace srps::carving

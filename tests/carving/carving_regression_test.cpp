@@ -36,7 +36,8 @@ modeling::AlignedBox occupiedBox(const modeling::VoxelGrid& g) {
           lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
           hi = hi.cwiseMax(Eigen::Vector3i(i, j, k));
         }
-  return {g.origin + g.voxel_size * lo.cast<double>(), g.origin + g.voxel_size * (hi.array() + 1).matrix().cast<double>()};
+  return {g.origin + g.voxel_size * lo.cast<double>(),
+          g.origin + g.voxel_size * (hi.array() + 1).matrix().cast<double>()};
 }
 
 TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
@@ -44,8 +45,8 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
   SRPS_REQUIRE_DATA(data, "the shared real data folder");
   const nlohmann::json cases = manifest().at("datasets");
   ASSERT_GE(cases.size(), 3u);
-  std::printf("%-16s %5s %5s %9s %8s %8s %10s %7s %6s\n", "data set", "views", "res", "leaves", "min IoU", "med IoU",
-              "box excess", "closed", "time");
+  std::printf("%-16s %5s %5s %9s %8s %8s %10s %7s %6s\n", "data set", "views", "res", "leaves",
+              "min IoU", "med IoU", "box excess", "closed", "time");
   for (const auto& entry : cases) {
     const std::string name = entry.at("name");
     const auto folder = *data / entry.at("folder").get<std::string>();
@@ -77,9 +78,10 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     double excess = 0;
     if (entry.contains("tight_box")) {
       const auto& b = entry.at("tight_box");
-      const Eigen::Vector3d tight_min(b[0][0], b[0][1], b[0][2]), tight_max(b[1][0], b[1][1], b[1][2]);
-      const double margin =
-          entry.at("box_margin_leaves").get<double>() * lattice.leaf_size + entry.value("box_margin_m", 0.0) + 1e-9;
+      const Eigen::Vector3d tight_min(b[0][0], b[0][1], b[0][2]),
+          tight_max(b[1][0], b[1][1], b[1][2]);
+      const double margin = entry.at("box_margin_leaves").get<double>() * lattice.leaf_size +
+                            entry.value("box_margin_m", 0.0) + 1e-9;
       const modeling::AlignedBox model = occupiedBox(hull.occupancy);
       for (int a = 0; a < 3; ++a)
         for (const bool low : {true, false}) {
@@ -87,7 +89,8 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
           double allowed = margin;
           if (entry.contains("unseen_side")) {
             const auto& unseen = entry.at("unseen_side");
-            if (unseen.at("axis").get<int>() == a && (unseen.at("side").get<std::string>() == "min") == low)
+            if (unseen.at("axis").get<int>() == a &&
+                (unseen.at("side").get<std::string>() == "min") == low)
               allowed = unseen.at("margin_m").get<double>();
           }
           excess = std::max(excess, beyond);
@@ -100,18 +103,19 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
     modeling::OccupancyMeshReport report;
-    const modeling::Mesh mesh =
-        modeling::meshFromOccupancy(carveVisualHull(input.views, coarse).occupancy, mesh_options, &report);
+    const modeling::Mesh mesh = modeling::meshFromOccupancy(
+        carveVisualHull(input.views, coarse).occupancy, mesh_options, &report);
     const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
     EXPECT_TRUE(topology.closed());
     EXPECT_TRUE(topology.consistentlyOriented());
     EXPECT_GT(modeling::signedVolume(mesh), 0);
     EXPECT_LE(mesh.triangleCount(), mesh_options.target_triangles);
 
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-16s %5zu %5d %9zu %8.4f %8.4f %9.4fm %7s %5.1fs\n", name.c_str(), input.views.size(),
-                entry.at("resolution").get<int>(), hull.stats.occupied_leaves, min_iou, median_iou, excess,
-                topology.closed() ? "yes" : "no", seconds);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%-16s %5zu %5d %9zu %8.4f %8.4f %9.4fm %7s %5.1fs\n", name.c_str(),
+                input.views.size(), entry.at("resolution").get<int>(), hull.stats.occupied_leaves,
+                min_iou, median_iou, excess, topology.closed() ? "yes" : "no", seconds);
   }
 }
 

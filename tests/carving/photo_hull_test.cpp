@@ -18,24 +18,31 @@ modeling::Mesh pittedBlock() {
   modeling::VoxelGrid grid(10, 10, 6, 0.06, Eigen::Vector3d(-0.3, -0.3, -0.18));
   for (int k = 0; k < 6; ++k)
     for (int j = 0; j < 10; ++j)
-      for (int i = 0; i < 10; ++i) grid.set(i, j, k, !(k >= 3 && i >= 3 && i <= 6 && j >= 3 && j <= 6));
+      for (int i = 0; i < 10; ++i)
+        grid.set(i, j, k, !(k >= 3 && i >= 3 && i <= 6 && j >= 3 && j <= 6));
   return modeling::makeVoxelSurface(grid);
 }
 
-bool inPit(const Eigen::Vector3d& p) { return std::abs(p.x()) < 0.12 && std::abs(p.y()) < 0.12 && p.z() > 0.0; }
+bool inPit(const Eigen::Vector3d& p) {
+  return std::abs(p.x()) < 0.12 && std::abs(p.y()) < 0.12 && p.z() > 0.0;
+}
 
-// A smooth albedo that differs from place to place (view-independent: a Lambertian object lit evenly).
+// A smooth albedo that differs from place to place (view-independent: a Lambertian object lit
+// evenly).
 Eigen::Vector3d albedo(const Eigen::Vector3d& p) {
   const double k = 2 * std::numbers::pi / 1.0;
-  return {128 + 100 * std::sin(k * (p.x() + 0.3 * p.z())), 128 + 100 * std::sin(k * (p.y() - 0.5 * p.z()) + 1.0),
+  return {128 + 100 * std::sin(k * (p.x() + 0.3 * p.z())),
+          128 + 100 * std::sin(k * (p.y() - 0.5 * p.z()) + 1.0),
           128 + 100 * std::sin(k * (0.7 * p.x() + 0.7 * p.y() + p.z()) + 2.0)};
 }
 
 // Ray-cast colour image; pixels of the (grown) mask that no ray hits take a hit neighbour's colour,
 // the way a real lens mixes the rim with the object.
-perception::ColorImage renderColour(const modeling::RayCaster& caster, const perception::Camera& camera,
+perception::ColorImage renderColour(const modeling::RayCaster& caster,
+                                    const perception::Camera& camera,
                                     const perception::Mask& mask) {
-  perception::ColorImage image{camera.width, camera.height, std::vector<std::uint8_t>(3u * camera.width * camera.height, 0)};
+  perception::ColorImage image{camera.width, camera.height,
+                               std::vector<std::uint8_t>(3u * camera.width * camera.height, 0)};
   std::vector<bool> hit(static_cast<std::size_t>(camera.width) * camera.height, false);
   const Eigen::Matrix3d world_R_camera = camera.world_T_camera.linear();
   const Eigen::Vector3d eye = camera.world_T_camera.translation();
@@ -57,7 +64,8 @@ perception::ColorImage renderColour(const modeling::RayCaster& caster, const per
       const std::size_t p = static_cast<std::size_t>(y) * camera.width + x;
       if (hit[p] || !mask.at(x, y)) continue;
       for (int d = 0; d < 9; ++d) {
-        const std::size_t q = p + static_cast<std::size_t>((d / 3 - 1) * camera.width + (d % 3 - 1));
+        const std::size_t q =
+            p + static_cast<std::size_t>((d / 3 - 1) * camera.width + (d % 3 - 1));
         if (!hit[q]) continue;
         for (int c = 0; c < 3; ++c) image.bgr[3 * p + c] = copy[3 * q + c];
         break;
@@ -71,7 +79,8 @@ TEST(PhotoHull, RecoversAConcavityTheVisualHullFillsAndKeepsTheSolid) {
   const auto views = test::renderViews(block, test::ringAndSphere(12, 16, 2.5));
   const modeling::RayCaster caster(block);
   std::vector<perception::ColorImage> colours;
-  for (const auto& view : views) colours.push_back(renderColour(caster, view.camera, view.silhouette));
+  for (const auto& view : views)
+    colours.push_back(renderColour(caster, view.camera, view.silhouette));
 
   const LeafLattice lattice = makeLattice({{-0.33, -0.33, -0.21}, {0.33, 0.33, 0.21}}, 48);
   const VisualHull hull = carveVisualHull(views, lattice);

@@ -20,8 +20,8 @@
 namespace srps::carving::test {
 
 // A pinhole camera at `eye` looking at `target`, image y pointing down along world -z where it can.
-inline perception::Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, double focal, int width,
-                                 int height) {
+inline perception::Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                                 double focal, int width, int height) {
   const Eigen::Vector3d forward = (target - eye).normalized();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   if (std::abs(forward.dot(up)) > 0.9) up = Eigen::Vector3d::UnitY();
@@ -37,25 +37,27 @@ inline perception::Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector
 }
 
 // `ring` cameras on a horizontal circle plus `sphere` on a Fibonacci sphere, all at `distance`.
-inline std::vector<perception::Camera> ringAndSphere(int ring, int sphere, double distance, double focal = 420,
-                                                     int width = 320, int height = 240) {
+inline std::vector<perception::Camera> ringAndSphere(int ring, int sphere, double distance,
+                                                     double focal = 420, int width = 320,
+                                                     int height = 240) {
   std::vector<perception::Camera> cameras;
   for (int i = 0; i < ring; ++i) {
     const double a = 2 * std::numbers::pi * i / ring;
-    cameras.push_back(lookAt(distance * Eigen::Vector3d(std::cos(a), std::sin(a), 0.15), Eigen::Vector3d::Zero(),
-                             focal, width, height));
+    cameras.push_back(lookAt(distance * Eigen::Vector3d(std::cos(a), std::sin(a), 0.15),
+                             Eigen::Vector3d::Zero(), focal, width, height));
   }
   for (int i = 0; i < sphere; ++i) {
     const double z = 1 - (2.0 * i + 1) / sphere;
     const double r = std::sqrt(1 - z * z), a = i * std::numbers::pi * (3 - std::sqrt(5.0));
-    cameras.push_back(lookAt(distance * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z), Eigen::Vector3d::Zero(),
-                             focal, width, height));
+    cameras.push_back(lookAt(distance * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z),
+                             Eigen::Vector3d::Zero(), focal, width, height));
   }
   return cameras;
 }
 
 // The test's own projection, written from the definition x = K (R X + t).
-inline Eigen::Vector3d projectHomogeneous(const perception::Camera& camera, const Eigen::Vector3d& p) {
+inline Eigen::Vector3d projectHomogeneous(const perception::Camera& camera,
+                                          const Eigen::Vector3d& p) {
   const Eigen::Isometry3d camera_T_world = camera.world_T_camera.inverse();
   return camera.K * (camera_T_world * p);
 }
@@ -63,7 +65,8 @@ inline Eigen::Vector3d projectHomogeneous(const perception::Camera& camera, cons
 // Mask of the mesh: each projected triangle filled, then grown by one pixel so that every pixel
 // the projection touches is object (a mask that only holds pixels whose centre is covered would
 // let a voxel centre near the outline round onto a background pixel).
-inline perception::Mask renderMask(const modeling::Mesh& mesh, const perception::Camera& camera, bool grow = true) {
+inline perception::Mask renderMask(const modeling::Mesh& mesh, const perception::Camera& camera,
+                                   bool grow = true) {
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
     std::vector<cv::Point> corners;
@@ -81,7 +84,8 @@ inline perception::Mask renderMask(const modeling::Mesh& mesh, const perception:
   return mask;
 }
 
-inline std::vector<CarvingView> renderViews(const modeling::Mesh& mesh, const std::vector<perception::Camera>& cameras) {
+inline std::vector<CarvingView> renderViews(const modeling::Mesh& mesh,
+                                            const std::vector<perception::Camera>& cameras) {
   std::vector<CarvingView> views;
   for (const auto& camera : cameras) views.push_back({camera, renderMask(mesh, camera)});
   return views;
@@ -105,11 +109,14 @@ inline modeling::VoxelGrid solidLeaves(const modeling::Mesh& mesh, const LeafLat
       const Eigen::Vector3d c = lattice.leafCentre(i, j, 0);
       std::vector<double> hits;
       for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-        const Eigen::Vector3d &a = mesh.corner(t, 0), &b = mesh.corner(t, 1), &d = mesh.corner(t, 2);
+        const Eigen::Vector3d &a = mesh.corner(t, 0), &b = mesh.corner(t, 1),
+                              &d = mesh.corner(t, 2);
         const double area = (b.x() - a.x()) * (d.y() - a.y()) - (d.x() - a.x()) * (b.y() - a.y());
         if (area == 0) continue;
-        const double w0 = ((b.x() - c.x()) * (d.y() - c.y()) - (d.x() - c.x()) * (b.y() - c.y())) / area;
-        const double w1 = ((d.x() - c.x()) * (a.y() - c.y()) - (a.x() - c.x()) * (d.y() - c.y())) / area;
+        const double w0 =
+            ((b.x() - c.x()) * (d.y() - c.y()) - (d.x() - c.x()) * (b.y() - c.y())) / area;
+        const double w1 =
+            ((d.x() - c.x()) * (a.y() - c.y()) - (a.x() - c.x()) * (d.y() - c.y())) / area;
         const double w2 = 1 - w0 - w1;
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         hits.push_back(w0 * a.z() + w1 * b.z() + w2 * d.z());
@@ -126,7 +133,8 @@ inline modeling::VoxelGrid solidLeaves(const modeling::Mesh& mesh, const LeafLat
 
 // The dense reference hull, from the definition: a centre survives unless a camera in front of
 // which it lies projects it onto a background pixel of the image.
-inline modeling::VoxelGrid referenceHull(const std::vector<CarvingView>& views, const LeafLattice& lattice) {
+inline modeling::VoxelGrid referenceHull(const std::vector<CarvingView>& views,
+                                         const LeafLattice& lattice) {
   modeling::VoxelGrid grid = lattice.emptyGrid();
   for (int k = 0; k < lattice.count.z(); ++k)
     for (int j = 0; j < lattice.count.y(); ++j)

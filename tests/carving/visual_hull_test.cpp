@@ -32,7 +32,8 @@ std::size_t leavesDiffering(const modeling::VoxelGrid& a, const modeling::VoxelG
 }
 
 // Every solid leaf in the hull; the hull's IoU with the solid within 0.01 of the reference hull's.
-void expectConservativeAndClose(const modeling::Mesh& mesh, const std::vector<CarvingView>& views, int resolution) {
+void expectConservativeAndClose(const modeling::Mesh& mesh, const std::vector<CarvingView>& views,
+                                int resolution) {
   const LeafLattice lattice = makeLattice(boxAround(mesh, 0.02), resolution);
   const VisualHull hull = carveVisualHull(views, lattice, {.threads = 2, .progress = {}});
   const modeling::VoxelGrid solid = solidLeaves(mesh, lattice);
@@ -73,7 +74,8 @@ TEST(VisualHull, HierarchicalLeavesAreIdenticalToTheDenseLoop) {
     const modeling::VoxelGrid dense = denseVisualHull(views, lattice);
     for (const int threads : {1, 2}) {
       const VisualHull hull = carveVisualHull(views, lattice, {.threads = threads, .progress = {}});
-      EXPECT_EQ(leavesDiffering(hull.occupancy, dense), 0u) << "resolution " << resolution << ", threads " << threads;
+      EXPECT_EQ(leavesDiffering(hull.occupancy, dense), 0u)
+          << "resolution " << resolution << ", threads " << threads;
       EXPECT_EQ(hull.stats.occupied_leaves, countOccupied(dense));
       if (resolution >= 64) {
         EXPECT_LT(hull.stats.leaf_tests + hull.stats.node_tests, lattice.leafCount());
@@ -86,12 +88,15 @@ TEST(VisualHull, ViewsThatSeeOnlyPartOfTheObjectNeverCarveWhatTheyCannotSee) {
   const modeling::Mesh sphere = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.4, 4);
   auto cameras = ringAndSphere(6, 6, 2.5);
   // Close enough that the sphere overflows the image on every side.
-  cameras.push_back(test::lookAt(Eigen::Vector3d(0, -0.9, 0.1), Eigen::Vector3d::Zero(), 420, 320, 240));
+  cameras.push_back(
+      test::lookAt(Eigen::Vector3d(0, -0.9, 0.1), Eigen::Vector3d::Zero(), 420, 320, 240));
   const auto views = renderViews(sphere, cameras);
   ASSERT_TRUE(perception::assessSilhouette(views.back().silhouette).touches_border);
   expectConservativeAndClose(sphere, views, 48);
   const LeafLattice lattice = makeLattice(boxAround(sphere, 0.02), 48);
-  EXPECT_EQ(leavesDiffering(carveVisualHull(views, lattice).occupancy, denseVisualHull(views, lattice)), 0u);
+  EXPECT_EQ(
+      leavesDiffering(carveVisualHull(views, lattice).occupancy, denseVisualHull(views, lattice)),
+      0u);
 }
 
 TEST(VisualHull, WorkingVolumeFromTheViewsContainsTheObjectAndIsTight) {
@@ -105,7 +110,8 @@ TEST(VisualHull, WorkingVolumeFromTheViewsContainsTheObjectAndIsTight) {
 }
 
 TEST(VisualHull, LatticeHasCubicLeavesAlignedToTheOctreeGrid) {
-  const LeafLattice lattice = makeLattice({{-0.061897, -0.018874, -0.057845}, {0.010897, 0.068227, 0.015495}}, 128);
+  const LeafLattice lattice =
+      makeLattice({{-0.061897, -0.018874, -0.057845}, {0.010897, 0.068227, 0.015495}}, 128);
   EXPECT_NEAR(lattice.leaf_size, (0.068227 + 0.018874) / 128, 1e-15);
   EXPECT_GE(lattice.count.y(), 128);
   EXPECT_LE(lattice.count.y(), 129);

@@ -20,9 +20,11 @@ bool wellComposed(const VoxelGrid& g) {
       for (int i = -1; i < g.nx; ++i) {
         int on[8];
         int count = 0;
-        for (int c = 0; c < 8; ++c) count += on[c] = g.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        for (int c = 0; c < 8; ++c)
+          count += on[c] = g.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
         // Every square of the block: faces x = const, y = const, z = const.
-        const int squares[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+        const int squares[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                   {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
         for (const auto& s : squares) {
           const int n = on[s[0]] + on[s[1]] + on[s[2]] + on[s[3]];
           if (n == 2 && on[s[0]] == on[s[2]]) return false;
