@@ -8,8 +8,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -52,6 +54,19 @@ bool viewAccepts(const CarvingView& view, const perception::ProjectionMatrix& P,
   return mask.pixels[static_cast<std::size_t>(y) * mask.width + x] != 0;
 }
 
+std::uint64_t wordAt(const std::uint8_t* p) {
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  return w;
+}
+
+// Mask rows are mostly background: skip them eight pixels at a time.
+const std::uint8_t* firstNonZero(const std::uint8_t* p, const std::uint8_t* end) {
+  while (end - p >= 8 && wordAt(p) == 0) p += 8;
+  while (p != end && *p == 0) ++p;
+  return p;
+}
+
 // One view prepared for node tests: its projection matrix and the integral image of its mask.
 class ViewTester {
  public:
@@ -69,9 +84,10 @@ class ViewTester {
     for (int y = 0; y < height_; ++y) {
       const std::uint8_t* row = &mask.pixels[static_cast<std::size_t>(y) * width_];
       const std::uint8_t* end = row + width_;
-      const std::uint8_t* first = std::find_if(row, end, [](std::uint8_t p) { return p != 0; });
+      const std::uint8_t* first = firstNonZero(row, end);
       if (first == end) continue;
       const std::uint8_t* last = end - 1;
+      while (last - 8 >= first && wordAt(last - 7) == 0) last -= 8;
       while (*last == 0) --last;
       bx0_ = std::min(bx0_, static_cast<int>(first - row));
       bx1_ = std::max(bx1_, static_cast<int>(last - row));
@@ -309,9 +325,24 @@ bool leafInsideHull(const std::vector<CarvingView>& views, const Eigen::Vector3d
 VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLattice& lattice,
                            const VisualHullOptions& options) {
   checkViews(views);
+  const unsigned requested = options.threads > 0 ? static_cast<unsigned>(options.threads)
+                                                 : std::max(1u, std::thread::hardware_concurrency());
+  // The views' integral images are built in parallel too: at moderate resolutions they cost as
+  // much as the carving.
+  std::vector<std::optional<ViewTester>> slots(views.size());
+  {
+    const unsigned builders = std::clamp(requested, 1u, static_cast<unsigned>(views.size()));
+    auto build = [&](unsigned first) {
+      for (std::size_t v = first; v < views.size(); v += builders) slots[v].emplace(views[v]);
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < builders; ++t) pool.emplace_back(build, t);
+    build(0);
+    for (auto& thread : pool) thread.join();
+  }
   std::vector<ViewTester> testers;
   testers.reserve(views.size());
-  for (const auto& view : views) testers.emplace_back(view);
+  for (auto& slot : slots) testers.push_back(std::move(*slot));
 
   // Top-level blocks: aligned on multiples of 2^block_level in world leaf indices.
   const long block = 1L << lattice.block_level;
@@ -330,9 +361,7 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   for (std::size_t v = 0; v < views.size(); ++v) all.views[v] = static_cast<std::uint16_t>(v);
   all.count = static_cast<int>(views.size());
 
-  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                         : std::thread::hardware_concurrency();
-  threads = std::clamp(threads, 1u, static_cast<unsigned>(blocks));
+  const unsigned threads = std::clamp(requested, 1u, static_cast<unsigned>(blocks));
   std::vector<Carver> carvers;
   carvers.reserve(threads);
   for (unsigned t = 0; t < threads; ++t) carvers.push_back(Carver{lattice, testers, {}, {}});
