@@ -176,11 +176,13 @@ Command addCarveCommand(CLI::App& app) {
             std::to_string(options->photo_threshold));
     }
 
+    std::cerr << "carve: octree...\n";
     const auto colours = carving::surfaceColours(model, lattice, input.views, input.colours);
     modeling::writeFileAtomically(out / "model.bt", carving::octreeBinary(model, lattice));
     modeling::writeFileAtomically(out / "model.ot", carving::colorOctree(model, lattice, colours));
     timings["octree"] = clock.lap();
 
+    std::cerr << "carve: mesh...\n";
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.smoothing_iterations = options->smoothing;
     mesh_options.target_triangles = options->faces;
@@ -189,11 +191,13 @@ Command addCarveCommand(CLI::App& app) {
     modeling::saveMesh(mesh, out / "model.ply");
     timings["mesh"] = clock.lap();
 
+    std::cerr << "carve: cross-sections...\n";
     const auto sections = carving::crossSections(model);
     modeling::writeFileAtomically(out / "sections.json",
                                   sectionsJson(sections, lattice.leaf_size).dump(1) + "\n");
     timings["sections"] = clock.lap();
 
+    std::cerr << "carve: silhouette consistency...\n";
     nlohmann::json views = nlohmann::json::array();
     double worst = 1;
     for (std::size_t v = 0; v < input.views.size(); ++v) {

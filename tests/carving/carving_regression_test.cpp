@@ -98,8 +98,11 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
         }
     }
 
-    // The B-Rep at a moderate resolution: closed, manifold, outward.
+    // The B-Rep at a moderate resolution: closed, manifold, outward; and there the hierarchical
+    // leaves are those of the dense loop on real cameras too.
     const LeafLattice coarse = makeLattice(volume, entry.at("mesh_resolution").get<int>());
+    EXPECT_EQ(carveVisualHull(input.views, coarse).occupancy.occupied,
+              denseVisualHull(input.views, coarse).occupied);
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
     modeling::OccupancyMeshReport report;
