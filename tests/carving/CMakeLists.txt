@@ -1,11 +1,14 @@
 # OpenCV draws the synthetic silhouettes: an independent path from the carving code.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# OctoMap reads the written trees back in the tests: the library's own reader as the reference.
+find_package(octomap 1.9 REQUIRED)
 srps_test(carving_tests
   SOURCES
     visual_hull_test.cpp
     carving_output_test.cpp
     photo_hull_test.cpp
     carving_regression_test.cpp
-  DEPS srps::carving ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+  DEPS srps::carving ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
+target_include_directories(carving_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 # The regression test reads data/regression/carving.json.
 target_compile_definitions(carving_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,7 +10,12 @@
 #include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
+#include <octomap/ColorOcTree.h>
 
+#include <memory>
+#include <sstream>
+
+#include <algorithm>
 #include <fstream>
 #include <random>
 
@@ -38,9 +43,28 @@ TEST(OctreeExport, BinaryTreeHoldsExactlyTheOccupiedLeaves) {
   LeafLattice shifted = lattice;
   shifted.first.x() += 1;
   EXPECT_NE(readOctreeBinary(bytes, shifted).occupied, grid.occupied);
-  const std::string colour = colorOctree(grid, lattice, {{0, {10, 20, 30}}});
+  const auto first_on = static_cast<std::size_t>(
+      std::find(grid.occupied.begin(), grid.occupied.end(), true) - grid.occupied.begin());
+  ASSERT_LT(first_on, grid.occupied.size());
+  const std::string colour = colorOctree(grid, lattice, {{first_on, {10, 20, 30}}});
   EXPECT_EQ(colour.rfind("# Octomap OcTree file", 0), 0u);
   EXPECT_NE(colour.find("ColorOcTree"), std::string::npos);
+  // OctoMap itself reads the coloured tree back, with the leaf colour where it was put.
+  std::istringstream in(colour);
+  std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
+  auto* colour_tree = dynamic_cast<octomap::ColorOcTree*>(tree.get());
+  ASSERT_NE(colour_tree, nullptr);
+  const int nx = grid.nx, ny = grid.ny, f = static_cast<int>(first_on);
+  const Eigen::Vector3d first = lattice.leafCentre(f % nx, (f / nx) % ny, f / (nx * ny));
+  const octomap::ColorOcTreeNode* node = colour_tree->search(first.x(), first.y(), first.z());
+  ASSERT_NE(node, nullptr);
+  EXPECT_TRUE(colour_tree->isNodeOccupied(node));
+  EXPECT_EQ(node->getColor(), octomap::ColorOcTreeNode::Color(10, 20, 30));
+  std::size_t leaves = 0;
+  for (auto it = colour_tree->begin_leafs(); it != colour_tree->end_leafs(); ++it)
+    if (colour_tree->isNodeOccupied(*it))
+      leaves += std::size_t{1} << (3 * (colour_tree->getTreeDepth() - it.getDepth()));
+  EXPECT_EQ(leaves, countOccupied(grid));
 }
 
 TEST(CrossSections, AreasAddUpToTheVolumeAndDiagonalLeavesStayApart) {
