@@ -325,8 +325,9 @@ bool leafInsideHull(const std::vector<CarvingView>& views, const Eigen::Vector3d
 VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLattice& lattice,
                            const VisualHullOptions& options) {
   checkViews(views);
-  const unsigned requested = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                                 : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned requested = options.threads > 0
+                                 ? static_cast<unsigned>(options.threads)
+                                 : std::max(1u, std::thread::hardware_concurrency());
   // The views' integral images are built in parallel too: at moderate resolutions they cost as
   // much as the carving.
   std::vector<std::optional<ViewTester>> slots(views.size());
@@ -425,6 +426,29 @@ modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
         grid.occupied[index] = keep;
       }
   return grid;
+}
+
+std::size_t countUnseenLeaves(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                              const std::vector<CarvingView>& views) {
+  std::vector<perception::ProjectionMatrix> P;
+  for (const auto& view : views) P.push_back(view.camera.projectionMatrix());
+  std::size_t unseen = 0, index = 0;
+  for (int k = 0; k < occupancy.nz; ++k)
+    for (int j = 0; j < occupancy.ny; ++j)
+      for (int i = 0; i < occupancy.nx; ++i, ++index) {
+        if (!occupancy.occupied[index]) continue;
+        const Eigen::Vector3d centre = lattice.leafCentre(i, j, k);
+        bool seen = false;
+        for (std::size_t v = 0; v < views.size() && !seen; ++v) {
+          const Eigen::Vector3d h = P[v].leftCols<3>() * centre + P[v].col(3);
+          if (!(h.z() > 0)) continue;
+          const int x = pixelOf(h.x() / h.z()), y = pixelOf(h.y() / h.z());
+          seen =
+              x >= 0 && y >= 0 && x < views[v].silhouette.width && y < views[v].silhouette.height;
+        }
+        unseen += !seen;
+      }
+  return unseen;
 }
 
 std::size_t countOccupied(const modeling::VoxelGrid& grid) {

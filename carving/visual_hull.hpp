@@ -119,6 +119,11 @@ inline constexpr double kDistortionMarginPx = 2.0;
 modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
                                     const LeafLattice& lattice);
 
+// Occupied leaves whose centre no view sees (behind every camera or off every image): the leaf
+// rule keeps them, so a working volume reaching beyond the cameras' fields of view fills up there.
+std::size_t countUnseenLeaves(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                              const std::vector<CarvingView>& views);
+
 // Leaves set in the grid.
 std::size_t countOccupied(const modeling::VoxelGrid& grid);
 

@@ -155,6 +155,11 @@ Command addCarveCommand(CLI::App& app) {
       throw carving::CarvingError(
           "the visual hull is empty: the silhouettes' cones do not meet inside the working "
           "volume (check the cameras, the silhouettes or --bbox)");
+    const std::size_t unseen = carving::countUnseenLeaves(hull.occupancy, lattice, input.views);
+    if (unseen > 0)
+      std::cerr << "carve: warning: " << unseen << " of " << hull.stats.occupied_leaves
+                << " leaves are seen by no view and kept; the working volume reaches beyond the "
+                   "cameras' views\n";
     modeling::VoxelGrid model = hull.occupancy;
     nlohmann::json photo_json;
     if (options->photo) {
@@ -224,6 +229,7 @@ Command addCarveCommand(CLI::App& app) {
                          {"leaves", {lattice.count.x(), lattice.count.y(), lattice.count.z()}}};
     result["voxels"] = {
         {"visual_hull", hull.stats.occupied_leaves},
+        {"unseen", unseen},
         {"model", occupied},
         {"volume_m3", static_cast<double>(occupied) * std::pow(lattice.leaf_size, 3)},
         {"inside_nodes", hull.stats.inside_nodes},

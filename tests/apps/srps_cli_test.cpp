@@ -287,6 +287,7 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   EXPECT_TRUE(report["mesh"]["closed"].get<bool>());
   EXPECT_LE(report["mesh"]["triangles"].get<int>(), 1500);
   EXPECT_LE(report["voxels"]["model"].get<int>(), report["voxels"]["visual_hull"].get<int>());
+  EXPECT_EQ(report["voxels"]["unseen"].get<int>(), 0) << "the volume found from the views is all seen";
   EXPECT_EQ(report["views"].size(), 15u);
   for (const char* stage : {"visual_hull", "photo_hull", "mesh", "sections"}) EXPECT_TRUE(report["timings_s"].contains(stage)) << stage;
   for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;

@@ -109,6 +109,33 @@ TEST(VisualHull, WorkingVolumeFromTheViewsContainsTheObjectAndIsTight) {
   EXPECT_LT((found.max - found.min - (truth.max - truth.min)).maxCoeff(), 0.25);
 }
 
+TEST(VisualHull, LeavesNoViewSeesAreKeptAndCounted) {
+  const modeling::Mesh sphere = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.4, 3);
+  const auto views = renderViews(sphere, ringAndSphere(6, 0, 2.5));
+  // The ring's images hold |z| < about 0.65 at the sphere; a volume up to z = 3 goes beyond.
+  const LeafLattice lattice = makeLattice({{-0.5, -0.5, -0.5}, {0.5, 0.5, 3.0}}, 40);
+  const VisualHull hull = carveVisualHull(views, lattice);
+  std::size_t above = 0, unseen_by_test = 0;
+  for (int k = 0; k < lattice.count.z(); ++k)
+    for (int j = 0; j < lattice.count.y(); ++j)
+      for (int i = 0; i < lattice.count.x(); ++i) {
+        if (!hull.occupancy.at(i, j, k)) continue;
+        const Eigen::Vector3d c = lattice.leafCentre(i, j, k);
+        above += c.z() > 1.5;
+        bool seen = false;
+        for (const auto& view : views) {
+          const Eigen::Vector3d h = test::projectHomogeneous(view.camera, c);
+          const double x = std::floor(h.x() / h.z() + 0.5), y = std::floor(h.y() / h.z() + 0.5);
+          seen = seen ||
+                 (h.z() > 0 && x >= 0 && y >= 0 && x < view.camera.width && y < view.camera.height);
+        }
+        unseen_by_test += !seen;
+      }
+  EXPECT_GT(above, 0u);
+  EXPECT_GT(unseen_by_test, 0u);
+  EXPECT_EQ(countUnseenLeaves(hull.occupancy, lattice, views), unseen_by_test);
+}
+
 TEST(VisualHull, LatticeHasCubicLeavesAlignedToTheOctreeGrid) {
   const LeafLattice lattice =
       makeLattice({{-0.061897, -0.018874, -0.057845}, {0.010897, 0.068227, 0.015495}}, 128);
