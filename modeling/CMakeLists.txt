@@ -1,3 +1,5 @@
+# OpenMesh (quadric decimation) stays private, inside mesh_from_occupancy.cpp.
+find_package(OpenMesh REQUIRED)
 srps_library(modeling
   SOURCES
     atomic_file.cpp
@@ -15,6 +17,7 @@ srps_library(modeling
     geometry/ray_caster.cpp
     geometry/fingertip_contact.cpp
     geometry/primitive_meshes.cpp
+    geometry/mesh_from_occupancy.cpp
     geometry/mesh_report.cpp
     robots/dh_chain.cpp
     robots/puma560.cpp
@@ -27,4 +30,4 @@ srps_library(modeling
     world/shape_distance.cpp
     geometry/sharp_edges.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS embree yaml-cpp fcl)
+  PRIVATE_DEPS embree yaml-cpp fcl OpenMeshTools)

@@ -7,6 +7,7 @@ srps_library(perception
     camera.cpp
     camera_yaml.cpp
     image.cpp
+    contour_masks.cpp
     multiview_dataset.cpp
     overlay_meshes.cpp
     overlay_renderer.cpp

@@ -12,6 +12,7 @@ packages=(
   libopencv-contrib-dev # ArUco / ChArUco board detection (also pulled in by libopencv-dev)
   libfcl-dev           # collision and distance queries (hand, robot links, scene)
   liboctomap-dev       # occupancy octrees of visual hulls and carved models
+  libopenmesh-dev      # quadric mesh decimation that keeps carved meshes closed and manifold
   nlohmann-json3-dev   # JSON input and output
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing

@@ -14,10 +14,11 @@ add_executable(srps
   dataset_info_command.cpp
   calibrate_command.cpp
   overlay_command.cpp
+  carve_command.cpp
   demo_command.cpp
   plan_command.cpp
   grasp_picture.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
-target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)

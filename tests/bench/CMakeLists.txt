@@ -16,3 +16,8 @@ srps_warnings(grasping_bench)
 add_executable(perception_bench overlay_bench.cpp)
 target_link_libraries(perception_bench PRIVATE srps::perception srps_test_support benchmark::benchmark_main)
 srps_warnings(perception_bench)
+
+# Visual hull: hierarchical against the dense loop on the same leaves; the photo hull's time.
+add_executable(carving_bench visual_hull_bench.cpp)
+target_link_libraries(carving_bench PRIVATE srps::carving srps_test_support benchmark::benchmark_main)
+srps_warnings(carving_bench)
