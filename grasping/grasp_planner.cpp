@@ -135,6 +135,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     seat_options.excluded_triangles[t] = excluded;
   }
   star_options.support_z = options.support_z;
+  star_options.max_tip_separation = std::min(star_options.max_tip_separation, fingertipSpan(problem.hand));
 
   const auto cornered = Clock::now();
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);

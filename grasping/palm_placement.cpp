@@ -169,6 +169,28 @@ void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats
 
 }  // namespace
 
+double fingertipSpan(const HandModel& hand) {
+  std::vector<std::vector<Eigen::Vector3d>> tips(hand.fingerCount());
+  for (std::size_t f = 0; f < hand.fingerCount(); ++f) {
+    const modeling::FingerDescription& finger = hand.finger(f);
+    for (int code = 0; code < 81; ++code) {
+      modeling::FingerJoints q;
+      for (int k = 0, rest = code; k < 4; ++k, rest /= 3) {
+        const auto j = static_cast<std::size_t>(k);
+        const double choices[3] = {finger.q_min[j], std::clamp(0.0, finger.q_min[j], finger.q_max[j]), finger.q_max[j]};
+        q[k] = choices[rest % 3];
+      }
+      tips[f].push_back(hand.tipCentre(f, q));
+    }
+  }
+  double span = 0.0;
+  for (std::size_t a = 0; a < tips.size(); ++a)
+    for (std::size_t b = a + 1; b < tips.size(); ++b)
+      for (const Eigen::Vector3d& p : tips[a])
+        for (const Eigen::Vector3d& q : tips[b]) span = std::max(span, (p - q).norm());
+  return span;
+}
+
 double handClearance(const HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
                      const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) {
   const HandBodies bodies = hand.bodies(world_T_palm, configuration);

@@ -57,6 +57,11 @@ std::optional<HandPlacement> placeHand(const modeling::HandModel& hand, const mo
                                        std::size_t object_body, const std::vector<FingertipSeat>& seats,
                                        const PalmPlacementOptions& options = {});
 
+// The largest distance between two fingertip centres the hand can reach, over every joint at its
+// limits or at zero (where the extremes lie): no placement can hold fingertips farther apart,
+// which lets a search drop such candidates before trying to place the hand (§4 criterion b).
+double fingertipSpan(const modeling::HandModel& hand);
+
 // The checks placeHand makes, for a given placement: the nearest distance from any non-fingertip
 // part of the hand to any body, from the fingertips to any body but the object, and between parts
 // of different fingers (negative when they overlap).

@@ -40,7 +40,7 @@ struct StarSearch::Evaluation {
   std::array<FingertipSeat, 3> seats;
   std::array<double, 3> deviation{};  // angle of each arm's force from its seat's approach
   std::array<double, 3> limit{};      // the largest deviation the arm's cone allows
-  int violations = 0;                 // criteria a) and c), the support, untouchable faces
+  int violations = 0;                 // criteria a), b) (span) and c), the support, untouchable faces
   double cost = 0.0;
 
   bool inCones() const {
@@ -116,8 +116,10 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
     if (options_.support_z &&
         e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
       ++e.violations;
-    for (std::size_t j = i + 1; j < 3; ++j)
-      if ((e.seats[i].centre - e.seats[j].centre).norm() < options_.min_tip_separation) ++e.violations;
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      const double separation = (e.seats[i].centre - e.seats[j].centre).norm();
+      if (separation < options_.min_tip_separation || separation > options_.max_tip_separation) ++e.violations;
+    }
   }
 
   // §4's compensation criteria: a) the accumulated deviation from the normals (outside the cone

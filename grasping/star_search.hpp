@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -23,6 +24,9 @@ struct StarSearchOptions {
   double cone_fraction = 0.85;
   // a) fingertip centres at least this far apart (m); they are spheres of the tip radius.
   double min_tip_separation = 0.03;
+  // b) ... and at most this far: the hand's fingertip span (fingertipSpan); +∞ leaves it to the
+  // palm placement.
+  double max_tip_separation = std::numeric_limits<double>::infinity();
   // c) contacts at least this far from a crease, a boundary or a non-manifold edge (m).
   double min_edge_distance = 0.004;
   // The supporting plane z = support_z, if any: fingertips keep `support_clearance` above it.
