@@ -17,6 +17,8 @@ add_executable(srps
   carve_command.cpp
   demo_command.cpp
   plan_command.cpp
+  grasp_planning_job.cpp
+  demo_dataset.cpp
   grasp_picture.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
 target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)

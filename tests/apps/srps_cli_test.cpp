@@ -377,25 +377,48 @@ TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
   EXPECT_EQ(srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_).exit_code, 2);
 }
 
-TEST_F(SrpsCli, DemoRunsOnItsEmbeddedObject) {
-  ProcessResult run = srps("demo --out " + (scratch_ / "demo").string(), scratch_);
+TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
+  const fs::path out = scratch_ / "demo";
+  ProcessResult run = srps("demo --out " + out.string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_TRUE(fs::exists(scratch_ / "demo" / "object.ply"));
-  const auto info = nlohmann::json::parse(slurp(scratch_ / "demo" / "mesh-info.json"));
-  EXPECT_EQ(info["closed"], true);
-  EXPECT_NEAR(info["volume"].get<double>(), 7 * 0.03 * 0.03 * 0.03, 1e-15);
-  ASSERT_EQ(info["concave_corners"].size(), 1u);
-  ASSERT_EQ(info["fingertip_contacts"].size(), 1u);
-  EXPECT_NEAR(info["fingertip_contacts"][0]["depth"].get<double>(), 0.001, 1e-6);
   const auto summary = nlohmann::json::parse(run.out);
-  EXPECT_EQ(summary, nlohmann::json::parse(slurp(scratch_ / "demo" / "demo.json")));
-  EXPECT_EQ(summary["ball_grasp"]["force_closure"], true);
-  EXPECT_NEAR(summary["ball_grasp"]["epsilon"].get<double>(), 0.246795, 5e-3);
-  EXPECT_EQ(summary["ball_grasp"]["equilibrium"], true);
-  // The grasp file it wrote evaluates the same through srps eval.
-  ProcessResult eval = srps("eval " + (scratch_ / "demo" / "grasp.json").string(), scratch_);
-  ASSERT_EQ(eval.exit_code, 0) << eval.err;
-  EXPECT_NEAR(nlohmann::json::parse(eval.out)["epsilon"].get<double>(), summary["ball_grasp"]["epsilon"].get<double>(), 1e-12);
+  EXPECT_EQ(summary, nlohmann::json::parse(slurp(out / "demo.json")));
+  // Twelve photographs with their cameras and masks: a data set as any other.
+  EXPECT_EQ(summary["views"]["count"], 12);
+  for (int v = 0; v < 12; ++v) {
+    const std::string stem = std::string("view_") + (v < 10 ? "0" : "") + std::to_string(v);
+    EXPECT_TRUE(fs::exists(out / "views" / (stem + ".png"))) << stem;
+    EXPECT_TRUE(fs::exists(out / "views" / (stem + ".yaml"))) << stem;
+    EXPECT_TRUE(fs::exists(out / "views" / "masks" / (stem + ".png"))) << stem;
+  }
+  ProcessResult info = srps("dataset-info " + (out / "views").string(), scratch_);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["views"].size(), 12u);
+  // The carved model: a closed solid containing the L-shaped block (a visual hull is never
+  // smaller than the object) and not much larger, its silhouettes matching the photographs.
+  const auto& carving = summary["carving"];
+  EXPECT_EQ(carving["closed"], true);
+  EXPECT_EQ(carving["manifold"], true);
+  EXPECT_NEAR(carving["true_volume"].get<double>(), 3 * 0.03 * 0.03 * 0.06, 1e-15);
+  EXPECT_GT(carving["model_volume"].get<double>(), 0.97 * carving["true_volume"].get<double>());
+  EXPECT_LT(carving["model_volume"].get<double>(), 1.35 * carving["true_volume"].get<double>());
+  EXPECT_GT(carving["min_silhouette_iou"].get<double>(), 0.9);
+  ProcessResult mesh = srps("mesh-info " + (out / "model.ply").string(), scratch_);
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.err;
+  EXPECT_EQ(nlohmann::json::parse(mesh.out)["closed"], true);
+  // Grasps of the hand on the carved model, each confirmed by srps eval.
+  const auto grasps = nlohmann::json::parse(slurp(out / "grasps.json"))["grasps"];
+  ASSERT_GE(grasps.size(), 1u);
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const fs::path file = scratch_ / ("demo-grasp" + std::to_string(i) + ".json");
+    write(file, grasps[i].dump());
+    ProcessResult eval = srps("eval " + file.string(), scratch_);
+    ASSERT_EQ(eval.exit_code, 0) << eval.err;
+    EXPECT_TRUE(nlohmann::json::parse(eval.out)["force_closure"].get<bool>());
+    // Nothing touches the table: every contact is above it.
+    for (const auto& contact : grasps[i]["contacts"]) EXPECT_GT(contact["p"][2].get<double>(), 0.0);
+  }
+  EXPECT_TRUE(fs::exists(out / "grasps.png"));
 }
 
 TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {

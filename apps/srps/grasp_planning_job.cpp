@@ -1,0 +1,107 @@
+#include "apps/srps/grasp_planning_job.hpp"
+
+#include "apps/srps/embedded_hand.hpp"
+#include "apps/srps/json_output.hpp"
+#include "grasping/grasp_file.hpp"
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "modeling/robots/hand_description.hpp"
+#include "modeling/world/collision_world.hpp"
+
+#include <iostream>
+#include <stdexcept>
+
+namespace srps::app {
+namespace {
+
+nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
+  return rows;
+}
+
+modeling::HandModel handOf(const GraspPlanRequest& request) {
+  return request.hand_file.empty() ? modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml")
+                                   : modeling::loadHandModel(request.hand_file);
+}
+
+}  // namespace
+
+GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request) {
+  const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
+  if (!topology.closed())
+    throw std::runtime_error(source + ": the mesh is not closed (" + std::to_string(topology.boundary_edges.size()) +
+                             " boundary and " + std::to_string(topology.nonmanifold_edges.size()) +
+                             " non-manifold edges): grasp stars need a solid");
+  modeling::orientOutward(mesh);
+  const auto centre = modeling::volumeCentroid(mesh);
+  if (!centre) throw std::runtime_error(source + ": the mesh encloses no volume");
+  if (!(request.mu >= 0.0)) throw std::runtime_error("the friction coefficient must be non-negative");
+
+  GraspPlanOutcome outcome{handOf(request), nullptr, {}, {}};
+  modeling::CollisionWorld world;
+  const std::size_t object_body = world.addMesh("object", mesh);
+  if (request.support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *request.support_z});
+  outcome.surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));
+
+  grasping::GraspPlanningOptions planning;
+  planning.mu = request.mu;
+  planning.count = request.count;
+  planning.seed = request.seed;
+  planning.support_z = request.support_z;
+  outcome.plan = grasping::planGrasps(
+      grasping::GraspPlanningProblem{*outcome.surface, *centre, outcome.hand, world, object_body}, planning);
+
+  const grasping::GraspPlanStatistics& s = outcome.plan.statistics;
+  std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners
+            << " concave corners, " << s.accessible_corners << " accessible, " << s.triplets << " triplets, "
+            << s.star_starts << " star starts, " << s.star_candidates << " stars in their cones, " << s.force_closure
+            << " force closure, " << s.hand_placed << " placed; seconds: corners " << s.corner_seconds << ", stars "
+            << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement " << s.placement_seconds
+            << ")\n";
+  nlohmann::json grasps = nlohmann::json::array();
+  for (const auto& planned : outcome.plan.grasps) grasps.push_back(plannedGraspJson(planned, outcome.hand));
+  outcome.json = {{"mesh", source},
+                  {"mu", request.mu},
+                  {"seed", request.seed},
+                  {"hand", outcome.hand.description().name},
+                  {"com", vec(*centre)},
+                  {"statistics",
+                   {{"concave_corners", s.concave_corners},
+                    {"accessible_corners", s.accessible_corners},
+                    {"triplets", s.triplets},
+                    {"star_starts", s.star_starts},
+                    {"star_candidates", s.star_candidates},
+                    {"force_closure", s.force_closure},
+                    {"duplicates", s.duplicates},
+                    {"hand_placed", s.hand_placed}}},
+                  {"grasps", grasps}};
+  if (request.support_z) outcome.json["support_z"] = *request.support_z;
+  return outcome;
+}
+
+nlohmann::json plannedGraspJson(const grasping::PlannedGrasp& planned, const modeling::HandModel& hand) {
+  nlohmann::json json = grasping::graspToJson(planned.grasp);
+  json["type"] = grasping::toString(planned.type);
+  json["epsilon"] = planned.quality.epsilon;
+  if (planned.irregularity) json["w"] = *planned.irregularity;
+  json["palm_pose"] = poseJson(planned.hand.world_T_palm);
+  nlohmann::json joints = nlohmann::json::array();
+  nlohmann::json fingertips = nlohmann::json::array();
+  std::size_t first_contact = 0;
+  for (std::size_t k = 0; k < planned.seats.size(); ++k) {
+    const modeling::FingerJoints& q = planned.hand.configuration.fingers[k];
+    for (int j = 0; j < 4; ++j) joints.push_back(q[j]);
+    const grasping::FingertipSeat& seat = planned.seats[k];
+    nlohmann::json contacts = nlohmann::json::array();
+    for (std::size_t c = 0; c < seat.contacts.size(); ++c) contacts.push_back(first_contact + c);
+    first_contact += seat.contacts.size();
+    fingertips.push_back({{"finger", hand.finger(k).name}, {"centre", vec(seat.centre)}, {"contacts", contacts}});
+  }
+  json["joints"] = joints;
+  json["fingertips"] = fingertips;
+  json["min_clearance"] = planned.hand.min_clearance;
+  return json;
+}
+
+}  // namespace srps::app

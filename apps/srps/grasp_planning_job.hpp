@@ -1,0 +1,46 @@
+#pragma once
+
+#include "grasping/grasp_planner.hpp"
+#include "modeling/geometry/fingertip_contact.hpp"
+#include "modeling/geometry/mesh.hpp"
+#include "modeling/robots/hand_model.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace srps::app {
+
+// What `srps plan` (and `srps demo`) ask of the grasp planner.
+struct GraspPlanRequest {
+  double mu = 0.5;
+  std::size_t count = 10;
+  std::uint64_t seed = 1;
+  std::optional<double> support_z;  // the table plane z = support_z, if the object stands on one
+  std::string hand_file;            // empty: the built-in data/robots/hand.yaml
+};
+
+struct GraspPlanOutcome {
+  modeling::HandModel hand;
+  std::unique_ptr<modeling::ContactSurface> surface;  // the object as planned on (outward)
+  grasping::GraspPlan plan;
+  // The grasps file: only what the inputs and the seed determine, so the same call writes the
+  // same bytes (timings go to stderr).
+  nlohmann::json json;
+};
+
+// Plans on a mesh in metres: checks that it is a solid (closed, with volume; errors name
+// `source`), orients it outward, puts it with the support into a collision world and runs the
+// planner. Progress and timings go to stderr.
+GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request);
+
+// One planned grasp as the grasps file holds it: the grasp file of DESIGN.md (contacts, com,
+// star_centre) with the grasp's type, ε, w (form grasps), the palm pose (4×4, world_T_palm), the
+// 12 finger joints (rad, finger by finger), each fingertip's centre and contacts, and the hand's
+// estimated least clearance.
+nlohmann::json plannedGraspJson(const grasping::PlannedGrasp& planned, const modeling::HandModel& hand);
+
+}  // namespace srps::app
