@@ -237,6 +237,7 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
       ranked.emplace_back(-estimateClearance(world, bodies, options).first, index);
     }
     std::sort(ranked.begin(), ranked.end());
+    if (ranked.size() > options.max_exact_checks) ranked.resize(options.max_exact_checks);
     for (const auto& [negative_estimate, index] : ranked) {
       const PoseCandidate& pose = poses[index];
       const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);

@@ -32,6 +32,9 @@ struct PalmPlacementOptions {
   // ranked by estimated clearance and checked exactly in that order, which bounds the time per
   // grasp.
   std::size_t max_collision_checks = 16;
+  // Of those, the best-ranked this many are checked exactly; when all collide the pass gives up
+  // (the estimate ranks colliding poses low, so the rest would collide too).
+  std::size_t max_exact_checks = 4;
   modeling::FingerIkOptions ik;
 };
 

@@ -82,7 +82,8 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
 }
 
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
-                                                           const std::optional<FingertipSeat>& fixed_first) const {
+                                                           const std::optional<FingertipSeat>& fixed_first,
+                                                           bool settle) const {
   Evaluation e;
   const double mu = options_.seat.mu;
   const double cone = options_.cone_fraction * std::atan(mu);
@@ -103,7 +104,13 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
     const modeling::RayHit& exit = hits.back();
     const Eigen::Vector3d s =
         modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), exit.triangle, exit.barycentric);
-    const auto seat = seatOnContact(surface_, Contact{exit.point, -s, mu}, options_.seat);
+    const Contact contact{exit.point, -s, mu};
+    std::optional<FingertipSeat> seat;
+    if (settle) {
+      seat = seatOnContact(surface_, contact, options_.seat);
+    } else {
+      seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
+    }
     if (!seat) return std::nullopt;
     e.seats[i] = *seat;
     e.deviation[i] = angleBetween(-star.directions[i], seat->approach);
@@ -151,14 +158,17 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
     if (fixed_first) s.directions[0] = (fixed_first->centre - s.centre).normalized();
   };
   aimFirst(star);
-  std::optional<Evaluation> current = evaluate(star, fixed_first);
+  std::optional<Evaluation> current = evaluate(star, fixed_first, false);
   if (!current) return std::nullopt;
   double temperature = options_.initial_temperature;
 
   for (int iteration = 0; iteration <= options_.iterations; ++iteration) {
     if (current->acceptable()) {
-      StarGrasp found{star, current->seats, current->cost, iteration};
-      return found;
+      // Seat the fingertips for real; a star whose seats fail the criteria anneals on.
+      const std::optional<Evaluation> seated = evaluate(star, fixed_first, true);
+      if (seated && seated->acceptable()) return StarGrasp{star, seated->seats, seated->cost, iteration};
+      if (!seated) break;
+      current = seated;
     }
     if (iteration == options_.iterations) break;
     GraspStar proposal = star;
@@ -208,7 +218,7 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
     }
     aimFirst(proposal);
     temperature *= options_.cooling;
-    const std::optional<Evaluation> next = evaluate(proposal, fixed_first);
+    const std::optional<Evaluation> next = evaluate(proposal, fixed_first, false);
     if (!next) continue;
     const double change = next->cost - current->cost;
     if (change < 0.0 || uniform(random) < std::exp(-change / std::max(temperature, 1e-12))) {

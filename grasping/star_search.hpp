@@ -74,7 +74,11 @@ class StarSearch {
 
  private:
   struct Evaluation;
-  std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first) const;
+  // With `settle`, each fingertip is seated on the facets (seatOnContact); without, it is placed
+  // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves
+  // need and a fraction of the cost.
+  std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
+                                     bool settle) const;
 
   const modeling::ContactSurface& surface_;
   const modeling::SharpEdges& sharp_edges_;

@@ -62,7 +62,9 @@ std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger
   const PlanarTask task{planar_target.x(), planar_target.z() - finger.lengths[0],
                         {finger.lengths[1], finger.lengths[2], finger.lengths[3]}};
   const double preferred = std::atan2(planar_approach.x(), planar_approach.z());
-  constexpr double kStep = kPi / 180.0;
+  // 2.5° steps: a feasible range of distal angles narrower than that between two samples is
+  // missed, the price of a quick "no" (the common answer inside a placement search).
+  constexpr double kStep = kPi / 72.0;
   // The approach angle is at least |φ − φ*|, so only offsets within the window can do.
   const int steps = 2 * static_cast<int>(std::ceil(std::min(window, kPi) / kStep));
   std::optional<double> best_offset;
