@@ -1,11 +1,13 @@
 // Grasp planning speed (issue goals), side by side in one process on bunny00 (scaled to 10 cm)
 // and the YCB meshes of ../shared/data:
 //   BM_PlanTenGrasps      time to the first 10 ranked force-closure grasps the hand can take
-//                         (goal ≤ 0.3 s on one core); counter `grasps` per second.
+//                         (goal ≤ 0.3 s on one core); counters per second: `grasps` returned,
+//                         `force_closure` candidates evaluated (before deduplication and placement).
 //   BM_RandomTriples      the baseline: three random surface points (area-weighted), eq. (1)
-//                         normals, evaluated (L1, m = 8); counters `force_closure` per second, and
-//                         `hand_placed` per second for those a fingertip can rest on and the hand
-//                         can take, as the planner's grasps can.
+//                         normals, evaluated (L1, m = 8); counters per second: `force_closure`,
+//                         `criteria` (also seated fingertips 3 cm apart, contacts 4 mm from sharp
+//                         edges, as the planner's candidates are) and `hand_placed` (also taken by
+//                         the hand, as the planner's grasps are).
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand:
@@ -13,6 +15,9 @@
 #include "grasping/fingertip_seat.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/palm_placement.hpp"
+#include "grasping/star_search.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "modeling/geometry/sharp_edges.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 #include "tests/grasping/planning_scene.hpp"
@@ -59,14 +64,16 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
   GraspPlanningOptions options;
   options.count = 10;
   std::uint64_t seed = 1;
-  std::size_t grasps = 0;
+  std::size_t grasps = 0, force_closure = 0;
   for (auto _ : state) {
     options.seed = seed++;
     const GraspPlan plan = scene.plan(options);
     grasps += plan.grasps.size();
+    force_closure += plan.statistics.force_closure;
     benchmark::DoNotOptimize(plan);
   }
   state.counters["grasps"] = benchmark::Counter(static_cast<double>(grasps), benchmark::Counter::kIsRate);
+  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
 void randomTriples(benchmark::State& state, const BenchMesh& entry) {
@@ -81,8 +88,10 @@ void randomTriples(benchmark::State& state, const BenchMesh& entry) {
   evaluation.hull_measures = false;
   SeatOptions seat_options;
   seat_options.tip_radius = scene.hand.tipRadius();
-  const double min_separation = StarSearchOptions().min_tip_separation;
-  std::size_t force_closure = 0, placed = 0;
+  const StarSearchOptions criteria;
+  const modeling::SharpEdges sharp_edges(mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
+                                         criteria.min_edge_distance);
+  std::size_t force_closure = 0, meeting_criteria = 0, placed = 0;
   for (auto _ : state) {
     Grasp grasp;
     grasp.centre_of_mass = scene.centre_of_gravity;
@@ -105,11 +114,18 @@ void randomTriples(benchmark::State& state, const BenchMesh& entry) {
     for (const Contact& contact : grasp.contacts)
       if (auto seat = seatOnContact(*scene.surface, contact, seat_options)) seats.push_back(std::move(*seat));
     if (seats.size() != 3) continue;
-    bool apart = true;
-    for (int i = 0; i < 3; ++i) apart = apart && (seats[i].centre - seats[(i + 1) % 3].centre).norm() >= min_separation;
-    if (apart && placeHand(scene.hand, scene.world, scene.object_body, seats)) ++placed;
+    bool meets = true;
+    for (std::size_t i = 0; i < 3; ++i) {
+      meets = meets && (seats[i].centre - seats[(i + 1) % 3].centre).norm() >= criteria.min_tip_separation;
+      meets = meets && sharp_edges.distanceToNearest(seats[i].contacts.front().position, criteria.min_edge_distance) >=
+                           criteria.min_edge_distance;
+    }
+    if (!meets) continue;
+    ++meeting_criteria;
+    if (placeHand(scene.hand, scene.world, scene.object_body, seats)) ++placed;
   }
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+  state.counters["criteria"] = benchmark::Counter(static_cast<double>(meeting_criteria), benchmark::Counter::kIsRate);
   state.counters["hand_placed"] = benchmark::Counter(static_cast<double>(placed), benchmark::Counter::kIsRate);
 }
 
