@@ -1,5 +1,7 @@
 #include "grasping/fingertip_seat.hpp"
 
+#include "grasping/unit_vectors.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,6 +14,14 @@ double clearanceOf(const modeling::ContactSurface& surface, const Eigen::Vector3
 }
 
 }  // namespace
+
+double contactSpread(const FingertipSeat& seat) {
+  double spread = 0.0;
+  for (std::size_t i = 0; i < seat.contacts.size(); ++i)
+    for (std::size_t j = i + 1; j < seat.contacts.size(); ++j)
+      spread = std::max(spread, angleBetween(seat.contacts[i].normal, seat.contacts[j].normal));
+  return spread;
+}
 
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
                                            const SeatOptions& options) {
@@ -81,11 +91,7 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
     });
     if (!seen) seat.contacts.push_back({point.point, normal, options.mu});
   }
-  double spread = 0.0;
-  for (std::size_t i = 0; i < seat.contacts.size(); ++i)
-    for (std::size_t j = i + 1; j < seat.contacts.size(); ++j)
-      spread = std::max(spread, std::acos(std::clamp(seat.contacts[i].normal.dot(seat.contacts[j].normal), -1.0, 1.0)));
-  if (seat.contacts.size() < 2 || spread < options.min_corner_spread) return std::nullopt;
+  if (seat.contacts.size() < 2 || contactSpread(seat) < options.min_corner_spread) return std::nullopt;
 
   // The finger comes in along the normal: the way out must be free.
   for (double s = r / 2.0; s <= options.withdrawal + 1e-12; s += r / 2.0)

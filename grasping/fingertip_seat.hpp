@@ -42,6 +42,10 @@ struct SeatOptions {
   }
 };
 
+// The largest angle between two of the seat's contact normals (rad): 0 for a fingertip on one
+// face, large for one wedged into a corner.
+double contactSpread(const FingertipSeat& seat);
+
 // The fingertip resting on the surface at (or, on a faceted surface, next to) a contact: started
 // one radius out along the contact's normal and settled until the nearest surface point is
 // exactly one radius away. The seat's single contact is that point, its normal the line to the

@@ -22,14 +22,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double contactSpread(const FingertipSeat& seat) {
-  double spread = 0.0;
-  for (std::size_t i = 0; i < seat.contacts.size(); ++i)
-    for (std::size_t j = i + 1; j < seat.contacts.size(); ++j)
-      spread = std::max(spread, std::acos(std::clamp(seat.contacts[i].normal.dot(seat.contacts[j].normal), -1.0, 1.0)));
-  return spread;
-}
-
 // The planner's bookkeeping of accepted grasps.
 class Collector {
  public:

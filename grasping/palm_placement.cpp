@@ -1,5 +1,6 @@
 #include "grasping/palm_placement.hpp"
 
+#include "grasping/unit_vectors.hpp"
 #include "modeling/world/shape_distance.hpp"
 
 #include <algorithm>
@@ -22,12 +23,6 @@ struct PoseCandidate {
   HandConfiguration configuration;
   std::vector<int> seat_of_finger;
 };
-
-// Any unit vector perpendicular to `axis`.
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis) {
-  const Eigen::Vector3d other = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return axis.cross(other).normalized();
-}
 
 // Clearances between parts of different fingers, and between the outer phalanges and the palm
 // (the proximal ones start on it). The smallest, or +∞.
@@ -105,7 +100,7 @@ void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats
     const auto& lengths = hand.finger(k).lengths;
     reach[k] = lengths[0] + lengths[1] + lengths[2] + lengths[3];
   }
-  const Eigen::Vector3d e1 = perpendicular(axis), e2 = axis.cross(e1);
+  const Eigen::Vector3d e1 = anyPerpendicular(axis), e2 = axis.cross(e1);
   std::vector<double> seat_angle(seats.size());
   for (std::size_t i = 0; i < seats.size(); ++i) {
     const Eigen::Vector3d r = seats[i].centre - centre;
@@ -219,7 +214,7 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
   if (!(normal.norm() > 1e-12)) {
     // Fingertips in a line: any plane through it; face it along the mean approach's normal part.
     const Eigen::Vector3d line = (seats.back().centre - seats.front().centre).normalized();
-    normal = perpendicular(line);
+    normal = anyPerpendicular(line);
   }
   normal.normalize();
 
@@ -257,7 +252,7 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
     for (const double side : {1.0, -1.0})
       for (int azimuth = 0; azimuth < 4; ++azimuth) {
         const Eigen::Vector3d axis0 = side * normal;
-        const Eigen::Vector3d e1 = perpendicular(axis0), e2 = axis0.cross(e1);
+        const Eigen::Vector3d e1 = anyPerpendicular(axis0), e2 = axis0.cross(e1);
         const double a = kPi / 2.0 * azimuth;
         const Eigen::Vector3d pivot = std::cos(a) * e1 + std::sin(a) * e2;
         collectPoses(hand, seats, centre, Eigen::AngleAxisd(tilt, pivot) * axis0, options, poses);

@@ -1,5 +1,7 @@
 #include "grasping/star_search.hpp"
 
+#include "grasping/unit_vectors.hpp"
+
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 
@@ -12,15 +14,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
-
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis) {
-  const Eigen::Vector3d other = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return axis.cross(other).normalized();
-}
-
 Eigen::Vector3d randomUnit(std::mt19937_64& random) {
   std::normal_distribution<double> gauss(0.0, 1.0);
   Eigen::Vector3d v(gauss(random), gauss(random), gauss(random));
@@ -30,7 +23,7 @@ Eigen::Vector3d randomUnit(std::mt19937_64& random) {
 // The star with arm 0 along `first` and the others 120° on in the plane turned by `roll` about it.
 GraspStar starAround(const Eigen::Vector3d& centre, const Eigen::Vector3d& first, double roll) {
   const Eigen::Vector3d arm = first.normalized();
-  const Eigen::Vector3d plane_normal = Eigen::AngleAxisd(roll, arm) * perpendicular(arm);
+  const Eigen::Vector3d plane_normal = Eigen::AngleAxisd(roll, arm) * anyPerpendicular(arm);
   return regularStar(centre, plane_normal, arm);
 }
 
