@@ -32,6 +32,7 @@ struct CarveOptions {
   std::vector<double> bbox;
   std::size_t faces = 20000;
   int smoothing = 10;
+  bool largest_component = false;
   bool all_views = false;
   int threads = 0;
   std::string out = "srps-carve";
@@ -110,6 +111,8 @@ Command addCarveCommand(CLI::App& app) {
       ->expected(6);
   sub->add_option("--faces", options->faces, "triangles of the decimated mesh (0: no decimation)")
       ->capture_default_str();
+  sub->add_flag("--largest-component", options->largest_component,
+                "mesh only the largest connected piece of the hull (one object: drops ghost pieces)");
   sub->add_option("--smoothing", options->smoothing, "Taubin smoothing iterations")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
@@ -191,6 +194,7 @@ Command addCarveCommand(CLI::App& app) {
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.smoothing_iterations = options->smoothing;
     mesh_options.target_triangles = options->faces;
+    mesh_options.largest_component_only = options->largest_component;
     modeling::OccupancyMeshReport mesh_report;
     const modeling::Mesh mesh = modeling::meshFromOccupancy(model, mesh_options, &mesh_report);
     modeling::saveMesh(mesh, out / "model.ply");
@@ -241,6 +245,7 @@ Command addCarveCommand(CLI::App& app) {
                       {"vertices", mesh.vertexCount()},
                       {"voxel_triangles", mesh_report.voxel_triangles},
                       {"filled_voxels", mesh_report.filled_voxels},
+                      {"removed_voxels", mesh_report.removed_voxels},
                       {"closed", mesh_report.closed},
                       {"manifold", mesh_report.manifold}};
     result["sections"] = sections.size();

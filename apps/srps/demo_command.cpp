@@ -51,6 +51,7 @@ int runDemo(const DemoOptions& options) {
   modeling::OccupancyMeshOptions mesh_options;
   mesh_options.smoothing_iterations = 40;
   mesh_options.target_triangles = 4000;
+  mesh_options.largest_component_only = true;  // one object on the table
   modeling::OccupancyMeshReport mesh_report;
   const modeling::Mesh model = modeling::meshFromOccupancy(hull.occupancy, mesh_options, &mesh_report);
   modeling::saveMesh(model, out / "model.ply");

@@ -168,10 +168,52 @@ Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
   return out;
 }
 
+std::size_t keepLargestComponent(VoxelGrid& grid) {
+  const auto index = [&](int i, int j, int k) {
+    return static_cast<std::size_t>(i) + static_cast<std::size_t>(grid.nx) *
+                                             (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * k);
+  };
+  std::vector<int> label(grid.occupied.size(), -1);
+  std::vector<std::size_t> sizes;
+  std::vector<Eigen::Vector3i> stack;
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        if (!grid.at(i, j, k) || label[index(i, j, k)] >= 0) continue;
+        const int component = static_cast<int>(sizes.size());
+        sizes.push_back(0);
+        stack.assign(1, Eigen::Vector3i(i, j, k));
+        label[index(i, j, k)] = component;
+        while (!stack.empty()) {
+          const Eigen::Vector3i v = stack.back();
+          stack.pop_back();
+          ++sizes.back();
+          for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const Eigen::Vector3i n = v + Eigen::Vector3i(dx, dy, dz);
+                if (!grid.at(n.x(), n.y(), n.z()) || label[index(n.x(), n.y(), n.z())] >= 0) continue;
+                label[index(n.x(), n.y(), n.z())] = component;
+                stack.push_back(n);
+              }
+        }
+      }
+  if (sizes.size() <= 1) return 0;
+  const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  std::size_t removed = 0;
+  for (std::size_t v = 0; v < label.size(); ++v)
+    if (label[v] >= 0 && label[v] != largest) {
+      grid.occupied[v] = false;
+      ++removed;
+    }
+  return removed;
+}
+
 Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options,
                        OccupancyMeshReport* report) {
   VoxelGrid composed = grid;
   OccupancyMeshReport r;
+  if (options.largest_component_only) r.removed_voxels = keepLargestComponent(composed);
   r.filled_voxels = makeWellComposed(composed);
   Mesh mesh = makeVoxelSurface(composed);
   r.voxel_triangles = mesh.triangleCount();

@@ -18,6 +18,12 @@ namespace srps::modeling {
 // Returns the number of voxels added.
 std::size_t makeWellComposed(VoxelGrid& grid);
 
+// Keeps only the largest set of voxels connected through faces, edges or corners (26-connected)
+// and empties the rest; returns how many voxels it removed. A visual hull from few views has
+// "ghost" components where silhouette cones meet away from the object; for a single object they
+// are noise, for a scene of several objects they are not (hence an option below, off by default).
+std::size_t keepLargestComponent(VoxelGrid& grid);
+
 // Taubin's λ|μ smoothing (a low-pass filter that does not shrink the way plain Laplacian
 // smoothing does): each iteration moves every vertex by λ then by μ times the mean offset to its
 // edge neighbours. Connectivity is unchanged.
@@ -34,9 +40,11 @@ struct OccupancyMeshOptions {
   double taubin_lambda = 0.5;
   double taubin_mu = -0.53;
   std::size_t target_triangles = 0;  // 0: no decimation
+  bool largest_component_only = false;  // keepLargestComponent first
 };
 
 struct OccupancyMeshReport {
+  std::size_t removed_voxels = 0;   // of smaller components, by keepLargestComponent
   std::size_t filled_voxels = 0;    // added by makeWellComposed
   std::size_t voxel_triangles = 0;  // of the voxel surface, before decimation
   std::size_t triangles = 0;        // of the result

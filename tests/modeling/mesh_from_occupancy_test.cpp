@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -127,6 +128,32 @@ TEST(MeshFromOccupancy, DecimationRefusesANonManifoldMeshWithAClearError) {
   grid.set(1, 1, 0, true);
   EXPECT_THROW(decimateMesh(makeVoxelSurface(grid), 4), std::invalid_argument);
   EXPECT_TRUE(meshFromOccupancy(VoxelGrid(2, 2, 2, 1.0, Eigen::Vector3d::Zero())).empty());
+}
+
+}  // namespace
+}  // namespace srps::modeling
+
+namespace srps::modeling {
+namespace {
+
+TEST(KeepLargestComponent, RemovesSmallerPiecesAndKeepsDiagonalContacts) {
+  VoxelGrid grid(10, 10, 10, 0.01, Eigen::Vector3d::Zero());
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) grid.set(i, j, k, true);  // 27 voxels
+  grid.set(3, 3, 3, true);   // touches the block at a corner only: the same piece
+  grid.set(7, 7, 7, true);   // a ghost of two voxels
+  grid.set(7, 7, 8, true);
+  grid.set(9, 0, 0, true);   // and one of one
+  EXPECT_EQ(keepLargestComponent(grid), 3u);
+  EXPECT_TRUE(grid.at(3, 3, 3));
+  EXPECT_TRUE(grid.at(1, 1, 1));
+  EXPECT_FALSE(grid.at(7, 7, 7));
+  EXPECT_FALSE(grid.at(9, 0, 0));
+  EXPECT_EQ(std::count(grid.occupied.begin(), grid.occupied.end(), true), 28);
+  EXPECT_EQ(keepLargestComponent(grid), 0u);  // one piece left
+  VoxelGrid empty(2, 2, 2, 1.0, Eigen::Vector3d::Zero());
+  EXPECT_EQ(keepLargestComponent(empty), 0u);
 }
 
 }  // namespace
