@@ -25,6 +25,10 @@ srps_library(modeling
     robots/finger_ik.cpp
     world/collision_world.cpp
     world/shape_distance.cpp
+    world/scene.cpp
+    world/scene_description.cpp
+    world/robot_collision.cpp
+    robots/robot_model.cpp
     geometry/sharp_edges.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS embree yaml-cpp fcl)

@@ -17,6 +17,9 @@
 #   tool        flange_T_tool, same form; identity when absent
 #   joints      from the base outwards: name (optional), type (revolute, the only kind),
 #               a [m], alpha [deg], d [m], offset [deg, default 0], limits [min, max] deg
+#   collision   link_radii: one capsule radius [m] per joint. Link i is covered by capsules
+#               around its DH offsets: d_i along z_{i-1}, then a_i along x_i (links with
+#               a = d = 0 have none). Default 0.05 m each when the section is absent.
 
 convention: standard_dh
 
@@ -38,3 +41,9 @@ joints:
   - {name: wrist_roll, type: revolute, a: 0.0,    alpha:  90.0, d: 0.4318,  offset: 0.0, limits: [-110.0, 170.0]}
   - {name: wrist_bend, type: revolute, a: 0.0,    alpha: -90.0, d: 0.0,     offset: 0.0, limits: [-100.0, 100.0]}
   - {name: flange,     type: revolute, a: 0.0,    alpha:   0.0, d: 0.0,     offset: 0.0, limits: [-266.0, 266.0]}
+
+# Capsules around the DH segments: the upper arm (a2), the elbow offset (d3, a3) and the
+# forearm (d4) carry the radii of the real links; links 1, 5 and 6 have no DH length and so no
+# capsule of their own (the wrist is the forearm capsule's round end, the hand sits on the flange).
+collision:
+  link_radii: [0.08, 0.075, 0.06, 0.045, 0.04, 0.04]

@@ -46,8 +46,22 @@ class DhChainReader : public DescriptionReader {
     return joint;
   }
 
+  std::vector<double> linkRadii(const YAML::Node& root, std::size_t joints) const {
+    if (!root["collision"]) return std::vector<double>(joints, kDefaultLinkRadius);
+    const YAML::Node collision = root["collision"];
+    requireMapping(collision, "collision", {"link_radii"});
+    const YAML::Node radii_node = required(collision, "link_radii", "collision.link_radii");
+    const std::vector<double> radii = numbers(radii_node, "collision.link_radii", joints);
+    for (std::size_t i = 0; i < radii.size(); ++i)
+      if (!(radii[i] > 0.0))
+        fail("collision.link_radii[" + std::to_string(i) + "]",
+             "expected a positive radius in metres, got " + describeNode(radii_node[i]),
+             radii_node[i]);
+    return radii;
+  }
+
   DhChain chain(const YAML::Node& root) const {
-    requireMapping(root, "", {"convention", "base", "tool", "joints"});
+    requireMapping(root, "", {"convention", "base", "tool", "joints", "collision"});
     const YAML::Node convention = required(root, "convention", "convention");
     if (text(convention, "convention") != "standard_dh")
       fail("convention",
@@ -75,11 +89,15 @@ class DhChainReader : public DescriptionReader {
 
 }  // namespace
 
-DhChain loadDhChain(const std::filesystem::path& path) {
+DhChain loadDhChain(const std::filesystem::path& path) { return loadRobotDescription(path).chain; }
+
+RobotDescription loadRobotDescription(const std::filesystem::path& path) {
   const YAML::Node root = loadDescriptionDocument(path);
   const DhChainReader reader(path.string());
   try {
-    return reader.chain(root);
+    DhChain chain = reader.chain(root);
+    std::vector<double> radii = reader.linkRadii(root, chain.dof());
+    return {std::move(chain), std::move(radii)};
   } catch (const YAML::Exception& error) {
     // Anything yaml-cpp raises past parsing is still this file's fault, never a crash.
     throw RobotDescriptionError(path.string() + ": " + error.what());

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 namespace srps::modeling {
 
@@ -21,5 +22,20 @@ class RobotDescriptionError : public std::runtime_error {
 // Angles are converted to radians here, once. Unknown fields are errors, so that a misspelt
 // key is not silently ignored. Throws RobotDescriptionError.
 DhChain loadDhChain(const std::filesystem::path& path);
+
+// Capsule radius of an arm link when the description has no collision section (m).
+inline constexpr double kDefaultLinkRadius = 0.05;
+
+// The chain and the collision geometry of its links: link i (1-based, from frame i−1 to
+// frame i) is covered by capsules of radius link_radii[i−1] around the segments of its DH
+// offsets, d_i along z_{i−1} and then a_i along x_i.
+struct RobotDescription {
+  DhChain chain;
+  std::vector<double> link_radii;  // one per joint, m, > 0
+};
+
+// loadDhChain and the optional `collision: {link_radii: [...]}` section (one radius in metres
+// per joint; kDefaultLinkRadius for every link when absent). Throws RobotDescriptionError.
+RobotDescription loadRobotDescription(const std::filesystem::path& path);
 
 }  // namespace srps::modeling

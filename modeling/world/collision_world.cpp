@@ -140,6 +140,41 @@ std::size_t CollisionWorld::size() const { return impl_->bodies.size(); }
 
 const std::string& CollisionWorld::name(std::size_t body) const { return impl_->bodies.at(body).name; }
 
+bool CollisionWorld::isHalfSpace(std::size_t body) const { return impl_->bodies.at(body).is_half_space; }
+
+AlignedBox CollisionWorld::bounds(std::size_t body) const {
+  const Impl::Body& b = impl_->bodies.at(body);
+  if (b.is_half_space) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf)};
+  }
+  const fcl::AABBd& box = b.object->getAABB();
+  return {box.min_, box.max_};
+}
+
+void CollisionWorld::setPose(std::size_t body, const Eigen::Isometry3d& world_T_body) {
+  Impl::Body& b = impl_->bodies.at(body);
+  if (b.is_half_space) throw std::invalid_argument("collision body '" + b.name + "': a half-space cannot move");
+  requireFinite(world_T_body, "collision body '" + b.name + "'");
+  b.object->setTransform(world_T_body);
+  b.object->computeAABB();
+  if (b.caster) b.body_T_world = world_T_body.inverse();
+}
+
+const Eigen::Isometry3d& CollisionWorld::pose(std::size_t body) const {
+  return impl_->bodies.at(body).object->getTransform();
+}
+
+bool CollisionWorld::bodiesOverlap(std::size_t first, std::size_t second) const {
+  const Impl::Body& a = impl_->bodies.at(first);
+  const Impl::Body& b = impl_->bodies.at(second);
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  fcl::CollisionResultd result;
+  fcl::collide(a.object.get(), b.object.get(), request, result);
+  return result.isCollision();
+}
+
 bool CollisionWorld::overlaps(const ProbeShape& probe, std::size_t body) const {
   const Impl::Body& b = impl_->bodies.at(body);
   const fcl::CollisionObjectd probe_object = probeObject(probe);

@@ -45,6 +45,16 @@ class CollisionWorld {
 
   std::size_t size() const;
   const std::string& name(std::size_t body) const;
+  bool isHalfSpace(std::size_t body) const;
+
+  // The body's axis-aligned bounds in the world; a half-space's are infinite.
+  AlignedBox bounds(std::size_t body) const;
+  // Moves a mesh, box or cylinder (a held object); a half-space cannot move (throws
+  // std::invalid_argument, as does a pose that is not finite).
+  void setPose(std::size_t body, const Eigen::Isometry3d& world_T_body);
+  const Eigen::Isometry3d& pose(std::size_t body) const;
+  // Whether two bodies of this world overlap (FCL narrow phase).
+  bool bodiesOverlap(std::size_t first, std::size_t second) const;
 
   // Clearance between the probe and one body.
   Proximity proximity(const ProbeShape& probe, std::size_t body) const;
