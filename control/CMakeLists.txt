@@ -4,4 +4,8 @@ srps_library(control
     parser.cpp
     printer.cpp
     checker.cpp
+    contact_force.cpp
+    holding.cpp
+    simulator.cpp
+    interpreter.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen)

@@ -16,6 +16,8 @@ add_executable(srps
   overlay_command.cpp
   demo_command.cpp
   plan_command.cpp
+  run_command.cpp
+  scene_robot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
 target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")

@@ -23,5 +23,6 @@ Command addDatasetInfoCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addCalibrateCommand(CLI::App& app);
 Command addOverlayCommand(CLI::App& app);
+Command addRunCommand(CLI::App& app);
 
 }  // namespace srps::app

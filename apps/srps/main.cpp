@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
                                           srps::app::addRobotCommand(app), srps::app::addCheckCommand(app),
                                           srps::app::addDatasetInfoCommand(app), srps::app::addPlanCommand(app),
                                           srps::app::addCalibrateCommand(app), srps::app::addOverlayCommand(app),
+                                          srps::app::addRunCommand(app),
                                           srps::app::addDemoCommand(app)};
 
   try {

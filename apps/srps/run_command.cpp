@@ -1,0 +1,117 @@
+#include "apps/srps/command.hpp"
+#include "apps/srps/json_output.hpp"
+#include "apps/srps/scene_robot.hpp"
+
+#include "control/checker.hpp"
+#include "control/interpreter.hpp"
+#include "control/parser.hpp"
+#include "control/simulator.hpp"
+#include "modeling/atomic_file.hpp"
+#include "modeling/world/scene_description.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace srps::app {
+namespace {
+
+struct RunOptions {
+  std::string program;
+  std::string scene;
+  std::string trace;
+};
+
+std::string readProgram(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the program");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+nlohmann::json traceJson(const std::vector<control::TraceStep>& trace) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const control::TraceStep& step : trace) {
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const control::TraceContact& c : step.contacts)
+      contacts.push_back({{"segment", c.segment}, {"fingertip", c.fingertip}, {"object", c.object}, {"point", vec(c.point)},
+                          {"normal", vec(c.normal)}, {"depth", c.depth}, {"force", vec(c.force)}});
+    steps.push_back({{"time", step.time},
+                     {"arm", std::vector<double>(step.arm.data(), step.arm.data() + 6)},
+                     {"hand", step.hand},
+                     {"contacts", contacts},
+                     {"held", step.held},
+                     {"held_object", step.held ? nlohmann::json(step.held_object) : nlohmann::json(nullptr)},
+                     {"command", step.command},
+                     {"line", step.line}});
+  }
+  return steps;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run",
+      "Run an SRPS program on the simulated PUMA 560 and hand in a scene: parse, check, then move with "
+      "collision checks, contact forces (eq. 2) and holding; a JSON summary on stdout, errors as "
+      "file:line:col on stderr; exit 1 on any error");
+  sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
+  sub->add_option("--scene", options->scene, "scene description (YAML)")->required();
+  sub->add_option("--trace", options->trace, "write the trace (JSON: one entry per step) to this file");
+
+  auto run = [options]() {
+    const control::ParseResult parsed = control::parseProgram(readProgram(options->program), options->program);
+    if (!parsed.ok()) {
+      for (const auto& d : parsed.diagnostics) std::cerr << control::formatDiagnostic(d) << '\n';
+      return 1;
+    }
+    const modeling::Scene scene = modeling::loadScene(options->scene);
+    modeling::RobotModel robot = robotForScene(scene);
+    control::CheckContext context;
+    context.robot = robot.arm();
+    std::vector<control::SceneObject> objects;
+    for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
+    context.objects = objects;
+    control::SimulationOptions simulation;
+    context.start = simulation.start;
+    const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, context);
+    for (const auto& d : checked)
+      if (d.severity != control::Severity::Note) std::cerr << control::formatDiagnostic(d) << '\n';
+    if (control::hasErrors(checked)) return 1;
+
+    control::Simulator simulator(scene, std::move(robot), simulation);
+    const control::RunResult result = control::runProgram(parsed.program, simulator);
+    for (const auto& w : result.warnings) std::cerr << control::formatRunWarning(w) << '\n';
+    if (result.error) std::cerr << control::formatRunError(*result.error) << '\n';
+
+    const nlohmann::json steps = traceJson(simulator.trace());
+    if (!options->trace.empty())
+      modeling::writeFileAtomically(options->trace,
+                                    nlohmann::json{{"program", options->program}, {"scene", options->scene}, {"steps", steps}}.dump(1) + "\n");
+    nlohmann::json warnings = nlohmann::json::array();
+    for (const auto& w : result.warnings) warnings.push_back(control::formatRunWarning(w));
+    nlohmann::json objects_out = nlohmann::json::array();
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      objects_out.push_back({{"name", scene.objects[i].name}, {"position", vec(simulator.objectPose(i).translation())}});
+    emitJson({{"program", options->program},
+              {"scene", options->scene},
+              {"ok", result.ok()},
+              {"error", result.error ? nlohmann::json(control::formatRunError(*result.error)) : nlohmann::json(nullptr)},
+              {"warnings", warnings},
+              {"statements_run", result.statements_run},
+              {"steps", simulator.trace().size()},
+              {"time", simulator.time()},
+              {"objects", objects_out}});
+    return result.ok() ? 0 : 1;
+  };
+  return {sub, run};
+}
+
+}  // namespace srps::app

@@ -1,0 +1,521 @@
+#include "control/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+namespace srps::control {
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+std::string fixed(double value, int digits = 2) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+std::string millimetres(const Eigen::Vector3d& p) {
+  return "(" + fixed(p.x() * 1e3, 1) + ", " + fixed(p.y() * 1e3, 1) + ", " + fixed(p.z() * 1e3, 1) + ") mm";
+}
+
+std::string describe(const modeling::ArmConfiguration& c) {
+  return std::string(c.shoulder == modeling::ShoulderConfig::Left ? "left" : "right") + "/" +
+         (c.elbow == modeling::ElbowConfig::Up ? "up" : "down") + "/" +
+         (c.wrist == modeling::WristConfig::NoFlip ? "no flip" : "flip");
+}
+
+}  // namespace
+
+Simulator::Simulator(const modeling::Scene& scene, modeling::RobotModel robot, SimulationOptions options)
+    : scene_(scene), robot_(std::move(robot)), options_(std::move(options)) {
+  bodies_ = modeling::addToCollisionWorld(scene_, world_);
+  const Eigen::Vector3d up = scene_.support ? scene_.support->up : Eigen::Vector3d::UnitZ();
+  const double height = scene_.support ? scene_.support->height : 0.0;
+  checker_ = std::make_unique<modeling::RobotCollisionChecker>(robot_, world_, bodies_.support, up, height);
+  for (const modeling::SceneObject& object : scene_.objects) {
+    surfaces_.push_back(std::make_unique<modeling::ContactSurface>(object.mesh));
+    object_poses_.push_back(object.world_T_object);
+  }
+  q_ = options_.start;
+  hand_ = robot_.hand().openConfiguration();
+  recorded_q_ = q_;
+  recorded_hand_ = hand_;
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::setCommand(std::string name, int line) {
+  command_ = std::move(name);
+  line_ = line;
+}
+
+std::string Simulator::describeArm() const {
+  std::string text = "J";
+  for (int i = 0; i < 6; ++i) text += " " + fixed(q_[i] * kDeg);
+  return text + " (deg)";
+}
+
+std::string Simulator::describeHand() const {
+  std::string text = "H";
+  for (const auto& finger : hand_.fingers)
+    for (int k = 0; k < 4; ++k) text += " " + fixed(finger[k] * kDeg);
+  return text + " (deg)";
+}
+
+std::string Simulator::segmentName(int finger, int phalanx) const {
+  return robot_.hand().finger(static_cast<std::size_t>(finger)).name + "." + std::to_string(phalanx);
+}
+
+std::optional<std::size_t> Simulator::objectOfWorldBody(std::size_t body) const {
+  for (std::size_t i = 0; i < bodies_.objects.size(); ++i)
+    if (bodies_.objects[i] == body) return i;
+  return std::nullopt;
+}
+
+modeling::CollisionQuery Simulator::armQuery() const {
+  modeling::CollisionQuery query;
+  if (held_) {
+    query.held = bodies_.objects[*held_];
+    query.world_T_held = object_poses_[*held_];
+    query.held_mesh = &scene_.objects[*held_].mesh;
+  }
+  return query;
+}
+
+std::optional<std::string> Simulator::collisionAt(const modeling::PumaJoints& q, const modeling::HandConfiguration& hand) {
+  modeling::CollisionQuery query = armQuery();
+  if (held_) query.world_T_held = robot_.world_T_palm(q) * palm_T_held_;
+  const auto pair = checker_->check(q, hand, query);
+  if (!pair) return std::nullopt;
+  return collisionMessage(*pair);
+}
+
+std::optional<std::string> Simulator::collisionMessage(const modeling::CollisionPair& pair) const {
+  std::string message = "collision between " + pair.first + " and " + pair.second;
+  if (!held_ && !contacts_.empty())
+    message += " (the hand touches '" + scene_.objects[contacts_.front().object].name + "' but does not hold it)";
+  return message;
+}
+
+std::optional<std::string> Simulator::checkStart() {
+  record(true);
+  if (auto collision = collisionAt(q_, hand_)) return *collision + " at " + describeArm() + " (the start)";
+  return std::nullopt;
+}
+
+void Simulator::record(bool always) {
+  const double moved = std::max(robot_.displacementBound(recorded_q_, q_),
+                                robot_.fingerDisplacementBound(recorded_hand_, hand_));
+  if (!always && moved < options_.trace_spacing) return;
+  TraceStep step;
+  step.time = time_;
+  step.arm = q_;
+  for (const auto& finger : hand_.fingers)
+    for (int k = 0; k < 4; ++k) step.hand.push_back(finger[k]);
+  step.contacts = contacts();
+  step.held = held_.has_value();
+  if (held_) step.held_object = scene_.objects[*held_].name;
+  step.command = command_;
+  step.line = line_;
+  trace_.push_back(std::move(step));
+  recorded_q_ = q_;
+  recorded_hand_ = hand_;
+}
+
+std::vector<TraceContact> Simulator::contacts() const {
+  std::vector<TraceContact> out;
+  for (const ActiveContact& c : contacts_) {
+    const Eigen::Isometry3d& world_T_object = object_poses_[c.object];
+    TraceContact t;
+    t.segment = segmentName(c.finger, c.phalanx);
+    t.fingertip = c.fingertip;
+    t.object = scene_.objects[c.object].name;
+    t.point = world_T_object * c.contact.surface_point;
+    t.normal = world_T_object.linear() * c.contact.normal;
+    t.depth = c.contact.depth;
+    t.force = world_T_object.linear() * c.force;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+HoldingResult Simulator::holding() const { return holding_; }
+
+void Simulator::updateHolding() {
+  holding_ = HoldingResult{};
+  held_.reset();
+  if (contacts_.empty()) {
+    holding_.reason = "nothing touches an object";
+    return;
+  }
+  const std::size_t object = contacts_.front().object;
+  for (const ActiveContact& c : contacts_)
+    if (c.object != object) {
+      holding_.reason = "the hand touches more than one object";
+      return;
+    }
+  const modeling::SceneObject& model = scene_.objects[object];
+  const Eigen::Isometry3d& world_T_object = object_poses_[object];
+  std::vector<HoldingContact> forces;
+  for (const ActiveContact& c : contacts_)
+    if (c.fingertip) forces.push_back({world_T_object * c.contact.surface_point, world_T_object.linear() * c.force, model.mu});
+  holding_ = checkHolding(forces, world_T_object * model.centre_of_gravity, model.mass, options_.gravity);
+  if (holding_.holds) {
+    held_ = object;
+    palm_T_held_ = world_T_palm().inverse() * world_T_object;
+  }
+}
+
+std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& target) {
+  const modeling::PumaJoints start = q_;
+  const double bound = robot_.displacementBound(start, target);
+  const int steps = std::max(1, static_cast<int>(std::ceil(bound / options_.max_step)));
+  const double duration = (target - start).cwiseAbs().maxCoeff() / options_.joint_speed;
+  for (int k = 1; k <= steps; ++k) {
+    const modeling::PumaJoints q = start + (target - start) * (static_cast<double>(k) / steps);
+    if (auto collision = collisionAt(q, hand_)) {
+      record(true);
+      modeling::PumaJoints shown = q_;
+      q_ = q;
+      const std::string at = describeArm();
+      q_ = shown;
+      return *collision + " at " + at;
+    }
+    q_ = q;
+    time_ += duration / steps;
+    if (held_) {
+      object_poses_[*held_] = world_T_palm() * palm_T_held_;
+      world_.setPose(bodies_.objects[*held_], object_poses_[*held_]);
+    }
+    record(k == steps);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& world_T_goal) {
+  const Eigen::Isometry3d world_T_start = world_T_palm();
+  const Eigen::Quaterniond r_start(world_T_start.linear()), r_goal(world_T_goal.linear());
+  const double distance = (world_T_goal.translation() - world_T_start.translation()).norm();
+  const double angle = r_start.angularDistance(r_goal);
+  const double duration = std::max(distance / options_.cartesian_speed, angle / options_.angular_speed);
+  const auto poseAt = [&](double s) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = (1.0 - s) * world_T_start.translation() + s * world_T_goal.translation();
+    pose.linear() = r_start.slerp(s, r_goal).normalized().toRotationMatrix();
+    return pose;
+  };
+  const modeling::Puma560& arm = robot_.arm();
+  std::optional<modeling::ArmConfiguration> branch;
+  {
+    const auto first = arm.nearestSolution(arm.flangePoseFor(world_T_start), q_);
+    if (first.solution) branch = first.solution->configuration;
+  }
+  double s = 0.0;
+  double ds = std::min(1.0, options_.max_step / std::max(distance + 0.5 * angle, 1e-9));
+  while (s < 1.0) {
+    const double next = std::min(1.0, s + ds);
+    const Eigen::Isometry3d pose = poseAt(next);
+    const modeling::NearestIkResult ik = arm.nearestSolution(arm.flangePoseFor(pose), q_);
+    if (!ik.solution) {
+      record(true);
+      return "the straight line leaves the reachable workspace " + fixed(100.0 * next, 0) + "% of the way, palm at " +
+             millimetres(pose.translation()) + " (IK: " + std::string(modeling::describe(ik.status)) + ")";
+    }
+    const modeling::PumaJoints q = ik.solution->q;
+    const double moved = robot_.displacementBound(q_, q);
+    if (moved > options_.max_step) {
+      ds *= 0.5;
+      if (ds < 1e-9) {
+        record(true);
+        const modeling::SingularityReport sing = arm.singularities(q_);
+        std::string which = sing.wrist ? "wrist" : sing.elbow ? "elbow" : sing.shoulder ? "shoulder" : "";
+        return "the straight line cannot be followed continuously at palm " + millimetres(pose.translation()) +
+               " (" + (which.empty() ? "the joints would jump: a branch switch is needed" : "a " + which + " singularity") +
+               ") at " + describeArm();
+      }
+      continue;
+    }
+    if (branch && ik.solution->configuration != *branch && !ik.solution->singularity.any()) {
+      record(true);
+      return "the straight line needs a branch switch (" + describe(*branch) + " to " +
+             describe(ik.solution->configuration) + ") at palm " + millimetres(pose.translation()) + ", " + describeArm();
+    }
+    if (ik.solution->singularity.any()) {
+      record(true);
+      const auto& sing = ik.solution->singularity;
+      return std::string("the straight line passes a ") + (sing.wrist ? "wrist" : sing.elbow ? "elbow" : "shoulder") +
+             " singularity at palm " + millimetres(pose.translation()) + ", " + describeArm();
+    }
+    if (auto collision = collisionAt(q, hand_)) {
+      record(true);
+      const modeling::PumaJoints shown = q_;
+      q_ = q;
+      const std::string at = describeArm();
+      q_ = shown;
+      return *collision + " at " + at;
+    }
+    branch = ik.solution->configuration;
+    q_ = q;
+    time_ += duration * (next - s);
+    s = next;
+    if (held_) {
+      object_poses_[*held_] = world_T_palm() * palm_T_held_;
+      world_.setPose(bodies_.objects[*held_], object_poses_[*held_]);
+    }
+    record(s >= 1.0);
+    if (moved < 0.5 * options_.max_step) ds *= 1.5;
+  }
+  return std::nullopt;
+}
+
+// One finger's bodies against the world: what it touches and what it collides with.
+struct Simulator::FingerProbe {
+  std::optional<std::string> collision;  // with an obstacle, the support or a body not allowed
+  int phalanx_contact = 0;               // the most proximal phalanx overlapping an object (0: none)
+  std::size_t phalanx_object = 0;
+  std::optional<FingertipForce> tip;
+  std::size_t tip_object = 0;
+};
+
+std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::vector<std::string>& warnings) {
+  const modeling::HandModel& hand = robot_.hand();
+  const std::size_t fingers = hand.fingerCount();
+  if (request.target.fingers.size() != fingers) return "the posture has " + std::to_string(request.target.fingers.size()) + " fingers, the hand " + std::to_string(fingers);
+  const Eigen::Isometry3d world_T_palm_now = world_T_palm();
+  // Contacts made earlier by fingers that do not move stay; the moving fingers start afresh.
+  std::vector<ActiveContact> kept;
+  for (const ActiveContact& c : contacts_)
+    if (!request.moving[static_cast<std::size_t>(c.finger)]) kept.push_back(c);
+  contacts_ = kept;
+
+  const auto probe = [&](std::size_t f, const modeling::FingerJoints& q) {
+    FingerProbe result;
+    modeling::HandConfiguration configuration = hand_;
+    configuration.fingers[f] = q;
+    const modeling::HandBodies bodies = hand.bodies(world_T_palm_now, configuration);
+    for (int k = 1; k <= 3 && !result.collision; ++k) {
+      const modeling::Capsule& capsule = bodies.phalanges[3 * f + static_cast<std::size_t>(k - 1)].capsule;
+      const std::string name = segmentName(static_cast<int>(f), k);
+      for (std::size_t w = 0; w < world_.size(); ++w) {
+        const modeling::RobotBody body{name, capsule, modeling::RobotModel::kHandLink};
+        if (!checker_->overlaps(body, w)) continue;
+        const auto object = objectOfWorldBody(w);
+        if (!object) {
+          result.collision = "collision between " + name + " and " + world_.name(w);
+          break;
+        }
+        if (!request.allowed[1 + 3 * f + static_cast<std::size_t>(k - 1)]) {
+          result.collision = name + " touches '" + world_.name(w) + "', which TOUCH does not allow";
+          break;
+        }
+        if (result.phalanx_contact == 0) {
+          result.phalanx_contact = k;
+          result.phalanx_object = *object;
+        }
+      }
+    }
+    if (result.collision) return result;
+    const modeling::Sphere& tip = bodies.fingertips[f].sphere;
+    for (std::size_t w = 0; w < world_.size(); ++w) {
+      const modeling::RobotBody body{segmentName(static_cast<int>(f), 3), tip, modeling::RobotModel::kHandLink};
+      if (!checker_->overlaps(body, w)) continue;
+      const auto object = objectOfWorldBody(w);
+      if (!object) {
+        result.collision = "collision between " + body.name + " (fingertip) and " + world_.name(w);
+        return result;
+      }
+      const modeling::SceneObject& model = scene_.objects[*object];
+      const Eigen::Isometry3d object_T_world = object_poses_[*object].inverse();
+      result.tip = fingertipForce(*surfaces_[*object], {object_T_world * tip.centre, tip.radius},
+                                  {model.stiffness, model.damping});
+      if (result.tip) {
+        result.tip_object = *object;
+        break;
+      }
+    }
+    return result;
+  };
+
+  struct FingerState {
+    std::array<bool, 4> active{true, true, true, true};
+    bool done = false;
+    bool touched = false;
+    modeling::FingerJoints step = modeling::FingerJoints::Zero();
+    std::string stop;  // why it stopped
+  };
+  std::vector<FingerState> state(fingers);
+  const modeling::HandConfiguration start = hand_;
+  modeling::HandConfiguration goal = hand_;
+  for (std::size_t f = 0; f < fingers; ++f)
+    if (request.moving[f]) goal.fingers[f] = request.target.fingers[f];
+    else state[f].done = true;
+  const double bound = robot_.fingerDisplacementBound(start, goal);
+  const int steps = std::max(1, static_cast<int>(std::ceil(bound / options_.finger_step)));
+  double largest = 0.0;
+  for (std::size_t f = 0; f < fingers; ++f) {
+    state[f].step = (goal.fingers[f] - start.fingers[f]) / steps;
+    largest = std::max(largest, (goal.fingers[f] - start.fingers[f]).cwiseAbs().maxCoeff());
+  }
+  const double dt = largest / options_.finger_speed / steps;
+
+  std::vector<std::optional<ActiveContact>> tips(fingers), phalanges(fingers);
+  for (int k = 1; k <= steps; ++k) {
+    bool any = false;
+    for (std::size_t f = 0; f < fingers; ++f) {
+      FingerState& s = state[f];
+      if (s.done) continue;
+      any = true;
+      const modeling::FingerJoints previous = hand_.fingers[f];
+      modeling::FingerJoints q = previous;
+      for (int j = 0; j < 4; ++j)
+        if (s.active[static_cast<std::size_t>(j)]) q[j] += s.step[j];
+      FingerProbe p = probe(f, q);
+      if (p.collision) {
+        record(true);
+        return *p.collision + " at " + describeArm() + ", " + describeHand();
+      }
+      if (p.phalanx_contact > 0) {
+        // The phalanx stops at its first contact, and with it every joint that moves it; the
+        // joints beyond go on.
+        for (int j = 0; j <= p.phalanx_contact; ++j) s.active[static_cast<std::size_t>(j)] = false;
+        if (p.phalanx_contact == 3) s.active[3] = false;
+        s.touched = true;
+        ActiveContact c;
+        c.finger = static_cast<int>(f);
+        c.phalanx = p.phalanx_contact;
+        c.object = p.phalanx_object;
+        phalanges[f] = c;
+        if (std::none_of(s.active.begin(), s.active.end(), [](bool a) { return a; })) {
+          s.done = true;
+          s.stop = "phalanx " + std::to_string(p.phalanx_contact) + " in contact";
+        }
+        continue;  // the step that overlapped is not taken
+      }
+      if (p.tip) {
+        const modeling::SceneObject& model = scene_.objects[p.tip_object];
+        const double static_force = model.stiffness * std::sqrt(p.tip->contact.depth);
+        s.touched = true;
+        if (static_force > request.max_force) {
+          // Bisect the step to the joint values where the force reaches the limit.
+          double lo = 0.0, hi = 1.0;
+          for (int it = 0; it < 40; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            const FingerProbe m = probe(f, previous + mid * (q - previous));
+            const double force = m.tip ? model.stiffness * std::sqrt(m.tip->contact.depth) : 0.0;
+            (force > request.max_force ? hi : lo) = mid;
+          }
+          q = previous + lo * (q - previous);
+          p = probe(f, q);
+          s.done = true;
+          s.stop = "force limit";
+        }
+        if (p.tip) {
+          const double prior = tips[f] ? tips[f]->contact.depth : 0.0;
+          ActiveContact c;
+          c.finger = static_cast<int>(f);
+          c.phalanx = 3;
+          c.fingertip = true;
+          c.object = p.tip_object;
+          c.contact = p.tip->contact;
+          c.force = contactForce(p.tip->contact.penetration, p.tip->contact.normal,
+                                 s.done ? 0.0 : (p.tip->contact.depth - prior) / std::max(dt, 1e-12),
+                                 {model.stiffness, model.damping});
+          tips[f] = c;
+        }
+      } else {
+        tips[f].reset();
+      }
+      hand_.fingers[f] = q;
+    }
+    if (!any) break;
+    time_ += dt;
+    contacts_ = kept;
+    for (std::size_t f = 0; f < fingers; ++f) {
+      if (phalanges[f]) contacts_.push_back(*phalanges[f]);
+      if (tips[f]) contacts_.push_back(*tips[f]);
+    }
+    record(false);
+  }
+  // At rest the damping term vanishes: the forces are Kc·√depth along −s.
+  for (ActiveContact& c : contacts_)
+    if (c.fingertip) {
+      const modeling::SceneObject& model = scene_.objects[c.object];
+      c.force = contactForce(c.contact.penetration, c.contact.normal, 0.0, {model.stiffness, model.damping});
+    }
+  if (request.expect_contact)
+    for (std::size_t f = 0; f < fingers; ++f)
+      if (request.moving[f] && !state[f].touched)
+        warnings.push_back("finger " + hand.finger(f).name + " closed to its posture without touching anything");
+  updateHolding();
+  record(true);
+  return std::nullopt;
+}
+
+std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
+  const modeling::HandModel& hand = robot_.hand();
+  const modeling::HandConfiguration start = hand_;
+  const modeling::HandConfiguration goal = hand.openConfiguration();
+  // A segment touching an object when OPEN starts may go on touching it while it withdraws.
+  std::set<std::pair<std::string, std::size_t>> touching;
+  for (const ActiveContact& c : contacts_) touching.insert({segmentName(c.finger, c.phalanx), c.object});
+  const double bound = robot_.fingerDisplacementBound(start, goal);
+  const int steps = std::max(1, static_cast<int>(std::ceil(bound / options_.finger_step)));
+  double largest = 0.0;
+  for (std::size_t f = 0; f < hand.fingerCount(); ++f)
+    largest = std::max(largest, (goal.fingers[f] - start.fingers[f]).cwiseAbs().maxCoeff());
+  const Eigen::Isometry3d palm = world_T_palm();
+  for (int k = 1; k <= steps; ++k) {
+    modeling::HandConfiguration configuration = start;
+    for (std::size_t f = 0; f < hand.fingerCount(); ++f)
+      configuration.fingers[f] = start.fingers[f] + (goal.fingers[f] - start.fingers[f]) * (static_cast<double>(k) / steps);
+    const modeling::HandBodies bodies = hand.bodies(palm, configuration);
+    std::vector<modeling::RobotBody> moving;
+    for (const auto& p : bodies.phalanges) moving.push_back({p.segment, p.capsule, modeling::RobotModel::kHandLink});
+    for (const auto& t : bodies.fingertips) moving.push_back({t.segment, t.sphere, modeling::RobotModel::kHandLink});
+    for (const modeling::RobotBody& body : moving)
+      for (std::size_t w = 0; w < world_.size(); ++w) {
+        if (!checker_->overlaps(body, w)) continue;
+        const auto object = objectOfWorldBody(w);
+        if (object && touching.count({body.name, *object})) continue;
+        record(true);
+        return "collision between " + body.name + " and " + world_.name(w) + " while opening, at " + describeArm() +
+               ", " + describeHand();
+      }
+    hand_ = configuration;
+    time_ += largest / options_.finger_speed / steps;
+    if (k == 1) contacts_.clear();
+    record(k == steps);
+  }
+  contacts_.clear();
+  if (held_) {
+    const std::size_t object = *held_;
+    held_.reset();
+    holding_ = HoldingResult{};
+    holding_.reason = "released";
+    // Released, the object stays where it is; in the air it falls onto the support.
+    const modeling::SceneObject& model = scene_.objects[object];
+    if (scene_.support) {
+      const Eigen::Vector3d up = scene_.support->up;
+      double lowest = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& v : model.mesh.vertices)
+        lowest = std::min(lowest, up.dot(object_poses_[object] * v) - scene_.support->height);
+      if (lowest > modeling::RobotCollisionChecker::kRestTolerance) {
+        warnings.push_back("'" + model.name + "' was released " + fixed(lowest * 1e3, 1) + " mm above '" +
+                           scene_.support->name + "' and dropped onto it");
+        object_poses_[object].pretranslate(-lowest * up);
+        world_.setPose(bodies_.objects[object], object_poses_[object]);
+      }
+    } else {
+      warnings.push_back("'" + model.name + "' was released with no support below it; it stays where it is");
+    }
+    checker_->refreshBounds();
+  }
+  updateHolding();
+  record(true);
+  return std::nullopt;
+}
+
+}  // namespace srps::control
