@@ -296,8 +296,12 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
     modeling::HandConfiguration configuration = hand_;
     configuration.fingers[f] = q;
     const modeling::HandBodies bodies = hand.bodies(world_T_palm_now, configuration);
-    for (int k = 1; k <= 3 && !result.collision; ++k) {
-      const modeling::Capsule& capsule = bodies.phalanges[3 * f + static_cast<std::size_t>(k - 1)].capsule;
+    // Four capsules per finger: the knuckle link and the proximal phalanx (both segment 1),
+    // the middle (2) and the distal (3) phalanges.
+    const std::size_t per_finger = bodies.phalanges.size() / hand.fingerCount();
+    for (std::size_t j = 0; j < per_finger && !result.collision; ++j) {
+      const int k = std::max(static_cast<int>(j) - static_cast<int>(per_finger) + 4, 1);
+      const modeling::Capsule& capsule = bodies.phalanges[per_finger * f + j].capsule;
       const std::string name = segmentName(static_cast<int>(f), k);
       for (std::size_t w = 0; w < world_.size(); ++w) {
         const modeling::RobotBody body{name, capsule, modeling::RobotModel::kHandLink};
@@ -308,10 +312,10 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
           break;
         }
         if (!request.allowed[1 + 3 * f + static_cast<std::size_t>(k - 1)]) {
-          result.collision = name + " touches '" + world_.name(w) + "', which TOUCH does not allow";
+          result.collision = name + " touches '" + world_.name(w) + "' (TOUCH does not allow it)";
           break;
         }
-        if (result.phalanx_contact == 0) {
+        if (result.phalanx_contact == 0 || k < result.phalanx_contact) {
           result.phalanx_contact = k;
           result.phalanx_object = *object;
         }
@@ -362,16 +366,29 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
   const double dt = largest / options_.finger_speed / steps;
 
   std::vector<std::optional<ActiveContact>> tips(fingers), phalanges(fingers);
-  for (int k = 1; k <= steps; ++k) {
+  // Each joint advances by its step towards the goal, clamped there; a phalanx's stop costs the
+  // joints beyond it nothing, so the loop runs until every finger is done (a safety bound of
+  // twice the step count, which no finger needs).
+  for (int k = 1; k <= 2 * steps + 2; ++k) {
     bool any = false;
     for (std::size_t f = 0; f < fingers; ++f) {
       FingerState& s = state[f];
       if (s.done) continue;
-      any = true;
       const modeling::FingerJoints previous = hand_.fingers[f];
       modeling::FingerJoints q = previous;
-      for (int j = 0; j < 4; ++j)
-        if (s.active[static_cast<std::size_t>(j)]) q[j] += s.step[j];
+      bool moved = false;
+      for (int j = 0; j < 4; ++j) {
+        if (!s.active[static_cast<std::size_t>(j)]) continue;
+        const double remaining = goal.fingers[f][j] - previous[j];
+        const double step = std::abs(s.step[j]);
+        q[j] = std::abs(remaining) <= step ? goal.fingers[f][j] : previous[j] + std::copysign(step, remaining);
+        moved = moved || q[j] != previous[j];
+      }
+      if (!moved) {
+        s.done = true;
+        continue;
+      }
+      any = true;
       FingerProbe p = probe(f, q);
       if (p.collision) {
         record(true);

@@ -91,9 +91,13 @@ void RobotModel::bodies(const PumaJoints& q, const HandConfiguration& hand, std:
   const Eigen::Isometry3d world_T_palm = world_T_base * frames.base_T_flange * hand_.description().flange_T_palm;
   const HandBodies hand_bodies = hand_.bodies(world_T_palm, hand);
   out.push_back({"PALM", hand_bodies.palm, kHandLink});
-  for (std::size_t k = 0; k < hand_bodies.phalanges.size(); ++k)
+  // Four capsules per finger: the knuckle link and the proximal phalanx (segment 1), then 2, 3.
+  const std::size_t per_finger = hand_bodies.phalanges.size() / std::max<std::size_t>(hand_.fingerCount(), 1);
+  for (std::size_t k = 0; k < hand_bodies.phalanges.size(); ++k) {
+    const int j = static_cast<int>(k % per_finger) - static_cast<int>(per_finger) + 4;
     out.push_back({hand_bodies.phalanges[k].segment, hand_bodies.phalanges[k].capsule, kHandLink,
-                   static_cast<int>(k / 3), static_cast<int>(k % 3) + 1});
+                   static_cast<int>(k / per_finger), std::max(j, 1)});
+  }
   for (std::size_t f = 0; f < hand_bodies.fingertips.size(); ++f)
     out.push_back({hand_bodies.fingertips[f].segment, hand_bodies.fingertips[f].sphere, kHandLink,
                    static_cast<int>(f), 3, true});

@@ -1,0 +1,273 @@
+// The simulator and interpreter on a table and a block: grasp, hold, carry, release, and
+// collisions that stop the program at their line, a 5 mm plate included.
+#include "tests/control/simulation_support.hpp"
+
+#include "modeling/world/robot_collision.hpp"
+#include "modeling/world/scene_description.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace srps::control {
+namespace {
+
+using ::testing::HasSubstr;
+using test::kApproach;
+using test::runText;
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
+  Simulator sim(test::tableAndBlock(), test::shippedRobot());
+  const RunResult approach = runText(std::string(kApproach) + "GRASP tripod FORCE 8 TOUCH F1.3 F2.3 F3.3\n", sim);
+  ASSERT_TRUE(approach.ok()) << formatRunError(*approach.error);
+  EXPECT_TRUE(approach.warnings.empty());
+  const std::vector<TraceContact> contacts = sim.contacts();
+  ASSERT_EQ(contacts.size(), 3u);
+  const Eigen::Isometry3d world_T_block = sim.objectPose(0);
+  for (const TraceContact& c : contacts) {
+    SCOPED_TRACE(c.segment);
+    EXPECT_TRUE(c.fingertip);
+    EXPECT_EQ(c.object, "block");
+    // Each finger stopped where eq. (2) reached FORCE: Kc √depth = 8 N → depth = 16 µm.
+    EXPECT_NEAR(c.force.norm(), 8.0, 0.08);
+    EXPECT_NEAR(c.depth, 16e-6, 0.4e-6);
+    EXPECT_NEAR(2000.0 * std::sqrt(c.depth), c.force.norm(), 1e-9);
+    // On a side face of the block: the normal horizontal, the point on the face.
+    EXPECT_NEAR(c.normal.z(), 0.0, 1e-9);
+    const Eigen::Vector3d local = world_T_block.inverse() * c.point;
+    EXPECT_NEAR(std::max(std::abs(local.x()), std::abs(local.y())), 0.025, 1e-9);
+    EXPECT_NEAR(c.force.normalized().dot(-c.normal), 1.0, 1e-9);  // along −s, into the block
+  }
+  EXPECT_TRUE(sim.holding().holds) << sim.holding().reason;
+  ASSERT_TRUE(sim.heldObject());
+
+  // Carried: 100 mm straight up, the block moves with the palm.
+  const Eigen::Vector3d before = sim.objectPose(0).translation();
+  const RunResult lift = runText("FRAME block = OBJECT block\nGOS P 0 0 297 180 0 0\n", sim);
+  ASSERT_TRUE(lift.ok()) << formatRunError(*lift.error);
+  EXPECT_NEAR((sim.objectPose(0).translation() - before).z(), 0.1, 1e-6);
+  EXPECT_NEAR((sim.objectPose(0).translation() - before).head<2>().norm(), 0.0, 1e-6);
+
+  // Lifted, set down 2 mm above the table and opened: no longer held, and it lies on the table.
+  Simulator sim2(test::tableAndBlock(), test::shippedRobot());
+  ASSERT_TRUE(runText(std::string(kApproach) + "GRASP tripod FORCE 8\nGOS P 0 0 247 180 0 0\nGOS P 0 0 199 180 0 0\nOPEN\n", sim2).ok());
+  EXPECT_FALSE(sim2.holding().holds);
+  EXPECT_FALSE(sim2.heldObject());
+  EXPECT_TRUE(sim2.contacts().empty());
+  double lowest = 1e9;
+  for (const auto& v : sim2.scene().objects[0].mesh.vertices) lowest = std::min(lowest, (sim2.objectPose(0) * v).z());
+  EXPECT_NEAR(lowest, -0.3, 1e-9);  // dropped the 2 mm back onto the table
+}
+
+TEST(Simulator, AGraspWhoseFingersCannotReachIsReportedAndDoesNotHold) {
+  Simulator sim(test::tableAndBlock(), test::shippedRobot());
+  // The palm 300 mm above the block's base: the fingertips end 40 mm above its top.
+  const RunResult result = runText(
+      "FRAME block = OBJECT block\nLOAD high = P 0 0 300 180 0 0\nGO high\nGRASP tripod FORCE 8\n", sim);
+  ASSERT_TRUE(result.ok()) << formatRunError(*result.error);
+  ASSERT_EQ(result.warnings.size(), 3u);
+  EXPECT_EQ(result.warnings[0].location.line, 4);
+  EXPECT_THAT(formatRunWarning(result.warnings[0]),
+              HasSubstr("test.srps:4:1: warning: GRASP: finger F1 closed to its posture without touching anything"));
+  EXPECT_TRUE(sim.contacts().empty());
+  EXPECT_FALSE(sim.holding().holds);
+}
+
+TEST(Simulator, ASegmentOutsideTouchIsAnError) {
+  // A 20 mm cube held in the air on the inner side of F1's proximal phalanx (palm frame: F1's
+  // base at x = 50 mm, the fingers along z): closing, that phalanx meets it long before any
+  // fingertip could, and only F2.3 may touch.
+  modeling::RobotModel robot = test::shippedRobot();
+  Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
+  world_T_palm.translation() = Eigen::Vector3d(0.6, -0.15, 0.0);
+  world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  modeling::Scene scene;
+  modeling::SceneObject cube;
+  cube.name = "cube";
+  cube.mesh = modeling::makeBox(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
+  cube.world_T_object = world_T_palm * Eigen::Translation3d(0.02, 0.0, 0.04);
+  cube.touchable.assign(cube.mesh.triangleCount(), true);
+  scene.objects.push_back(cube);
+  Simulator sim(scene, std::move(robot));
+  const RunResult result = runText("GO P 600 -150 0 180 0 0\nGRASP tripod TOUCH F2.3\n", sim);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error->location.line, 2);
+  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:2:1: GRASP: F1.1 touches 'cube' (TOUCH does not allow it) at J "));
+  // Allowed, the same phalanx stops there while the joints beyond it go on.
+  Simulator allowed(scene, test::shippedRobot());
+  const RunResult ok = runText("GO P 600 -150 0 180 0 0\nGRASP tripod TOUCH F1.1 F2.3\n", allowed);
+  ASSERT_TRUE(ok.ok()) << formatRunError(*ok.error);
+  const modeling::FingerJoints f1 = allowed.hand().fingers[0];
+  EXPECT_LT(f1[1], 40.0 * kPi / 180.0 - 1e-3);  // stopped short of the posture
+  EXPECT_NEAR(f1[2], 30.0 * kPi / 180.0, 1e-9);  // went on to it
+  EXPECT_NEAR(f1[3], 30.0 * kPi / 180.0, 1e-9);
+  ASSERT_FALSE(allowed.contacts().empty());
+  EXPECT_EQ(allowed.contacts().front().segment, "F1.1");
+}
+
+TEST(Simulator, MovingThroughAnObstacleStopsAtItsLineWithTheCollision) {
+  modeling::Scene scene = test::tableAndBlock();
+  modeling::Obstacle wall;
+  wall.name = "wall";
+  modeling::OrientedBox box;
+  box.world_T_box.translation() = Eigen::Vector3d(0.3, 0.3, 0.0);
+  box.half_extents = Eigen::Vector3d(0.2, 0.01, 0.3);
+  wall.shape = box;
+  scene.obstacles.push_back(wall);
+  Simulator sim(scene, test::shippedRobot());
+  // Turning the waist from 0 to 90 deg swings the straight-up arm's hand (offset by d3 along
+  // −y) round into the wall.
+  const RunResult result = runText("LOAD a = J 0 30 -90 0 0 0\nGO a\n\n  GO J 90 30 -90 0 0 0\n", sim);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error->location.line, 4);
+  EXPECT_EQ(result.error->location.column, 3);
+  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:4:3: GO: collision between "));
+  EXPECT_THAT(result.error->message, HasSubstr(" and wall at J "));
+  // The arm stopped short of the wall.
+  EXPECT_GT(sim.arm()[0], 0.0);
+  EXPECT_LT(sim.arm()[0], 0.5 * kPi);
+}
+
+// A thin plate that a fixed joint-space resolution steps over. The waist turns 30 deg with the
+// palm facing down over the table; the plate, 5 mm thick, stands in the radial plane at an
+// angle halfway between two samples of the coarse check (1 % of the waist's 320 deg range,
+// 3.2 deg: about 40 mm of fingertip travel) and reaches up only to just above the lowest
+// fingertip's centre, in a band around that fingertip's radius.
+TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
+  modeling::RobotModel robot = test::shippedRobot();
+  modeling::Scene scene;  // no table: the plate alone
+  const modeling::Puma560& arm = robot.arm();
+  Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
+  world_T_palm.translation() = Eigen::Vector3d(0.7, -0.15, -0.05);
+  world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  const auto start = arm.nearestSolution(arm.flangePoseFor(world_T_palm), SimulationOptions{}.start);
+  ASSERT_TRUE(start.solution);
+  const modeling::PumaJoints qa = start.solution->q;
+  modeling::PumaJoints qb = qa;
+  qb[0] += 30.0 * kPi / 180.0;
+  const modeling::HandConfiguration open = robot.hand().openConfiguration();
+
+  // Fingertip positions at qa: the lowest one and its radius from the waist axis.
+  const std::vector<modeling::RobotBody> bodies = robot.bodies(qa, open);
+  Eigen::Vector3d tip = Eigen::Vector3d::Constant(1e9);
+  for (const auto& b : bodies)
+    if (b.fingertip) {
+      const Eigen::Vector3d c = std::get<modeling::Sphere>(b.shape).centre;
+      if (c.z() < tip.z() - 1e-9 || (std::abs(c.z() - tip.z()) < 1e-9 && c.head<2>().norm() > tip.head<2>().norm())) tip = c;
+    }
+  const double radius = tip.head<2>().norm();
+  const double tip_angle = std::atan2(tip.y(), tip.x());
+
+  // The coarse check: joint steps of at most 1 % of each joint's range.
+  int coarse_steps = 1;
+  for (int i = 0; i < 6; ++i) {
+    const auto& j = arm.chain().joint(static_cast<std::size_t>(i));
+    coarse_steps = std::max(coarse_steps, static_cast<int>(std::ceil(std::abs(qb[i] - qa[i]) / (0.01 * (j.q_max - j.q_min)))));
+  }
+  const double coarse = (qb[0] - qa[0]) / coarse_steps;
+  ASSERT_GT(coarse * radius, 0.035);  // the fingertip moves more than its 24 mm + 5 mm per step
+
+  modeling::Obstacle plate;
+  plate.name = "plate";
+  modeling::OrientedBox box;
+  const double plate_angle = tip_angle + 4.5 * coarse;  // halfway between samples 4 and 5
+  box.world_T_box.linear() = Eigen::AngleAxisd(plate_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  box.world_T_box.translation() = Eigen::Vector3d(radius * std::cos(plate_angle), radius * std::sin(plate_angle), tip.z() - 0.045);
+  box.half_extents = Eigen::Vector3d(0.02, 0.0025, 0.05);  // radial ±20 mm, 5 mm thick, top 5 mm above the tip centre
+  plate.shape = box;
+  scene.obstacles.push_back(plate);
+
+  // The coarse check sees nothing at any of its samples ...
+  modeling::CollisionWorld world;
+  const modeling::SceneBodies scene_bodies = modeling::addToCollisionWorld(scene, world);
+  (void)scene_bodies;
+  modeling::RobotCollisionChecker checker(robot, world);
+  for (int k = 0; k <= coarse_steps; ++k) {
+    const modeling::PumaJoints q = qa + (qb - qa) * (static_cast<double>(k) / coarse_steps);
+    EXPECT_FALSE(checker.check(q, open, {})) << "coarse sample " << k;
+  }
+  // ... but the plate is in the way: the fingertip passes through it in between.
+  bool hit = false;
+  for (int k = 0; k <= 1000 && !hit; ++k) hit = checker.check(qa + (qb - qa) * (k / 1000.0), open, {}).has_value();
+  ASSERT_TRUE(hit);
+
+  // The simulator's steps (≤ 2 mm of any point) catch it, at the GO's line.
+  Simulator sim(scene, std::move(robot));
+  char program[512];
+  std::snprintf(program, sizeof program, "GO J %.9f %.9f %.9f %.9f %.9f %.9f\nGO J %.9f %.9f %.9f %.9f %.9f %.9f\n",
+                qa[0] * 180 / kPi, qa[1] * 180 / kPi, qa[2] * 180 / kPi, qa[3] * 180 / kPi, qa[4] * 180 / kPi,
+                qa[5] * 180 / kPi, qb[0] * 180 / kPi, qb[1] * 180 / kPi, qb[2] * 180 / kPi, qb[3] * 180 / kPi,
+                qb[4] * 180 / kPi, qb[5] * 180 / kPi);
+  const RunResult result = runText(program, sim);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error->location.line, 2);
+  EXPECT_THAT(result.error->message, HasSubstr(".3 and plate at J "));
+}
+
+TEST(Simulator, GosFollowsAStraightLine) {
+  Simulator sim(test::tableAndBlock(), test::shippedRobot());
+  ASSERT_TRUE(runText("FRAME block = OBJECT block\nGO P 0 0 350 180 0 0\n", sim).ok());
+  const Eigen::Vector3d a = sim.robot().world_T_palm(sim.arm()).translation();
+  const std::size_t first = sim.trace().size();
+  ASSERT_TRUE(runText("FRAME block = OBJECT block\nGOS P 100 50 250 180 0 0\n", sim).ok());
+  const Eigen::Vector3d b = sim.robot().world_T_palm(sim.arm()).translation();
+  ASSERT_GT(sim.trace().size(), first + 5);
+  for (std::size_t i = first; i < sim.trace().size(); ++i) {
+    const Eigen::Vector3d p = sim.robot().world_T_palm(sim.trace()[i].arm).translation();
+    const Eigen::Vector3d d = (b - a).normalized();
+    EXPECT_LT(((p - a) - (p - a).dot(d) * d).norm(), 1e-6);
+  }
+}
+
+TEST(Simulator, TheExampleProgramRunsOnTheExampleSceneAndTheTraceIsDeterministic) {
+  const auto once = [] {
+    const modeling::Scene scene = modeling::loadScene(test::sourceDir() / "data/scenes/table_block.yaml");
+    auto sim = std::make_unique<Simulator>(scene, test::shippedRobot());
+    std::ifstream in(test::sourceDir() / "data/programs/pick.srps");
+    std::stringstream text;
+    text << in.rdbuf();
+    const ParseResult parsed = parseProgram(text.str(), "pick.srps");
+    EXPECT_TRUE(parsed.ok());
+    const RunResult result = runProgram(parsed.program, *sim);
+    EXPECT_TRUE(result.ok()) << formatRunError(*result.error);
+    EXPECT_EQ(result.statements_run, static_cast<int>(parsed.program.statements.size()));
+    return sim;
+  };
+  const auto first = once();
+  const auto second = once();
+  // The block was carried 200 mm to the left and set down on the table.
+  EXPECT_NEAR(first->objectPose(0).translation().y(), 0.05, 1e-4);
+  EXPECT_NEAR(first->objectPose(0).translation().z(), -0.3, 1e-9);
+  bool held = false;
+  for (const TraceStep& s : first->trace()) held = held || s.held;
+  EXPECT_TRUE(held);
+  ASSERT_EQ(first->trace().size(), second->trace().size());
+  for (std::size_t i = 0; i < first->trace().size(); ++i) {
+    const TraceStep& a = first->trace()[i];
+    const TraceStep& b = second->trace()[i];
+    ASSERT_EQ(a.time, b.time);
+    ASSERT_EQ(a.arm, b.arm);
+    ASSERT_EQ(a.hand, b.hand);
+    ASSERT_EQ(a.contacts.size(), b.contacts.size());
+    for (std::size_t c = 0; c < a.contacts.size(); ++c) ASSERT_EQ(a.contacts[c].force, b.contacts[c].force);
+    ASSERT_EQ(a.held, b.held);
+    ASSERT_EQ(a.line, b.line);
+  }
+}
+
+TEST(Simulator, HighLevelCommandsAreNotRun) {
+  Simulator sim(test::tableAndBlock(), test::shippedRobot());
+  const RunResult result = runText("GRASPIN block\n", sim);
+  ASSERT_FALSE(result.ok());
+  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:1:1: GRASPIN: GRASPIN is a high-level command"));
+}
+
+}  // namespace
+}  // namespace srps::control
