@@ -13,3 +13,9 @@ srps_warnings(grasping_bench)
 add_executable(perception_bench overlay_bench.cpp)
 target_link_libraries(perception_bench PRIVATE srps::perception srps_test_support benchmark::benchmark_main)
 srps_warnings(perception_bench)
+
+# FK + full collision check of the arm and hand against a 20-body scene (goal ≤ 20 µs).
+add_executable(robot_collision_bench robot_collision_bench.cpp)
+target_link_libraries(robot_collision_bench PRIVATE srps::modeling benchmark::benchmark_main)
+target_compile_definitions(robot_collision_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+srps_warnings(robot_collision_bench)

@@ -16,6 +16,8 @@ srps_test(modeling_tests
     finger_ik_test.cpp
     collision_world_test.cpp
     sharp_edges_test.cpp
+    scene_test.cpp
+    robot_collision_test.cpp
   DEPS srps::modeling)
 # The robot description test reads the shipped data/robots/*.yaml.
 target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
