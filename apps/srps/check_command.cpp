@@ -1,8 +1,11 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/scene_robot.hpp"
 
 #include "control/checker.hpp"
 #include "control/parser.hpp"
+#include "control/simulator.hpp"
+#include "modeling/world/scene_description.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -21,6 +24,7 @@ namespace {
 
 struct CheckOptions {
   std::string program;
+  std::string scene;
   std::string out;
 };
 
@@ -51,6 +55,9 @@ Command addCheckCommand(CLI::App& app) {
       "stack, joint limits, forces, hand segments, IK reachability; diagnostics on "
       "stderr, a JSON summary on stdout; exit 1 when there are errors");
   sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
+  sub->add_option("--scene", options->scene,
+                  "scene (YAML): object names and frames, and reachability with its robot, base pose and the "
+                  "hand's palm as the tool, from the simulator's start");
   sub->add_option("--out", options->out, "also write the JSON summary to this file");
 
   auto run = [options]() {
@@ -58,7 +65,17 @@ Command addCheckCommand(CLI::App& app) {
     const control::ParseResult parsed = control::parseProgram(text, options->program);
     std::vector<control::Diagnostic> diagnostics = parsed.diagnostics;
     if (parsed.ok()) {
-      const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program);
+      control::CheckContext context;
+      if (!options->scene.empty()) {
+        const modeling::Scene scene = modeling::loadScene(options->scene);
+        const modeling::RobotModel robot = robotForScene(scene);
+        context.robot = robot.arm();
+        std::vector<control::SceneObject> objects;
+        for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
+        context.objects = std::move(objects);
+        context.start = control::SimulationOptions{}.start;
+      }
+      const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, context);
       diagnostics.insert(diagnostics.end(), checked.begin(), checked.end());
     } else {
       // The checks would see a program with lines missing and report their names as unknown.
