@@ -208,10 +208,12 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
     return pose;
   };
   const modeling::Puma560& arm = robot_.arm();
+  // The branch (shoulder, elbow, wrist) the line starts on; at a singular start the labels of the
+  // merged branches are not told apart, so the first regular step sets it.
   std::optional<modeling::ArmConfiguration> branch;
   {
     const auto first = arm.nearestSolution(arm.flangePoseFor(world_T_start), q_);
-    if (first.solution) branch = first.solution->configuration;
+    if (first.solution && !first.solution->singularity.any()) branch = first.solution->configuration;
   }
   double s = 0.0;
   double ds = std::min(1.0, options_.max_step / std::max(distance + 0.5 * angle, 1e-9));
@@ -230,20 +232,29 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
       ds *= 0.5;
       if (ds < 1e-9) {
         record(true);
+        // The joints would have to jump: near a singularity, where a joint's speed is unbounded.
         const modeling::SingularityReport sing = arm.singularities(q_);
-        std::string which = sing.wrist ? "wrist" : sing.elbow ? "elbow" : sing.shoulder ? "shoulder" : "";
-        return "the straight line cannot be followed continuously at palm " + millimetres(pose.translation()) +
-               " (" + (which.empty() ? "the joints would jump: a branch switch is needed" : "a " + which + " singularity") +
-               ") at " + describeArm();
+        std::string near;
+        if (sing.wrist_measure < 0.05) near = "near a wrist singularity, |sin q5| = " + fixed(sing.wrist_measure, 4);
+        else if (sing.elbow_distance < 0.01) near = "near an elbow singularity, " + fixed(sing.elbow_distance * 1e3, 1) + " mm from it";
+        else if (sing.shoulder_distance < 0.01) near = "near a shoulder singularity, " + fixed(sing.shoulder_distance * 1e3, 1) + " mm from it";
+        else near = "the joints would jump to another branch";
+        return "the straight line cannot be followed continuously at palm " + millimetres(pose.translation()) + " (" +
+               near + ") at " + describeArm();
       }
       continue;
     }
     if (branch && ik.solution->configuration != *branch && !ik.solution->singularity.any()) {
+      // The eight branches meet only at singularities: changing one means passing through it.
+      const modeling::ArmConfiguration& to = ik.solution->configuration;
+      const char* which = to.shoulder != branch->shoulder ? "shoulder" : to.elbow != branch->elbow ? "elbow" : "wrist";
       record(true);
-      return "the straight line needs a branch switch (" + describe(*branch) + " to " +
-             describe(ik.solution->configuration) + ") at palm " + millimetres(pose.translation()) + ", " + describeArm();
+      return std::string("the straight line passes a ") + which + " singularity: it needs a branch switch (" +
+             describe(*branch) + " to " + describe(to) + ") at palm " + millimetres(pose.translation()) + ", " +
+             describeArm();
     }
-    if (ik.solution->singularity.any()) {
+    // Ending on a singular pose (a J target such as "ready") is allowed; passing one is not.
+    if (ik.solution->singularity.any() && next < 1.0) {
       record(true);
       const auto& sing = ik.solution->singularity;
       return std::string("the straight line passes a ") + (sing.wrist ? "wrist" : sing.elbow ? "elbow" : "shoulder") +
@@ -257,7 +268,7 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
       q_ = shown;
       return *collision + " at " + at;
     }
-    branch = ik.solution->configuration;
+    if (!ik.solution->singularity.any()) branch = ik.solution->configuration;
     q_ = q;
     time_ += duration * (next - s);
     s = next;

@@ -262,6 +262,27 @@ TEST(Simulator, TheExampleProgramRunsOnTheExampleSceneAndTheTraceIsDeterministic
   }
 }
 
+TEST(Simulator, GosStopsWhereTheLineLeavesTheWorkspaceOrPassesASingularity) {
+  Simulator far(test::tableAndBlock(), test::shippedRobot());
+  const RunResult out = runText("GO J 0 45 -135 0 45 0\nGOS P 1500 -150 200 180 0 0\n", far);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error->location.line, 2);
+  EXPECT_THAT(out.error->message, HasSubstr("the straight line leaves the reachable workspace"));
+  // From θ5 = +20 deg to the pose of θ5 = −20 deg (the rest alike): the line's wrist passes θ5 = 0.
+  Simulator wrist(test::tableAndBlock(), test::shippedRobot());
+  const modeling::PumaJoints q = (modeling::PumaJoints() << 0.3, 0.6, -2.6, 0.4, -20.0 * kPi / 180.0, 0.2).finished();
+  const Eigen::Isometry3d goal = wrist.robot().world_T_palm(q);
+  const Eigen::Vector3d rpy = modeling::rpyFromRotation(goal.linear()) * 180.0 / kPi;
+  char program[256];
+  std::snprintf(program, sizeof program, "GO J %.6f 34.3774677 -148.9690267 22.9183118 20 11.4591559\nGOS P %.6f %.6f %.6f %.9f %.9f %.9f\n",
+                0.3 * 180 / kPi, goal.translation().x() * 1e3, goal.translation().y() * 1e3, goal.translation().z() * 1e3,
+                rpy.x(), rpy.y(), rpy.z());
+  const RunResult through = runText(program, wrist);
+  ASSERT_FALSE(through.ok());
+  EXPECT_EQ(through.error->location.line, 2);
+  EXPECT_THAT(through.error->message, HasSubstr("wrist singularity"));
+}
+
 TEST(Simulator, HighLevelCommandsAreNotRun) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   const RunResult result = runText("GRASPIN block\n", sim);
