@@ -24,5 +24,6 @@ Command addPlanCommand(CLI::App& app);
 Command addCalibrateCommand(CLI::App& app);
 Command addOverlayCommand(CLI::App& app);
 Command addCarveCommand(CLI::App& app);
+Command addRunCommand(CLI::App& app);
 
 }  // namespace srps::app
