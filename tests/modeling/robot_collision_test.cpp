@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace srps::modeling {
@@ -108,6 +109,70 @@ TEST(RobotCollision, ArmAgainstABoxAndItself) {
   CollisionQuery allowed;
   allowed.hand_may_touch = {cube};
   EXPECT_FALSE(hand_checker.check(ready, open, allowed));
+}
+
+// In an empty world every collision is the robot with itself. The PUMA's elbow limit (45 deg,
+// 135 deg short of folded) and its shoulder offset keep the hand off the upper arm, so the elbow
+// limit is opened to 170 deg here: over random folded configurations some collide, each reported
+// pair is one the rules allow (links two apart, or the hand against links 1–3), and each really
+// overlaps by an independent distance computation.
+TEST(RobotCollision, SelfCollisionsAreFoundAndReal) {
+  const RobotDescription d = loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
+  std::vector<DhJoint> joints = d.chain.joints();
+  joints[2].q_min = 45.0 * kPi / 180.0;
+  joints[2].q_max = 170.0 * kPi / 180.0;
+  const RobotModel robot(DhChain(joints), d.link_radii, loadHandModel(fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"));
+  CollisionWorld empty;
+  RobotCollisionChecker checker(robot, empty);
+  const HandConfiguration open = robot.hand().openConfiguration();
+  std::mt19937 random(11);
+  int found = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    PumaJoints q;
+    for (int i = 0; i < 6; ++i) {
+      const DhJoint& j = robot.arm().chain().joint(static_cast<std::size_t>(i));
+      q[i] = std::uniform_real_distribution<double>(j.q_min, j.q_max)(random);
+    }
+    const auto pair = checker.check(q, open, {});
+    if (!pair) continue;
+    ++found;
+    // Names are segments: F1.1 is a knuckle and a proximal capsule, F1.3 a capsule and a tip.
+    // The closest pair of bodies with the reported names must overlap.
+    const std::vector<RobotBody>& bodies = checker.bodies();
+    double best = 1e9;
+    for (const RobotBody& a : bodies)
+      for (const RobotBody& b : bodies) {
+        if (a.name != pair->first || b.name != pair->second) continue;
+        const int la = a.link, lb = b.link;
+        EXPECT_GE(std::abs(la - lb), 2);
+        if (la == RobotModel::kHandLink || lb == RobotModel::kHandLink) {
+          EXPECT_LE(std::min(la, lb), 3);
+        }
+        const Capsule& arm = std::get<Capsule>((la < lb ? a : b).shape);
+        const ProbeShape& other = (la < lb ? b : a).shape;
+        double gap = 1e9;
+        if (const auto* c = std::get_if<Capsule>(&other)) {
+          gap = clearance(arm, *c);
+        } else if (const auto* sphere = std::get_if<Sphere>(&other)) {
+          gap = segmentDistance(arm.a, arm.b, sphere->centre, sphere->centre) - arm.radius - sphere->radius;
+        } else {
+          // Some point of a 21³ grid over the box within the radius of the axis (the grid is at
+          // most 13 mm coarse).
+          const auto& box = std::get<OrientedBox>(other);
+          for (int ix = -10; ix <= 10; ++ix)
+            for (int iy = -10; iy <= 10; ++iy)
+              for (int iz = -10; iz <= 10; ++iz) {
+                const Eigen::Vector3d p = box.world_T_box * Eigen::Vector3d(box.half_extents.x() * ix / 10.0,
+                                                                             box.half_extents.y() * iy / 10.0,
+                                                                             box.half_extents.z() * iz / 10.0);
+                gap = std::min(gap, segmentDistance(arm.a, arm.b, p, p) - arm.radius - 0.01);
+              }
+        }
+        best = std::min(best, gap);
+      }
+    EXPECT_LE(best, 1e-9) << pair->first << " / " << pair->second;
+  }
+  EXPECT_GT(found, 0);
 }
 
 TEST(RobotCollision, ShapesOverlapMatchesTheDistances) {
