@@ -66,6 +66,28 @@ TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
   EXPECT_NEAR(lowest, -0.3, 1e-9);  // dropped the 2 mm back onto the table
 }
 
+TEST(Simulator, ACarriedObjectThatHitsAnObstacleStopsTheProgram) {
+  // A 25 mm kerb on the table 60 mm beside the block: lifted 10 mm and carried sideways, the
+  // block's foot meets it while the fingertips (48 mm up and higher) pass over it.
+  modeling::Scene scene = test::tableAndBlock();
+  modeling::Obstacle kerb;
+  kerb.name = "kerb";
+  modeling::OrientedBox box;
+  box.world_T_box.translation() = Eigen::Vector3d(0.6, -0.06, -0.3 + 0.0125);
+  box.half_extents = Eigen::Vector3d(0.1, 0.005, 0.0125);
+  kerb.shape = box;
+  scene.obstacles.push_back(kerb);
+  Simulator sim(scene, test::shippedRobot());
+  const RunResult result =
+      runText(std::string(kApproach) + "GRASP tripod FORCE 8\nGOS P 0 0 207 180 0 0\nGOS P 100 0 207 180 0 0\n", sim);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error->location.line, 10);
+  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:10:1: GOS: collision between block and kerb at J "));
+  // Stopped short: the block's +y face (−y in the block frame) is still before the kerb.
+  EXPECT_LT(sim.objectPose(0).translation().y() + 0.025, -0.065 + 1e-9);
+  EXPECT_TRUE(sim.heldObject());
+}
+
 TEST(Simulator, AGraspWhoseFingersCannotReachIsReportedAndDoesNotHold) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   // The palm 300 mm above the block's base: the fingertips end 40 mm above its top.
