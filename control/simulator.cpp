@@ -347,6 +347,14 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
       result.tip = fingertipForce(*surfaces_[*object], {object_T_world * tip.centre, tip.radius},
                                   {model.stiffness, model.damping});
       if (result.tip) {
+        const std::vector<bool>& touchable = model.touchable;
+        const auto triangle = static_cast<std::size_t>(result.tip->contact.triangle);
+        if (!touchable.empty() && triangle < touchable.size() && !touchable[triangle]) {
+          result.collision = body.name + " (fingertip) touches '" + model.name + "' on triangle " +
+                             std::to_string(triangle) + ", which the scene marks untouchable";
+          result.tip.reset();
+          return result;
+        }
         result.tip_object = *object;
         break;
       }

@@ -88,6 +88,22 @@ TEST(Simulator, ACarriedObjectThatHitsAnObstacleStopsTheProgram) {
   EXPECT_TRUE(sim.heldObject());
 }
 
+TEST(Simulator, AFingertipOnAnUntouchableFaceIsAnError) {
+  modeling::Scene scene = test::tableAndBlock();
+  // Only the top and bottom faces may be touched.
+  std::vector<bool>& touchable = scene.objects[0].touchable;
+  for (std::size_t t = 0; t < touchable.size(); ++t) {
+    const Eigen::Vector3d n = scene.objects[0].mesh.areaNormal(t).normalized();
+    touchable[t] = std::abs(n.z()) > 0.5;
+  }
+  Simulator sim(scene, test::shippedRobot());
+  const RunResult result = runText(std::string(kApproach) + "GRASP tripod FORCE 8\n", sim);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error->location.line, 8);
+  EXPECT_THAT(result.error->message, HasSubstr(" (fingertip) touches 'block' on triangle "));
+  EXPECT_THAT(result.error->message, HasSubstr("which the scene marks untouchable"));
+}
+
 TEST(Simulator, AGraspWhoseFingersCannotReachIsReportedAndDoesNotHold) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   // The palm 300 mm above the block's base: the fingertips end 40 mm above its top.
