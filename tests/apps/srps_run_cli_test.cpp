@@ -54,6 +54,12 @@ TEST(SrpsRunCli, ThePickExampleRunsAndWritesATrace) {
     held = held || step["held"].get<bool>();
   }
   EXPECT_TRUE(held);
+  // The same program and scene again: the same trace, byte for byte.
+  const Outcome again = run("run " + kSource + "/data/programs/pick.srps --scene " + kSource +
+                                "/data/scenes/table_block.yaml --trace " + (scratch / "again.json").string(),
+                            scratch);
+  ASSERT_EQ(again.exit_code, 0);
+  EXPECT_EQ(read(scratch / "trace.json"), read(scratch / "again.json"));
   fs::remove_all(scratch);
 }
 
