@@ -117,16 +117,18 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   SeatOptions& seat_options = star_options.seat;
   seat_options.tip_radius = problem.hand.tipRadius();
   seat_options.mu = options.mu;
-  seat_options.excluded_triangles.assign(mesh.triangles.size(), false);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    bool excluded = t < options.untouchable_triangles.size() && options.untouchable_triangles[t];
-    if (options.support_z) {
-      const double lowest = std::min({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
-      excluded = excluded || lowest < *options.support_z + options.support_exclusion;
-    }
-    seat_options.excluded_triangles[t] = excluded;
-  }
+  seat_options.excluded_triangles = options.untouchable_triangles;
+  seat_options.excluded_triangles.resize(mesh.triangles.size(), false);
   star_options.support_z = options.support_z;
+  star_options.support_exclusion = options.support_exclusion;
+  // Contacts near the support are excluded point by point (a coarse mesh's side face reaches the
+  // table with one corner and rises far above it).
+  const auto nearSupport = [&](const FingertipSeat& seat) {
+    if (!options.support_z) return false;
+    for (const Contact& c : seat.contacts)
+      if (c.position.z() < *options.support_z + options.support_exclusion) return true;
+    return seat.centre.z() - seat_options.tip_radius < *options.support_z + star_options.support_clearance;
+  };
   star_options.max_tip_separation = std::min(star_options.max_tip_separation, fingertipSpan(problem.hand));
 
   const auto cornered = Clock::now();
@@ -152,8 +154,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     tried.push_back(corner.position);
     auto seat = seatInCorner(problem.object, corner, seat_options);
     if (!seat) continue;
-    if (options.support_z && seat->centre.z() - seat_options.tip_radius < *options.support_z + star_options.support_clearance)
-      continue;
+    if (nearSupport(*seat)) continue;
     const bool repeated = std::any_of(seats.begin(), seats.end(), [&](const FingertipSeat& s) {
       return (s.centre - seat->centre).norm() < 0.5 * seat_options.tip_radius;
     });
@@ -197,8 +198,11 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
 
   // Algorithm 2 from faces picked in proportion to their area among the touchable ones.
   std::vector<double> weights(mesh.triangles.size(), 0.0);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    if (seat_options.touchable(static_cast<int>(t))) weights[t] = mesh.areaNormal(t).norm();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const double highest = std::max({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
+    const bool below = options.support_z && highest < *options.support_z + options.support_exclusion;
+    if (seat_options.touchable(static_cast<int>(t)) && !below) weights[t] = mesh.areaNormal(t).norm();
+  }
   if (std::any_of(weights.begin(), weights.end(), [](double w) { return w > 0.0; })) {
     std::discrete_distribution<int> face(weights.begin(), weights.end());
     for (std::size_t start = 0; start < options.max_star_starts && !collector.full(); ++start) {

@@ -39,7 +39,8 @@ struct GraspPlanningOptions {
   std::uint64_t seed = 1;
   double w_max = 1.0;      // eq. (3) bound of Algorithm 1
   int friction_edges = 8;  // m of the ranking's L1 evaluation
-  // Faces whose lowest corner is within this height of the support are excluded (m).
+  // Contacts lower than this above the support are excluded (m), fingertips keep
+  // star.support_clearance above it.
   double support_exclusion = 0.015;
   // The fingertip's own seat options (tip radius, μ, excluded faces) are filled in from the
   // hand, `mu` and the support; the rest of `star` and `palm` is used as given.

@@ -113,9 +113,12 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
     if (sharp_edges_.distanceToNearest(q, options_.min_edge_distance) < options_.min_edge_distance) ++e.violations;
   }
   for (std::size_t i = 0; i < 3; ++i) {
-    if (options_.support_z &&
-        e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
-      ++e.violations;
+    if (options_.support_z) {
+      if (e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
+        ++e.violations;
+      for (const Contact& c : e.seats[i].contacts)
+        if (c.position.z() < *options_.support_z + options_.support_exclusion) ++e.violations;
+    }
     for (std::size_t j = i + 1; j < 3; ++j) {
       const double separation = (e.seats[i].centre - e.seats[j].centre).norm();
       if (separation < options_.min_tip_separation || separation > options_.max_tip_separation) ++e.violations;

@@ -29,8 +29,11 @@ struct StarSearchOptions {
   double max_tip_separation = std::numeric_limits<double>::infinity();
   // c) contacts at least this far from a crease, a boundary or a non-manifold edge (m).
   double min_edge_distance = 0.004;
-  // The supporting plane z = support_z, if any: fingertips keep `support_clearance` above it.
+  // The supporting plane z = support_z, if any: contacts keep `support_exclusion` above it (§4:
+  // "elements ... too close to a supporting surface" are excluded), fingertips
+  // `support_clearance`.
   std::optional<double> support_z;
+  double support_exclusion = 0.015;
   double support_clearance = 0.005;
   // Simulated annealing: moves tried, the initial temperature (in units of the cost) and its
   // cooling factor per move.

@@ -39,18 +39,34 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   if (!(request.mu >= 0.0)) throw std::runtime_error("the friction coefficient must be non-negative");
 
   GraspPlanOutcome outcome{handOf(request), nullptr, {}, {}};
-  modeling::CollisionWorld world;
-  const std::size_t object_body = world.addMesh("object", mesh);
-  if (request.support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *request.support_z});
-  outcome.surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));
-
   grasping::GraspPlanningOptions planning;
   planning.mu = request.mu;
   planning.count = request.count;
   planning.seed = request.seed;
   planning.support_z = request.support_z;
+  Eigen::Vector3d centre_of_gravity = *centre;
+
+  modeling::CollisionWorld world;
+  std::size_t object_body = 0;
+  if (request.scene) {
+    const modeling::SceneBodies bodies = modeling::addToCollisionWorld(*request.scene, world);
+    if (request.object) {
+      const modeling::SceneObject& object = request.scene->objects.at(*request.object);
+      object_body = bodies.objects.at(*request.object);
+      centre_of_gravity = object.world_T_object * object.centre_of_gravity;
+      for (const bool touchable : object.touchable) planning.untouchable_triangles.push_back(!touchable);
+    } else {
+      object_body = world.addMesh("object", mesh);
+    }
+    const auto& support = request.scene->support;
+    if (!planning.support_z && support && support->up.isApprox(Eigen::Vector3d::UnitZ())) planning.support_z = support->height;
+  } else {
+    object_body = world.addMesh("object", mesh);
+    if (request.support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *request.support_z});
+  }
+  outcome.surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));
   outcome.plan = grasping::planGrasps(
-      grasping::GraspPlanningProblem{*outcome.surface, *centre, outcome.hand, world, object_body}, planning);
+      grasping::GraspPlanningProblem{*outcome.surface, centre_of_gravity, outcome.hand, world, object_body}, planning);
 
   const grasping::GraspPlanStatistics& s = outcome.plan.statistics;
   std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners
@@ -65,7 +81,7 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
                   {"mu", request.mu},
                   {"seed", request.seed},
                   {"hand", outcome.hand.description().name},
-                  {"com", vec(*centre)},
+                  {"com", vec(centre_of_gravity)},
                   {"statistics",
                    {{"concave_corners", s.concave_corners},
                     {"accessible_corners", s.accessible_corners},
@@ -76,7 +92,8 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
                     {"duplicates", s.duplicates},
                     {"hand_placed", s.hand_placed}}},
                   {"grasps", grasps}};
-  if (request.support_z) outcome.json["support_z"] = *request.support_z;
+  if (planning.support_z) outcome.json["support_z"] = *planning.support_z;
+  if (request.scene) outcome.json["scene"] = request.scene->source;
   return outcome;
 }
 

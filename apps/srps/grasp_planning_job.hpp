@@ -4,6 +4,7 @@
 #include "modeling/geometry/fingertip_contact.hpp"
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/robots/hand_model.hpp"
+#include "modeling/world/scene.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,11 @@ struct GraspPlanRequest {
   std::uint64_t seed = 1;
   std::optional<double> support_z;  // the table plane z = support_z, if the object stands on one
   std::string hand_file;            // empty: the built-in data/robots/hand.yaml
+  // Planning in a scene: its support, obstacles and other objects surround the object, which is
+  // `scene->objects[object]` when given (its mesh at its pose, μ, centre of gravity, touchable
+  // faces); otherwise the mesh is an extra object of the scene.
+  const modeling::Scene* scene = nullptr;
+  std::optional<std::size_t> object;
 };
 
 struct GraspPlanOutcome {
@@ -32,9 +38,10 @@ struct GraspPlanOutcome {
   nlohmann::json json;
 };
 
-// Plans on a mesh in metres: checks that it is a solid (closed, with volume; errors name
-// `source`), orients it outward, puts it with the support into a collision world and runs the
-// planner. Progress and timings go to stderr.
+// Plans on a mesh in metres, in world coordinates: checks that it is a solid (closed, with
+// volume; errors name `source`), orients it outward, puts it with its surroundings (the support
+// plane, or the request's scene) into a collision world and runs the planner. Progress and
+// timings go to stderr.
 GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request);
 
 // One planned grasp as the grasps file holds it: the grasp file of DESIGN.md (contacts, com,

@@ -4,9 +4,11 @@
 #include "apps/srps/grasp_planning_job.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
+#include "modeling/world/scene_description.hpp"
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace srps::app {
@@ -20,20 +22,47 @@ struct PlanOptions {
   std::optional<double> support_z;
   double scale = 1.0;
   std::string hand;
+  std::optional<std::string> scene;
+  std::optional<std::string> object;
   std::optional<std::string> out;
   std::optional<std::string> picture;
 };
 
-int runPlan(const PlanOptions& options) {
-  modeling::Mesh mesh = modeling::loadMesh(options.mesh);
-  for (auto& v : mesh.vertices) v *= options.scale;
+int runPlan(const PlanOptions& options, bool mu_given) {
   GraspPlanRequest request;
   request.mu = options.mu;
   request.count = options.count;
   request.seed = options.seed;
   request.support_z = options.support_z;
   request.hand_file = options.hand;
-  GraspPlanOutcome outcome = planGraspsOnMesh(std::move(mesh), options.mesh, request);
+  std::optional<modeling::Scene> scene;
+  if (options.scene) {
+    scene = modeling::loadScene(*options.scene);
+    request.scene = &*scene;
+    if (options.hand.empty() && !scene->hand_file.empty()) request.hand_file = scene->hand_file.string();
+  }
+  modeling::Mesh mesh;
+  std::string source = options.mesh;
+  if (options.object) {
+    if (!scene) throw CLI::ValidationError("--object", "names an object of the --scene");
+    const modeling::SceneObject* object = scene->findObject(*options.object);
+    if (!object) {
+      std::string names;
+      for (const auto& o : scene->objects) names += (names.empty() ? "" : ", ") + o.name;
+      throw std::runtime_error(*options.scene + ": no object '" + *options.object + "' (objects: " +
+                               (names.empty() ? "none" : names) + ")");
+    }
+    request.object = static_cast<std::size_t>(object - scene->objects.data());
+    if (!mu_given) request.mu = object->mu;
+    mesh = object->mesh;
+    for (auto& v : mesh.vertices) v = object->world_T_object * v;
+    source = *options.scene + ": object " + object->name;
+  } else {
+    if (options.mesh.empty()) throw std::runtime_error("srps plan needs a MESH, or --scene with --object");
+    mesh = modeling::loadMesh(options.mesh);
+    for (auto& v : mesh.vertices) v *= options.scale;
+  }
+  GraspPlanOutcome outcome = planGraspsOnMesh(std::move(mesh), source, request);
   outcome.json["scale"] = options.scale;
   emitJson(outcome.json, options.out ? std::optional<std::filesystem::path>(*options.out) : std::nullopt);
   if (options.picture)
@@ -46,8 +75,8 @@ int runPlan(const PlanOptions& options) {
 Command addPlanCommand(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* plan = app.add_subcommand("plan", "Plan ranked force-closure grasps of the three-fingered hand on a mesh");
-  plan->add_option("MESH", options->mesh, "closed object mesh (OFF, PLY, OBJ, STL), in metres unless --scale")
-      ->required();
+  plan->add_option("MESH", options->mesh,
+                   "closed object mesh (OFF, PLY, OBJ, STL), in world metres unless --scale; not with --object");
   plan->add_option("--mu", options->mu, "friction coefficient of the object's surface")->capture_default_str();
   plan->add_option("--count", options->count, "grasps to return")->capture_default_str()->check(CLI::PositiveNumber);
   plan->add_option("--seed", options->seed, "seed of every random choice")->capture_default_str();
@@ -56,10 +85,15 @@ Command addPlanCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   plan->add_option("--hand", options->hand, "hand description YAML (default: the built-in data/robots/hand.yaml)");
+  plan->add_option("--scene", options->scene,
+                   "scene YAML (docs/simulation.md): its support, obstacles and other objects surround the object");
+  plan->add_option("--object", options->object,
+                   "plan on this object of the --scene (its mesh, pose, mu, centre of gravity, touchable faces)")
+      ->needs("--scene");
   plan->add_option("--out", options->out, "write the grasps to this file as well");
   plan->add_option("--picture", options->picture,
                    "PNG of the best grasps (up to four): object, contacts, friction cones and hand");
-  return {plan, [options] { return runPlan(*options); }};
+  return {plan, [options, plan] { return runPlan(*options, plan->count("--mu") > 0); }};
 }
 
 }  // namespace srps::app

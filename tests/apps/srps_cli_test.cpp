@@ -363,6 +363,25 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
   EXPECT_EQ(be32(20), 720);
 }
 
+TEST_F(SrpsCli, PlanInASceneTakesTheObjectsPropertiesAndTheTable) {
+  const std::string scene = std::string(SRPS_SOURCE_DIR) + "/data/scenes/table_block.yaml";
+  ProcessResult run = srps("plan --scene " + scene + " --object BLOCK --count 3", scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json plan = nlohmann::json::parse(run.out);
+  EXPECT_DOUBLE_EQ(plan["mu"].get<double>(), 0.8);  // the scene's, as --mu is not given
+  EXPECT_DOUBLE_EQ(plan["support_z"].get<double>(), -0.3);
+  ASSERT_GE(plan["grasps"].size(), 1u);
+  for (const auto& grasp : plan["grasps"])
+    for (const auto& contact : grasp["contacts"]) {
+      EXPECT_GT(contact["p"][2].get<double>(), -0.3 + 0.015);  // off the table
+      EXPECT_DOUBLE_EQ(contact["mu"].get<double>(), 0.8);
+    }
+  ProcessResult unknown = srps("plan --scene " + scene + " --object cup", scratch_);
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("no object 'cup' (objects: block)"), std::string::npos) << unknown.err;
+  EXPECT_EQ(srps("plan --object block", scratch_).exit_code, 2);  // --object needs --scene
+}
+
 TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
   ProcessResult missing = srps("plan " + (scratch_ / "none.off").string(), scratch_);
   EXPECT_EQ(missing.exit_code, 1);
