@@ -120,6 +120,7 @@ void Simulator::record(bool always) {
   if (held_) step.held_object = scene_.objects[*held_].name;
   step.command = command_;
   step.line = line_;
+  step.objects = object_poses_;
   trace_.push_back(std::move(step));
   recorded_q_ = q_;
   recorded_hand_ = hand_;

@@ -59,6 +59,7 @@ struct TraceStep {
   std::string held_object;
   std::string command;
   int line = 0;
+  std::vector<Eigen::Isometry3d> objects;  // world_T_object of every scene object, in scene order
 };
 
 // Which hand segments a GRASP lets touch: index 0 the palm, 1 + 3·finger + (phalanx − 1).

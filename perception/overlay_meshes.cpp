@@ -52,6 +52,30 @@ modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vecto
   return mesh;
 }
 
+modeling::Mesh makeCylinder(double radius, double length, int segments) {
+  if (!(radius > 0) || !(length > 0)) throw std::invalid_argument("makeCylinder: radius and length must be positive");
+  if (segments < 3) throw std::invalid_argument("makeCylinder: at least 3 segments");
+  modeling::Mesh mesh;
+  for (int end = 0; end < 2; ++end) {
+    const double z = (end == 0 ? -0.5 : 0.5) * length;
+    for (int i = 0; i < segments; ++i) {
+      const double angle = 2.0 * M_PI * i / segments;
+      mesh.vertices.emplace_back(radius * std::cos(angle), radius * std::sin(angle), z);
+    }
+  }
+  const int bottom = static_cast<int>(mesh.vertices.size());
+  mesh.vertices.emplace_back(0.0, 0.0, -0.5 * length);
+  mesh.vertices.emplace_back(0.0, 0.0, 0.5 * length);
+  for (int i = 0; i < segments; ++i) {
+    const int j = (i + 1) % segments;
+    mesh.triangles.emplace_back(i, j, segments + j);  // sides, outward
+    mesh.triangles.emplace_back(i, segments + j, segments + i);
+    mesh.triangles.emplace_back(bottom, j, i);  // caps
+    mesh.triangles.emplace_back(bottom + 1, segments + i, segments + j);
+  }
+  return mesh;
+}
+
 modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments) {
   if (!(radius > 0)) throw std::invalid_argument("makeCapsule: radius must be positive");
   if (segments < 4) throw std::invalid_argument("makeCapsule: at least 4 segments");

@@ -21,6 +21,10 @@ modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vecto
 
 // A capsule (a cylinder of `radius` between a and b with half-sphere caps), for robot links and
 // fingers drawn as simple solids. `segments` around the axis, rings per cap = segments / 4.
+// A closed cylinder of `radius` and `length` centred at the origin along z, `segments` sides
+// (the frame of modeling::Cylinder).
+modeling::Mesh makeCylinder(double radius, double length, int segments = 24);
+
 modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments = 16);
 
 }  // namespace srps::perception

@@ -22,6 +22,7 @@ add_executable(srps
   grasp_picture.cpp
   run_command.cpp
   scene_robot.cpp
+  scene_drawing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
 target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")

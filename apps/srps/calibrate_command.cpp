@@ -32,12 +32,6 @@ struct CalibrateOptions {
   std::vector<double> board_pose;  // x y z (m), roll pitch yaw (degrees)
 };
 
-nlohmann::json matrixRows(const Eigen::Matrix4d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
-
 }  // namespace
 
 Command addCalibrateCommand(CLI::App& app) {
@@ -114,7 +108,7 @@ Command addCalibrateCommand(CLI::App& app) {
           perception::calibrateExtrinsics(result.camera, options->pose_image, board, world_T_board);
       result.camera.world_T_camera = extrinsic.world_T_camera;
       json["extrinsics"] = {{"image", options->pose_image},
-                            {"world_T_camera", matrixRows(extrinsic.world_T_camera.matrix())},
+                            {"world_T_camera", poseRows(extrinsic.world_T_camera)},
                             {"rms", extrinsic.rms_px},
                             {"corners", extrinsic.corners}};
     }

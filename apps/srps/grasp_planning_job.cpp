@@ -14,12 +14,6 @@
 namespace srps::app {
 namespace {
 
-nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
-  return rows;
-}
-
 modeling::HandModel handOf(const GraspPlanRequest& request) {
   return request.hand_file.empty() ? modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml")
                                    : modeling::loadHandModel(request.hand_file);
@@ -102,7 +96,7 @@ nlohmann::json plannedGraspJson(const grasping::PlannedGrasp& planned, const mod
   json["type"] = grasping::toString(planned.type);
   json["epsilon"] = planned.quality.epsilon;
   if (planned.irregularity) json["w"] = *planned.irregularity;
-  json["palm_pose"] = poseJson(planned.hand.world_T_palm);
+  json["palm_pose"] = poseRows(planned.hand.world_T_palm);
   nlohmann::json joints = nlohmann::json::array();
   nlohmann::json fingertips = nlohmann::json::array();
   std::size_t first_contact = 0;

@@ -1,5 +1,10 @@
 #include "apps/srps/command.hpp"
+#include "apps/srps/scene_drawing.hpp"
+#include "apps/srps/scene_robot.hpp"
 #include "apps/srps/json_output.hpp"
+
+#include "control/simulator.hpp"
+#include "modeling/world/scene_description.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
@@ -10,7 +15,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -28,10 +35,77 @@ struct OverlayOptions {
   std::string object;
   std::vector<double> object_pose;  // x y z (m), roll pitch yaw (degrees)
   std::vector<double> bbox;         // min xyz, max xyz (m)
+  std::string scene;
+  std::vector<double> config;       // arm joints, degrees
+  std::vector<double> hand_config;  // 12 hand joints, degrees
+  std::string trace;
   double alpha = 0.5;
   int thumbnail_width = 320;
   std::string out;
 };
+
+// One picture of the robot: the arm and hand joints and where the scene's objects are.
+struct RobotFrame {
+  std::string label;  // file name suffix, empty for a single frame
+  modeling::PumaJoints arm = modeling::PumaJoints::Zero();
+  modeling::HandConfiguration hand;
+  std::vector<Eigen::Isometry3d> objects;
+  nlohmann::json describe;
+};
+
+modeling::HandConfiguration handFromValues(const std::vector<double>& values, const std::string& where) {
+  if (values.size() != 12) throw std::invalid_argument(where + ": expected 12 hand joint values, got " + std::to_string(values.size()));
+  modeling::HandConfiguration hand;
+  for (int f = 0; f < 3; ++f)
+    hand.fingers.emplace_back(values[4 * f], values[4 * f + 1], values[4 * f + 2], values[4 * f + 3]);
+  return hand;
+}
+
+// Key frames of a trace written by `srps run`: the first step of every program line and the last
+// step.
+std::vector<RobotFrame> traceFrames(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open the trace");
+  nlohmann::json trace;
+  try {
+    trace = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw std::invalid_argument(file.string() + ": not a trace: " + error.what());
+  }
+  if (!trace.contains("steps") || !trace["steps"].is_array() || trace["steps"].empty())
+    throw std::invalid_argument(file.string() + ": no \"steps\" in the trace");
+  const nlohmann::json& steps = trace["steps"];
+  std::vector<RobotFrame> frames;
+  int last_line = -1;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const nlohmann::json& step = steps[i];
+    const std::string where = file.string() + ": steps[" + std::to_string(i) + "]";
+    try {
+      const int line = step.at("line").get<int>();
+      if (line == last_line && i + 1 != steps.size()) continue;
+      last_line = line;
+      RobotFrame frame;
+      const auto arm = step.at("arm").get<std::vector<double>>();
+      if (arm.size() != 6) throw std::invalid_argument("expected 6 arm joint values");
+      for (int k = 0; k < 6; ++k) frame.arm[k] = arm[static_cast<std::size_t>(k)];
+      frame.hand = handFromValues(step.at("hand").get<std::vector<double>>(), where);
+      for (const auto& rows : step.value("objects", nlohmann::json::array())) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 4; ++c) pose.matrix()(r, c) = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+        frame.objects.push_back(pose);
+      }
+      char label[16];
+      std::snprintf(label, sizeof label, "_k%02zu", frames.size());
+      frame.label = label;
+      frame.describe = {{"step", i}, {"line", line}, {"command", step.value("command", "")}, {"time", step.value("time", 0.0)}};
+      frames.push_back(std::move(frame));
+    } catch (const nlohmann::json::exception& error) {
+      throw std::invalid_argument(where + ": " + error.what());
+    }
+  }
+  return frames;
+}
 
 // Views side by side, each scaled to `cell_width`, in rows of ceil(sqrt(n)).
 perception::ColorImage contactSheet(const std::vector<perception::ColorImage>& views, int cell_width) {
@@ -67,6 +141,17 @@ Command addOverlayCommand(CLI::App& app) {
       ->expected(6);
   sub->add_option("--bbox", options->bbox, "also draw a box: XMIN YMIN ZMIN XMAX YMAX ZMAX (metres, world frame)")
       ->expected(6);
+  sub->add_option("--scene", options->scene,
+                   "scene YAML (docs/simulation.md) in the cameras' world frame: its support, obstacles, objects and robot");
+  sub->add_option("--config", options->config, "the arm's joints Q1..Q6 (degrees; default: the simulator's start)")
+      ->expected(6)
+      ->needs("--scene");
+  sub->add_option("--hand-config", options->hand_config, "the hand's 12 joints (degrees; default: open)")
+      ->expected(12)
+      ->needs("--scene");
+  sub->add_option("--trace", options->trace, "a trace of `srps run`: one picture per view and key frame")
+      ->needs("--scene")
+      ->excludes("--config");
   sub->add_option("--alpha", options->alpha, "opacity of the drawn meshes")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   sub->add_option("--thumbnail", options->thumbnail_width, "contact sheet cell width, pixels")
       ->check(CLI::Range(16, 4096))
@@ -74,8 +159,8 @@ Command addOverlayCommand(CLI::App& app) {
   sub->add_option("--out", options->out, "output folder")->required();
 
   auto run = [options]() {
-    if (options->object.empty() && options->bbox.empty())
-      throw std::invalid_argument("nothing to draw: give --object MESH and/or --bbox");
+    if (options->object.empty() && options->bbox.empty() && options->scene.empty())
+      throw std::invalid_argument("nothing to draw: give --object MESH, --bbox and/or --scene");
     if (!options->object_pose.empty() && options->object.empty())
       throw std::invalid_argument("--object-pose needs --object");
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
@@ -115,6 +200,34 @@ Command addOverlayCommand(CLI::App& app) {
     }
     for (std::size_t i = 0; i < items.size(); ++i) items[i].mesh = &meshes[i];
 
+    // The robot's frames: none without a scene, one at --config (or the start), or a trace's.
+    std::optional<modeling::Scene> scene;
+    std::optional<modeling::RobotModel> robot;
+    std::vector<RobotFrame> frames;
+    constexpr double kDegree = M_PI / 180.0;
+    if (!options->scene.empty()) {
+      scene = modeling::loadScene(options->scene);
+      robot = robotForScene(*scene);
+      if (!options->trace.empty()) {
+        frames = traceFrames(options->trace);
+      } else {
+        RobotFrame frame;
+        frame.arm = control::SimulationOptions().start;
+        if (!options->config.empty())
+          for (int k = 0; k < 6; ++k) frame.arm[k] = options->config[static_cast<std::size_t>(k)] * kDegree;
+        frame.hand = robot->hand().openConfiguration();
+        if (!options->hand_config.empty()) {
+          std::vector<double> radians;
+          for (const double v : options->hand_config) radians.push_back(v * kDegree);
+          frame.hand = handFromValues(radians, "--hand-config");
+        }
+        frames.push_back(std::move(frame));
+      }
+      drawn.push_back({{"scene", options->scene}, {"frames", frames.size()}});
+    } else {
+      frames.emplace_back();
+    }
+
     const fs::path out = options->out;
     fs::create_directories(out);
     std::vector<perception::ColorImage> rendered;
@@ -123,15 +236,26 @@ Command addOverlayCommand(CLI::App& app) {
       const auto& view = dataset.views[v];
       std::cerr << "\roverlay: view " << (v + 1) << "/" << dataset.views.size() << std::flush;
       const perception::ColorImage photo = perception::loadColorImage(view.image);
-      const perception::RenderResult r = perception::renderOverlay(photo, view.camera, items);
-      const fs::path file = out / (view.image.stem().string() + ".png");
-      perception::saveImage(r.image, file);
-      const auto covered = std::count_if(r.item.begin(), r.item.end(), [](int id) { return id >= 0; });
-      views.push_back({{"image", view.image.string()},
-                       {"out", file.string()},
-                       {"pixels_drawn", covered},
-                       {"fraction_drawn", static_cast<double>(covered) / static_cast<double>(r.item.size())}});
-      rendered.push_back(r.image);
+      for (const RobotFrame& frame : frames) {
+        SceneDrawing drawing;
+        std::vector<perception::OverlayItem> all = items;
+        if (scene) {
+          drawScene(*scene, frame.objects, options->alpha, drawing);
+          drawRobot(*robot, frame.arm, frame.hand, options->alpha, drawing);
+          all.insert(all.end(), drawing.items.begin(), drawing.items.end());
+        }
+        const perception::RenderResult r = perception::renderOverlay(photo, view.camera, all);
+        const fs::path file = out / (view.image.stem().string() + frame.label + ".png");
+        perception::saveImage(r.image, file);
+        const auto covered = std::count_if(r.item.begin(), r.item.end(), [](int id) { return id >= 0; });
+        nlohmann::json entry{{"image", view.image.string()},
+                             {"out", file.string()},
+                             {"pixels_drawn", covered},
+                             {"fraction_drawn", static_cast<double>(covered) / static_cast<double>(r.item.size())}};
+        if (!frame.describe.is_null()) entry["frame"] = frame.describe;
+        views.push_back(entry);
+        rendered.push_back(r.image);
+      }
     }
     std::cerr << '\n';
     const fs::path sheet = out / "contact_sheet.png";

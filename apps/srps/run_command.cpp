@@ -41,6 +41,8 @@ nlohmann::json traceJson(const std::vector<control::TraceStep>& trace) {
     for (const control::TraceContact& c : step.contacts)
       contacts.push_back({{"segment", c.segment}, {"fingertip", c.fingertip}, {"object", c.object}, {"point", vec(c.point)},
                           {"normal", vec(c.normal)}, {"depth", c.depth}, {"force", vec(c.force)}});
+    nlohmann::json objects = nlohmann::json::array();
+    for (const Eigen::Isometry3d& pose : step.objects) objects.push_back(poseRows(pose));
     steps.push_back({{"time", step.time},
                      {"arm", std::vector<double>(step.arm.data(), step.arm.data() + 6)},
                      {"hand", step.hand},
@@ -48,7 +50,8 @@ nlohmann::json traceJson(const std::vector<control::TraceStep>& trace) {
                      {"held", step.held},
                      {"held_object", step.held ? nlohmann::json(step.held_object) : nlohmann::json(nullptr)},
                      {"command", step.command},
-                     {"line", step.line}});
+                     {"line", step.line},
+                     {"objects", objects}});
   }
   return steps;
 }

@@ -371,6 +371,10 @@ TEST(OverlayMeshes, CapsuleAndMarkerAreClosedSolids) {
   }
   const modeling::Mesh marker = makeContactMarker({1, 2, 3}, 0.01);
   EXPECT_NEAR(signedVolume(marker), 4.0 / 3.0 * M_PI * 1e-6, 0.05 * 4.0 / 3.0 * M_PI * 1e-6);
+  // A 24-sided prism: n/2 · r² sin(2π/n) · length, outward (positive).
+  const modeling::Mesh cylinder = makeCylinder(0.05, 0.2, 24);
+  EXPECT_NEAR(signedVolume(cylinder), 12.0 * 0.05 * 0.05 * std::sin(2.0 * M_PI / 24) * 0.2, 1e-15);
+  EXPECT_THROW(makeCylinder(0.0, 1.0), std::invalid_argument);
 }
 
 }  // namespace
