@@ -32,6 +32,10 @@ std::string full(double value) {
 // The representative of `value` + 2πk inside [q_min, q_max], or nullopt when no shift fits.
 // Of several, the one nearest `target` (the joint range of the PUMA's joint 6 exceeds a turn).
 std::optional<double> fitIntoLimits(double value, double q_min, double q_max, double target) {
+  // The common case, answered without divisions: the value itself is within the limits and no
+  // whole turn brings it nearer the target.
+  if (value >= q_min - kLimitSlack && value <= q_max + kLimitSlack && std::abs(target - value) < kPi)
+    return std::clamp(value, q_min, q_max);
   const double k_low = std::ceil((q_min - kLimitSlack - value) / kTwoPi);
   const double k_high = std::floor((q_max + kLimitSlack - value) / kTwoPi);
   if (k_low > k_high) return std::nullopt;
@@ -39,11 +43,15 @@ std::optional<double> fitIntoLimits(double value, double q_min, double q_max, do
   return std::clamp(value + kTwoPi * k, q_min, q_max);
 }
 
-double wrapToPi(double angle) { return std::remainder(angle, kTwoPi); }
+// Into [−π, π]. The angles here are sums of a few atan2 values, so a turn or two at most is
+// taken off; std::remainder is the general (and slower) answer.
+double wrapToPi(double angle) {
+  if (angle >= -kPi && angle <= kPi) return angle;
+  return std::remainder(angle, kTwoPi);
+}
 
-// base_R_3 = Rz(θ1) Ry(−θ23), written out.
-Eigen::Matrix3d armRotation(double theta1, double theta23) {
-  const double c1 = std::cos(theta1), s1 = std::sin(theta1);
+// base_R_3 = Rz(θ1) Ry(−θ23), written out (θ1 by its cosine and sine).
+Eigen::Matrix3d armRotation(double c1, double s1, double theta23) {
   const double c23 = std::cos(theta23), s23 = std::sin(theta23);
   Eigen::Matrix3d r;
   r << c1 * c23, -s1, -c1 * s23,  //
@@ -224,6 +232,7 @@ IkResult Puma560::solve(const Eigen::Isometry3d& base_T_flange, double theta4_if
     const double side = shoulder == ShoulderConfig::Left ? 1.0 : -1.0;
     const double x = side * reach;
     const double theta1 = phi - std::atan2(-d3_, x);
+    const double c1 = std::cos(theta1), s1 = std::sin(theta1);
     for (ElbowConfig elbow : {ElbowConfig::Up, ElbowConfig::Down}) {
       // The elbow is above the shoulder–wrist line when (wrist × elbow) in the (x1, z0) plane
       // has the sign of X, and that cross product is −a2 ℓ sin γ.
@@ -232,19 +241,23 @@ IkResult Puma560::solve(const Eigen::Isometry3d& base_T_flange, double theta4_if
       const double theta2 = std::atan2(height, x) - std::atan2(forearm_ * std::sin(gamma),
                                                                a2_ + forearm_ * std::cos(gamma));
       const double theta23 = theta2 + theta3;
-      const Eigen::Matrix3d r36 = armRotation(theta1, theta23).transpose() * base_R_flange;
+      const Eigen::Matrix3d r36 = armRotation(c1, s1, theta23).transpose() * base_R_flange;
       const double wrist_measure = std::hypot(r36(0, 2), r36(1, 2));
       const double theta4_noflip = wrist_measure < kWristDegenerate
                                        ? theta4_if_singular
                                        : std::atan2(-r36(1, 2), -r36(0, 2));
       const SingularityReport singularity = report(reach, elbow_distance, wrist_measure);
+      // The entries of Rz(−θ4) R36 = Ry(−θ5) Rz(θ6) that hold θ5 and θ6; the flipped wrist is
+      // (θ4 + π, −θ5, θ6 + π), the same rotation.
+      const double c4 = std::cos(theta4_noflip), s4 = std::sin(theta4_noflip);
+      const double theta5_noflip = std::atan2(-(c4 * r36(0, 2) + s4 * r36(1, 2)), r36(2, 2));
+      const double theta6_noflip =
+          std::atan2(c4 * r36(1, 0) - s4 * r36(0, 0), c4 * r36(1, 1) - s4 * r36(0, 1));
       for (WristConfig wrist_config : {WristConfig::NoFlip, WristConfig::Flip}) {
-        const double theta4 = theta4_noflip + (wrist_config == WristConfig::Flip ? kPi : 0.0);
-        // The entries of Rz(−θ4) R36 = Ry(−θ5) Rz(θ6) that hold θ5 and θ6.
-        const double c4 = std::cos(theta4), s4 = std::sin(theta4);
-        const double theta5 = std::atan2(-(c4 * r36(0, 2) + s4 * r36(1, 2)), r36(2, 2));
-        const double theta6 =
-            std::atan2(c4 * r36(1, 0) - s4 * r36(0, 0), c4 * r36(1, 1) - s4 * r36(0, 1));
+        const bool flip = wrist_config == WristConfig::Flip;
+        const double theta4 = theta4_noflip + (flip ? kPi : 0.0);
+        const double theta5 = flip ? -theta5_noflip : theta5_noflip;
+        const double theta6 = theta6_noflip + (flip ? kPi : 0.0);
         const double theta[6] = {theta1, theta2, theta3, theta4, theta5, theta6};
 
         IkSolution solution;

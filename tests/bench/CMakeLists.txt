@@ -22,8 +22,8 @@ add_executable(carving_bench visual_hull_bench.cpp)
 target_link_libraries(carving_bench PRIVATE srps::carving srps_test_support benchmark::benchmark_main)
 srps_warnings(carving_bench)
 
-# FK + full collision check of the arm and hand against a 20-body scene (goal ≤ 20 µs).
-add_executable(robot_collision_bench robot_collision_bench.cpp)
+# FK + full collision check of the arm and hand against a 20-body scene (goal ≤ 20 µs); PUMA IK (goal ≤ 2 µs).
+add_executable(robot_collision_bench robot_collision_bench.cpp puma_ik_bench.cpp)
 target_link_libraries(robot_collision_bench PRIVATE srps::modeling benchmark::benchmark_main)
 target_compile_definitions(robot_collision_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srps_warnings(robot_collision_bench)
