@@ -153,7 +153,18 @@ std::optional<CollisionPair> RobotCollisionChecker::check(const PumaJoints& q, c
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
       const int a = bodies_[i].link, b = bodies_[j].link;
-      if (a == RobotModel::kHandLink && b == RobotModel::kHandLink) continue;  // the hand is one rigid group here
+      if (a == RobotModel::kHandLink && b == RobotModel::kHandLink) {
+        // Within the hand: fingers against each other, and the middle and distal phalanges and
+        // the tips against the palm (the knuckles and proximal phalanges start on it).
+        const RobotBody& u = bodies_[i];
+        const RobotBody& v = bodies_[j];
+        const bool fingers = u.finger >= 0 && v.finger >= 0 && u.finger != v.finger;
+        const bool palm = (u.finger < 0 && v.finger >= 0 && v.phalanx >= 2) || (v.finger < 0 && u.finger >= 0 && u.phalanx >= 2);
+        if (!fingers && !palm) continue;
+        if (!boundsOverlap(body_bounds_[i], body_bounds_[j])) continue;
+        if (shapesOverlap(u.shape, v.shape)) return CollisionPair{u.name, v.name};
+        continue;
+      }
       if (std::abs(a - b) < 2) continue;
       if ((a == RobotModel::kHandLink && b >= 4) || (b == RobotModel::kHandLink && a >= 4)) continue;
       if (!boundsOverlap(body_bounds_[i], body_bounds_[j])) continue;

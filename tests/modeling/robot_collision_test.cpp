@@ -116,6 +116,20 @@ TEST(RobotCollision, ArmAgainstABoxAndItself) {
 // limit is opened to 170 deg here: over random folded configurations some collide, each reported
 // pair is one the rules allow (links two apart, or the hand against links 1–3), and each really
 // overlaps by an independent distance computation.
+TEST(RobotCollision, FingersCurledIntoEachOtherCollide) {
+  const RobotModel robot = shipped();
+  CollisionWorld empty;
+  RobotCollisionChecker checker(robot, empty);
+  const PumaJoints ready = (PumaJoints() << 0.0, kPi / 2, -kPi / 2, 0.0, 0.0, 0.0).finished();
+  EXPECT_FALSE(checker.check(ready, robot.hand().openConfiguration(), {}));
+  // Every finger fully flexed: the fingertips meet over the palm centre.
+  HandConfiguration fist = robot.hand().openConfiguration();
+  for (auto& finger : fist.fingers) finger = FingerJoints(0.0, 1.7, 1.7, 1.7);
+  const auto pair = checker.check(ready, fist, {});
+  ASSERT_TRUE(pair);
+  EXPECT_NE(pair->first.substr(0, 2), pair->second.substr(0, 2)) << pair->first << " / " << pair->second;
+}
+
 TEST(RobotCollision, SelfCollisionsAreFoundAndReal) {
   const RobotDescription d = loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   std::vector<DhJoint> joints = d.chain.joints();
