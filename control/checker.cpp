@@ -90,6 +90,7 @@ class Checker {
 
   void operator()(const LoadCommand& c) {
     if (const auto* joints = std::get_if<JointPosition>(&c.value.value)) checkLimits(*joints);
+    if (const auto* posture = std::get_if<HandPosture>(&c.value.value)) checkHandLimits(*posture);
     const std::string key = toLower(c.name.value);
     if (const auto it = positions_.find(key); it != positions_.end())
       add(Severity::Warning, c.name.column,
@@ -172,6 +173,7 @@ class Checker {
   }
 
   void operator()(const GraspCommand& c) {
+    if (const auto* posture = std::get_if<HandPosture>(&c.posture.value)) checkHandLimits(*posture);
     if (const auto* name = std::get_if<std::string>(&c.posture.value)) {
       const std::string key = toLower(*name);
       if (const auto it = positions_.find(key); it != positions_.end()) {
@@ -262,6 +264,23 @@ class Checker {
       else if (q.value.si() > joint.q_max + kLimitTolerance)
         add(Severity::Error, q.column,
             which + "above its upper limit " + degrees(joint.q_max) + " deg");
+    }
+  }
+
+  void checkHandLimits(const HandPosture& posture) {
+    if (!context_.hand) return;
+    const char* joint_names[4] = {"abduction", "flexion 1", "flexion 2", "flexion 3"};
+    for (std::size_t i = 0; i < posture.q.size(); ++i) {
+      const std::size_t finger = i / 4, k = i % 4;
+      if (finger >= context_.hand->fingerCount()) break;
+      const modeling::FingerDescription& f = context_.hand->finger(finger);
+      const Arg<Angle>& q = posture.q[i];
+      const std::string which = "hand joint " + std::to_string(i + 1) + " (" + f.name + " " + joint_names[k] + ") is " +
+                                formatNumber(q.value.edge()) + " deg, ";
+      if (q.value.si() < f.q_min[k] - kLimitTolerance)
+        add(Severity::Error, q.column, which + "below its lower limit " + degrees(f.q_min[k]) + " deg");
+      else if (q.value.si() > f.q_max[k] + kLimitTolerance)
+        add(Severity::Error, q.column, which + "above its upper limit " + degrees(f.q_max[k]) + " deg");
     }
   }
 

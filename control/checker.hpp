@@ -2,6 +2,7 @@
 
 #include "control/program.hpp"
 
+#include "modeling/robots/hand_model.hpp"
 #include "modeling/robots/puma560.hpp"
 
 #include <Eigen/Geometry>
@@ -31,6 +32,8 @@ struct CheckContext {
   // place gets a note).
   std::optional<std::vector<SceneObject>> objects;
   std::vector<std::string> postures = defaultHandPostures();
+  // The hand whose joint limits `H` postures must respect; unchecked when absent.
+  std::optional<modeling::HandModel> hand;
   // The arm's joints when the program starts; unknown by default, so the first straight-line
   // move has no known start and only its end is checked.
   std::optional<modeling::PumaJoints> start;

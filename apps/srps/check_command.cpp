@@ -1,10 +1,12 @@
 #include "apps/srps/command.hpp"
+#include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/scene_robot.hpp"
 
 #include "control/checker.hpp"
 #include "control/parser.hpp"
 #include "control/simulator.hpp"
+#include "modeling/robots/hand_description.hpp"
 #include "modeling/world/scene_description.hpp"
 
 #include <filesystem>
@@ -66,10 +68,12 @@ Command addCheckCommand(CLI::App& app) {
     std::vector<control::Diagnostic> diagnostics = parsed.diagnostics;
     if (parsed.ok()) {
       control::CheckContext context;
+      context.hand = modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml");
       if (!options->scene.empty()) {
         const modeling::Scene scene = modeling::loadScene(options->scene);
         const modeling::RobotModel robot = robotForScene(scene);
         context.robot = robot.arm();
+        context.hand = robot.hand();
         std::vector<control::SceneObject> objects;
         for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
         context.objects = std::move(objects);

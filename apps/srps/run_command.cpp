@@ -79,6 +79,7 @@ Command addRunCommand(CLI::App& app) {
     modeling::RobotModel robot = robotForScene(scene);
     control::CheckContext context;
     context.robot = robot.arm();
+    context.hand = robot.hand();
     std::vector<control::SceneObject> objects;
     for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
     context.objects = objects;
