@@ -6,6 +6,7 @@
 #include "modeling/robots/robot_description.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -16,33 +17,23 @@ namespace srps::app {
 
 namespace {
 
-// Degrees at the command line, radians inside.
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 struct RobotOptions {
   std::string robot;  // YAML description; the built-in PUMA 560 when empty
-  std::vector<double> joints_deg;
-  std::vector<double> pose;  // x y z (m) roll pitch yaw (deg), R = Rz(yaw) Ry(pitch) Rx(roll)
-  std::vector<double> near_deg;
+  std::vector<double> joints;
+  // 16 numbers (row-major 4×4), or x y z (m) rx ry rz (fixed axes X, Y, Z: R = Rz Ry Rx)
+  std::vector<double> pose;
+  std::vector<double> near;
+  bool degrees = false;  // angles at the command line in degrees rather than radians
 };
 
 modeling::Puma560 robotOf(const RobotOptions& options) {
   return options.robot.empty() ? modeling::Puma560() : modeling::Puma560(modeling::loadDhChain(options.robot));
 }
 
-nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d t = pose.translation();
-  const Eigen::Matrix3d r = pose.linear();
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < 3; ++i) rows.push_back({r(i, 0), r(i, 1), r(i, 2)});
-  const Eigen::Vector3d rpy = modeling::rpyFromRotation(r) / kDegree;
-  return {{"position", {t.x(), t.y(), t.z()}}, {"rotation", rows}, {"rpy_deg", {rpy[0], rpy[1], rpy[2]}}};
-}
-
-nlohmann::json degrees(const modeling::PumaJoints& q) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < 6; ++i) out.push_back(q[i] / kDegree);
-  return out;
+nlohmann::json jointsJson(const modeling::PumaJoints& q) {
+  return std::vector<double>(q.data(), q.data() + 6);
 }
 
 nlohmann::json singularityJson(const modeling::SingularityReport& s) {
@@ -53,18 +44,37 @@ nlohmann::json singularityJson(const modeling::SingularityReport& s) {
 
 nlohmann::json solutionJson(const modeling::IkSolution& s) {
   using modeling::ElbowConfig, modeling::ShoulderConfig, modeling::WristConfig;
-  return {{"q_deg", degrees(s.q)},
-          {"shoulder", s.configuration.shoulder == ShoulderConfig::Left ? "left" : "right"},
-          {"elbow", s.configuration.elbow == ElbowConfig::Up ? "up" : "down"},
-          {"wrist", s.configuration.wrist == WristConfig::NoFlip ? "noflip" : "flip"},
+  const std::string labels = std::string(s.configuration.shoulder == ShoulderConfig::Left ? "left" : "right") +
+                             (s.configuration.elbow == ElbowConfig::Up ? " elbow-up" : " elbow-down") +
+                             (s.configuration.wrist == WristConfig::NoFlip ? " no-flip" : " flip");
+  return {{"q", jointsJson(s.q)},
+          {"labels", labels},
           {"within_limits", s.within_limits},
           {"singular", singularityJson(s.singularity)}};
 }
 
-modeling::PumaJoints toRadians(const std::vector<double>& deg) {
+modeling::PumaJoints jointsFrom(const std::vector<double>& values, bool degrees) {
   modeling::PumaJoints q;
-  for (int i = 0; i < 6; ++i) q[i] = deg[static_cast<std::size_t>(i)] * kDegree;
+  for (int i = 0; i < 6; ++i) q[i] = values[static_cast<std::size_t>(i)] * (degrees ? kDegree : 1.0);
   return q;
+}
+
+Eigen::Isometry3d poseFrom(const std::vector<double>& p, bool degrees) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (p.size() == 16) {
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) pose.matrix()(r, c) = p[static_cast<std::size_t>(4 * r + c)];
+    if (!pose.matrix().row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)))
+      throw std::invalid_argument("robot ik: the last row of a 4×4 pose must be 0 0 0 1");
+    return pose;
+  }
+  if (p.size() != 6)
+    throw std::invalid_argument("robot ik: " + std::to_string(p.size()) +
+                                " numbers: give 16 numbers (a 4×4 matrix, row by row) or X Y Z RX RY RZ");
+  const double unit = degrees ? kDegree : 1.0;
+  pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  pose.linear() = modeling::rotationFromRpy(p[3] * unit, p[4] * unit, p[5] * unit);
+  return pose;
 }
 
 }  // namespace
@@ -74,43 +84,48 @@ Command addRobotCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("robot", "PUMA 560 kinematics (standard DH, Corke's parameters)");
   sub->require_subcommand(1);
   sub->add_option("--robot", options->robot, "robot description YAML (default: the built-in PUMA 560)");
-  CLI::App* fk = sub->add_subcommand("fk", "forward kinematics: flange pose and link frames of Q1..Q6 (degrees)");
-  fk->add_option("Q", options->joints_deg, "six joint angles, degrees")->required()->expected(6);
+  CLI::App* fk = sub->add_subcommand("fk", "forward kinematics: the flange pose (4×4, metres) and the link frames");
+  fk->add_option("Q", options->joints, "six joint values (rad, or deg with --degrees)")->required()->expected(6);
   CLI::App* ik = sub->add_subcommand(
-      "ik", "inverse kinematics of a flange pose X Y Z (m) ROLL PITCH YAW (deg, R = Rz Ry Rx): all eight solutions");
-  ik->add_option("POSE", options->pose, "x y z roll pitch yaw")->required()->expected(6);
-  ik->add_option("--near", options->near_deg, "also pick the within-limits solution nearest Q1..Q6 (degrees)")
-      ->expected(6);
+      "ik", "inverse kinematics of a flange pose: every solution within the joint limits, of the eight");
+  ik->add_option("POSE", options->pose,
+                 "16 numbers (4×4, row by row) or X Y Z (m) RX RY RZ (rad, fixed axes X then Y then Z)")
+      ->required()
+      ->expected(6, 16);
+  ik->add_option("--near", options->near, "also pick the within-limits solution nearest Q1..Q6")->expected(6);
+  fk->add_flag("--degrees", options->degrees, "joint values in degrees (default radians)");
+  ik->add_flag("--degrees", options->degrees, "RX RY RZ and --near in degrees (default radians)");
 
   auto run = [options, fk, ik]() {
     const modeling::Puma560 robot = robotOf(*options);
     if (fk->parsed()) {
-      const modeling::PumaJoints q = toRadians(options->joints_deg);
+      const modeling::PumaJoints q = jointsFrom(options->joints, options->degrees);
       const modeling::ChainFrames frames = robot.chain().forwardKinematics(q);
       nlohmann::json links = nlohmann::json::array();
-      for (const auto& link : frames.base_T_link) links.push_back(poseJson(link));
-      emitJson({{"q_deg", degrees(q)},
+      for (const auto& link : frames.base_T_link) links.push_back(poseRows(link));
+      emitJson({{"pose", poseRows(frames.base_T_flange)},
+                {"q", jointsJson(q)},
                 {"within_limits", robot.chain().withinLimits(q)},
-                {"base_T_flange", poseJson(frames.base_T_flange)},
-                {"world_T_tool", poseJson(frames.world_T_tool)},
+                {"world_T_tool", poseRows(frames.world_T_tool)},
                 {"base_T_link", links},
                 {"singular", singularityJson(robot.singularities(q))}});
       return 0;
     }
-    const auto& p = options->pose;
-    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-    target.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-    target.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
+    const Eigen::Isometry3d target = poseFrom(options->pose, options->degrees);
     const modeling::IkResult result = robot.inverseKinematics(target);
-    nlohmann::json solutions = nlohmann::json::array();
-    for (const auto& s : result.solutions) solutions.push_back(solutionJson(s));
-    nlohmann::json out{{"target", poseJson(target)},
+    nlohmann::json solutions = nlohmann::json::array(), all = nlohmann::json::array();
+    for (const auto& s : result.solutions) {
+      all.push_back(solutionJson(s));
+      if (s.within_limits) solutions.push_back(all.back());
+    }
+    nlohmann::json out{{"target", poseRows(target)},
                        {"reachable", result.reachable()},
                        {"status", std::string(modeling::describe(result.status))},
                        {"workspace_violation", result.workspace_violation},
-                       {"solutions", solutions}};
-    if (ik->parsed() && !options->near_deg.empty()) {
-      const auto nearest = robot.nearestSolution(target, toRadians(options->near_deg));
+                       {"solutions", solutions},
+                       {"all_solutions", all}};
+    if (!options->near.empty()) {
+      const auto nearest = robot.nearestSolution(target, jointsFrom(options->near, options->degrees));
       out["nearest"] = nearest.solution ? solutionJson(*nearest.solution) : nlohmann::json(nullptr);
       out["nearest_status"] = std::string(modeling::describe(nearest.status));
     }

@@ -202,22 +202,57 @@ TEST_F(SrpsCli, EvalLocatesErrorsInTheGraspFile) {
 }
 
 TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
-  // Corke's toolbox: at qz the PUMA 560 flange sits at (a2 + a3, −d3, d4).
+  // Corke's toolbox: at qz the PUMA 560 flange sits at (a2 + a3, −d3, d4) with the base's axes.
   ProcessResult fk = srps("robot fk 0 0 0 0 0 0", scratch_);
   ASSERT_EQ(fk.exit_code, 0) << fk.err;
-  const auto pose = nlohmann::json::parse(fk.out)["base_T_flange"]["position"];
-  EXPECT_NEAR(pose[0].get<double>(), 0.4521, 1e-12);
-  EXPECT_NEAR(pose[1].get<double>(), -0.15005, 1e-12);
-  EXPECT_NEAR(pose[2].get<double>(), 0.4318, 1e-12);
-  ProcessResult ik = srps("robot ik 0.4521 -0.15005 0.4318 0 0 0 --near 10 10 10 0 10 0", scratch_);
+  const auto pose = nlohmann::json::parse(fk.out)["pose"];
+  ASSERT_EQ(pose.size(), 4u);
+  const double expected[4][4] = {{1, 0, 0, 0.4521}, {0, 1, 0, -0.15005}, {0, 0, 1, 0.4318}, {0, 0, 0, 1}};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(pose[r][c].get<double>(), expected[r][c], 1e-12) << r << "," << c;
+  // qr = (0, π/2, −π/2, 0, 0, 0) in radians, and the same in degrees.
+  ProcessResult qr = srps("robot fk 0 1.5707963267948966 -1.5707963267948966 0 0 0", scratch_);
+  ProcessResult qr_deg = srps("robot fk --degrees 0 90 -90 0 0 0", scratch_);
+  ASSERT_EQ(qr.exit_code, 0) << qr.err;
+  ASSERT_EQ(qr_deg.exit_code, 0) << qr_deg.err;
+  const auto qr_pose = nlohmann::json::parse(qr.out)["pose"];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(qr_pose[r][c].get<double>(), nlohmann::json::parse(qr_deg.out)["pose"][r][c].get<double>(), 1e-12);
+  // Straight up: the flange at (a3, −d3, a2 + d4), axes those of the base.
+  EXPECT_NEAR(qr_pose[0][3].get<double>(), 0.0203, 1e-12);
+  EXPECT_NEAR(qr_pose[1][3].get<double>(), -0.15005, 1e-12);
+  EXPECT_NEAR(qr_pose[2][3].get<double>(), 0.8636, 1e-12);
+  // IK of the qr pose as 16 numbers: every returned solution within the limits reproduces it by FK.
+  std::string matrix;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) matrix += " " + qr_pose[r][c].dump();
+  ProcessResult ik = srps("robot ik" + matrix + " --near 0 1.5 -1.5 0 0 0", scratch_);
   ASSERT_EQ(ik.exit_code, 0) << ik.err;
   const auto solved = nlohmann::json::parse(ik.out);
-  EXPECT_EQ(solved["solutions"].size(), 8u);
+  EXPECT_EQ(solved["all_solutions"].size(), 8u);
+  ASSERT_GE(solved["solutions"].size(), 1u);
+  for (const auto& solution : solved["solutions"]) {
+    EXPECT_EQ(solution["within_limits"], true);
+    EXPECT_FALSE(solution["labels"].get<std::string>().empty());
+    std::string q;
+    for (const auto& v : solution["q"]) q += " " + v.dump();
+    const auto back = nlohmann::json::parse(srps("robot fk" + q, scratch_).out)["pose"];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) EXPECT_NEAR(back[r][c].get<double>(), qr_pose[r][c].get<double>(), 1e-9);
+  }
   EXPECT_EQ(solved["nearest"]["within_limits"], true);
+  // X Y Z RX RY RZ, metres and radians.
+  ProcessResult six = srps("robot ik 0.4521 -0.15005 0.4318 0 0 0", scratch_);
+  ASSERT_EQ(six.exit_code, 0) << six.err;
+  EXPECT_EQ(nlohmann::json::parse(six.out)["all_solutions"].size(), 8u);
   ProcessResult far = srps("robot ik 2 0 0 0 0 0", scratch_);
   EXPECT_EQ(far.exit_code, 3);
   EXPECT_EQ(nlohmann::json::parse(far.out)["reachable"], false);
   EXPECT_EQ(srps("robot fk 0 0 0", scratch_).exit_code, 2);
+  ProcessResult seven = srps("robot ik 1 2 3 4 5 6 7", scratch_);
+  EXPECT_EQ(seven.exit_code, 1);
+  EXPECT_NE(seven.err.find("give 16 numbers"), std::string::npos) << seven.err;
 }
 
 TEST_F(SrpsCli, CheckAcceptsTheExampleProgramAndLocatesErrors) {
