@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <ostream>
 #include <string>
 
 namespace srps::grasping {
@@ -103,6 +104,9 @@ struct CorpusMesh {
   bool shared;        // from ../shared/data (metres) rather than libcgal-demo (unitless)
   double size = 0.0;  // longest side a libcgal-demo mesh is scaled to (m)
 };
+
+// Test listings name the mesh rather than dumping the parameter's bytes.
+void PrintTo(const CorpusMesh& mesh, std::ostream* out) { *out << mesh.name; }
 
 class GraspPlannerCorpus : public ::testing::TestWithParam<CorpusMesh> {};
 
