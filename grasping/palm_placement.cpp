@@ -74,7 +74,7 @@ bool keepsClear(const HandModel& hand, const modeling::CollisionWorld& world, st
 // The accumulated capped clearance of the palm and phalanges to every body, and the smallest,
 // as CollisionWorld::estimateClearance tells them (exact distances to a large mesh cost
 // milliseconds per part).
-std::pair<double, double> estimateClearance(const modeling::CollisionWorld& world, const HandBodies& bodies,
+std::pair<double, double> estimatedClearances(const modeling::CollisionWorld& world, const HandBodies& bodies,
                                             const PalmPlacementOptions& options) {
   double score = 0.0, nearest = std::numeric_limits<double>::infinity();
   const auto add = [&](const modeling::ProbeShape& probe) {
@@ -186,23 +186,6 @@ double fingertipSpan(const HandModel& hand) {
   return span;
 }
 
-double handClearance(const HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
-                     const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) {
-  const HandBodies bodies = hand.bodies(world_T_palm, configuration);
-  double nearest = selfClearance(hand, bodies);
-  const auto probe = [&](const modeling::ProbeShape& shape, bool skip_object) {
-    for (std::size_t body = 0; body < world.size(); ++body) {
-      if (skip_object && body == object_body) continue;
-      const modeling::Proximity p = world.proximity(shape, body);
-      nearest = std::min(nearest, p.overlapping ? -1.0 : p.distance);
-    }
-  };
-  probe(bodies.palm, false);
-  for (const auto& phalanx : bodies.phalanges) probe(phalanx.capsule, false);
-  for (const auto& tip : bodies.fingertips) probe(tip.sphere, true);
-  return nearest;
-}
-
 std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::CollisionWorld& world,
                                        std::size_t object_body, const std::vector<FingertipSeat>& seats,
                                        const PalmPlacementOptions& options) {
@@ -229,7 +212,7 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t index = i * poses.size() / count;
       const HandBodies bodies = hand.bodies(poses[index].world_T_palm, poses[index].configuration);
-      ranked.emplace_back(-estimateClearance(world, bodies, options).first, index);
+      ranked.emplace_back(-estimatedClearances(world, bodies, options).first, index);
     }
     std::sort(ranked.begin(), ranked.end());
     if (ranked.size() > options.max_exact_checks) ranked.resize(options.max_exact_checks);
@@ -237,7 +220,7 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
       const PoseCandidate& pose = poses[index];
       const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);
       if (!keepsClear(hand, world, object_body, bodies, options.min_clearance)) continue;
-      const auto [score, nearest] = estimateClearance(world, bodies, options);
+      const auto [score, nearest] = estimatedClearances(world, bodies, options);
       best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score, nearest};
       return;
     }

@@ -65,10 +65,4 @@ std::optional<HandPlacement> placeHand(const modeling::HandModel& hand, const mo
 // which lets a search drop such candidates before trying to place the hand (§4 criterion b).
 double fingertipSpan(const modeling::HandModel& hand);
 
-// The checks placeHand makes, for a given placement: the nearest distance from any non-fingertip
-// part of the hand to any body, from the fingertips to any body but the object, and between parts
-// of different fingers (negative when they overlap).
-double handClearance(const modeling::HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
-                     const Eigen::Isometry3d& world_T_palm, const modeling::HandConfiguration& configuration);
-
 }  // namespace srps::grasping
