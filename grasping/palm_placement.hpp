@@ -24,10 +24,12 @@ struct PalmPlacementOptions {
   // Distances from the palm face to the plane of the fingertip centres tried (m).
   std::vector<double> standoffs{0.02, 0.035, 0.05, 0.065, 0.08, 0.095, 0.11, 0.125, 0.14, 0.155};
   // Turns of the palm about its approach axis tried around the one that faces each finger at its
-  // seat (rad), and tilts of the approach axis away from the fingertip plane's normal, tried
-  // only when no untilted placement works.
+  // seat (rad), and tilts of the approach axis away from the fingertip plane's normal (rad, four
+  // directions each), tried only when no untilted pose works. None by default: on the planning
+  // corpus a 20° tilt pass placed a few more candidates but doubled the time to ten grasps (each
+  // failed candidate paid for eight more pose grids); a crowded scene may want them.
   std::vector<double> roll_offsets{0.0, -0.2618, 0.2618};
-  std::vector<double> tilts{0.35};
+  std::vector<double> tilts{};
   // At most this many kinematically feasible placements (evenly spread over all found) are
   // ranked by estimated clearance and checked exactly in that order, which bounds the time per
   // grasp.
