@@ -1,5 +1,6 @@
 // `srps run` and `srps check --scene` as a user meets them: the shipped example, a collision
 // error on stderr with its position, the trace file.
+#include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
 
 #include <Eigen/Geometry>
@@ -18,24 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Outcome = test::ProcessResult;
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Outcome run(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string(SRPS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(out), read(err)};
-}
+std::string read(const fs::path& file) { return test::slurp(file); }
+Outcome run(const std::string& args, const fs::path& scratch) { return test::srps(args, scratch); }
 
 const std::string kSource = SRPS_SOURCE_DIR;
 
