@@ -1,5 +1,7 @@
 #include "carving/visual_hull.hpp"
 
+#include "carving/silhouette_distance.hpp"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -33,11 +35,13 @@ bool hasDistortion(const perception::Camera& camera) {
 // Pixel a coordinate rounds to: pixel x covers [x - 0.5, x + 0.5).
 int pixelOf(double u) { return static_cast<int>(std::floor(u + 0.5)); }
 
-bool viewAccepts(const CarvingView& view, const perception::ProjectionMatrix& P, bool distorted,
-                 const Eigen::Vector3d& p) {
+// The centre rule for one view, the pixel asked of `isObject(x, y)` (on the image).
+template <typename IsObject>
+bool viewAccepts(const perception::Camera& camera, const perception::ProjectionMatrix& P,
+                 bool distorted, const Eigen::Vector3d& p, const IsObject& isObject) {
   double u = 0, v = 0;
   if (distorted) {
-    const auto pixel = view.camera.project(p);
+    const auto pixel = camera.project(p);
     if (!pixel) return true;
     u = pixel->x();
     v = pixel->y();
@@ -49,121 +53,69 @@ bool viewAccepts(const CarvingView& view, const perception::ProjectionMatrix& P,
   }
   if (!std::isfinite(u) || !std::isfinite(v)) return true;
   const int x = pixelOf(u), y = pixelOf(v);
+  if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) return true;
+  return isObject(x, y);
+}
+
+bool viewAccepts(const CarvingView& view, const perception::ProjectionMatrix& P, bool distorted,
+                 const Eigen::Vector3d& p) {
   const auto& mask = view.silhouette;
-  if (x < 0 || y < 0 || x >= mask.width || y >= mask.height) return true;
-  return mask.pixels[static_cast<std::size_t>(y) * mask.width + x] != 0;
+  return viewAccepts(view.camera, P, distorted, p, [&](int x, int y) {
+    return mask.pixels[static_cast<std::size_t>(y) * mask.width + x] != 0;
+  });
 }
 
-std::uint64_t wordAt(const std::uint8_t* p) {
-  std::uint64_t w;
-  std::memcpy(&w, p, sizeof w);
-  return w;
-}
-
-// Mask rows are mostly background: skip them eight pixels at a time.
-const std::uint8_t* firstNonZero(const std::uint8_t* p, const std::uint8_t* end) {
-  while (end - p >= 8 && wordAt(p) == 0) p += 8;
-  while (p != end && *p == 0) ++p;
-  return p;
-}
-
-// One view prepared for node tests: its projection matrix and the integral image of its mask.
+// One view prepared for node tests: its projection matrix and its silhouette's distance map.
 class ViewTester {
  public:
-  explicit ViewTester(const CarvingView& view) : view_(&view), P_(view.camera.projectionMatrix()) {
-    const auto& mask = view.silhouette;
-    width_ = mask.width;
-    height_ = mask.height;
-    distorted_ = hasDistortion(view.camera);
-    // The integral image covers only the silhouette's bounding rectangle: outside it every sum is
-    // 0, and the smaller table is what keeps a carve's set-up cheap.
-    bx0_ = width_;
-    by0_ = height_;
-    bx1_ = -1;
-    by1_ = -1;
-    for (int y = 0; y < height_; ++y) {
-      const std::uint8_t* row = &mask.pixels[static_cast<std::size_t>(y) * width_];
-      const std::uint8_t* end = row + width_;
-      const std::uint8_t* first = firstNonZero(row, end);
-      if (first == end) continue;
-      const std::uint8_t* last = end - 1;
-      while (last - 8 >= first && wordAt(last - 7) == 0) last -= 8;
-      while (*last == 0) --last;
-      bx0_ = std::min(bx0_, static_cast<int>(first - row));
-      bx1_ = std::max(bx1_, static_cast<int>(last - row));
-      by0_ = std::min(by0_, y);
-      by1_ = y;
-    }
-    if (bx1_ < 0) return;  // empty silhouette: every sum is 0
-    bw_ = bx1_ - bx0_ + 1;
-    const int bh = by1_ - by0_ + 1;
-    integral_.assign(static_cast<std::size_t>(bw_ + 1) * (bh + 1), 0);
-    for (int y = 0; y < bh; ++y) {
-      std::int32_t sum = 0;
-      const std::uint8_t* row = &mask.pixels[static_cast<std::size_t>(y + by0_) * width_ + bx0_];
-      for (int x = 0; x < bw_; ++x) {
-        sum += row[x] != 0;
-        integral_[index(x + 1, y + 1)] = integral_[index(x + 1, y)] + sum;
-      }
-    }
+  explicit ViewTester(const CarvingView& view)
+      : camera_(&view.camera),
+        P_(view.camera.projectionMatrix()),
+        distorted_(hasDistortion(view.camera)),
+        map_(view.silhouette) {}
+
+  // The centre rule (leafInsideHull) for this view, read from the distance map (the same pixels).
+  bool accepts(const Eigen::Vector3d& p) const {
+    return viewAccepts(*camera_, P_, distorted_, p,
+                       [this](int x, int y) { return map_.object(x, y); });
   }
 
-  // Object pixels in [x0, x1] × [y0, y1] (inclusive, within the image).
-  long objectPixels(int x0, int y0, int x1, int y1) const {
-    if (bx1_ < 0) return 0;
-    x0 = std::max(x0, bx0_) - bx0_;
-    y0 = std::max(y0, by0_) - by0_;
-    x1 = std::min(x1, bx1_) - bx0_;
-    y1 = std::min(y1, by1_) - by0_;
-    if (x0 > x1 || y0 > y1) return 0;
-    return static_cast<long>(integral_[index(x1 + 1, y1 + 1)]) - integral_[index(x0, y1 + 1)] -
-           integral_[index(x1 + 1, y0)] + integral_[index(x0, y0)];
-  }
-
-  // The centre rule (leafInsideHull) for this view.
-  bool accepts(const Eigen::Vector3d& p) const { return viewAccepts(*view_, P_, distorted_, p); }
-
-  enum class Cover { inside, outside, partial };
+  using Cover = SilhouetteDistanceMap::Cover;
 
   // Classifies every centre of the axis-aligned box [lo, hi] (the node's leaf centres) at once.
   Cover classify(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+    // The corners' homogeneous images from the low corner's and the three edge vectors'.
+    const Eigen::Vector3d h0 = P_.leftCols<3>() * lo + P_.col(3);
+    const Eigen::Vector3d ex = P_.col(0) * (hi.x() - lo.x());
+    const Eigen::Vector3d ey = P_.col(1) * (hi.y() - lo.y());
+    const Eigen::Vector3d ez = P_.col(2) * (hi.z() - lo.z());
     double umin = std::numeric_limits<double>::infinity(), vmin = umin, umax = -umin, vmax = -umin;
     for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3d p((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
-                              (c & 4) ? hi.z() : lo.z());
-      const Eigen::Vector3d h = P_.leftCols<3>() * p + P_.col(3);
+      Eigen::Vector3d h = h0;
+      if (c & 1) h += ex;
+      if (c & 2) h += ey;
+      if (c & 4) h += ez;
       if (!(h.z() > 0)) return Cover::partial;
-      const double u = h.x() / h.z(), v = h.y() / h.z();
-      if (!std::isfinite(u) || !std::isfinite(v)) return Cover::partial;
+      const double w = 1.0 / h.z();
+      const double u = h.x() * w, v = h.y() * w;
       umin = std::min(umin, u);
       umax = std::max(umax, u);
       vmin = std::min(vmin, v);
       vmax = std::max(vmax, v);
     }
+    if (!std::isfinite(umin) || !std::isfinite(umax) || !std::isfinite(vmin) ||
+        !std::isfinite(vmax))
+      return Cover::partial;
     const double margin = distorted_ ? kDistortionMarginPx : kRoundingMarginPx;
-    const int x0 = pixelOf(umin - margin), x1 = pixelOf(umax + margin);
-    const int y0 = pixelOf(vmin - margin), y1 = pixelOf(vmax + margin);
-    const bool on_image = x0 >= 0 && y0 >= 0 && x1 < width_ && y1 < height_;
-    const int cx0 = std::max(x0, 0), cy0 = std::max(y0, 0);
-    const int cx1 = std::min(x1, width_ - 1), cy1 = std::min(y1, height_ - 1);
-    if (cx0 > cx1 || cy0 > cy1)
-      return Cover::inside;  // entirely off the image: this view cannot carve
-    const long area = static_cast<long>(cx1 - cx0 + 1) * (cy1 - cy0 + 1);
-    const long sum = objectPixels(cx0, cy0, cx1, cy1);
-    if (sum == area) return Cover::inside;
-    if (sum == 0 && on_image) return Cover::outside;
-    return Cover::partial;
+    return map_.classify(pixelOf(umin - margin), pixelOf(vmin - margin), pixelOf(umax + margin),
+                         pixelOf(vmax + margin));
   }
 
  private:
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * (bw_ + 1) + x; }
-
-  const CarvingView* view_;
+  const perception::Camera* camera_;
   perception::ProjectionMatrix P_;
-  int width_ = 0, height_ = 0;
   bool distorted_ = false;
-  int bx0_ = 0, by0_ = 0, bx1_ = -1, by1_ = -1, bw_ = 0;  // the silhouette's bounding rectangle
-  std::vector<std::int32_t> integral_;
+  SilhouetteDistanceMap map_;
 };
 
 void checkViews(const std::vector<CarvingView>& views) {
@@ -190,12 +142,68 @@ struct ViewList {
   int count = 0;
 };
 
+// A cube of 2^level leaves inside the hull at lattice index `min` of its first leaf; at level 1,
+// `leaves` says which of its eight leaves are (bit i + 2 j + 4 k for leaf min + (i, j, k)).
+struct InsideNode {
+  Eigen::Vector3i min;
+  std::uint8_t level;
+  std::uint8_t leaves;
+};
+
 // Per-thread carving state and output.
 struct Carver {
   const LeafLattice& lattice;
   const std::vector<ViewTester>& testers;
-  std::vector<HullNode> inside;
+  std::vector<InsideNode> inside;
   VisualHullStats stats;
+  // The view that carved the last node: neighbouring nodes are mostly carved by the same view, so
+  // it is asked first.
+  int last_carver = -1;
+
+  // Tests `pending` views on the box of leaf centres [lo, hi]: false when one carves it, else the
+  // views that still see it partially in `still`.
+  bool survives(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const ViewList& pending,
+                ViewList& still) {
+    still.count = 0;
+    const auto test = [&](int v) {
+      ++stats.node_tests;
+      switch (testers[static_cast<std::size_t>(v)].classify(lo, hi)) {
+        case ViewTester::Cover::outside:
+          last_carver = v;
+          return false;
+        case ViewTester::Cover::partial:
+          still.views[static_cast<std::size_t>(still.count++)] = static_cast<std::uint16_t>(v);
+          break;
+        case ViewTester::Cover::inside:
+          break;
+      }
+      return true;
+    };
+    return everyViewPasses(pending, test);
+  }
+
+  // The centre rule for one leaf with the views still to ask.
+  bool leafSurvives(const Eigen::Vector3d& centre, const ViewList& pending) {
+    const auto test = [&](int v) {
+      ++stats.leaf_tests;
+      if (testers[static_cast<std::size_t>(v)].accepts(centre)) return true;
+      last_carver = v;
+      return false;
+    };
+    return everyViewPasses(pending, test);
+  }
+
+  // `test` of every pending view, the last carver first; stops at the first that fails.
+  template <typename Test>
+  bool everyViewPasses(const ViewList& pending, const Test& test) const {
+    int first = -1;
+    for (int p = 0; p < pending.count && first < 0; ++p)
+      if (pending.views[static_cast<std::size_t>(p)] == last_carver) first = p;
+    if (first >= 0 && !test(last_carver)) return false;
+    for (int p = 0; p < pending.count; ++p)
+      if (p != first && !test(pending.views[static_cast<std::size_t>(p)])) return false;
+    return true;
+  }
 
   // Node of 2^level leaves at lattice index `min` (may stick out of the lattice), with the views
   // not yet known to contain it.
@@ -208,53 +216,65 @@ struct Carver {
     const bool clipped = lo != min || hi != max;
 
     if (level == 0) {
-      const Eigen::Vector3d centre = lattice.leafCentre(min.x(), min.y(), min.z());
-      for (int p = 0; p < pending.count; ++p) {
-        const int v = pending.views[static_cast<std::size_t>(p)];
-        ++stats.leaf_tests;
-        if (!testers[static_cast<std::size_t>(v)].accepts(centre)) {
-          ++stats.outside_nodes;
-          return;
-        }
-      }
-      ++stats.inside_nodes;
-      inside.push_back({0, min});
+      if (leafSurvives(lattice.leafCentre(min.x(), min.y(), min.z()), pending)) keep(0, min, 1);
       return;
     }
 
     // The box spanned by the centres of the node's leaves inside the lattice.
-    const Eigen::Vector3d c_lo = lattice.leafCentre(lo.x(), lo.y(), lo.z());
-    const Eigen::Vector3d c_hi = lattice.leafCentre(hi.x(), hi.y(), hi.z());
     ViewList still;
-    for (int p = 0; p < pending.count; ++p) {
-      const int v = pending.views[static_cast<std::size_t>(p)];
-      ++stats.node_tests;
-      switch (testers[static_cast<std::size_t>(v)].classify(c_lo, c_hi)) {
-        case ViewTester::Cover::outside:
-          ++stats.outside_nodes;
-          return;
-        case ViewTester::Cover::partial:
-          still.views[static_cast<std::size_t>(still.count++)] = static_cast<std::uint16_t>(v);
-          break;
-        case ViewTester::Cover::inside:
-          break;
-      }
+    if (!survives(lattice.leafCentre(lo.x(), lo.y(), lo.z()),
+                  lattice.leafCentre(hi.x(), hi.y(), hi.z()), pending, still)) {
+      ++stats.outside_nodes;
+      return;
     }
     if (still.count == 0 && !clipped) {
-      ++stats.inside_nodes;
-      inside.push_back({level, min});
+      keep(level, min, 0xff);
       return;
     }
     ++stats.partial_nodes;
+    if (level == 1) {
+      // The eight leaves decided here: one record for all of them.
+      std::uint8_t leaves = 0;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3i leaf = min + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+        if ((leaf.array() < lo.array()).any() || (leaf.array() > hi.array()).any()) continue;
+        if (leafSurvives(lattice.leafCentre(leaf.x(), leaf.y(), leaf.z()), still))
+          leaves = static_cast<std::uint8_t>(leaves | (1 << c));
+        else
+          ++stats.outside_nodes;
+      }
+      if (leaves) keep(1, min, leaves);
+      return;
+    }
     const int half = size / 2;
     for (int c = 0; c < 8; ++c)
       carve(level - 1,
             min + Eigen::Vector3i((c & 1) ? half : 0, (c & 2) ? half : 0, (c & 4) ? half : 0),
             still);
   }
+
+  void keep(int level, const Eigen::Vector3i& min, std::uint8_t leaves) {
+    ++stats.inside_nodes;
+    inside.push_back({min, static_cast<std::uint8_t>(level), leaves});
+  }
 };
 
-std::size_t fill(modeling::VoxelGrid& grid, const LeafLattice& lattice, const HullNode& node) {
+// Sets the node's leaves that lie in the lattice; returns how many.
+std::size_t fill(modeling::VoxelGrid& grid, const LeafLattice& lattice, const InsideNode& node) {
+  if (node.level == 1 && node.leaves != 0xff) {
+    std::size_t set = 0;
+    for (int c = 0; c < 8; ++c) {
+      if (!(node.leaves & (1 << c))) continue;
+      const Eigen::Vector3i leaf = node.min + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+      grid.occupied[static_cast<std::size_t>(leaf.x()) +
+                    static_cast<std::size_t>(grid.nx) *
+                        (static_cast<std::size_t>(leaf.y()) +
+                         static_cast<std::size_t>(grid.ny) * static_cast<std::size_t>(leaf.z()))] =
+          true;
+      ++set;
+    }
+    return set;
+  }
   const int size = 1 << node.level;
   const Eigen::Vector3i lo = node.min.cwiseMax(Eigen::Vector3i::Zero());
   const Eigen::Vector3i hi = (node.min + Eigen::Vector3i::Constant(size)).cwiseMin(lattice.count);
@@ -328,7 +348,7 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   const unsigned requested = options.threads > 0
                                  ? static_cast<unsigned>(options.threads)
                                  : std::max(1u, std::thread::hardware_concurrency());
-  // The views' integral images are built in parallel too: at moderate resolutions they cost as
+  // The views' distance maps are built in parallel too: at moderate resolutions they cost as
   // much as the carving.
   std::vector<std::optional<ViewTester>> slots(views.size());
   {
@@ -375,6 +395,7 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
                                b / (block_count.x() * block_count.y()));
       const Eigen::Vector3i min =
           ((block_first + bi).cast<long>() * block - lattice.first.cast<long>()).cast<int>();
+      carver.last_carver = -1;  // the statistics must not depend on which thread took a block
       carver.carve(lattice.block_level, min, all);
       if (options.progress) {
         std::lock_guard lock(progress_mutex);
@@ -387,30 +408,29 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   work(carvers[0]);
   for (auto& thread : pool) thread.join();
 
-  VisualHull hull{lattice, {}, lattice.emptyGrid(), {}};
-  std::size_t nodes = 0;
-  for (const auto& carver : carvers) nodes += carver.inside.size();
-  hull.inside.reserve(nodes);
-  for (auto& carver : carvers) {
-    hull.inside.insert(hull.inside.end(), carver.inside.begin(), carver.inside.end());
+  VisualHull hull{lattice, lattice.emptyGrid(), {}};
+  for (const auto& carver : carvers) {
     hull.stats.node_tests += carver.stats.node_tests;
     hull.stats.leaf_tests += carver.stats.leaf_tests;
     hull.stats.inside_nodes += carver.stats.inside_nodes;
     hull.stats.outside_nodes += carver.stats.outside_nodes;
     hull.stats.partial_nodes += carver.stats.partial_nodes;
+    // The inside nodes are disjoint, so their leaves add up.
+    for (const auto& node : carver.inside)
+      hull.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
   }
-  // The inside cubes are disjoint, so their leaves add up.
-  for (const auto& node : hull.inside)
-    hull.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
   return hull;
 }
 
 modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
                                     const LeafLattice& lattice) {
   checkViews(views);
-  std::vector<ViewTester> testers;
-  testers.reserve(views.size());
-  for (const auto& view : views) testers.emplace_back(view);
+  std::vector<perception::ProjectionMatrix> P;
+  std::vector<bool> distorted;
+  for (const auto& view : views) {
+    P.push_back(view.camera.projectionMatrix());
+    distorted.push_back(hasDistortion(view.camera));
+  }
   modeling::VoxelGrid grid = lattice.emptyGrid();
   std::size_t index = 0;
   for (int k = 0; k < lattice.count.z(); ++k)
@@ -418,11 +438,8 @@ modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
       for (int i = 0; i < lattice.count.x(); ++i, ++index) {
         const Eigen::Vector3d centre = lattice.leafCentre(i, j, k);
         bool keep = true;
-        for (const auto& tester : testers)
-          if (!tester.accepts(centre)) {
-            keep = false;
-            break;
-          }
+        for (std::size_t v = 0; v < views.size() && keep; ++v)
+          keep = viewAccepts(views[v], P[v], distorted[v], centre);
         grid.occupied[index] = keep;
       }
   return grid;

@@ -72,16 +72,10 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
 // pinhole P = K [R t]; lens distortion is applied when the camera has it.
 bool leafInsideHull(const std::vector<CarvingView>& views, const Eigen::Vector3d& centre);
 
-// A cube of 2^level leaves per side, inside the hull, with lattice index `min` of its first leaf.
-struct HullNode {
-  int level = 0;
-  Eigen::Vector3i min = Eigen::Vector3i::Zero();
-};
-
 struct VisualHullStats {
   std::size_t node_tests = 0;    // (node, view) rectangle tests
   std::size_t leaf_tests = 0;    // (leaf, view) centre tests
-  std::size_t inside_nodes = 0;  // maximal inside cubes, leaves included
+  std::size_t inside_nodes = 0;  // maximal inside cubes, leaves and leaf octets included
   std::size_t outside_nodes = 0;
   std::size_t partial_nodes = 0;  // nodes split
   std::size_t occupied_leaves = 0;
@@ -89,8 +83,7 @@ struct VisualHullStats {
 
 struct VisualHull {
   LeafLattice lattice;
-  std::vector<HullNode> inside;   // disjoint cubes whose union is the hull, clipped to the lattice
-  modeling::VoxelGrid occupancy;  // the same as leaves
+  modeling::VoxelGrid occupancy;  // the hull's leaves
   VisualHullStats stats;
 };
 
@@ -102,7 +95,7 @@ struct VisualHullOptions {
 
 // Hierarchical visual hull: each octree node's cube of leaf centres is projected into every view
 // (the 8 corners bound the image region for a pinhole camera) and its bounding rectangle tested
-// against the silhouette with an integral image: all object or off the image → inside for that
+// against the silhouette's distance map (SilhouetteDistanceMap): all object or off the image → inside for that
 // view, all background on the image → outside (carved), anything else → partial. Only partial
 // nodes are split; a view in which a node is inside is not tested again below it; at the leaf level
 // the centre rule of leafInsideHull decides, so the leaves are identical to denseVisualHull's for

@@ -5,6 +5,7 @@ find_package(octomap 1.9 REQUIRED)
 srps_test(carving_tests
   SOURCES
     visual_hull_test.cpp
+    silhouette_distance_test.cpp
     carving_output_test.cpp
     photo_hull_test.cpp
     carving_regression_test.cpp
