@@ -4,6 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 srps_library(carving
   SOURCES
     visual_hull.cpp
+    surface_colours.cpp
     silhouette_distance.cpp
     carving_input.cpp
     octree_export.cpp

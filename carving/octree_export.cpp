@@ -28,54 +28,7 @@ void insertLeaves(Tree& tree, const modeling::VoxelGrid& occupancy, const LeafLa
   tree.updateInnerOccupancy();
 }
 
-bool isSurface(const modeling::VoxelGrid& g, int i, int j, int k) {
-  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) ||
-                           !g.at(i, j + 1, k) || !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
-}
-
 }  // namespace
-
-std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
-                                       const LeafLattice& lattice,
-                                       const std::vector<CarvingView>& views,
-                                       const std::vector<perception::ColorImage>& colours) {
-  std::vector<LeafColour> out;
-  if (colours.size() != views.size()) return out;
-  std::size_t index = 0;
-  for (int k = 0; k < occupancy.nz; ++k)
-    for (int j = 0; j < occupancy.ny; ++j)
-      for (int i = 0; i < occupancy.nx; ++i, ++index) {
-        if (!isSurface(occupancy, i, j, k)) continue;
-        const Eigen::Vector3d normal(!occupancy.at(i + 1, j, k) - !occupancy.at(i - 1, j, k),
-                                     !occupancy.at(i, j + 1, k) - !occupancy.at(i, j - 1, k),
-                                     !occupancy.at(i, j, k + 1) - !occupancy.at(i, j, k - 1));
-        const Eigen::Vector3d centre = lattice.leafCentre(i, j, k);
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        int seen = 0;
-        for (std::size_t v = 0; v < views.size(); ++v) {
-          const auto& camera = views[v].camera;
-          if (normal.squaredNorm() > 0 &&
-              normal.dot(camera.world_T_camera.translation() - centre) <= 0)
-            continue;
-          const auto pixel = camera.project(centre);
-          if (!pixel || !camera.inImage(*pixel)) continue;
-          const auto& image = colours[v];
-          const int x = static_cast<int>(std::floor(pixel->x() + 0.5)),
-                    y = static_cast<int>(std::floor(pixel->y() + 0.5));
-          if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
-          const std::uint8_t* bgr = &image.bgr[3 * (static_cast<std::size_t>(y) * image.width + x)];
-          sum += Eigen::Vector3d(bgr[2], bgr[1], bgr[0]);
-          ++seen;
-        }
-        if (seen == 0) continue;
-        const Eigen::Vector3d mean = sum / seen;
-        out.push_back({index,
-                       {static_cast<std::uint8_t>(std::lround(mean.x())),
-                        static_cast<std::uint8_t>(std::lround(mean.y())),
-                        static_cast<std::uint8_t>(std::lround(mean.z()))}});
-      }
-  return out;
-}
 
 std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice) {
   octomap::OcTree tree(lattice.leaf_size);

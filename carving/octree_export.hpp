@@ -1,8 +1,8 @@
 #pragma once
 
+#include "carving/surface_colours.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
-#include "perception/silhouette.hpp"
 
 #include <array>
 #include <cstddef>
@@ -11,21 +11,6 @@
 #include <vector>
 
 namespace srps::carving {
-
-// Colour of a surface leaf (index i + nx (j + ny k) into the occupancy grid).
-struct LeafColour {
-  std::size_t leaf = 0;
-  std::array<std::uint8_t, 3> rgb{};
-};
-
-// The mean colour of every surface leaf (an occupied leaf with an empty face neighbour) over the
-// views whose image holds its centre's projection and that face it: the camera lies on the outer
-// side of the leaf's exposed faces (the sum of their outward normals). Occlusion by other parts of
-// the model is not tested. `colours` is parallel to `views`.
-std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
-                                       const LeafLattice& lattice,
-                                       const std::vector<CarvingView>& views,
-                                       const std::vector<perception::ColorImage>& colours);
 
 // The occupied leaves as an octomap::OcTree of resolution lattice.leaf_size in world coordinates,
 // pruned, serialised with writeBinary (the .bt format).

@@ -4,6 +4,7 @@
 #include "carving/carving_input.hpp"
 #include "carving/cross_sections.hpp"
 #include "carving/octree_export.hpp"
+#include "carving/surface_colours.hpp"
 #include "carving/photo_hull.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/atomic_file.hpp"

@@ -6,6 +6,7 @@ srps_test(carving_tests
   SOURCES
     visual_hull_test.cpp
     silhouette_distance_test.cpp
+    surface_colours_test.cpp
     carving_output_test.cpp
     photo_hull_test.cpp
     carving_regression_test.cpp
