@@ -28,46 +28,70 @@ const std::uint8_t* lastNonZero(const std::uint8_t* first, const std::uint8_t* e
   return last;
 }
 
-// In place, for two tables at once: every pixel's chessboard distance to the nearest pixel of its
-// table holding 0, saturated at SilhouetteDistanceMap::kMaxDistance. The two raster passes of the
-// 3 × 3 chamfer (exact for this metric), each split into the neighbour row's three pixels, which
-// vectorise, and the running scan along the row, whose dependency chain the second table shares.
-// Pixels beyond the table are no sources: they are off the image, or beyond the frame of
-// background pixels kept around the silhouette.
-void chessboardDistance(std::uint8_t* a, std::uint8_t* b, int w, int h) {
-  static constexpr int kMax = SilhouetteDistanceMap::kMaxDistance;
-  const auto step = [](std::uint8_t v) { return static_cast<std::uint8_t>(std::min(v + 1, kMax)); };
-  const auto fromRow = [&](std::uint8_t* d, int y, int neighbour_row) {
-    std::uint8_t* row = &d[static_cast<std::size_t>(y) * w];
-    const std::uint8_t* near = &d[static_cast<std::size_t>(neighbour_row) * w];
-    row[0] = std::min(row[0], step(w > 1 ? std::min(near[0], near[1]) : near[0]));
-    for (int x = 1; x + 1 < w; ++x)
-      row[x] = std::min(row[x], step(std::min({near[x - 1], near[x], near[x + 1]})));
-    if (w > 1) row[w - 1] = std::min(row[w - 1], step(std::min(near[w - 2], near[w - 1])));
-  };
+// The neighbour row's three pixels above or below each pixel of `row`, + 1: a loop that
+// vectorises. Values stay ≤ kMaxDistance without clamping: a step from kMaxDistance gives
+// kMaxDistance + 1, never below the pixel's own value, which starts at kMaxDistance at most.
+void fromNeighbourRow(std::uint8_t* __restrict row, const std::uint8_t* __restrict near, int w) {
+  row[0] = std::min<std::uint8_t>(row[0], (w > 1 ? std::min(near[0], near[1]) : near[0]) + 1);
+  for (int x = 1; x + 1 < w; ++x) {
+    const std::uint8_t m = std::min(std::min(near[x - 1], near[x]), near[x + 1]);
+    row[x] = std::min<std::uint8_t>(row[x], static_cast<std::uint8_t>(m + 1));
+  }
+  if (w > 1)
+    row[w - 1] = std::min<std::uint8_t>(row[w - 1], std::min(near[w - 2], near[w - 1]) + 1);
+}
+
+// The running scan along a row, left to right or right to left.
+void alongRow(std::uint8_t* d, int w, bool rightwards) {
+  if (rightwards) {
+    std::uint8_t previous = d[0];
+    for (int x = 1; x < w; ++x)
+      previous = d[x] = std::min<std::uint8_t>(d[x], static_cast<std::uint8_t>(previous + 1));
+  } else {
+    std::uint8_t previous = d[w - 1];
+    for (int x = w - 2; x >= 0; --x)
+      previous = d[x] = std::min<std::uint8_t>(d[x], static_cast<std::uint8_t>(previous + 1));
+  }
+}
+
+// In place: every pixel's chessboard distance to the nearest pixel holding 0, saturated where it
+// started: the two raster passes of the 3 × 3 chamfer (exact for this metric), each split into
+// the neighbour row's three pixels and the running scan along the row. Pixels beyond the table are
+// no sources.
+void chessboardDistance(std::uint8_t* d, int w, int h) {
+  const auto row = [d, w](int y) { return d + static_cast<std::size_t>(y) * w; };
   for (int y = 0; y < h; ++y) {
-    if (y > 0) {
-      fromRow(a, y, y - 1);
-      fromRow(b, y, y - 1);
-    }
-    std::uint8_t* ra = &a[static_cast<std::size_t>(y) * w];
-    std::uint8_t* rb = &b[static_cast<std::size_t>(y) * w];
-    for (int x = 1; x < w; ++x) {
-      ra[x] = std::min(ra[x], step(ra[x - 1]));
-      rb[x] = std::min(rb[x], step(rb[x - 1]));
-    }
+    if (y > 0) fromNeighbourRow(row(y), row(y - 1), w);
+    alongRow(row(y), w, true);
   }
   for (int y = h - 1; y >= 0; --y) {
-    if (y + 1 < h) {
-      fromRow(a, y, y + 1);
-      fromRow(b, y, y + 1);
-    }
-    std::uint8_t* ra = &a[static_cast<std::size_t>(y) * w];
-    std::uint8_t* rb = &b[static_cast<std::size_t>(y) * w];
-    for (int x = w - 2; x >= 0; --x) {
-      ra[x] = std::min(ra[x], step(ra[x + 1]));
-      rb[x] = std::min(rb[x], step(rb[x + 1]));
-    }
+    if (y + 1 < h) fromNeighbourRow(row(y), row(y + 1), w);
+    alongRow(row(y), w, false);
+  }
+}
+
+// One row of the table from the mask rows above, at and below it (the same row where the table
+// ends; any non-zero pixel is object): 0 where the pixel has an 8-neighbour of the other class,
+// `far` elsewhere. Neighbours beyond the table do not count (off the image, or background beyond
+// the frame, where the frame pixel itself is background).
+void markBoundary(const std::uint8_t* up, const std::uint8_t* r, const std::uint8_t* down, int w,
+                  std::uint8_t far, std::uint8_t* __restrict out, std::uint8_t* __restrict any3,
+                  std::uint8_t* __restrict all3) {
+  // Column x at any3[x + 1]; the columns beyond either end are neutral (no object for "any",
+  // object for "all"), so that the loop below has no edge cases.
+  any3[0] = any3[w + 1] = 0;
+  all3[0] = all3[w + 1] = 1;
+  for (int x = 0; x < w; ++x) {
+    const std::uint8_t u = up[x] != 0, c = r[x] != 0, d = down[x] != 0;
+    any3[x + 1] = static_cast<std::uint8_t>(u | c | d);
+    all3[x + 1] = static_cast<std::uint8_t>(u & c & d);
+  }
+  for (int x = 0; x < w; ++x) {
+    const std::uint8_t any = static_cast<std::uint8_t>(any3[x] | any3[x + 1] | any3[x + 2]);
+    const std::uint8_t all = static_cast<std::uint8_t>(all3[x] & all3[x + 1] & all3[x + 2]);
+    // Mixed: an object pixel with a background neighbour, or a background pixel with an object one.
+    const std::uint8_t mixed = static_cast<std::uint8_t>(r[x] != 0 ? all ^ 1 : any);
+    out[x] = static_cast<std::uint8_t>(mixed ? 0 : far);
   }
 }
 
@@ -97,25 +121,31 @@ SilhouetteDistanceMap::SilhouetteDistanceMap(const perception::Mask& mask)
   tw_ = tx1_ - tx0_ + 1;
   const int th = ty1_ - ty0_ + 1;
 
-  // Neither table is zeroed first: every entry is written before it is read, and at carving
-  // sizes the zeroing and its page faults cost as much as the distances.
+  // A pixel's distance to the other class is one more than its distance to the nearest pixel
+  // that has an 8-neighbour of the other class: the pixel before the nearest other-class pixel on a
+  // shortest path is such a pixel, and no pixel of that kind is nearer than one less. So one
+  // distance transform from those boundary pixels serves both classes. The table is not zeroed
+  // first: every entry is written before it is read, and at carving sizes zeroing and its page
+  // faults cost as much as the distances.
   const std::size_t size = static_cast<std::size_t>(tw_) * th;
+  const auto maskRow = [&](int y) {
+    return &mask.pixels[static_cast<std::size_t>(y + ty0_) * width_ + static_cast<std::size_t>(tx0_)];
+  };
   distance_.reset(new std::uint8_t[size]);
-  const std::unique_ptr<std::uint8_t[]> to_object(new std::uint8_t[size]);
-  std::uint8_t* to_background = distance_.get();
+  std::uint8_t* d = distance_.get();
+  std::vector<std::uint8_t> any3(static_cast<std::size_t>(tw_) + 2), all3(any3.size());
+  for (int y = 0; y < th; ++y)
+    markBoundary(maskRow(y > 0 ? y - 1 : y), maskRow(y), maskRow(y + 1 < th ? y + 1 : y), tw_,
+                 kMaxDistance - 1, d + static_cast<std::size_t>(y) * tw_, any3.data(), all3.data());
+  chessboardDistance(d, tw_, th);
   for (int y = 0; y < th; ++y) {
-    const std::uint8_t* row = &mask.pixels[static_cast<std::size_t>(y + ty0_) * width_ + tx0_];
-    std::uint8_t* b = &to_background[static_cast<std::size_t>(y) * tw_];
-    std::uint8_t* o = &to_object[static_cast<std::size_t>(y) * tw_];
+    const std::uint8_t* object = maskRow(y);
+    std::uint8_t* row = d + static_cast<std::size_t>(y) * tw_;
     for (int x = 0; x < tw_; ++x) {
-      b[x] = row[x] != 0 ? kMaxDistance : 0;
-      o[x] = row[x] != 0 ? 0 : kMaxDistance;
+      const int to_other = row[x] + 1;
+      row[x] = static_cast<std::uint8_t>(object[x] != 0 ? to_other : -to_other);
     }
   }
-  chessboardDistance(to_background, to_object.get(), tw_, th);
-  // Signed, in place: object pixels keep their distance to the background.
-  for (std::size_t p = 0; p < size; ++p)
-    if (to_background[p] == 0) to_background[p] = static_cast<std::uint8_t>(-to_object[p]);
 }
 
 SilhouetteDistanceMap::Cover SilhouetteDistanceMap::classify(int x0, int y0, int x1, int y1) const {
