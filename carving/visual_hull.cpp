@@ -477,6 +477,8 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
   struct Cone {
     perception::ProjectionMatrix P;
     int x0, y0, x1, y1;  // silhouette bounding rectangle, pixels
+    // Linear functions of the homogeneous point, positive on the cone's side.
+    std::array<Eigen::Vector4d, 5> planes;
   };
   std::vector<Cone> cones;
   Eigen::Vector3d centres_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -487,7 +489,7 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
     const auto quality = perception::assessSilhouette(view.silhouette);
     if (quality.empty || quality.touches_border) continue;
     Cone cone{view.camera.projectionMatrix(), view.silhouette.width, view.silhouette.height, -1,
-              -1};
+              -1, {}};
     for (int y = 0; y < view.silhouette.height; ++y)
       for (int x = 0; x < view.silhouette.width; ++x)
         if (view.silhouette.at(x, y)) {
@@ -496,6 +498,10 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
           cone.x1 = std::max(cone.x1, x);
           cone.y1 = std::max(cone.y1, y);
         }
+    const Eigen::Vector4d u = cone.P.row(0).transpose(), v = cone.P.row(1).transpose(),
+                          w = cone.P.row(2).transpose();
+    cone.planes = {w, u - (cone.x0 - 1) * w, (cone.x1 + 1) * w - u, v - (cone.y0 - 1) * w,
+                   (cone.y1 + 1) * w - v};
     cones.push_back(cone);
   }
   if (cones.size() < 2)
@@ -518,28 +524,23 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
           const Eigen::Vector3d b = a + cell;
           bool possible = true;
           for (const auto& cone : cones) {
-            double umin = std::numeric_limits<double>::infinity(), vmin = umin, umax = -umin,
-                   vmax = -umin;
-            bool behind = false;
-            for (int c = 0; c < 8 && !behind; ++c) {
-              const Eigen::Vector3d p((c & 1) ? b.x() : a.x(), (c & 2) ? b.y() : a.y(),
-                                      (c & 4) ? b.z() : a.z());
-              const Eigen::Vector3d h = cone.P.leftCols<3>() * p + cone.P.col(3);
-              if (!(h.z() > 0)) {
-                behind = true;
+            // The cone is the intersection of half-spaces through the camera centre: in front of
+            // it, and inside each edge of the rectangle (one pixel grown). A cell wholly outside
+            // one of them holds no point of the object; unlike a test on projected corners this
+            // also settles cells that straddle the camera's principal plane.
+            for (const auto& plane : cone.planes) {
+              bool outside = true;
+              for (int c = 0; c < 8 && outside; ++c) {
+                const Eigen::Vector3d p((c & 1) ? b.x() : a.x(), (c & 2) ? b.y() : a.y(),
+                                        (c & 4) ? b.z() : a.z());
+                outside = plane.head<3>().dot(p) + plane[3] <= 0;
+              }
+              if (outside) {
+                possible = false;
                 break;
               }
-              umin = std::min(umin, h.x() / h.z());
-              umax = std::max(umax, h.x() / h.z());
-              vmin = std::min(vmin, h.y() / h.z());
-              vmax = std::max(vmax, h.y() / h.z());
             }
-            if (behind) continue;  // straddles the camera plane: cannot be excluded by this cone
-            if (umax < cone.x0 - 1 || umin > cone.x1 + 1 || vmax < cone.y0 - 1 ||
-                vmin > cone.y1 + 1) {
-              possible = false;
-              break;
-            }
+            if (!possible) break;
           }
           if (!possible) continue;
           lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));

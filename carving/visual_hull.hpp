@@ -62,8 +62,9 @@ LeafLattice makeLattice(const modeling::AlignedBox& volume, int resolution);
 // The working volume found from the views themselves: the bounding box of the intersection of the
 // viewing cones of the silhouettes' bounding rectangles, over the views whose silhouette does not
 // touch the image border (only those cones certainly contain the whole object). Computed by a few
-// rounds of a coarse conservative cube-versus-rectangle test, each in the previous round's box; the
-// result is enlarged by one coarse cell. Throws CarvingError when fewer than two views qualify.
+// rounds of a coarse conservative test, each in the previous round's box: a cell is dropped when it
+// lies wholly outside one of a cone's half-spaces (in front of the camera, inside each edge of the
+// rectangle grown by a pixel). The result is enlarged by one coarse cell. Throws CarvingError when fewer than two views qualify.
 modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& views);
 
 // The leaf rule shared by both algorithms: a leaf is kept unless some view sees its centre (in

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 namespace srps::carving {
 namespace {
 
@@ -107,6 +109,26 @@ TEST(VisualHull, WorkingVolumeFromTheViewsContainsTheObjectAndIsTight) {
   EXPECT_TRUE((found.min.array() <= truth.min.array()).all()) << found.min.transpose();
   EXPECT_TRUE((found.max.array() >= truth.max.array()).all()) << found.max.transpose();
   EXPECT_LT((found.max - found.min - (truth.max - truth.min)).maxCoeff(), 0.25);
+}
+
+// Cameras on a ring above a table, all looking down (a turntable or a cell's cameras): the space
+// above and behind them lies outside every viewing cone's front, and must not be kept.
+TEST(VisualHull, WorkingVolumeFromViewsAboveTheObjectStaysNearIt) {
+  const modeling::Mesh box = modeling::makeBox({-0.05, -0.04, 0.0}, {0.05, 0.04, 0.06});
+  std::vector<perception::Camera> cameras;
+  for (int i = 0; i < 10; ++i) {
+    const double a = 2 * std::numbers::pi * i / 10;
+    cameras.push_back(test::lookAt(Eigen::Vector3d(0.5 * std::cos(a), 0.5 * std::sin(a), 0.45),
+                                   {0, 0, 0.03}, 420, 320, 240));
+  }
+  const auto views = renderViews(box, cameras);
+  const modeling::AlignedBox found = workingVolumeFromViews(views);
+  const modeling::AlignedBox truth = modeling::boundingBox(box);
+  EXPECT_TRUE((found.min.array() <= truth.min.array()).all()) << found.min.transpose();
+  EXPECT_TRUE((found.max.array() >= truth.max.array()).all()) << found.max.transpose();
+  // The cameras are 0.45 m up; a volume that reached them would be ten times the object's height.
+  EXPECT_LT(found.max.z(), truth.max.z() + 0.05) << found.max.transpose();
+  EXPECT_LT((found.max - found.min - (truth.max - truth.min)).head<2>().maxCoeff(), 0.05);
 }
 
 TEST(VisualHull, LeavesNoViewSeesAreKeptAndCounted) {
