@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -78,6 +79,40 @@ class ViewTester {
   bool accepts(const Eigen::Vector3d& p) const {
     return viewAccepts(*camera_, P_, distorted_, p,
                        [this](int x, int y) { return map_.object(x, y); });
+  }
+
+  // The centre rule for the leaves of a 2 × 2 × 2 octet (bit i + 2 j + 4 k: the leaf whose centre
+  // is first + step (i, j, k)) that are set in `alive`; returns those this view keeps. For a
+  // pinhole camera the centres' images come from the first one's by additions.
+  std::uint8_t acceptsOctet(const Eigen::Vector3d& first, double step, std::uint8_t alive) const {
+    std::uint8_t kept = 0;
+    if (distorted_) {
+      for (int c = 0; c < 8; ++c)
+        if ((alive >> c) & 1 &&
+            accepts(first + step * Eigen::Vector3d(c & 1, (c >> 1) & 1, (c >> 2) & 1)))
+          kept = static_cast<std::uint8_t>(kept | (1 << c));
+      return kept;
+    }
+    const Eigen::Vector3d h0 = P_.leftCols<3>() * first + P_.col(3);
+    const Eigen::Vector3d ex = P_.col(0) * step, ey = P_.col(1) * step, ez = P_.col(2) * step;
+    for (int c = 0; c < 8; ++c) {
+      if (!((alive >> c) & 1)) continue;
+      Eigen::Vector3d h = h0;
+      if (c & 1) h += ex;
+      if (c & 2) h += ey;
+      if (c & 4) h += ez;
+      bool keep = true;
+      if (h.z() > 0) {
+        const double w = 1.0 / h.z();
+        const double u = h.x() * w, v = h.y() * w;
+        if (std::isfinite(u) && std::isfinite(v)) {
+          const int x = pixelOf(u), y = pixelOf(v);
+          keep = x < 0 || y < 0 || x >= camera_->width || y >= camera_->height || map_.object(x, y);
+        }
+      }
+      if (keep) kept = static_cast<std::uint8_t>(kept | (1 << c));
+    }
+    return kept;
   }
 
   using Cover = SilhouetteDistanceMap::Cover;
@@ -233,16 +268,24 @@ struct Carver {
     }
     ++stats.partial_nodes;
     if (level == 1) {
-      // The eight leaves decided here: one record for all of them.
+      // The eight leaves decided here, view by view: one record for all of them.
       std::uint8_t leaves = 0;
       for (int c = 0; c < 8; ++c) {
         const Eigen::Vector3i leaf = min + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-        if ((leaf.array() < lo.array()).any() || (leaf.array() > hi.array()).any()) continue;
-        if (leafSurvives(lattice.leafCentre(leaf.x(), leaf.y(), leaf.z()), still))
+        if ((leaf.array() >= lo.array()).all() && (leaf.array() <= hi.array()).all())
           leaves = static_cast<std::uint8_t>(leaves | (1 << c));
-        else
-          ++stats.outside_nodes;
       }
+      const int inside_lattice = std::popcount(leaves);
+      const Eigen::Vector3d first = lattice.leafCentre(min.x(), min.y(), min.z());
+      everyViewPasses(still, [&](int v) {
+        stats.leaf_tests += static_cast<std::size_t>(std::popcount(leaves));
+        const std::uint8_t kept =
+            testers[static_cast<std::size_t>(v)].acceptsOctet(first, lattice.leaf_size, leaves);
+        if (kept != leaves) last_carver = v;
+        leaves = kept;
+        return leaves != 0;
+      });
+      stats.outside_nodes += static_cast<std::size_t>(inside_lattice - std::popcount(leaves));
       if (leaves) keep(1, min, leaves);
       return;
     }
