@@ -5,6 +5,7 @@ srps_library(carving
   SOURCES
     visual_hull.cpp
     carving_input.cpp
+    silhouette_coverage.cpp
     octree_export.cpp
     cross_sections.cpp
     photo_hull.cpp

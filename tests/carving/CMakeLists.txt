@@ -8,6 +8,7 @@ srps_test(carving_tests
     carving_output_test.cpp
     photo_hull_test.cpp
     carving_regression_test.cpp
+    silhouette_coverage_test.cpp
   DEPS srps::carving ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
 target_include_directories(carving_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 # The regression test reads data/regression/carving.json.

@@ -1,7 +1,9 @@
 // Dataset-driven regression: every real data set of data/regression/carving.json is carved with
-// the working volume found from its views, and checked against the manifest's tolerances.
+// the working volume found from its views, and checked against the manifest's tolerances in its
+// good views: those whose silhouette the other views do not contradict (see the manifest).
 
 #include "carving/carving_input.hpp"
+#include "carving/silhouette_coverage.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
@@ -43,10 +45,12 @@ modeling::AlignedBox occupiedBox(const modeling::VoxelGrid& g) {
 TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
   const auto data = srps::test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "the shared real data folder");
-  const nlohmann::json cases = manifest().at("datasets");
+  const nlohmann::json about = manifest();
+  const nlohmann::json& cases = about.at("datasets");
+  const double max_band_px = about.at("good_view_max_uncovered_band_px").get<double>();
   ASSERT_GE(cases.size(), 3u);
-  std::printf("%-16s %5s %5s %9s %8s %8s %10s %7s %6s\n", "data set", "views", "res", "leaves",
-              "min IoU", "med IoU", "box excess", "closed", "time");
+  std::printf("%-16s %5s %5s %5s %9s %8s %8s %10s %7s %6s\n", "data set", "views", "good", "res",
+              "leaves", "min IoU", "med IoU", "box excess", "closed", "time");
   for (const auto& entry : cases) {
     const std::string name = entry.at("name");
     const auto folder = *data / entry.at("folder").get<std::string>();
@@ -63,15 +67,32 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     const VisualHull hull = carveVisualHull(input.views, lattice, {.threads = 2, .progress = {}});
     ASSERT_GT(hull.stats.occupied_leaves, 1000u);
 
+    // All views carve; only the good ones are held to the IoU tolerances.
     std::vector<double> ious;
-    for (const auto& view : input.views)
-      ious.push_back(maskIoU(projectOccupancy(hull.occupancy, view.camera), view.silhouette));
+    std::string set_aside;
+    for (std::size_t v = 0; v < input.views.size(); ++v) {
+      const auto& view = input.views[v];
+      const perception::Mask model = projectOccupancy(hull.occupancy, view.camera);
+      const double band = silhouetteCoverage(view.silhouette, model).uncoveredBandPx();
+      const std::string image = dataset.views[input.dataset_index[v]].image.filename().string();
+      if (band > max_band_px) {
+        char why[64];
+        std::snprintf(why, sizeof why, " %s (%.1f px)", image.c_str(), band);
+        set_aside += why;
+        continue;
+      }
+      const double iou = maskIoU(model, view.silhouette);
+      ious.push_back(iou);
+      EXPECT_GE(iou, entry.at("min_iou").get<double>()) << image;
+    }
+    if (!set_aside.empty())
+      std::printf("%-16s contradicted by the other views, IoU not checked:%s\n", name.c_str(),
+                  set_aside.c_str());
+    // The criterion sets aside the odd inconsistent view, never a data set's bulk.
+    ASSERT_GE(10 * ious.size(), 9 * input.views.size());
     std::vector<double> sorted = ious;
     std::sort(sorted.begin(), sorted.end());
     const double min_iou = sorted.front(), median_iou = sorted[sorted.size() / 2];
-    for (std::size_t v = 0; v < ious.size(); ++v)
-      EXPECT_GE(ious[v], entry.at("min_iou").get<double>())
-          << dataset.views[input.dataset_index[v]].image.filename().string();
     EXPECT_GE(median_iou, entry.at("median_iou").get<double>());
 
     // Inside the tight box plus the margin, except on the side no view sees from outside.
@@ -116,9 +137,10 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
 
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-16s %5zu %5d %9zu %8.4f %8.4f %9.4fm %7s %5.1fs\n", name.c_str(),
-                input.views.size(), entry.at("resolution").get<int>(), hull.stats.occupied_leaves,
-                min_iou, median_iou, excess, topology.closed() ? "yes" : "no", seconds);
+    std::printf("%-16s %5zu %5zu %5d %9zu %8.4f %8.4f %9.4fm %7s %5.1fs\n", name.c_str(),
+                input.views.size(), ious.size(), entry.at("resolution").get<int>(),
+                hull.stats.occupied_leaves, min_iou, median_iou, excess,
+                topology.closed() ? "yes" : "no", seconds);
   }
 }
 
