@@ -5,6 +5,7 @@
 #include "carving/cross_sections.hpp"
 #include "carving/octree_export.hpp"
 #include "carving/photo_hull.hpp"
+#include "carving/silhouette_coverage.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
@@ -210,12 +211,15 @@ Command addCarveCommand(CLI::App& app) {
     nlohmann::json views = nlohmann::json::array();
     double worst = 1;
     for (std::size_t v = 0; v < input.views.size(); ++v) {
-      const double iou = carving::maskIoU(carving::projectOccupancy(model, input.views[v].camera),
-                                          input.views[v].silhouette);
+      const perception::Mask projected = carving::projectOccupancy(model, input.views[v].camera);
+      const double iou = carving::maskIoU(projected, input.views[v].silhouette);
       worst = std::min(worst, iou);
-      views.push_back({{"image", dataset.views[input.dataset_index[v]].image.filename().string()},
-                       {"silhouette", input.silhouette_source[v]},
-                       {"iou", iou}});
+      views.push_back(
+          {{"image", dataset.views[input.dataset_index[v]].image.filename().string()},
+           {"silhouette", input.silhouette_source[v]},
+           {"iou", iou},
+           {"uncovered_band_px",
+            carving::silhouetteCoverage(input.views[v].silhouette, projected).uncoveredBandPx()}});
     }
     timings["silhouette_consistency"] = clock.lap();
 

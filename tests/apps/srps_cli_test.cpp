@@ -472,6 +472,12 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   EXPECT_LE(report["voxels"]["model"].get<int>(), report["voxels"]["visual_hull"].get<int>());
   EXPECT_EQ(report["voxels"]["unseen"].get<int>(), 0) << "the volume found from the views is all seen";
   EXPECT_EQ(report["views"].size(), 15u);
+  // The dino's views agree: even the coarse photo hull leaves only a band a few pixels wide of
+  // each silhouette uncovered (measured at most 4.0 px), never a region.
+  for (const auto& view : report["views"]) {
+    EXPECT_GE(view["uncovered_band_px"].get<double>(), 0) << view["image"];
+    EXPECT_LT(view["uncovered_band_px"].get<double>(), 8) << view["image"];
+  }
   for (const char* stage : {"visual_hull", "photo_hull", "mesh", "sections"}) EXPECT_TRUE(report["timings_s"].contains(stage)) << stage;
   for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
   EXPECT_EQ(slurp(out / "model.bt").rfind("# Octomap OcTree binary file", 0), 0u);
