@@ -7,6 +7,7 @@ srps_library(carving
     surface_colours.cpp
     silhouette_distance.cpp
     carving_input.cpp
+    silhouette_coverage.cpp
     octree_export.cpp
     cross_sections.cpp
     photo_hull.cpp
