@@ -42,6 +42,53 @@ modeling::AlignedBox occupiedBox(const modeling::VoxelGrid& g) {
           g.origin + g.voxel_size * (hi.array() + 1).matrix().cast<double>()};
 }
 
+// The projected silhouette IoU of a hull in the good views (silhouetteCoverage within the
+// manifest's band), each checked against the entry's min_iou, the median against median_iou.
+struct ViewConsistency {
+  std::vector<double> ious;  // good views, in order
+  std::string set_aside;     // the others, named with their band width
+  double min() const { return *std::min_element(ious.begin(), ious.end()); }
+  double median() const {
+    std::vector<double> sorted = ious;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted[sorted.size() / 2];
+  }
+};
+
+ViewConsistency checkGoodViews(const perception::MultiViewDataset& dataset,
+                               const CarvingInput& input, const VisualHull& hull,
+                               const nlohmann::json& entry, double max_band_px) {
+  ViewConsistency result;
+  for (std::size_t v = 0; v < input.views.size(); ++v) {
+    const auto& view = input.views[v];
+    const perception::Mask model = projectOccupancy(hull.occupancy, view.camera);
+    const double band = silhouetteCoverage(view.silhouette, model).uncoveredBandPx();
+    const std::string image = dataset.views[input.dataset_index[v]].image.filename().string();
+    if (band > max_band_px) {
+      char why[64];
+      std::snprintf(why, sizeof why, " %s (%.1f px)", image.c_str(), band);
+      result.set_aside += why;
+      continue;
+    }
+    const double iou = maskIoU(model, view.silhouette);
+    result.ious.push_back(iou);
+    EXPECT_GE(iou, entry.at("min_iou").get<double>()) << image;
+  }
+  // The criterion sets aside the odd inconsistent view, never a data set's bulk.
+  EXPECT_GE(10 * result.ious.size(), 9 * input.views.size());
+  if (result.ious.empty()) ADD_FAILURE() << "no good view";
+  else EXPECT_GE(result.median(), entry.at("median_iou").get<double>());
+  return result;
+}
+
+modeling::AlignedBox tightBoxOf(const nlohmann::json& entry) {
+  const auto& b = entry.at("tight_box");
+  const auto corner = [](const nlohmann::json& c) {
+    return Eigen::Vector3d(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+  };
+  return {corner(b[0]), corner(b[1])};
+}
+
 TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
   const auto data = srps::test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "the shared real data folder");
@@ -68,39 +115,19 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     ASSERT_GT(hull.stats.occupied_leaves, 1000u);
 
     // All views carve; only the good ones are held to the IoU tolerances.
-    std::vector<double> ious;
-    std::string set_aside;
-    for (std::size_t v = 0; v < input.views.size(); ++v) {
-      const auto& view = input.views[v];
-      const perception::Mask model = projectOccupancy(hull.occupancy, view.camera);
-      const double band = silhouetteCoverage(view.silhouette, model).uncoveredBandPx();
-      const std::string image = dataset.views[input.dataset_index[v]].image.filename().string();
-      if (band > max_band_px) {
-        char why[64];
-        std::snprintf(why, sizeof why, " %s (%.1f px)", image.c_str(), band);
-        set_aside += why;
-        continue;
-      }
-      const double iou = maskIoU(model, view.silhouette);
-      ious.push_back(iou);
-      EXPECT_GE(iou, entry.at("min_iou").get<double>()) << image;
-    }
-    if (!set_aside.empty())
+    const ViewConsistency consistency = checkGoodViews(dataset, input, hull, entry, max_band_px);
+    if (!consistency.set_aside.empty())
       std::printf("%-16s contradicted by the other views, IoU not checked:%s\n", name.c_str(),
-                  set_aside.c_str());
-    // The criterion sets aside the odd inconsistent view, never a data set's bulk.
-    ASSERT_GE(10 * ious.size(), 9 * input.views.size());
-    std::vector<double> sorted = ious;
-    std::sort(sorted.begin(), sorted.end());
-    const double min_iou = sorted.front(), median_iou = sorted[sorted.size() / 2];
-    EXPECT_GE(median_iou, entry.at("median_iou").get<double>());
+                  consistency.set_aside.c_str());
+    const std::vector<double>& ious = consistency.ious;
+    const double min_iou = consistency.min(), median_iou = consistency.median();
 
     // Inside the tight box plus the margin, except on the side no view sees from outside.
     double excess = 0;
     if (entry.contains("tight_box")) {
-      const auto& b = entry.at("tight_box");
-      const Eigen::Vector3d tight_min(b[0][0], b[0][1], b[0][2]),
-          tight_max(b[1][0], b[1][1], b[1][2]);
+      const modeling::AlignedBox tight = tightBoxOf(entry);
+      const Eigen::Vector3d& tight_min = tight.min;
+      const Eigen::Vector3d& tight_max = tight.max;
       const double margin = entry.at("box_margin_leaves").get<double>() * lattice.leaf_size +
                             entry.value("box_margin_m", 0.0) + 1e-9;
       const modeling::AlignedBox model = occupiedBox(hull.occupancy);
@@ -142,6 +169,52 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
                 hull.stats.occupied_leaves, min_iou, median_iou, excess,
                 topology.closed() ? "yes" : "no", seconds);
   }
+}
+
+
+// Carved in the data set's own tight box (the `--bbox` a user gives from its README): the model,
+// its leaves and its mesh, stays inside the box plus one leaf on every side, and the box cuts away
+// nothing the good views' silhouettes show (the same IoU tolerances).
+TEST(CarvingRegression, InTheDataSetsOwnBoxTheModelStaysInsideIt) {
+  const auto data = srps::test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "the shared real data folder");
+  const nlohmann::json about = manifest();
+  const double max_band_px = about.at("good_view_max_uncovered_band_px").get<double>();
+  std::size_t checked = 0;
+  for (const auto& entry : about.at("datasets")) {
+    const auto folder = *data / entry.at("folder").get<std::string>();
+    if (!entry.contains("tight_box") || !std::filesystem::exists(folder)) continue;
+    SCOPED_TRACE(entry.at("name").get<std::string>());
+    const perception::MultiViewDataset dataset = perception::loadDataset(folder);
+    const CarvingInput input = prepareCarvingInput(dataset);
+    const modeling::AlignedBox tight = tightBoxOf(entry);
+    const LeafLattice lattice = makeLattice(tight, entry.at("resolution").get<int>());
+    const VisualHull hull = carveVisualHull(input.views, lattice, {.threads = 2, .progress = {}});
+    const ViewConsistency consistency = checkGoodViews(dataset, input, hull, entry, max_band_px);
+    std::printf("%-16s in its own box: %zu leaves, min IoU %.4f, median IoU %.4f\n",
+                entry.at("name").get<std::string>().c_str(), hull.stats.occupied_leaves,
+                consistency.ious.empty() ? 0.0 : consistency.min(),
+                consistency.ious.empty() ? 0.0 : consistency.median());
+    const modeling::AlignedBox leaves = occupiedBox(hull.occupancy);
+    const double leaf = lattice.leaf_size + 1e-9;
+    EXPECT_TRUE((leaves.min.array() >= tight.min.array() - leaf).all()) << leaves.min.transpose();
+    EXPECT_TRUE((leaves.max.array() <= tight.max.array() + leaf).all()) << leaves.max.transpose();
+
+    const LeafLattice coarse = makeLattice(tight, entry.at("mesh_resolution").get<int>());
+    modeling::OccupancyMeshOptions mesh_options;
+    mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
+    const modeling::Mesh mesh = modeling::meshFromOccupancy(
+        carveVisualHull(input.views, coarse).occupancy, mesh_options);
+    const modeling::AlignedBox surface = modeling::boundingBox(mesh);
+    const double coarse_leaf = coarse.leaf_size + 1e-9;
+    EXPECT_TRUE((surface.min.array() >= tight.min.array() - coarse_leaf).all())
+        << surface.min.transpose();
+    EXPECT_TRUE((surface.max.array() <= tight.max.array() + coarse_leaf).all())
+        << surface.max.transpose();
+    EXPECT_TRUE(modeling::analyzeTopology(mesh).closed());
+    ++checked;
+  }
+  if (checked == 0) GTEST_SKIP() << "no data set with a tight box is present";
 }
 
 }  // namespace
