@@ -255,6 +255,29 @@ struct Carver {
       return;
     }
 
+    if (level == 1) {
+      // The eight leaves decided here, view by view, without a test of their cube first (it
+      // would cost as many projections): one record for all of them.
+      std::uint8_t leaves = 0;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3i leaf = min + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+        if ((leaf.array() >= lo.array()).all() && (leaf.array() <= hi.array()).all())
+          leaves = static_cast<std::uint8_t>(leaves | (1 << c));
+      }
+      const int inside_lattice = std::popcount(leaves);
+      const Eigen::Vector3d first = lattice.leafCentre(min.x(), min.y(), min.z());
+      everyViewPasses(pending, [&](int v) {
+        stats.leaf_tests += static_cast<std::size_t>(std::popcount(leaves));
+        const std::uint8_t kept =
+            testers[static_cast<std::size_t>(v)].acceptsOctet(first, lattice.leaf_size, leaves);
+        if (kept != leaves) last_carver = v;
+        leaves = kept;
+        return leaves != 0;
+      });
+      stats.outside_nodes += static_cast<std::size_t>(inside_lattice - std::popcount(leaves));
+      if (leaves) keep(1, min, leaves);
+      return;
+    }
     // The box spanned by the centres of the node's leaves inside the lattice.
     ViewList still;
     if (!survives(lattice.leafCentre(lo.x(), lo.y(), lo.z()),
@@ -267,28 +290,6 @@ struct Carver {
       return;
     }
     ++stats.partial_nodes;
-    if (level == 1) {
-      // The eight leaves decided here, view by view: one record for all of them.
-      std::uint8_t leaves = 0;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3i leaf = min + Eigen::Vector3i(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-        if ((leaf.array() >= lo.array()).all() && (leaf.array() <= hi.array()).all())
-          leaves = static_cast<std::uint8_t>(leaves | (1 << c));
-      }
-      const int inside_lattice = std::popcount(leaves);
-      const Eigen::Vector3d first = lattice.leafCentre(min.x(), min.y(), min.z());
-      everyViewPasses(still, [&](int v) {
-        stats.leaf_tests += static_cast<std::size_t>(std::popcount(leaves));
-        const std::uint8_t kept =
-            testers[static_cast<std::size_t>(v)].acceptsOctet(first, lattice.leaf_size, leaves);
-        if (kept != leaves) last_carver = v;
-        leaves = kept;
-        return leaves != 0;
-      });
-      stats.outside_nodes += static_cast<std::size_t>(inside_lattice - std::popcount(leaves));
-      if (leaves) keep(1, min, leaves);
-      return;
-    }
     const int half = size / 2;
     for (int c = 0; c < 8; ++c)
       carve(level - 1,
@@ -432,6 +433,8 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   std::atomic<int> next{0};
   int done = 0;  // guarded by progress_mutex
   std::mutex progress_mutex;
+  VisualHull hull{lattice, lattice.emptyGrid(), {}};
+  std::mutex grid_mutex;
   auto work = [&](Carver& carver) {
     for (int b = next++; b < blocks; b = next++) {
       const Eigen::Vector3i bi(b % block_count.x(), (b / block_count.x()) % block_count.y(),
@@ -440,6 +443,16 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
           ((block_first + bi).cast<long>() * block - lattice.first.cast<long>()).cast<int>();
       carver.last_carver = -1;  // the statistics must not depend on which thread took a block
       carver.carve(lattice.block_level, min, all);
+      // Each block's nodes go into the grid as soon as it is carved, so the per-thread list stays
+      // one block long (fresh memory is slow to fault in) and the filling overlaps the other
+      // threads' carving. The grid's bits share words across blocks: one writer at a time.
+      {
+        std::lock_guard lock(grid_mutex);
+        // The inside nodes are disjoint, so their leaves add up.
+        for (const auto& node : carver.inside)
+          carver.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
+      }
+      carver.inside.clear();
       if (options.progress) {
         std::lock_guard lock(progress_mutex);
         options.progress(static_cast<double>(++done) / blocks);
@@ -451,16 +464,13 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
   work(carvers[0]);
   for (auto& thread : pool) thread.join();
 
-  VisualHull hull{lattice, lattice.emptyGrid(), {}};
   for (const auto& carver : carvers) {
     hull.stats.node_tests += carver.stats.node_tests;
     hull.stats.leaf_tests += carver.stats.leaf_tests;
     hull.stats.inside_nodes += carver.stats.inside_nodes;
     hull.stats.outside_nodes += carver.stats.outside_nodes;
     hull.stats.partial_nodes += carver.stats.partial_nodes;
-    // The inside nodes are disjoint, so their leaves add up.
-    for (const auto& node : carver.inside)
-      hull.stats.occupied_leaves += fill(hull.occupancy, lattice, node);
+    hull.stats.occupied_leaves += carver.stats.occupied_leaves;
   }
   return hull;
 }
