@@ -94,6 +94,37 @@ class Collector {
 
 }  // namespace
 
+StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const GraspPlanningOptions& options) {
+  StarSearchOptions star_options = options.star;
+  SeatOptions& seat_options = star_options.seat;
+  seat_options.tip_radius = problem.hand.tipRadius();
+  seat_options.mu = options.mu;
+  seat_options.excluded_triangles = options.untouchable_triangles;
+  seat_options.excluded_triangles.resize(problem.object.mesh().triangles.size(), false);
+  star_options.support_z = options.support_z;
+  star_options.support_exclusion = options.support_exclusion;
+  star_options.max_tip_separation = std::min(star_options.max_tip_separation, fingertipSpan(problem.hand));
+  return star_options;
+}
+
+modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh, const modeling::MeshTopology& topology,
+                                   const StarSearchOptions& star_options) {
+  // The grid cell about the distance asked for keeps each query to a few cells.
+  return modeling::SharpEdges(mesh, topology, modeling::ContactSurface::kDefaultCreaseAngle,
+                              std::max(star_options.min_edge_distance, 1e-6));
+}
+
+std::vector<double> starStartWeights(const modeling::Mesh& mesh, const StarSearchOptions& star_options) {
+  std::vector<double> weights(mesh.triangles.size(), 0.0);
+  const std::optional<double>& support_z = star_options.support_z;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const double highest = std::max({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
+    const bool below = support_z && highest < *support_z + star_options.support_exclusion;
+    if (star_options.seat.touchable(static_cast<int>(t)) && !below) weights[t] = mesh.areaNormal(t).norm();
+  }
+  return weights;
+}
+
 const char* toString(GraspType type) {
   switch (type) {
     case GraspType::form:
@@ -113,14 +144,8 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   const modeling::Mesh& mesh = problem.object.mesh();
 
   // The fingertip's seat options, shared by both algorithms.
-  StarSearchOptions star_options = options.star;
-  SeatOptions& seat_options = star_options.seat;
-  seat_options.tip_radius = problem.hand.tipRadius();
-  seat_options.mu = options.mu;
-  seat_options.excluded_triangles = options.untouchable_triangles;
-  seat_options.excluded_triangles.resize(mesh.triangles.size(), false);
-  star_options.support_z = options.support_z;
-  star_options.support_exclusion = options.support_exclusion;
+  const StarSearchOptions star_options = starSearchOptions(problem, options);
+  const SeatOptions& seat_options = star_options.seat;
   // Contacts near the support are excluded point by point (a coarse mesh's side face reaches the
   // table with one corner and rises far above it).
   const auto nearSupport = [&](const FingertipSeat& seat) {
@@ -129,12 +154,10 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
       if (c.position.z() < *options.support_z + options.support_exclusion) return true;
     return seat.centre.z() - seat_options.tip_radius < *options.support_z + star_options.support_clearance;
   };
-  star_options.max_tip_separation = std::min(star_options.max_tip_separation, fingertipSpan(problem.hand));
 
   const auto cornered = Clock::now();
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
-  const modeling::SharpEdges sharp_edges(mesh, topology, modeling::ContactSurface::kDefaultCreaseAngle,
-                                         std::max(star_options.min_edge_distance, 1e-6));
+  const modeling::SharpEdges sharp_edges = sharpEdgesFor(mesh, topology, star_options);
   const StarSearch search(problem.object, sharp_edges, problem.centre_of_gravity, star_options);
   Collector collector(problem, options, statistics);
   std::mt19937_64 random(options.seed);
@@ -197,12 +220,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   }
 
   // Algorithm 2 from faces picked in proportion to their area among the touchable ones.
-  std::vector<double> weights(mesh.triangles.size(), 0.0);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const double highest = std::max({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
-    const bool below = options.support_z && highest < *options.support_z + options.support_exclusion;
-    if (seat_options.touchable(static_cast<int>(t)) && !below) weights[t] = mesh.areaNormal(t).norm();
-  }
+  const std::vector<double> weights = starStartWeights(mesh, star_options);
   if (std::any_of(weights.begin(), weights.end(), [](double w) { return w > 0.0; })) {
     std::discrete_distribution<int> face(weights.begin(), weights.end());
     for (std::size_t start = 0; start < options.max_star_starts && !collector.full(); ++start) {

@@ -6,6 +6,8 @@
 #include "grasping/palm_placement.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "modeling/geometry/sharp_edges.hpp"
 #include "modeling/robots/hand_model.hpp"
 #include "modeling/world/collision_world.hpp"
 
@@ -87,6 +89,18 @@ struct GraspPlanningProblem {
   const modeling::CollisionWorld& world;
   std::size_t object_body = 0;
 };
+
+// The star search's options as planGrasps sets them for `problem`: options.star with the hand's
+// tip radius, μ, the untouchable faces and the support filled in, the span capped by the hand's.
+StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const GraspPlanningOptions& options);
+
+// The sharp edges criterion c) keeps contacts away from, as planGrasps builds them.
+modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh, const modeling::MeshTopology& topology,
+                                   const StarSearchOptions& star_options);
+
+// Per face, the weight planGrasps picks it with as a star's start: its area when it is touchable
+// and rises above the support's exclusion, 0 otherwise.
+std::vector<double> starStartWeights(const modeling::Mesh& mesh, const StarSearchOptions& star_options);
 
 // §4: Algorithm 1 on the accessible concave corners first, then grasp stars from corners (mixed)
 // and from faces, each candidate with force closure placed by the hand; the first `count` that

@@ -8,12 +8,19 @@
 //                         `criteria` (also seated fingertips 3 cm apart, contacts 4 mm from sharp
 //                         edges, as the planner's candidates are) and `hand_placed` (also taken by
 //                         the hand, as the planner's grasps are).
+//   BM_StarSearch         the planner's contact stage alone (Algorithm 2, §4): a start on a face
+//                         picked by area, a random roll, the annealed star with the planner's
+//                         options, its seated contacts evaluated (L1, m = 8); counters per second:
+//                         `starts` and `force_closure` (stars whose seated contacts close; they
+//                         meet criteria a, c and the span by construction), against
+//                         BM_RandomTriples' `force_closure` and `criteria`.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand:
-//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Prepare' --benchmark_min_time=2
+//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Star|Prepare' --benchmark_min_time=2
 #include "grasping/fingertip_seat.hpp"
 #include "grasping/grasp_evaluator.hpp"
+#include "grasping/grasp_planner.hpp"
 #include "grasping/palm_placement.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
@@ -27,6 +34,7 @@
 
 #include <map>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -129,6 +137,46 @@ void randomTriples(benchmark::State& state, const BenchMesh& entry) {
   state.counters["hand_placed"] = benchmark::Counter(static_cast<double>(placed), benchmark::Counter::kIsRate);
 }
 
+void starSearch(benchmark::State& state, const BenchMesh& entry) {
+  const PlanningScene& scene = sceneOf(entry);
+  GraspPlanningOptions options;
+  options.support_z = scene.support_z;
+  const GraspPlanningProblem problem = scene.problem();
+  const modeling::Mesh& mesh = scene.surface->mesh();
+  const StarSearchOptions star_options = starSearchOptions(problem, options);
+  const modeling::SharpEdges sharp_edges = sharpEdgesFor(mesh, modeling::analyzeTopology(mesh), star_options);
+  const StarSearch search(*scene.surface, sharp_edges, scene.centre_of_gravity, star_options);
+  const std::vector<double> weights = starStartWeights(mesh, star_options);
+  std::discrete_distribution<int> face(weights.begin(), weights.end());
+  std::uniform_real_distribution<double> roll(0.0, 2.0 * std::numbers::pi);
+  std::mt19937_64 random(1);
+  EvaluationOptions evaluation;
+  evaluation.edges = options.friction_edges;
+  evaluation.space = WrenchSpaceKind::l1;
+  evaluation.hull_measures = false;
+  std::size_t starts = 0, candidates = 0, force_closure = 0;
+  for (auto _ : state) {
+    ++starts;
+    const int triangle = face(random);
+    const auto start = search.startAtFace(triangle, roll(random));
+    if (!start) continue;
+    const auto found = search.anneal(*start, random);
+    if (!found) continue;
+    ++candidates;
+    Grasp grasp;
+    grasp.centre_of_mass = scene.centre_of_gravity;
+    grasp.star_centre = found->star.centre;
+    for (const FingertipSeat& seat : found->seats)
+      grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
+    benchmark::DoNotOptimize(quality);
+    if (quality.force_closure) ++force_closure;
+  }
+  state.counters["starts"] = benchmark::Counter(static_cast<double>(starts), benchmark::Counter::kIsRate);
+  state.counters["candidates"] = benchmark::Counter(static_cast<double>(candidates), benchmark::Counter::kIsRate);
+  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+}
+
 void prepareObject(benchmark::State& state, const BenchMesh& entry) {
   for (auto _ : state) {
     PlanningScene scene(entry.mesh);
@@ -142,6 +190,8 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_PlanTenGrasps/" + entry.name).c_str(), planTenGrasps, entry)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_RandomTriples/" + entry.name).c_str(), randomTriples, entry)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_StarSearch/" + entry.name).c_str(), starSearch, entry)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
         ->Unit(benchmark::kMillisecond);
