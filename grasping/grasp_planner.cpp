@@ -109,9 +109,8 @@ StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const G
 
 modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh, const modeling::MeshTopology& topology,
                                    const StarSearchOptions& star_options) {
-  // The grid cell about the distance asked for keeps each query to a few cells.
   return modeling::SharpEdges(mesh, topology, modeling::ContactSurface::kDefaultCreaseAngle,
-                              std::max(star_options.min_edge_distance, 1e-6));
+                              2.0 * std::max(star_options.min_edge_distance, 1e-6));
 }
 
 std::vector<double> starStartWeights(const modeling::Mesh& mesh, const StarSearchOptions& star_options) {

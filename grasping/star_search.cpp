@@ -110,7 +110,7 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
     e.limit[i] = cone;
     if (!options_.seat.touchable(exit.triangle)) ++e.violations;
     const Eigen::Vector3d& q = seat->contacts.front().position;
-    if (sharp_edges_.distanceToNearest(q, options_.min_edge_distance) < options_.min_edge_distance) ++e.violations;
+    if (sharp_edges_.anyNearerThan(q, options_.min_edge_distance)) ++e.violations;
   }
   for (std::size_t i = 0; i < 3; ++i) {
     if (options_.support_z) {

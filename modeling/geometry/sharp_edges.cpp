@@ -50,21 +50,35 @@ Eigen::Vector3i SharpEdges::cellOf(const Eigen::Vector3d& point) const {
   return (point / cell_).array().floor().cast<int>();
 }
 
-double SharpEdges::distanceToNearest(const Eigen::Vector3d& point, double limit) const {
-  double best = limit;
-  const int reach = static_cast<int>(std::ceil(limit / cell_));
-  const Eigen::Vector3i centre = cellOf(point);
-  for (int x = -reach; x <= reach; ++x)
-    for (int y = -reach; y <= reach; ++y)
-      for (int z = -reach; z <= reach; ++z) {
-        const auto found = grid_.find(key(centre + Eigen::Vector3i(x, y, z)));
+template <typename Visit>
+bool SharpEdges::visitNear(const Eigen::Vector3d& point, double reach, Visit visit) const {
+  // A segment within `reach` has a point in the cube, and was registered in the cell holding it.
+  const Eigen::Vector3i lo = cellOf(point.array() - reach), hi = cellOf(point.array() + reach);
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        const auto found = grid_.find(key({x, y, z}));
         if (found == grid_.end()) continue;
         for (const int index : found->second) {
           const auto& [a, b] = segments_[static_cast<std::size_t>(index)];
-          best = std::min(best, segmentDistance(point, a, b));
+          if (visit(a, b)) return true;
         }
       }
+  return false;
+}
+
+double SharpEdges::distanceToNearest(const Eigen::Vector3d& point, double limit) const {
+  double best = limit;
+  visitNear(point, limit, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    best = std::min(best, segmentDistance(point, a, b));
+    return false;
+  });
   return best;
+}
+
+bool SharpEdges::anyNearerThan(const Eigen::Vector3d& point, double distance) const {
+  return visitNear(point, distance,
+                   [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return segmentDistance(point, a, b) < distance; });
 }
 
 }  // namespace srps::modeling

@@ -18,15 +18,23 @@ namespace srps::modeling {
 // independent of the mesh size.
 class SharpEdges {
  public:
-  // `cell` is the grid spacing, about the distances that will be asked for.
+  // `cell` is the grid spacing: twice the distance asked for keeps a query to eight cells.
   SharpEdges(const Mesh& mesh, const MeshTopology& topology, double crease_angle, double cell);
 
   std::size_t size() const { return segments_.size(); }
 
   // Distance from `point` to the nearest sharp edge, or `limit` when none is nearer than it.
   double distanceToNearest(const Eigen::Vector3d& point, double limit) const;
+  // Whether a sharp edge lies nearer than `distance` to `point`: distanceToNearest's answer to
+  // criterion c), without looking further once one is found.
+  bool anyNearerThan(const Eigen::Vector3d& point, double distance) const;
 
  private:
+  // Calls `visit(a, b)` on every segment registered in a cell that the cube of half-side `reach`
+  // about `point` touches, until it returns true; whether it did.
+  template <typename Visit>
+  bool visitNear(const Eigen::Vector3d& point, double reach, Visit visit) const;
+
   using CellKey = std::int64_t;
   CellKey key(const Eigen::Vector3i& cell) const;
   Eigen::Vector3i cellOf(const Eigen::Vector3d& point) const;

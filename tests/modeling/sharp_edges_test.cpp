@@ -30,6 +30,23 @@ TEST(SharpEdges, CubeCreasesAndTheirDistances) {
   }
 }
 
+TEST(SharpEdges, AnyNearerThanAgreesWithTheAnalyticDistance) {
+  const Mesh cube = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  // A cell twice the distance asked for, and one much finer than it: the answer is the same.
+  for (const double cell : {0.2, 0.013}) {
+    const SharpEdges edges(cube, analyzeTopology(cube), std::numbers::pi / 6, cell);
+    std::mt19937 random(5u);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 500; ++i) {
+      const double x = u(random), y = u(random);
+      const double expected = std::min({x, y, 1.0 - x, 1.0 - y});
+      EXPECT_EQ(edges.anyNearerThan({x, y, 1.0}, 0.1), expected < 0.1) << x << " " << y << " cell " << cell;
+    }
+    EXPECT_FALSE(edges.anyNearerThan({0.5, 0.5, 0.5}, 0.45));  // the cube's centre, 0.707 from every edge
+    EXPECT_TRUE(edges.anyNearerThan({-0.05, -0.05, 0.5}, 0.08));  // outside, next to a vertical crease
+  }
+}
+
 TEST(SharpEdges, SmoothSphereHasNoneAndOpenMeshHasItsBoundary) {
   const Mesh sphere = makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 3);
   EXPECT_EQ(SharpEdges(sphere, analyzeTopology(sphere), std::numbers::pi / 6, 0.2).size(), 0u);
