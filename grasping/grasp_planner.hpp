@@ -53,7 +53,7 @@ struct GraspPlanningOptions {
   std::size_t max_corner_seats = 40;   // best-spread accessible corners kept for Algorithm 1
   std::size_t max_triplets = 200;      // Algorithm 1 candidates tried
   std::size_t max_mixed_starts = 20;   // stars started from corners
-  std::size_t max_star_starts = 400;   // stars started from faces
+  std::size_t max_star_starts = 1600;  // stars started from faces (many are given up after two moves)
   // Two grasps whose fingertips are all within this distance of each other are one (m).
   double duplicate_distance = 0.005;
 };

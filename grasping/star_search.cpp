@@ -5,6 +5,8 @@
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,6 +20,24 @@ Eigen::Vector3d randomUnit(std::mt19937_64& random) {
   std::normal_distribution<double> gauss(0.0, 1.0);
   Eigen::Vector3d v(gauss(random), gauss(random), gauss(random));
   return v.norm() > 1e-12 ? v.normalized() : Eigen::Vector3d::UnitX();
+}
+
+// The normal of the plane the three arms lie in on average (unit), or nullopt for a degenerate star.
+std::optional<Eigen::Vector3d> meanPlaneNormal(const GraspStar& star) {
+  const std::array<Eigen::Vector3d, 3>& d = star.directions;
+  const Eigen::Vector3d normal = d[0].cross(d[1]) + d[1].cross(d[2]) + d[2].cross(d[0]);
+  if (!(normal.norm() > 1e-9)) return std::nullopt;
+  return normal.normalized();
+}
+
+// The unit normal of the plane that holds the fingertips' approach directions best (least squares:
+// the scatter's least eigenvector), on the side of `side`.
+Eigen::Vector3d planeOfApproaches(const std::array<FingertipSeat, 3>& seats, const Eigen::Vector3d& side) {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const FingertipSeat& seat : seats) scatter += seat.approach * seat.approach.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  const Eigen::Vector3d normal = eigen.eigenvectors().col(0);
+  return normal.dot(side) < 0.0 ? Eigen::Vector3d(-normal) : normal;
 }
 
 // The star with arm 0 along `first` and the others 120° on in the plane turned by `roll` about it.
@@ -167,6 +187,7 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
       current = seated;
     }
     if (iteration == options_.iterations) break;
+    if (iteration >= options_.hopeless_after && current->violations > 0) break;
     GraspStar proposal = star;
     // Arms re-aimed at the present contacts after C moves, so that the contacts stay put while
     // the angles of the star change.
@@ -197,11 +218,19 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
       reaim(proposal);
     } else if (move < 0.6) {
       // Compensation c): the arms back to 120° in their mean plane, arm 0 kept.
-      Eigen::Vector3d normal = star.directions[0].cross(star.directions[1]) +
-                               star.directions[1].cross(star.directions[2]) +
-                               star.directions[2].cross(star.directions[0]);
-      if (!(normal.norm() > 1e-9)) continue;
-      proposal = regularStar(star.centre, normal, star.directions[0]);
+      const std::optional<Eigen::Vector3d> normal = meanPlaneNormal(star);
+      if (!normal) continue;
+      proposal = regularStar(star.centre, *normal, star.directions[0]);
+    } else if (move < 0.9) {
+      // Compensation a) by turning (§4: "the star can be rotated"): about C towards the plane that
+      // holds the contact normals best (a cylinder's cross-section), where the arms can follow all
+      // three normals at once.
+      const std::optional<Eigen::Vector3d> normal = meanPlaneNormal(star);
+      if (!normal) continue;
+      const Eigen::Quaterniond full =
+          Eigen::Quaterniond::FromTwoVectors(*normal, planeOfApproaches(current->seats, *normal));
+      const Eigen::Quaterniond turn = Eigen::Quaterniond::Identity().slerp(0.5 + 0.5 * uniform(random), full);
+      for (auto& d : proposal.directions) d = (turn * d).normalized();
     } else {
       // Random moves: shift C, turn the whole star, bend one arm.
       const double heat = temperature / options_.initial_temperature + 0.2;

@@ -40,6 +40,11 @@ struct StarSearchOptions {
   int iterations = 60;
   double initial_temperature = 0.05;
   double cooling = 0.93;
+  // A start that still violates a criterion after this many moves is given up: few recover (a
+  // fingertip 4 mm from a crease, or two of them too close, stay so under moves this small), and
+  // new starts find stars sooner. Arms outside their cones are left to anneal: on a box those
+  // stars are the ones the hand can take. Measured on bunny00 and the YCB meshes.
+  int hopeless_after = 2;
   // Weights of the compensation criteria in the cost: b) distance of C from the centre of
   // gravity (relative to the object's size), c) irregularity of the PQR triangle.
   double gravity_weight = 0.2;
