@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace srps::grasping {
 namespace {
@@ -181,10 +182,10 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
   for (int iteration = 0; iteration <= options_.iterations; ++iteration) {
     if (current->acceptable()) {
       // Seat the fingertips for real; a star whose seats fail the criteria anneals on.
-      const std::optional<Evaluation> seated = evaluate(star, fixed_first, true);
-      if (seated && seated->acceptable()) return StarGrasp{star, seated->seats, seated->cost, iteration};
+      std::optional<Evaluation> seated = evaluate(star, fixed_first, true);
+      if (seated && seated->acceptable()) return StarGrasp{star, std::move(seated->seats), seated->cost, iteration};
       if (!seated) break;
-      current = seated;
+      current = std::move(seated);
     }
     if (iteration == options_.iterations) break;
     if (iteration >= options_.hopeless_after && current->violations > 0) break;
@@ -243,12 +244,12 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
     }
     aimFirst(proposal);
     temperature *= options_.cooling;
-    const std::optional<Evaluation> next = evaluate(proposal, fixed_first, false);
+    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false);
     if (!next) continue;
     const double change = next->cost - current->cost;
     if (change < 0.0 || uniform(random) < std::exp(-change / std::max(temperature, 1e-12))) {
       star = proposal;
-      current = next;
+      current = std::move(next);
     }
   }
   return std::nullopt;
