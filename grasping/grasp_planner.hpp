@@ -6,6 +6,8 @@
 #include "grasping/palm_placement.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "modeling/geometry/sharp_edges.hpp"
 #include "modeling/robots/hand_model.hpp"
 #include "modeling/world/collision_world.hpp"
 
@@ -51,7 +53,7 @@ struct GraspPlanningOptions {
   std::size_t max_corner_seats = 40;   // best-spread accessible corners kept for Algorithm 1
   std::size_t max_triplets = 200;      // Algorithm 1 candidates tried
   std::size_t max_mixed_starts = 20;   // stars started from corners
-  std::size_t max_star_starts = 400;   // stars started from faces
+  std::size_t max_star_starts = 1600;  // stars started from faces (many are given up after two moves)
   // Two grasps whose fingertips are all within this distance of each other are one (m).
   double duplicate_distance = 0.005;
 };
@@ -87,6 +89,18 @@ struct GraspPlanningProblem {
   const modeling::CollisionWorld& world;
   std::size_t object_body = 0;
 };
+
+// The star search's options as planGrasps sets them for `problem`: options.star with the hand's
+// tip radius, μ, the untouchable faces and the support filled in, the span capped by the hand's.
+StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const GraspPlanningOptions& options);
+
+// The sharp edges criterion c) keeps contacts away from, as planGrasps builds them.
+modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh, const modeling::MeshTopology& topology,
+                                   const StarSearchOptions& star_options);
+
+// Per face, the weight planGrasps picks it with as a star's start: its area when it is touchable
+// and rises above the support's exclusion, 0 otherwise.
+std::vector<double> starStartWeights(const modeling::Mesh& mesh, const StarSearchOptions& star_options);
 
 // §4: Algorithm 1 on the accessible concave corners first, then grasp stars from corners (mixed)
 // and from faces, each candidate with force closure placed by the hand; the first `count` that
