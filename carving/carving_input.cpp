@@ -3,24 +3,12 @@
 #include "perception/contour_masks.hpp"
 
 #include <algorithm>
-#include <map>
 
 namespace srps::carving {
 
 CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset,
                                  const CarvingInputOptions& options) {
-  std::map<int, std::vector<std::vector<Eigen::Vector2d>>> contours;
-  bool have_contours = false;
-  if (const auto file = perception::findContourFile(dataset.folder)) {
-    for (auto& c : perception::loadContours(*file)) {
-      if (c.view >= static_cast<int>(dataset.views.size()))
-        throw perception::DatasetError(file->string() + ": view " + std::to_string(c.view) +
-                                       " has a contour but the data set has " +
-                                       std::to_string(dataset.views.size()) + " views");
-      contours[c.view] = std::move(c.polygons);
-    }
-    have_contours = true;
-  }
+  const std::optional<perception::ContoursByView> contours = perception::datasetContours(dataset);
   CarvingInput input;
   for (std::size_t v = 0; v < dataset.views.size(); ++v) {
     const perception::View& view = dataset.views[v];
@@ -31,9 +19,9 @@ CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset,
       given.method = perception::SilhouetteMethod::given;
       carving.silhouette = perception::extractSilhouette(view, given).mask;
       input.silhouette_source.emplace_back("mask");
-    } else if (have_contours) {
-      const auto it = contours.find(static_cast<int>(v));
-      if (it == contours.end())
+    } else if (contours) {
+      const auto it = contours->find(static_cast<int>(v));
+      if (it == contours->end())
         continue;  // a view without a contour has no silhouette to carve with
       carving.silhouette =
           perception::rasterizePolygons(it->second, view.camera.width, view.camera.height);

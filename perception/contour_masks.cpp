@@ -82,6 +82,20 @@ std::vector<ContourPolygons> loadContours(const fs::path& file) {
   return out;
 }
 
+std::optional<ContoursByView> datasetContours(const MultiViewDataset& dataset) {
+  const auto file = findContourFile(dataset.folder);
+  if (!file) return std::nullopt;
+  ContoursByView contours;
+  for (auto& c : loadContours(*file)) {
+    if (c.view >= static_cast<int>(dataset.views.size()))
+      throw DatasetError(file->string() + ": view " + std::to_string(c.view) +
+                         " has a contour but the data set has " +
+                         std::to_string(dataset.views.size()) + " views");
+    contours[c.view] = std::move(c.polygons);
+  }
+  return contours;
+}
+
 std::optional<fs::path> findContourFile(const fs::path& folder) {
   std::optional<fs::path> found;
   std::error_code ec;

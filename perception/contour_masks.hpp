@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,13 @@ std::vector<ContourPolygons> loadContours(const std::filesystem::path& file);
 
 // The *contour.txt file of a data set folder, when it has exactly one.
 std::optional<std::filesystem::path> findContourFile(const std::filesystem::path& folder);
+
+// Polygons of the view with each index.
+using ContoursByView = std::map<int, std::vector<std::vector<Eigen::Vector2d>>>;
+
+// The data set's contours by view (nullopt when its folder has no contour file). Throws
+// DatasetError for a contour of a view the data set does not have.
+std::optional<ContoursByView> datasetContours(const MultiViewDataset& dataset);
 
 // Filled polygons as a mask of the given size (pixel centres at integer coordinates).
 Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width,

@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 
+#include "perception/contour_masks.hpp"
 #include "perception/multiview_dataset.hpp"
 #include "perception/silhouette.hpp"
 
@@ -42,7 +43,8 @@ Command addDatasetInfoCommand(CLI::App& app) {
                       "OpenCV YAML cameras) and print each view's camera, silhouette fraction and quality flags");
   sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
   sub->add_option("--silhouette", options->method,
-                  "auto (the view's mask when present, else threshold), threshold, background, grabcut, given")
+                  "auto (the view's mask, else the data set's polygon contour, else threshold), threshold, "
+                  "background, grabcut, given")
       ->check(CLI::IsMember({"auto", "threshold", "background", "grabcut", "given"}));
   sub->add_option("--background", options->background, "background image for --silhouette background");
   sub->add_option("--threshold", options->threshold, "grey (or colour distance) threshold, 0..1")
@@ -60,15 +62,30 @@ Command addDatasetInfoCommand(CLI::App& app) {
         {"grabcut", perception::SilhouetteMethod::grabcut},
         {"given", perception::SilhouetteMethod::given}};
 
+    // The silhouettes `srps carve` would use: a view's mask, else the data set's contour.
+    const std::optional<perception::ContoursByView> contours =
+        options->method == "auto" ? perception::datasetContours(dataset) : std::nullopt;
     nlohmann::json views = nlohmann::json::array();
-    for (const auto& view : dataset.views) {
+    for (std::size_t v = 0; v < dataset.views.size(); ++v) {
+      const perception::View& view = dataset.views[v];
       perception::SilhouetteOptions per_view = silhouette;
-      if (options->method == "auto") {
-        per_view.method = view.mask ? perception::SilhouetteMethod::given : perception::SilhouetteMethod::threshold;
+      std::string source = options->method;
+      perception::Silhouette s;
+      const auto contour = contours ? contours->find(static_cast<int>(v)) : perception::ContoursByView::const_iterator{};
+      if (options->method == "auto" && !view.mask && contours && contour != contours->end()) {
+        source = "contour";
+        s.mask = perception::rasterizePolygons(contour->second, view.camera.width, view.camera.height);
+        s.silhouette_fraction = s.mask.fraction();
+        s.quality = perception::assessSilhouette(s.mask, per_view);
       } else {
-        per_view.method = kMethods.at(options->method);
+        if (options->method == "auto") {
+          per_view.method = view.mask ? perception::SilhouetteMethod::given : perception::SilhouetteMethod::threshold;
+          source = view.mask ? "mask" : "threshold";
+        } else {
+          per_view.method = kMethods.at(options->method);
+        }
+        s = perception::extractSilhouette(view, per_view);
       }
-      const perception::Silhouette s = perception::extractSilhouette(view, per_view);
       const Eigen::Isometry3d camera_T_world = view.camera.cameraTWorld();
       nlohmann::json entry;
       entry["image"] = view.image.string();
@@ -79,6 +96,7 @@ Command addDatasetInfoCommand(CLI::App& app) {
       entry["distortion"] = rows(view.camera.distortion.transpose())[0];
       entry["size"] = {view.camera.width, view.camera.height};
       if (view.mask) entry["mask"] = view.mask->string();
+      entry["silhouette_source"] = source;
       entry["silhouette_fraction"] = s.silhouette_fraction;
       entry["flags"] = s.quality.flags();
       views.push_back(entry);

@@ -264,6 +264,26 @@ TEST_F(SrpsCli, DatasetInfoReadsTheMiddleburyRing) {
   EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
 }
 
+// A data set with polygon contours is assessed on them, as `srps carve` carves with them: the
+// alien's photos, thresholded, would be nearly all "object" (a bright table).
+TEST_F(SrpsCli, DatasetInfoUsesTheContoursOfAContourDataSet) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
+  if (!fs::exists(*data / "epvh_alien")) GTEST_SKIP() << "epvh_alien not in " << *data;
+  ProcessResult run = srps("dataset-info " + (*data / "epvh_alien").string(), scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto info = nlohmann::json::parse(run.out);
+  ASSERT_EQ(info["views"].size(), 24u);
+  for (const auto& view : info["views"]) {
+    EXPECT_EQ(view["silhouette_source"], "contour");
+    EXPECT_GT(view["silhouette_fraction"].get<double>(), 0.02);
+    EXPECT_LT(view["silhouette_fraction"].get<double>(), 0.3);
+  }
+  ProcessResult thresholded = srps("dataset-info --silhouette threshold " + (*data / "epvh_alien").string(), scratch_);
+  ASSERT_EQ(thresholded.exit_code, 0) << thresholded.err;
+  EXPECT_EQ(nlohmann::json::parse(thresholded.out)["views"][0]["silhouette_source"], "threshold");
+}
+
 TEST_F(SrpsCli, CalibrateOpenCvsChessboardSample) {
   const fs::path data = "/usr/share/doc/opencv-doc/examples/data";
   if (!fs::exists(data / "left01.jpg")) GTEST_SKIP() << "opencv-doc chessboard images not found; install them with scripts/install-deps.sh";
