@@ -60,11 +60,6 @@ VoxelGrid::VoxelGrid(int nx_, int ny_, int nz_, double size, const Eigen::Vector
   occupied.assign(static_cast<std::size_t>(nx) * ny * nz, false);
 }
 
-bool VoxelGrid::at(int i, int j, int k) const {
-  if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return false;
-  return occupied[static_cast<std::size_t>(i + nx * (j + ny * k))];
-}
-
 void VoxelGrid::set(int i, int j, int k, bool value) {
   if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz)
     throw std::out_of_range("VoxelGrid::set: voxel outside the grid");

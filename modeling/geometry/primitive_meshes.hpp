@@ -29,7 +29,13 @@ struct VoxelGrid {
   std::vector<bool> occupied;  // index i + nx * (j + ny * k)
 
   VoxelGrid(int nx_, int ny_, int nz_, double size, const Eigen::Vector3d& origin_);
-  bool at(int i, int j, int k) const;
+  // False outside the grid. Inline: the mesh extraction asks it for every neighbour of every leaf.
+  bool at(int i, int j, int k) const {
+    if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return false;
+    return occupied[static_cast<std::size_t>(i) +
+                    static_cast<std::size_t>(nx) *
+                        (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * static_cast<std::size_t>(k))];
+  }
   void set(int i, int j, int k, bool value);
 };
 Mesh makeVoxelSurface(const VoxelGrid& grid);
