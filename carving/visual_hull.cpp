@@ -81,40 +81,6 @@ class ViewTester {
                        [this](int x, int y) { return map_.object(x, y); });
   }
 
-  // The centre rule for the leaves of a 2 × 2 × 2 octet (bit i + 2 j + 4 k: the leaf whose centre
-  // is first + step (i, j, k)) that are set in `alive`; returns those this view keeps. For a
-  // pinhole camera the centres' images come from the first one's by additions.
-  std::uint8_t acceptsOctet(const Eigen::Vector3d& first, double step, std::uint8_t alive) const {
-    std::uint8_t kept = 0;
-    if (distorted_) {
-      for (int c = 0; c < 8; ++c)
-        if ((alive >> c) & 1 &&
-            accepts(first + step * Eigen::Vector3d(c & 1, (c >> 1) & 1, (c >> 2) & 1)))
-          kept = static_cast<std::uint8_t>(kept | (1 << c));
-      return kept;
-    }
-    const Eigen::Vector3d h0 = P_.leftCols<3>() * first + P_.col(3);
-    const Eigen::Vector3d ex = P_.col(0) * step, ey = P_.col(1) * step, ez = P_.col(2) * step;
-    for (int c = 0; c < 8; ++c) {
-      if (!((alive >> c) & 1)) continue;
-      Eigen::Vector3d h = h0;
-      if (c & 1) h += ex;
-      if (c & 2) h += ey;
-      if (c & 4) h += ez;
-      bool keep = true;
-      if (h.z() > 0) {
-        const double w = 1.0 / h.z();
-        const double u = h.x() * w, v = h.y() * w;
-        if (std::isfinite(u) && std::isfinite(v)) {
-          const int x = pixelOf(u), y = pixelOf(v);
-          keep = x < 0 || y < 0 || x >= camera_->width || y >= camera_->height || map_.object(x, y);
-        }
-      }
-      if (keep) kept = static_cast<std::uint8_t>(kept | (1 << c));
-    }
-    return kept;
-  }
-
   using Cover = SilhouetteDistanceMap::Cover;
 
   // Classifies every centre of the axis-aligned box [lo, hi] (the node's leaf centres) at once.
@@ -265,13 +231,21 @@ struct Carver {
           leaves = static_cast<std::uint8_t>(leaves | (1 << c));
       }
       const int inside_lattice = std::popcount(leaves);
-      const Eigen::Vector3d first = lattice.leafCentre(min.x(), min.y(), min.z());
+      // The centres exactly as the dense loop computes them, so that the leaves are the same.
+      std::array<Eigen::Vector3d, 8> centres;
+      for (int c = 0; c < 8; ++c)
+        centres[static_cast<std::size_t>(c)] =
+            lattice.leafCentre(min.x() + (c & 1), min.y() + ((c >> 1) & 1), min.z() + ((c >> 2) & 1));
       everyViewPasses(pending, [&](int v) {
-        stats.leaf_tests += static_cast<std::size_t>(std::popcount(leaves));
-        const std::uint8_t kept =
-            testers[static_cast<std::size_t>(v)].acceptsOctet(first, lattice.leaf_size, leaves);
-        if (kept != leaves) last_carver = v;
-        leaves = kept;
+        const ViewTester& tester = testers[static_cast<std::size_t>(v)];
+        const std::uint8_t before = leaves;
+        for (int c = 0; c < 8; ++c)
+          if ((leaves >> c) & 1) {
+            ++stats.leaf_tests;
+            if (!tester.accepts(centres[static_cast<std::size_t>(c)]))
+              leaves = static_cast<std::uint8_t>(leaves & ~(1 << c));
+          }
+        if (leaves != before) last_carver = v;
         return leaves != 0;
       });
       stats.outside_nodes += static_cast<std::size_t>(inside_lattice - std::popcount(leaves));
