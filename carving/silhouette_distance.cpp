@@ -29,8 +29,8 @@ const std::uint8_t* lastNonZero(const std::uint8_t* first, const std::uint8_t* e
 }
 
 // The neighbour row's three pixels above or below each pixel of `row`, + 1: a loop that
-// vectorises. Values stay ≤ kMaxDistance without clamping: a step from kMaxDistance gives
-// kMaxDistance + 1, never below the pixel's own value, which starts at kMaxDistance at most.
+// vectorises. Values never exceed where they started (at most kMaxDistance − 1) without clamping:
+// a step adds one to a neighbour's value, and the minimum with the pixel's own keeps the smaller.
 void fromNeighbourRow(std::uint8_t* __restrict row, const std::uint8_t* __restrict near, int w) {
   row[0] = std::min<std::uint8_t>(row[0], (w > 1 ? std::min(near[0], near[1]) : near[0]) + 1);
   for (int x = 1; x + 1 < w; ++x) {
