@@ -38,16 +38,17 @@ struct Projected {
   double depth;
 };
 
+// `camera_T_world` is the camera's, computed once per view rather than once per leaf.
 std::optional<Projected> projectCentre(const perception::Camera& camera,
+                                       const Eigen::Isometry3d& camera_T_world,
                                        const Eigen::Vector3d& centre) {
-  const double depth = (camera.world_T_camera.inverse() * centre).z();
+  const double depth = (camera_T_world * centre).z();
   if (!(depth > 0)) return std::nullopt;
   const auto pixel = camera.project(centre);
+  // inImage: the pixel the centre rounds to lies on the image.
   if (!pixel || !camera.inImage(*pixel)) return std::nullopt;
-  const int x = static_cast<int>(std::floor(pixel->x() + 0.5));
-  const int y = static_cast<int>(std::floor(pixel->y() + 0.5));
-  if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) return std::nullopt;
-  return Projected{x, y, depth};
+  return Projected{static_cast<int>(std::floor(pixel->x() + 0.5)),
+                   static_cast<int>(std::floor(pixel->y() + 0.5)), depth};
 }
 
 }  // namespace
@@ -73,8 +74,9 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
     // Every surface leaf hides what lies behind its footprint: a square of its projected
     // half-diagonal around its centre's pixel.
     const double focal = std::max(camera.K(0, 0), camera.K(1, 1));
+    const Eigen::Isometry3d camera_T_world = camera.cameraTWorld();
     for (std::size_t l = 0; l < leaves.size(); ++l) {
-      where[l] = projectCentre(camera, leaves[l].centre);
+      where[l] = projectCentre(camera, camera_T_world, leaves[l].centre);
       if (!where[l]) continue;
       const int r = static_cast<int>(std::ceil(0.5 * diagonal * focal / where[l]->depth));
       const int x0 = std::max(where[l]->x - r, 0), x1 = std::min(where[l]->x + r, camera.width - 1);

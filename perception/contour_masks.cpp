@@ -96,6 +96,28 @@ std::optional<ContoursByView> datasetContours(const MultiViewDataset& dataset) {
   return contours;
 }
 
+std::optional<DatasetSilhouette> datasetSilhouette(const MultiViewDataset& dataset, std::size_t v,
+                                                   const std::optional<ContoursByView>& contours,
+                                                   const SilhouetteOptions& options) {
+  const View& view = dataset.views.at(v);
+  SilhouetteOptions chosen = options;
+  if (view.mask) {
+    chosen.method = SilhouetteMethod::given;
+    return DatasetSilhouette{extractSilhouette(view, chosen), "mask"};
+  }
+  if (contours) {
+    const auto it = contours->find(static_cast<int>(v));
+    if (it == contours->end()) return std::nullopt;
+    DatasetSilhouette result{{}, "contour"};
+    result.silhouette.mask = rasterizePolygons(it->second, view.camera.width, view.camera.height);
+    result.silhouette.silhouette_fraction = result.silhouette.mask.fraction();
+    result.silhouette.quality = assessSilhouette(result.silhouette.mask, options);
+    return result;
+  }
+  chosen.method = SilhouetteMethod::threshold;
+  return DatasetSilhouette{extractSilhouette(view, chosen), "threshold"};
+}
+
 std::optional<fs::path> findContourFile(const fs::path& folder) {
   std::optional<fs::path> found;
   std::error_code ec;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace srps::perception {
@@ -34,6 +35,18 @@ using ContoursByView = std::map<int, std::vector<std::vector<Eigen::Vector2d>>>;
 // The data set's contours by view (nullopt when its folder has no contour file). Throws
 // DatasetError for a contour of a view the data set does not have.
 std::optional<ContoursByView> datasetContours(const MultiViewDataset& dataset);
+
+// The silhouette a data set gives for view `v` itself: the view's mask, else its polygon contour
+// (when the set has `contours`), else a threshold of its image; `options` for the mask and the
+// threshold. nullopt when the set has contours but none for this view. `source` is "mask",
+// "contour" or "threshold".
+struct DatasetSilhouette {
+  Silhouette silhouette;
+  std::string source;
+};
+std::optional<DatasetSilhouette> datasetSilhouette(const MultiViewDataset& dataset, std::size_t v,
+                                                   const std::optional<ContoursByView>& contours,
+                                                   const SilhouetteOptions& options = {});
 
 // Filled polygons as a mask of the given size (pixel centres at integer coordinates).
 Mask rasterizePolygons(const std::vector<std::vector<Eigen::Vector2d>>& polygons, int width,

@@ -68,22 +68,17 @@ Command addDatasetInfoCommand(CLI::App& app) {
     nlohmann::json views = nlohmann::json::array();
     for (std::size_t v = 0; v < dataset.views.size(); ++v) {
       const perception::View& view = dataset.views[v];
-      perception::SilhouetteOptions per_view = silhouette;
-      std::string source = options->method;
       perception::Silhouette s;
-      const auto contour = contours ? contours->find(static_cast<int>(v)) : perception::ContoursByView::const_iterator{};
-      if (options->method == "auto" && !view.mask && contours && contour != contours->end()) {
-        source = "contour";
-        s.mask = perception::rasterizePolygons(contour->second, view.camera.width, view.camera.height);
-        s.silhouette_fraction = s.mask.fraction();
-        s.quality = perception::assessSilhouette(s.mask, per_view);
+      std::string source = options->method;
+      if (options->method == "auto") {
+        // A view a contour set has no contour for is thresholded here; carve leaves it out.
+        auto own = perception::datasetSilhouette(dataset, v, contours, silhouette);
+        if (!own) own = perception::datasetSilhouette(dataset, v, std::nullopt, silhouette);
+        s = std::move(own->silhouette);
+        source = own->source;
       } else {
-        if (options->method == "auto") {
-          per_view.method = view.mask ? perception::SilhouetteMethod::given : perception::SilhouetteMethod::threshold;
-          source = view.mask ? "mask" : "threshold";
-        } else {
-          per_view.method = kMethods.at(options->method);
-        }
+        perception::SilhouetteOptions per_view = silhouette;
+        per_view.method = kMethods.at(options->method);
         s = perception::extractSilhouette(view, per_view);
       }
       const Eigen::Isometry3d camera_T_world = view.camera.cameraTWorld();
