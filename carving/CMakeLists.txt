@@ -4,6 +4,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 srps_library(carving
   SOURCES
     visual_hull.cpp
+    model_silhouette.cpp
+    camera_refinement.cpp
     surface_colours.cpp
     silhouette_distance.cpp
     carving_input.cpp

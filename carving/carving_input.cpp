@@ -16,6 +16,7 @@ CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset,
     auto silhouette = perception::datasetSilhouette(dataset, v, contours, options.silhouette);
     if (!silhouette) continue;  // a view without a contour has no silhouette to carve with
     input.silhouette_source.push_back(silhouette->source);
+    input.backdrop_cleared_px.push_back(silhouette->backdrop_cleared_px);
     CarvingView carving{view.camera, std::move(silhouette->silhouette.mask)};
     if (options.load_colour) input.colours.push_back(perception::loadColorImage(view.image));
     input.views.push_back(std::move(carving));

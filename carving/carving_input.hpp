@@ -21,12 +21,14 @@ struct CarvingInput {
   std::vector<CarvingView> views;
   std::vector<std::size_t> dataset_index;       // view of the data set each carving view comes from
   std::vector<std::string> silhouette_source;   // "mask", "contour", "threshold"
+  std::vector<std::size_t> backdrop_cleared_px;  // contour pixels the photograph shows as backdrop
   std::vector<perception::ColorImage> colours;  // parallel to views when load_colour, else empty
 };
 
 // The silhouette of each view: its mask file when it has one, else the data set's polygon
-// contours (*contour.txt, see perception/contour_masks.hpp) when the folder has them, else the
-// threshold recipe on the image. Throws DatasetError / SilhouetteError naming the file.
+// contours (*contour.txt, see perception/contour_masks.hpp) when the folder has them, cleared
+// where the photograph shows the backdrop unless options.silhouette says not, else the threshold
+// recipe on the image. Throws DatasetError / SilhouetteError naming the file.
 CarvingInput prepareCarvingInput(const perception::MultiViewDataset& dataset,
                                  const CarvingInputOptions& options = {});
 

@@ -121,13 +121,4 @@ std::size_t countUnseenLeaves(const modeling::VoxelGrid& occupancy, const LeafLa
 // Leaves set in the grid.
 std::size_t countOccupied(const modeling::VoxelGrid& grid);
 
-// The model's silhouette in a view: the convex hull of the 8 projected corners of every occupied
-// leaf cube that has an empty face neighbour, filled. Same size as the camera's image; cubes with a
-// corner behind the camera are left out.
-perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
-                                  const perception::Camera& camera);
-
-// Intersection over union of two masks of the same size (1 when both are empty).
-double maskIoU(const perception::Mask& a, const perception::Mask& b);
-
 }  // namespace srps::carving

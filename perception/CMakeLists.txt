@@ -7,6 +7,7 @@ srps_library(perception
     camera.cpp
     camera_yaml.cpp
     image.cpp
+    backdrop_clearing.cpp
     contour_masks.cpp
     multiview_dataset.cpp
     overlay_meshes.cpp

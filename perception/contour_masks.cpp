@@ -1,5 +1,7 @@
 #include "perception/contour_masks.hpp"
 
+#include "perception/backdrop_clearing.hpp"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -103,19 +105,25 @@ std::optional<DatasetSilhouette> datasetSilhouette(const MultiViewDataset& datas
   SilhouetteOptions chosen = options;
   if (view.mask) {
     chosen.method = SilhouetteMethod::given;
-    return DatasetSilhouette{extractSilhouette(view, chosen), "mask"};
+    return DatasetSilhouette{extractSilhouette(view, chosen), "mask", 0};
   }
   if (contours) {
     const auto it = contours->find(static_cast<int>(v));
     if (it == contours->end()) return std::nullopt;
-    DatasetSilhouette result{{}, "contour"};
+    DatasetSilhouette result{{}, "contour", 0};
     result.silhouette.mask = rasterizePolygons(it->second, view.camera.width, view.camera.height);
+    std::error_code ec;
+    if (options.clear_contour_backdrop && fs::is_regular_file(view.image, ec)) {
+      BackdropClearing cleared = clearBackdrop(result.silhouette.mask, loadColorImage(view.image));
+      result.silhouette.mask = std::move(cleared.mask);
+      result.backdrop_cleared_px = cleared.cleared_pixels;
+    }
     result.silhouette.silhouette_fraction = result.silhouette.mask.fraction();
     result.silhouette.quality = assessSilhouette(result.silhouette.mask, options);
     return result;
   }
   chosen.method = SilhouetteMethod::threshold;
-  return DatasetSilhouette{extractSilhouette(view, chosen), "threshold"};
+  return DatasetSilhouette{extractSilhouette(view, chosen), "threshold", 0};
 }
 
 std::optional<fs::path> findContourFile(const fs::path& folder) {

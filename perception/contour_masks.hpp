@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -39,10 +41,12 @@ std::optional<ContoursByView> datasetContours(const MultiViewDataset& dataset);
 // The silhouette a data set gives for view `v` itself: the view's mask, else its polygon contour
 // (when the set has `contours`), else a threshold of its image; `options` for the mask and the
 // threshold. nullopt when the set has contours but none for this view. `source` is "mask",
-// "contour" or "threshold".
+// "contour" or "threshold". A contour is cleared where its photograph shows the backdrop
+// (options.clear_contour_backdrop, when the view's image exists; an unreadable one throws).
 struct DatasetSilhouette {
   Silhouette silhouette;
   std::string source;
+  std::size_t backdrop_cleared_px = 0;  // contour pixels the photograph shows to be backdrop
 };
 std::optional<DatasetSilhouette> datasetSilhouette(const MultiViewDataset& dataset, std::size_t v,
                                                    const std::optional<ContoursByView>& contours,

@@ -50,6 +50,10 @@ struct SilhouetteOptions {
   std::optional<std::filesystem::path> background;  // required for background_subtraction
   int grabcut_iterations = 3;
   int grabcut_band_px = 15;  // pixels this far outside the threshold mask are certainly background
+  // Polygon contours (a data set's *contour.txt) are cleared where the view's photograph shows the
+  // backdrop inside them (perception/backdrop_clearing.hpp): the holes and loose edges the polygon
+  // format cannot express.
+  bool clear_contour_backdrop = true;
   // Quality flags: a mask covering more than this share of the image is suspicious.
   double nearly_full_fraction = 0.9;
 };

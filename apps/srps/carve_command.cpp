@@ -1,12 +1,14 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 
+#include "carving/camera_refinement.hpp"
 #include "carving/carving_input.hpp"
 #include "carving/cross_sections.hpp"
 #include "carving/octree_export.hpp"
 #include "carving/surface_colours.hpp"
 #include "carving/photo_hull.hpp"
 #include "carving/silhouette_coverage.hpp"
+#include "carving/model_silhouette.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
@@ -26,6 +28,10 @@ namespace srps::app {
 
 namespace {
 
+// A camera corrected by more than this is named on stderr: beyond calibration error, more likely
+// a wrong camera or a silhouette of something else.
+constexpr double kLargeCameraCorrectionPx = 10.0;
+
 struct CarveOptions {
   std::string dataset;
   int resolution = 128;
@@ -36,6 +42,8 @@ struct CarveOptions {
   int smoothing = 10;
   bool largest_component = false;
   bool all_views = false;
+  bool refine_cameras = false;
+  bool raw_contours = false;
   int threads = 0;
   std::string out = "srps-carve";
 };
@@ -120,6 +128,12 @@ Command addCarveCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->add_flag("--all-views", options->all_views,
                 "also carve with views the data set marks as bad silhouettes");
+  sub->add_flag("--refine-cameras", options->refine_cameras,
+                "correct each camera by the image shift and roll that lay its silhouette best onto "
+                "the hull of the other views (silhouette coherence), then carve");
+  sub->add_flag("--raw-contours", options->raw_contours,
+                "carve with polygon contours as drawn (default: cleared where the photograph shows "
+                "the backdrop, the holes a polygon cannot hold)");
   sub->add_option("--threads", options->threads, "carving threads (0: one per core)")
       ->capture_default_str();
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
@@ -134,7 +148,8 @@ Command addCarveCommand(CLI::App& app) {
     carving::CarvingInputOptions input_options;
     input_options.good_views_only = !options->all_views;
     input_options.load_colour = true;
-    const carving::CarvingInput input = carving::prepareCarvingInput(dataset, input_options);
+    input_options.silhouette.clear_contour_backdrop = !options->raw_contours;
+    carving::CarvingInput input = carving::prepareCarvingInput(dataset, input_options);
     timings["load_and_silhouettes"] = clock.lap();
     std::cerr << "carve: " << input.views.size() << " of " << dataset.views.size() << " views\n";
 
@@ -148,6 +163,23 @@ Command addCarveCommand(CLI::App& app) {
     }
     const carving::LeafLattice lattice = carving::makeLattice(volume, options->resolution);
     timings["working_volume"] = clock.lap();
+
+    std::vector<carving::ViewCorrection> corrections;
+    if (options->refine_cameras) {
+      std::cerr << "carve: refining the cameras...\n";
+      carving::CameraRefinementOptions refine_options;
+      refine_options.threads = options->threads;
+      carving::CameraRefinement refined = carving::refineCameras(input.views, volume, refine_options);
+      input.views = std::move(refined.views);
+      corrections = std::move(refined.corrections);
+      timings["camera_refinement"] = clock.lap();
+      for (std::size_t v = 0; v < corrections.size(); ++v)
+        if (corrections[v].largest_motion_px > kLargeCameraCorrectionPx)
+          std::cerr << "carve: warning: the camera of "
+                    << dataset.views[input.dataset_index[v]].image.filename().string()
+                    << " disagrees with the other views by "
+                    << corrections[v].largest_motion_px << " px\n";
+    }
 
     auto bar = std::make_unique<ProgressBar>("visual hull");
     carving::VisualHullOptions hull_options;
@@ -212,15 +244,27 @@ Command addCarveCommand(CLI::App& app) {
     nlohmann::json views = nlohmann::json::array();
     double worst = 1;
     for (std::size_t v = 0; v < input.views.size(); ++v) {
-      const perception::Mask projected = carving::projectOccupancy(model, input.views[v].camera);
-      const double iou = carving::maskIoU(projected, input.views[v].silhouette);
+      const perception::Mask& silhouette = input.views[v].silhouette;
+      const perception::Mask leaves = carving::projectOccupancy(model, input.views[v].camera);
+      const double iou =
+          carving::maskIoU(carving::projectMesh(mesh, input.views[v].camera), silhouette);
       worst = std::min(worst, iou);
-      views.push_back(
-          {{"image", dataset.views[input.dataset_index[v]].image.filename().string()},
-           {"silhouette", input.silhouette_source[v]},
-           {"iou", iou},
-           {"uncovered_band_px",
-            carving::silhouetteCoverage(input.views[v].silhouette, projected).uncoveredBandPx()}});
+      nlohmann::json view = {
+          {"image", dataset.views[input.dataset_index[v]].image.filename().string()},
+          {"silhouette", input.silhouette_source[v]},
+          {"backdrop_cleared_px", input.backdrop_cleared_px[v]},
+          {"iou", iou},
+          {"leaf_iou", carving::maskIoU(leaves, silhouette)},
+          {"uncovered_band_px", carving::silhouetteCoverage(silhouette, leaves).uncoveredBandPx()}};
+      if (!corrections.empty()) {
+        const carving::ViewCorrection& c = corrections[v];
+        view["camera_correction"] = {{"shift_px", {c.shift_px.x(), c.shift_px.y()}},
+                                     {"roll_mrad", c.rotation_rad * 1e3},
+                                     {"largest_motion_px", c.largest_motion_px},
+                                     {"iou_before", c.iou_before},
+                                     {"iou_after", c.iou_after}};
+      }
+      views.push_back(view);
     }
     timings["silhouette_consistency"] = clock.lap();
 
@@ -254,8 +298,9 @@ Command addCarveCommand(CLI::App& app) {
                       {"closed", mesh_report.closed},
                       {"manifold", mesh_report.manifold}};
     result["sections"] = sections.size();
+    result["cameras_refined"] = options->refine_cameras;
     result["views"] = views;
-    result["min_iou"] = worst;
+    result["min_iou"] = worst;  // of model.ply's projection
     result["timings_s"] = timings;
     result["files"] = {"model.bt", "model.ot", "model.ply", "sections.json", "carve.json"};
     emitJson(result, out / "carve.json");

@@ -70,12 +70,14 @@ Command addDatasetInfoCommand(CLI::App& app) {
       const perception::View& view = dataset.views[v];
       perception::Silhouette s;
       std::string source = options->method;
+      std::size_t backdrop_cleared_px = 0;
       if (options->method == "auto") {
         // A view a contour set has no contour for is thresholded here; carve leaves it out.
         auto own = perception::datasetSilhouette(dataset, v, contours, silhouette);
         if (!own) own = perception::datasetSilhouette(dataset, v, std::nullopt, silhouette);
         s = std::move(own->silhouette);
         source = own->source;
+        backdrop_cleared_px = own->backdrop_cleared_px;
       } else {
         perception::SilhouetteOptions per_view = silhouette;
         per_view.method = kMethods.at(options->method);
@@ -92,6 +94,7 @@ Command addDatasetInfoCommand(CLI::App& app) {
       entry["size"] = {view.camera.width, view.camera.height};
       if (view.mask) entry["mask"] = view.mask->string();
       entry["silhouette_source"] = source;
+      if (source == "contour") entry["backdrop_cleared_px"] = backdrop_cleared_px;
       entry["silhouette_fraction"] = s.silhouette_fraction;
       entry["flags"] = s.quality.flags();
       views.push_back(entry);

@@ -5,6 +5,7 @@
 #include "apps/srps/json_output.hpp"
 
 #include "carving/carving_input.hpp"
+#include "carving/model_silhouette.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"

@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,66 +26,115 @@ struct DoubleTraits : public OpenMesh::DefaultTraits {
 };
 using OpenTriMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
 
-// One pass over every 2×2 square and 2×2×2 block; returns the voxels it filled.
-std::size_t repairPass(VoxelGrid& grid) {
-  std::size_t filled = 0;
-  auto fill = [&](int i, int j, int k) {
-    if (!grid.at(i, j, k)) {
-      grid.set(i, j, k, true);
-      ++filled;
+// The cell at (i, j, k): the voxels [i, i + 1] × [j, j + 1] × [k, k + 1] (those outside the grid
+// count as empty). Its three 2×2 squares around the edges through (i, j, k), and its 2×2×2 block
+// when that lies inside the grid, are repaired in place; `fill` is told of every voxel set.
+template <typename Fill>
+void repairCell(const VoxelGrid& grid, int i, int j, int k, Fill&& fill) {
+  for (int axis = 0; axis < 3; ++axis) {
+    std::array<int, 3> p{i, j, k}, u{0, 0, 0}, v{0, 0, 0};
+    u[(axis + 1) % 3] = 1;
+    v[(axis + 2) % 3] = 1;
+    auto at = [&](int a, int b) {
+      return grid.at(p[0] + a * u[0] + b * v[0], p[1] + a * u[1] + b * v[1],
+                     p[2] + a * u[2] + b * v[2]);
+    };
+    const bool s00 = at(0, 0), s10 = at(1, 0), s01 = at(0, 1), s11 = at(1, 1);
+    if (s00 && s11 && !s10 && !s01) fill(p[0] + u[0], p[1] + u[1], p[2] + u[2]);
+    if (s10 && s01 && !s00 && !s11) fill(p[0], p[1], p[2]);
+  }
+  // Two opposite corners alone, or all but them.
+  if (i + 1 >= grid.nx || j + 1 >= grid.ny || k + 1 >= grid.nz) return;
+  std::array<bool, 8> b{};
+  int count = 0;
+  for (int c = 0; c < 8; ++c)
+    count += b[c] = grid.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+  if (count != 2 && count != 6) return;
+  for (int c = 0; c < 4; ++c) {
+    const int d = 7 - c;  // the opposite corner
+    const auto corner = [&](int q) {
+      return std::array<int, 3>{i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1)};
+    };
+    if (count == 2 && b[c] && b[d]) {
+      // Join them through two face neighbours: c → c ^ 1 → c ^ 3 (= d ^ 4) → d.
+      const auto a1 = corner(c ^ 1), a2 = corner(c ^ 3);
+      fill(a1[0], a1[1], a1[2]);
+      fill(a2[0], a2[1], a2[2]);
+    } else if (count == 6 && !b[c] && !b[d]) {
+      const auto a = corner(c);
+      fill(a[0], a[1], a[2]);
     }
-  };
-  for (int k = 0; k < grid.nz; ++k)
-    for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i) {
-        // Squares around the edges along each axis that start at voxel (i, j, k).
-        for (int axis = 0; axis < 3; ++axis) {
-          std::array<int, 3> p{i, j, k}, u{0, 0, 0}, v{0, 0, 0};
-          u[(axis + 1) % 3] = 1;
-          v[(axis + 2) % 3] = 1;
-          auto at = [&](int a, int b) {
-            return grid.at(p[0] + a * u[0] + b * v[0], p[1] + a * u[1] + b * v[1],
-                           p[2] + a * u[2] + b * v[2]);
-          };
-          const bool s00 = at(0, 0), s10 = at(1, 0), s01 = at(0, 1), s11 = at(1, 1);
-          if (s00 && s11 && !s10 && !s01) fill(p[0] + u[0], p[1] + u[1], p[2] + u[2]);
-          if (s10 && s01 && !s00 && !s11) fill(p[0], p[1], p[2]);
-        }
-        // The 2×2×2 block starting at (i, j, k): two opposite corners alone, or all but them.
-        if (i + 1 >= grid.nx || j + 1 >= grid.ny || k + 1 >= grid.nz) continue;
-        std::array<bool, 8> b{};
-        int count = 0;
-        for (int c = 0; c < 8; ++c)
-          count += b[c] = grid.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-        if (count != 2 && count != 6) continue;
-        for (int c = 0; c < 4; ++c) {
-          const int d = 7 - c;  // the opposite corner
-          const auto corner = [&](int q) {
-            return std::array<int, 3>{i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1)};
-          };
-          if (count == 2 && b[c] && b[d]) {
-            // Join them through two face neighbours: c → c ^ 1 → c ^ 3 (= d ^ 4) → d.
-            const auto a1 = corner(c ^ 1), a2 = corner(c ^ 3);
-            fill(a1[0], a1[1], a1[2]);
-            fill(a2[0], a2[1], a2[2]);
-          } else if (count == 6 && !b[c] && !b[d]) {
-            const auto a = corner(c);
-            fill(a[0], a[1], a[2]);
-          }
-        }
-      }
-  return filled;
+  }
+}
+
+// A cell whose voxels are all set or all empty holds no pattern to repair.
+bool uniformCell(const VoxelGrid& grid, int i, int j, int k) {
+  const bool first = grid.at(i, j, k);
+  for (int c = 1; c < 8; ++c)
+    if (grid.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)) != first) return false;
+  return true;
 }
 
 }  // namespace
 
+// Passes over the cells in index order (i fastest), each repaired with the fills of the cells
+// before it, until a pass fills nothing. Only the cells that can hold a pattern are visited: at
+// first those that are not uniform, then those a fill changed. A fill changes the cells after the
+// current one within this pass and those up to it in the next, as a scan of every cell would see
+// them, so the result is that of the full scan: a carved grid is mostly empty, and the scan was
+// the whole mesh extraction's cost.
 std::size_t makeWellComposed(VoxelGrid& grid) {
+  const auto index = [&](int i, int j, int k) {
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(grid.nx) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * static_cast<std::size_t>(k));
+  };
+  using Cells = std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>>;
+  std::vector<std::size_t> next;
+  // Each cell that contains a voxel: (x, y, z) minus 0 or 1 on each axis.
+  const auto cellsAround = [&](int x, int y, int z, auto&& visit) {
+    for (int d = 0; d < 8; ++d) {
+      const int i = x - (d & 1), j = y - ((d >> 1) & 1), k = z - ((d >> 2) & 1);
+      if (i >= 0 && j >= 0 && k >= 0) visit(i, j, k);
+    }
+  };
+  for (int z = 0; z < grid.nz; ++z)
+    for (int y = 0; y < grid.ny; ++y)
+      for (int x = 0; x < grid.nx; ++x)
+        if (grid.at(x, y, z))
+          cellsAround(x, y, z, [&](int i, int j, int k) {
+            if (!uniformCell(grid, i, j, k)) next.push_back(index(i, j, k));
+          });
+
   std::size_t total = 0;
-  for (;;) {
-    const std::size_t filled = repairPass(grid);
+  while (!next.empty()) {
+    Cells pass(std::greater<>{}, std::move(next));
+    next.clear();
+    std::size_t filled = 0;
+    std::size_t previous = std::numeric_limits<std::size_t>::max();
+    while (!pass.empty()) {
+      const std::size_t cell = pass.top();
+      pass.pop();
+      if (cell == previous) continue;
+      previous = cell;
+      const int i = static_cast<int>(cell % static_cast<std::size_t>(grid.nx));
+      const std::size_t rest = cell / static_cast<std::size_t>(grid.nx);
+      const int j = static_cast<int>(rest % static_cast<std::size_t>(grid.ny));
+      const int k = static_cast<int>(rest / static_cast<std::size_t>(grid.ny));
+      repairCell(grid, i, j, k, [&](int x, int y, int z) {
+        if (grid.at(x, y, z)) return;
+        grid.set(x, y, z, true);
+        ++filled;
+        cellsAround(x, y, z, [&](int ci, int cj, int ck) {
+          const std::size_t changed = index(ci, cj, ck);
+          if (changed > cell) pass.push(changed);
+          else next.push_back(changed);
+        });
+      });
+    }
     total += filled;
-    if (filled == 0) return total;
   }
+  return total;
 }
 
 void taubinSmooth(Mesh& mesh, int iterations, double lambda, double mu) {

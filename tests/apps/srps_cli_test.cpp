@@ -274,6 +274,8 @@ TEST_F(SrpsCli, DatasetInfoUsesTheContoursOfAContourDataSet) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto info = nlohmann::json::parse(run.out);
   ASSERT_EQ(info["views"].size(), 24u);
+  // View 16's contour fills the table seen through the loop of the tail; its photo shows it.
+  EXPECT_GT(info["views"][16]["backdrop_cleared_px"].get<int>(), 30000);
   for (const auto& view : info["views"]) {
     EXPECT_EQ(view["silhouette_source"], "contour");
     EXPECT_GT(view["silhouette_fraction"].get<double>(), 0.02);
@@ -472,6 +474,41 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
     for (const auto& contact : grasps[i]["contacts"]) EXPECT_GT(contact["p"][2].get<double>(), 0.0);
   }
   EXPECT_TRUE(fs::exists(out / "grasps.png"));
+}
+
+// The alien's contours fill the holes through its loops (view 16: the table seen through the
+// tail), and its cameras are a few pixels off each other: carve clears the backdrop the photos
+// show inside the contours, and --refine-cameras reports each camera's correction.
+TEST_F(SrpsCli, CarveClearsTheBackdropAndRefinesTheAliensCameras) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
+  if (!fs::exists(*data / "epvh_alien")) GTEST_SKIP() << "epvh_alien not in " << *data;
+  ProcessResult run = srps("carve " + (*data / "epvh_alien").string() +
+                               " --resolution 64 --faces 2000 --refine-cameras --out " +
+                               (scratch_ / "alien").string(),
+                           scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto report = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(report["cameras_refined"].get<bool>());
+  ASSERT_EQ(report["views"].size(), 24u);
+  EXPECT_GT(report["views"][16]["backdrop_cleared_px"].get<int>(), 30000);
+  for (const auto& view : report["views"]) {
+    const auto& correction = view["camera_correction"];
+    EXPECT_GE(correction["iou_after"].get<double>(), correction["iou_before"].get<double>());
+    EXPECT_LT(correction["largest_motion_px"].get<double>(), 10) << view["image"];
+    EXPECT_GT(view["iou"].get<double>(), 0.8) << view["image"];
+  }
+  EXPECT_TRUE(report["timings_s"].contains("camera_refinement"));
+
+  ProcessResult raw = srps("carve " + (*data / "epvh_alien").string() +
+                               " --resolution 32 --faces 500 --raw-contours --out " +
+                               (scratch_ / "alien-raw").string(),
+                           scratch_);
+  ASSERT_EQ(raw.exit_code, 0) << raw.err;
+  for (const auto& view : nlohmann::json::parse(raw.out)["views"]) {
+    EXPECT_EQ(view["backdrop_cleared_px"].get<int>(), 0);
+    EXPECT_FALSE(view.contains("camera_correction"));
+  }
 }
 
 TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {

@@ -11,6 +11,7 @@ srps_test(carving_tests
     photo_hull_test.cpp
     carving_regression_test.cpp
     silhouette_coverage_test.cpp
+    camera_refinement_test.cpp
   DEPS srps::carving ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
 target_include_directories(carving_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 # The regression test reads data/regression/carving.json.

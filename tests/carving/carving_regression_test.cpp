@@ -1,9 +1,12 @@
 // Dataset-driven regression: every real data set of data/regression/carving.json is carved with
 // the working volume found from its views, and checked against the manifest's tolerances in its
 // good views: those whose silhouette the other views do not contradict (see the manifest).
+// Entries with refine_cameras carve with the cameras corrected by silhouette coherence first.
 
+#include "carving/camera_refinement.hpp"
 #include "carving/carving_input.hpp"
 #include "carving/silhouette_coverage.hpp"
+#include "carving/model_silhouette.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
@@ -42,27 +45,34 @@ modeling::AlignedBox occupiedBox(const modeling::VoxelGrid& g) {
           g.origin + g.voxel_size * (hi.array() + 1).matrix().cast<double>()};
 }
 
-// The projected silhouette IoU of a hull in the good views (silhouetteCoverage within the
-// manifest's band), each checked against the entry's min_iou, the median against median_iou.
+double minOf(const std::vector<double>& values) {
+  return values.empty() ? 0.0 : *std::min_element(values.begin(), values.end());
+}
+double medianOf(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// The projected silhouette IoU of a carved model in the good views (silhouetteCoverage of the
+// leaves within the manifest's band): the B-Rep's (the smoothed mesh of the leaves, what the
+// grasp planner takes) against the entry's min_iou and median_iou, the leaves' own against
+// min_leaf_iou.
 struct ViewConsistency {
-  std::vector<double> ious;  // good views, in order
-  std::string set_aside;     // the others, named with their band width
-  double min() const { return *std::min_element(ious.begin(), ious.end()); }
-  double median() const {
-    std::vector<double> sorted = ious;
-    std::sort(sorted.begin(), sorted.end());
-    return sorted[sorted.size() / 2];
-  }
+  std::vector<double> ious, leaf_ious;  // good views, in order
+  std::string set_aside;                // the others, named with their band width
 };
 
 ViewConsistency checkGoodViews(const perception::MultiViewDataset& dataset,
-                               const CarvingInput& input, const VisualHull& hull,
-                               const nlohmann::json& entry, double max_band_px) {
+                               const std::vector<CarvingView>& views, const CarvingInput& input,
+                               const VisualHull& hull, const nlohmann::json& entry,
+                               double max_band_px) {
   ViewConsistency result;
-  for (std::size_t v = 0; v < input.views.size(); ++v) {
-    const auto& view = input.views[v];
-    const perception::Mask model = projectOccupancy(hull.occupancy, view.camera);
-    const double band = silhouetteCoverage(view.silhouette, model).uncoveredBandPx();
+  const modeling::Mesh mesh = modeling::meshFromOccupancy(hull.occupancy);
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const auto& view = views[v];
+    const perception::Mask leaves = projectOccupancy(hull.occupancy, view.camera);
+    const double band = silhouetteCoverage(view.silhouette, leaves).uncoveredBandPx();
     const std::string image = dataset.views[input.dataset_index[v]].image.filename().string();
     if (band > max_band_px) {
       char why[64];
@@ -70,15 +80,32 @@ ViewConsistency checkGoodViews(const perception::MultiViewDataset& dataset,
       result.set_aside += why;
       continue;
     }
-    const double iou = maskIoU(model, view.silhouette);
-    result.ious.push_back(iou);
-    EXPECT_GE(iou, entry.at("min_iou").get<double>()) << image;
+    result.ious.push_back(maskIoU(projectMesh(mesh, view.camera), view.silhouette));
+    result.leaf_ious.push_back(maskIoU(leaves, view.silhouette));
+    EXPECT_GE(result.ious.back(), entry.at("min_iou").get<double>()) << image;
+    EXPECT_GE(result.leaf_ious.back(), entry.at("min_leaf_iou").get<double>()) << image;
   }
   // The criterion sets aside the odd inconsistent view, never a data set's bulk.
-  EXPECT_GE(10 * result.ious.size(), 9 * input.views.size());
+  EXPECT_GE(10 * result.ious.size(), 9 * views.size());
   if (result.ious.empty()) ADD_FAILURE() << "no good view";
-  else EXPECT_GE(result.median(), entry.at("median_iou").get<double>());
+  else EXPECT_GE(medianOf(result.ious), entry.at("median_iou").get<double>());
   return result;
+}
+
+// The views to carve: the input's, or with the cameras corrected when the entry asks for it.
+std::vector<CarvingView> viewsToCarve(const CarvingInput& input, const modeling::AlignedBox& volume,
+                                      const nlohmann::json& entry) {
+  if (!entry.value("refine_cameras", false)) return input.views;
+  const auto start = std::chrono::steady_clock::now();
+  const CameraRefinement refined = refineCameras(input.views, volume, {.threads = 2});
+  double largest = 0;
+  for (const ViewCorrection& c : refined.corrections)
+    largest = std::max(largest, c.largest_motion_px);
+  std::printf("%-16s cameras refined in %.1f s: largest correction %.1f px\n",
+              entry.at("name").get<std::string>().c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              largest);
+  return refined.views;
 }
 
 modeling::AlignedBox tightBoxOf(const nlohmann::json& entry) {
@@ -96,8 +123,9 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
   const nlohmann::json& cases = about.at("datasets");
   const double max_band_px = about.at("good_view_max_uncovered_band_px").get<double>();
   ASSERT_GE(cases.size(), 3u);
-  std::printf("%-16s %5s %5s %5s %9s %8s %8s %10s %7s %6s\n", "data set", "views", "good", "res",
-              "leaves", "min IoU", "med IoU", "box excess", "closed", "time");
+  std::printf("%-16s %5s %5s %5s %9s %8s %8s %9s %9s %10s %7s %6s\n", "data set", "views", "good",
+              "res", "leaves", "min IoU", "med IoU", "leaf min", "leaf med", "box excess",
+              "closed", "time");
   for (const auto& entry : cases) {
     const std::string name = entry.at("name");
     const auto folder = *data / entry.at("folder").get<std::string>();
@@ -110,17 +138,17 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     const perception::MultiViewDataset dataset = perception::loadDataset(folder);
     const CarvingInput input = prepareCarvingInput(dataset);
     const modeling::AlignedBox volume = workingVolumeFromViews(input.views);
+    const std::vector<CarvingView> views = viewsToCarve(input, volume, entry);
     const LeafLattice lattice = makeLattice(volume, entry.at("resolution").get<int>());
-    const VisualHull hull = carveVisualHull(input.views, lattice, {.threads = 2, .progress = {}});
+    const VisualHull hull = carveVisualHull(views, lattice, {.threads = 2, .progress = {}});
     ASSERT_GT(hull.stats.occupied_leaves, 1000u);
 
     // All views carve; only the good ones are held to the IoU tolerances.
-    const ViewConsistency consistency = checkGoodViews(dataset, input, hull, entry, max_band_px);
+    const ViewConsistency consistency =
+        checkGoodViews(dataset, views, input, hull, entry, max_band_px);
     if (!consistency.set_aside.empty())
       std::printf("%-16s contradicted by the other views, IoU not checked:%s\n", name.c_str(),
                   consistency.set_aside.c_str());
-    const std::vector<double>& ious = consistency.ious;
-    const double min_iou = consistency.min(), median_iou = consistency.median();
 
     // Inside the tight box plus the margin, except on the side no view sees from outside.
     double excess = 0;
@@ -149,13 +177,13 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     // The B-Rep at a moderate resolution: closed, manifold, outward; and there the hierarchical
     // leaves are those of the dense loop on real cameras too.
     const LeafLattice coarse = makeLattice(volume, entry.at("mesh_resolution").get<int>());
-    EXPECT_EQ(carveVisualHull(input.views, coarse).occupancy.occupied,
-              denseVisualHull(input.views, coarse).occupied);
+    EXPECT_EQ(carveVisualHull(views, coarse).occupancy.occupied,
+              denseVisualHull(views, coarse).occupied);
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
     modeling::OccupancyMeshReport report;
     const modeling::Mesh mesh = modeling::meshFromOccupancy(
-        carveVisualHull(input.views, coarse).occupancy, mesh_options, &report);
+        carveVisualHull(views, coarse).occupancy, mesh_options, &report);
     const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
     EXPECT_TRUE(topology.closed());
     EXPECT_TRUE(topology.consistentlyOriented());
@@ -164,9 +192,11 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
 
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-16s %5zu %5zu %5d %9zu %8.4f %8.4f %9.4fm %7s %5.1fs\n", name.c_str(),
-                input.views.size(), ious.size(), entry.at("resolution").get<int>(),
-                hull.stats.occupied_leaves, min_iou, median_iou, excess,
+    std::printf("%-16s %5zu %5zu %5d %9zu %8.4f %8.4f %9.4f %9.4f %9.4fm %7s %5.1fs\n",
+                name.c_str(), views.size(), consistency.ious.size(),
+                entry.at("resolution").get<int>(), hull.stats.occupied_leaves,
+                minOf(consistency.ious), medianOf(consistency.ious),
+                minOf(consistency.leaf_ious), medianOf(consistency.leaf_ious), excess,
                 topology.closed() ? "yes" : "no", seconds);
   }
 }
@@ -188,13 +218,15 @@ TEST(CarvingRegression, InTheDataSetsOwnBoxTheModelStaysInsideIt) {
     const perception::MultiViewDataset dataset = perception::loadDataset(folder);
     const CarvingInput input = prepareCarvingInput(dataset);
     const modeling::AlignedBox tight = tightBoxOf(entry);
+    const std::vector<CarvingView> views = viewsToCarve(input, tight, entry);
     const LeafLattice lattice = makeLattice(tight, entry.at("resolution").get<int>());
-    const VisualHull hull = carveVisualHull(input.views, lattice, {.threads = 2, .progress = {}});
-    const ViewConsistency consistency = checkGoodViews(dataset, input, hull, entry, max_band_px);
-    std::printf("%-16s in its own box: %zu leaves, min IoU %.4f, median IoU %.4f\n",
+    const VisualHull hull = carveVisualHull(views, lattice, {.threads = 2, .progress = {}});
+    const ViewConsistency consistency =
+        checkGoodViews(dataset, views, input, hull, entry, max_band_px);
+    std::printf("%-16s in its own box: %zu leaves, min / median IoU %.4f / %.4f, leaves' %.4f / %.4f\n",
                 entry.at("name").get<std::string>().c_str(), hull.stats.occupied_leaves,
-                consistency.ious.empty() ? 0.0 : consistency.min(),
-                consistency.ious.empty() ? 0.0 : consistency.median());
+                minOf(consistency.ious), medianOf(consistency.ious),
+                minOf(consistency.leaf_ious), medianOf(consistency.leaf_ious));
     const modeling::AlignedBox leaves = occupiedBox(hull.occupancy);
     const double leaf = lattice.leaf_size + 1e-9;
     EXPECT_TRUE((leaves.min.array() >= tight.min.array() - leaf).all()) << leaves.min.transpose();
@@ -204,7 +236,7 @@ TEST(CarvingRegression, InTheDataSetsOwnBoxTheModelStaysInsideIt) {
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
     const modeling::Mesh mesh = modeling::meshFromOccupancy(
-        carveVisualHull(input.views, coarse).occupancy, mesh_options);
+        carveVisualHull(views, coarse).occupancy, mesh_options);
     const modeling::AlignedBox surface = modeling::boundingBox(mesh);
     const double coarse_leaf = coarse.leaf_size + 1e-9;
     EXPECT_TRUE((surface.min.array() >= tight.min.array() - coarse_leaf).all())

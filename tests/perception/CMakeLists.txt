@@ -4,6 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 srps_test(perception_tests
   SOURCES
     calibration_test.cpp
+    backdrop_clearing_test.cpp
     camera_test.cpp
     multiview_dataset_test.cpp
     overlay_renderer_test.cpp

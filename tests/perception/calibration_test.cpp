@@ -1,5 +1,6 @@
 #include "perception/calibration.hpp"
 
+#include "tests/perception/opencv_images.hpp"
 #include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
@@ -41,12 +42,7 @@ bool sampleImagesPresent() {
                       "scripts/install-deps.sh";                                                            \
   } while (0)
 
-ColorImage fromMat(const cv::Mat& bgr) {
-  ColorImage image(bgr.cols, bgr.rows);
-  cv::Mat target(bgr.rows, bgr.cols, CV_8UC3, image.bgr.data());
-  bgr.copyTo(target);
-  return image;
-}
+using test::fromMat;
 
 cv::Mat toMat(const ColorImage& image) {
   return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data())).clone();

@@ -1,5 +1,6 @@
 #include "perception/silhouette.hpp"
 
+#include "tests/perception/opencv_images.hpp"
 #include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
@@ -16,25 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ColorImage fromMat(const cv::Mat& bgr) {
-  ColorImage image;
-  image.width = bgr.cols;
-  image.height = bgr.rows;
-  image.bgr.assign(bgr.datastart, bgr.dataend);
-  return image;
-}
-
-// Intersection over union of a mask with a reference drawn by OpenCV.
-double iou(const Mask& mask, const cv::Mat& truth) {
-  long both = 0, either = 0;
-  for (int y = 0; y < truth.rows; ++y)
-    for (int x = 0; x < truth.cols; ++x) {
-      const bool a = mask.at(x, y), b = truth.at<std::uint8_t>(y, x) != 0;
-      both += a && b;
-      either += a || b;
-    }
-  return either ? static_cast<double>(both) / static_cast<double>(either) : 1.0;
-}
+using test::fromMat;
+using test::iou;
 
 TEST(Silhouette, ThresholdKeepsGreyValuesStrictlyAboveTheLevel) {
   // 0.19 × 255 = 48.45: grey 48 is background, 49 object (Matlab im2bw semantics).
