@@ -24,15 +24,19 @@ double contactSpread(const FingertipSeat& seat) {
 }
 
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
-                                           const SeatOptions& options) {
+                                           const SeatOptions& options, int contact_triangle) {
   // Start one radius out along the contact's (smoothed) normal, then let the sphere settle on the
   // faceted surface: the nearest surface point is where it touches, and the sphere sits one
   // radius from it along the line between them. On a flat face this is the start itself.
   const double r = options.tip_radius;
   Eigen::Vector3d centre = contact.position - r * contact.normal.normalized();
+  // The face last touched is near the next centre (and the contact's own face near the first):
+  // the searches start from it.
+  int near_triangle = contact_triangle;
   for (int iteration = 0; iteration < 16; ++iteration) {
-    const auto closest = surface.caster().closestPoint(centre, 2.0 * r);
+    const auto closest = surface.caster().closestPoint(centre, 2.0 * r, near_triangle);
     if (!closest) return std::nullopt;
+    near_triangle = closest->triangle;
     const Eigen::Vector3d offset = centre - closest->point;
     if (!(offset.norm() > 0.0)) return std::nullopt;
     if (std::abs(closest->distance - r) <= options.touch_tolerance) {

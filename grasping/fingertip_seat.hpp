@@ -50,8 +50,9 @@ double contactSpread(const FingertipSeat& seat);
 // one radius out along the contact's normal and settled until the nearest surface point is
 // exactly one radius away. The seat's single contact is that point, its normal the line to the
 // centre. nullopt when the sphere cannot rest there (it keeps cutting into another part).
+// `contact_triangle`, the face the contact lies on when known, only makes the search faster.
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
-                                           const SeatOptions& options);
+                                           const SeatOptions& options, int contact_triangle = -1);
 
 // The fingertip pushed into a concave corner along the corner's vertex normal until it rests on
 // the faces around it, with every face it touches as a contact. nullopt when the corner is not

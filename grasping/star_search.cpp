@@ -121,7 +121,7 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
     const Contact contact{exit.point, -s, mu};
     std::optional<FingertipSeat> seat;
     if (settle) {
-      seat = seatOnContact(surface_, contact, options_.seat);
+      seat = seatOnContact(surface_, contact, options_.seat, exit.triangle);
     } else {
       seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <new>
@@ -238,6 +239,36 @@ Vector3d closestTriangleWeights(const Vector3d& x, const Vector3d& a, const Vect
   return weights;
 }
 
+// The bits of a 21-bit integer spread to every third bit of a 64-bit one.
+std::uint64_t spreadBits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+// The mesh's triangles in the order of the Morton codes of their centroids in the box
+// [lower, upper] (ties by mesh number, so the order is a function of the mesh alone).
+std::vector<unsigned> mortonOrder(const Mesh& mesh, const Vector3d& lower, const Vector3d& upper) {
+  constexpr double kCells = 2097151.0;  // 2^21 - 1
+  const Vector3d extent = (upper - lower).cwiseMax(std::numeric_limits<double>::min());
+  std::vector<std::pair<std::uint64_t, unsigned>> keyed(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Vector3d centroid = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+    const Vector3d unit = ((centroid - lower).cwiseQuotient(extent)).cwiseMax(0.0).cwiseMin(1.0);
+    std::uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) code |= spreadBits(static_cast<std::uint64_t>(unit[k] * kCells)) << k;
+    keyed[t] = {code, static_cast<unsigned>(t)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<unsigned> order(keyed.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
 }  // namespace
 
 // ---- Implementation ----------------------------------------------------------------------------
@@ -328,7 +359,8 @@ struct RayCaster::Impl {
                                  double maxDistance) const;
   std::vector<RayHit> allHits(const Vector3d& origin, const Vector3d& direction,
                               double maxDistance) const;
-  std::optional<ClosestPoint> closestPoint(const Vector3d& query, double maxDistance) const;
+  std::optional<ClosestPoint> closestPoint(const Vector3d& query, double maxDistance,
+                                           int nearTriangle) const;
 
   static void filterNearest(const RTCFilterFunctionNArguments* args);
   static void filterCollect(const RTCFilterFunctionNArguments* args);
@@ -351,6 +383,26 @@ struct RayCaster::Impl {
     Vector3d c;
   };
   std::vector<Corners> corners_;
+  // A disk in the plane of each face holding the face (its centroid, unit normal and the farthest
+  // corner's distance): the closest-point search's lower bound on the distance to the face.
+  // Seen from a fingertip centre one radius above a finely tessellated surface, a hundred faces'
+  // boxes come within the best distance, which is always about r; the disk bound, h² + (|v| −
+  // radius)² with h the height over the plane and v the offset along it, leaves the few under
+  // the centre.
+  struct Disk {
+    Vector3d centre;
+    Vector3d normal;  // zero for a degenerate face: the bound is then the ball's
+    double radius;
+  };
+  std::vector<Disk> disks_;
+  double diskMargin_ = 0.0;  // rounding allowance of the bound
+  // The caster numbers the faces along a Morton curve through their centroids, so that faces near
+  // each other in space are near each other in corners_: a closest-point query reads a hundred or
+  // so faces around the query, which then share cache lines (in mesh order they are scattered
+  // over megabytes). Everything leaving the caster speaks mesh numbers.
+  std::vector<unsigned> meshTriangle_;  // caster number -> mesh number
+  std::vector<unsigned> casterTriangle_;  // mesh number -> caster number
+  int meshNumber(int triangle) const { return static_cast<int>(meshTriangle_[static_cast<std::size_t>(triangle)]); }
   // Float copies handed to Embree as shared buffers; they must outlive the scene.
   std::vector<float> vertexBuffer_;
   std::vector<unsigned> indexBuffer_;
@@ -369,8 +421,6 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
 
   Vector3d lower = Vector3d::Constant(std::numeric_limits<double>::infinity());
   Vector3d upper = -lower;
-  indexBuffer_.reserve(mesh.triangles.size() * 3);
-  corners_.reserve(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const int index = mesh.triangles[t][k];
@@ -386,13 +436,34 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
       }
       lower = lower.cwiseMin(p);
       upper = upper.cwiseMax(p);
-      indexBuffer_.push_back(static_cast<unsigned>(index));
     }
+  }
+  meshTriangle_ = mortonOrder(mesh, lower, upper);
+  casterTriangle_.resize(mesh.triangles.size());
+  indexBuffer_.reserve(mesh.triangles.size() * 3);
+  corners_.reserve(mesh.triangles.size());
+  for (std::size_t i = 0; i < meshTriangle_.size(); ++i) {
+    const std::size_t t = meshTriangle_[i];
+    casterTriangle_[t] = static_cast<unsigned>(i);
+    for (int k = 0; k < 3; ++k) indexBuffer_.push_back(static_cast<unsigned>(mesh.triangles[t][k]));
     corners_.push_back({mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)});
+    const Corners& f = corners_.back();
+    const Vector3d centre = (f.a + f.b + f.c) / 3.0;
+    const Vector3d area = (f.b - f.a).cross(f.c - f.a);
+    const double longestSquared =
+        std::max({(f.b - f.a).squaredNorm(), (f.c - f.a).squaredNorm(), (f.c - f.b).squaredNorm()});
+    const Vector3d normal =
+        area.norm() > kDegenerateRatio * longestSquared ? Vector3d(area.normalized()) : Vector3d::Zero();
+    const double radius =
+        std::sqrt(std::max({(f.a - centre).squaredNorm(), (f.b - centre).squaredNorm(), (f.c - centre).squaredNorm()}));
+    disks_.push_back({centre, normal, radius});
   }
   const double extent = (upper - lower).norm();
   nearDistance_ = kNearFraction * extent;
   magnitude_ = std::max({extent, lower.cwiseAbs().maxCoeff(), upper.cwiseAbs().maxCoeff()});
+  // Far above the double rounding of the disks (~1e-16 of the magnitude), far below any
+  // geometric detail.
+  diskMargin_ = 1e-12 * magnitude_;
 
   // One spare float: Embree reads each vertex with a 16-byte load, so the last one needs padding.
   vertexBuffer_.assign(mesh.vertices.size() * 3 + 1, 0.0f);
@@ -431,7 +502,7 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                              indexBuffer_.data(), 0, 3 * sizeof(unsigned), mesh.triangles.size());
   rtcCommitGeometry(geometry);
-  // Geometry id 0 and primitive ids equal to mesh triangle indices: nothing else is attached.
+  // Geometry id 0 and primitive ids equal to caster triangle numbers: nothing else is attached.
   rtcAttachGeometry(scene, geometry);
   checkEmbree(device, "set up the triangle geometry");
   rtcCommitScene(scene);
@@ -574,7 +645,10 @@ std::optional<RayHit> RayCaster::Impl::firstHit(const Vector3d& origin, const Ve
   Refined nearest =
       refine(ray.rayHit.hit.primID, ray.origin, ray.direction, ray.rayHit.hit.u, ray.rayHit.hit.v);
   if (nearest.hit.distance > maxDistance) return std::nullopt;
-  if (acceptable(nearest, maxDistance, ray.slack)) return nearest.hit;
+  if (acceptable(nearest, maxDistance, ray.slack)) {
+    nearest.hit.triangle = meshNumber(nearest.hit.triangle);
+    return nearest.hit;
+  }
 
   RayQuery query{};
   rtcInitIntersectContext(&query.context);
@@ -591,6 +665,7 @@ std::optional<RayHit> RayCaster::Impl::firstHit(const Vector3d& origin, const Ve
   nearest =
       refine(ray.rayHit.hit.primID, ray.origin, ray.direction, ray.rayHit.hit.u, ray.rayHit.hit.v);
   if (!acceptable(nearest, maxDistance, ray.slack)) return std::nullopt;
+  nearest.hit.triangle = meshNumber(nearest.hit.triangle);
   return nearest.hit;
 }
 
@@ -630,8 +705,9 @@ std::vector<RayHit> RayCaster::Impl::allHits(const Vector3d& origin, const Vecto
         refine(candidate.triangle, ray.origin, ray.direction, candidate.u, candidate.v);
     if (acceptable(refined, maxDistance, ray.slack)) hits.push_back(refined.hit);
   }
-  std::sort(hits.begin(), hits.end(), [](const RayHit& l, const RayHit& r) {
-    return l.distance < r.distance || (l.distance == r.distance && l.triangle < r.triangle);
+  std::sort(hits.begin(), hits.end(), [this](const RayHit& l, const RayHit& r) {
+    return l.distance < r.distance ||
+           (l.distance == r.distance && meshNumber(l.triangle) < meshNumber(r.triangle));
   });
 
   // A ray through an edge or a corner meets every triangle around it at the same point, yet
@@ -653,19 +729,23 @@ std::vector<RayHit> RayCaster::Impl::allHits(const Vector3d& origin, const Vecto
     groupStart = hit.distance;
     groupOnBoundary = onBoundary;
   }
+  for (RayHit& hit : merged) hit.triangle = meshNumber(hit.triangle);
   return merged;
 }
 
 bool RayCaster::Impl::visitTriangle(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<PointQuery*>(args->userPtr);
-  const auto& [a, b, c] = state->impl->corners_[args->primID];
-  // Most triangles Embree offers lie farther than the best so far; the distance to their
-  // bounding box rules them out before the region walk.
+  const Impl& impl = *state->impl;
   const Vector3d& x = state->query;
-  const Vector3d below = a.cwiseMin(b).cwiseMin(c) - x;
-  const Vector3d above = x - a.cwiseMax(b).cwiseMax(c);
-  const double boxDistanceSquared = below.cwiseMax(above).cwiseMax(0.0).squaredNorm();
-  if (boxDistanceSquared >= state->bestDistance * state->bestDistance) return false;
+  // Most faces Embree offers lie farther than the best so far; their disks rule them out before
+  // the corners are read and the region walk is done.
+  const Disk& disk = impl.disks_[args->primID];
+  const Vector3d offset = x - disk.centre;
+  const double height = disk.normal.dot(offset);
+  const double along = std::max(0.0, (offset - height * disk.normal).norm() - disk.radius - impl.diskMargin_);
+  const double above = std::max(0.0, std::abs(height) - impl.diskMargin_);
+  if (above * above + along * along >= state->bestDistance * state->bestDistance) return false;
+  const auto& [a, b, c] = impl.corners_[args->primID];
   const Vector3d weights = closestTriangleWeights(x, a, b, c);
   const double distance = (weights[0] * a + weights[1] * b + weights[2] * c - x).norm();
   if (!(distance < state->bestDistance)) return false;
@@ -683,13 +763,30 @@ bool RayCaster::Impl::visitTriangle(RTCPointQueryFunctionArguments* args) {
 }
 
 std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
-                                                          double maxDistance) const {
+                                                          double maxDistance,
+                                                          int nearTriangle) const {
   if (!scene_ || !(maxDistance >= 0.0) || !query.allFinite() ||
       query.cwiseAbs().maxCoeff() > kFloatRange) {
     return std::nullopt;
   }
-  PointQuery state{this, query,           slackFor(query), std::numeric_limits<double>::infinity(),
-                   -1,   Vector3d::Zero()};
+  // The bound is the best distance from the start, so the per-triangle box test already drops the
+  // faces beyond it (Embree only culls whole nodes); the next double above keeps a face exactly
+  // at max_distance, which the final test accepts.
+  PointQuery state{this, query, slackFor(query), std::nextafter(maxDistance, std::numeric_limits<double>::infinity()),
+                   -1, Vector3d::Zero()};
+  // Embree does not visit the faces nearest first, so the best distance shrinks face by face; a
+  // face known to be near makes it small from the start and the search a local one.
+  if (nearTriangle >= 0 && static_cast<std::size_t>(nearTriangle) < corners_.size()) {
+    nearTriangle = static_cast<int>(casterTriangle_[static_cast<std::size_t>(nearTriangle)]);
+    const auto& [a, b, c] = corners_[static_cast<std::size_t>(nearTriangle)];
+    const Vector3d weights = closestTriangleWeights(query, a, b, c);
+    const double distance = (weights[0] * a + weights[1] * b + weights[2] * c - query).norm();
+    if (distance < state.bestDistance) {
+      state.bestDistance = distance;
+      state.bestTriangle = nearTriangle;
+      state.bestWeights = weights;
+    }
+  }
 
   RTCPointQuery embreeQuery;
   embreeQuery.x = toFloat(query.x());
@@ -697,7 +794,7 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
   embreeQuery.z = toFloat(query.z());
   embreeQuery.time = 0.0f;
   embreeQuery.radius =
-      std::isinf(maxDistance) ? kFloatInfinity : toFloatUp(maxDistance + state.slack);
+      std::isinf(state.bestDistance) ? kFloatInfinity : toFloatUp(state.bestDistance + state.slack);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene_.get(), &embreeQuery, &context, &Impl::visitTriangle, &state);
@@ -707,7 +804,7 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
   const auto& [a, b, c] = corners_[static_cast<std::size_t>(state.bestTriangle)];
   ClosestPoint result;
   result.distance = state.bestDistance;
-  result.triangle = state.bestTriangle;
+  result.triangle = meshNumber(state.bestTriangle);
   result.barycentric = state.bestWeights;
   result.point = state.bestWeights[0] * a + state.bestWeights[1] * b + state.bestWeights[2] * c;
   return result;
@@ -745,6 +842,7 @@ std::vector<ClosestPoint> RayCaster::Impl::pointsWithin(const Vector3d& query, d
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene_.get(), &embreeQuery, &context, &Impl::collectTriangle, &state);
   checkEmbreeQuery("run a radius query");
+  for (ClosestPoint& point : found) point.triangle = meshNumber(point.triangle);
   std::sort(found.begin(), found.end(), [](const ClosestPoint& l, const ClosestPoint& r) {
     return l.distance < r.distance || (l.distance == r.distance && l.triangle < r.triangle);
   });
@@ -774,9 +872,9 @@ std::vector<RayHit> RayCaster::allHits(const Eigen::Vector3d& origin,
 }
 
 std::optional<ClosestPoint> RayCaster::closestPoint(const Eigen::Vector3d& query,
-                                                    double max_distance) const {
+                                                    double max_distance, int near_triangle) const {
   if (!impl_) return std::nullopt;
-  return impl_->closestPoint(query, max_distance);
+  return impl_->closestPoint(query, max_distance, near_triangle);
 }
 
 std::vector<ClosestPoint> RayCaster::pointsWithin(const Eigen::Vector3d& query, double radius) const {

@@ -52,9 +52,13 @@ class RayCaster {
   std::vector<RayHit> allHits(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                               double max_distance = kUnbounded) const;
 
-  // Nearest surface point within max_distance, if any.
+  // Nearest surface point within max_distance, if any. `near_triangle`, when given, is a face
+  // expected near the query (the answer to a query close by): the search starts from its distance
+  // and stays local. The answer is the same; of faces at exactly the same distance (sharing the
+  // nearest edge or vertex) the hint is the one reported.
   std::optional<ClosestPoint> closestPoint(const Eigen::Vector3d& query,
-                                           double max_distance = kUnbounded) const;
+                                           double max_distance = kUnbounded,
+                                           int near_triangle = -1) const;
 
   // The nearest point of every triangle within `radius` of the query, nearest first: where a
   // fingertip sphere seated in a concave corner touches the faces around it.

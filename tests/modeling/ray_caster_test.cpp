@@ -505,6 +505,34 @@ TEST_F(RayCasterSphere, ClosestPointMatchesBruteForceOnRandomBattery) {
   }
 }
 
+// A face hint only speeds the search: with the face of a nearby answer, or any face at all, the
+// distance is the brute-force one and the face reported is a nearest one.
+TEST_F(RayCasterSphere, ClosestPointWithAFaceHintMatchesBruteForce) {
+  std::mt19937 random(11u);
+  std::normal_distribution<double> gaussian;
+  std::uniform_int_distribution<int> anyFace(0, static_cast<int>(sphere_.triangles.size()) - 1);
+  for (int i = 0; i < 1000; ++i) {
+    const Vector3d away = Vector3d(gaussian(random), gaussian(random), gaussian(random)).normalized();
+    // A fingertip centre a little off the surface, as a seat's settling asks.
+    const Vector3d query = centre_ + (radius_ + 0.1 + 0.05 * gaussian(random)) * away;
+    const Vector3d nudged = query + 0.05 * Vector3d(gaussian(random), gaussian(random), gaussian(random));
+    const auto near = caster_.closestPoint(nudged);
+    ASSERT_TRUE(near);
+    const double expected = bruteForceDistance(sphere_, query);
+    for (const int hint : {near->triangle, anyFace(random)}) {
+      const auto closest = caster_.closestPoint(query, RayCaster::kUnbounded, hint);
+      ASSERT_TRUE(closest) << "query " << i;
+      EXPECT_NEAR(closest->distance, expected, 1e-12) << "query " << i << " hint " << hint;
+      expectConsistent(sphere_, *closest, 1e-12);
+      EXPECT_NEAR(triangleDistance(query, corner(sphere_, closest->triangle, 0), corner(sphere_, closest->triangle, 1),
+                                   corner(sphere_, closest->triangle, 2)),
+                  expected, 1e-12);
+    }
+    // A hint beyond max_distance does not stretch it.
+    EXPECT_FALSE(caster_.closestPoint(query, 0.5 * expected, near->triangle));
+  }
+}
+
 // ---- Cube: closest point ------------------------------------------------------------------------
 
 TEST(RayCasterCubeClosest, MatchesAnalyticClosestPointInEveryRegion) {
