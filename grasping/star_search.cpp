@@ -97,11 +97,27 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
 
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
                                                            const std::optional<FingertipSeat>& fixed_first,
-                                                           bool settle) const {
+                                                           bool settle, const RejectedAt& rejected) const {
   Evaluation e;
   const double mu = options_.seat.mu;
   const double cone = options_.cone_fraction * std::atan(mu);
+  const double offset = (star.centre - centre_of_gravity_).norm() / size_;
+  const double gravity = options_.gravity_weight * offset * offset;
+  // A lower bound on the cost as the arms come in: the cost's own sums in its own order, short of
+  // the terms still missing (all of them are non-negative, and rounding is monotone), so a
+  // proposal the annealing would reject anyway is dropped before its remaining rays are cast.
+  double arms = 0.0;
+  const auto armTerm = [&](std::size_t i) {
+    const double outside = std::max(0.0, e.deviation[i] - e.limit[i]);
+    return 10.0 * outside * outside + 0.5 * e.deviation[i] * e.deviation[i];
+  };
+  const auto hopeless = [&] { return rejected && rejected(arms + gravity + 1.0 * e.violations); };
+  if (hopeless()) return std::nullopt;
   for (std::size_t i = 0; i < 3; ++i) {
+    if (i > 0) {
+      arms += armTerm(i - 1);
+      if (hopeless()) return std::nullopt;
+    }
     if (i == 0 && fixed_first) {
       // A fingertip in a corner pushes along any direction its contacts' cones span; its widest
       // contact normal bounds how far from its approach that reaches.
@@ -149,12 +165,8 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
   // §4's compensation criteria: a) the accumulated deviation from the normals (outside the cone
   // heavily), b) C near the centre of gravity, c) a regular PQR triangle.
   double cost = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double outside = std::max(0.0, e.deviation[i] - e.limit[i]);
-    cost += 10.0 * outside * outside + 0.5 * e.deviation[i] * e.deviation[i];
-  }
-  const double offset = (star.centre - centre_of_gravity_).norm() / size_;
-  cost += options_.gravity_weight * offset * offset;
+  for (std::size_t i = 0; i < 3; ++i) cost += armTerm(i);
+  cost += gravity;
   for (std::size_t k = 0; k < 3; ++k) {
     const Eigen::Vector3d& a = e.seats[k].centre;
     const Eigen::Vector3d& b = e.seats[(k + 1) % 3].centre;
@@ -244,10 +256,21 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
     }
     aimFirst(proposal);
     temperature *= options_.cooling;
-    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false);
+    // Metropolis: a proposal no cheaper than the current star is taken with probability
+    // exp(−change / T), the uniform number drawn once the proposal is known to be no cheaper. From
+    // a lower bound on its cost it can be known to fail before all its arms are cast.
+    const double scale = std::max(temperature, 1e-12);
+    std::optional<double> draw;
+    const auto reject = [&](double cost_bound) {
+      if (cost_bound < current->cost) return false;
+      if (!draw) draw = uniform(random);
+      return !(*draw < std::exp(-(cost_bound - current->cost) / scale));
+    };
+    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false, reject);
     if (!next) continue;
     const double change = next->cost - current->cost;
-    if (change < 0.0 || uniform(random) < std::exp(-change / std::max(temperature, 1e-12))) {
+    if (change >= 0.0 && !draw) draw = uniform(random);
+    if (change < 0.0 || *draw < std::exp(-change / scale)) {
       star = proposal;
       current = std::move(next);
     }

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <random>
@@ -85,8 +86,11 @@ class StarSearch {
   // With `settle`, each fingertip is seated on the facets (seatOnContact); without, it is placed
   // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves
   // need and a fraction of the cost.
+  // `rejected`, given a lower bound on the cost, says the caller would turn the star down at that
+  // cost already; the evaluation then stops with nullopt.
+  using RejectedAt = std::function<bool(double)>;
   std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
-                                     bool settle) const;
+                                     bool settle, const RejectedAt& rejected = {}) const;
 
   const modeling::ContactSurface& surface_;
   const modeling::SharpEdges& sharp_edges_;
