@@ -80,6 +80,10 @@ std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) cons
   if (!(area_normal.norm() > 0.0)) return std::nullopt;
   const Eigen::Vector3d outward = area_normal.normalized();
   const Eigen::Vector3d p = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+  // Arm 0 ends at P, and the moves that re-aim the arms keep it there: a P nearer a sharp edge
+  // than criterion c) allows is given up before any ray is cast. On the drill such faces are 46%
+  // of the starts and gave 6% of the stars.
+  if (sharp_edges_.anyNearerThan(p, options_.min_edge_distance)) return std::nullopt;
   const auto hits = surface_.caster().allHits(p, -outward);
   if (hits.empty()) return std::nullopt;
   // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.
