@@ -101,27 +101,39 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
 
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
                                                            const std::optional<FingertipSeat>& fixed_first,
-                                                           bool settle, const RejectedAt& rejected) const {
+                                                           bool settle, const RejectedAt& rejected,
+                                                           const Evaluation* previous) const {
   Evaluation e;
   const double mu = options_.seat.mu;
   const double cone = options_.cone_fraction * std::atan(mu);
   const double offset = (star.centre - centre_of_gravity_).norm() / size_;
   const double gravity = options_.gravity_weight * offset * offset;
-  // A lower bound on the cost as the arms come in: the cost's own sums in its own order, short of
-  // the terms still missing (all of them are non-negative, and rounding is monotone), so a
-  // proposal the annealing would reject anyway is dropped before its remaining rays are cast.
-  double arms = 0.0;
   const auto armTerm = [&](std::size_t i) {
     const double outside = std::max(0.0, e.deviation[i] - e.limit[i]);
     return 10.0 * outside * outside + 0.5 * e.deviation[i] * e.deviation[i];
   };
-  const auto hopeless = [&] { return rejected && rejected(arms + gravity + 1.0 * e.violations); };
-  if (hopeless()) return std::nullopt;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (i > 0) {
-      arms += armTerm(i - 1);
-      if (hopeless()) return std::nullopt;
-    }
+  // A lower bound on the cost as the arms come in: the cost's own sum in its own order with the
+  // missing arms' terms as zeros (every term is non-negative and rounding is monotone), the
+  // centre-of-gravity term and the violations found so far. A proposal the annealing would reject
+  // anyway is dropped before its remaining rays are cast.
+  std::array<bool, 3> done{};
+  const auto hopeless = [&] {
+    if (!rejected) return false;
+    double arms = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) arms += done[i] ? armTerm(i) : 0.0;
+    return rejected(arms + gravity + 1.0 * e.violations);
+  };
+  // The arm that looks worst from the previous star's seats first (after a re-aiming move its
+  // contact stays put), so that the bound rises as early as it can.
+  std::array<std::size_t, 3> order{0, 1, 2};
+  if (rejected && previous) {
+    std::array<double, 3> guess{};
+    for (std::size_t i = 0; i < 3; ++i) guess[i] = angleBetween(-star.directions[i], previous->seats[i].approach);
+    if (fixed_first) guess[0] = std::numeric_limits<double>::infinity();  // cast-free
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return guess[l] > guess[r]; });
+  }
+  for (const std::size_t i : order) {
+    if (hopeless()) return std::nullopt;
     if (i == 0 && fixed_first) {
       // A fingertip in a corner pushes along any direction its contacts' cones span; its widest
       // contact normal bounds how far from its approach that reaches.
@@ -130,40 +142,41 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
       for (const Contact& c : fixed_first->contacts) spread = std::max(spread, angleBetween(c.normal, fixed_first->approach));
       e.deviation[0] = angleBetween(star.centre - fixed_first->centre, fixed_first->approach);
       e.limit[0] = spread + cone;
-      continue;
-    }
-    const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
-    // Inside a closed object every ray crosses the surface an odd number of times.
-    if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
-    const modeling::RayHit& exit = hits.back();
-    const Eigen::Vector3d s =
-        modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), exit.triangle, exit.barycentric);
-    const Contact contact{exit.point, -s, mu};
-    std::optional<FingertipSeat> seat;
-    if (settle) {
-      seat = seatOnContact(surface_, contact, options_.seat, exit.triangle);
     } else {
-      seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
+      const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
+      // Inside a closed object every ray crosses the surface an odd number of times.
+      if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
+      const modeling::RayHit& exit = hits.back();
+      const Eigen::Vector3d s =
+          modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), exit.triangle, exit.barycentric);
+      const Contact contact{exit.point, -s, mu};
+      std::optional<FingertipSeat> seat;
+      if (settle) {
+        seat = seatOnContact(surface_, contact, options_.seat, exit.triangle);
+      } else {
+        seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
+      }
+      if (!seat) return std::nullopt;
+      e.seats[i] = std::move(*seat);
+      e.deviation[i] = angleBetween(-star.directions[i], e.seats[i].approach);
+      e.limit[i] = cone;
+      if (!options_.seat.touchable(exit.triangle)) ++e.violations;
+      const Eigen::Vector3d& q = e.seats[i].contacts.front().position;
+      if (sharp_edges_.anyNearerThan(q, options_.min_edge_distance)) ++e.violations;
     }
-    if (!seat) return std::nullopt;
-    e.seats[i] = *seat;
-    e.deviation[i] = angleBetween(-star.directions[i], seat->approach);
-    e.limit[i] = cone;
-    if (!options_.seat.touchable(exit.triangle)) ++e.violations;
-    const Eigen::Vector3d& q = seat->contacts.front().position;
-    if (sharp_edges_.anyNearerThan(q, options_.min_edge_distance)) ++e.violations;
-  }
-  for (std::size_t i = 0; i < 3; ++i) {
+    // The support and the tip separations (criteria a and b) of this arm against those done.
     if (options_.support_z) {
       if (e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
         ++e.violations;
       for (const Contact& c : e.seats[i].contacts)
         if (c.position.z() < *options_.support_z + options_.support_exclusion) ++e.violations;
     }
-    for (std::size_t j = i + 1; j < 3; ++j) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (!done[j]) continue;
       const double separation = (e.seats[i].centre - e.seats[j].centre).norm();
       if (separation < options_.min_tip_separation || separation > options_.max_tip_separation) ++e.violations;
     }
+    done[i] = true;
   }
 
   // §4's compensation criteria: a) the accumulated deviation from the normals (outside the cone
@@ -270,7 +283,7 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
       if (!draw) draw = uniform(random);
       return !(*draw < std::exp(-(cost_bound - current->cost) / scale));
     };
-    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false, reject);
+    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false, reject, &*current);
     if (!next) continue;
     const double change = next->cost - current->cost;
     if (change >= 0.0 && !draw) draw = uniform(random);

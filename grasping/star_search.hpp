@@ -88,10 +88,12 @@ class StarSearch {
   // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves
   // need and a fraction of the cost.
   // `rejected`, given a lower bound on the cost, says the caller would turn the star down at that
-  // cost already; the evaluation then stops with nullopt.
+  // cost already; the evaluation then stops with nullopt. `previous`, the evaluation of the star
+  // this one was proposed from, only decides which arm is cast first.
   using RejectedAt = std::function<bool(double)>;
   std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
-                                     bool settle, const RejectedAt& rejected = {}) const;
+                                     bool settle, const RejectedAt& rejected = {},
+                                     const Evaluation* previous = nullptr) const;
 
   const modeling::ContactSurface& surface_;
   const modeling::SharpEdges& sharp_edges_;
