@@ -51,6 +51,14 @@ GraspStar starAround(const Eigen::Vector3d& centre, const Eigen::Vector3d& first
 }  // namespace
 
 struct StarSearch::Evaluation {
+  // Where each arm leaves the object: the point, its eq. (1) normal and face (none for a fixed
+  // first arm). Seating the fingertips of the same star starts from them instead of casting again.
+  struct Exit {
+    Eigen::Vector3d point;
+    Eigen::Vector3d normal;
+    int triangle = -1;
+  };
+  std::array<Exit, 3> exits;
   std::array<FingertipSeat, 3> seats;
   std::array<double, 3> deviation{};  // angle of each arm's force from its seat's approach
   std::array<double, 3> limit{};      // the largest deviation the arm's cone allows
@@ -102,7 +110,7 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
                                                            const std::optional<FingertipSeat>& fixed_first,
                                                            bool settle, const RejectedAt& rejected,
-                                                           const Evaluation* previous) const {
+                                                           const Evaluation* previous, const Evaluation* cast) const {
   Evaluation e;
   const double mu = options_.seat.mu;
   const double cone = options_.cone_fraction * std::atan(mu);
@@ -143,12 +151,19 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
       e.deviation[0] = angleBetween(star.centre - fixed_first->centre, fixed_first->approach);
       e.limit[0] = spread + cone;
     } else {
-      const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
-      // Inside a closed object every ray crosses the surface an odd number of times.
-      if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
-      const modeling::RayHit& exit = hits.back();
-      const Eigen::Vector3d s =
-          modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), exit.triangle, exit.barycentric);
+      Evaluation::Exit& exit = e.exits[i];
+      if (cast && cast->exits[i].triangle >= 0) {
+        exit = cast->exits[i];
+      } else {
+        const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
+        // Inside a closed object every ray crosses the surface an odd number of times.
+        if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
+        const modeling::RayHit& last = hits.back();
+        exit = {last.point,
+                modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), last.triangle, last.barycentric),
+                last.triangle};
+      }
+      const Eigen::Vector3d& s = exit.normal;
       const Contact contact{exit.point, -s, mu};
       std::optional<FingertipSeat> seat;
       if (settle) {
@@ -211,7 +226,7 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
   for (int iteration = 0; iteration <= options_.iterations; ++iteration) {
     if (current->acceptable()) {
       // Seat the fingertips for real; a star whose seats fail the criteria anneals on.
-      std::optional<Evaluation> seated = evaluate(star, fixed_first, true);
+      std::optional<Evaluation> seated = evaluate(star, fixed_first, true, {}, nullptr, &*current);
       if (seated && seated->acceptable()) return StarGrasp{star, std::move(seated->seats), seated->cost, iteration};
       if (!seated) break;
       current = std::move(seated);

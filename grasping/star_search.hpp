@@ -89,11 +89,12 @@ class StarSearch {
   // need and a fraction of the cost.
   // `rejected`, given a lower bound on the cost, says the caller would turn the star down at that
   // cost already; the evaluation then stops with nullopt. `previous`, the evaluation of the star
-  // this one was proposed from, only decides which arm is cast first.
+  // this one was proposed from, only decides which arm is cast first. `cast`, an evaluation of the
+  // same star, lends its arms' exits instead of casting them again.
   using RejectedAt = std::function<bool(double)>;
   std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
                                      bool settle, const RejectedAt& rejected = {},
-                                     const Evaluation* previous = nullptr) const;
+                                     const Evaluation* previous = nullptr, const Evaluation* cast = nullptr) const;
 
   const modeling::ContactSurface& surface_;
   const modeling::SharpEdges& sharp_edges_;
