@@ -7,6 +7,7 @@ srps_test(grasping_tests
     l1_three_contacts_test.cpp
     linf_incremental_test.cpp
     grasp_star_test.cpp
+    star_search_test.cpp
     grasp_evaluator_test.cpp
     cone_refinement_test.cpp
     corner_triplets_test.cpp
