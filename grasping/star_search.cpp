@@ -51,6 +51,14 @@ GraspStar starAround(const Eigen::Vector3d& centre, const Eigen::Vector3d& first
 }  // namespace
 
 struct StarSearch::Evaluation {
+  // Where each arm leaves the object: the point, its eq. (1) normal and face (none for a fixed
+  // first arm). Seating the fingertips of the same star starts from them instead of casting again.
+  struct Exit {
+    Eigen::Vector3d point;
+    Eigen::Vector3d normal;
+    int triangle = -1;
+  };
+  std::array<Exit, 3> exits;
   std::array<FingertipSeat, 3> seats;
   std::array<double, 3> deviation{};  // angle of each arm's force from its seat's approach
   std::array<double, 3> limit{};      // the largest deviation the arm's cone allows
@@ -80,6 +88,10 @@ std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) cons
   if (!(area_normal.norm() > 0.0)) return std::nullopt;
   const Eigen::Vector3d outward = area_normal.normalized();
   const Eigen::Vector3d p = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+  // Arm 0 ends at P, and the moves that re-aim the arms keep it there: a P nearer a sharp edge
+  // than criterion c) allows is given up before any ray is cast. On the drill such faces are 46%
+  // of the starts and gave 6% of the stars.
+  if (sharp_edges_.anyNearerThan(p, options_.min_edge_distance)) return std::nullopt;
   const auto hits = surface_.caster().allHits(p, -outward);
   if (hits.empty()) return std::nullopt;
   // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.
@@ -97,11 +109,39 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
 
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
                                                            const std::optional<FingertipSeat>& fixed_first,
-                                                           bool settle) const {
+                                                           bool settle, const RejectedAt& rejected,
+                                                           const Evaluation* previous, const Evaluation* cast) const {
   Evaluation e;
   const double mu = options_.seat.mu;
   const double cone = options_.cone_fraction * std::atan(mu);
-  for (std::size_t i = 0; i < 3; ++i) {
+  const double offset = (star.centre - centre_of_gravity_).norm() / size_;
+  const double gravity = options_.gravity_weight * offset * offset;
+  const auto armTerm = [&](std::size_t i) {
+    const double outside = std::max(0.0, e.deviation[i] - e.limit[i]);
+    return 10.0 * outside * outside + 0.5 * e.deviation[i] * e.deviation[i];
+  };
+  // A lower bound on the cost as the arms come in: the cost's own sum in its own order with the
+  // missing arms' terms as zeros (every term is non-negative and rounding is monotone), the
+  // centre-of-gravity term and the violations found so far. A proposal the annealing would reject
+  // anyway is dropped before its remaining rays are cast.
+  std::array<bool, 3> done{};
+  const auto hopeless = [&] {
+    if (!rejected) return false;
+    double arms = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) arms += done[i] ? armTerm(i) : 0.0;
+    return rejected(arms + gravity + 1.0 * e.violations);
+  };
+  // The arm that looks worst from the previous star's seats first (after a re-aiming move its
+  // contact stays put), so that the bound rises as early as it can.
+  std::array<std::size_t, 3> order{0, 1, 2};
+  if (rejected && previous) {
+    std::array<double, 3> guess{};
+    for (std::size_t i = 0; i < 3; ++i) guess[i] = angleBetween(-star.directions[i], previous->seats[i].approach);
+    if (fixed_first) guess[0] = std::numeric_limits<double>::infinity();  // cast-free
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return guess[l] > guess[r]; });
+  }
+  for (const std::size_t i : order) {
+    if (hopeless()) return std::nullopt;
     if (i == 0 && fixed_first) {
       // A fingertip in a corner pushes along any direction its contacts' cones span; its widest
       // contact normal bounds how far from its approach that reaches.
@@ -110,51 +150,55 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
       for (const Contact& c : fixed_first->contacts) spread = std::max(spread, angleBetween(c.normal, fixed_first->approach));
       e.deviation[0] = angleBetween(star.centre - fixed_first->centre, fixed_first->approach);
       e.limit[0] = spread + cone;
-      continue;
-    }
-    const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
-    // Inside a closed object every ray crosses the surface an odd number of times.
-    if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
-    const modeling::RayHit& exit = hits.back();
-    const Eigen::Vector3d s =
-        modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), exit.triangle, exit.barycentric);
-    const Contact contact{exit.point, -s, mu};
-    std::optional<FingertipSeat> seat;
-    if (settle) {
-      seat = seatOnContact(surface_, contact, options_.seat);
     } else {
-      seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
+      Evaluation::Exit& exit = e.exits[i];
+      if (cast && cast->exits[i].triangle >= 0) {
+        exit = cast->exits[i];
+      } else {
+        const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
+        // Inside a closed object every ray crosses the surface an odd number of times.
+        if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
+        const modeling::RayHit& last = hits.back();
+        exit = {last.point,
+                modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), last.triangle, last.barycentric),
+                last.triangle};
+      }
+      const Eigen::Vector3d& s = exit.normal;
+      const Contact contact{exit.point, -s, mu};
+      std::optional<FingertipSeat> seat;
+      if (settle) {
+        seat = seatOnContact(surface_, contact, options_.seat, exit.triangle);
+      } else {
+        seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
+      }
+      if (!seat) return std::nullopt;
+      e.seats[i] = std::move(*seat);
+      e.deviation[i] = angleBetween(-star.directions[i], e.seats[i].approach);
+      e.limit[i] = cone;
+      if (!options_.seat.touchable(exit.triangle)) ++e.violations;
+      const Eigen::Vector3d& q = e.seats[i].contacts.front().position;
+      if (sharp_edges_.anyNearerThan(q, options_.min_edge_distance)) ++e.violations;
     }
-    if (!seat) return std::nullopt;
-    e.seats[i] = *seat;
-    e.deviation[i] = angleBetween(-star.directions[i], seat->approach);
-    e.limit[i] = cone;
-    if (!options_.seat.touchable(exit.triangle)) ++e.violations;
-    const Eigen::Vector3d& q = seat->contacts.front().position;
-    if (sharp_edges_.anyNearerThan(q, options_.min_edge_distance)) ++e.violations;
-  }
-  for (std::size_t i = 0; i < 3; ++i) {
+    // The support and the tip separations (criteria a and b) of this arm against those done.
     if (options_.support_z) {
       if (e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
         ++e.violations;
       for (const Contact& c : e.seats[i].contacts)
         if (c.position.z() < *options_.support_z + options_.support_exclusion) ++e.violations;
     }
-    for (std::size_t j = i + 1; j < 3; ++j) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (!done[j]) continue;
       const double separation = (e.seats[i].centre - e.seats[j].centre).norm();
       if (separation < options_.min_tip_separation || separation > options_.max_tip_separation) ++e.violations;
     }
+    done[i] = true;
   }
 
   // §4's compensation criteria: a) the accumulated deviation from the normals (outside the cone
   // heavily), b) C near the centre of gravity, c) a regular PQR triangle.
   double cost = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double outside = std::max(0.0, e.deviation[i] - e.limit[i]);
-    cost += 10.0 * outside * outside + 0.5 * e.deviation[i] * e.deviation[i];
-  }
-  const double offset = (star.centre - centre_of_gravity_).norm() / size_;
-  cost += options_.gravity_weight * offset * offset;
+  for (std::size_t i = 0; i < 3; ++i) cost += armTerm(i);
+  cost += gravity;
   for (std::size_t k = 0; k < 3; ++k) {
     const Eigen::Vector3d& a = e.seats[k].centre;
     const Eigen::Vector3d& b = e.seats[(k + 1) % 3].centre;
@@ -182,7 +226,7 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
   for (int iteration = 0; iteration <= options_.iterations; ++iteration) {
     if (current->acceptable()) {
       // Seat the fingertips for real; a star whose seats fail the criteria anneals on.
-      std::optional<Evaluation> seated = evaluate(star, fixed_first, true);
+      std::optional<Evaluation> seated = evaluate(star, fixed_first, true, {}, nullptr, &*current);
       if (seated && seated->acceptable()) return StarGrasp{star, std::move(seated->seats), seated->cost, iteration};
       if (!seated) break;
       current = std::move(seated);
@@ -244,10 +288,21 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
     }
     aimFirst(proposal);
     temperature *= options_.cooling;
-    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false);
+    // Metropolis: a proposal no cheaper than the current star is taken with probability
+    // exp(−change / T), the uniform number drawn once the proposal is known to be no cheaper. From
+    // a lower bound on its cost it can be known to fail before all its arms are cast.
+    const double scale = std::max(temperature, 1e-12);
+    std::optional<double> draw;
+    const auto reject = [&](double cost_bound) {
+      if (cost_bound < current->cost) return false;
+      if (!draw) draw = uniform(random);
+      return !(*draw < std::exp(-(cost_bound - current->cost) / scale));
+    };
+    std::optional<Evaluation> next = evaluate(proposal, fixed_first, false, reject, &*current);
     if (!next) continue;
     const double change = next->cost - current->cost;
-    if (change < 0.0 || uniform(random) < std::exp(-change / std::max(temperature, 1e-12))) {
+    if (change >= 0.0 && !draw) draw = uniform(random);
+    if (change < 0.0 || *draw < std::exp(-change / scale)) {
       star = proposal;
       current = std::move(next);
     }

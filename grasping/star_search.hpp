@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <random>
@@ -67,7 +68,8 @@ class StarSearch {
 
   // Fig. 2 start: a ray from the centre P of `triangle` along its inward normal to the farthest
   // penetration P′, C on it with PC = 2 P′C, the other two arms at 120° in a plane turned by
-  // `roll` about CP. nullopt when the ray does not pass through the object.
+  // `roll` about CP. nullopt when the ray does not pass through the object, or when P is nearer a
+  // sharp edge than criterion c) allows.
   std::optional<GraspStar> startAtFace(int triangle, double roll) const;
   // The same from a concave corner's fingertip seat (a mixed grasp): P is the seat's centre.
   std::optional<GraspStar> startAtSeat(const FingertipSeat& seat, double roll) const;
@@ -85,8 +87,14 @@ class StarSearch {
   // With `settle`, each fingertip is seated on the facets (seatOnContact); without, it is placed
   // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves
   // need and a fraction of the cost.
+  // `rejected`, given a lower bound on the cost, says the caller would turn the star down at that
+  // cost already; the evaluation then stops with nullopt. `previous`, the evaluation of the star
+  // this one was proposed from, only decides which arm is cast first. `cast`, an evaluation of the
+  // same star, lends its arms' exits instead of casting them again.
+  using RejectedAt = std::function<bool(double)>;
   std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
-                                     bool settle) const;
+                                     bool settle, const RejectedAt& rejected = {},
+                                     const Evaluation* previous = nullptr, const Evaluation* cast = nullptr) const;
 
   const modeling::ContactSurface& surface_;
   const modeling::SharpEdges& sharp_edges_;
