@@ -21,6 +21,11 @@ namespace srps::carving {
 
 namespace {
 
+// Wraps the mask's pixels without copying; the Mat must not outlive the mask.
+cv::Mat wrap(const perception::Mask& mask) {
+  return cv::Mat(mask.height, mask.width, CV_8U, const_cast<std::uint8_t*>(mask.pixels.data()));
+}
+
 // The motion's parameters in units that move the silhouette by about a pixel each, so that one
 // simplex step suits all three: shift (px) and rotation (mrad). No scale: a silhouette drawn a
 // pixel wide all round (a threshold, a dilation, a contour's line) cannot be told from a change of
@@ -47,10 +52,7 @@ Eigen::Matrix3d motion(const MotionParameters& q, const Eigen::Vector2d& centre)
 class SilhouetteFit {
  public:
   SilhouetteFit(const perception::Mask& silhouette, const perception::Mask& target) {
-    const cv::Mat s(silhouette.height, silhouette.width, CV_8U,
-                    const_cast<std::uint8_t*>(silhouette.pixels.data()));
-    const cv::Mat t(target.height, target.width, CV_8U,
-                    const_cast<std::uint8_t*>(target.pixels.data()));
+    const cv::Mat s = wrap(silhouette), t = wrap(target);
     cv::Rect box = cv::boundingRect(s) | cv::boundingRect(t);
     constexpr int kMargin = 32;  // room for the motions the fit explores
     roi_ = (box + cv::Size(2 * kMargin, 2 * kMargin) - cv::Point(kMargin, kMargin)) &
@@ -124,8 +126,9 @@ RoundResult correctView(const std::vector<CarvingView>& views, std::size_t v,
     throw CarvingError("camera refinement: the other views' hull is empty for view " +
                        std::to_string(v) + ": the cameras disagree");
   // The smoothed surface of the leaves, as the B-Rep is made, not the leaf cubes: their projection
-  // overshoots the outline by up to half a leaf's diagonal, which would bias the fitted scale
-  // upwards. Only its projection counts here, so it need not be manifold.
+  // overshoots the outline by up to half a leaf's diagonal, most where the outline runs diagonally
+  // to the leaves, which would pull the fit. Only its projection counts here, so it need not be
+  // manifold.
   modeling::Mesh surface = modeling::makeVoxelSurface(hull.occupancy);
   modeling::taubinSmooth(surface, modeling::OccupancyMeshOptions{}.smoothing_iterations);
   const perception::Mask target = projectMesh(surface, views[v].camera);
@@ -160,8 +163,8 @@ RoundResult correctView(const std::vector<CarvingView>& views, std::size_t v,
 perception::Camera corrected(const perception::Camera& camera, const Eigen::Matrix3d& H) {
   const perception::ProjectionMatrix P = H.inverse() * camera.projectionMatrix();
   perception::Camera result = perception::cameraFromProjection(P, camera.width, camera.height);
-  // Distortion stays in the camera's own normalised coordinates: exact for the shift and scale,
-  // close for rotations of a few milliradians.
+  // Distortion stays in the camera's own normalised coordinates: exact for a shift, close for a
+  // roll of a few milliradians.
   result.distortion = camera.distortion;
   return result;
 }
@@ -212,11 +215,8 @@ CameraRefinement refineCameras(const std::vector<CarvingView>& views,
   for (std::size_t v = 0; v < views.size(); ++v) {
     const Eigen::Matrix3d& H = total[v];
     const perception::Mask& silhouette = views[v].silhouette;
-    const cv::Rect box = cv::boundingRect(cv::Mat(silhouette.height, silhouette.width, CV_8U,
-                                                  const_cast<std::uint8_t*>(silhouette.pixels.data())));
-    const cv::Moments m = cv::moments(cv::Mat(silhouette.height, silhouette.width, CV_8U,
-                                              const_cast<std::uint8_t*>(silhouette.pixels.data())),
-                                      true);
+    const cv::Rect box = cv::boundingRect(wrap(silhouette));
+    const cv::Moments m = cv::moments(wrap(silhouette), true);
     const Eigen::Vector2d centroid = m.m00 > 0 ? Eigen::Vector2d(m.m10 / m.m00, m.m01 / m.m00)
                                                : Eigen::Vector2d::Zero();
     ViewCorrection& c = result.corrections[v];
