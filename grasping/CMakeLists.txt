@@ -11,6 +11,7 @@ srps_library(grasping
     l1_three_contacts.cpp
     linf_incremental.cpp
     grasp_evaluator.cpp
+    force_closure_certificate.cpp
     grasp_star.cpp
     cone_refinement.cpp
     fingertip_seat.cpp

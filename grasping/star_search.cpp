@@ -92,6 +92,9 @@ std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) cons
   // than criterion c) allows is given up before any ray is cast. On the drill such faces are 46%
   // of the starts and gave 6% of the stars.
   if (sharp_edges_.anyNearerThan(p, options_.min_edge_distance)) return std::nullopt;
+  // So is a P where the fingertip cannot rest (a crevice narrower than the tip, or one it slides
+  // out of): on bunny00 such starts were 37% of those cast and gave 12% of the stars.
+  if (!seatOnContact(surface_, Contact{p, -outward, options_.seat.mu}, options_.seat, triangle)) return std::nullopt;
   const auto hits = surface_.caster().allHits(p, -outward);
   if (hits.empty()) return std::nullopt;
   // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.

@@ -68,8 +68,8 @@ class StarSearch {
 
   // Fig. 2 start: a ray from the centre P of `triangle` along its inward normal to the farthest
   // penetration P′, C on it with PC = 2 P′C, the other two arms at 120° in a plane turned by
-  // `roll` about CP. nullopt when the ray does not pass through the object, or when P is nearer a
-  // sharp edge than criterion c) allows.
+  // `roll` about CP. nullopt when the ray does not pass through the object, when P is nearer a
+  // sharp edge than criterion c) allows, or when a fingertip cannot be seated at P.
   std::optional<GraspStar> startAtFace(int triangle, double roll) const;
   // The same from a concave corner's fingertip seat (a mixed grasp): P is the seat's centre.
   std::optional<GraspStar> startAtSeat(const FingertipSeat& seat, double roll) const;

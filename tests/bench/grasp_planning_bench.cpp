@@ -3,25 +3,31 @@
 //   BM_PlanTenGrasps      time to the first 10 ranked force-closure grasps the hand can take
 //                         (goal ≤ 0.3 s on one core); counters per second: `grasps` returned,
 //                         `force_closure` candidates evaluated (before deduplication and placement).
-//   BM_RandomTriples      the baseline: three random surface points (area-weighted), eq. (1)
-//                         normals, evaluated (L1, m = 8); counters per second: `force_closure`,
-//                         `criteria` (also seated fingertips 3 cm apart, contacts 4 mm from sharp
-//                         edges, as the planner's candidates are) and `hand_placed` (also taken by
-//                         the hand, as the planner's grasps are).
+//   BM_RandomTriples      the baseline: three random surface points (area-weighted), eq. (1)
+//                         normals, evaluated (L1, m = 8), nothing else in the loop; counter per
+//                         second: `force_closure`.
+//   BM_RandomTriplesSeated the same carried as far as the star search's stars go: force-closure
+//                         triples also seated and checked; `criteria` per second (fingertips 3 cm
+//                         apart, contacts 4 mm from sharp edges).
+//   BM_RandomTriplesCertified a quicker baseline: triples proved force closure by the
+//                         certificate with the normals as trial forces, never evaluated; those it
+//                         cannot prove are dropped (it proves about 85% of them); `certified`.
 //   BM_StarSearch         the planner's contact stage alone (Algorithm 2, §4): a start on a face
 //                         picked by area, a random roll, the annealed star with the planner's
-//                         options, its seated contacts evaluated (L1, m = 8); counters per second:
-//                         `starts` and `force_closure` (stars whose seated contacts close; they
-//                         meet criteria a, c and the span by construction), against
-//                         BM_RandomTriples' `force_closure` and `criteria`.
+//                         options, its seated contacts proved force closure by the certificate
+//                         with the pushes towards C, or else evaluated (L1, m = 8); counters per
+//                         second: `starts`, `candidates`, `certified` and `force_closure` (stars
+//                         whose seated contacts close; they meet criteria a, c and the span by
+//                         construction), against BM_RandomTriples' `force_closure` and
+//                         BM_RandomTriplesSeated's `criteria`.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand:
 //   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Star|Prepare' --benchmark_min_time=2
 #include "grasping/fingertip_seat.hpp"
+#include "grasping/force_closure_certificate.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/grasp_planner.hpp"
-#include "grasping/palm_placement.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/sharp_edges.hpp"
@@ -73,47 +79,98 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
   options.count = 10;
   std::uint64_t seed = 1;
   std::size_t grasps = 0, force_closure = 0;
+  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0;
   for (auto _ : state) {
     options.seed = seed++;
     const GraspPlan plan = scene.plan(options);
     grasps += plan.grasps.size();
     force_closure += plan.statistics.force_closure;
+    corners += plan.statistics.corner_seconds;
+    stars += plan.statistics.star_seconds;
+    evaluation += plan.statistics.evaluation_seconds;
+    placement += plan.statistics.placement_seconds;
+    total += plan.statistics.seconds;
     benchmark::DoNotOptimize(plan);
   }
   state.counters["grasps"] = benchmark::Counter(static_cast<double>(grasps), benchmark::Counter::kIsRate);
+  // Where a plan's time goes, as shares of it.
+  if (total > 0.0) {
+    state.counters["corner_share"] = corners / total;
+    state.counters["star_share"] = stars / total;
+    state.counters["evaluation_share"] = evaluation / total;
+    state.counters["placement_share"] = placement / total;
+  }
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
+// Three random surface points, area-weighted, with their eq. (1) normals.
+class RandomTriples {
+ public:
+  explicit RandomTriples(const PlanningScene& scene) : scene_(scene), mesh_(scene.surface->mesh()) {
+    std::vector<double> areas;
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) areas.push_back(mesh_.areaNormal(t).norm());
+    face_ = std::discrete_distribution<int>(areas.begin(), areas.end());
+  }
+
+  Grasp next() {
+    Grasp grasp;
+    grasp.centre_of_mass = scene_.centre_of_gravity;
+    for (int k = 0; k < 3; ++k) {
+      const auto t = static_cast<std::size_t>(face_(random_));
+      double a = unit_(random_), b = unit_(random_);
+      if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+      const Eigen::Vector3d weights(1.0 - a - b, a, b);
+      const Eigen::Vector3d p = weights[0] * mesh_.corner(t, 0) + weights[1] * mesh_.corner(t, 1) + weights[2] * mesh_.corner(t, 2);
+      const Eigen::Vector3d s = modeling::interpolatedNormal(mesh_, scene_.surface->cornerNormals(), static_cast<int>(t), weights);
+      grasp.contacts.push_back({p, -s, 0.5});
+    }
+    return grasp;
+  }
+
+ private:
+  const PlanningScene& scene_;
+  const modeling::Mesh& mesh_;
+  std::discrete_distribution<int> face_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  std::mt19937_64 random_{1};
+};
+
+EvaluationOptions rankingEvaluation() {
+  EvaluationOptions evaluation;
+  evaluation.edges = GraspPlanningOptions{}.friction_edges;
+  evaluation.space = WrenchSpaceKind::l1;
+  evaluation.hull_measures = false;
+  return evaluation;
+}
+
+// The baseline as it stands: sample, evaluate, nothing else in the loop.
 void randomTriples(benchmark::State& state, const BenchMesh& entry) {
+  RandomTriples triples(sceneOf(entry));
+  const EvaluationOptions evaluation = rankingEvaluation();
+  std::size_t force_closure = 0;
+  for (auto _ : state) {
+    const GraspQuality quality = evaluateGrasp(triples.next(), evaluation);
+    benchmark::DoNotOptimize(quality);
+    force_closure += quality.force_closure;
+  }
+  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+}
+
+// The baseline carried as far as the planner's candidates go: the force-closure triples also
+// seated, checked against the criteria and given to the hand.
+void randomTriplesSeated(benchmark::State& state, const BenchMesh& entry) {
   const PlanningScene& scene = sceneOf(entry);
   const modeling::Mesh& mesh = scene.surface->mesh();
-  std::vector<double> areas;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) areas.push_back(mesh.areaNormal(t).norm());
-  std::discrete_distribution<int> face(areas.begin(), areas.end());
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::mt19937_64 random(1);
-  EvaluationOptions evaluation;
-  evaluation.hull_measures = false;
+  RandomTriples triples(scene);
+  const EvaluationOptions evaluation = rankingEvaluation();
   SeatOptions seat_options;
   seat_options.tip_radius = scene.hand.tipRadius();
   const StarSearchOptions criteria;
   const modeling::SharpEdges sharp_edges(mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
                                          criteria.min_edge_distance);
-  std::size_t force_closure = 0, meeting_criteria = 0, placed = 0;
+  std::size_t force_closure = 0, meeting_criteria = 0;
   for (auto _ : state) {
-    Grasp grasp;
-    grasp.centre_of_mass = scene.centre_of_gravity;
-    for (int k = 0; k < 3; ++k) {
-      const int t = face(random);
-      double a = unit(random), b = unit(random);
-      if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
-      const Eigen::Vector3d weights(1.0 - a - b, a, b);
-      const Eigen::Vector3d p = weights[0] * mesh.corner(static_cast<std::size_t>(t), 0) +
-                                weights[1] * mesh.corner(static_cast<std::size_t>(t), 1) +
-                                weights[2] * mesh.corner(static_cast<std::size_t>(t), 2);
-      const Eigen::Vector3d s = modeling::interpolatedNormal(mesh, scene.surface->cornerNormals(), t, weights);
-      grasp.contacts.push_back({p, -s, 0.5});
-    }
+    const Grasp grasp = triples.next();
     const GraspQuality quality = evaluateGrasp(grasp, evaluation);
     benchmark::DoNotOptimize(quality);
     if (!quality.force_closure) continue;
@@ -128,13 +185,27 @@ void randomTriples(benchmark::State& state, const BenchMesh& entry) {
       meets = meets && sharp_edges.distanceToNearest(seats[i].contacts.front().position, criteria.min_edge_distance) >=
                            criteria.min_edge_distance;
     }
-    if (!meets) continue;
-    ++meeting_criteria;
-    if (placeHand(scene.hand, scene.world, scene.object_body, seats)) ++placed;
+    meeting_criteria += meets;
   }
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
   state.counters["criteria"] = benchmark::Counter(static_cast<double>(meeting_criteria), benchmark::Counter::kIsRate);
-  state.counters["hand_placed"] = benchmark::Counter(static_cast<double>(placed), benchmark::Counter::kIsRate);
+}
+
+// A quicker baseline than the issue's: random triples proved by the certificate (the trial
+// forces along the normals) and not evaluated; those it cannot prove are dropped.
+void randomTriplesCertified(benchmark::State& state, const BenchMesh& entry) {
+  RandomTriples triples(sceneOf(entry));
+  const int m = GraspPlanningOptions{}.friction_edges;
+  std::size_t certified = 0;
+  for (auto _ : state) {
+    const Grasp grasp = triples.next();
+    std::vector<Eigen::Vector3d> normals;
+    for (const Contact& c : grasp.contacts) normals.push_back(c.normal);
+    const auto certificate = certifyForceClosure(grasp.contacts, normals, m);
+    benchmark::DoNotOptimize(certificate);
+    certified += certificate.has_value();
+  }
+  state.counters["certified"] = benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
 }
 
 void starSearch(benchmark::State& state, const BenchMesh& entry) {
@@ -150,11 +221,8 @@ void starSearch(benchmark::State& state, const BenchMesh& entry) {
   std::discrete_distribution<int> face(weights.begin(), weights.end());
   std::uniform_real_distribution<double> roll(0.0, 2.0 * std::numbers::pi);
   std::mt19937_64 random(1);
-  EvaluationOptions evaluation;
-  evaluation.edges = options.friction_edges;
-  evaluation.space = WrenchSpaceKind::l1;
-  evaluation.hull_measures = false;
-  std::size_t starts = 0, candidates = 0, force_closure = 0;
+  const EvaluationOptions evaluation = rankingEvaluation();
+  std::size_t starts = 0, candidates = 0, certified = 0, force_closure = 0;
   for (auto _ : state) {
     ++starts;
     const int triangle = face(random);
@@ -168,12 +236,19 @@ void starSearch(benchmark::State& state, const BenchMesh& entry) {
     grasp.star_centre = found->star.centre;
     for (const FingertipSeat& seat : found->seats)
       grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    // Proved by the star's own forces where it can be, evaluated where not.
+    if (certifyStarForceClosure(grasp.contacts, found->star.centre, evaluation.edges)) {
+      ++certified;
+      ++force_closure;
+      continue;
+    }
     const GraspQuality quality = evaluateGrasp(grasp, evaluation);
     benchmark::DoNotOptimize(quality);
     if (quality.force_closure) ++force_closure;
   }
   state.counters["starts"] = benchmark::Counter(static_cast<double>(starts), benchmark::Counter::kIsRate);
   state.counters["candidates"] = benchmark::Counter(static_cast<double>(candidates), benchmark::Counter::kIsRate);
+  state.counters["certified"] = benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
@@ -190,6 +265,10 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_PlanTenGrasps/" + entry.name).c_str(), planTenGrasps, entry)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_RandomTriples/" + entry.name).c_str(), randomTriples, entry)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_RandomTriplesSeated/" + entry.name).c_str(), randomTriplesSeated, entry)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_RandomTriplesCertified/" + entry.name).c_str(), randomTriplesCertified, entry)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_StarSearch/" + entry.name).c_str(), starSearch, entry)
         ->Unit(benchmark::kMicrosecond);

@@ -1,0 +1,159 @@
+#include "grasping/force_closure_certificate.hpp"
+
+#include "grasping/friction_cone.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace srps::grasping {
+namespace {
+
+// Below this the contacts count as lying on one line: G Gᵀ's smallest eigenvalue relative to its
+// largest, with lever arms in units of the grasp's size.
+constexpr double kMinConditioning = 1e-10;
+// A force this close to a pyramid face (relative to the forces' size) is round-off away from
+// leaving it; the evaluator's own strictness is of the same order.
+constexpr double kMinMargin = 1e-9;
+// Alternating projections tried before giving up, and the cones they project into, as a fraction
+// of the inscribed pyramid's inner slope μ cos(π/m): inside them a force is clear of the faces.
+constexpr int kProjectionRounds = 30;
+constexpr double kConeShrink = 0.97;
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+// The distance of `force` inside the contact's m-sided inscribed pyramid: the least over its
+// faces, negative outside.
+double insideDistance(const Contact& contact, const Eigen::Vector3d& force, int m) {
+  const FrictionCone cone(contact.normal, contact.mu);
+  const std::vector<Eigen::Vector3d> edges = cone.inscribedForces(m);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    Eigen::Vector3d face = edges[j].cross(edges[(j + 1) % edges.size()]);
+    if (face.dot(contact.normal) < 0.0) face = -face;  // the inward side of the face
+    const double length = face.norm();
+    if (!(length > 0.0)) return -std::numeric_limits<double>::infinity();  // μ = 0: no interior
+    nearest = std::min(nearest, face.dot(force) / length);
+  }
+  return nearest;
+}
+
+// The nearest force of the circular cone about `axis` with tan(half-angle) = `slope`.
+Eigen::Vector3d intoCone(const Eigen::Vector3d& force, const Eigen::Vector3d& axis, double slope) {
+  const double along = force.dot(axis);
+  const Eigen::Vector3d across = force - along * axis;
+  const double sideways = across.norm();
+  if (sideways <= slope * along) return force;
+  if (slope * sideways <= -along) return Eigen::Vector3d::Zero();  // in the polar cone
+  const double height = (along + slope * sideways) / (1.0 + slope * slope);
+  return height * (axis + (slope / sideways) * across);
+}
+
+bool usable(const Contact& contact) {
+  return contact.position.allFinite() && contact.normal.allFinite() && std::abs(contact.normal.norm() - 1.0) <= 1e-9 &&
+         std::isfinite(contact.mu) && contact.mu > 0.0;
+}
+
+}  // namespace
+
+std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Contact>& contacts,
+                                                           const std::vector<Eigen::Vector3d>& trial_forces, int m) {
+  const std::size_t k = contacts.size();
+  if (k < 3 || trial_forces.size() != k || m < 3) return std::nullopt;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!usable(contacts[i]) || !trial_forces[i].allFinite()) return std::nullopt;
+    origin += contacts[i].position;
+  }
+  origin /= static_cast<double>(k);
+  double size = 0.0;
+  for (const Contact& c : contacts) size = std::max(size, (c.position - origin).norm());
+  if (!(size > 0.0)) return std::nullopt;
+
+  // A f = b: G f = 0, each contact's force to the net force and the net torque about the
+  // centroid (lever arms in units of the grasp's size, so that both weigh alike), and Σ n_i·f_i = 1,
+  // which keeps the forces from shrinking to nothing.
+  const auto n = static_cast<Eigen::Index>(3 * k);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(7, n);
+  Eigen::VectorXd f(n);
+  for (std::size_t i = 0; i < k; ++i) {
+    const auto col = static_cast<Eigen::Index>(3 * i);
+    a.block<3, 3>(0, col).setIdentity();
+    a.block<3, 3>(3, col) = skew((contacts[i].position - origin) / size);
+    a.block<1, 3>(6, col) = contacts[i].normal.transpose();
+    f.segment<3>(col) = trial_forces[i];
+  }
+  const Eigen::Matrix<double, 6, 6> gram = a.topRows<6>() * a.topRows<6>().transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram, Eigen::EigenvaluesOnly);
+  if (!(eigen.eigenvalues()[0] > kMinConditioning * eigen.eigenvalues()[5])) return std::nullopt;  // on one line
+  const Eigen::Matrix<double, 7, 7> full_gram = a * a.transpose();
+  const Eigen::LDLT<Eigen::Matrix<double, 7, 7>> solver(full_gram);
+  // Every equilibrium pushes some contact away from the object: the normals lie in G's row space.
+  if (solver.info() != Eigen::Success || !(solver.vectorD().cwiseAbs().minCoeff() > kMinConditioning * full_gram.trace()))
+    return std::nullopt;
+  Eigen::Matrix<double, 7, 1> b = Eigen::Matrix<double, 7, 1>::Zero();
+  b[6] = 1.0;
+  const auto toEquilibrium = [&](Eigen::VectorXd& x) { x -= a.transpose() * solver.solve(a * x - b); };
+
+  // The trial's nearest equilibrium, then alternating projections between the equilibria and
+  // cones a little narrower than the pyramids: they meet whenever such forces exist, and the
+  // first equilibrium found inside the pyramids is the proof.
+  ForceClosureCertificate certificate;
+  const auto proves = [&](const Eigen::VectorXd& x) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < k; ++i) total += x.segment<3>(static_cast<Eigen::Index>(3 * i)).norm();
+    if (!(total > 0.0) || !std::isfinite(total)) return false;
+    certificate.margin = std::numeric_limits<double>::infinity();
+    certificate.forces.clear();
+    for (std::size_t i = 0; i < k; ++i) {
+      const Eigen::Vector3d force = x.segment<3>(static_cast<Eigen::Index>(3 * i)) / total;
+      certificate.margin = std::min(certificate.margin, insideDistance(contacts[i], force, m));
+      certificate.forces.push_back(force);
+    }
+    return certificate.margin > kMinMargin;
+  };
+  // Cones are scale-free: the trial scaled to the normalisation first, so that only its
+  // imbalance is projected away.
+  const double pushing = (a.row(6) * f).value();
+  if (pushing > 0.0) f /= pushing;
+  toEquilibrium(f);
+  for (int round = 0; round <= kProjectionRounds; ++round) {
+    if (proves(f)) return certificate;
+    if (round == kProjectionRounds) break;
+    for (std::size_t i = 0; i < k; ++i) {
+      const auto col = static_cast<Eigen::Index>(3 * i);
+      const double tan_half_angle = kConeShrink * contacts[i].mu * std::cos(std::numbers::pi / m);
+      f.segment<3>(col) = intoCone(f.segment<3>(col), contacts[i].normal, tan_half_angle);
+    }
+    toEquilibrium(f);
+  }
+  return std::nullopt;
+}
+
+std::optional<ForceClosureCertificate> certifyStarForceClosure(const std::vector<Contact>& contacts,
+                                                               const Eigen::Vector3d& star_centre, int m) {
+  std::vector<Eigen::Vector3d> pushes;
+  for (const Contact& c : contacts) {
+    const Eigen::Vector3d to_centre = star_centre - c.position;
+    if (!(to_centre.norm() > 0.0)) return std::nullopt;
+    pushes.push_back(to_centre.normalized());
+  }
+  // Lami's theorem for three: each push in proportion to the sine of the angle between the
+  // other two. More contacts (a fingertip in a corner) start from equal pushes.
+  if (pushes.size() == 3) {
+    const Eigen::Vector3d s(pushes[1].cross(pushes[2]).norm(), pushes[2].cross(pushes[0]).norm(),
+                            pushes[0].cross(pushes[1]).norm());
+    for (int i = 0; i < 3; ++i) pushes[static_cast<std::size_t>(i)] *= s[i];
+  }
+  return certifyForceClosure(contacts, pushes, m);
+}
+
+}  // namespace srps::grasping
