@@ -99,7 +99,7 @@ std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) cons
   if (hits.empty()) return std::nullopt;
   // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.
   const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
-  return starAround(centre, p - centre, roll);
+  return bestRoll(centre, p - centre, roll, std::nullopt);
 }
 
 std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, double roll) const {
@@ -107,7 +107,35 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
   const auto hits = surface_.caster().allHits(seat.centre, seat.approach);
   if (hits.size() < 2) return std::nullopt;
   const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
-  return starAround(centre, seat.centre - centre, roll);
+  return bestRoll(centre, seat.centre - centre, roll, seat);
+}
+
+std::optional<GraspStar> StarSearch::bestRoll(const Eigen::Vector3d& centre, const Eigen::Vector3d& first, double roll,
+                                              const std::optional<FingertipSeat>& fixed_first) const {
+  const int rolls = std::max(1, options_.start_rolls);
+  if (rolls == 1) return starAround(centre, first, roll);
+  // Turning the star by π swaps arms 1 and 2, so the rolls tried are spread over [roll, roll + π).
+  // Arm 0 is the same in all of them: it is cast once. A roll already costlier than the best
+  // so far is left before its last arm is cast.
+  std::optional<GraspStar> best;
+  std::optional<Evaluation> first_arm;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < rolls; ++k) {
+    GraspStar star = starAround(centre, first, roll + kPi * k / rolls);
+    if (fixed_first) star.directions[0] = (fixed_first->centre - centre).normalized();
+    const auto worse = [&](double bound) { return bound >= best_cost; };
+    const auto e = evaluate(star, fixed_first, false, worse, nullptr, first_arm ? &*first_arm : nullptr);
+    if (!e) continue;
+    if (!first_arm) {
+      first_arm = *e;
+      first_arm->exits[1].triangle = first_arm->exits[2].triangle = -1;
+    }
+    if (e->cost < best_cost) {
+      best_cost = e->cost;
+      best = std::move(star);
+    }
+  }
+  return best;
 }
 
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,

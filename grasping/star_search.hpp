@@ -46,6 +46,10 @@ struct StarSearchOptions {
   // new starts find stars sooner. Arms outside their cones are left to anneal: on a box those
   // stars are the ones the hand can take. Measured on bunny00 and the YCB meshes.
   int hopeless_after = 2;
+  // Rolls of the start's plane about CP tried before annealing, the cheapest kept: arm 0 is cast
+  // once and the others twice each, and the annealing then starts nearer a star. Three gave 13-45%
+  // more stars per second than one on bunny00 and the YCB meshes except the banana (2%).
+  int start_rolls = 3;
   // Weights of the compensation criteria in the cost: b) distance of C from the centre of
   // gravity (relative to the object's size), c) irregularity of the PQR triangle.
   double gravity_weight = 0.2;
@@ -68,8 +72,9 @@ class StarSearch {
 
   // Fig. 2 start: a ray from the centre P of `triangle` along its inward normal to the farthest
   // penetration P′, C on it with PC = 2 P′C, the other two arms at 120° in a plane turned by
-  // `roll` about CP. nullopt when the ray does not pass through the object, when P is nearer a
-  // sharp edge than criterion c) allows, or when a fingertip cannot be seated at P.
+  // `roll` about CP, or the cheapest of `start_rolls` turns from `roll` on. nullopt when the ray
+  // does not pass through the object, when P is nearer a sharp edge than criterion c) allows, or
+  // when a fingertip cannot be seated at P.
   std::optional<GraspStar> startAtFace(int triangle, double roll) const;
   // The same from a concave corner's fingertip seat (a mixed grasp): P is the seat's centre.
   std::optional<GraspStar> startAtSeat(const FingertipSeat& seat, double roll) const;
@@ -84,6 +89,10 @@ class StarSearch {
 
  private:
   struct Evaluation;
+  // The star about `centre` with arm 0 along `first` (at the fixed seat, if any), the cheapest
+  // of the options' start rolls.
+  std::optional<GraspStar> bestRoll(const Eigen::Vector3d& centre, const Eigen::Vector3d& first, double roll,
+                                    const std::optional<FingertipSeat>& fixed_first) const;
   // With `settle`, each fingertip is seated on the facets (seatOnContact); without, it is placed
   // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves
   // need and a fraction of the cost.

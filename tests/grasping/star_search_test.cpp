@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <numbers>
 #include <random>
 
 namespace srps::grasping {
@@ -86,6 +87,46 @@ TEST(StarSearch, SameRandomStateSameStar) {
       EXPECT_GE((a->seats[i].centre - a->seats[(i + 1) % 3].centre).norm(), options.min_tip_separation);
   }
   EXPECT_GT(found, 0);
+}
+
+TEST(StarSearch, StartRollsTurnABadStartTowardsTheCrossSectionOfASpheroid) {
+  // A prolate spheroid along z: from a face on its equator, the star in the equatorial plane has
+  // every arm along its normal; the plane through the axis is the worst.
+  modeling::Mesh spheroid = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.03, 4);
+  for (Eigen::Vector3d& v : spheroid.vertices) v.z() *= 3.0;
+  const modeling::ContactSurface surface(spheroid);
+  const auto searchWith = [&](int rolls) {
+    StarSearchOptions options;
+    options.start_rolls = rolls;
+    return options;
+  };
+  const StarSearchOptions one = searchWith(1), three = searchWith(3);
+  const modeling::SharpEdges sharp_edges(spheroid, modeling::analyzeTopology(spheroid),
+                                         modeling::ContactSurface::kDefaultCreaseAngle, 2.0 * one.min_edge_distance);
+  const StarSearch single(surface, sharp_edges, Eigen::Vector3d::Zero(), one);
+  const StarSearch rolled(surface, sharp_edges, Eigen::Vector3d::Zero(), three);
+  int equator = 0;
+  for (std::size_t t = 0; t < spheroid.triangles.size(); ++t) {
+    const auto centre = [&](std::size_t f) { return (spheroid.corner(f, 0) + spheroid.corner(f, 1) + spheroid.corner(f, 2)) / 3.0; };
+    if (centre(t).x() > centre(static_cast<std::size_t>(equator)).x()) equator = static_cast<int>(t);
+  }
+  const auto tiltFromAxis = [](const GraspStar& star) {  // angle of the star's plane normal from z
+    const Eigen::Vector3d normal = star.directions[0].cross(star.directions[1]).normalized();
+    return std::acos(std::min(1.0, std::abs(normal.z())));
+  };
+  // The roll whose plane holds the axis, found with one roll per start.
+  double worst_roll = 0.0, worst_tilt = 0.0;
+  for (int k = 0; k < 72; ++k) {
+    const double roll = std::numbers::pi * k / 72.0;
+    const auto start = single.startAtFace(equator, roll);
+    ASSERT_TRUE(start);
+    if (tiltFromAxis(*start) > worst_tilt) worst_tilt = tiltFromAxis(*start), worst_roll = roll;
+  }
+  EXPECT_GT(worst_tilt, 0.49 * std::numbers::pi);
+  const auto start = rolled.startAtFace(equator, worst_roll);
+  ASSERT_TRUE(start);
+  // Three rolls 60° apart: the best is within 30° of the equatorial plane.
+  EXPECT_LT(tiltFromAxis(*start), std::numbers::pi / 6.0 + 0.05);
 }
 
 }  // namespace
