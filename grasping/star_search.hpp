@@ -37,11 +37,8 @@ struct StarSearchOptions {
   double support_exclusion = 0.015;
   double support_clearance = 0.005;
   // Simulated annealing: moves tried, the initial temperature (in units of the cost) and its
-  // cooling factor per move. After 25 moves the temperature is a sixth of where it began and
-  // the few stars still found late cost more than new starts: against 60 moves, 25 found 11-21%
-  // more stars per second on bunny00, the cracker box, the mustard bottle and the drill, as many
-  // on the banana and the soup can.
-  int iterations = 25;
+  // cooling factor per move.
+  int iterations = 60;
   double initial_temperature = 0.05;
   double cooling = 0.93;
   // A start that still violates a criterion after this many moves is given up: few recover (a
