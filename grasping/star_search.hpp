@@ -46,10 +46,12 @@ struct StarSearchOptions {
   // new starts find stars sooner. Arms outside their cones are left to anneal: on a box those
   // stars are the ones the hand can take. Measured on bunny00 and the YCB meshes.
   int hopeless_after = 2;
-  // Rolls of the start's plane about CP tried before annealing, the cheapest kept: arm 0 is cast
-  // once and the others twice each, and the annealing then starts nearer a star. Three gave 13-45%
-  // more stars per second than one on bunny00 and the YCB meshes except the banana (2%).
-  int start_rolls = 3;
+  // Rolls of the start's plane about CP tried before annealing, the cheapest kept (arm 0 is
+  // cast once, the others once per roll). Three found 17-47% more stars per second than one on
+  // bunny00, the banana, the cracker box and the mustard bottle (as many on the drill and the soup
+  // can), but on the cracker box those stars are less often ones the hand can take: the planner's
+  // time to ten grasps rose from 240 to 310 ms. So one by default.
+  int start_rolls = 1;
   // Weights of the compensation criteria in the cost: b) distance of C from the centre of
   // gravity (relative to the object's size), c) irregularity of the PQR triangle.
   double gravity_weight = 0.2;
