@@ -76,10 +76,31 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
     inside = t;
   }
   if (outside < 0.0) return std::nullopt;
-  for (int i = 0; i < 60 && outside - inside > 0.25 * options.touch_tolerance; ++i) {
-    const double middle = 0.5 * (inside + outside);
-    (clearanceOf(surface, centreAt(middle), r) >= 0.0 ? outside : inside) = middle;
+  const auto bisect = [&](double width) {
+    for (int i = 0; i < 60 && outside - inside > width; ++i) {
+      const double middle = 0.5 * (inside + outside);
+      (clearanceOf(surface, centreAt(middle), r) >= 0.0 ? outside : inside) = middle;
+    }
+  };
+  // Most corners of a scanned mesh are pits the fingertip rests over on one smooth patch. Whether
+  // it does is known before the sphere is placed exactly: every face the final sphere touches is
+  // already within r + tolerance + gap of the present centre, and each contact normal turns by
+  // at most asin(2 gap / r) on the way (nearest points move no farther than the centre does, and
+  // no face is nearer than r). A spread too small even with that allowance is rejected here.
+  bisect(r / 512.0);
+  {
+    const double gap = outside - inside;
+    const Eigen::Vector3d centre = centreAt(outside);
+    std::vector<Eigen::Vector3d> normals;
+    for (const modeling::ClosestPoint& point : surface.caster().pointsWithin(centre, r + options.touch_tolerance + gap))
+      normals.push_back((point.point - centre).normalized());
+    double spread = 0.0;
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      for (std::size_t j = i + 1; j < normals.size(); ++j) spread = std::max(spread, angleBetween(normals[i], normals[j]));
+    if (normals.size() < 2 || spread + 2.0 * std::asin(std::min(1.0, 2.0 * gap / r)) < options.min_corner_spread)
+      return std::nullopt;
   }
+  bisect(0.25 * options.touch_tolerance);
   FingertipSeat seat;
   seat.centre = centreAt(outside);
   seat.approach = -out;
