@@ -96,7 +96,8 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
   if (!(eigen.eigenvalues()[0] > kMinConditioning * eigen.eigenvalues()[5])) return std::nullopt;  // on one line
   const Eigen::Matrix<double, 7, 7> full_gram = a * a.transpose();
   const Eigen::LDLT<Eigen::Matrix<double, 7, 7>> solver(full_gram);
-  // Every equilibrium pushes some contact away from the object: the normals lie in G's row space.
+  // With the normals' row in G's row space every equilibrium has Σ n_i·f_i = 0: none pushes into
+  // the object at every contact, so there is nothing to prove.
   if (solver.info() != Eigen::Success || !(solver.vectorD().cwiseAbs().minCoeff() > kMinConditioning * full_gram.trace()))
     return std::nullopt;
   Eigen::Matrix<double, 7, 1> b = Eigen::Matrix<double, 7, 1>::Zero();
