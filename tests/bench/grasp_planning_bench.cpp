@@ -9,9 +9,10 @@
 //   BM_RandomTriplesSeated the same carried as far as the star search's stars go: force-closure
 //                         triples also seated and checked; `criteria` per second (fingertips 3 cm
 //                         apart, contacts 4 mm from sharp edges).
-//   BM_RandomTriplesCertified a quicker baseline: triples proved force closure by the
-//                         certificate with the normals as trial forces, never evaluated; those it
-//                         cannot prove are dropped (it proves about 85% of them); `certified`.
+//   BM_RandomTriplesCertified the baseline with the certificate in place of the evaluation:
+//                         triples proved force closure with the normals as trial forces, those it
+//                         cannot prove dropped; `certified` per second. About as fast as the
+//                         evaluation, so the ratio is not the evaluator's cost.
 //   BM_StarSearch         the planner's contact stage alone (Algorithm 2, §4): a start on a face
 //                         picked by area, a random roll, the annealed star with the planner's
 //                         options, its seated contacts proved force closure by the certificate
@@ -22,8 +23,10 @@
 //                         BM_RandomTriplesSeated's `criteria`.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
-// Run by hand:
-//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Star|Prepare' --benchmark_min_time=2
+// Run by hand (the host's speed drifts: compare within one run of interleaved repetitions):
+//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Star|Prepare' --benchmark_min_time=0.5
+//       --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+//       --benchmark_report_aggregates_only=true
 #include "grasping/fingertip_seat.hpp"
 #include "grasping/force_closure_certificate.hpp"
 #include "grasping/grasp_evaluator.hpp"
@@ -156,8 +159,8 @@ void randomTriples(benchmark::State& state, const BenchMesh& entry) {
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
-// The baseline carried as far as the planner's candidates go: the force-closure triples also
-// seated, checked against the criteria and given to the hand.
+// The baseline carried as far as the star search's stars go: the force-closure triples also
+// seated and checked against the criteria (not given to the hand: the stars are not either).
 void randomTriplesSeated(benchmark::State& state, const BenchMesh& entry) {
   const PlanningScene& scene = sceneOf(entry);
   const modeling::Mesh& mesh = scene.surface->mesh();
@@ -191,8 +194,8 @@ void randomTriplesSeated(benchmark::State& state, const BenchMesh& entry) {
   state.counters["criteria"] = benchmark::Counter(static_cast<double>(meeting_criteria), benchmark::Counter::kIsRate);
 }
 
-// A quicker baseline than the issue's: random triples proved by the certificate (the trial
-// forces along the normals) and not evaluated; those it cannot prove are dropped.
+// The baseline with the certificate in place of the evaluation: random triples proved force
+// closure with the normals as trial forces; those it cannot prove are dropped.
 void randomTriplesCertified(benchmark::State& state, const BenchMesh& entry) {
   RandomTriples triples(sceneOf(entry));
   const int m = GraspPlanningOptions{}.friction_edges;
