@@ -17,6 +17,7 @@ srps_library(grasping
     fingertip_seat.cpp
     corner_triplets.cpp
     star_search.cpp
+    star_family.cpp
     palm_placement.cpp
     grasp_planner.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json

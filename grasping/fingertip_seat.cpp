@@ -23,6 +23,13 @@ double contactSpread(const FingertipSeat& seat) {
   return spread;
 }
 
+bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance) {
+  if (a.size() != b.size()) return false;
+  return std::all_of(a.begin(), a.end(), [&](const FingertipSeat& seat) {
+    return std::any_of(b.begin(), b.end(), [&](const FingertipSeat& other) { return (other.centre - seat.centre).norm() <= distance; });
+  });
+}
+
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
                                            const SeatOptions& options, int contact_triangle) {
   // Start one radius out along the contact's (smoothed) normal, then let the sphere settle on the

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace srps::grasping {
@@ -45,6 +46,10 @@ struct SeatOptions {
 // The largest angle between two of the seat's contact normals (rad): 0 for a fingertip on one
 // face, large for one wedged into a corner.
 double contactSpread(const FingertipSeat& seat);
+
+// Whether two grasps put their fingertips in the same places: as many fingertips, each of `a`'s
+// centres within `distance` of one of `b`'s. The planner keeps one grasp of such a pair.
+bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance);
 
 // The fingertip resting on the surface at (or, on a faceted surface, next to) a contact: started
 // one radius out along the contact's normal and settled until the nearest surface point is

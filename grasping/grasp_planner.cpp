@@ -30,23 +30,60 @@ class Collector {
 
   bool full() const { return grasps_.size() >= options_.count; }
 
-  // Evaluates, deduplicates and places one candidate; true when it was accepted.
-  bool offer(GraspType type, const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre,
-             std::optional<double> irregularity) {
+  // The candidate's grasp (every contact of every seat) and its ε.
+  struct Evaluated {
     Grasp grasp;
-    grasp.centre_of_mass = problem_.centre_of_gravity;
-    grasp.star_centre = star_centre;
-    for (const FingertipSeat& seat : seats) grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    GraspQuality quality;
+  };
+  Evaluated evaluate(const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre) {
+    Evaluated e;
+    e.grasp.centre_of_mass = problem_.centre_of_gravity;
+    e.grasp.star_centre = star_centre;
+    for (const FingertipSeat& seat : seats) e.grasp.contacts.insert(e.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
     EvaluationOptions evaluation;
     evaluation.edges = options_.friction_edges;
     evaluation.space = WrenchSpaceKind::l1;
     evaluation.hull_measures = false;
     const auto evaluated = Clock::now();
-    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
+    e.quality = evaluateGrasp(e.grasp, evaluation);
     statistics_.evaluation_seconds += secondsSince(evaluated);
-    if (!quality.force_closure) return false;
+    return e;
+  }
+
+  // Evaluates, deduplicates and places one candidate; true when it was accepted.
+  bool offer(GraspType type, const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre,
+             std::optional<double> irregularity) {
+    Evaluated e = evaluate(seats, star_centre);
+    if (!e.quality.force_closure) return false;
     ++statistics_.force_closure;
-    if (duplicate(seats)) {
+    return accept(type, seats, std::move(e), irregularity, false);
+  }
+
+  // The last grasp accepted, replaced by a candidate of higher ε the hand takes as well and that is
+  // no duplicate of another grasp; true when it was.
+  bool replaceLast(const std::vector<FingertipSeat>& seats, Evaluated candidate) {
+    if (grasps_.empty() || !candidate.quality.force_closure ||
+        !(candidate.quality.epsilon > grasps_.back().quality.epsilon))
+      return false;
+    return accept(grasps_.back().type, seats, std::move(candidate), grasps_.back().irregularity, true);
+  }
+
+  std::vector<PlannedGrasp> take() { return std::move(grasps_); }
+
+ private:
+  // A duplicate of an accepted grasp (but the last one, when that is to be replaced).
+  bool duplicate(const std::vector<FingertipSeat>& seats, bool except_last) const {
+    const auto end = except_last && !grasps_.empty() ? grasps_.end() - 1 : grasps_.end();
+    return std::any_of(grasps_.begin(), end, [&](const PlannedGrasp& other) {
+      return sameFingertipPlaces(seats, other.seats, options_.duplicate_distance);
+    });
+  }
+
+  // Deduplicates and places an evaluated force-closure candidate, then adds it (or puts it in the
+  // last one's place).
+  bool accept(GraspType type, const std::vector<FingertipSeat>& seats, Evaluated candidate,
+              std::optional<double> irregularity, bool replace_last) {
+    if (duplicate(seats, replace_last)) {
       ++statistics_.duplicates;
       return false;
     }
@@ -54,36 +91,23 @@ class Collector {
     const auto placement = placeHand(problem_.hand, problem_.world, problem_.object_body, seats, options_.palm);
     statistics_.placement_seconds += secondsSince(placed);
     if (!placement) return false;
-    ++statistics_.hand_placed;
+    if (!replace_last) ++statistics_.hand_placed;
     PlannedGrasp planned;
     planned.type = type;
-    planned.quality = quality;
+    planned.quality = candidate.quality;
     planned.hand = *placement;
     planned.irregularity = irregularity;
     // Contacts and seats in finger order, so that finger k's joints go with seats[k].
     for (const int seat : placement->seat_of_finger) planned.seats.push_back(seats[static_cast<std::size_t>(seat)]);
-    planned.grasp = grasp;
+    planned.grasp = std::move(candidate.grasp);
     planned.grasp.contacts.clear();
     for (const FingertipSeat& seat : planned.seats)
       planned.grasp.contacts.insert(planned.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
-    grasps_.push_back(std::move(planned));
+    if (replace_last)
+      grasps_.back() = std::move(planned);
+    else
+      grasps_.push_back(std::move(planned));
     return true;
-  }
-
-  std::vector<PlannedGrasp> take() { return std::move(grasps_); }
-
- private:
-  bool duplicate(const std::vector<FingertipSeat>& seats) const {
-    for (const PlannedGrasp& other : grasps_) {
-      bool all_near = other.seats.size() == seats.size();
-      for (const FingertipSeat& seat : seats) {
-        bool near = false;
-        for (const FingertipSeat& o : other.seats) near = near || (o.centre - seat.centre).norm() <= options_.duplicate_distance;
-        all_near = all_near && near;
-      }
-      if (all_near) return true;
-    }
-    return false;
   }
 
   const GraspPlanningProblem& problem_;
@@ -209,7 +233,35 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     statistics.star_seconds += secondsSince(annealed);
     if (!found) return;
     ++statistics.star_candidates;
-    collector.offer(type, {found->seats[0], found->seats[1], found->seats[2]}, found->star.centre, std::nullopt);
+    if (!collector.offer(type, {found->seats[0], found->seats[1], found->seats[2]}, found->star.centre, std::nullopt))
+      return;
+    // A force grasp the hand takes, refined over its star's family (a mixed grasp's first arm is
+    // held in its corner, which the family's moves do not keep).
+    if (type != GraspType::force || !options.refine_over_family) return;
+    const auto refining = Clock::now();
+    StarFamilyOptions family_options = options.family;
+    family_options.duplicate_distance = options.duplicate_distance;
+    struct Member {
+      std::vector<FingertipSeat> seats;
+      Collector::Evaluated evaluated;
+    };
+    std::vector<Member> members;
+    for (const StarGrasp& member : starFamily(search, *found, family_options)) {
+      std::vector<FingertipSeat> member_seats{member.seats.begin(), member.seats.end()};
+      Collector::Evaluated evaluated = collector.evaluate(member_seats, member.star.centre);
+      ++statistics.family_members;
+      if (evaluated.quality.force_closure) members.push_back({std::move(member_seats), std::move(evaluated)});
+    }
+    std::stable_sort(members.begin(), members.end(), [](const Member& l, const Member& r) {
+      return l.evaluated.quality.epsilon > r.evaluated.quality.epsilon;
+    });
+    for (std::size_t i = 0; i < members.size() && i < options.max_refinement_placements; ++i) {
+      if (collector.replaceLast(members[i].seats, std::move(members[i].evaluated))) {
+        ++statistics.refined;
+        break;
+      }
+    }
+    statistics.refinement_seconds += secondsSince(refining);
   };
 
   // Mixed grasps: stars from the corners.

@@ -4,6 +4,7 @@
 #include "grasping/fingertip_seat.hpp"
 #include "grasping/grasp_quality.hpp"
 #include "grasping/palm_placement.hpp"
+#include "grasping/star_family.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
@@ -48,6 +49,13 @@ struct GraspPlanningOptions {
   // hand, `mu` and the support; the rest of `star` and `palm` is used as given.
   StarSearchOptions star;
   PalmPlacementOptions palm;
+  // Each force grasp the hand takes is refined over its star's family: the member with the best ε
+  // that the hand takes too, and that is not a duplicate of another grasp, replaces it. Its
+  // duplicate distance is the planner's own.
+  bool refine_over_family = true;
+  StarFamilyOptions family;
+  // Palm placements tried per refinement, best ε first.
+  std::size_t max_refinement_placements = 3;
   std::vector<bool> untouchable_triangles;  // empty: every face may be touched
   std::optional<double> support_z;
   std::size_t max_corner_seats = 40;   // best-spread accessible corners kept for Algorithm 1
@@ -67,11 +75,16 @@ struct GraspPlanStatistics {
   std::size_t force_closure = 0;    // candidates with force closure
   std::size_t duplicates = 0;
   std::size_t hand_placed = 0;
+  std::size_t family_members = 0;  // family members of accepted force grasps, evaluated
+  std::size_t refined = 0;         // accepted grasps replaced by a better member of their family
   double seconds = 0.0;            // wall time of the whole plan
   double corner_seconds = 0.0;     // finding and seating the concave corners
   double star_seconds = 0.0;       // annealing grasp stars
   double evaluation_seconds = 0.0;  // ε of the candidates
   double placement_seconds = 0.0;  // palm placement and finger IK
+  // Refining accepted grasps: their families, the members' ε and placement (the last two are in
+  // evaluation_seconds and placement_seconds as well).
+  double refinement_seconds = 0.0;
 };
 
 struct GraspPlan {

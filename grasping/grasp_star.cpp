@@ -22,6 +22,13 @@ GraspStar regularStar(const Eigen::Vector3d& centre, const Eigen::Vector3d& plan
   return star;
 }
 
+std::optional<Eigen::Vector3d> meanPlaneNormal(const GraspStar& star) {
+  const std::array<Eigen::Vector3d, 3>& d = star.directions;
+  const Eigen::Vector3d normal = d[0].cross(d[1]) + d[1].cross(d[2]) + d[2].cross(d[0]);
+  if (!(normal.norm() > 1e-9)) return std::nullopt;
+  return normal.normalized();
+}
+
 std::optional<Grasp> castStar(const modeling::ContactSurface& surface, const GraspStar& star, double mu,
                               const Eigen::Vector3d& centre_of_mass) {
   Grasp grasp;

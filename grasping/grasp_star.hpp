@@ -21,6 +21,9 @@ struct GraspStar {
 // along `first` (projected into that plane).
 GraspStar regularStar(const Eigen::Vector3d& centre, const Eigen::Vector3d& plane_normal, const Eigen::Vector3d& first);
 
+// The normal of the plane the three arms lie in on average (unit), or nullopt for a degenerate star.
+std::optional<Eigen::Vector3d> meanPlaneNormal(const GraspStar& star);
+
 // The contacts the star's arms make with the surface, or nullopt when an arm does not meet it
 // (C outside the object, or a ray through a hole). The grasp's star centre is C and its torque
 // reference `centre_of_mass`.

@@ -23,14 +23,6 @@ Eigen::Vector3d randomUnit(std::mt19937_64& random) {
   return v.norm() > 1e-12 ? v.normalized() : Eigen::Vector3d::UnitX();
 }
 
-// The normal of the plane the three arms lie in on average (unit), or nullopt for a degenerate star.
-std::optional<Eigen::Vector3d> meanPlaneNormal(const GraspStar& star) {
-  const std::array<Eigen::Vector3d, 3>& d = star.directions;
-  const Eigen::Vector3d normal = d[0].cross(d[1]) + d[1].cross(d[2]) + d[2].cross(d[0]);
-  if (!(normal.norm() > 1e-9)) return std::nullopt;
-  return normal.normalized();
-}
-
 // The unit normal of the plane that holds the fingertips' approach directions best (least squares:
 // the scatter's least eigenvector), on the side of `side`.
 Eigen::Vector3d planeOfApproaches(const std::array<FingertipSeat, 3>& seats, const Eigen::Vector3d& side) {
@@ -239,6 +231,15 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
   }
   e.cost = cost + 1.0 * e.violations;
   return e;
+}
+
+std::optional<StarGrasp> StarSearch::seated(const GraspStar& star) const {
+  // The cheap placement first: most stars that fail, fail on it, before any fingertip is settled.
+  std::optional<Evaluation> e = evaluate(star, std::nullopt, false);
+  if (!e || !e->acceptable()) return std::nullopt;
+  e = evaluate(star, std::nullopt, true, {}, nullptr, &*e);
+  if (!e || !e->acceptable()) return std::nullopt;
+  return StarGrasp{star, std::move(e->seats), e->cost, 0};
 }
 
 std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937_64& random,

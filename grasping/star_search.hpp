@@ -86,6 +86,9 @@ class StarSearch {
   std::optional<StarGrasp> anneal(const GraspStar& start, std::mt19937_64& random,
                                   const std::optional<FingertipSeat>& fixed_first = std::nullopt) const;
 
+  // The star's fingertips seated for real, when its arms are in their cones and the criteria hold.
+  std::optional<StarGrasp> seated(const GraspStar& star) const;
+
   const StarSearchOptions& options() const { return options_; }
   double objectSize() const { return size_; }
 

@@ -66,9 +66,10 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners
             << " concave corners, " << s.accessible_corners << " accessible, " << s.triplets << " triplets, "
             << s.star_starts << " star starts, " << s.star_candidates << " stars in their cones, " << s.force_closure
-            << " force closure, " << s.hand_placed << " placed; seconds: corners " << s.corner_seconds << ", stars "
+            << " force closure, " << s.hand_placed << " placed, " << s.refined << " refined over "
+            << s.family_members << " family members; seconds: corners " << s.corner_seconds << ", stars "
             << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement " << s.placement_seconds
-            << ")\n";
+            << ", refinement " << s.refinement_seconds << ")\n";
   nlohmann::json grasps = nlohmann::json::array();
   for (const auto& planned : outcome.plan.grasps) grasps.push_back(plannedGraspJson(planned, outcome.hand));
   outcome.json = {{"mesh", source},
@@ -84,7 +85,9 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
                     {"star_candidates", s.star_candidates},
                     {"force_closure", s.force_closure},
                     {"duplicates", s.duplicates},
-                    {"hand_placed", s.hand_placed}}},
+                    {"hand_placed", s.hand_placed},
+                    {"family_members", s.family_members},
+                    {"refined", s.refined}}},
                   {"grasps", grasps}};
   if (planning.support_z) outcome.json["support_z"] = *planning.support_z;
   if (request.scene) outcome.json["scene"] = request.scene->source;

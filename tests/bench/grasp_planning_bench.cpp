@@ -21,6 +21,10 @@
 //                         whose seated contacts close; they meet criteria a, c and the span by
 //                         construction), against BM_RandomTriples' `force_closure` and
 //                         BM_RandomTriplesSeated's `criteria`.
+//   BM_StarFamilies       the same, and for every force-closure star the family the planner
+//                         refines it over (starFamily: stars turned and shifted a step or more
+//                         from it, each a grasp of its own), its members proved or evaluated the
+//                         same way and counted in `force_closure`; `members` per second.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand (the host's speed drifts: compare within one run of interleaved repetitions):
@@ -31,6 +35,7 @@
 #include "grasping/force_closure_certificate.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/grasp_planner.hpp"
+#include "grasping/star_family.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/sharp_edges.hpp"
@@ -80,9 +85,11 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
   const PlanningScene& scene = sceneOf(entry);
   GraspPlanningOptions options;
   options.count = 10;
+  options.refine_over_family = state.range(0) != 0;
   std::uint64_t seed = 1;
   std::size_t grasps = 0, force_closure = 0;
-  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0;
+  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0, epsilon = 0.0, refinement = 0.0;
+  std::size_t refined = 0;
   for (auto _ : state) {
     options.seed = seed++;
     const GraspPlan plan = scene.plan(options);
@@ -93,6 +100,9 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
     evaluation += plan.statistics.evaluation_seconds;
     placement += plan.statistics.placement_seconds;
     total += plan.statistics.seconds;
+    refinement += plan.statistics.refinement_seconds;
+    refined += plan.statistics.refined;
+    for (const PlannedGrasp& g : plan.grasps) epsilon += g.quality.epsilon;
     benchmark::DoNotOptimize(plan);
   }
   state.counters["grasps"] = benchmark::Counter(static_cast<double>(grasps), benchmark::Counter::kIsRate);
@@ -102,7 +112,10 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
     state.counters["star_share"] = stars / total;
     state.counters["evaluation_share"] = evaluation / total;
     state.counters["placement_share"] = placement / total;
+    state.counters["refinement_share"] = refinement / total;
   }
+  if (grasps > 0) state.counters["mean_epsilon"] = epsilon / static_cast<double>(grasps);
+  state.counters["refined"] = benchmark::Counter(static_cast<double>(refined), benchmark::Counter::kAvgIterations);
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
@@ -211,7 +224,9 @@ void randomTriplesCertified(benchmark::State& state, const BenchMesh& entry) {
   state.counters["certified"] = benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
 }
 
-void starSearch(benchmark::State& state, const BenchMesh& entry) {
+// Stars (and with `families`, their families) whose seated contacts close: proved by the star's own
+// forces where the certificate can, evaluated where not.
+void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) {
   const PlanningScene& scene = sceneOf(entry);
   GraspPlanningOptions options;
   options.support_z = scene.support_z;
@@ -225,7 +240,21 @@ void starSearch(benchmark::State& state, const BenchMesh& entry) {
   std::uniform_real_distribution<double> roll(0.0, 2.0 * std::numbers::pi);
   std::mt19937_64 random(1);
   const EvaluationOptions evaluation = rankingEvaluation();
-  std::size_t starts = 0, candidates = 0, certified = 0, force_closure = 0;
+  std::size_t starts = 0, candidates = 0, certified = 0, force_closure = 0, members = 0;
+  const auto closes = [&](const StarGrasp& found) {
+    Grasp grasp;
+    grasp.centre_of_mass = scene.centre_of_gravity;
+    grasp.star_centre = found.star.centre;
+    for (const FingertipSeat& seat : found.seats)
+      grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    if (certifyStarForceClosure(grasp.contacts, found.star.centre, evaluation.edges)) {
+      ++certified;
+      return true;
+    }
+    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
+    benchmark::DoNotOptimize(quality);
+    return quality.force_closure;
+  };
   for (auto _ : state) {
     ++starts;
     const int triangle = face(random);
@@ -234,25 +263,19 @@ void starSearch(benchmark::State& state, const BenchMesh& entry) {
     const auto found = search.anneal(*start, random);
     if (!found) continue;
     ++candidates;
-    Grasp grasp;
-    grasp.centre_of_mass = scene.centre_of_gravity;
-    grasp.star_centre = found->star.centre;
-    for (const FingertipSeat& seat : found->seats)
-      grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
-    // Proved by the star's own forces where it can be, evaluated where not.
-    if (certifyStarForceClosure(grasp.contacts, found->star.centre, evaluation.edges)) {
-      ++certified;
-      ++force_closure;
-      continue;
+    if (!closes(*found)) continue;
+    ++force_closure;
+    if (!families) continue;
+    for (const StarGrasp& member : starFamily(search, *found, options.family)) {
+      ++members;
+      force_closure += closes(member);
     }
-    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
-    benchmark::DoNotOptimize(quality);
-    if (quality.force_closure) ++force_closure;
   }
   state.counters["starts"] = benchmark::Counter(static_cast<double>(starts), benchmark::Counter::kIsRate);
   state.counters["candidates"] = benchmark::Counter(static_cast<double>(candidates), benchmark::Counter::kIsRate);
   state.counters["certified"] = benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+  if (families) state.counters["members"] = benchmark::Counter(static_cast<double>(members), benchmark::Counter::kIsRate);
 }
 
 void prepareObject(benchmark::State& state, const BenchMesh& entry) {
@@ -266,14 +289,16 @@ const bool registered = [] {
   static const std::vector<BenchMesh> meshes = benchMeshes();
   for (const BenchMesh& entry : meshes) {
     benchmark::RegisterBenchmark(("BM_PlanTenGrasps/" + entry.name).c_str(), planTenGrasps, entry)
-        ->Unit(benchmark::kMillisecond);
+        ->ArgName("refine")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_RandomTriples/" + entry.name).c_str(), randomTriples, entry)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_RandomTriplesSeated/" + entry.name).c_str(), randomTriplesSeated, entry)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_RandomTriplesCertified/" + entry.name).c_str(), randomTriplesCertified, entry)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_StarSearch/" + entry.name).c_str(), starSearch, entry)
+    benchmark::RegisterBenchmark(("BM_StarSearch/" + entry.name).c_str(), starSearch, entry, false)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_StarFamilies/" + entry.name).c_str(), starSearch, entry, true)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
         ->Unit(benchmark::kMillisecond);

@@ -8,6 +8,7 @@ srps_test(grasping_tests
     linf_incremental_test.cpp
     grasp_star_test.cpp
     star_search_test.cpp
+    star_family_test.cpp
     force_closure_certificate_test.cpp
     grasp_evaluator_test.cpp
     cone_refinement_test.cpp

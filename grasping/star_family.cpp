@@ -1,0 +1,49 @@
+#include "grasping/star_family.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+
+namespace srps::grasping {
+
+std::vector<StarGrasp> starFamily(const StarSearch& search, const StarGrasp& found, const StarFamilyOptions& options) {
+  std::vector<StarGrasp> members;
+  const std::optional<Eigen::Vector3d> normal = meanPlaneNormal(found.star);
+  if (!normal || !(options.step > 0.0) || options.steps < 1) return members;
+  const Eigen::Vector3d& first = found.star.directions[0];
+  const std::array<Eigen::Vector3d, 3> axes{*normal, first, normal->cross(first).normalized()};
+  double farthest = 0.0;
+  for (const FingertipSeat& seat : found.seats)
+    farthest = std::max(farthest, (seat.contacts.front().position - found.star.centre).norm());
+  if (!(farthest > 0.0)) return members;
+  const double turn_step = options.step / farthest;
+
+  const auto known = [&](const StarGrasp& candidate) {
+    if (sameFingertipPlaces(candidate.seats, found.seats, options.duplicate_distance)) return true;
+    return std::any_of(members.begin(), members.end(), [&](const StarGrasp& member) {
+      return sameFingertipPlaces(candidate.seats, member.seats, options.duplicate_distance);
+    });
+  };
+  for (const bool turn : {true, false}) {
+    for (const Eigen::Vector3d& axis : axes) {
+      for (const double sign : {1.0, -1.0}) {
+        for (int k = 1; k <= options.steps; ++k) {
+          GraspStar star = found.star;
+          if (turn) {
+            const Eigen::AngleAxisd rotation(sign * k * turn_step, axis);
+            for (Eigen::Vector3d& direction : star.directions) direction = (rotation * direction).normalized();
+          } else {
+            star.centre += sign * k * options.step * axis;
+          }
+          std::optional<StarGrasp> member = search.seated(star);
+          if (!member) break;
+          if (!known(*member)) members.push_back(std::move(*member));
+        }
+      }
+    }
+  }
+  return members;
+}
+
+}  // namespace srps::grasping

@@ -1,0 +1,130 @@
+#include "grasping/star_family.hpp"
+
+#include "grasping/unit_vectors.hpp"
+#include "modeling/geometry/mesh_topology.hpp"
+#include "modeling/geometry/primitive_meshes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace srps::grasping {
+namespace {
+
+constexpr double kRadius = 0.04;
+
+// A ball about the origin and a star through its centre: every arm leaves along the surface's
+// normal, so the star is a grasp, and so is every star turned about the centre.
+struct Ball {
+  const modeling::Mesh mesh = modeling::makeIcosphere(Eigen::Vector3d::Zero(), kRadius, 4);
+  const modeling::ContactSurface surface{mesh};
+  const StarSearchOptions options{};
+  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
+                                         2.0 * options.min_edge_distance};
+  const StarSearch search{surface, sharp_edges, Eigen::Vector3d::Zero(), options};
+  const Eigen::Vector3d plane_normal = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
+
+  StarGrasp centred() const {
+    const auto found = search.seated(regularStar(Eigen::Vector3d::Zero(), plane_normal, Eigen::Vector3d(1.0, 0.4, 0.1)));
+    EXPECT_TRUE(found);
+    return found.value_or(StarGrasp{});
+  }
+  std::vector<StarGrasp> familyOfCentred(int steps) const {
+    StarFamilyOptions options;
+    options.steps = steps;
+    return starFamily(search, centred(), options);
+  }
+};
+
+// Whether every fingertip of `a` is within `distance` of one of `b`'s, written out here apart from
+// the code under test.
+bool allNear(const std::array<FingertipSeat, 3>& a, const std::array<FingertipSeat, 3>& b, double distance) {
+  for (const FingertipSeat& seat : a) {
+    bool near = false;
+    for (const FingertipSeat& other : b) near = near || (seat.centre - other.centre).norm() <= distance;
+    if (!near) return false;
+  }
+  return true;
+}
+
+TEST(StarFamily, EveryTurnOfAStarThroughTheBallsCentreIsAMember) {
+  const Ball ball;
+  const std::vector<StarGrasp> family = ball.familyOfCentred(3);
+  int turned = 0;
+  for (const StarGrasp& member : family) turned += member.star.centre.norm() < 1e-12;
+  // Three axes, both ways, three steps each; every one moves some fingertip by more than the
+  // duplicate distance from every other.
+  EXPECT_EQ(turned, 18);
+}
+
+TEST(StarFamily, ShiftsAlongThePlaneNormalEndWhereTheArmsLeaveTheirCones) {
+  const Ball ball;
+  const std::vector<StarGrasp> family = ball.familyOfCentred(5);
+  // C at height h over the star's plane: every arm meets the sphere at asin(h / R) from its
+  // normal, inside the cone while h ≤ R sin(0.85 atan μ) = 15.3 mm. Steps of 6 mm: ±6 and ±12.
+  const double limit = kRadius * std::sin(ball.options.cone_fraction * std::atan(ball.options.seat.mu));
+  ASSERT_GT(limit, 0.012);
+  ASSERT_LT(limit, 0.018);
+  std::vector<double> heights;
+  for (const StarGrasp& member : family) {
+    const double h = member.star.centre.dot(ball.plane_normal);
+    if ((member.star.centre - h * ball.plane_normal).norm() < 1e-12 && std::abs(h) > 1e-12) heights.push_back(h);
+  }
+  std::sort(heights.begin(), heights.end());
+  ASSERT_EQ(heights.size(), 4u);
+  EXPECT_NEAR(heights[0], -0.012, 1e-12);
+  EXPECT_NEAR(heights[1], -0.006, 1e-12);
+  EXPECT_NEAR(heights[2], 0.006, 1e-12);
+  EXPECT_NEAR(heights[3], 0.012, 1e-12);
+}
+
+TEST(StarFamily, MembersAreDistinctGraspsWithArmsInTheirCones) {
+  const Ball ball;
+  const StarGrasp found = ball.centred();
+  const StarFamilyOptions options;
+  const std::vector<StarGrasp> family = starFamily(ball.search, found, options);
+  ASSERT_GE(family.size(), 24u);
+  const double cone = ball.options.cone_fraction * std::atan(ball.options.seat.mu);
+  const double r = ball.options.seat.tip_radius;
+  for (std::size_t m = 0; m < family.size(); ++m) {
+    const StarGrasp& member = family[m];
+    EXPECT_FALSE(allNear(member.seats, found.seats, options.duplicate_distance)) << "member " << m;
+    for (std::size_t n = 0; n < m; ++n)
+      EXPECT_FALSE(allNear(member.seats, family[n].seats, options.duplicate_distance)) << "members " << n << ", " << m;
+    for (std::size_t i = 0; i < 3; ++i) {
+      // On the sphere, pushed towards its centre (to the facets' sag), within the cone of the
+      // sphere's own normal there, the fingertip resting outside.
+      const Eigen::Vector3d& p = member.seats[i].contacts.front().position;
+      EXPECT_NEAR(p.norm(), kRadius, 2e-4) << "member " << m << " arm " << i;
+      EXPECT_LE(angleBetween(member.star.directions[i], p), cone + 0.01) << "member " << m << " arm " << i;
+      EXPECT_NEAR(member.seats[i].centre.norm(), kRadius + r, 2e-4) << "member " << m << " arm " << i;
+    }
+  }
+}
+
+TEST(StarFamily, SameStarSameFamily) {
+  const Ball ball;
+  const StarGrasp found = ball.centred();
+  const std::vector<StarGrasp> a = starFamily(ball.search, found);
+  const std::vector<StarGrasp> b = starFamily(ball.search, found);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t m = 0; m < a.size(); ++m) {
+    EXPECT_EQ(a[m].star.centre, b[m].star.centre);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(a[m].seats[i].centre, b[m].seats[i].centre);
+  }
+}
+
+TEST(StarFamily, NoStepsOrNoStepLengthGiveNoMembers) {
+  const Ball ball;
+  const StarGrasp found = ball.centred();
+  StarFamilyOptions options;
+  options.steps = 0;
+  EXPECT_TRUE(starFamily(ball.search, found, options).empty());
+  options.steps = 4;
+  options.step = 0.0;
+  EXPECT_TRUE(starFamily(ball.search, found, options).empty());
+}
+
+}  // namespace
+}  // namespace srps::grasping
