@@ -30,19 +30,26 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return s;
 }
 
-// The distance of `force` inside the contact's m-sided inscribed pyramid: the least over its
-// faces, negative outside.
-double insideDistance(const Contact& contact, const Eigen::Vector3d& force, int m) {
-  const FrictionCone cone(contact.normal, contact.mu);
-  const std::vector<Eigen::Vector3d> edges = cone.inscribedForces(m);
-  double nearest = std::numeric_limits<double>::infinity();
+// The unit inward normals of the faces of the contact's m-sided inscribed pyramid, or none when
+// the pyramid has no interior (μ = 0).
+std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m) {
+  const std::vector<Eigen::Vector3d> edges = FrictionCone(contact.normal, contact.mu).inscribedForces(m);
+  std::vector<Eigen::Vector3d> faces;
   for (std::size_t j = 0; j < edges.size(); ++j) {
     Eigen::Vector3d face = edges[j].cross(edges[(j + 1) % edges.size()]);
     if (face.dot(contact.normal) < 0.0) face = -face;  // the inward side of the face
     const double length = face.norm();
-    if (!(length > 0.0)) return -std::numeric_limits<double>::infinity();  // μ = 0: no interior
-    nearest = std::min(nearest, face.dot(force) / length);
+    if (!(length > 0.0)) return {};
+    faces.push_back(face / length);
   }
+  return faces;
+}
+
+// The distance of `force` inside a pyramid given by its faces: the least over them, negative
+// outside.
+double insideDistance(const std::vector<Eigen::Vector3d>& faces, const Eigen::Vector3d& force) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& face : faces) nearest = std::min(nearest, face.dot(force));
   return nearest;
 }
 
@@ -104,6 +111,13 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
   b[6] = 1.0;
   const auto toEquilibrium = [&](Eigen::VectorXd& x) { x -= a.transpose() * solver.solve(a * x - b); };
 
+  // Every round tests the forces against the same pyramids.
+  std::vector<std::vector<Eigen::Vector3d>> pyramids;
+  for (const Contact& c : contacts) {
+    pyramids.push_back(pyramidFaces(c, m));
+    if (pyramids.back().empty()) return std::nullopt;  // no force is strictly inside
+  }
+
   // The trial's nearest equilibrium, then alternating projections between the equilibria and
   // cones a little narrower than the pyramids: they meet whenever such forces exist, and the
   // first equilibrium found inside the pyramids is the proof.
@@ -116,7 +130,7 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
     certificate.forces.clear();
     for (std::size_t i = 0; i < k; ++i) {
       const Eigen::Vector3d force = x.segment<3>(static_cast<Eigen::Index>(3 * i)) / total;
-      certificate.margin = std::min(certificate.margin, insideDistance(contacts[i], force, m));
+      certificate.margin = std::min(certificate.margin, insideDistance(pyramids[i], force));
       certificate.forces.push_back(force);
     }
     return certificate.margin > kMinMargin;
