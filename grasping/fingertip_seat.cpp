@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace srps::grasping {
 namespace {
@@ -23,11 +24,19 @@ double contactSpread(const FingertipSeat& seat) {
   return spread;
 }
 
+double fingertipPlacesDistance(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b) {
+  if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
+  double farthest = 0.0;
+  for (const FingertipSeat& seat : a) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const FingertipSeat& other : b) nearest = std::min(nearest, (other.centre - seat.centre).norm());
+    farthest = std::max(farthest, nearest);
+  }
+  return farthest;
+}
+
 bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance) {
-  if (a.size() != b.size()) return false;
-  return std::all_of(a.begin(), a.end(), [&](const FingertipSeat& seat) {
-    return std::any_of(b.begin(), b.end(), [&](const FingertipSeat& other) { return (other.centre - seat.centre).norm() <= distance; });
-  });
+  return fingertipPlacesDistance(a, b) <= distance;
 }
 
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,

@@ -47,8 +47,12 @@ struct SeatOptions {
 // face, large for one wedged into a corner.
 double contactSpread(const FingertipSeat& seat);
 
-// Whether two grasps put their fingertips in the same places: as many fingertips, each of `a`'s
-// centres within `distance` of one of `b`'s. The planner keeps one grasp of such a pair.
+// How far `a` puts its fingertips from `b`'s: the largest distance from one of `a`'s centres to the
+// nearest of `b`'s; +∞ when they have different numbers of fingertips.
+double fingertipPlacesDistance(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b);
+
+// Whether two grasps put their fingertips in the same places: fingertipPlacesDistance(a, b) is at
+// most `distance`. The planner keeps one grasp of such a pair.
 bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance);
 
 // The fingertip resting on the surface at (or, on a faceted surface, next to) a contact: started

@@ -65,6 +65,12 @@ class Collector {
     if (grasps_.empty() || !candidate.quality.force_closure ||
         !(candidate.quality.epsilon > grasps_.back().quality.epsilon))
       return false;
+    const std::vector<FingertipSeat>& replaced = grasps_.back().seats;
+    const auto apart = [](const std::vector<FingertipSeat>& a, const std::vector<FingertipSeat>& b) {
+      return std::max(fingertipPlacesDistance(a, b), fingertipPlacesDistance(b, a));
+    };
+    for (auto other = grasps_.begin(); other + 1 != grasps_.end(); ++other)
+      if (apart(seats, other->seats) < std::min(apart(replaced, other->seats), options_.refinement_separation)) return false;
     return accept(grasps_.back().type, seats, std::move(candidate), grasps_.back().irregularity, true);
   }
 

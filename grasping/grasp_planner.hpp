@@ -56,6 +56,10 @@ struct GraspPlanningOptions {
   StarFamilyOptions family;
   // Palm placements tried per refinement, best ε first.
   std::size_t max_refinement_placements = 3;
+  // A refined grasp comes no nearer another accepted grasp than the grasp it replaces was, unless
+  // both stay this far apart (m; fingertipPlacesDistance, either way): better grasps lie in few
+  // places, and unchecked the refined grasps crowd there.
+  double refinement_separation = 0.02;
   std::vector<bool> untouchable_triangles;  // empty: every face may be touched
   std::optional<double> support_z;
   std::size_t max_corner_seats = 40;   // best-spread accessible corners kept for Algorithm 1
