@@ -30,6 +30,47 @@ class Collector {
 
   bool full() const { return grasps_.size() >= options_.count; }
 
+  // Evaluates, deduplicates and places one candidate; true when it was accepted.
+  bool offer(GraspType type, const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre,
+             std::optional<double> irregularity) {
+    Evaluated e = evaluate(seats, star_centre);
+    if (!e.quality.force_closure) return false;
+    ++statistics_.force_closure;
+    return accept(type, seats, std::move(e), irregularity, false);
+  }
+
+  // The last grasp accepted, a star's, refined over the star's family: its members evaluated, and
+  // the best of them that replaceLast takes (up to max_refinement_placements tried) in its place.
+  void refineLast(const StarSearch& search, const StarGrasp& found) {
+    const auto refining = Clock::now();
+    StarFamilyOptions family_options = options_.family;
+    family_options.duplicate_distance = options_.duplicate_distance;
+    struct Member {
+      std::vector<FingertipSeat> seats;
+      Evaluated evaluated;
+    };
+    std::vector<Member> members;
+    for (const StarGrasp& member : starFamily(search, found, family_options)) {
+      std::vector<FingertipSeat> member_seats{member.seats.begin(), member.seats.end()};
+      Evaluated evaluated = evaluate(member_seats, member.star.centre);
+      ++statistics_.family_members;
+      if (evaluated.quality.force_closure) members.push_back({std::move(member_seats), std::move(evaluated)});
+    }
+    std::stable_sort(members.begin(), members.end(), [](const Member& l, const Member& r) {
+      return l.evaluated.quality.epsilon > r.evaluated.quality.epsilon;
+    });
+    for (std::size_t i = 0; i < members.size() && i < options_.max_refinement_placements; ++i) {
+      if (replaceLast(members[i].seats, std::move(members[i].evaluated))) {
+        ++statistics_.refined;
+        break;
+      }
+    }
+    statistics_.refinement_seconds += secondsSince(refining);
+  }
+
+  std::vector<PlannedGrasp> take() { return std::move(grasps_); }
+
+ private:
   // The candidate's grasp (every contact of every seat) and its ε.
   struct Evaluated {
     Grasp grasp;
@@ -50,15 +91,6 @@ class Collector {
     return e;
   }
 
-  // Evaluates, deduplicates and places one candidate; true when it was accepted.
-  bool offer(GraspType type, const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre,
-             std::optional<double> irregularity) {
-    Evaluated e = evaluate(seats, star_centre);
-    if (!e.quality.force_closure) return false;
-    ++statistics_.force_closure;
-    return accept(type, seats, std::move(e), irregularity, false);
-  }
-
   // The last grasp accepted, replaced by a candidate of higher ε the hand takes as well and that is
   // no duplicate of another grasp; true when it was.
   bool replaceLast(const std::vector<FingertipSeat>& seats, Evaluated candidate) {
@@ -74,9 +106,6 @@ class Collector {
     return accept(grasps_.back().type, seats, std::move(candidate), grasps_.back().irregularity, true);
   }
 
-  std::vector<PlannedGrasp> take() { return std::move(grasps_); }
-
- private:
   // A duplicate of an accepted grasp (but the last one, when that is to be replaced).
   bool duplicate(const std::vector<FingertipSeat>& seats, bool except_last) const {
     const auto end = except_last && !grasps_.empty() ? grasps_.end() - 1 : grasps_.end();
@@ -90,7 +119,7 @@ class Collector {
   bool accept(GraspType type, const std::vector<FingertipSeat>& seats, Evaluated candidate,
               std::optional<double> irregularity, bool replace_last) {
     if (duplicate(seats, replace_last)) {
-      ++statistics_.duplicates;
+      if (!replace_last) ++statistics_.duplicates;
       return false;
     }
     const auto placed = Clock::now();
@@ -243,31 +272,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
       return;
     // A force grasp the hand takes, refined over its star's family (a mixed grasp's first arm is
     // held in its corner, which the family's moves do not keep).
-    if (type != GraspType::force || !options.refine_over_family) return;
-    const auto refining = Clock::now();
-    StarFamilyOptions family_options = options.family;
-    family_options.duplicate_distance = options.duplicate_distance;
-    struct Member {
-      std::vector<FingertipSeat> seats;
-      Collector::Evaluated evaluated;
-    };
-    std::vector<Member> members;
-    for (const StarGrasp& member : starFamily(search, *found, family_options)) {
-      std::vector<FingertipSeat> member_seats{member.seats.begin(), member.seats.end()};
-      Collector::Evaluated evaluated = collector.evaluate(member_seats, member.star.centre);
-      ++statistics.family_members;
-      if (evaluated.quality.force_closure) members.push_back({std::move(member_seats), std::move(evaluated)});
-    }
-    std::stable_sort(members.begin(), members.end(), [](const Member& l, const Member& r) {
-      return l.evaluated.quality.epsilon > r.evaluated.quality.epsilon;
-    });
-    for (std::size_t i = 0; i < members.size() && i < options.max_refinement_placements; ++i) {
-      if (collector.replaceLast(members[i].seats, std::move(members[i].evaluated))) {
-        ++statistics.refined;
-        break;
-      }
-    }
-    statistics.refinement_seconds += secondsSince(refining);
+    if (type == GraspType::force && options.refine_over_family) collector.refineLast(search, *found);
   };
 
   // Mixed grasps: stars from the corners.
