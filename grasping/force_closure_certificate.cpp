@@ -69,12 +69,14 @@ bool usable(const Contact& contact) {
          std::isfinite(contact.mu) && contact.mu > 0.0;
 }
 
-}  // namespace
-
-std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Contact>& contacts,
-                                                           const std::vector<Eigen::Vector3d>& trial_forces, int m) {
+// The certificate with the equilibrium's rows and the forces in matrices of at most `MaxForces`
+// columns (Eigen::Dynamic: any): a star's three contacts then need no heap for them.
+template <int MaxForces>
+std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& contacts,
+                                               const std::vector<Eigen::Vector3d>& trial_forces, int m) {
+  using Rows = Eigen::Matrix<double, 7, Eigen::Dynamic, Eigen::ColMajor, 7, MaxForces>;
+  using Forces = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxForces, 1>;
   const std::size_t k = contacts.size();
-  if (k < 3 || trial_forces.size() != k || m < 3) return std::nullopt;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < k; ++i) {
     if (!usable(contacts[i]) || !trial_forces[i].allFinite()) return std::nullopt;
@@ -89,16 +91,16 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
   // centroid (lever arms in units of the grasp's size, so that both weigh alike), and Σ n_i·f_i = 1,
   // which keeps the forces from shrinking to nothing.
   const auto n = static_cast<Eigen::Index>(3 * k);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(7, n);
-  Eigen::VectorXd f(n);
+  Rows a = Rows::Zero(7, n);
+  Forces f(n);
   for (std::size_t i = 0; i < k; ++i) {
     const auto col = static_cast<Eigen::Index>(3 * i);
-    a.block<3, 3>(0, col).setIdentity();
-    a.block<3, 3>(3, col) = skew((contacts[i].position - origin) / size);
-    a.block<1, 3>(6, col) = contacts[i].normal.transpose();
-    f.segment<3>(col) = trial_forces[i];
+    a.template block<3, 3>(0, col).setIdentity();
+    a.template block<3, 3>(3, col) = skew((contacts[i].position - origin) / size);
+    a.template block<1, 3>(6, col) = contacts[i].normal.transpose();
+    f.template segment<3>(col) = trial_forces[i];
   }
-  const Eigen::Matrix<double, 6, 6> gram = a.topRows<6>() * a.topRows<6>().transpose();
+  const Eigen::Matrix<double, 6, 6> gram = a.template topRows<6>() * a.template topRows<6>().transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram, Eigen::EigenvaluesOnly);
   if (!(eigen.eigenvalues()[0] > kMinConditioning * eigen.eigenvalues()[5])) return std::nullopt;  // on one line
   const Eigen::Matrix<double, 7, 7> full_gram = a * a.transpose();
@@ -109,7 +111,7 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
     return std::nullopt;
   Eigen::Matrix<double, 7, 1> b = Eigen::Matrix<double, 7, 1>::Zero();
   b[6] = 1.0;
-  const auto toEquilibrium = [&](Eigen::VectorXd& x) { x -= a.transpose() * solver.solve(a * x - b); };
+  const auto toEquilibrium = [&](Forces& x) { x -= a.transpose() * solver.solve(a * x - b); };
 
   // Every round tests the forces against the same pyramids.
   std::vector<std::vector<Eigen::Vector3d>> pyramids;
@@ -122,14 +124,14 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
   // cones a little narrower than the pyramids: they meet whenever such forces exist, and the
   // first equilibrium found inside the pyramids is the proof.
   ForceClosureCertificate certificate;
-  const auto proves = [&](const Eigen::VectorXd& x) {
+  const auto proves = [&](const Forces& x) {
     double total = 0.0;
-    for (std::size_t i = 0; i < k; ++i) total += x.segment<3>(static_cast<Eigen::Index>(3 * i)).norm();
+    for (std::size_t i = 0; i < k; ++i) total += x.template segment<3>(static_cast<Eigen::Index>(3 * i)).norm();
     if (!(total > 0.0) || !std::isfinite(total)) return false;
     certificate.margin = std::numeric_limits<double>::infinity();
     certificate.forces.clear();
     for (std::size_t i = 0; i < k; ++i) {
-      const Eigen::Vector3d force = x.segment<3>(static_cast<Eigen::Index>(3 * i)) / total;
+      const Eigen::Vector3d force = x.template segment<3>(static_cast<Eigen::Index>(3 * i)) / total;
       certificate.margin = std::min(certificate.margin, insideDistance(pyramids[i], force));
       certificate.forces.push_back(force);
     }
@@ -146,11 +148,20 @@ std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Con
     for (std::size_t i = 0; i < k; ++i) {
       const auto col = static_cast<Eigen::Index>(3 * i);
       const double tan_half_angle = kConeShrink * contacts[i].mu * std::cos(std::numbers::pi / m);
-      f.segment<3>(col) = intoCone(f.segment<3>(col), contacts[i].normal, tan_half_angle);
+      f.template segment<3>(col) = intoCone(f.template segment<3>(col), contacts[i].normal, tan_half_angle);
     }
     toEquilibrium(f);
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Contact>& contacts,
+                                                           const std::vector<Eigen::Vector3d>& trial_forces, int m) {
+  if (contacts.size() < 3 || trial_forces.size() != contacts.size() || m < 3) return std::nullopt;
+  if (contacts.size() <= 4) return certify<12>(contacts, trial_forces, m);
+  return certify<Eigen::Dynamic>(contacts, trial_forces, m);
 }
 
 std::optional<ForceClosureCertificate> certifyStarForceClosure(const std::vector<Contact>& contacts,
