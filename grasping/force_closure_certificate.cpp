@@ -30,18 +30,20 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return s;
 }
 
-// The unit inward normals of the faces of the contact's m-sided inscribed pyramid, or none when
-// the pyramid has no interior (μ = 0).
-std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m) {
-  const std::vector<Eigen::Vector3d> edges = FrictionCone(contact.normal, contact.mu).inscribedForces(m);
+// The unit inward normals of the faces of a contact's m-sided inscribed pyramid (edges at
+// θj = 2πj/m about the evaluator's tangent basis, as FrictionCone::inscribedForces). Face j spans
+// edges j and j + 1; its normal, μ cos(π/m) n − (cos θ t1 + sin θ t2) at the middle azimuth
+// θ = 2π(j + ½)/m, is orthogonal to both. `middles` holds those (cos θ, sin θ). Empty when the
+// pyramid has no interior (μ = 0).
+std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m, const std::vector<Eigen::Vector2d>& middles) {
+  const double inradius = contact.mu * std::cos(std::numbers::pi / m);
+  if (!(inradius > 0.0)) return {};
+  const TangentBasis basis = tangentBasis(contact.normal);
+  const double scale = 1.0 / std::sqrt(1.0 + inradius * inradius);
   std::vector<Eigen::Vector3d> faces;
-  for (std::size_t j = 0; j < edges.size(); ++j) {
-    Eigen::Vector3d face = edges[j].cross(edges[(j + 1) % edges.size()]);
-    if (face.dot(contact.normal) < 0.0) face = -face;  // the inward side of the face
-    const double length = face.norm();
-    if (!(length > 0.0)) return {};
-    faces.push_back(face / length);
-  }
+  faces.reserve(middles.size());
+  for (const Eigen::Vector2d& middle : middles)
+    faces.push_back(scale * (inradius * contact.normal - middle.x() * basis.t1 - middle.y() * basis.t2));
   return faces;
 }
 
@@ -100,10 +102,20 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
     a.template block<1, 3>(6, col) = contacts[i].normal.transpose();
     f.template segment<3>(col) = trial_forces[i];
   }
-  const Eigen::Matrix<double, 6, 6> gram = a.template topRows<6>() * a.template topRows<6>().transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram, Eigen::EigenvaluesOnly);
-  if (!(eigen.eigenvalues()[0] > kMinConditioning * eigen.eigenvalues()[5])) return std::nullopt;  // on one line
-  const Eigen::Matrix<double, 7, 7> full_gram = a * a.transpose();
+  // On one line: G Gᵀ's conditioning. With the lever arms r_i taken from the centroid (Σ r_i = 0)
+  // it is block diagonal, k I beside M = Σ [r_i]× [r_i]×ᵀ = Σ (|r_i|² I − r_i r_iᵀ), so M's three
+  // eigenvalues and k are its six.
+  Eigen::Matrix3d levers = Eigen::Matrix3d::Zero();
+  for (const Contact& c : contacts) {
+    const Eigen::Vector3d r = (c.position - origin) / size;
+    levers += r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(levers, Eigen::EigenvaluesOnly);
+  const double contacts_count = static_cast<double>(k);
+  if (!(std::min(eigen.eigenvalues()[0], contacts_count) > kMinConditioning * std::max(eigen.eigenvalues()[2], contacts_count)))
+    return std::nullopt;
+  // A Aᵀ, coefficient by coefficient (a few dozen columns: no blocked product).
+  const Eigen::Matrix<double, 7, 7> full_gram = a.lazyProduct(a.transpose());
   const Eigen::LDLT<Eigen::Matrix<double, 7, 7>> solver(full_gram);
   // With the normals' row in G's row space every equilibrium has Σ n_i·f_i = 0: none pushes into
   // the object at every contact, so there is nothing to prove.
@@ -114,9 +126,14 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
   const auto toEquilibrium = [&](Forces& x) { x -= a.transpose() * solver.solve(a * x - b); };
 
   // Every round tests the forces against the same pyramids.
+  std::vector<Eigen::Vector2d> middles;
+  for (int j = 0; j < m; ++j) {
+    const double theta = 2.0 * std::numbers::pi * (j + 0.5) / m;
+    middles.emplace_back(std::cos(theta), std::sin(theta));
+  }
   std::vector<std::vector<Eigen::Vector3d>> pyramids;
   for (const Contact& c : contacts) {
-    pyramids.push_back(pyramidFaces(c, m));
+    pyramids.push_back(pyramidFaces(c, m, middles));
     if (pyramids.back().empty()) return std::nullopt;  // no force is strictly inside
   }
 
