@@ -16,6 +16,7 @@ srps_library(grasping
     cone_refinement.cpp
     fingertip_seat.cpp
     corner_triplets.cpp
+    star_centre.cpp
     star_search.cpp
     star_family.cpp
     palm_placement.cpp

@@ -36,7 +36,7 @@ std::vector<StarGrasp> starFamily(const StarSearch& search, const StarGrasp& fou
           } else {
             star.centre += sign * k * options.step * axis;
           }
-          std::optional<StarGrasp> member = search.seated(star);
+          std::optional<StarGrasp> member = search.seated(star, options.recentre);
           if (!member) break;
           if (!known(*member)) members.push_back(std::move(*member));
         }

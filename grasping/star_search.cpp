@@ -1,5 +1,6 @@
 #include "grasping/star_search.hpp"
 
+#include "grasping/star_centre.hpp"
 #include "grasping/unit_vectors.hpp"
 
 #include "modeling/geometry/mesh_measures.hpp"
@@ -233,13 +234,36 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
   return e;
 }
 
-std::optional<StarGrasp> StarSearch::seated(const GraspStar& star) const {
+std::optional<GraspStar> StarSearch::recentred(const GraspStar& star, const Evaluation& e) const {
+  std::array<Eigen::Vector3d, 3> points, inward;
+  for (std::size_t i = 0; i < 3; ++i) {
+    points[i] = e.seats[i].contacts.front().position;
+    inward[i] = e.seats[i].approach;
+  }
+  const auto centre = centreWithinCones(points, inward, options_.cone_fraction * std::atan(options_.seat.mu));
+  if (!centre) return std::nullopt;
+  GraspStar moved = star;
+  moved.centre = *centre;
+  for (std::size_t i = 0; i < 3; ++i) moved.directions[i] = (points[i] - *centre).normalized();
+  return moved;
+}
+
+std::optional<StarGrasp> StarSearch::seated(const GraspStar& star, bool recentre) const {
   // The cheap placement first: most stars that fail, fail on it, before any fingertip is settled.
   std::optional<Evaluation> e = evaluate(star, std::nullopt, false);
+  if (!e) return std::nullopt;
+  GraspStar moved = star;
+  if (recentre && e->violations == 0 && !e->inCones()) {
+    const std::optional<GraspStar> centred = recentred(star, *e);
+    if (!centred) return std::nullopt;
+    moved = *centred;
+    e = evaluate(moved, std::nullopt, false);
+    if (!e) return std::nullopt;
+  }
+  if (!e->acceptable()) return std::nullopt;
+  e = evaluate(moved, std::nullopt, true, {}, nullptr, &*e);
   if (!e || !e->acceptable()) return std::nullopt;
-  e = evaluate(star, std::nullopt, true, {}, nullptr, &*e);
-  if (!e || !e->acceptable()) return std::nullopt;
-  return StarGrasp{star, std::move(e->seats), e->cost, 0};
+  return StarGrasp{moved, std::move(e->seats), e->cost, 0};
 }
 
 std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937_64& random,

@@ -87,7 +87,10 @@ class StarSearch {
                                   const std::optional<FingertipSeat>& fixed_first = std::nullopt) const;
 
   // The star's fingertips seated for real, when its arms are in their cones and the criteria hold.
-  std::optional<StarGrasp> seated(const GraspStar& star) const;
+  // With `recentre`, a star whose arms leave their cones while the criteria hold is first moved
+  // to where the cones of the contacts it makes meet (centreWithinCones), its arms re-aimed at
+  // those contacts; the grasp returned is that star's.
+  std::optional<StarGrasp> seated(const GraspStar& star, bool recentre = false) const;
 
   const StarSearchOptions& options() const { return options_; }
   double objectSize() const { return size_; }
@@ -109,6 +112,10 @@ class StarSearch {
   std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
                                      bool settle, const RejectedAt& rejected = {},
                                      const Evaluation* previous = nullptr, const Evaluation* cast = nullptr) const;
+
+  // The star moved to where the cones of the contacts `e` found for it meet, its arms re-aimed at
+  // those contacts: §4's compensation by moving C, in one step.
+  std::optional<GraspStar> recentred(const GraspStar& star, const Evaluation& e) const;
 
   const modeling::ContactSurface& surface_;
   const modeling::SharpEdges& sharp_edges_;

@@ -24,7 +24,8 @@
 //   BM_StarFamilies       the same, and for every force-closure star the family the planner
 //                         refines it over (starFamily: stars turned and shifted a step or more
 //                         from it, each a grasp of its own), its members proved or evaluated the
-//                         same way and counted in `force_closure`; `members` per second.
+//                         same way and counted in `force_closure`; `members` per second;
+//                         recentre:0|1 without and with the family's recentring (the default).
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand (the host's speed drifts: compare within one run of interleaved repetitions):
@@ -240,6 +241,8 @@ void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) 
   std::uniform_real_distribution<double> roll(0.0, 2.0 * std::numbers::pi);
   std::mt19937_64 random(1);
   const EvaluationOptions evaluation = rankingEvaluation();
+  StarFamilyOptions family_options = options.family;
+  if (families) family_options.recentre = state.range(0) != 0;
   std::size_t starts = 0, candidates = 0, certified = 0, force_closure = 0, members = 0;
   const auto closes = [&](const StarGrasp& found) {
     Grasp grasp;
@@ -266,7 +269,7 @@ void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) 
     if (!closes(*found)) continue;
     ++force_closure;
     if (!families) continue;
-    for (const StarGrasp& member : starFamily(search, *found, options.family)) {
+    for (const StarGrasp& member : starFamily(search, *found, family_options)) {
       ++members;
       force_closure += closes(member);
     }
@@ -299,7 +302,7 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_StarSearch/" + entry.name).c_str(), starSearch, entry, false)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_StarFamilies/" + entry.name).c_str(), starSearch, entry, true)
-        ->Unit(benchmark::kMicrosecond);
+        ->ArgName("recentre")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
         ->Unit(benchmark::kMillisecond);
   }

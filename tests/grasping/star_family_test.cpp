@@ -79,6 +79,54 @@ TEST(StarFamily, ShiftsAlongThePlaneNormalEndWhereTheArmsLeaveTheirCones) {
   EXPECT_NEAR(heights[3], 0.012, 1e-12);
 }
 
+TEST(StarFamily, AStarShiftedOutOfItsConesIsRecentredOnTheContactsItMakes) {
+  // C 20 mm from the ball's centre in the star's plane, across the first arm: that arm meets the
+  // sphere asin(20 / 40) = 30° off its normal, outside the 22.6° cone. Recentred, C goes back to
+  // where the normals meet (the ball's centre, to the facets' normals) and the arms are aimed at
+  // the same contacts.
+  const Ball ball;
+  const Eigen::Vector3d first(1.0, 0.4, 0.1);
+  const GraspStar centred = regularStar(Eigen::Vector3d::Zero(), ball.plane_normal, first);
+  const Eigen::Vector3d across = ball.plane_normal.cross(centred.directions[0]).normalized();
+  const GraspStar shifted = regularStar(0.02 * across, ball.plane_normal, first);
+  EXPECT_FALSE(ball.search.seated(shifted));
+  const auto recentred = ball.search.seated(shifted, true);
+  ASSERT_TRUE(recentred);
+  EXPECT_LT(recentred->star.centre.norm(), 1e-3);
+  const auto contacts = castStar(ball.surface, shifted, ball.options.seat.mu, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(contacts);
+  const double cone = ball.options.cone_fraction * std::atan(ball.options.seat.mu);
+  for (std::size_t i = 0; i < 3; ++i) {
+    // The fingertip settles on the facets near the arm's exit (within the seat's settling limit).
+    EXPECT_LT((recentred->seats[i].contacts.front().position - contacts->contacts[i].position).norm(),
+              ball.options.seat.max_settling) << "arm " << i;
+    EXPECT_LE(angleBetween(-recentred->star.directions[i], recentred->seats[i].approach), cone) << "arm " << i;
+  }
+  // Shifted along the plane's normal by 20 mm, every arm is asin(20 / 40) off: no centre in the
+  // plane helps.
+  EXPECT_FALSE(ball.search.seated(regularStar(0.02 * ball.plane_normal, ball.plane_normal, first), true));
+}
+
+TEST(StarFamily, RecentringLetsTheShiftsAcrossTheFirstArmGoOn) {
+  // Across the first arm, shifts of 18 and 24 mm leave the cones (26.7° and 36.9°); recentred, they
+  // are grasps with C back at the ball's centre. Without recentring the family has none such.
+  const Ball ball;
+  const StarGrasp found = ball.centred();
+  StarFamilyOptions options;
+  options.recentre = false;
+  const std::vector<StarGrasp> plain = starFamily(ball.search, found, options);
+  options.recentre = true;
+  const std::vector<StarGrasp> recentred = starFamily(ball.search, found, options);
+  const auto nearCentreNotTurned = [](const std::vector<StarGrasp>& family) {
+    int count = 0;
+    for (const StarGrasp& member : family) count += member.star.centre.norm() > 1e-12 && member.star.centre.norm() < 1e-3;
+    return count;
+  };
+  EXPECT_EQ(nearCentreNotTurned(plain), 0);
+  EXPECT_GE(nearCentreNotTurned(recentred), 4);
+  EXPECT_GT(recentred.size(), plain.size());
+}
+
 TEST(StarFamily, MembersAreDistinctGraspsWithArmsInTheirCones) {
   const Ball ball;
   const StarGrasp found = ball.centred();
