@@ -11,9 +11,20 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// Into (−π, π]. The IK's angles are sums of a few angles within ±π: one subtraction of 2π brings
+// them back, exactly (Sterbenz: the two are within a factor of two of each other), to the value
+// std::remainder gives; it is the fallback for anything else. remainder was a seventh of a
+// placement search's time.
 double wrapAngle(double angle) {
-  angle = std::remainder(angle, 2.0 * kPi);
-  return angle <= -kPi ? angle + 2.0 * kPi : angle;
+  constexpr double kTurn = 2.0 * kPi;
+  if (angle > kPi && angle < 3.0 * kPi) {
+    angle -= kTurn;
+  } else if (angle < -kPi && angle > -3.0 * kPi) {
+    angle += kTurn;
+  } else if (!(angle >= -kPi && angle <= kPi)) {
+    angle = std::remainder(angle, kTurn);
+  }
+  return angle <= -kPi ? angle + kTurn : angle;
 }
 
 // The flexion plane after abduction: u along the finger's curl direction x, v along the
@@ -37,10 +48,15 @@ std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi, co
   const double cosine = (wu * wu + wv * wv - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (!(std::abs(cosine) <= 1.0 + 1e-12)) return std::nullopt;
   const double base = std::acos(std::clamp(cosine, -1.0, 1.0));
+  // The two elbow branches q2 = ±base share the wrist's direction and, mirrored, the angle the
+  // middle link adds (sin, atan2 odd; cos even): each is computed once.
+  const double wrist = std::atan2(wu, wv);
+  const double elbow = std::atan2(l2 * std::sin(base), l1 + l2 * std::cos(base));
   std::optional<PlanarSolution> best;
-  for (const double q2 : {base, -base}) {
+  for (const double sign : {1.0, -1.0}) {
     PlanarSolution solution;
-    const double q1 = std::atan2(wu, wv) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    const double q2 = sign * base;
+    const double q1 = wrist - sign * elbow;
     solution.q = {wrapAngle(q1), wrapAngle(q2), wrapAngle(phi - q1 - q2)};
     solution.within_limits = true;
     for (std::size_t k = 0; k < 3; ++k)
@@ -50,6 +66,71 @@ std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi, co
   }
   return best;
 }
+
+// Which distal angles φ can possibly do, known without solving: the wrist W = T − l3 (sin φ,
+// cos φ) is at |W|² = |T|² + l3² − 2 l3 |T| cos ψ, ψ = φ − θ with θ the target's direction, and
+// the elbow's flexion q2 = ±acos((|W|² − l1² − l2²) / (2 l1 l2)) follows from |W| alone. So
+// reaching (|W| within l1 ± l2) and q2 within its limits each hold on a band of |ψ|. A placement
+// search asks for hundreds of thousands of fingertips, nine in ten of them out of reach or
+// beyond the limits; the scan of φ then skips the samples outside the bands instead of solving
+// them (four transcendental functions each), and solves those inside or within a margin of a
+// band's edge exactly as before, so the answers are the same.
+class DistalAngleBands {
+ public:
+  DistalAngleBands(const PlanarTask& task, const FingerDescription& finger) {
+    const double l1 = task.lengths[0], l2 = task.lengths[1], l3 = task.lengths[2];
+    const double t = std::hypot(task.u, task.v);
+    // Far from the knuckle only: on it every φ is alike and the bands degenerate.
+    if (!(t > 1e-6) || !(l3 > 0.0)) return;
+    active_ = true;
+    direction_ = std::atan2(task.u, task.v);
+    const double a = l1 * l1 + l2 * l2, c = 2.0 * l1 * l2;
+    // |W|² over [low, high] ↦ |ψ| over a band.
+    const auto band = [&](double low, double high) {
+      const double k_low = (t * t + l3 * l3 - high) / (2.0 * l3 * t);
+      const double k_high = (t * t + l3 * l3 - low) / (2.0 * l3 * t);
+      if (k_high < -1.0 || k_low > 1.0 || low > high) return Band{};
+      return Band{true, std::acos(std::min(1.0, k_high)), std::acos(std::max(-1.0, k_low))};
+    };
+    reach_ = band(a - c * (1.0 + 1e-12), a + c * (1.0 + 1e-12));
+    // The elbow angles q2 = +b and q2 = −b (b in [0, π]) within the limits, as one hull of b.
+    const double q_min = finger.q_min[2], q_max = finger.q_max[2];
+    double b_low = kPi, b_high = 0.0;
+    const auto allow = [&](double low, double high) {
+      low = std::max(low, 0.0);
+      high = std::min(high, kPi);
+      if (low > high) return;
+      b_low = std::min(b_low, low);
+      b_high = std::max(b_high, high);
+    };
+    allow(q_min, q_max);
+    allow(-q_max, -q_min);
+    if (b_low <= b_high) limits_ = band(a + c * std::cos(b_high), a + c * std::cos(b_low));
+  }
+
+  enum class Sample { unreachable, beyond_limits, solve };
+  Sample classify(double phi) const {
+    if (!active_) return Sample::solve;
+    const double psi = std::abs(wrapAngle(phi - direction_));
+    if (reach_.outside(psi)) return Sample::unreachable;
+    if (!reach_.inside(psi)) return Sample::solve;
+    return limits_.outside(psi) ? Sample::beyond_limits : Sample::solve;
+  }
+
+ private:
+  // Rounding in either computation moves |ψ| by far less than this near a band's edge (acos is
+  // steepest at ±1: 1e-15 in its argument is 5e-8 rad).
+  static constexpr double kMargin = 1e-6;
+  struct Band {
+    bool any = false;
+    double low = 0.0, high = 0.0;
+    bool outside(double psi) const { return !any || psi < low - kMargin || psi > high + kMargin; }
+    bool inside(double psi) const { return any && psi > low + kMargin && psi < high - kMargin; }
+  };
+  bool active_ = false;
+  double direction_ = 0.0;
+  Band reach_, limits_;
+};
 
 // The best flexions for one abduction root: the distal angle φ is the redundancy; the best is
 // the approach projected into the flexion plane, else the feasible φ nearest it (the approach
@@ -67,10 +148,17 @@ std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger
   constexpr double kStep = kPi / 72.0;
   // The approach angle is at least |φ − φ*|, so only offsets within the window can do.
   const int steps = 2 * static_cast<int>(std::ceil(std::min(window, kPi) / kStep));
+  const DistalAngleBands bands(task, finger);
   std::optional<double> best_offset;
   for (int step = 0; step <= steps && !best_offset; ++step) {
     // Offsets in order of size: 0, +δ, −δ, +2δ, …
     const double offset = (step % 2 == 1 ? 1.0 : -1.0) * kStep * ((step + 1) / 2);
+    const DistalAngleBands::Sample sample = bands.classify(preferred + offset);
+    if (sample == DistalAngleBands::Sample::unreachable) continue;
+    if (sample == DistalAngleBands::Sample::beyond_limits) {
+      reachable = true;
+      continue;
+    }
     const auto planar = solvePlanar(task, preferred + offset, finger);
     if (!planar) continue;
     reachable = true;
