@@ -65,6 +65,16 @@ TEST(FingerIk, ReportsPointsItCannotReach) {
   // Sideways at 60°: the abduction would pass its 32.7° limit.
   EXPECT_EQ(solveFingerIk(hand, 0, base + 0.1 * (std::cos(1.05) * z - std::sin(1.05) * y), z).status,
             FingerIkStatus::joint_limits);
+  // 1 cm past the knuckle: the wrist can be 2.9-4.9 cm from it, within the two links' reach
+  // (1.6-9.2 cm) but nearer than the 6.2 cm the elbow's 1.7 rad limit allows, at every distal
+  // angle. The scan's bands rule those out unsolved; the answer must still be "limits".
+  const Eigen::Vector3d knuckle = base + f.lengths[0] * z;
+  for (const bool classify : {true, false}) {
+    FingerIkOptions options;
+    options.classify_failures = classify;
+    EXPECT_EQ(solveFingerIk(hand, 0, knuckle + 0.01 * z, z, options).status, FingerIkStatus::joint_limits);
+    EXPECT_EQ(solveFingerIk(hand, 0, knuckle + 0.01 * z, -z, options).status, FingerIkStatus::joint_limits);
+  }
   // A reachable point with an approach from behind the fingertip.
   const Eigen::Vector3d tip = hand.tipCentre(0, FingerJoints(0, 0.2, 0.2, 0.2));
   EXPECT_EQ(solveFingerIk(hand, 0, tip, -z).status, FingerIkStatus::approach_angle);
