@@ -58,7 +58,13 @@ double fingertipPlacesDistance(std::span<const FingertipSeat> a, std::span<const
 }
 
 bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance) {
-  return fingertipPlacesDistance(a, b) <= distance;
+  if (a.size() != b.size()) return fingertipPlacesDistance(a, b) <= distance;
+  // fingertipPlacesDistance(a, b) <= distance, left at the first fingertip with none of b's near:
+  // most pairs a family or the planner compares are far apart, and their first fingertip says so.
+  return std::all_of(a.begin(), a.end(), [&](const FingertipSeat& seat) {
+    return std::any_of(b.begin(), b.end(),
+                       [&](const FingertipSeat& other) { return (other.centre - seat.centre).norm() <= distance; });
+  });
 }
 
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
