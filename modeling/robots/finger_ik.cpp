@@ -67,21 +67,26 @@ std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi, co
   return best;
 }
 
-// Which distal angles φ can possibly do, known without solving: the wrist W = T − l3 (sin φ,
-// cos φ) is at |W|² = |T|² + l3² − 2 l3 |T| cos ψ, ψ = φ − θ with θ the target's direction, and
-// the elbow's flexion q2 = ±acos((|W|² − l1² − l2²) / (2 l1 l2)) follows from |W| alone. So
-// reaching (|W| within l1 ± l2) and q2 within its limits each hold on a band of |ψ|. A placement
-// search asks for hundreds of thousands of fingertips, nine in ten of them out of reach or
-// beyond the limits; the scan of φ then skips the samples outside the bands instead of solving
-// them (four transcendental functions each), and solves those inside or within a margin of a
-// band's edge exactly as before, so the answers are the same.
-class DistalAngleBands {
+// Which distal angles φ cannot do, known without solving them. A placement search asks for
+// hundreds of thousands of fingertips, nine in ten out of reach or beyond the limits, and
+// solving a distal angle costs four transcendental functions; the scan skips the angles this
+// screen rules out and solves the others exactly as before, so the answers are the same (the
+// screen says "cannot" only with a margin of 1e-6 rad to spare, far above either computation's
+// rounding).
+// - Bands, once per abduction root: the wrist W = T − l3 (sin φ, cos φ) is at |W|² = |T|² + l3² −
+//   2 l3 |T| cos ψ, ψ = φ − θ with θ the target's direction, and the elbow's flexion q2 =
+//   ±acos((|W|² − l1² − l2²) / (2 l1 l2)) follows from |W| alone. So reaching (|W| within
+//   l1 ± l2) and q2 within its limits each hold on a band of |ψ|.
+// - Then, per angle inside both, the elbow E where the circles |E| = l1 and |W − E| = l2 meet,
+//   one point per branch, without trigonometry: q1 is E's direction, q3 the turn from W − E to
+//   the distal phalanx; a branch with one of them outside its limits' arc cannot do.
+class DistalAngleScreen {
  public:
-  DistalAngleBands(const PlanarTask& task, const FingerDescription& finger) {
+  DistalAngleScreen(const PlanarTask& task, const FingerDescription& finger) : task_(task) {
     const double l1 = task.lengths[0], l2 = task.lengths[1], l3 = task.lengths[2];
     const double t = std::hypot(task.u, task.v);
     // Far from the knuckle only: on it every φ is alike and the bands degenerate.
-    if (!(t > 1e-6) || !(l3 > 0.0)) return;
+    if (!(t > 1e-6) || !(l1 > 0.0) || !(l2 > 0.0) || !(l3 > 0.0)) return;
     active_ = true;
     direction_ = std::atan2(task.u, task.v);
     const double a = l1 * l1 + l2 * l2, c = 2.0 * l1 * l2;
@@ -94,18 +99,17 @@ class DistalAngleBands {
     };
     reach_ = band(a - c * (1.0 + 1e-12), a + c * (1.0 + 1e-12));
     // The elbow angles q2 = +b and q2 = −b (b in [0, π]) within the limits, as one hull of b.
-    const double q_min = finger.q_min[2], q_max = finger.q_max[2];
-    double b_low = kPi, b_high = 0.0;
-    const auto allow = [&](double low, double high) {
-      low = std::max(low, 0.0);
-      high = std::min(high, kPi);
-      if (low > high) return;
-      b_low = std::min(b_low, low);
-      b_high = std::max(b_high, high);
-    };
-    allow(q_min, q_max);
-    allow(-q_max, -q_min);
-    if (b_low <= b_high) limits_ = band(a + c * std::cos(b_high), a + c * std::cos(b_low));
+    for (const double sign : {1.0, -1.0}) {
+      const double low = std::max(0.0, sign > 0.0 ? finger.q_min[2] : -finger.q_max[2]);
+      const double high = std::min(kPi, sign > 0.0 ? finger.q_max[2] : -finger.q_min[2]);
+      if (low > high) continue;
+      b_low_ = std::min(b_low_, low);
+      b_high_ = std::max(b_high_, high);
+    }
+    if (b_low_ <= b_high_) limits_ = band(a + c * std::cos(b_high_), a + c * std::cos(b_low_));
+    proximal_ = Arc::between(finger.q_min[1], finger.q_max[1]);
+    elbow_ = Arc::between(finger.q_min[2], finger.q_max[2]);
+    distal_ = Arc::between(finger.q_min[3], finger.q_max[3]);
   }
 
   enum class Sample { unreachable, beyond_limits, solve };
@@ -114,12 +118,11 @@ class DistalAngleBands {
     const double psi = std::abs(wrapAngle(phi - direction_));
     if (reach_.outside(psi)) return Sample::unreachable;
     if (!reach_.inside(psi)) return Sample::solve;
-    return limits_.outside(psi) ? Sample::beyond_limits : Sample::solve;
+    if (limits_.outside(psi)) return Sample::beyond_limits;
+    return branchesBeyondLimits(phi) ? Sample::beyond_limits : Sample::solve;
   }
 
  private:
-  // Rounding in either computation moves |ψ| by far less than this near a band's edge (acos is
-  // steepest at ±1: 1e-15 in its argument is 5e-8 rad).
   static constexpr double kMargin = 1e-6;
   struct Band {
     bool any = false;
@@ -127,9 +130,61 @@ class DistalAngleBands {
     bool outside(double psi) const { return !any || psi < low - kMargin || psi > high + kMargin; }
     bool inside(double psi) const { return any && psi > low + kMargin && psi < high - kMargin; }
   };
+  // The directions (sin q, cos q) of the angles q in [low, high], a span under π − 2 margins;
+  // wider (or empty) spans rule nothing out.
+  struct Arc {
+    bool usable = false;
+    Eigen::Vector2d middle = Eigen::Vector2d::Zero();
+    double cos_outside = -1.0;  // a unit direction with a smaller dot is outside by the margin
+    static Arc between(double low, double high) {
+      Arc arc;
+      const double half = 0.5 * (high - low);
+      if (!(half >= 0.0) || !(half + kMargin < 0.5 * kPi)) return arc;
+      const double mid = 0.5 * (low + high);
+      arc.usable = true;
+      arc.middle = Eigen::Vector2d(std::sin(mid), std::cos(mid));
+      arc.cos_outside = std::cos(half + kMargin);
+      return arc;
+    }
+    bool outside(const Eigen::Vector2d& unit) const { return usable && unit.dot(middle) < cos_outside; }
+  };
+
+  // Whether both elbow branches at distal angle φ have a joint outside its limits (by the margin).
+  bool branchesBeyondLimits(double phi) const {
+    const double l1 = task_.lengths[0], l2 = task_.lengths[1], l3 = task_.lengths[2];
+    const Eigen::Vector2d distal(std::sin(phi), std::cos(phi));
+    const Eigen::Vector2d wrist = Eigen::Vector2d(task_.u, task_.v) - l3 * distal;
+    const double d2 = wrist.squaredNorm(), d = std::sqrt(d2);
+    if (!(d > 1e-9)) return false;
+    const Eigen::Vector2d along = wrist / d;
+    // Turning a direction (sin α, cos α) by +Δ adds Δ to α: the +Δ side is (cos α, −sin α).
+    const Eigen::Vector2d side(along.y(), -along.x());
+    const double reach = (d2 + l1 * l1 - l2 * l2) / (2.0 * d);
+    const double height = std::sqrt(std::max(0.0, l1 * l1 - reach * reach));
+    const double cosine = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+    for (const int branch : {0, 1}) {
+      // q2 = +b bends the elbow back from W's direction (q1 = θ_W − atan2(l2 sin q2, …)).
+      const double sign = branch == 0 ? 1.0 : -1.0;
+      // The branch's q2 direction: (sin q2, cos q2) = (sign sin b, cos b).
+      const Eigen::Vector2d flexion(sign * std::sqrt(std::max(0.0, 1.0 - cosine * cosine)), cosine);
+      if (elbow_.outside(flexion)) continue;
+      const Eigen::Vector2d elbow = reach * along - sign * height * side;
+      if (proximal_.outside(elbow / l1)) continue;
+      const Eigen::Vector2d middle = (wrist - elbow) / l2;
+      // q3 is the turn from the middle link's direction to the distal one's.
+      const Eigen::Vector2d turn(distal.x() * middle.y() - distal.y() * middle.x(), distal.dot(middle));
+      if (distal_.outside(turn)) continue;
+      return false;  // this branch may be within its limits: solve it
+    }
+    return true;
+  }
+
+  PlanarTask task_;
   bool active_ = false;
   double direction_ = 0.0;
   Band reach_, limits_;
+  double b_low_ = kPi, b_high_ = 0.0;
+  Arc proximal_, elbow_, distal_;
 };
 
 // The best flexions for one abduction root: the distal angle φ is the redundancy; the best is
@@ -148,14 +203,14 @@ std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger
   constexpr double kStep = kPi / 72.0;
   // The approach angle is at least |φ − φ*|, so only offsets within the window can do.
   const int steps = 2 * static_cast<int>(std::ceil(std::min(window, kPi) / kStep));
-  const DistalAngleBands bands(task, finger);
+  const DistalAngleScreen screen(task, finger);
   std::optional<double> best_offset;
   for (int step = 0; step <= steps && !best_offset; ++step) {
     // Offsets in order of size: 0, +δ, −δ, +2δ, …
     const double offset = (step % 2 == 1 ? 1.0 : -1.0) * kStep * ((step + 1) / 2);
-    const DistalAngleBands::Sample sample = bands.classify(preferred + offset);
-    if (sample == DistalAngleBands::Sample::unreachable) continue;
-    if (sample == DistalAngleBands::Sample::beyond_limits) {
+    const DistalAngleScreen::Sample sample = screen.classify(preferred + offset);
+    if (sample == DistalAngleScreen::Sample::unreachable) continue;
+    if (sample == DistalAngleScreen::Sample::beyond_limits) {
       reachable = true;
       continue;
     }

@@ -40,6 +40,31 @@ TEST(FingerIk, RecoversRandomConfigurationsWithinTheLimits) {
   EXPECT_EQ(solved, 2000);
 }
 
+TEST(FingerIk, RecoversConfigurationsOnTheirJointLimits) {
+  // Every joint 1e-9 rad inside its lower limit, inside its upper limit, or between (3⁴ poses):
+  // the scan's screen rules distal angles out only with a margin of 1e-6 rad, so poses on the
+  // limits' edges come back exactly. (Exactly on them, with all three flexions at a limit, the
+  // pose is the only one left and rounding may put it outside.)
+  const HandModel hand = shippedHand();
+  for (std::size_t finger = 0; finger < hand.fingerCount(); ++finger) {
+    const FingerDescription& f = hand.finger(finger);
+    for (int code = 0; code < 81; ++code) {
+      FingerJoints q;
+      for (int k = 0, rest = code; k < 4; ++k, rest /= 3) {
+        const auto j = static_cast<std::size_t>(k);
+        const double choices[3] = {f.q_min[j] + 1e-9, 0.5 * (f.q_min[j] + f.q_max[j]), f.q_max[j] - 1e-9};
+        q[k] = choices[rest % 3];
+      }
+      const FingerFrames frames = hand.fingerFrames(finger, q);
+      const Eigen::Vector3d tip = frames.link_end[3].translation();
+      const FingerIkResult result = solveFingerIk(hand, finger, tip, frames.link_end[3].linear().col(2));
+      ASSERT_EQ(result.status, FingerIkStatus::reached) << "finger " << finger << " joints " << q.transpose();
+      EXPECT_TRUE(hand.withinLimits(finger, result.q, 1e-12));
+      EXPECT_LT((hand.tipCentre(finger, result.q) - tip).norm(), 1e-9) << "finger " << finger << " joints " << q.transpose();
+    }
+  }
+}
+
 TEST(FingerIk, ApproachOutOfTheFlexionPlaneIsMatchedAsCloselyAsPossible) {
   const HandModel hand = shippedHand();
   const FingerJoints q(0.0, 0.6, 0.5, 0.4);
