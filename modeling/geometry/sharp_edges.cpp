@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace srps::modeling {
@@ -39,6 +40,36 @@ SharpEdges::SharpEdges(const Mesh& mesh, const MeshTopology& topology, double cr
       for (int y = lo.y(); y <= hi.y(); ++y)
         for (int z = lo.z(); z <= hi.z(); ++z) grid_[key({x, y, z})].push_back(index);
   }
+  if (grid_.empty()) return;
+  Eigen::Vector3i low = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  Eigen::Vector3i high = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+  for (const auto& [a, b] : segments_) {
+    low = low.cwiseMin(cellOf(a.cwiseMin(b)));
+    high = high.cwiseMax(cellOf(a.cwiseMax(b)));
+  }
+  const Eigen::Array3d size = (high - low).cast<double>().array() + 1.0;
+  constexpr double kMaxCells = 1 << 22;  // 4 MB of flags
+  if (size.prod() > kMaxCells) return;
+  occupied_low_ = low;
+  occupied_size_ = size.cast<int>().matrix();
+  occupied_.assign(static_cast<std::size_t>(size.prod()), 0);
+  for (const auto& [a, b] : segments_) {
+    const Eigen::Vector3i lo = cellOf(a.cwiseMin(b)) - low, hi = cellOf(a.cwiseMax(b)) - low;
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z)
+          occupied_[(static_cast<std::size_t>(x) * static_cast<std::size_t>(occupied_size_.y()) + static_cast<std::size_t>(y)) *
+                        static_cast<std::size_t>(occupied_size_.z()) + static_cast<std::size_t>(z)] = 1;
+  }
+}
+
+inline bool SharpEdges::mayHold(const Eigen::Vector3i& cell) const {
+  if (occupied_.empty()) return !grid_.empty();
+  const Eigen::Vector3i offset = cell - occupied_low_;
+  if ((offset.array() < 0).any() || (offset.array() >= occupied_size_.array()).any()) return false;
+  return occupied_[(static_cast<std::size_t>(offset.x()) * static_cast<std::size_t>(occupied_size_.y()) +
+                    static_cast<std::size_t>(offset.y())) * static_cast<std::size_t>(occupied_size_.z()) +
+                   static_cast<std::size_t>(offset.z())] != 0;
 }
 
 SharpEdges::CellKey SharpEdges::key(const Eigen::Vector3i& cell) const {
@@ -57,6 +88,7 @@ bool SharpEdges::visitNear(const Eigen::Vector3d& point, double reach, Visit vis
   for (int x = lo.x(); x <= hi.x(); ++x)
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int z = lo.z(); z <= hi.z(); ++z) {
+        if (!mayHold({x, y, z})) continue;
         const auto found = grid_.find(key({x, y, z}));
         if (found == grid_.end()) continue;
         for (const int index : found->second) {

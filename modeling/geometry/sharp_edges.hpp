@@ -39,9 +39,18 @@ class SharpEdges {
   CellKey key(const Eigen::Vector3i& cell) const;
   Eigen::Vector3i cellOf(const Eigen::Vector3d& point) const;
 
+  // Whether `cell` holds a segment, from the occupancy bitmap when there is one.
+  bool mayHold(const Eigen::Vector3i& cell) const;
+
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segments_;
   double cell_ = 1.0;
   std::unordered_map<CellKey, std::vector<int>> grid_;
+  // One flag per cell of the box around the occupied cells, so that a query asks the hash map only
+  // for cells that hold a segment: most contacts have none near, and their eight hash lookups
+  // were most of the test's time. Left empty when the box would be too large.
+  Eigen::Vector3i occupied_low_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i occupied_size_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint8_t> occupied_;
 };
 
 }  // namespace srps::modeling

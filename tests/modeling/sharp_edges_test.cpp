@@ -44,7 +44,25 @@ TEST(SharpEdges, AnyNearerThanAgreesWithTheAnalyticDistance) {
     }
     EXPECT_FALSE(edges.anyNearerThan({0.5, 0.5, 0.5}, 0.45));  // the cube's centre, 0.707 from every edge
     EXPECT_TRUE(edges.anyNearerThan({-0.05, -0.05, 0.5}, 0.08));  // outside, next to a vertical crease
+    // Far outside the cells that hold edges (the occupancy flags' box), on every side.
+    EXPECT_FALSE(edges.anyNearerThan({3.0, 3.0, 3.0}, 0.1));
+    EXPECT_FALSE(edges.anyNearerThan({-2.0, 0.5, 0.5}, 0.1));
+    EXPECT_EQ(edges.distanceToNearest({0.5, -4.0, 0.5}, 0.5), 0.5);
   }
+}
+
+TEST(SharpEdges, AGridTooLargeForItsOccupancyFlagsAnswersTheSame) {
+  // A 60 m cube in 2 cm cells: 3000³ cells, beyond the flags' budget, so every query goes to the
+  // hash map. Near one top edge, against the analytic distance.
+  const Mesh cube = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(60.0));
+  const SharpEdges edges(cube, analyzeTopology(cube), std::numbers::pi / 6, 0.02);
+  std::mt19937 random(7u);
+  std::uniform_real_distribution<double> u(0.0, 0.03);
+  for (int i = 0; i < 500; ++i) {
+    const double x = 30.0 + 100.0 * u(random), y = u(random);
+    EXPECT_EQ(edges.anyNearerThan({x, y, 60.0}, 0.01), y < 0.01) << x << " " << y;
+  }
+  EXPECT_FALSE(edges.anyNearerThan({30.0, 30.0, 60.0}, 0.01));
 }
 
 TEST(SharpEdges, SmoothSphereHasNoneAndOpenMeshHasItsBoundary) {
