@@ -18,9 +18,10 @@ struct StarFamilyOptions {
   // Stars whose fingertips are all within this distance of another's are the same grasp (m).
   double duplicate_distance = 0.005;
   // A step whose arms leave their cones (the criteria holding) is moved to where the cones of its
-  // contacts meet before the way is given up (StarSearch::seated's recentring). On bunny00 and the
-  // drill, where a step from a star often tilts an arm out of its cone on a bumpy surface, this
-  // finds 23-32 % more force-closure grasps per second; 2-12 % on the other YCB meshes.
+  // contacts meet before the way is given up (StarSearch::seated's recentring). On bunny00, where a
+  // step from a star often tilts an arm out of its cone on a bumpy surface, this finds 26 % more
+  // force-closure grasps per second; 10-11 % on the mustard bottle and the drill, 1-5 % on the
+  // other YCB meshes (docs/benchmarks.md).
   bool recentre = true;
 };
 
