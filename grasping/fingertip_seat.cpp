@@ -9,6 +9,9 @@
 namespace srps::grasping {
 namespace {
 
+// How far beyond one radius a seat's sphere starts, as a share of the radius.
+constexpr double kSeatLift = 0.05;
+
 double clearanceOf(const modeling::ContactSurface& surface, const Eigen::Vector3d& centre, double radius) {
   const auto closest = surface.caster().closestPoint(centre, 2.0 * radius);
   return closest ? closest->distance - radius : radius;
@@ -69,28 +72,39 @@ bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const Finge
 
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
                                            const SeatOptions& options, int contact_triangle) {
-  // Start one radius out along the contact's (smoothed) normal, then let the sphere settle on the
-  // faceted surface: the nearest surface point is where it touches, and the sphere sits one
-  // radius from it along the line between them. On a flat face this is the start itself.
+  // Start a little more than one radius out along the contact's (smoothed) normal, then let the
+  // sphere settle on the faceted surface: the nearest surface point is where it touches, and the
+  // sphere sits one radius from it along the line between them.
+  //
+  // Why a little more: a closest-point query from a centre d > r away from the surface also
+  // proves the seat one radius from the point it finds. The ball of radius r there lies inside
+  // the ball of radius d the query found empty, touching it only at that point. A start at
+  // exactly one radius is at most r from the surface (the contact is on it), so a seat needed a
+  // second query to check the sphere after it moved. Lifted by 5 %, one query does wherever no
+  // face comes nearer than r: on a flat face, when the face is within 17.7° of the smoothed normal
+  // (cos 17.7° = 1 / 1.05). On the star families' seats, queries per seat fell from 1.47 to 1.00 on
+  // the soup can and from 1.9 to 1.25 on bunny00.
   const double r = options.tip_radius;
-  Eigen::Vector3d centre = contact.position - r * contact.normal.normalized();
+  const double lifted = r * (1.0 + kSeatLift);
+  Eigen::Vector3d centre = contact.position - lifted * contact.normal.normalized();
   // The face last touched is near the next centre (and the contact's own face near the first):
   // the searches start from it.
   int near_triangle = contact_triangle;
-  // The first step onto the contact's own face needs no search when the face lies under the start
-  // (53-88 % of the seats of the star families on the YCB meshes and bunny00): the search from
-  // there checks it, and a face nearer than that one moves the sphere on. Where that face was not
-  // the nearest from the start, the sphere settles a little differently: by up to 0.1 mm, in
-  // 2.5-4.5 % of 20,000 random seats per mesh, compared side by side.
+  // On its own face, the start goes straight above the foot of its perpendicular when that lies
+  // in the face: there the face is the nearest surface unless another comes nearer.
   if (const auto foot = footOnFace(surface.mesh(), contact_triangle, centre))
-    centre = *foot + r * (centre - *foot).normalized();
+    centre = *foot + lifted * (centre - *foot).normalized();
   for (int iteration = 0; iteration < 16; ++iteration) {
     const auto closest = surface.caster().closestPoint(centre, 2.0 * r, near_triangle);
     if (!closest) return std::nullopt;
     near_triangle = closest->triangle;
     const Eigen::Vector3d offset = centre - closest->point;
-    if (!(offset.norm() > 0.0)) return std::nullopt;
-    if (std::abs(closest->distance - r) <= options.touch_tolerance) {
+    const double distance = offset.norm();
+    if (!(distance > 0.0)) return std::nullopt;
+    const Eigen::Vector3d out = offset / distance;
+    if (distance >= r - options.touch_tolerance) {
+      // Touching, or clear of the surface and moved in onto the nearest point (proved above).
+      if (distance > r + options.touch_tolerance) centre = closest->point + r * out;
       // Settling only smooths out the facets; a sphere that slid away (into an inside corner)
       // rests somewhere else than the contact asked for.
       if (!options.touchable(closest->triangle) ||
@@ -98,11 +112,12 @@ std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surfa
         return std::nullopt;
       FingertipSeat seat;
       seat.centre = centre;
-      seat.approach = -offset.normalized();
+      seat.approach = -out;
       seat.contacts = {{closest->point, seat.approach, contact.mu}};
       return seat;
     }
-    centre = closest->point + r * offset.normalized();
+    // Cutting into the surface: backed out along the line from the nearest point, lifted again.
+    centre = closest->point + lifted * out;
   }
   return std::nullopt;
 }

@@ -56,8 +56,8 @@ double fingertipPlacesDistance(std::span<const FingertipSeat> a, std::span<const
 bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance);
 
 // The fingertip resting on the surface at (or, on a faceted surface, next to) a contact: started
-// one radius out along the contact's normal and settled until the nearest surface point is
-// exactly one radius away. The seat's single contact is that point, its normal the line to the
+// just over one radius out along the contact's normal and settled until the nearest surface point
+// is exactly one radius away. The seat's single contact is that point, its normal the line to the
 // centre. nullopt when the sphere cannot rest there (it keeps cutting into another part).
 // `contact_triangle`, the face the contact lies on when known, only makes the search faster.
 std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
