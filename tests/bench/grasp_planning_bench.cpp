@@ -26,6 +26,10 @@
 //                         from it, each a grasp of its own), its members proved or evaluated the
 //                         same way and counted in `force_closure`; `members` per second;
 //                         recentre:0|1 without and with the family's recentring (the default).
+//   BM_PairedRate         the ratio, families (the default options) against the baseline,
+//                         with the two given 20 ms slices of CPU time in turn in every iteration,
+//                         so that the host's drift over the run falls on both alike; counters:
+//                         `baseline_fc_per_s`, `families_fc_per_s` and their `ratio`.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand (the host's speed drifts: compare within one run of interleaved repetitions):
@@ -46,6 +50,8 @@
 #include "tests/support/test_data.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <map>
 #include <memory>
@@ -161,15 +167,26 @@ EvaluationOptions rankingEvaluation() {
 }
 
 // The baseline as it stands: sample, evaluate, nothing else in the loop.
-void randomTriples(benchmark::State& state, const BenchMesh& entry) {
-  RandomTriples triples(sceneOf(entry));
-  const EvaluationOptions evaluation = rankingEvaluation();
-  std::size_t force_closure = 0;
-  for (auto _ : state) {
-    const GraspQuality quality = evaluateGrasp(triples.next(), evaluation);
+class BaselineSampler {
+ public:
+  explicit BaselineSampler(const PlanningScene& scene) : triples_(scene) {}
+
+  // One triple; whether it closes.
+  bool next() {
+    const GraspQuality quality = evaluateGrasp(triples_.next(), evaluation_);
     benchmark::DoNotOptimize(quality);
-    force_closure += quality.force_closure;
+    return quality.force_closure;
   }
+
+ private:
+  RandomTriples triples_;
+  EvaluationOptions evaluation_ = rankingEvaluation();
+};
+
+void randomTriples(benchmark::State& state, const BenchMesh& entry) {
+  BaselineSampler baseline(sceneOf(entry));
+  std::size_t force_closure = 0;
+  for (auto _ : state) force_closure += baseline.next();
   state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
@@ -227,58 +244,121 @@ void randomTriplesCertified(benchmark::State& state, const BenchMesh& entry) {
 
 // Stars (and with `families`, their families) whose seated contacts close: proved by the star's own
 // forces where the certificate can, evaluated where not.
-void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) {
-  const PlanningScene& scene = sceneOf(entry);
-  GraspPlanningOptions options;
-  options.support_z = scene.support_z;
-  const GraspPlanningProblem problem = scene.problem();
-  const modeling::Mesh& mesh = scene.surface->mesh();
-  const StarSearchOptions star_options = starSearchOptions(problem, options);
-  const modeling::SharpEdges sharp_edges = sharpEdgesFor(mesh, modeling::analyzeTopology(mesh), star_options);
-  const StarSearch search(*scene.surface, sharp_edges, scene.centre_of_gravity, star_options);
-  const std::vector<double> weights = starStartWeights(mesh, star_options);
-  std::discrete_distribution<int> face(weights.begin(), weights.end());
-  std::uniform_real_distribution<double> roll(0.0, 2.0 * std::numbers::pi);
-  std::mt19937_64 random(1);
-  const EvaluationOptions evaluation = rankingEvaluation();
-  StarFamilyOptions family_options = options.family;
-  if (families) family_options.recentre = state.range(0) != 0;
-  std::size_t starts = 0, candidates = 0, certified = 0, force_closure = 0, members = 0;
-  const auto closes = [&](const StarGrasp& found) {
-    Grasp grasp;
-    grasp.centre_of_mass = scene.centre_of_gravity;
-    grasp.star_centre = found.star.centre;
-    for (const FingertipSeat& seat : found.seats)
-      grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
-    if (certifyStarForceClosure(grasp.contacts, found.star.centre, evaluation.edges)) {
-      ++certified;
-      return true;
-    }
-    const GraspQuality quality = evaluateGrasp(grasp, evaluation);
-    benchmark::DoNotOptimize(quality);
-    return quality.force_closure;
-  };
-  for (auto _ : state) {
+class StarSampler {
+ public:
+  StarSampler(const PlanningScene& scene, bool families, bool recentre)
+      : scene_(scene),
+        problem_(scene.problem()),
+        star_options_(starSearchOptions(problem_, planningOptions(scene))),
+        sharp_edges_(sharpEdgesFor(scene.surface->mesh(), modeling::analyzeTopology(scene.surface->mesh()), star_options_)),
+        search_(*scene.surface, sharp_edges_, scene.centre_of_gravity, star_options_),
+        families_(families) {
+    const std::vector<double> weights = starStartWeights(scene.surface->mesh(), star_options_);
+    face_ = std::discrete_distribution<int>(weights.begin(), weights.end());
+    family_options_.recentre = recentre;
+  }
+
+  // One start: its star and, when it closes, its family; the force-closure grasps among them.
+  std::size_t next() {
     ++starts;
-    const int triangle = face(random);
-    const auto start = search.startAtFace(triangle, roll(random));
-    if (!start) continue;
-    const auto found = search.anneal(*start, random);
-    if (!found) continue;
+    const int triangle = face_(random_);
+    const auto start = search_.startAtFace(triangle, roll_(random_));
+    if (!start) return 0;
+    const auto found = search_.anneal(*start, random_);
+    if (!found) return 0;
     ++candidates;
-    if (!closes(*found)) continue;
-    ++force_closure;
-    if (!families) continue;
-    for (const StarGrasp& member : starFamily(search, *found, family_options)) {
+    if (!closes(*found)) return 0;
+    std::size_t force_closure = 1;
+    if (!families_) return force_closure;
+    for (const StarGrasp& member : starFamily(search_, *found, family_options_)) {
       ++members;
       force_closure += closes(member);
     }
+    return force_closure;
   }
-  state.counters["starts"] = benchmark::Counter(static_cast<double>(starts), benchmark::Counter::kIsRate);
-  state.counters["candidates"] = benchmark::Counter(static_cast<double>(candidates), benchmark::Counter::kIsRate);
-  state.counters["certified"] = benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
-  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
-  if (families) state.counters["members"] = benchmark::Counter(static_cast<double>(members), benchmark::Counter::kIsRate);
+
+  std::size_t starts = 0, candidates = 0, certified = 0, members = 0;
+
+ private:
+  static GraspPlanningOptions planningOptions(const PlanningScene& scene) {
+    GraspPlanningOptions options;
+    options.support_z = scene.support_z;
+    return options;
+  }
+
+  bool closes(const StarGrasp& found) {
+    Grasp grasp;
+    grasp.centre_of_mass = scene_.centre_of_gravity;
+    grasp.star_centre = found.star.centre;
+    for (const FingertipSeat& seat : found.seats)
+      grasp.contacts.insert(grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    if (certifyStarForceClosure(grasp.contacts, found.star.centre, evaluation_.edges)) {
+      ++certified;
+      return true;
+    }
+    const GraspQuality quality = evaluateGrasp(grasp, evaluation_);
+    benchmark::DoNotOptimize(quality);
+    return quality.force_closure;
+  }
+
+  const PlanningScene& scene_;
+  GraspPlanningProblem problem_;
+  StarSearchOptions star_options_;
+  modeling::SharpEdges sharp_edges_;
+  StarSearch search_;
+  bool families_;
+  StarFamilyOptions family_options_ = GraspPlanningOptions{}.family;
+  EvaluationOptions evaluation_ = rankingEvaluation();
+  std::discrete_distribution<int> face_;
+  std::uniform_real_distribution<double> roll_{0.0, 2.0 * std::numbers::pi};
+  std::mt19937_64 random_{1};
+};
+
+void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) {
+  StarSampler stars(sceneOf(entry), families, families ? state.range(0) != 0 : GraspPlanningOptions{}.family.recentre);
+  std::size_t force_closure = 0;
+  for (auto _ : state) force_closure += stars.next();
+  const auto rate = [](std::size_t count) { return benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsRate); };
+  state.counters["starts"] = rate(stars.starts);
+  state.counters["candidates"] = rate(stars.candidates);
+  state.counters["certified"] = rate(stars.certified);
+  state.counters["force_closure"] = rate(force_closure);
+  if (families) state.counters["members"] = rate(stars.members);
+}
+
+// The ratio with the baseline in the same run, measured so that the host's drift falls
+// on both sides alike: each iteration gives the baseline and the families (the default options)
+// one slice of CPU time each, in turn, and their rates come from their own slices.
+void pairedRate(benchmark::State& state, const BenchMesh& entry) {
+  BaselineSampler baseline(sceneOf(entry));
+  StarSampler families(sceneOf(entry), true, GraspPlanningOptions{}.family.recentre);
+  constexpr double kSlice = 0.02;  // s of CPU time per side and iteration
+  const auto cpuSeconds = [] {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+  };
+  // Each side runs until its slice is used up, so a side's time is its whole calls.
+  const auto runSlice = [&](auto& sampler, std::size_t& found, double& seconds) {
+    const double begin = cpuSeconds();
+    double now = begin;
+    while (now - begin < kSlice) {
+      found += sampler.next();
+      now = cpuSeconds();
+    }
+    seconds += now - begin;
+  };
+  std::size_t baseline_found = 0, family_found = 0;
+  double baseline_seconds = 0.0, family_seconds = 0.0;
+  for (auto _ : state) {
+    runSlice(baseline, baseline_found, baseline_seconds);
+    runSlice(families, family_found, family_seconds);
+  }
+  const double baseline_rate = static_cast<double>(baseline_found) / baseline_seconds;
+  const double family_rate = static_cast<double>(family_found) / family_seconds;
+  state.counters["baseline_fc_per_s"] = baseline_rate;
+  state.counters["families_fc_per_s"] = family_rate;
+  state.counters["ratio"] = family_rate / baseline_rate;
 }
 
 void prepareObject(benchmark::State& state, const BenchMesh& entry) {
@@ -303,6 +383,8 @@ const bool registered = [] {
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_StarFamilies/" + entry.name).c_str(), starSearch, entry, true)
         ->ArgName("recentre")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_PairedRate/" + entry.name).c_str(), pairedRate, entry)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
         ->Unit(benchmark::kMillisecond);
   }
