@@ -71,22 +71,18 @@ bool keepsClear(const HandModel& hand, const modeling::CollisionWorld& world, st
   return true;
 }
 
-// The accumulated capped clearance of the palm and phalanges to every body, and the smallest,
-// as CollisionWorld::estimateClearance tells them (exact distances to a large mesh cost
+// The accumulated capped clearance of the palm and phalanges to every body, as
+// CollisionWorld::estimateClearance tells them (exact distances to a large mesh cost
 // milliseconds per part).
-std::pair<double, double> estimatedClearances(const modeling::CollisionWorld& world, const HandBodies& bodies,
-                                            const PalmPlacementOptions& options) {
-  double score = 0.0, nearest = std::numeric_limits<double>::infinity();
+double estimatedClearance(const modeling::CollisionWorld& world, const HandBodies& bodies,
+                          const PalmPlacementOptions& options) {
+  double score = 0.0;
   const auto add = [&](const modeling::ProbeShape& probe) {
-    for (std::size_t body = 0; body < world.size(); ++body) {
-      const double estimate = world.estimateClearance(probe, body, options.clearance_cap);
-      nearest = std::min(nearest, estimate);
-      score += estimate;
-    }
+    for (std::size_t body = 0; body < world.size(); ++body) score += world.estimateClearance(probe, body, options.clearance_cap);
   };
   add(bodies.palm);
   for (const auto& phalanx : bodies.phalanges) add(phalanx.capsule);
-  return {score, nearest};
+  return score;
 }
 
 // Kinematically feasible palm poses with the approach axis `axis` towards the seats' plane.
@@ -212,7 +208,7 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t index = i * poses.size() / count;
       const HandBodies bodies = hand.bodies(poses[index].world_T_palm, poses[index].configuration);
-      ranked.emplace_back(-estimatedClearances(world, bodies, options).first, index);
+      ranked.emplace_back(-estimatedClearance(world, bodies, options), index);
     }
     std::sort(ranked.begin(), ranked.end());
     if (ranked.size() > options.max_exact_checks) ranked.resize(options.max_exact_checks);
@@ -220,8 +216,8 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
       const PoseCandidate& pose = poses[index];
       const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);
       if (!keepsClear(hand, world, object_body, bodies, options.min_clearance)) continue;
-      const auto [score, nearest] = estimatedClearances(world, bodies, options);
-      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score, nearest};
+      const double score = estimatedClearance(world, bodies, options);
+      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score, options.min_clearance};
       return;
     }
   };

@@ -46,9 +46,13 @@ struct HandPlacement {
   modeling::HandConfiguration configuration;
   std::vector<int> seat_of_finger;     // finger k holds seats[seat_of_finger[k]]
   // The score maximised: clearance of the palm and each phalanx to each body, capped and summed
-  // (m), and the smallest of those clearances, both as CollisionWorld::estimateClearance gives
-  // them; the placement is guaranteed to keep PalmPlacementOptions::min_clearance.
+  // (m), as CollisionWorld::estimateClearance gives them.
   double accumulated_clearance = 0.0;
+  // How far the palm, the phalanges and the fingertips (these but from the object) keep from every
+  // body at least (m): PalmPlacementOptions::min_clearance, which placeHand checks with each part
+  // grown by it. (It once held the score's smallest estimate, which is negative for a palm box
+  // whose centre is nearer to a body than its half-diagonal, and read as a collision. Measuring
+  // more than the minimum by bisecting the grown parts' overlap tests cost 5-28 ms per grasp.)
   double min_clearance = 0.0;
 };
 

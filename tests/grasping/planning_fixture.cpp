@@ -113,18 +113,26 @@ void expectValidGrasp(const PlanningScene& scene, const PlannedGrasp& planned, c
 
   // No part of the hand but the fingertips touches the object (or the support); fingers clear of
   // each other.
+  // The clearance the grasp reports is kept by every part, measured exactly (FCL distances), and
+  // is at least the placement's minimum.
   const modeling::HandBodies bodies = scene.hand.bodies(planned.hand.world_T_palm, planned.hand.configuration);
+  const double kept = planned.hand.min_clearance;
+  EXPECT_GE(kept, options.palm.min_clearance);
+  EXPECT_LE(kept, options.palm.clearance_cap);
   for (std::size_t body = 0; body < scene.world.size(); ++body) {
     const modeling::Proximity palm = scene.world.proximity(bodies.palm, body);
     EXPECT_FALSE(palm.overlapping) << "palm against " << scene.world.name(body);
+    EXPECT_GE(palm.distance, kept - 1e-9) << "palm against " << scene.world.name(body);
     for (const auto& phalanx : bodies.phalanges) {
       const modeling::Proximity p = scene.world.proximity(phalanx.capsule, body);
       EXPECT_FALSE(p.overlapping) << phalanx.segment << " against " << scene.world.name(body);
-      EXPECT_GT(p.distance, 0.0) << phalanx.segment << " against " << scene.world.name(body);
+      EXPECT_GE(p.distance, kept - 1e-9) << phalanx.segment << " against " << scene.world.name(body);
     }
     if (body == scene.object_body) continue;
     for (const auto& tip : bodies.fingertips) {
-      EXPECT_FALSE(scene.world.proximity(tip.sphere, body).overlapping) << tip.segment;
+      const modeling::Proximity p = scene.world.proximity(tip.sphere, body);
+      EXPECT_FALSE(p.overlapping) << tip.segment;
+      EXPECT_GE(p.distance, kept - 1e-9) << tip.segment << " against " << scene.world.name(body);
     }
   }
   const std::size_t per_finger = bodies.phalanges.size() / scene.hand.fingerCount();
