@@ -47,6 +47,23 @@ std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m, const s
   return faces;
 }
 
+// The (cos θ, sin θ) of the face middles θ = 2π(j + ½)/m of an m-sided pyramid, kept per thread
+// for the last m asked (the planner asks for one m): their sines and cosines were a twentieth
+// of the certificate's time.
+const std::vector<Eigen::Vector2d>& faceMiddles(int m) {
+  thread_local int cached_m = 0;
+  thread_local std::vector<Eigen::Vector2d> middles;
+  if (cached_m != m) {
+    middles.clear();
+    for (int j = 0; j < m; ++j) {
+      const double theta = 2.0 * std::numbers::pi * (j + 0.5) / m;
+      middles.emplace_back(std::cos(theta), std::sin(theta));
+    }
+    cached_m = m;
+  }
+  return middles;
+}
+
 // The distance of `force` inside a pyramid given by its faces: the least over them, negative
 // outside.
 double insideDistance(const std::vector<Eigen::Vector3d>& faces, const Eigen::Vector3d& force) {
@@ -64,6 +81,21 @@ Eigen::Vector3d intoCone(const Eigen::Vector3d& force, const Eigen::Vector3d& ax
   if (slope * sideways <= -along) return Eigen::Vector3d::Zero();  // in the polar cone
   const double height = (along + slope * sideways) / (1.0 + slope * slope);
   return height * (axis + (slope / sideways) * across);
+}
+
+// Whether the six eigenvalues of G Gᵀ, M's three and `contacts_count`, meet kMinConditioning.
+// M is positive semi-definite, so its least eigenvalue is at least det M / (trace M)² and its
+// largest at most trace M: where those bounds pass the test (a star's contacts, nearly always),
+// the eigenvalues are not needed; elsewhere they decide. The bounds' rounding, about 1e-15 of
+// the trace, is far inside the factor 2 they are held to.
+bool wellConditioned(const Eigen::Matrix3d& levers, double contacts_count) {
+  const double trace = levers.trace();
+  const double largest_bound = std::max(trace, contacts_count);
+  if (trace > 0.0 && contacts_count > kMinConditioning * largest_bound &&
+      levers.determinant() / (trace * trace) > 2.0 * kMinConditioning * largest_bound)
+    return true;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(levers, Eigen::EigenvaluesOnly);
+  return std::min(eigen.eigenvalues()[0], contacts_count) > kMinConditioning * std::max(eigen.eigenvalues()[2], contacts_count);
 }
 
 bool usable(const Contact& contact) {
@@ -110,10 +142,8 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
     const Eigen::Vector3d r = (c.position - origin) / size;
     levers += r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(levers, Eigen::EigenvaluesOnly);
   const double contacts_count = static_cast<double>(k);
-  if (!(std::min(eigen.eigenvalues()[0], contacts_count) > kMinConditioning * std::max(eigen.eigenvalues()[2], contacts_count)))
-    return std::nullopt;
+  if (!wellConditioned(levers, contacts_count)) return std::nullopt;
   // A Aᵀ, coefficient by coefficient (a few dozen columns: no blocked product).
   const Eigen::Matrix<double, 7, 7> full_gram = a.lazyProduct(a.transpose());
   const Eigen::LDLT<Eigen::Matrix<double, 7, 7>> solver(full_gram);
@@ -126,11 +156,7 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
   const auto toEquilibrium = [&](Forces& x) { x -= a.transpose() * solver.solve(a * x - b); };
 
   // Every round tests the forces against the same pyramids.
-  std::vector<Eigen::Vector2d> middles;
-  for (int j = 0; j < m; ++j) {
-    const double theta = 2.0 * std::numbers::pi * (j + 0.5) / m;
-    middles.emplace_back(std::cos(theta), std::sin(theta));
-  }
+  const std::vector<Eigen::Vector2d>& middles = faceMiddles(m);
   std::vector<std::vector<Eigen::Vector3d>> pyramids;
   for (const Contact& c : contacts) {
     pyramids.push_back(pyramidFaces(c, m, middles));
