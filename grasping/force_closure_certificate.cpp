@@ -85,8 +85,8 @@ Eigen::Vector3d intoCone(const Eigen::Vector3d& force, const Eigen::Vector3d& ax
 
 // Whether the six eigenvalues of G Gᵀ, M's three and `contacts_count`, meet kMinConditioning.
 // M is positive semi-definite, so its least eigenvalue is at least det M / (trace M)² and its
-// largest at most trace M: where those bounds pass the test (a star's contacts, nearly always),
-// the eigenvalues are not needed; elsewhere they decide. The bounds' rounding, about 1e-15 of
+// largest at most trace M: where those bounds pass the test the eigenvalues are not needed, and
+// elsewhere they decide, so the answer is the eigenvalues' own. The bounds' rounding, about 1e-15 of
 // the trace, is far inside the factor 2 they are held to.
 bool wellConditioned(const Eigen::Matrix3d& levers, double contacts_count) {
   const double trace = levers.trace();
