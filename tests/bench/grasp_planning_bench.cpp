@@ -26,9 +26,9 @@
 //                         from it, each a grasp of its own), its members proved or evaluated the
 //                         same way and counted in `force_closure`; `members` per second;
 //                         recentre:0|1 without and with the family's recentring (the default).
-//   BM_PairedRate         the ratio, families (the default options) against the baseline,
-//                         with the two given 20 ms slices of CPU time in turn in every iteration,
-//                         so that the host's drift over the run falls on both alike; counters:
+//   BM_PairedRate         the ratio, families (the default options) against the baseline;
+//                         each iteration gives the two 20 ms of CPU time in turn, so that the
+//                         host's drift over the run falls on both alike; counters:
 //                         `baseline_fc_per_s`, `families_fc_per_s` and their `ratio`.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
