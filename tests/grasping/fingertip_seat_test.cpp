@@ -3,12 +3,12 @@
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
+#include "tests/grasping/planning_fixture.hpp"
 #include "tests/grasping/planning_scene.hpp"
 #include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -48,33 +48,6 @@ TEST(FingertipPlaces, DifferentFingertipCountsAreNeverTheSamePlaces) {
   const auto b = seatsAt({{0, 0, 0}, {0.1, 0, 0}});
   EXPECT_EQ(fingertipPlacesDistance(a, b), std::numeric_limits<double>::infinity());
   EXPECT_FALSE(sameFingertipPlaces(a, b, 1.0));
-}
-
-// The distance from p to triangle abc, written apart from the ray caster's closest-point code:
-// the plane's distance when the foot of the perpendicular is inside, else the nearest of the
-// three edges.
-double distanceToTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                          const Eigen::Vector3d& c) {
-  const auto toSegment = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-    const Eigen::Vector3d along = v - u;
-    const double t = std::clamp((p - u).dot(along) / along.squaredNorm(), 0.0, 1.0);
-    return (u + t * along - p).norm();
-  };
-  const double edges = std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  if (!(n.norm() > 0.0)) return edges;
-  const Eigen::Vector3d unit = n.normalized();
-  const Eigen::Vector3d foot = p - (p - a).dot(unit) * unit;
-  const bool inside = (b - a).cross(foot - a).dot(n) >= 0.0 && (c - b).cross(foot - b).dot(n) >= 0.0 &&
-                      (a - c).cross(foot - c).dot(n) >= 0.0;
-  return inside ? std::abs((p - a).dot(unit)) : edges;
-}
-
-double distanceToMesh(const modeling::Mesh& mesh, const Eigen::Vector3d& p) {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    nearest = std::min(nearest, distanceToTriangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)));
-  return nearest;
 }
 
 TEST(FingertipSeat, StartedAlongATiltedNormalItRestsOneRadiusAboveTheFace) {
@@ -122,8 +95,8 @@ TEST(FingertipSeat, SeatsOnBunnyTouchWithoutCuttingIn) {
     ASSERT_EQ(seat->contacts.size(), 1u);
     const Eigen::Vector3d& touch = seat->contacts[0].position;
     EXPECT_NEAR((seat->centre - touch).norm(), r, 1e-9) << "trial " << trial;
-    EXPECT_GE(distanceToMesh(mesh, seat->centre), r - 1e-8) << "trial " << trial;
-    EXPECT_LT(distanceToMesh(mesh, touch), 1e-9) << "trial " << trial;
+    EXPECT_GE(test::meshDistance(mesh, seat->centre), r - 1e-8) << "trial " << trial;
+    EXPECT_LT(test::meshDistance(mesh, touch), 1e-9) << "trial " << trial;
     EXPECT_LT((seat->approach - (touch - seat->centre).normalized()).norm(), 1e-9) << "trial " << trial;
     EXPECT_LE((touch - point).norm(), options.max_settling) << "trial " << trial;
   }

@@ -33,13 +33,6 @@ double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return std::min({segment(p, a, b), segment(p, b, c), segment(p, c, a)});
 }
 
-double meshDistance(const modeling::Mesh& mesh, const Eigen::Vector3d& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    best = std::min(best, pointTriangleDistance(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)));
-  return best;
-}
-
 // Distance from a point to the nearest edge whose dihedral angle exceeds the crease angle.
 double sharpEdgeDistance(const modeling::Mesh& mesh, const modeling::MeshTopology& topology, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -60,6 +53,13 @@ double sharpEdgeDistance(const modeling::Mesh& mesh, const modeling::MeshTopolog
 }
 
 }  // namespace
+
+double meshDistance(const modeling::Mesh& mesh, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    best = std::min(best, pointTriangleDistance(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)));
+  return best;
+}
 
 void expectValidGrasp(const PlanningScene& scene, const PlannedGrasp& planned, const GraspPlanningOptions& options,
                       const std::string& label) {
