@@ -43,15 +43,26 @@ GraspStar starAround(const Eigen::Vector3d& centre, const Eigen::Vector3d& first
 
 }  // namespace
 
+// Where an arm leaves the object: the point, its eq. (1) normal and face (none for a fixed first
+// arm). Seating the fingertips of the same star starts from them instead of casting again.
+struct StarSearch::ArmExit {
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal;
+  int triangle = -1;
+};
+
+// One arm's fingertip: placed at the arm's exit, the angle of the arm's push from the seat's
+// approach, and the criteria the fingertip alone breaks (an untouchable face, a sharp edge, the
+// support).
+struct StarSearch::ArmPlacement {
+  ArmExit exit;
+  FingertipSeat seat;
+  double deviation = 0.0;
+  int violations = 0;
+};
+
 struct StarSearch::Evaluation {
-  // Where each arm leaves the object: the point, its eq. (1) normal and face (none for a fixed
-  // first arm). Seating the fingertips of the same star starts from them instead of casting again.
-  struct Exit {
-    Eigen::Vector3d point;
-    Eigen::Vector3d normal;
-    int triangle = -1;
-  };
-  std::array<Exit, 3> exits;
+  std::array<ArmExit, 3> exits;
   std::array<FingertipSeat, 3> seats;
   std::array<double, 3> deviation{};  // angle of each arm's force from its seat's approach
   std::array<double, 3> limit{};      // the largest deviation the arm's cone allows
@@ -131,13 +142,66 @@ std::optional<GraspStar> StarSearch::bestRoll(const Eigen::Vector3d& centre, con
   return best;
 }
 
+int StarSearch::supportViolations(const FingertipSeat& seat) const {
+  if (!options_.support_z) return 0;
+  int violations = 0;
+  if (seat.centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance) ++violations;
+  for (const Contact& c : seat.contacts)
+    if (c.position.z() < *options_.support_z + options_.support_exclusion) ++violations;
+  return violations;
+}
+
+bool StarSearch::apart(const FingertipSeat& a, const FingertipSeat& b) const {
+  const double separation = (a.centre - b.centre).norm();
+  return separation >= options_.min_tip_separation && separation <= options_.max_tip_separation;
+}
+
+std::optional<StarSearch::ArmPlacement> StarSearch::placeArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction,
+                                                             bool settle, const ArmExit* lent) const {
+  ArmPlacement arm;
+  if (lent) {
+    arm.exit = *lent;
+  } else {
+    const auto hits = surface_.caster().allHits(centre, direction);
+    // Inside a closed object every ray crosses the surface an odd number of times.
+    if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
+    const modeling::RayHit& last = hits.back();
+    arm.exit = {last.point,
+                modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), last.triangle, last.barycentric),
+                last.triangle};
+  }
+  const Eigen::Vector3d& s = arm.exit.normal;
+  const Contact contact{arm.exit.point, -s, options_.seat.mu};
+  if (settle) {
+    std::optional<FingertipSeat> seat = seatOnContact(surface_, contact, options_.seat, arm.exit.triangle);
+    if (!seat) return std::nullopt;
+    arm.seat = std::move(*seat);
+  } else {
+    arm.seat = FingertipSeat{arm.exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
+  }
+  arm.deviation = angleBetween(-direction, arm.seat.approach);
+  if (!options_.seat.touchable(arm.exit.triangle)) ++arm.violations;
+  if (sharp_edges_.anyNearerThan(arm.seat.contacts.front().position, options_.min_edge_distance)) ++arm.violations;
+  arm.violations += supportViolations(arm.seat);
+  return arm;
+}
+
+std::optional<FingertipSeat> StarSearch::seatedArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction) const {
+  const double cone = options_.cone_fraction * std::atan(options_.seat.mu);
+  // The cheap placement first, as seated() does: most arms that fail, fail on it.
+  const std::optional<ArmPlacement> placed = placeArm(centre, direction, false, nullptr);
+  if (!placed || placed->violations > 0 || placed->deviation > cone) return std::nullopt;
+  std::optional<ArmPlacement> arm = placeArm(centre, direction, true, &placed->exit);
+  if (!arm || arm->violations > 0 || arm->deviation > cone) return std::nullopt;
+  return std::move(arm->seat);
+}
+
 std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
                                                            const std::optional<FingertipSeat>& fixed_first,
                                                            bool settle, const RejectedAt& rejected,
                                                            const Evaluation* previous, const Evaluation* cast) const {
   Evaluation e;
-  const double mu = options_.seat.mu;
-  const double cone = options_.cone_fraction * std::atan(mu);
+  const double cone = options_.cone_fraction * std::atan(options_.seat.mu);
   const double offset = (star.centre - centre_of_gravity_).norm() / size_;
   const double gravity = options_.gravity_weight * offset * offset;
   const auto armTerm = [&](std::size_t i) {
@@ -174,47 +238,20 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
       for (const Contact& c : fixed_first->contacts) spread = std::max(spread, angleBetween(c.normal, fixed_first->approach));
       e.deviation[0] = angleBetween(star.centre - fixed_first->centre, fixed_first->approach);
       e.limit[0] = spread + cone;
+      e.violations += supportViolations(e.seats[0]);
     } else {
-      Evaluation::Exit& exit = e.exits[i];
-      if (cast && cast->exits[i].triangle >= 0) {
-        exit = cast->exits[i];
-      } else {
-        const auto hits = surface_.caster().allHits(star.centre, star.directions[i]);
-        // Inside a closed object every ray crosses the surface an odd number of times.
-        if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
-        const modeling::RayHit& last = hits.back();
-        exit = {last.point,
-                modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), last.triangle, last.barycentric),
-                last.triangle};
-      }
-      const Eigen::Vector3d& s = exit.normal;
-      const Contact contact{exit.point, -s, mu};
-      std::optional<FingertipSeat> seat;
-      if (settle) {
-        seat = seatOnContact(surface_, contact, options_.seat, exit.triangle);
-      } else {
-        seat = FingertipSeat{exit.point + options_.seat.tip_radius * s, -s, {contact}, -1};
-      }
-      if (!seat) return std::nullopt;
-      e.seats[i] = std::move(*seat);
-      e.deviation[i] = angleBetween(-star.directions[i], e.seats[i].approach);
+      const bool lent = cast && cast->exits[i].triangle >= 0;
+      std::optional<ArmPlacement> arm = placeArm(star.centre, star.directions[i], settle, lent ? &cast->exits[i] : nullptr);
+      if (!arm) return std::nullopt;
+      e.exits[i] = arm->exit;
+      e.seats[i] = std::move(arm->seat);
+      e.deviation[i] = arm->deviation;
       e.limit[i] = cone;
-      if (!options_.seat.touchable(exit.triangle)) ++e.violations;
-      const Eigen::Vector3d& q = e.seats[i].contacts.front().position;
-      if (sharp_edges_.anyNearerThan(q, options_.min_edge_distance)) ++e.violations;
+      e.violations += arm->violations;
     }
-    // The support and the tip separations (criteria a and b) of this arm against those done.
-    if (options_.support_z) {
-      if (e.seats[i].centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
-        ++e.violations;
-      for (const Contact& c : e.seats[i].contacts)
-        if (c.position.z() < *options_.support_z + options_.support_exclusion) ++e.violations;
-    }
-    for (std::size_t j = 0; j < 3; ++j) {
-      if (!done[j]) continue;
-      const double separation = (e.seats[i].centre - e.seats[j].centre).norm();
-      if (separation < options_.min_tip_separation || separation > options_.max_tip_separation) ++e.violations;
-    }
+    // The tip separations (criteria a and b) of this arm against those done.
+    for (std::size_t j = 0; j < 3; ++j)
+      if (done[j] && !apart(e.seats[i], e.seats[j])) ++e.violations;
     done[i] = true;
   }
 

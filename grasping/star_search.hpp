@@ -92,10 +92,19 @@ class StarSearch {
   // those contacts; the grasp returned is that star's.
   std::optional<StarGrasp> seated(const GraspStar& star, bool recentre = false) const;
 
+  // The fingertip at the end of an arm from `centre` along `direction`, seated, when the arm lies
+  // within its cone there and the fingertip meets the criteria that concern it alone (a touchable
+  // face, c) and the support); nullopt otherwise.
+  std::optional<FingertipSeat> seatedArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction) const;
+  // Whether two fingertips are as far apart as criteria a) and b) want.
+  bool apart(const FingertipSeat& a, const FingertipSeat& b) const;
+
   const StarSearchOptions& options() const { return options_; }
   double objectSize() const { return size_; }
 
  private:
+  struct ArmExit;
+  struct ArmPlacement;
   struct Evaluation;
   // The star about `centre` with arm 0 along `first` (at the fixed seat, if any), the cheapest
   // of the options' start rolls.
@@ -112,6 +121,13 @@ class StarSearch {
   std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
                                      bool settle, const RejectedAt& rejected = {},
                                      const Evaluation* previous = nullptr, const Evaluation* cast = nullptr) const;
+
+  // One arm's fingertip at its exit (cast, or `lent` by an evaluation of the same arm), settled
+  // with `settle`; nullopt when the ray misses or the fingertip cannot rest there.
+  std::optional<ArmPlacement> placeArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction, bool settle,
+                                       const ArmExit* lent) const;
+  // The support's criteria broken by one fingertip: too low, or touching too near the support.
+  int supportViolations(const FingertipSeat& seat) const;
 
   // The star moved to where the cones of the contacts `e` found for it meet, its arms re-aimed at
   // those contacts: §4's compensation by moving C, in one step.
