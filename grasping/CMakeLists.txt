@@ -18,6 +18,7 @@ srps_library(grasping
     corner_triplets.cpp
     star_centre.cpp
     star_search.cpp
+    contact_regions.cpp
     star_family.cpp
     palm_placement.cpp
     grasp_planner.cpp

@@ -1,5 +1,6 @@
 #include "grasping/grasp_planner.hpp"
 
+#include "grasping/contact_regions.hpp"
 #include "grasping/corner_triplets.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "modeling/geometry/concave_corners.hpp"
@@ -39,22 +40,54 @@ class Collector {
     return accept(type, seats, std::move(e), irregularity, false);
   }
 
-  // The last grasp accepted, a star's, refined over the star's family: its members evaluated, and
-  // the best of them that replaceLast takes (up to max_refinement_placements tried) in its place.
+  // The last grasp accepted, a star's, refined over the star's family: its moved stars and, from
+  // its contact regions, every fingertip moved alone and the best of those moves together, each
+  // evaluated; the best that replaceLast takes (up to max_refinement_placements tried) in its place.
+  // The regions' other choices are not evaluated: hundreds of them would cost more than the rest
+  // of the plan, and the moves that each raise ε most are the likeliest to raise it together.
   void refineLast(const StarSearch& search, const StarGrasp& found) {
     const auto refining = Clock::now();
     StarFamilyOptions family_options = options_.family;
     family_options.duplicate_distance = options_.duplicate_distance;
+    family_options.region_steps = 0;
     struct Member {
       std::vector<FingertipSeat> seats;
       Evaluated evaluated;
     };
     std::vector<Member> members;
-    for (const StarGrasp& member : starFamily(search, found, family_options)) {
-      std::vector<FingertipSeat> member_seats{member.seats.begin(), member.seats.end()};
-      Evaluated evaluated = evaluate(member_seats, member.star.centre);
+    const auto consider = [&](std::vector<FingertipSeat> member_seats, const Eigen::Vector3d& star_centre) {
+      Evaluated evaluated = evaluate(member_seats, star_centre);
       ++statistics_.family_members;
-      if (evaluated.quality.force_closure) members.push_back({std::move(member_seats), std::move(evaluated)});
+      if (!evaluated.quality.force_closure) return -1.0;
+      const double epsilon = evaluated.quality.epsilon;
+      members.push_back({std::move(member_seats), std::move(evaluated)});
+      return epsilon;
+    };
+    for (const StarGrasp& member : starFamily(search, found, family_options))
+      consider({member.seats.begin(), member.seats.end()}, member.star.centre);
+    if (options_.family.region_steps > 0) {
+      const ContactRegions regions = contactRegions(
+          search, found, {options_.family.step, options_.family.region_steps, options_.duplicate_distance});
+      const double found_epsilon = grasps_.back().quality.epsilon;
+      std::array<std::size_t, 3> best{};  // per arm, the place whose move alone gives the best ε
+      std::array<double, 3> best_epsilon{found_epsilon, found_epsilon, found_epsilon};
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t p = 1; p < regions.places[i].size(); ++p) {
+          const FingertipSeat& place = regions.places[i][p];
+          if (!search.apart(place, found.seats[(i + 1) % 3]) || !search.apart(place, found.seats[(i + 2) % 3])) continue;
+          std::vector<FingertipSeat> moved{found.seats.begin(), found.seats.end()};
+          moved[i] = place;
+          const double epsilon = consider(std::move(moved), found.star.centre);
+          if (epsilon > best_epsilon[i]) best_epsilon[i] = epsilon, best[i] = p;
+        }
+      }
+      if (std::count_if(best.begin(), best.end(), [](std::size_t p) { return p > 0; }) >= 2) {
+        std::vector<FingertipSeat> together;
+        for (std::size_t i = 0; i < 3; ++i) together.push_back(regions.places[i][best[i]]);
+        if (search.apart(together[0], together[1]) && search.apart(together[1], together[2]) &&
+            search.apart(together[0], together[2]))
+          consider(std::move(together), found.star.centre);
+      }
     }
     std::stable_sort(members.begin(), members.end(), [](const Member& l, const Member& r) {
       return l.evaluated.quality.epsilon > r.evaluated.quality.epsilon;

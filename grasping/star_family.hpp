@@ -23,14 +23,19 @@ struct StarFamilyOptions {
   // force-closure grasps per second; 10-11 % on the mustard bottle and the drill, 1-5 % on the
   // other YCB meshes (docs/benchmarks.md).
   bool recentre = true;
+  // Steps of the contact regions (contactRegions): the stars about the found star's own centre
+  // with one or more of its fingertips a step away, in every choice whose fingertips are apart.
+  // 0: none.
+  int region_steps = 1;
 };
 
 // The family of `found`, a star from `search` with no fixed first arm: the stars that turn it about
 // its plane's normal, its first arm and the third axis, and those that shift its centre along the
 // same three axes, each way, step by step, that are acceptable to the search (arms in their cones,
 // fingertips seated, criteria met; recentred first if the options say so). Each is a grasp of its
-// own: none puts its fingertips in the places of `found` or of another member. In a fixed order; no
-// random choice is made.
+// own: none puts its fingertips in the places of `found` or of another member. Then, with
+// `region_steps`, the choices of the found star's contact regions. In a fixed order; no random
+// choice is made.
 std::vector<StarGrasp> starFamily(const StarSearch& search, const StarGrasp& found, const StarFamilyOptions& options = {});
 
 }  // namespace srps::grasping

@@ -62,7 +62,7 @@ struct StarSearchOptions {
 struct StarGrasp {
   GraspStar star;
   std::array<FingertipSeat, 3> seats;
-  double cost = 0.0;
+  double cost = 0.0;  // the search's cost of it; 0 for a contact region's choice, which no search ranked
   int iterations = 0;  // moves it took
 };
 

@@ -9,6 +9,7 @@ srps_test(grasping_tests
     grasp_star_test.cpp
     star_search_test.cpp
     star_family_test.cpp
+    contact_regions_test.cpp
     star_centre_test.cpp
     fingertip_seat_test.cpp
     force_closure_certificate_test.cpp

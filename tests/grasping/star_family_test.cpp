@@ -1,8 +1,7 @@
 #include "grasping/star_family.hpp"
 
 #include "grasping/unit_vectors.hpp"
-#include "modeling/geometry/mesh_topology.hpp"
-#include "modeling/geometry/primitive_meshes.hpp"
+#include "tests/grasping/star_ball.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,27 +11,14 @@
 namespace srps::grasping {
 namespace {
 
-constexpr double kRadius = 0.04;
+constexpr double kRadius = test::StarBall::kRadius;
 
-// A ball about the origin and a star through its centre: every arm leaves along the surface's
-// normal, so the star is a grasp, and so is every star turned about the centre.
-struct Ball {
-  const modeling::Mesh mesh = modeling::makeIcosphere(Eigen::Vector3d::Zero(), kRadius, 4);
-  const modeling::ContactSurface surface{mesh};
-  const StarSearchOptions options{};
-  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
-                                         2.0 * options.min_edge_distance};
-  const StarSearch search{surface, sharp_edges, Eigen::Vector3d::Zero(), options};
-  const Eigen::Vector3d plane_normal = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
-
-  StarGrasp centred() const {
-    const auto found = search.seated(regularStar(Eigen::Vector3d::Zero(), plane_normal, Eigen::Vector3d(1.0, 0.4, 0.1)));
-    EXPECT_TRUE(found);
-    return found.value_or(StarGrasp{});
-  }
+struct Ball : test::StarBall {
+  // The moved stars alone.
   std::vector<StarGrasp> familyOfCentred(int steps) const {
     StarFamilyOptions options;
     options.steps = steps;
+    options.region_steps = 0;
     return starFamily(search, centred(), options);
   }
 };
@@ -113,6 +99,7 @@ TEST(StarFamily, RecentringLetsTheShiftsAcrossTheFirstArmGoOn) {
   const Ball ball;
   const StarGrasp found = ball.centred();
   StarFamilyOptions options;
+  options.region_steps = 0;
   options.recentre = false;
   const std::vector<StarGrasp> plain = starFamily(ball.search, found, options);
   options.recentre = true;
@@ -168,7 +155,14 @@ TEST(StarFamily, NoStepsOrNoStepLengthGiveNoMembers) {
   const StarGrasp found = ball.centred();
   StarFamilyOptions options;
   options.steps = 0;
+  options.region_steps = 0;
   EXPECT_TRUE(starFamily(ball.search, found, options).empty());
+  // Without moves the regions' choices are the family: every arm from the ball's centre keeps
+  // its whole grid, 9³ − 1 choices.
+  options.region_steps = 1;
+  const std::vector<StarGrasp> regions = starFamily(ball.search, found, options);
+  EXPECT_EQ(regions.size(), 728u);
+  for (const StarGrasp& member : regions) EXPECT_EQ(member.star.centre, found.star.centre);
   options.steps = 4;
   options.step = 0.0;
   EXPECT_TRUE(starFamily(ball.search, found, options).empty());

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "grasping/star_search.hpp"
+
+#include <array>
+#include <vector>
+
+namespace srps::grasping {
+
+// Where each fingertip of a found star may also go with the star's centre C kept: around each
+// contact, the places a step away on the surface that C's push still reaches inside their cone,
+// each seated and meeting the criteria that concern one fingertip. A sampled form of the
+// independent contact regions of Roa and Suárez (2009): a hand that misses a contact by a step
+// lands in its region, and every choice of one place per region whose fingertips are apart is a
+// candidate grasp of its own.
+struct ContactRegionOptions {
+  // A step moves a contact this far across the surface, by turning its arm about C (m).
+  double step = 0.006;
+  // The places tried form a square grid about the contact, this many steps each way along the
+  // star's plane and across it; 0 gives every region its contact alone.
+  int steps = 1;
+  // Places within this distance of another (of any region) are dropped, so that every choice is
+  // a grasp of its own (m).
+  double duplicate_distance = 0.005;
+};
+
+struct ContactRegions {
+  // Per arm, the places: the found star's own seat first, then the others in a fixed order.
+  std::array<std::vector<FingertipSeat>, 3> places;
+  // The arm from C to each place (unit), in the same order.
+  std::array<std::vector<Eigen::Vector3d>, 3> arms;
+};
+
+// The regions of `found`, a star from `search` with no fixed first arm. No random choice is made.
+ContactRegions contactRegions(const StarSearch& search, const StarGrasp& found, const ContactRegionOptions& options = {});
+
+// Every choice of one place per region but the found star's own, whose fingertips are apart
+// (StarSearch::apart): each a star about the found star's centre with its arms at the places
+// chosen. Their force closure is left to the caller, as for the star's.
+std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions& regions, const StarSearch& search);
+
+}  // namespace srps::grasping
