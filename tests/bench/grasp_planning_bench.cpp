@@ -21,15 +21,18 @@
 //                         whose seated contacts close; they meet criteria a, c and the span by
 //                         construction), against BM_RandomTriples' `force_closure` and
 //                         BM_RandomTriplesSeated's `criteria`.
-//   BM_StarFamilies       the same, and for every force-closure star the family the planner
-//                         refines it over (starFamily: stars turned and shifted a step or more
-//                         from it, each a grasp of its own), its members proved or evaluated the
-//                         same way and counted in `force_closure`; `members` per second;
-//                         recentre:0|1 without and with the family's recentring (the default).
+//   BM_StarFamilies       the same, and for every force-closure star its family (starFamily:
+//                         stars turned and shifted a step or more from it, and the choices of its
+//                         contact regions, each a grasp of its own), its members proved or
+//                         evaluated the same way and counted in `force_closure`; `members` per
+//                         second; recentre:0|1 without and with the family's recentring (the
+//                         default). The planner refines over the moved stars and, of the regions'
+//                         choices, over the single moves and their best combination only.
 //   BM_PairedRate         the ratio, families (the default options) against the baseline;
 //                         each iteration gives the two 20 ms of CPU time in turn, so that the
 //                         host's drift over the run falls on both alike; counters:
-//                         `baseline_fc_per_s`, `families_fc_per_s` and their `ratio`.
+//                         `baseline_fc_per_s`, `families_fc_per_s` and their `ratio`; regions:0
+//                         the moved stars alone, regions:1 with the contact regions' choices.
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand (the host's speed drifts: compare within one run of interleaved repetitions):
@@ -246,7 +249,7 @@ void randomTriplesCertified(benchmark::State& state, const BenchMesh& entry) {
 // forces where the certificate can, evaluated where not.
 class StarSampler {
  public:
-  StarSampler(const PlanningScene& scene, bool families, bool recentre)
+  StarSampler(const PlanningScene& scene, bool families, bool recentre, int region_steps = GraspPlanningOptions{}.family.region_steps)
       : scene_(scene),
         problem_(scene.problem()),
         star_options_(starSearchOptions(problem_, planningOptions(scene))),
@@ -256,6 +259,7 @@ class StarSampler {
     const std::vector<double> weights = starStartWeights(scene.surface->mesh(), star_options_);
     face_ = std::discrete_distribution<int>(weights.begin(), weights.end());
     family_options_.recentre = recentre;
+    family_options_.region_steps = region_steps;
   }
 
   // One start: its star and, when it closes, its family; the force-closure grasps among them.
@@ -331,7 +335,7 @@ void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) 
 // one slice of CPU time each, in turn, and their rates come from their own slices.
 void pairedRate(benchmark::State& state, const BenchMesh& entry) {
   BaselineSampler baseline(sceneOf(entry));
-  StarSampler families(sceneOf(entry), true, GraspPlanningOptions{}.family.recentre);
+  StarSampler families(sceneOf(entry), true, GraspPlanningOptions{}.family.recentre, static_cast<int>(state.range(0)));
   constexpr double kSlice = 0.02;  // s of CPU time per side and iteration
   const auto cpuSeconds = [] {
     timespec now{};
@@ -384,7 +388,7 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_StarFamilies/" + entry.name).c_str(), starSearch, entry, true)
         ->ArgName("recentre")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PairedRate/" + entry.name).c_str(), pairedRate, entry)
-        ->Unit(benchmark::kMillisecond);
+        ->ArgName("regions")->Arg(0)->Arg(GraspPlanningOptions{}.family.region_steps)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
         ->Unit(benchmark::kMillisecond);
   }
