@@ -22,5 +22,6 @@ srps_library(grasping
     star_family.cpp
     palm_placement.cpp
     grasp_planner.cpp
+    plan_diagnosis.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

@@ -3,6 +3,7 @@
 #include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
 #include "grasping/grasp_file.hpp"
+#include "grasping/plan_diagnosis.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/robots/hand_description.hpp"
@@ -58,9 +59,18 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
     object_body = world.addMesh("object", mesh);
     if (request.support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *request.support_z});
   }
+  // An object that reaches well below its table is likelier on a wrong --support-z than rough
+  // at its bottom (a carved model dips a fraction of a voxel): the contacts' exclusion band above
+  // the support then sits elsewhere than meant. Warned once it moves the band by a tenth.
+  const double sunk = grasping::depthBelowSupport(mesh, planning.support_z);
+  if (sunk > 0.1 * planning.support_exclusion)
+    std::cerr << "srps: warning: " << source << " reaches " << 1000.0 * sunk << " mm below the support plane z = "
+              << *planning.support_z << " (its lowest point is at z = " << *planning.support_z - sunk << ")\n";
   outcome.surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));
-  outcome.plan = grasping::planGrasps(
-      grasping::GraspPlanningProblem{*outcome.surface, centre_of_gravity, outcome.hand, world, object_body}, planning);
+  const grasping::GraspPlanningProblem problem{*outcome.surface, centre_of_gravity, outcome.hand, world, object_body};
+  outcome.plan = grasping::planGrasps(problem, planning);
+  const std::string no_grasps = grasping::emptyPlanReason(problem, planning, outcome.plan);
+  if (!no_grasps.empty()) std::cerr << "srps: no grasps: " << no_grasps << "\n";
 
   const grasping::GraspPlanStatistics& s = outcome.plan.statistics;
   std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners
@@ -90,6 +100,7 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
                     {"refined", s.refined}}},
                   {"grasps", grasps}};
   if (planning.support_z) outcome.json["support_z"] = *planning.support_z;
+  if (!no_grasps.empty()) outcome.json["no_grasps_reason"] = no_grasps;
   if (request.scene) outcome.json["scene"] = request.scene->source;
   return outcome;
 }

@@ -418,6 +418,27 @@ TEST_F(SrpsCli, PlanInASceneTakesTheObjectsPropertiesAndTheTable) {
   EXPECT_EQ(srps("plan --object block", scratch_).exit_code, 2);  // --object needs --scene
 }
 
+TEST_F(SrpsCli, PlanSaysWhyItFoundNoGrasps) {
+  // A 60 mm cube with the table put at 50 mm: it sinks 50 mm into it, and nothing of it lies
+  // 15 mm above the table to be touched.
+  write(scratch_ / "cube.off", kCubeOff);
+  ProcessResult run = srps("plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --support-z 0.05", scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("cube.off reaches 50 mm below the support plane z = 0.05 (its lowest point is at z = 0)"),
+            std::string::npos)
+      << run.err;
+  const std::string reason = "no part of the surface may be touched: contacts keep 15 mm above the support z = 0.05";
+  EXPECT_NE(run.err.find("srps: no grasps: " + reason), std::string::npos) << run.err;
+  const nlohmann::json plan = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(plan["grasps"].empty());
+  EXPECT_EQ(plan["no_grasps_reason"], reason);
+  // On the table, the same cube has grasps and neither message.
+  ProcessResult resting = srps("plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --support-z 0 --count 1", scratch_);
+  ASSERT_EQ(resting.exit_code, 0) << resting.err;
+  EXPECT_EQ(resting.err.find("warning"), std::string::npos) << resting.err;
+  EXPECT_FALSE(nlohmann::json::parse(resting.out).contains("no_grasps_reason"));
+}
+
 TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
   ProcessResult missing = srps("plan " + (scratch_ / "none.off").string(), scratch_);
   EXPECT_EQ(missing.exit_code, 1);

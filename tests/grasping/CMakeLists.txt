@@ -17,6 +17,7 @@ srps_test(grasping_tests
     cone_refinement_test.cpp
     corner_triplets_test.cpp
     grasp_planner_test.cpp
+    plan_diagnosis_test.cpp
     planning_fixture.cpp
     planning_scene.cpp
     pitted_prism.cpp
