@@ -1,5 +1,7 @@
 #include "modeling/robots/finger_ik.hpp"
 
+#include "modeling/robots/angle_wrap.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,22 +12,6 @@ namespace srps::modeling {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// Into (−π, π]. The IK's angles are sums of a few angles within ±π: one subtraction of 2π brings
-// them back, exactly (Sterbenz: the two are within a factor of two of each other), to the value
-// std::remainder gives; it is the fallback for anything else. remainder was a seventh of a
-// placement search's time.
-double wrapAngle(double angle) {
-  constexpr double kTurn = 2.0 * kPi;
-  if (angle > kPi && angle < 3.0 * kPi) {
-    angle -= kTurn;
-  } else if (angle < -kPi && angle > -3.0 * kPi) {
-    angle += kTurn;
-  } else if (!(angle >= -kPi && angle <= kPi)) {
-    angle = std::remainder(angle, kTurn);
-  }
-  return angle <= -kPi ? angle + kTurn : angle;
-}
 
 // The flexion plane after abduction: u along the finger's curl direction x, v along the
 // abducted z from the knuckle. A link at angle φ points along (sin φ, cos φ).

@@ -1,5 +1,7 @@
 #include "modeling/robots/puma560.hpp"
 
+#include "modeling/robots/angle_wrap.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -41,13 +43,6 @@ std::optional<double> fitIntoLimits(double value, double q_min, double q_max, do
   if (k_low > k_high) return std::nullopt;
   const double k = std::clamp(std::round((target - value) / kTwoPi), k_low, k_high);
   return std::clamp(value + kTwoPi * k, q_min, q_max);
-}
-
-// Into [−π, π]. The angles here are sums of a few atan2 values, so a turn or two at most is
-// taken off; std::remainder is the general (and slower) answer.
-double wrapToPi(double angle) {
-  if (angle >= -kPi && angle <= kPi) return angle;
-  return std::remainder(angle, kTwoPi);
 }
 
 // base_R_3 = Rz(θ1) Ry(−θ23), written out (θ1 by its cosine and sine).
@@ -107,7 +102,7 @@ Puma560::Puma560(DhChain chain, SingularityTolerances tolerances)
   // to joint 1, and the last three axes meeting in one point (a spherical wrist).
   const double alphas[6] = {kPi / 2, 0.0, -kPi / 2, kPi / 2, -kPi / 2, 0.0};
   for (std::size_t i = 0; i < 6; ++i)
-    if (std::abs(wrapToPi(chain_.joint(i).alpha - alphas[i])) > 1e-9)
+    if (std::abs(wrapAngle(chain_.joint(i).alpha - alphas[i])) > 1e-9)
       throw std::invalid_argument("Puma560: joint " + std::to_string(i + 1) + " alpha is " +
                                   full(chain_.joint(i).alpha) + " rad, the PUMA structure needs " +
                                   full(alphas[i]));
@@ -266,7 +261,7 @@ IkResult Puma560::solve(const Eigen::Isometry3d& base_T_flange, double theta4_if
         solution.within_limits = true;
         for (std::size_t i = 0; i < 6; ++i) {
           const DhJoint& joint = chain_.joint(i);
-          const double q = wrapToPi(theta[i] - joint.theta_offset);
+          const double q = wrapAngle(theta[i] - joint.theta_offset);
           const std::optional<double> fitted = fitIntoLimits(q, joint.q_min, joint.q_max, 0.0);
           solution.q[static_cast<Eigen::Index>(i)] = fitted.value_or(q);
           solution.joint_within_limits[i] = fitted.has_value();
