@@ -1,5 +1,8 @@
 #include "grasping/contact_regions.hpp"
 
+#include "grasping/force_closure_certificate.hpp"
+#include "grasping/grasp_evaluator.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -65,6 +68,40 @@ std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions
     }
   }
   return grasps;
+}
+
+std::array<std::vector<FingertipSeat>, 3> singleMoveRegions(const StarSearch& search, const Eigen::Vector3d& centre,
+                                                            const std::array<FingertipSeat, 3>& seats,
+                                                            const Eigen::Vector3d& centre_of_mass, int friction_edges,
+                                                            const ContactRegionOptions& options) {
+  std::array<std::vector<FingertipSeat>, 3> moves;
+  StarGrasp grasp;
+  grasp.star.centre = centre;
+  grasp.seats = seats;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Eigen::Vector3d arm = seats[i].contacts.front().position - centre;
+    if (seats[i].contacts.size() != 1 || !(arm.norm() > 0.0)) return moves;  // not a force grasp's fingertips
+    grasp.star.directions[i] = arm.normalized();
+  }
+  EvaluationOptions evaluation;
+  evaluation.edges = friction_edges;
+  evaluation.space = WrenchSpaceKind::l1;
+  evaluation.hull_measures = false;
+  const ContactRegions regions = contactRegions(search, grasp, options);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t p = 1; p < regions.places[i].size(); ++p) {
+      const FingertipSeat& place = regions.places[i][p];
+      if (!search.apart(place, seats[(i + 1) % 3]) || !search.apart(place, seats[(i + 2) % 3])) continue;
+      Grasp moved;
+      moved.centre_of_mass = centre_of_mass;
+      moved.star_centre = centre;
+      for (std::size_t k = 0; k < 3; ++k) moved.contacts.push_back(k == i ? place.contacts.front() : seats[k].contacts.front());
+      if (certifyStarForceClosure(moved.contacts, centre, friction_edges) ||
+          evaluateGrasp(moved, evaluation).force_closure)
+        moves[i].push_back(place);
+    }
+  }
+  return moves;
 }
 
 }  // namespace srps::grasping

@@ -39,4 +39,14 @@ ContactRegions contactRegions(const StarSearch& search, const StarGrasp& found, 
 // chosen. Their force closure is left to the caller, as for the star's.
 std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions& regions, const StarSearch& search);
 
+// Per fingertip of a force grasp about the star centre `centre` (seats in arm order), the places
+// of its region other than its seat that it may move to alone, the other two staying, with the
+// grasp still force closure: proved by the star's certificate or, where that cannot, by the L1
+// evaluation with `friction_edges` (torques about `centre_of_mass`). A placement tolerance: a
+// finger that lands at one of them instead of its seat still holds the object with the others.
+std::array<std::vector<FingertipSeat>, 3> singleMoveRegions(const StarSearch& search, const Eigen::Vector3d& centre,
+                                                            const std::array<FingertipSeat, 3>& seats,
+                                                            const Eigen::Vector3d& centre_of_mass, int friction_edges,
+                                                            const ContactRegionOptions& options = {});
+
 }  // namespace srps::grasping

@@ -329,6 +329,14 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   std::stable_sort(plan.grasps.begin(), plan.grasps.end(), [](const PlannedGrasp& l, const PlannedGrasp& r) {
     return l.quality.epsilon > r.quality.epsilon;
   });
+  for (PlannedGrasp& planned : plan.grasps) {
+    if (planned.type != GraspType::force || !planned.grasp.star_centre || planned.seats.size() != 3) continue;
+    const std::array<FingertipSeat, 3> seats{planned.seats[0], planned.seats[1], planned.seats[2]};
+    const auto moves = singleMoveRegions(search, *planned.grasp.star_centre, seats, problem.centre_of_gravity,
+                                         options.friction_edges,
+                                         {options.family.step, options.family.region_steps, options.duplicate_distance});
+    planned.regions.assign(moves.begin(), moves.end());
+  }
   statistics.seconds = secondsSince(started);
   return plan;
 }

@@ -34,6 +34,9 @@ struct PlannedGrasp {
   GraspQuality quality;              // L1 wrench space of the grasp's contacts
   HandPlacement hand;
   std::optional<double> irregularity;  // w of eq. (3), for form grasps
+  // Force grasps: per finger, the places a step about its seat it may land at instead, alone,
+  // with the grasp still force closure (singleMoveRegions); empty for form and mixed grasps.
+  std::vector<std::vector<FingertipSeat>> regions;
 };
 
 struct GraspPlanningOptions {

@@ -121,7 +121,13 @@ nlohmann::json plannedGraspJson(const grasping::PlannedGrasp& planned, const mod
     nlohmann::json contacts = nlohmann::json::array();
     for (std::size_t c = 0; c < seat.contacts.size(); ++c) contacts.push_back(first_contact + c);
     first_contact += seat.contacts.size();
-    fingertips.push_back({{"finger", hand.finger(k).name}, {"centre", vec(seat.centre)}, {"contacts", contacts}});
+    nlohmann::json fingertip{{"finger", hand.finger(k).name}, {"centre", vec(seat.centre)}, {"contacts", contacts}};
+    if (k < planned.regions.size()) {
+      nlohmann::json region = nlohmann::json::array();
+      for (const grasping::FingertipSeat& place : planned.regions[k]) region.push_back(vec(place.contacts.front().position));
+      fingertip["region"] = region;
+    }
+    fingertips.push_back(std::move(fingertip));
   }
   json["joints"] = joints;
   json["fingertips"] = fingertips;

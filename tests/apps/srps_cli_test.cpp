@@ -366,12 +366,24 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
   const nlohmann::json plan = nlohmann::json::parse(slurp(scratch_ / "a.json"));
   ASSERT_EQ(plan["grasps"].size(), 3u);
   double previous = 1e9;
+  std::size_t region_points = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     const nlohmann::json& grasp = plan["grasps"][i];
     EXPECT_EQ(grasp["type"], "force");
     EXPECT_EQ(grasp["joints"].size(), 12u);
     EXPECT_EQ(grasp["palm_pose"].size(), 4u);
     EXPECT_EQ(grasp["fingertips"].size(), 3u);
+    // Each fingertip's region: contact points on the cube's faces (within its 60 mm).
+    for (const auto& fingertip : grasp["fingertips"]) {
+      ASSERT_TRUE(fingertip.contains("region")) << fingertip.dump();
+      for (const auto& point : fingertip["region"]) {
+        ASSERT_EQ(point.size(), 3u);
+        double outside = 0.0;
+        for (const auto& x : point) outside = std::max(outside, std::abs(x.get<double>() - 0.03) - 0.03);
+        EXPECT_NEAR(outside, 0.0, 1e-9) << point.dump();
+        ++region_points;
+      }
+    }
     EXPECT_LE(grasp["epsilon"].get<double>(), previous);
     previous = grasp["epsilon"].get<double>();
     // Each grasp is a grasp file as it is: `srps eval` confirms its force closure and ε.
@@ -384,6 +396,7 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
     EXPECT_NEAR(quality["epsilon"].get<double>(), grasp["epsilon"].get<double>(), 1e-9);
     for (const auto& contact : grasp["contacts"]) EXPECT_DOUBLE_EQ(contact["mu"].get<double>(), 0.6);
   }
+  EXPECT_GT(region_points, 0u);
   // The same inputs and seed write the same bytes.
   ASSERT_EQ(srps(args + " --out " + (scratch_ / "b.json").string(), scratch_).exit_code, 0);
   EXPECT_EQ(slurp(scratch_ / "a.json"), slurp(scratch_ / "b.json"));

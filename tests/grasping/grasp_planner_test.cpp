@@ -47,6 +47,7 @@ TEST(GraspPlanner, PittedPrismGivesFormGraspsAtItsThreeCorners) {
     EXPECT_EQ(seat.contacts.size(), 4u);
   }
   EXPECT_EQ(form.grasp.contacts.size(), 12u);
+  EXPECT_TRUE(form.regions.empty());  // regions are a star's: a corner holds its fingertip
   for (const PlannedGrasp& planned : plan.grasps) test::expectValidGrasp(scene, planned, options, "pitted prism");
 }
 
@@ -64,6 +65,12 @@ TEST(GraspPlanner, SphereHasNoCornersAndGetsForceGrasps) {
       EXPECT_GE(plan.grasps[i - 1].quality.epsilon, plan.grasps[i].quality.epsilon);
     }
     test::expectValidGrasp(scene, plan.grasps[i], options, "sphere grasp " + std::to_string(i));
+    // Pushed towards C near the ball's centre, every fingertip may land a step away on most of
+    // its grid of eight and the grasp still holds (the places themselves are checked above).
+    ASSERT_EQ(plan.grasps[i].regions.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_GE(plan.grasps[i].regions[k].size(), 6u) << "grasp " << i << " finger " << k;
+    }
   }
 }
 

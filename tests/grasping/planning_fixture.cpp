@@ -111,6 +111,27 @@ void expectValidGrasp(const PlanningScene& scene, const PlannedGrasp& planned, c
   }
   EXPECT_EQ(contacts, planned.grasp.contacts.size());
 
+  // Each place of a finger's region: the fingertip rests on the surface there, meets criterion c)
+  // and the support, and moved there alone it leaves the grasp force closure under the reference
+  // evaluation.
+  ASSERT_TRUE(planned.regions.empty() || planned.regions.size() == planned.seats.size());
+  for (std::size_t k = 0; k < planned.regions.size(); ++k) {
+    for (const FingertipSeat& place : planned.regions[k]) {
+      ASSERT_EQ(place.contacts.size(), 1u);
+      const Contact& c = place.contacts.front();
+      EXPECT_LT(meshDistance(mesh, c.position), 1e-6 * size) << "finger " << k << " region";
+      EXPECT_GT(meshDistance(mesh, place.centre), r - 1e-6 * size) << "finger " << k << " region";
+      EXPECT_GE(sharpEdgeDistance(mesh, topology, c.position), options.star.min_edge_distance - 1e-9);
+      if (scene.support_z) {
+        EXPECT_GT(c.position.z(), *scene.support_z + options.support_exclusion - 1e-9);
+      }
+      EXPECT_GT((c.position - planned.seats[k].contacts.front().position).norm(), options.duplicate_distance * 0.5);
+      Grasp moved = planned.grasp;
+      moved.contacts[k] = c;
+      EXPECT_TRUE(evaluateGraspOneCall(moved, reference).force_closure) << "finger " << k << " region";
+    }
+  }
+
   // No part of the hand but the fingertips touches the object (or the support); fingers clear of
   // each other.
   // The clearance the grasp reports is kept by every part, measured exactly (FCL distances), and
