@@ -329,6 +329,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   std::stable_sort(plan.grasps.begin(), plan.grasps.end(), [](const PlannedGrasp& l, const PlannedGrasp& r) {
     return l.quality.epsilon > r.quality.epsilon;
   });
+  const auto regions_started = Clock::now();
   for (PlannedGrasp& planned : plan.grasps) {
     if (planned.type != GraspType::force || !planned.grasp.star_centre || planned.seats.size() != 3) continue;
     const std::array<FingertipSeat, 3> seats{planned.seats[0], planned.seats[1], planned.seats[2]};
@@ -337,6 +338,7 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
                                          {options.family.step, options.family.region_steps, options.duplicate_distance});
     planned.regions.assign(moves.begin(), moves.end());
   }
+  statistics.region_seconds = secondsSince(regions_started);
   statistics.seconds = secondsSince(started);
   return plan;
 }

@@ -92,6 +92,7 @@ struct GraspPlanStatistics {
   // Refining accepted grasps: their families, the members' ε and placement (the last two are in
   // evaluation_seconds and placement_seconds as well).
   double refinement_seconds = 0.0;
+  double region_seconds = 0.0;  // the returned force grasps' regions
 };
 
 struct GraspPlan {

@@ -79,7 +79,7 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
             << " force closure, " << s.hand_placed << " placed, " << s.refined << " refined over "
             << s.family_members << " family members; seconds: corners " << s.corner_seconds << ", stars "
             << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement " << s.placement_seconds
-            << ", refinement " << s.refinement_seconds << ")\n";
+            << ", refinement " << s.refinement_seconds << ", regions " << s.region_seconds << ")\n";
   nlohmann::json grasps = nlohmann::json::array();
   for (const auto& planned : outcome.plan.grasps) grasps.push_back(plannedGraspJson(planned, outcome.hand));
   outcome.json = {{"mesh", source},

@@ -98,7 +98,8 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
   options.refine_over_family = state.range(0) != 0;
   std::uint64_t seed = 1;
   std::size_t grasps = 0, force_closure = 0;
-  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0, epsilon = 0.0, refinement = 0.0;
+  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0, epsilon = 0.0, refinement = 0.0,
+         regions = 0.0;
   std::size_t refined = 0;
   for (auto _ : state) {
     options.seed = seed++;
@@ -111,6 +112,7 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
     placement += plan.statistics.placement_seconds;
     total += plan.statistics.seconds;
     refinement += plan.statistics.refinement_seconds;
+    regions += plan.statistics.region_seconds;
     refined += plan.statistics.refined;
     for (const PlannedGrasp& g : plan.grasps) epsilon += g.quality.epsilon;
     benchmark::DoNotOptimize(plan);
@@ -123,6 +125,7 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
     state.counters["evaluation_share"] = evaluation / total;
     state.counters["placement_share"] = placement / total;
     state.counters["refinement_share"] = refinement / total;
+    state.counters["region_share"] = regions / total;
   }
   if (grasps > 0) state.counters["mean_epsilon"] = epsilon / static_cast<double>(grasps);
   state.counters["refined"] = benchmark::Counter(static_cast<double>(refined), benchmark::Counter::kAvgIterations);
