@@ -55,16 +55,18 @@ std::string emptyPlanReason(const GraspPlanningProblem& problem, const GraspPlan
   const StarSearchOptions star_options = starSearchOptions(problem, options);
   const double fraction = touchableAreaFraction(problem.object.mesh(), star_options);
   const GraspPlanStatistics& s = plan.statistics;
+  const bool marked = std::any_of(options.untouchable_triangles.begin(), options.untouchable_triangles.end(),
+                                  [](bool untouchable) { return untouchable; });
   std::ostringstream limits;
   if (options.support_z) {
     limits << "contacts keep " << millimetres(options.support_exclusion) << " above the support z = " << *options.support_z;
-    if (!options.untouchable_triangles.empty()) limits << " and off the faces marked untouchable";
-  } else if (!options.untouchable_triangles.empty()) {
+    if (marked) limits << " and off the faces marked untouchable";
+  } else if (marked) {
     limits << "contacts keep off the faces marked untouchable";
   }
   std::ostringstream why;
   if (!(fraction > 0.0)) {
-    why << "no part of the surface may be touched: " << limits.str();
+    why << "no part of the surface may be touched: " << (limits.str().empty() ? "the mesh has no area" : limits.str());
     return why.str();
   }
   if (s.force_closure == 0) {

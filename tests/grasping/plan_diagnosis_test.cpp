@@ -44,14 +44,15 @@ TEST(PlanDiagnosis, AnEmptyPlanSaysWhereItsCandidatesRanOut) {
   options.count = 3;
   {
     // Nothing lies 15 mm above a table at 10 mm on a 20 mm slab.
+    // (A scene lists every face's touchability; none marked is no limit to name.)
     const test::PlanningScene scene(slab(), 0.01);
     options.support_z = 0.01;
+    options.untouchable_triangles.assign(scene.surface->mesh().triangles.size(), false);
     const GraspPlan plan = scene.plan(options);
     ASSERT_TRUE(plan.grasps.empty());
     const std::string reason = emptyPlanReason(scene.problem(), options, plan);
-    EXPECT_NE(reason.find("no part of the surface may be touched: contacts keep 15 mm above the support z = 0.01"),
-              std::string::npos)
-        << reason;
+    EXPECT_EQ(reason, "no part of the surface may be touched: contacts keep 15 mm above the support z = 0.01");
+    options.untouchable_triangles.clear();
   }
   // Without friction three fingertips never close.
   const test::PlanningScene cube(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.06)));
