@@ -463,7 +463,13 @@ TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
   ProcessResult open = srps("plan " + (scratch_ / "open.off").string() + " --scale 0.05", scratch_);
   EXPECT_EQ(open.exit_code, 1);
   EXPECT_NE(open.err.find("open.off: the mesh is not closed (4 boundary"), std::string::npos) << open.err;
-  EXPECT_EQ(srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_).exit_code, 2);
+  // Usage errors name the option and the value.
+  ProcessResult negative = srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_);
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("--scale: the scale must be a positive number, not -1"), std::string::npos) << negative.err;
+  ProcessResult none = srps("plan " + (scratch_ / "open.off").string() + " --count 0", scratch_);
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("--count: Value 0 not in range 1 to 100000"), std::string::npos) << none.err;
 }
 
 TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
