@@ -1,5 +1,7 @@
 #include "grasping/plan_diagnosis.hpp"
 
+#include "modeling/geometry/mesh_measures.hpp"
+
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
@@ -81,6 +83,13 @@ std::string emptyPlanReason(const GraspPlanningProblem& problem, const GraspPlan
   if (!limits.str().empty()) {
     why << "; " << limits.str() << ", which leaves " << std::fixed << std::setprecision(1) << 100.0 * fraction
         << " % of the surface";
+  }
+  // A mesh in millimetres read as metres is a thousandth of its size: far smaller than the hand.
+  const modeling::AlignedBox box = modeling::boundingBox(problem.object.mesh());
+  const double size = (box.max - box.min).norm();
+  if (size < star_options.min_tip_separation) {
+    why << "; the object is only " << millimetres(size) << " across (its bounding box's diagonal), less than the "
+        << millimetres(star_options.min_tip_separation) << " the fingertips keep apart: is the mesh in metres?";
   }
   return why.str();
 }

@@ -63,6 +63,16 @@ TEST(PlanDiagnosis, AnEmptyPlanSaysWhereItsCandidatesRanOut) {
   const std::string reason = emptyPlanReason(cube.problem(), options, frictionless);
   EXPECT_EQ(reason.find("no candidate was force closure with mu = 0: of 1600 grasp stars started"), 0u) << reason;
   EXPECT_EQ(reason.find("surface"), std::string::npos) << reason;  // nothing limited where to touch
+  // A 5 mm cube (a mesh in millimetres read as metres, say) is far smaller than the hand.
+  const test::PlanningScene tiny(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.005)));
+  options.mu = 0.6;
+  const GraspPlan none = tiny.plan(options);
+  ASSERT_TRUE(none.grasps.empty());
+  EXPECT_NE(emptyPlanReason(tiny.problem(), options, none)
+                .find("; the object is only 8.66 mm across (its bounding box's diagonal), less than the 30 mm the "
+                      "fingertips keep apart: is the mesh in metres?"),
+            std::string::npos)
+      << emptyPlanReason(tiny.problem(), options, none);
   // A plan with grasps needs no reason.
   options.mu = 0.6;
   const GraspPlan plan = cube.plan(options);
