@@ -70,6 +70,16 @@ std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions
   return grasps;
 }
 
+std::vector<SingleMove> singleMoves(const ContactRegions& regions, const std::array<FingertipSeat, 3>& seats,
+                                    const StarSearch& search) {
+  std::vector<SingleMove> moves;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t p = 1; p < regions.places[i].size(); ++p)
+      if (search.apart(regions.places[i][p], seats[(i + 1) % 3]) && search.apart(regions.places[i][p], seats[(i + 2) % 3]))
+        moves.push_back({i, p});
+  return moves;
+}
+
 std::array<std::vector<FingertipSeat>, 3> singleMoveRegions(const StarSearch& search, const Eigen::Vector3d& centre,
                                                             const std::array<FingertipSeat, 3>& seats,
                                                             const Eigen::Vector3d& centre_of_mass, int friction_edges,
@@ -83,23 +93,16 @@ std::array<std::vector<FingertipSeat>, 3> singleMoveRegions(const StarSearch& se
     if (seats[i].contacts.size() != 1 || !(arm.norm() > 0.0)) return moves;  // not a force grasp's fingertips
     grasp.star.directions[i] = arm.normalized();
   }
-  EvaluationOptions evaluation;
-  evaluation.edges = friction_edges;
-  evaluation.space = WrenchSpaceKind::l1;
-  evaluation.hull_measures = false;
   const ContactRegions regions = contactRegions(search, grasp, options);
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t p = 1; p < regions.places[i].size(); ++p) {
-      const FingertipSeat& place = regions.places[i][p];
-      if (!search.apart(place, seats[(i + 1) % 3]) || !search.apart(place, seats[(i + 2) % 3])) continue;
-      Grasp moved;
-      moved.centre_of_mass = centre_of_mass;
-      moved.star_centre = centre;
-      for (std::size_t k = 0; k < 3; ++k) moved.contacts.push_back(k == i ? place.contacts.front() : seats[k].contacts.front());
-      if (certifyStarForceClosure(moved.contacts, centre, friction_edges) ||
-          evaluateGrasp(moved, evaluation).force_closure)
-        moves[i].push_back(place);
-    }
+  for (const SingleMove& move : singleMoves(regions, seats, search)) {
+    const FingertipSeat& place = regions.places[move.arm][move.place];
+    Grasp moved;
+    moved.centre_of_mass = centre_of_mass;
+    moved.star_centre = centre;
+    for (std::size_t k = 0; k < 3; ++k) moved.contacts.push_back(k == move.arm ? place.contacts.front() : seats[k].contacts.front());
+    if (certifyStarForceClosure(moved.contacts, centre, friction_edges) ||
+        evaluateGrasp(moved, rankingEvaluation(friction_edges)).force_closure)
+      moves[move.arm].push_back(place);
   }
   return moves;
 }

@@ -39,6 +39,17 @@ ContactRegions contactRegions(const StarSearch& search, const StarGrasp& found, 
 // chosen. Their force closure is left to the caller, as for the star's.
 std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions& regions, const StarSearch& search);
 
+// A choice that moves one fingertip alone: arm `arm` to regions.places[arm][place] (place ≥ 1).
+struct SingleMove {
+  std::size_t arm = 0;
+  std::size_t place = 0;
+};
+
+// Every place of every region that its fingertip may move to alone, the other two staying at
+// `seats`, with the fingertips still apart (StarSearch::apart); in arm, then place, order.
+std::vector<SingleMove> singleMoves(const ContactRegions& regions, const std::array<FingertipSeat, 3>& seats,
+                                    const StarSearch& search);
+
 // Per fingertip of a force grasp about the star centre `centre` (seats in arm order), the places
 // of its region other than its seat that it may move to alone, the other two staying, with the
 // grasp still force closure: proved by the star's certificate or, where that cannot, by the L1

@@ -16,6 +16,15 @@ enum class EpsilonMethod {
 GraspQuality evaluateGrasp(const Grasp& grasp, const EvaluationOptions& options,
                            EpsilonMethod method = EpsilonMethod::automatic);
 
+// The evaluation the planner ranks grasps by: L1 with `friction_edges` per cone, ε alone.
+inline EvaluationOptions rankingEvaluation(int friction_edges) {
+  EvaluationOptions evaluation;
+  evaluation.edges = friction_edges;
+  evaluation.space = WrenchSpaceKind::l1;
+  evaluation.hull_measures = false;
+  return evaluation;
+}
+
 // The same on given primitive wrenches (contact i's in primitive[i], in cone order).
 GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
                               bool hull_measures, EpsilonMethod method = EpsilonMethod::automatic);

@@ -71,15 +71,11 @@ class Collector {
       const double found_epsilon = grasps_.back().quality.epsilon;
       std::array<std::size_t, 3> best{};  // per arm, the place whose move alone gives the best ε
       std::array<double, 3> best_epsilon{found_epsilon, found_epsilon, found_epsilon};
-      for (std::size_t i = 0; i < 3; ++i) {
-        for (std::size_t p = 1; p < regions.places[i].size(); ++p) {
-          const FingertipSeat& place = regions.places[i][p];
-          if (!search.apart(place, found.seats[(i + 1) % 3]) || !search.apart(place, found.seats[(i + 2) % 3])) continue;
-          std::vector<FingertipSeat> moved{found.seats.begin(), found.seats.end()};
-          moved[i] = place;
-          const double epsilon = consider(std::move(moved), found.star.centre);
-          if (epsilon > best_epsilon[i]) best_epsilon[i] = epsilon, best[i] = p;
-        }
+      for (const SingleMove& move : singleMoves(regions, found.seats, search)) {
+        std::vector<FingertipSeat> moved{found.seats.begin(), found.seats.end()};
+        moved[move.arm] = regions.places[move.arm][move.place];
+        const double epsilon = consider(std::move(moved), found.star.centre);
+        if (epsilon > best_epsilon[move.arm]) best_epsilon[move.arm] = epsilon, best[move.arm] = move.place;
       }
       if (std::count_if(best.begin(), best.end(), [](std::size_t p) { return p > 0; }) >= 2) {
         std::vector<FingertipSeat> together;
@@ -114,12 +110,8 @@ class Collector {
     e.grasp.centre_of_mass = problem_.centre_of_gravity;
     e.grasp.star_centre = star_centre;
     for (const FingertipSeat& seat : seats) e.grasp.contacts.insert(e.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
-    EvaluationOptions evaluation;
-    evaluation.edges = options_.friction_edges;
-    evaluation.space = WrenchSpaceKind::l1;
-    evaluation.hull_measures = false;
     const auto evaluated = Clock::now();
-    e.quality = evaluateGrasp(e.grasp, evaluation);
+    e.quality = evaluateGrasp(e.grasp, rankingEvaluation(options_.friction_edges));
     statistics_.evaluation_seconds += secondsSince(evaluated);
     return e;
   }

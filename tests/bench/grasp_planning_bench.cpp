@@ -164,13 +164,7 @@ class RandomTriples {
   std::mt19937_64 random_{1};
 };
 
-EvaluationOptions rankingEvaluation() {
-  EvaluationOptions evaluation;
-  evaluation.edges = GraspPlanningOptions{}.friction_edges;
-  evaluation.space = WrenchSpaceKind::l1;
-  evaluation.hull_measures = false;
-  return evaluation;
-}
+EvaluationOptions rankingEvaluation() { return grasping::rankingEvaluation(GraspPlanningOptions{}.friction_edges); }
 
 // The baseline as it stands: sample, evaluate, nothing else in the loop.
 class BaselineSampler {
