@@ -48,7 +48,8 @@ std::string fixed(double value, int digits = 1) {
 
 class Interpreter {
  public:
-  Interpreter(const Program& program, Simulator& simulator) : program_(program), sim_(simulator) {}
+  Interpreter(const Program& program, Simulator& simulator, HighLevelExpander* expander)
+      : program_(program), sim_(simulator), expander_(expander) {}
 
   RunResult run() {
     sim_.setCommand("START", 0);
@@ -60,12 +61,16 @@ class Interpreter {
       result_.error = std::move(message);
       return result_;
     }
-    for (const Statement& statement : program_.statements) {
+    for (std::size_t index = 0; index < program_.statements.size(); ++index) {
+      const Statement& statement = program_.statements[index];
       location_ = locationOf(statement);
       command_ = std::string(commandName(statement));
       sim_.setCommand(command_, location_.line);
+      index_ = index;
+      error_column_ = 0;
       std::optional<std::string> error = std::visit(*this, statement);
       if (error) {
+        if (error_column_ > 0) location_.column = error_column_;
         RunMessage message;
         message.location = location_;
         message.command = command_;
@@ -207,12 +212,58 @@ class Interpreter {
     return error;
   }
 
-  std::optional<std::string> operator()(const GoinCommand&) { return highLevel(); }
-  std::optional<std::string> operator()(const GraspinCommand&) { return highLevel(); }
+  std::optional<std::string> operator()(const GoinCommand& c) {
+    if (!expander_) return highLevel();
+    std::vector<ResolvedTarget> legs;
+    for (const Target* target : goinTargets(c)) {
+      ResolvedTarget leg;
+      leg.column = target->column;
+      if (auto error = resolve(*target, leg.joints, leg.world_T_palm, leg.described)) {
+        error_column_ = target->column;
+        return error;
+      }
+      if (target != &c.target) leg.described = "VIA " + leg.described;
+      leg.described += frameClause();
+      legs.push_back(std::move(leg));
+    }
+    return runExpansion(expander_->goin(c, legs, sim_));
+  }
+
+  std::optional<std::string> operator()(const GraspinCommand& c) {
+    if (!expander_) return highLevel();
+    return runExpansion(expander_->graspin(c, sim_));
+  }
 
  private:
   static std::size_t maskIndex(const HandSegment& s) {
     return s.finger == 0 ? 0 : static_cast<std::size_t>(1 + 3 * (s.finger - 1) + (s.phalanx - 1));
+  }
+
+  static std::vector<const Target*> goinTargets(const GoinCommand& c) {
+    std::vector<const Target*> targets;
+    for (const Target& via : c.via) targets.push_back(&via);
+    targets.push_back(&c.target);
+    return targets;
+  }
+
+  // Runs the lines that replace the current high-level statement, at its location.
+  std::optional<std::string> runExpansion(Expansion expansion) {
+    if (expansion.error) {
+      error_column_ = expansion.column;
+      return expansion.error;
+    }
+    const std::size_t index = index_;
+    for (const Statement& line : expansion.statements) {
+      if (isHighLevel(line)) return std::string("the expansion holds a high-level line: ") + std::string(commandName(line));
+      const std::string outer = command_;
+      command_ = std::string(commandName(line));
+      sim_.setCommand(command_, location_.line);
+      std::optional<std::string> error = std::visit(*this, line);
+      command_ = outer;
+      if (error) return std::string(commandName(line)) + " (expanded): " + *error;
+    }
+    result_.expansions[index] = std::move(expansion.statements);
+    return std::nullopt;
   }
 
   std::optional<std::string> highLevel() const {
@@ -328,6 +379,9 @@ class Interpreter {
 
   const Program& program_;
   Simulator& sim_;
+  HighLevelExpander* expander_ = nullptr;
+  std::size_t index_ = 0;
+  int error_column_ = 0;  // where the error of the current statement is, when not at its keyword
   RunResult result_;
   SourceLocation location_;
   std::string command_;
@@ -358,6 +412,8 @@ std::string formatRunWarning(const RunMessage& w) {
          ": warning: " + w.command + ": " + w.message;
 }
 
-RunResult runProgram(const Program& program, Simulator& simulator) { return Interpreter(program, simulator).run(); }
+RunResult runProgram(const Program& program, Simulator& simulator, HighLevelExpander* expander) {
+  return Interpreter(program, simulator, expander).run();
+}
 
 }  // namespace srps::control

@@ -1,5 +1,7 @@
 #include "control/simulator.hpp"
 
+#include "modeling/geometry/mesh_measures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -172,6 +174,7 @@ void Simulator::updateHolding() {
 
 std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& target) {
   const modeling::PumaJoints start = q_;
+  last_motion_.assign(1, start);
   const double bound = robot_.displacementBound(start, target);
   const int steps = std::max(1, static_cast<int>(std::ceil(bound / options_.max_step)));
   const double duration = (target - start).cwiseAbs().maxCoeff() / options_.joint_speed;
@@ -186,6 +189,7 @@ std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& tar
       return *collision + " at " + at;
     }
     q_ = q;
+    last_motion_.push_back(q);
     time_ += duration / steps;
     if (held_) {
       object_poses_[*held_] = world_T_palm() * palm_T_held_;
@@ -209,6 +213,7 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
     return pose;
   };
   const modeling::Puma560& arm = robot_.arm();
+  last_motion_.assign(1, q_);
   // The branch (shoulder, elbow, wrist) the line starts on; at a singular start the labels of the
   // merged branches are not told apart, so the first regular step sets it.
   std::optional<modeling::ArmConfiguration> branch;
@@ -271,6 +276,7 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
     }
     if (!ik.solution->singularity.any()) branch = ik.solution->configuration;
     q_ = q;
+    last_motion_.push_back(q);
     time_ += duration * (next - s);
     s = next;
     if (held_) {
@@ -553,6 +559,58 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
   updateHolding();
   record(true);
   return std::nullopt;
+}
+
+}  // namespace srps::control
+
+namespace srps::control {
+
+ArmWorld Simulator::armWorld() {
+  ArmWorld arm;
+  arm.robot = &robot_;
+  arm.world = &world_;
+  arm.support = bodies_.support;
+  if (scene_.support) {
+    arm.support_up = scene_.support->up;
+    arm.support_height = scene_.support->height;
+  }
+  arm.hand = hand_;
+  if (held_) {
+    const modeling::SceneObject& object = scene_.objects[*held_];
+    modeling::CarriedObject carried;
+    carried.world_body = bodies_.objects[*held_];
+    carried.palm_T_object = palm_T_held_;
+    carried.bounds = modeling::boundingBox(object.mesh);
+    arm.carried = carried;
+    arm.carried_mesh = &object.mesh;
+    if (object.orientation_constraint)
+      arm.tilt = TiltLimit{(palm_T_held_.linear() * object.orientation_constraint->axis).normalized(), arm.support_up,
+                           object.orientation_constraint->max_angle};
+  }
+  return arm;
+}
+
+Simulator::Snapshot Simulator::snapshot() const {
+  return Snapshot{q_,      hand_,    time_,   trace_.size(), object_poses_, held_,        palm_T_held_,
+                  holding_, command_, line_,  recorded_q_,   recorded_hand_, contacts_};
+}
+
+void Simulator::restore(const Snapshot& s) {
+  q_ = s.q;
+  hand_ = s.hand;
+  time_ = s.time;
+  trace_.resize(std::min(trace_.size(), s.trace_size));
+  object_poses_ = s.object_poses;
+  for (std::size_t i = 0; i < object_poses_.size(); ++i) world_.setPose(bodies_.objects[i], object_poses_[i]);
+  checker_->refreshBounds();
+  held_ = s.held;
+  palm_T_held_ = s.palm_T_held;
+  holding_ = s.holding;
+  command_ = s.command;
+  line_ = s.line;
+  recorded_q_ = s.recorded_q;
+  recorded_hand_ = s.recorded_hand;
+  contacts_ = s.contacts;
 }
 
 }  // namespace srps::control

@@ -2,6 +2,7 @@
 
 #include "control/contact_force.hpp"
 #include "control/holding.hpp"
+#include "control/path_planner.hpp"
 
 #include "modeling/geometry/fingertip_contact.hpp"
 #include "modeling/robots/robot_model.hpp"
@@ -112,16 +113,20 @@ class Simulator {
   // GOS: the palm along a straight line (position linear, orientation by slerp), each IK step
   // nearest the previous configuration.
   std::optional<std::string> moveStraight(const Eigen::Isometry3d& world_T_palm);
+  // The configurations the last moveJoints or moveStraight passed through, from its start to
+  // where it stopped: the motion a planner proves free, segment by segment.
+  const std::vector<modeling::PumaJoints>& lastMotion() const { return last_motion_; }
   // GRASP and its simplified forms; warnings (fingers that touched nothing) are appended.
   std::optional<std::string> grasp(const GraspRequest& request, std::vector<std::string>& warnings);
   // OPEN: every finger back to the open configuration, releasing what the hand held.
   std::optional<std::string> open(std::vector<std::string>& warnings);
 
-  // "J 0.00 90.00 ... (deg)" (and "H ..." with the hand's joints).
-  std::string describeArm() const;
-  std::string describeHand() const;
+  // The world the arm moves in as it is now, for the planners: the scene's bodies with the objects
+  // where they are, the hand's posture, the held object with its orientation constraint. It
+  // refers to this simulator, which must outlive it.
+  ArmWorld armWorld();
 
- private:
+  // A contact the hand makes with an object, in the object's frame.
   struct ActiveContact {
     int finger = 0;
     int phalanx = 0;
@@ -130,6 +135,31 @@ class Simulator {
     modeling::FingertipContact contact;  // object frame (fingertip contacts)
     Eigen::Vector3d force = Eigen::Vector3d::Zero();  // object frame
   };
+
+  // Everything a motion changes, so that a planner can try moves and take them back.
+  struct Snapshot {
+    modeling::PumaJoints q;
+    modeling::HandConfiguration hand;
+    double time = 0.0;
+    std::size_t trace_size = 0;
+    std::vector<Eigen::Isometry3d> object_poses;
+    std::optional<std::size_t> held;
+    Eigen::Isometry3d palm_T_held = Eigen::Isometry3d::Identity();
+    HoldingResult holding;
+    std::string command;
+    int line = 0;
+    modeling::PumaJoints recorded_q;
+    modeling::HandConfiguration recorded_hand;
+    std::vector<ActiveContact> contacts;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& snapshot);
+
+  // "J 0.00 90.00 ... (deg)" (and "H ..." with the hand's joints).
+  std::string describeArm() const;
+  std::string describeHand() const;
+
+ private:
   struct FingerProbe;
 
   modeling::CollisionQuery armQuery() const;
@@ -158,6 +188,7 @@ class Simulator {
   Eigen::Isometry3d palm_T_held_ = Eigen::Isometry3d::Identity();
   HoldingResult holding_;
 
+  std::vector<modeling::PumaJoints> last_motion_;
   std::vector<TraceStep> trace_;
   std::string command_;
   int line_ = 0;

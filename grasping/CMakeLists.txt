@@ -23,5 +23,6 @@ srps_library(grasping
     palm_placement.cpp
     grasp_planner.cpp
     plan_diagnosis.cpp
+    scene_grasp_planning.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

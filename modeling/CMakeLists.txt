@@ -31,6 +31,7 @@ srps_library(modeling
     world/scene.cpp
     world/scene_description.cpp
     world/robot_collision.cpp
+    world/robot_clearance.cpp
     robots/robot_model.cpp
     geometry/sharp_edges.cpp
   PUBLIC_DEPS Eigen3::Eigen

@@ -11,6 +11,7 @@ packages=(
   libopencv-dev        # cameras, calibration, images and silhouettes
   libopencv-contrib-dev # ArUco / ChArUco board detection (also pulled in by libopencv-dev)
   libfcl-dev           # collision and distance queries (hand, robot links, scene)
+  libompl-dev          # sampling-based joint-space path planning for GOIN
   liboctomap-dev       # occupancy octrees of visual hulls and carved models
   libopenmesh-dev      # quadric mesh decimation that keeps carved meshes closed and manifold
   nlohmann-json3-dev   # JSON input and output

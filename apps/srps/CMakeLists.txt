@@ -21,6 +21,8 @@ add_executable(srps
   demo_dataset.cpp
   grasp_picture.cpp
   run_command.cpp
+  compile_command.cpp
+  program_job.cpp
   scene_robot.cpp
   scene_drawing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)

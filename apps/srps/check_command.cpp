@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/program_job.hpp"
 #include "apps/srps/scene_robot.hpp"
 
 #include "control/checker.hpp"
@@ -30,15 +31,6 @@ struct CheckOptions {
   std::string out;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the program");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": cannot read the program");
-  return text.str();
-}
-
 nlohmann::json diagnosticJson(const control::Diagnostic& d) {
   return {{"file", d.location.file},
           {"line", d.location.line},
@@ -63,7 +55,7 @@ Command addCheckCommand(CLI::App& app) {
   sub->add_option("--out", options->out, "also write the JSON summary to this file");
 
   auto run = [options]() {
-    const std::string text = readText(options->program);
+    const std::string text = readProgramText(options->program);
     const control::ParseResult parsed = control::parseProgram(text, options->program);
     std::vector<control::Diagnostic> diagnostics = parsed.diagnostics;
     if (parsed.ok()) {
@@ -71,13 +63,7 @@ Command addCheckCommand(CLI::App& app) {
       context.hand = modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml");
       if (!options->scene.empty()) {
         const modeling::Scene scene = modeling::loadScene(options->scene);
-        const modeling::RobotModel robot = robotForScene(scene);
-        context.robot = robot.arm();
-        context.hand = robot.hand();
-        std::vector<control::SceneObject> objects;
-        for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
-        context.objects = std::move(objects);
-        context.start = control::SimulationOptions{}.start;
+        context = checkContextFor(scene, robotForScene(scene));
       }
       const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, context);
       diagnostics.insert(diagnostics.end(), checked.begin(), checked.end());

@@ -25,5 +25,6 @@ Command addCalibrateCommand(CLI::App& app);
 Command addOverlayCommand(CLI::App& app);
 Command addCarveCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
+Command addCompileCommand(CLI::App& app);
 
 }  // namespace srps::app

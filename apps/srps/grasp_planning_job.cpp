@@ -3,11 +3,8 @@
 #include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
 #include "grasping/grasp_file.hpp"
-#include "grasping/plan_diagnosis.hpp"
-#include "modeling/geometry/mesh_measures.hpp"
-#include "modeling/geometry/mesh_topology.hpp"
+#include "grasping/scene_grasp_planning.hpp"
 #include "modeling/robots/hand_description.hpp"
-#include "modeling/world/collision_world.hpp"
 
 #include <iostream>
 #include <stdexcept>
@@ -23,54 +20,29 @@ modeling::HandModel handOf(const GraspPlanRequest& request) {
 }  // namespace
 
 GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request) {
-  const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
-  if (!topology.closed())
-    throw std::runtime_error(source + ": the mesh is not closed (" + std::to_string(topology.boundary_edges.size()) +
-                             " boundary and " + std::to_string(topology.nonmanifold_edges.size()) +
-                             " non-manifold edges): grasp stars need a solid");
-  modeling::orientOutward(mesh);
-  const auto centre = modeling::volumeCentroid(mesh);
-  if (!centre) throw std::runtime_error(source + ": the mesh encloses no volume");
-  if (!(request.mu >= 0.0)) throw std::runtime_error("the friction coefficient must be non-negative");
-
   GraspPlanOutcome outcome{handOf(request), nullptr, {}, {}};
   grasping::GraspPlanningOptions planning;
   planning.mu = request.mu;
   planning.count = request.count;
   planning.seed = request.seed;
   planning.support_z = request.support_z;
-  Eigen::Vector3d centre_of_gravity = *centre;
-
-  modeling::CollisionWorld world;
-  std::size_t object_body = 0;
-  if (request.scene) {
-    const modeling::SceneBodies bodies = modeling::addToCollisionWorld(*request.scene, world);
-    if (request.object) {
-      const modeling::SceneObject& object = request.scene->objects.at(*request.object);
-      object_body = bodies.objects.at(*request.object);
-      centre_of_gravity = object.world_T_object * object.centre_of_gravity;
-      for (const bool touchable : object.touchable) planning.untouchable_triangles.push_back(!touchable);
-    } else {
-      object_body = world.addMesh("object", mesh);
-    }
-    const auto& support = request.scene->support;
-    if (!planning.support_z && support && support->up.isApprox(Eigen::Vector3d::UnitZ())) planning.support_z = support->height;
-  } else {
-    object_body = world.addMesh("object", mesh);
-    if (request.support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *request.support_z});
-  }
+  grasping::GraspSurroundings surroundings;
+  surroundings.scene = request.scene;
+  surroundings.object = request.object;
+  grasping::MeshGraspPlan planned = grasping::planGraspsOnWorldMesh(std::move(mesh), source, outcome.hand, planning, surroundings);
+  planning = planned.options;
   // An object that reaches well below its table is likelier on a wrong --support-z than rough
   // at its bottom (a carved model dips a fraction of a voxel): the contacts' exclusion band above
   // the support then sits elsewhere than meant. Warned once it moves the band by a tenth.
-  const double sunk = grasping::depthBelowSupport(mesh, planning.support_z);
+  const double sunk = planned.depth_below_support;
   if (sunk > 0.1 * planning.support_exclusion)
     std::cerr << "srps: warning: " << source << " reaches " << 1000.0 * sunk << " mm below the support plane z = "
               << *planning.support_z << " (its lowest point is at z = " << *planning.support_z - sunk << ")\n";
-  outcome.surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));
-  const grasping::GraspPlanningProblem problem{*outcome.surface, centre_of_gravity, outcome.hand, world, object_body};
-  outcome.plan = grasping::planGrasps(problem, planning);
-  const std::string no_grasps = grasping::emptyPlanReason(problem, planning, outcome.plan);
+  const std::string& no_grasps = planned.no_grasps_reason;
   if (!no_grasps.empty()) std::cerr << "srps: no grasps: " << no_grasps << "\n";
+  outcome.surface = std::move(planned.surface);
+  outcome.plan = std::move(planned.plan);
+  const Eigen::Vector3d centre_of_gravity = planned.centre_of_gravity;
 
   const grasping::GraspPlanStatistics& s = outcome.plan.statistics;
   std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                                           srps::app::addDatasetInfoCommand(app), srps::app::addPlanCommand(app),
                                           srps::app::addCalibrateCommand(app), srps::app::addOverlayCommand(app),
                                           srps::app::addCarveCommand(app),
-                                          srps::app::addRunCommand(app),
+                                          srps::app::addCompileCommand(app), srps::app::addRunCommand(app),
                                           srps::app::addDemoCommand(app)};
 
   try {

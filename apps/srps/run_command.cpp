@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/program_job.hpp"
 #include "apps/srps/scene_robot.hpp"
 
 #include "control/checker.hpp"
@@ -24,15 +25,8 @@ struct RunOptions {
   std::string program;
   std::string scene;
   std::string trace;
+  ProgramPlanning planning;
 };
-
-std::string readProgram(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the program");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 nlohmann::json traceJson(const std::vector<control::TraceStep>& trace) {
   nlohmann::json steps = nlohmann::json::array();
@@ -68,30 +62,32 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
   sub->add_option("--scene", options->scene, "scene description (YAML)")->required();
   sub->add_option("--trace", options->trace, "write the trace (JSON: one entry per step) to this file");
+  addPlanningOptions(*sub, options->planning);
 
   auto run = [options]() {
-    const control::ParseResult parsed = control::parseProgram(readProgram(options->program), options->program);
-    if (!parsed.ok()) {
-      for (const auto& d : parsed.diagnostics) std::cerr << control::formatDiagnostic(d) << '\n';
-      return 1;
-    }
     const modeling::Scene scene = modeling::loadScene(options->scene);
-    modeling::RobotModel robot = robotForScene(scene);
-    control::CheckContext context;
-    context.robot = robot.arm();
-    context.hand = robot.hand();
-    std::vector<control::SceneObject> objects;
-    for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
-    context.objects = objects;
+    std::optional<control::Program> program = parseAndCheck(options->program, scene, robotForScene(scene));
+    if (!program) return 1;
+    std::size_t high_level = 0;
+    for (const auto& statement : program->statements) high_level += control::isHighLevel(statement);
+    if (high_level > 0) {
+      // The run is of the compiled program, exactly as `srps compile` writes it.
+      std::cerr << "srps run: " << options->program << " has " << high_level
+                << " high-level lines (GOIN, GRASPIN): compiling it first\n";
+      const control::CompileResult compiled = compileInScene(*program, scene, options->planning);
+      if (!compiled.ok()) {
+        for (const auto& w : compiled.run.warnings) std::cerr << control::formatRunWarning(w) << '\n';
+        std::cerr << control::formatRunError(*compiled.run.error) << '\n';
+        return 1;
+      }
+      control::ParseResult reparsed = control::parseProgram(control::printCompiledProgram(*program, compiled), options->program + " (compiled)");
+      if (!reparsed.ok()) throw std::logic_error("the compiled program does not parse: " + control::formatDiagnostic(reparsed.diagnostics.front()));
+      program = std::move(reparsed.program);
+    }
     control::SimulationOptions simulation;
-    context.start = simulation.start;
-    const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, context);
-    for (const auto& d : checked)
-      if (d.severity != control::Severity::Note) std::cerr << control::formatDiagnostic(d) << '\n';
-    if (control::hasErrors(checked)) return 1;
-
+    modeling::RobotModel robot = robotForScene(scene);
     control::Simulator simulator(scene, std::move(robot), simulation);
-    const control::RunResult result = control::runProgram(parsed.program, simulator);
+    const control::RunResult result = control::runProgram(*program, simulator);
     for (const auto& w : result.warnings) std::cerr << control::formatRunWarning(w) << '\n';
     if (result.error) std::cerr << control::formatRunError(*result.error) << '\n';
 

@@ -59,6 +59,16 @@ RobotModel::RobotModel(const DhChain& chain, std::vector<double> link_radii, Han
     beyond += std::abs(j.a) + std::abs(j.d);
     reach_from_joint_[i] = beyond;
   }
+  for (std::size_t link = 1; link <= 6; ++link) {
+    // From the axis of joint i to any point of link `link`: the DH lengths of links i..link
+    // and the link's radius.
+    for (std::size_t i = 0; i < link; ++i) {
+      double reach = link_radii_[link - 1];
+      for (std::size_t j = i; j < link; ++j) reach += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
+      link_reach_[link - 1][i] = reach;
+    }
+  }
+  for (std::size_t i = 0; i < 6; ++i) link_reach_[6][i] = reach_from_joint_[i];
   for (const FingerDescription& f : hand_.description().fingers) {
     double beyond_finger = hand_.tipRadius();
     std::array<double, 4> reach{};
@@ -113,6 +123,21 @@ double RobotModel::displacementBound(const PumaJoints& from, const PumaJoints& t
   double bound = 0.0;
   for (int i = 0; i < 6; ++i) bound += reach_from_joint_[static_cast<std::size_t>(i)] * std::abs(to[i] - from[i]);
   return bound;
+}
+
+const std::array<double, 6>& RobotModel::linkReach(int link) const {
+  if (link < 1 || link > kHandLink) throw std::invalid_argument("robot model: no link " + std::to_string(link));
+  return link_reach_[static_cast<std::size_t>(link - 1)];
+}
+
+std::array<double, 6> RobotModel::attachedReach(double extent) const {
+  std::array<double, 6> reach{};
+  double beyond = extent;
+  for (std::size_t i = 6; i-- > 0;) {
+    beyond += std::abs(arm_.chain().joint(i).a) + std::abs(arm_.chain().joint(i).d);
+    reach[i] = beyond;
+  }
+  return reach;
 }
 
 double RobotModel::fingerDisplacementBound(const HandConfiguration& from, const HandConfiguration& to) const {

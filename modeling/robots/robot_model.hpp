@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -58,6 +59,14 @@ class RobotModel {
   // Largest Cartesian displacement of any robot point between two arm configurations, bounded
   // as Σ_i reachFromJoint(i)·|Δq_i| (conservative: each joint's motion is counted in full).
   double displacementBound(const PumaJoints& from, const PumaJoints& to) const;
+  // The per-body form of reachFromJoint: how far any point of the bodies of `link` (1..6, or
+  // kHandLink for the hand in any posture) can lie from the axis of joint i (0-based; 0 for the
+  // joints that do not move them). A body's own displacement is at most Σ_i reach[i]·|Δq_i|,
+  // much less than displacementBound for the links near the base.
+  const std::array<double, 6>& linkReach(int link) const;
+  // The same for a body fixed to the flange whose points all lie within `extent` (m) of the
+  // flange's origin: a held object.
+  std::array<double, 6> attachedReach(double extent) const;
   // The same bound for any point of the hand when its joints move (with the arm still).
   double fingerDisplacementBound(const HandConfiguration& from, const HandConfiguration& to) const;
 
@@ -66,6 +75,7 @@ class RobotModel {
   std::vector<double> link_radii_;
   HandModel hand_;
   std::vector<double> reach_from_joint_;
+  std::array<std::array<double, 6>, 7> link_reach_{};  // arm links 1..6, then the hand
   std::vector<double> finger_reach_;  // per finger joint: the finger beyond it plus the tip
   struct Segment {
     std::string name;

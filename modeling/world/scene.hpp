@@ -35,6 +35,14 @@ struct Obstacle {
   std::variant<OrientedBox, Cylinder, PlacedMesh> shape;
 };
 
+// The paper's orientation constraint on a held object (§3): while the hand holds it, the
+// object's `axis` (its own frame, unit) stays within `max_angle` of the world's up, so that a
+// cup of coffee or an open bottle is carried upright.
+struct OrientationConstraint {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double max_angle = 0.0;  // rad
+};
+
 // An object the hand may grasp: the paper's extended polygonal model (§2, §3) — a mesh with its
 // friction coefficient, mass, centre of gravity, the contact material of eq. (2) and the faces
 // that may be touched. The mesh is in the object's own frame; world_T_object places it (and is
@@ -50,6 +58,7 @@ struct SceneObject {
   double stiffness = 2000.0;  // Kc of eq. (2), N/m^0.5
   double damping = 0.0;       // Bc of eq. (2), N·s/m^1.5
   std::vector<bool> touchable;  // per triangle; all true when the file says `all`
+  std::optional<OrientationConstraint> orientation_constraint;
 };
 
 // A camera of the scene, by name: its calibration file (the perception module reads it).

@@ -156,7 +156,7 @@ class SceneReader : public DescriptionReader {
 
   SceneObject object(const YAML::Node& node, const std::string& field) {
     requireMapping(node, field, {"name", "mesh", "box", "pose", "mu", "mass", "centre_of_gravity", "stiffness",
-                                 "damping", "touchable"});
+                                 "damping", "touchable", "orientation_constraint"});
     SceneObject object;
     object.name = name(node, field, names_);
     if (node["mesh"].IsDefined() == node["box"].IsDefined())
@@ -216,7 +216,20 @@ class SceneReader : public DescriptionReader {
         fail(field + ".touchable", "expected 'all' or a sequence of [first, last] triangle ranges, got " + describeNode(t), t);
       }
     }
+    if (node["orientation_constraint"]) object.orientation_constraint = orientationConstraint(node["orientation_constraint"], field + ".orientation_constraint");
     return object;
+  }
+
+  // {axis: [x, y, z], max_angle: deg}: the object's axis (its frame) kept within max_angle of up.
+  OrientationConstraint orientationConstraint(const YAML::Node& node, const std::string& field) const {
+    requireMapping(node, field, {"axis", "max_angle"});
+    const std::vector<double> a = numbers(required(node, "axis", field + ".axis"), field + ".axis", 3);
+    const Eigen::Vector3d axis(a[0], a[1], a[2]);
+    if (!(axis.norm() > 1e-9)) fail(field + ".axis", "expected a non-zero direction", node["axis"]);
+    const double degrees = number(required(node, "max_angle", field + ".max_angle"), field + ".max_angle");
+    if (!(degrees > 0.0 && degrees < 180.0))
+      fail(field + ".max_angle", "expected an angle in degrees between 0 and 180 (exclusive)", node["max_angle"]);
+    return OrientationConstraint{axis.normalized(), degrees * 3.14159265358979323846 / 180.0};
   }
 
   std::filesystem::path base_;

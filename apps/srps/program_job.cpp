@@ -1,0 +1,65 @@
+#include "apps/srps/program_job.hpp"
+
+#include "apps/srps/scene_robot.hpp"
+#include "control/parser.hpp"
+#include "control/simulator.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace srps::app {
+
+std::string readProgramText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the program");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path + ": cannot read the program");
+  return text.str();
+}
+
+control::CheckContext checkContextFor(const modeling::Scene& scene, const modeling::RobotModel& robot) {
+  control::CheckContext context;
+  context.robot = robot.arm();
+  context.hand = robot.hand();
+  std::vector<control::SceneObject> objects;
+  for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
+  context.objects = std::move(objects);
+  context.start = control::SimulationOptions{}.start;
+  return context;
+}
+
+std::optional<control::Program> parseAndCheck(const std::string& path, const modeling::Scene& scene,
+                                              const modeling::RobotModel& robot) {
+  control::ParseResult parsed = control::parseProgram(readProgramText(path), path);
+  if (!parsed.ok()) {
+    for (const auto& d : parsed.diagnostics) std::cerr << control::formatDiagnostic(d) << '\n';
+    return std::nullopt;
+  }
+  const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, checkContextFor(scene, robot));
+  for (const auto& d : checked)
+    if (d.severity != control::Severity::Note) std::cerr << control::formatDiagnostic(d) << '\n';
+  if (control::hasErrors(checked)) return std::nullopt;
+  return std::move(parsed.program);
+}
+
+void addPlanningOptions(CLI::App& command, ProgramPlanning& planning) {
+  command.add_option("--seed", planning.seed, "seed of the planners: the same program, scene and seed give the same lines")
+      ->capture_default_str();
+  command.add_option("--plan-time", planning.plan_time, "seconds the path planner may take per GOIN leg")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+control::CompileResult compileInScene(const control::Program& program, const modeling::Scene& scene,
+                                      const ProgramPlanning& planning) {
+  control::Simulator simulator(scene, robotForScene(scene));
+  control::CompileOptions options;
+  options.seed = planning.seed;
+  options.path.plan_time = planning.plan_time;
+  return control::compileProgram(program, simulator, options);
+}
+
+}  // namespace srps::app

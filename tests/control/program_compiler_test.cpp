@@ -1,0 +1,146 @@
+#include "control/program_compiler.hpp"
+
+#include "tests/control/arm_motion_support.hpp"
+#include "tests/control/simulation_support.hpp"
+
+#include "control/checker.hpp"
+#include "control/goin_expansion.hpp"
+#include "control/parser.hpp"
+#include "modeling/geometry/roll_pitch_yaw.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace srps::control {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+modeling::PumaJoints ready() { return SimulationOptions{}.start; }
+
+Program parsed(const std::string& text) {
+  ParseResult result = parseProgram(text, "goin.srps");
+  EXPECT_TRUE(result.ok()) << (result.diagnostics.empty() ? "" : formatDiagnostic(result.diagnostics.front()));
+  return result.program;
+}
+
+// The arm with its palm 350 mm above the block, facing down (the IK solution nearest `ready`).
+modeling::PumaJoints aboveBlock(const modeling::RobotModel& robot) {
+  Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
+  above.translation() = Eigen::Vector3d(0.6, -0.15, 0.05);
+  above.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  return palmPoseConfigurations(robot.arm(), above, ready()).front();
+}
+
+modeling::Obstacle cubeAt(const std::string& name, const Eigen::Vector3d& centre, double half) {
+  modeling::Obstacle cube;
+  cube.name = name;
+  modeling::OrientedBox box;
+  box.world_T_box.translation() = centre;
+  box.half_extents = Eigen::Vector3d::Constant(half);
+  cube.shape = box;
+  return cube;
+}
+
+// The block scene with a 120 mm cube where the wrist passes halfway along the straight motion from
+// `ready` to aboveBlock.
+modeling::Scene blockedScene(const modeling::RobotModel& robot) {
+  modeling::Scene scene = test::tableAndBlock();
+  const modeling::PumaJoints goal = aboveBlock(robot);
+  scene.obstacles.push_back(cubeAt("cube", robot.arm().chain().world_T_tool(0.5 * (ready() + goal)).translation(), 0.06));
+  return scene;
+}
+
+CheckContext contextFor(const modeling::Scene& scene, const modeling::RobotModel& robot) {
+  CheckContext context;
+  context.robot = robot.arm();
+  context.hand = robot.hand();
+  std::vector<SceneObject> objects;
+  for (const auto& o : scene.objects) objects.push_back({o.name, o.world_T_object});
+  context.objects = objects;
+  context.start = ready();
+  return context;
+}
+
+// GOIN to aboveBlock's joints (a Cartesian target could take another IK solution, to which the
+// straight motion is free), then back.
+std::string detourProgram(const modeling::RobotModel& robot) {
+  std::string text = "LOAD above = J";
+  const modeling::PumaJoints q = aboveBlock(robot);
+  for (int i = 0; i < 6; ++i) text += " " + std::to_string(q[i] * 180.0 / kPi);
+  return text + "\nFRAME block = OBJECT block\nGOIN above\nUNFRAME block\nGOIN J 0 90 -90 0 0 0\n";
+}
+
+TEST(ProgramCompiler, ReplacesGoinWithProvenGoLinesThatRunAsTheyAre) {
+  const modeling::RobotModel robot = test::shippedRobot();
+  const modeling::Scene scene = blockedScene(robot);
+  const Program source = parsed(detourProgram(robot));
+  Simulator simulator(scene, robot);
+  CompileOptions options;
+  options.seed = 5;
+  const CompileResult compiled = compileProgram(source, simulator, options);
+  ASSERT_TRUE(compiled.ok()) << formatRunError(*compiled.run.error);
+  ASSERT_EQ(compiled.run.expansions.size(), 2u);
+
+  const std::string text = printCompiledProgram(source, compiled);
+  EXPECT_NE(text.find("; goin.srps:3: GOIN above"), std::string::npos) << text;
+  const Program low = parsed(text);
+  EXPECT_EQ(low, compiled.program);
+  std::vector<modeling::PumaJoints> path{ready()};
+  for (const Statement& statement : low.statements) {
+    EXPECT_FALSE(isHighLevel(statement));
+    if (const auto* go = std::get_if<GoCommand>(&statement)) path.push_back(std::get<JointPosition>(go->target.value).radians());
+  }
+  EXPECT_GE(path.size(), 4u) << "the way round the cube takes more than one GO";
+  EXPECT_FALSE(hasErrors(checkProgram(low, contextFor(scene, robot))));
+
+  Simulator fresh(scene, robot);
+  EXPECT_EQ(test::fineCollision(fresh.armWorld(), path), std::nullopt);
+  const RunResult run = runProgram(low, fresh);
+  EXPECT_TRUE(run.ok()) << formatRunError(*run.error);
+
+  Simulator again(scene, robot);
+  EXPECT_EQ(printCompiledProgram(source, compileProgram(source, again, options)), text);
+}
+
+RunMessage compileError(const std::string& text, const modeling::Scene& scene) {
+  Simulator simulator(scene, test::shippedRobot());
+  const CompileResult compiled = compileProgram(parsed(text), simulator);
+  EXPECT_FALSE(compiled.ok());
+  return compiled.run.error.value_or(RunMessage{});
+}
+
+TEST(ProgramCompiler, AGoalInCollisionIsAnErrorAtTheTarget) {
+  modeling::Scene scene = test::tableAndBlock();
+  scene.obstacles.push_back(cubeAt("cube", Eigen::Vector3d(0.6, -0.15, 0.05), 0.04));  // round the palm at every IK solution
+  const RunMessage error = compileError("GO J 0 90 -90 0 0 0\nGOIN P 600 -150 50 180 0 0\n", scene);
+  EXPECT_EQ(error.location.line, 2);
+  EXPECT_EQ(error.location.column, 6);
+  EXPECT_NE(error.message.find("in collision"), std::string::npos) << error.message;
+  EXPECT_NE(error.message.find("cube"), std::string::npos) << error.message;
+}
+
+TEST(ProgramCompiler, AnUnreachableGoalIsAnErrorAtTheTarget) {
+  const RunMessage error = compileError("\nGOIN J 0 90 -90 0 0 0 VIA P 2000 0 0 0 0 0\n", test::tableAndBlock());
+  EXPECT_EQ(error.location.line, 2);
+  EXPECT_EQ(error.location.column, 27);
+  EXPECT_NE(error.message.find("unreachable"), std::string::npos) << error.message;
+  EXPECT_NE(error.message.find("VIA"), std::string::npos) << error.message;
+}
+
+TEST(ProgramCompiler, AStartInCollisionNamesTheBodies) {
+  // Fingertips pressed onto a block too slippery to hold: the hand touches it without holding it,
+  // and no motion may start from there.
+  modeling::Scene scene = test::tableAndBlock();
+  scene.objects.front().mu = 0.01;
+  const RunMessage error =
+      compileError(std::string(test::kApproach) + "GRASP tripod FORCE 8 TOUCH F1.3 F2.3 F3.3\nGOIN J 0 90 -90 0 0 0\n", scene);
+  EXPECT_EQ(error.location.line, 9);
+  EXPECT_EQ(error.location.column, 1);
+  EXPECT_NE(error.message.find("cannot start"), std::string::npos) << error.message;
+  EXPECT_NE(error.message.find("block"), std::string::npos) << error.message;
+}
+
+}  // namespace
+}  // namespace srps::control
