@@ -188,7 +188,7 @@ class Checker {
         unknownName({*name, c.posture.column}, "hand posture", first_load_, "LOAD", known);
       }
     }
-    if (c.force) checkPositive(*c.force, "GRASP force", "N");
+    for (const auto& f : c.force) checkPositive(f, "GRASP force", "N");
     std::set<std::pair<int, int>> seen;
     for (const auto& segment : c.touch) {
       const std::optional<HandSegment> s = parseHandSegment(segment.value);
@@ -367,6 +367,11 @@ class Checker {
       checkLimits(*joints);
       if (diagnostics_.size() != before) return goal;
       return jointGoal(*joints);
+    } else if (std::holds_alternative<HeldObjectPose>(target.value)) {
+      add(Severity::Note, target.column,
+          who + " target HELD is not checked for reachability: where the hand holds the object is known when the "
+                "program runs");
+      return goal;
     } else {
       pose = &std::get<CartesianPose>(target.value);
     }

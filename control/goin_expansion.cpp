@@ -63,66 +63,104 @@ std::vector<Statement> goLines(const std::vector<modeling::PumaJoints>& waypoint
   return lines;
 }
 
+namespace {
+
+// A Cartesian leg as one straight line of the palm (GOS J q, q the configuration the line ends
+// in, as the text writes it): run on the simulator and proven free, or nullopt.
+std::optional<Statement> straightLeg(Simulator& simulator, const Eigen::Isometry3d& world_T_palm,
+                                     const MotionCertificateOptions& certificate) {
+  const Simulator::Snapshot before = simulator.snapshot();
+  if (simulator.moveStraight(world_T_palm)) {
+    simulator.restore(before);
+    return std::nullopt;
+  }
+  // The line to the pose of the end configuration as written, which is what GOS J runs.
+  const JointPosition end = JointPosition::fromRadians(simulator.arm());
+  simulator.restore(before);
+  const ArmWorld arm = simulator.armWorld();
+  if (simulator.moveStraight(simulator.robot().world_T_palm(end.radians())) ||
+      !certifyArmMotion(arm, simulator.lastMotion(), certificate).proven()) {
+    simulator.restore(before);
+    return std::nullopt;
+  }
+  GosCommand gos;
+  gos.target.value = end;
+  return gos;
+}
+
+}  // namespace
+
 Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulator, const PathPlanningOptions& options,
                      std::vector<PathStatistics>* statistics) {
   Expansion expansion;
-  const ArmWorld arm = simulator.armWorld();
   const modeling::Puma560& puma = simulator.robot().arm();
-  modeling::PumaJoints from = simulator.arm();
-  SourceLocation location;  // the interpreter runs the lines at the GOIN's own location
-  std::vector<modeling::PumaJoints> path{from};
+  // Each leg runs on the simulator as it is planned, so that the next starts where it ends (a held
+  // object moves along); the simulator is put back at the end and the interpreter runs the lines.
+  const Simulator::Snapshot start = simulator.snapshot();
+  const auto fail = [&](std::string message, int column) {
+    simulator.restore(start);
+    expansion.statements.clear();
+    expansion.error = std::move(message);
+    expansion.column = column;
+    return expansion;
+  };
   for (const ResolvedTarget& leg : legs) {
+    const modeling::PumaJoints from = simulator.arm();
+    const ArmWorld arm = simulator.armWorld();
     std::vector<modeling::PumaJoints> goals;
     if (leg.joints) {
-      if (!puma.chain().withinLimits(*leg.joints, 1e-12)) {
-        expansion.error = leg.described + " is outside the joint limits";
-        expansion.column = leg.column;
-        return expansion;
-      }
+      if (!puma.chain().withinLimits(*leg.joints, 1e-12)) return fail(leg.described + " is outside the joint limits", leg.column);
       goals.push_back(*leg.joints);
     } else {
       goals = palmPoseConfigurations(puma, *leg.world_T_palm, from);
       if (goals.empty()) {
         const modeling::NearestIkResult nearest = puma.nearestSolution(puma.flangePoseFor(*leg.world_T_palm), from);
-        expansion.error = leg.described + " is unreachable: palm at " + millimetres(leg.world_T_palm->translation()) +
-                          " in the world (IK: " + std::string(modeling::describe(nearest.status)) + ")";
-        expansion.column = leg.column;
-        return expansion;
+        return fail(leg.described + " is unreachable: palm at " + millimetres(leg.world_T_palm->translation()) +
+                        " in the world (IK: " + std::string(modeling::describe(nearest.status)) + ")",
+                    leg.column);
       }
+      // Carrying an object that must stay upright, the straight line of the palm keeps its
+      // orientation best: tried before planning in joint space.
+      if (arm.tilt)
+        if (auto gos = straightLeg(simulator, *leg.world_T_palm, options.certificate)) {
+          expansion.statements.push_back(std::move(*gos));
+          if (statistics) {
+            PathStatistics straight;
+            straight.direct = true;
+            statistics->push_back(straight);
+          }
+          continue;
+        }
     }
     PathPlanningOptions leg_options = options;
-    leg_options.seed = options.seed + 7919 * path.size();  // a leg's plan does not depend on the legs' count before it
+    leg_options.seed = options.seed + 7919 * (expansion.statements.size() + 1);
     const PathPlanResult planned = planArmPath(arm, from, goals, leg_options);
     if (statistics) statistics->push_back(planned.statistics);
     switch (planned.status) {
       case PathStatus::found:
         break;
       case PathStatus::start_in_collision:
-        expansion.error = "the arm cannot start: " + planned.message + " (" + simulator.describeArm() + ")";
-        return expansion;
+        return fail("the arm cannot start: " + planned.message + " (" + simulator.describeArm() + ")", 0);
       case PathStatus::goal_in_collision:
-        expansion.error = leg.described + " is in collision: " + planned.message;
-        expansion.column = leg.column;
-        return expansion;
+        return fail(leg.described + " is in collision: " + planned.message, leg.column);
       case PathStatus::no_path:
-        expansion.error = "no collision-free path to " + leg.described + ": " + planned.message;
-        expansion.column = leg.column;
-        return expansion;
+        return fail("no collision-free path to " + leg.described + ": " + planned.message, leg.column);
     }
-    path.insert(path.end(), planned.waypoints.begin() + 1, planned.waypoints.end());
-    from = planned.waypoints.back();
+    // The lines hold the joint values as the text writes them, a rounding away from the planned
+    // ones at most: the path is proven again as it will run.
+    std::vector<modeling::PumaJoints> written;
+    std::vector<Statement> lines = goLines(planned.waypoints, SourceLocation{}, &written);
+    written.front() = simulator.arm();
+    const MotionCertificate proof = certifyArmMotion(simulator.armWorld(), written, options.certificate);
+    if (!proof.proven())
+      return fail("the planned path, rounded to the program's numbers, could not be proven free: " +
+                      std::string(describe(proof.status)) + " (" + proof.what + ")",
+                  leg.column);
+    for (std::size_t i = 1; i < written.size(); ++i)
+      if (auto error = simulator.moveJoints(written[i])) return fail("the planned path collides when run: " + *error, leg.column);
+    expansion.statements.insert(expansion.statements.end(), lines.begin(), lines.end());
   }
-  // The lines hold the joint values as the text writes them, a rounding away from the planned
-  // ones at most: the path is proven again as it will run.
-  std::vector<modeling::PumaJoints> written;
-  expansion.statements = goLines(path, location, &written);
-  written.front() = simulator.arm();
-  const MotionCertificate proof = certifyArmMotion(arm, written, options.certificate);
-  if (!proof.proven()) {
-    expansion.statements.clear();
-    expansion.error = "the planned path, rounded to the program's numbers, could not be proven free: " +
-                      std::string(describe(proof.status)) + " (" + proof.what + ")";
-  }
+  simulator.restore(start);
   return expansion;
 }
 

@@ -1,12 +1,14 @@
 #include "control/graspin_expansion.hpp"
 
 #include "control/goin_expansion.hpp"
+#include "control/holding.hpp"
 #include "control/lexer.hpp"
 
 #include "grasping/scene_grasp_planning.hpp"
 #include "modeling/robots/finger_ik.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -39,6 +41,23 @@ std::optional<modeling::HandConfiguration> firstReached(const modeling::HandMode
   return std::nullopt;
 }
 
+// Hand postures to approach a grasp in, most closed first: the fingertips backed out along their
+// approach, then the grasp's joints scaled towards the open hand (the fingers straightened).
+std::vector<modeling::HandConfiguration> preshapes(const modeling::HandModel& hand, const grasping::PlannedGrasp& grasp,
+                                                   double clearance) {
+  std::vector<modeling::HandConfiguration> out;
+  for (const double offset : {clearance, 0.5 * clearance})
+    if (auto posture = fingertipsOffset(hand, grasp, offset)) out.push_back(*posture);
+  const modeling::HandConfiguration open = hand.openConfiguration();
+  for (const double share : {0.75, 0.5, 0.25, 0.0}) {
+    modeling::HandConfiguration posture = grasp.hand.configuration;
+    for (std::size_t f = 0; f < posture.fingers.size(); ++f)
+      posture.fingers[f] = open.fingers[f] + share * (posture.fingers[f] - open.fingers[f]);
+    out.push_back(posture);
+  }
+  return out;
+}
+
 // A hand posture as the SRPS text holds it (degrees, Quantity::fromSi), and the radians it runs as.
 HandPosture handPosture(const modeling::HandConfiguration& configuration, modeling::HandConfiguration& as_written) {
   HandPosture posture;
@@ -60,14 +79,57 @@ Statement gosJ(const modeling::PumaJoints& q) {
   return gos;
 }
 
-Statement graspH(const HandPosture& posture, std::optional<double> force) {
+// GRASP posture, and with per-finger forces, FORCE f1 f2 f3 TOUCH F1.3 F2.3 F3.3.
+Statement graspH(const HandPosture& posture, const std::optional<std::array<double, 3>>& forces) {
   GraspCommand grasp;
   grasp.posture.value = posture;
-  if (force) {
-    grasp.force = Arg<double>{*force, 0};
+  if (forces) {
+    for (const double f : *forces) grasp.force.push_back(Arg<double>{f, 0});
     for (const char* tip : {"F1.3", "F2.3", "F3.3"}) grasp.touch.push_back(Arg<std::string>{tip, 0});
   }
   return grasp;
+}
+
+// How hard each fingertip presses (N), the largest at `force`: the fingertips stop at their
+// force limits, so equal limits leave the normal forces of an asymmetric grasp (two fingers on
+// one face, one on the other) unbalanced, and friction must carry the difference besides the
+// weight. The ratios are chosen on a grid (steps of 0.05, then 0.01 about the best) to need the
+// least friction in the holding test (checkHolding's friction ratio) at the planned contacts.
+std::array<double, 3> pressingForces(const grasping::PlannedGrasp& grasp, const Eigen::Vector3d& centre_of_gravity,
+                                     double mass, double mu, const Eigen::Vector3d& gravity, double force) {
+  const auto ratio = [&](const std::array<double, 3>& forces) {
+    std::vector<HoldingContact> contacts;
+    for (std::size_t k = 0; k < 3 && k < grasp.seats.size(); ++k) {
+      const grasping::FingertipSeat& seat = grasp.seats[k];
+      contacts.push_back({seat.contacts.front().position, forces[k] * seat.approach, mu});
+    }
+    const HoldingResult held = checkHolding(contacts, centre_of_gravity, mass, gravity);
+    return held.residual > 1e-6 * std::max(mass * gravity.norm(), 1e-9) ? 1e9 : held.friction_ratio;
+  };
+  std::array<double, 3> best{force, force, force};
+  double best_ratio = ratio(best);
+  const auto search = [&](const std::array<double, 3>& around, double step, int span) {
+    for (std::size_t top = 0; top < 3; ++top)
+      for (int a = -span; a <= span; ++a)
+        for (int b = -span; b <= span; ++b) {
+          std::array<double, 3> shares{around[0] / force, around[1] / force, around[2] / force};
+          const std::size_t u = (top + 1) % 3, v = (top + 2) % 3;
+          shares[top] = 1.0;
+          shares[u] = std::clamp(shares[u] + a * step, 0.05, 1.0);
+          shares[v] = std::clamp(shares[v] + b * step, 0.05, 1.0);
+          const std::array<double, 3> forces{std::round(100.0 * force * shares[0]) / 100.0,
+                                             std::round(100.0 * force * shares[1]) / 100.0,
+                                             std::round(100.0 * force * shares[2]) / 100.0};
+          const double r = ratio(forces);
+          if (r < best_ratio) {
+            best_ratio = r;
+            best = forces;
+          }
+        }
+  };
+  search({0.525 * force, 0.525 * force, 0.525 * force}, 0.05, 10);
+  search(best, 0.01, 5);
+  return best;
 }
 
 enum class Stage { passed, pre_grasp, no_path, approach, closing, not_held, orientation, lift };
@@ -79,18 +141,30 @@ struct Attempt {
 
 class GraspTrial {
  public:
-  GraspTrial(Simulator& simulator, std::size_t object, const GraspinOptions& options, double force)
-      : sim_(simulator), object_(object), options_(options), force_(force) {}
+  GraspTrial(Simulator& simulator, std::size_t object, const GraspinOptions& options, double force, double mu)
+      : sim_(simulator), object_(object), options_(options), force_(force), mu_(mu) {}
 
   // Runs one grasp from the simulator's state; the caller restores it.
-  Attempt run(const modeling::PumaJoints& q_pre, const modeling::PumaJoints& q_grasp, const modeling::HandConfiguration& preshape,
-              const modeling::HandConfiguration& closing, std::uint64_t seed) {
+  Attempt run(const grasping::PlannedGrasp& grasp, const modeling::PumaJoints& q_pre, const modeling::PumaJoints& q_grasp,
+              const modeling::HandConfiguration& preshape, const modeling::HandConfiguration& closing, std::uint64_t seed) {
     Attempt attempt;
     const auto fail = [&](Stage stage) {
       attempt.stage = stage;
       attempt.statements.clear();
       return attempt;
     };
+    // The fingers preshaped clear of the object where the arm is, as `GRASP H ...` runs it, so
+    // that the arm travels with the hand in the shape it approaches in.
+    modeling::HandConfiguration preshape_written;
+    const HandPosture preshape_text = handPosture(preshape, preshape_written);
+    GraspRequest open_request;
+    open_request.target = preshape_written;
+    open_request.max_force.fill(sim_.options().default_force);
+    open_request.allowed.fill(true);
+    open_request.expect_contact = false;
+    std::vector<std::string> warnings;
+    if (sim_.grasp(open_request, warnings)) return fail(Stage::pre_grasp);
+
     // A proven path to the pre-grasp configuration, run.
     PathPlanningOptions path = options_.path;
     path.seed = seed;
@@ -102,19 +176,8 @@ class GraspTrial {
     if (!certifyArmMotion(sim_.armWorld(), written, path.certificate).proven()) return fail(Stage::no_path);
     for (std::size_t i = 1; i < written.size(); ++i)
       if (sim_.moveJoints(written[i])) return fail(Stage::no_path);
-    attempt.statements = std::move(go);
-
-    // The fingers preshaped clear of the object, as `GRASP H ...` runs it.
-    modeling::HandConfiguration preshape_written;
-    const HandPosture preshape_text = handPosture(preshape, preshape_written);
-    GraspRequest open_request;
-    open_request.target = preshape_written;
-    open_request.max_force = sim_.options().default_force;
-    open_request.allowed.fill(true);
-    open_request.expect_contact = false;
-    std::vector<std::string> warnings;
-    if (sim_.grasp(open_request, warnings)) return fail(Stage::pre_grasp);
     attempt.statements.push_back(graspH(preshape_text, std::nullopt));
+    attempt.statements.insert(attempt.statements.end(), go.begin(), go.end());
 
     // The straight approach, as `GOS J q_grasp` runs it, proven free.
     if (sim_.moveStraight(sim_.robot().world_T_palm(q_grasp))) return fail(Stage::approach);
@@ -126,13 +189,15 @@ class GraspTrial {
     const HandPosture closing_text = handPosture(closing, closing_written);
     GraspRequest close_request;
     close_request.target = closing_written;
-    close_request.max_force = force_;
+    const modeling::SceneObject& object = sim_.scene().objects[object_];
+    close_request.max_force = pressingForces(grasp, sim_.objectPose(object_) * object.centre_of_gravity, object.mass, mu_,
+                                             sim_.options().gravity, force_);
     close_request.allowed.fill(false);
     for (std::size_t f = 0; f < 3; ++f) close_request.allowed[1 + 3 * f + 2] = true;
     close_request.expect_contact = true;
     if (sim_.grasp(close_request, warnings)) return fail(Stage::closing);
     if (sim_.heldObject() != object_) return fail(Stage::not_held);
-    attempt.statements.push_back(graspH(closing_text, force_));
+    attempt.statements.push_back(graspH(closing_text, close_request.max_force));
 
     ArmWorld carrying = sim_.armWorld();
     if (carrying.tilt) {
@@ -161,6 +226,7 @@ class GraspTrial {
   std::size_t object_;
   const GraspinOptions& options_;
   double force_;
+  double mu_;
 };
 
 void count(GraspinTally& tally, Stage stage) {
@@ -240,6 +306,21 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
   planning.mu = command.mu ? command.mu->value : object.mu;
   planning.count = options.grasps;
   planning.seed = options.seed;
+  planning.support_exclusion = options.support_exclusion;
+  const modeling::Puma560& arm = simulator.robot().arm();
+  // Only palm poses the arm reaches, with a pre-grasp pose on the same arm branch (the straight
+  // approach cannot change branch).
+  planning.palm.arm_accepts = [&arm, &options](const Eigen::Isometry3d& world_T_palm) {
+    const modeling::IkResult at = arm.inverseKinematics(arm.flangePoseFor(world_T_palm));
+    for (const double standoff : options.standoffs) {
+      const modeling::IkResult before =
+          arm.inverseKinematics(arm.flangePoseFor(world_T_palm * Eigen::Translation3d(0.0, 0.0, -standoff)));
+      for (const modeling::IkSolution& a : at.solutions)
+        for (const modeling::IkSolution& b : before.solutions)
+          if (a.within_limits && b.within_limits && a.configuration == b.configuration) return true;
+    }
+    return false;
+  };
   grasping::GraspSurroundings surroundings;
   surroundings.scene = &scene;
   surroundings.object = *index;
@@ -254,46 +335,78 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
   }
 
   const double force = command.force ? command.force->value : options.default_force;
-  const modeling::Puma560& arm = simulator.robot().arm();
   const Simulator::Snapshot start = simulator.snapshot();
-  GraspTrial trial(simulator, *index, options, force);
+  GraspTrial trial(simulator, *index, options, force, planning.mu);
   std::uint64_t attempt_seed = options.seed;
+  // Per grasp, what its trials need; the arm solutions that keep clear of the limits of joints
+  // 1–3 are tried first, for every grasp, then the rest.
+  struct Candidate {
+    const grasping::PlannedGrasp* grasp = nullptr;
+    std::vector<modeling::HandConfiguration> shapes;
+    std::optional<modeling::HandConfiguration> closing;
+    std::vector<modeling::PumaJoints> arm_solutions;
+    Stage furthest = Stage::pre_grasp;
+  };
+  std::vector<Candidate> candidates;
   for (const grasping::PlannedGrasp& grasp : plan.plan.grasps) {
     ++tally.planned;
-    const auto preshape = firstReached(hand, grasp, {options.preshape_clearance, 0.5 * options.preshape_clearance});
-    const modeling::HandConfiguration closing =
-        firstReached(hand, grasp, {-options.press_depth, -0.5 * options.press_depth}).value_or(grasp.hand.configuration);
-    const std::vector<modeling::PumaJoints> arm_solutions = palmPoseConfigurations(arm, grasp.hand.world_T_palm, simulator.arm());
-    if (arm_solutions.empty()) {
+    Candidate c;
+    c.grasp = &grasp;
+    c.shapes = preshapes(hand, grasp, options.preshape_clearance);
+    c.closing = firstReached(hand, grasp, {-options.press_depth, -0.6 * options.press_depth, -0.4 * options.press_depth,
+                                           -0.2 * options.press_depth});
+    c.arm_solutions = palmPoseConfigurations(arm, grasp.hand.world_T_palm, simulator.arm());
+    if (c.arm_solutions.empty()) {
       ++tally.no_arm_solution;
-      continue;
+    } else if (!c.closing) {  // no finger posture presses into the contacts: the fingers would stop short
+      ++tally.closing;
+    } else {
+      candidates.push_back(std::move(c));
     }
-    if (!preshape) {
-      ++tally.pre_grasp;
-      continue;
-    }
-    Stage furthest = Stage::pre_grasp;
-    for (const modeling::PumaJoints& solution : arm_solutions) {
-      const modeling::PumaJoints q_grasp = asWritten(solution);
-      const Eigen::Isometry3d pre_pose = grasp.hand.world_T_palm * Eigen::Translation3d(0.0, 0.0, -options.standoff);
-      const modeling::NearestIkResult pre = arm.nearestSolution(arm.flangePoseFor(pre_pose), q_grasp);
-      if (!pre.solution || pre.solution->configuration != arm.nearestSolution(arm.flangePoseFor(grasp.hand.world_T_palm), q_grasp).solution->configuration)
-        continue;
-      const modeling::PumaJoints q_pre = asWritten(pre.solution->q);
-      ArmWorld preshaped = simulator.armWorld();
-      preshaped.hand = *preshape;
-      if (armCollision(preshaped, q_pre) || armCollision(preshaped, q_grasp)) continue;
-      const Attempt attempt = trial.run(q_pre, q_grasp, *preshape, closing, attempt_seed++);
-      simulator.restore(start);
-      if (attempt.stage == Stage::passed) {
-        expansion.statements = attempt.statements;
-        if (tally_out) *tally_out = tally;
-        return expansion;
-      }
-      if (static_cast<int>(attempt.stage) > static_cast<int>(furthest)) furthest = attempt.stage;
-    }
-    count(tally, furthest);
   }
+  const auto clearOfLimits = [&](const modeling::PumaJoints& q) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const modeling::DhJoint& joint = arm.chain().joint(i);
+      if (q[static_cast<int>(i)] - joint.q_min < options.joint_margin || joint.q_max - q[static_cast<int>(i)] < options.joint_margin)
+        return false;
+    }
+    return true;
+  };
+  for (const bool preferred : {true, false})
+    for (Candidate& candidate : candidates) {
+      const grasping::PlannedGrasp& grasp = *candidate.grasp;
+      for (const modeling::PumaJoints& solution : candidate.arm_solutions) {
+        if (clearOfLimits(solution) != preferred) continue;
+        const modeling::PumaJoints q_grasp = asWritten(solution);
+        // The most closed preshape clear of everything with the palm at the grasp.
+        ArmWorld preshaped = simulator.armWorld();
+        const auto clear = std::find_if(candidate.shapes.begin(), candidate.shapes.end(), [&](const modeling::HandConfiguration& shape) {
+          preshaped.hand = shape;
+          return !armCollision(preshaped, q_grasp);
+        });
+        if (clear == candidate.shapes.end()) continue;
+        preshaped.hand = *clear;
+        const modeling::ArmConfiguration branch =
+            arm.nearestSolution(arm.flangePoseFor(grasp.hand.world_T_palm), q_grasp).solution->configuration;
+        for (const double standoff : options.standoffs) {
+          const Eigen::Isometry3d pre_pose = grasp.hand.world_T_palm * Eigen::Translation3d(0.0, 0.0, -standoff);
+          const modeling::NearestIkResult pre = arm.nearestSolution(arm.flangePoseFor(pre_pose), q_grasp);
+          if (!pre.solution || pre.solution->configuration != branch) continue;
+          const modeling::PumaJoints q_pre = asWritten(pre.solution->q);
+          if (armCollision(preshaped, q_pre)) continue;
+          const Attempt attempt = trial.run(grasp, q_pre, q_grasp, *clear, *candidate.closing, attempt_seed++);
+          simulator.restore(start);
+          if (attempt.stage == Stage::passed) {
+            expansion.statements = attempt.statements;
+            if (tally_out) *tally_out = tally;
+            return expansion;
+          }
+          if (static_cast<int>(attempt.stage) > static_cast<int>(candidate.furthest)) candidate.furthest = attempt.stage;
+          break;  // the approach was tried from this standoff: a nearer one meets the same grasp
+        }
+      }
+    }
+  for (const Candidate& candidate : candidates) count(tally, candidate.furthest);
   if (tally_out) *tally_out = tally;
   expansion.error = "no grasp of '" + object.name + "' passed every step: " + tally.summary();
   return expansion;

@@ -7,17 +7,26 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace srps::control {
 
 struct GraspinOptions {
   std::uint64_t seed = 1;
-  std::size_t grasps = 10;        // ranked grasps planned and tried in turn
-  double standoff = 0.08;         // m: the pre-grasp palm backed off along its approach
+  std::size_t grasps = 16;        // ranked grasps planned and tried in turn
+  // m: the pre-grasp palm backed off along its approach, the first that is free of collisions
+  std::vector<double> standoffs{0.08, 0.05};
   double preshape_clearance = 0.02;  // m: fingertips this far out from their contacts while approaching
   double press_depth = 0.005;     // m: the closing posture's fingertips this far inside the surface
   double lift = 0.1;              // m: straight up with the object, against gravity
   double default_force = 10.0;    // N, without FORCE
+  // Contacts lower than this above the support are left out (m): the grasp planner's band,
+  // narrower than its default (15 mm) because the hand is placed clear of the support anyway.
+  // On the five YCB objects standing on a table, 8 mm takes four, 15 mm three.
+  double support_exclusion = 0.008;
+  // rad: arm solutions this far from the limits of joints 1–3 are tried first, for every grasp,
+  // before the others: an arm left at its waist limit can hardly carry the object on.
+  double joint_margin = 0.35;
   PathPlanningOptions path;
 };
 

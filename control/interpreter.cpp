@@ -135,11 +135,12 @@ class Interpreter {
   std::optional<std::string> operator()(const GraspCommand& c) {
     GraspRequest request;
     if (auto error = postureFor(c.posture.value, request.target)) return error;
-    request.max_force = c.force ? c.force->value : sim_.options().default_force;
+    for (std::size_t f = 0; f < request.max_force.size(); ++f)
+      request.max_force[f] = c.force.empty() ? sim_.options().default_force : c.force[std::min(f, c.force.size() - 1)].value;
     request.allowed.fill(c.touch.empty());
     for (const auto& segment : c.touch)
       if (const auto s = parseHandSegment(segment.value)) request.allowed[maskIndex(*s)] = true;
-    request.expect_contact = c.force.has_value() || !c.touch.empty();
+    request.expect_contact = !c.force.empty() || !c.touch.empty();
     return grasp(request);
   }
 
@@ -150,7 +151,7 @@ class Interpreter {
     request.moving = {true, false, true};
     request.allowed.fill(false);
     request.allowed[maskIndex({1, 3})] = request.allowed[maskIndex({3, 3})] = true;
-    request.max_force = sim_.options().default_force;
+    request.max_force.fill(sim_.options().default_force);
     if (c.width) {
       // Preshape: F1 and F3 flexed at the first joint until their fingertips are `width` apart.
       GraspRequest preshape = request;
@@ -193,7 +194,7 @@ class Interpreter {
     request.target = uniform(sim_.robot().hand(), postureTable().at("tripod"));
     request.allowed.fill(false);
     for (int f = 1; f <= 3; ++f) request.allowed[maskIndex({f, 3})] = true;
-    request.max_force = sim_.options().default_force;
+    request.max_force.fill(sim_.options().default_force);
     return grasp(request);
   }
 
@@ -201,7 +202,7 @@ class Interpreter {
     GraspRequest request;
     request.target = uniform(sim_.robot().hand(), postureTable().at("wrap"));
     request.allowed.fill(true);
-    request.max_force = c.force ? c.force->value : sim_.options().default_force;
+    request.max_force.fill(c.force ? c.force->value : sim_.options().default_force);
     return grasp(request);
   }
 
@@ -306,8 +307,16 @@ class Interpreter {
       else return "'" + *name + "' is a hand posture, not an arm position";
       return std::nullopt;
     }
-    if (const auto* j = std::get_if<JointPosition>(value)) joints = j->radians();
-    else pose = top() * std::get<CartesianPose>(*value).transform();
+    if (const auto* j = std::get_if<JointPosition>(value)) {
+      joints = j->radians();
+    } else if (const auto* held = std::get_if<HeldObjectPose>(value)) {
+      if (!sim_.heldObject()) return std::string("a HELD target, but the hand holds nothing");
+      described = "HELD target";
+      // world_T_palm = world_T_object · object_T_palm, the object staying where it sits in the hand.
+      pose = top() * held->pose.transform() * sim_.palmTHeld().inverse();
+    } else {
+      pose = top() * std::get<CartesianPose>(*value).transform();
+    }
     return std::nullopt;
   }
 

@@ -214,6 +214,10 @@ class Parser {
       next();
       return {pose("P"), column};
     }
+    if (isKeyword(t, "HELD")) {
+      next();
+      return {HeldObjectPose{pose("HELD")}, column};
+    }
     if (isKeyword(t, "H")) fail(t, who + " expects an arm position, not a hand posture (H)");
     if (t.kind == TokenKind::Word && !isReservedWord(t.text))
       return {name(who, "a position name").value, column};
@@ -304,9 +308,13 @@ class Parser {
     while (!atEndOfLine()) {
       const Token& option = peek();
       if (isKeyword(option, "FORCE")) {
-        if (c.force) fail(option, "GRASP: FORCE given twice");
+        if (!c.force.empty()) fail(option, "GRASP: FORCE given twice");
         next();
-        c.force = number("FORCE", "a force in N");
+        c.force.push_back(number("FORCE", "a force in N"));
+        while (peek().kind == TokenKind::Number) c.force.push_back(number("FORCE", "a force in N"));
+        if (c.force.size() != 1 && c.force.size() != static_cast<std::size_t>(kFingers))
+          fail(peek(), "FORCE expects one force in N, or one per finger (" + std::to_string(kFingers) + "), got " +
+                           std::to_string(c.force.size()));
       } else if (isKeyword(option, "TOUCH")) {
         if (touch_seen) fail(option, "GRASP: TOUCH given twice");
         touch_seen = true;
@@ -372,7 +380,7 @@ class Parser {
 const std::vector<std::string_view>& reservedWords() {
   static const std::vector<std::string_view> words = [] {
     std::vector<std::string_view> w(std::begin(kCommands), std::end(kCommands));
-    for (std::string_view extra : {"J", "P", "H", "OBJECT", "FORCE", "TOUCH", "VIA", "MU"})
+    for (std::string_view extra : {"J", "P", "H", "HELD", "OBJECT", "FORCE", "TOUCH", "VIA", "MU"})
       w.push_back(extra);
     return w;
   }();

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 
@@ -28,6 +29,16 @@ namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// A number for messages: 1 mm, 2.5 s (up to three decimals, trailing zeros dropped).
+std::string shortNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", value);
+  std::string text = buffer;
+  while (!text.empty() && text.back() == '0') text.pop_back();
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
+}
 
 // OMPL's generators draw their seeds from one process-wide sequence that can be seeded only
 // before the first generator exists; every generator here gets its own seed instead, derived from
@@ -79,8 +90,8 @@ class ArmChecker {
       const Eigen::Vector3d axis = arm_.robot->world_T_palm(q).linear() * arm_.tilt->palm_axis;
       const double tilt = std::acos(std::clamp(axis.normalized().dot(arm_.tilt->up), -1.0, 1.0));
       if (tilt > arm_.tilt->max_angle)
-        return "the carried object tilted " + std::to_string(tilt * 180.0 / 3.14159265358979323846) +
-               " deg from up, past its limit of " + std::to_string(arm_.tilt->max_angle * 180.0 / 3.14159265358979323846) +
+        return "the carried object tilted " + shortNumber(tilt * 180.0 / 3.14159265358979323846) +
+               " deg from up, past its limit of " + shortNumber(arm_.tilt->max_angle * 180.0 / 3.14159265358979323846) +
                " deg";
     }
     return std::nullopt;
@@ -377,8 +388,21 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
   // The straight motion first: most moves in an open cell need no planning.
   const MotionCertificate start_proof = certified({start});
   if (!start_proof.proven())
-    return finish(PathStatus::start_in_collision, "the start keeps less than " + std::to_string(options.certificate.min_clearance * 1e3) +
+    return finish(PathStatus::start_in_collision, "the start keeps less than " + shortNumber(options.certificate.min_clearance * 1e3) +
                                                       " mm between " + start_proof.what + ", so no motion from it can be proven free");
+  // A goal nearer anything than the margin cannot be reached by a proven motion: dropped here, so
+  // that planning does not spend its budget on it.
+  std::string first_close_goal;
+  for (std::size_t g = free_goals.size(); g-- > 0;) {
+    const MotionCertificate proof = certified({free_goals[g]});
+    if (proof.proven()) continue;
+    first_close_goal = proof.what;
+    free_goals.erase(free_goals.begin() + static_cast<std::ptrdiff_t>(g));
+    goal_index.erase(goal_index.begin() + static_cast<std::ptrdiff_t>(g));
+  }
+  if (free_goals.empty())
+    return finish(PathStatus::goal_in_collision, "the goal keeps less than " + shortNumber(options.certificate.min_clearance * 1e3) +
+                                                     " mm between " + first_close_goal + ", so no motion into it can be proven free");
   for (std::size_t g = 0; g < free_goals.size(); ++g) {
     const MotionCertificate proof = certified({start, free_goals[g]});
     if (proof.proven()) {
@@ -390,17 +414,22 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
     }
   }
 
-  std::string last_failure;
+  // Planning with sampled motions, then with proven ones only when the first path's proof fails:
+  // when sampled motions find no path, proven ones (a subset) find none either.
+  std::string failure;
   for (std::uint64_t pass = 0; pass < 2; ++pass) {
     const double time_left = options.plan_time - secondsSince(began);
-    if (time_left <= 0.0) break;
+    if (time_left <= 0.0) {
+      failure += (failure.empty() ? "" : "; ") + std::string("no time left to plan again with proven motions");
+      break;
+    }
     const OmplOutcome outcome = runOmpl(arm, checker, start, free_goals, options, pass == 0 ? nullptr : &certifier, pass, time_left);
     result.statistics.planning_seconds += outcome.planning_seconds;
     result.statistics.simplification_seconds += outcome.simplification_seconds;
     if (!outcome.solved) {
-      last_failure = "no path found within " + std::to_string(options.plan_time) + " s or " + std::to_string(options.max_iterations) +
-                     " iterations";
-      continue;
+      failure += (failure.empty() ? "" : "; planning again with proven motions: ") + std::string("no path found within ") +
+                 shortNumber(options.plan_time) + " s or " + std::to_string(options.max_iterations) + " iterations";
+      break;
     }
     const MotionCertificate proof = certified(outcome.waypoints);
     if (proof.proven()) {
@@ -410,10 +439,10 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
       result.statistics.least_clearance = proof.least_clearance;
       return finish(PathStatus::found, "");
     }
-    last_failure = std::string("the path found could not be proven free: segment ") + std::to_string(proof.segment + 1) + " " +
-                   describe(proof.status) + " (" + proof.what + ")";
+    failure += (failure.empty() ? "" : "; ") + std::string("the path found could not be proven free: segment ") +
+               std::to_string(proof.segment + 1) + " " + describe(proof.status) + " (" + proof.what + ")";
   }
-  return finish(PathStatus::no_path, last_failure.empty() ? "no time left to plan" : last_failure);
+  return finish(PathStatus::no_path, failure);
 }
 
 }  // namespace srps::control

@@ -47,7 +47,11 @@ class Printer {
   void target(const Target& t) {
     std::visit(Overloaded{[&](const std::string& name) { word(name); },
                           [&](const JointPosition& p) { joints(p); },
-                          [&](const CartesianPose& p) { pose(p); }},
+                          [&](const CartesianPose& p) { pose(p); },
+                          [&](const HeldObjectPose& p) {
+                            word("HELD");
+                            poseNumbers(p.pose);
+                          }},
                t.value);
   }
 
@@ -91,9 +95,9 @@ class Printer {
     std::visit(Overloaded{[&](const std::string& name) { word(name); },
                           [&](const HandPosture& p) { hand(p); }},
                c.posture.value);
-    if (c.force) {
+    if (!c.force.empty()) {
       word("FORCE");
-      number(c.force->value);
+      for (const auto& f : c.force) number(f.value);
     }
     if (!c.touch.empty()) {
       word("TOUCH");

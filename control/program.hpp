@@ -204,7 +204,15 @@ struct HandPosture {
 
 // Where a GO, GOS or GOIN goes: a LOADed position by name, or one written in place. The column
 // is that of the name or of the J / P keyword.
-using TargetValue = std::variant<std::string, JointPosition, CartesianPose>;
+// `HELD x y z roll pitch yaw`: where the object the hand holds should be, in the current frame;
+// the palm goes wherever that puts it, the object staying where it sits in the hand. A program
+// places an object without knowing which grasp the planner chose.
+struct HeldObjectPose {
+  CartesianPose pose;
+  bool operator==(const HeldObjectPose&) const = default;
+};
+
+using TargetValue = std::variant<std::string, JointPosition, CartesianPose, HeldObjectPose>;
 using Target = Arg<TargetValue>;
 
 // What GRASP shapes the hand into: a named posture (the hand's or a LOADed H) or one in place.
@@ -279,12 +287,14 @@ struct GosCommand {
   bool operator==(const GosCommand& o) const { return target == o.target; }
 };
 
-// GRASP posture [FORCE f] [TOUCH segment ...]; no FORCE: the hand's default; no TOUCH: every
-// segment may touch.
+// GRASP posture [FORCE f | FORCE f1 f2 f3] [TOUCH segment ...]; no FORCE: the hand's default;
+// no TOUCH: every segment may touch.
 struct GraspCommand {
   SourceLocation location;
   Arg<PostureValue> posture;
-  std::optional<Arg<double>> force;     // N, the largest contact force allowed
+  // N, the largest contact force allowed: one value for every finger, or one per finger (F1, F2,
+  // F3, the paper's "maximum contact forces"); empty without FORCE.
+  std::vector<Arg<double>> force;
   std::vector<Arg<std::string>> touch;  // as written; the checker judges them
   bool operator==(const GraspCommand& o) const {
     return posture == o.posture && force == o.force && touch == o.touch;

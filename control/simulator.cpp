@@ -441,14 +441,14 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
         const modeling::SceneObject& model = scene_.objects[p.tip_object];
         const double static_force = model.stiffness * std::sqrt(p.tip->contact.depth);
         s.touched = true;
-        if (static_force > request.max_force) {
+        if (static_force > request.max_force[f]) {
           // Bisect the step to the joint values where the force reaches the limit.
           double lo = 0.0, hi = 1.0;
           for (int it = 0; it < 40; ++it) {
             const double mid = 0.5 * (lo + hi);
             const FingerProbe m = probe(f, previous + mid * (q - previous));
             const double force = m.tip ? model.stiffness * std::sqrt(m.tip->contact.depth) : 0.0;
-            (force > request.max_force ? hi : lo) = mid;
+            (force > request.max_force[f] ? hi : lo) = mid;
           }
           q = previous + lo * (q - previous);
           p = probe(f, q);
@@ -546,10 +546,41 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
       for (const Eigen::Vector3d& v : model.mesh.vertices)
         lowest = std::min(lowest, up.dot(object_poses_[object] * v) - scene_.support->height);
       if (lowest > modeling::RobotCollisionChecker::kRestTolerance) {
-        warnings.push_back("'" + model.name + "' was released " + fixed(lowest * 1e3, 1) + " mm above '" +
-                           scene_.support->name + "' and dropped onto it");
-        object_poses_[object].pretranslate(-lowest * up);
-        world_.setPose(bodies_.objects[object], object_poses_[object]);
+        // It falls straight down onto the first body below it (a shelf, another object), or the
+        // support: found in 1 mm steps, then bisected to 0.1 mm.
+        const std::size_t body = bodies_.objects[object];
+        const Eigen::Isometry3d released = object_poses_[object];
+        const auto landsOn = [&](double drop) -> std::optional<std::size_t> {
+          Eigen::Isometry3d pose = released;
+          pose.pretranslate(-drop * up);
+          world_.setPose(body, pose);
+          for (std::size_t w = 0; w < world_.size(); ++w)
+            if (w != body && (!bodies_.support || w != *bodies_.support) && world_.bodiesOverlap(body, w)) return w;
+          return std::nullopt;
+        };
+        double drop = lowest;
+        std::string onto = scene_.support->name;
+        double free = 0.0;
+        for (double d = 0.0;; d = std::min(d + 0.001, lowest)) {
+          if (const auto hit = landsOn(d)) {
+            double lo = free, hi = d;
+            while (hi - lo > 1e-4) {
+              const double mid = 0.5 * (lo + hi);
+              (landsOn(mid) ? hi : lo) = mid;
+            }
+            drop = lo;
+            onto = world_.name(*hit);
+            break;
+          }
+          free = d;
+          if (d >= lowest) break;
+        }
+        if (drop > modeling::RobotCollisionChecker::kRestTolerance)
+          warnings.push_back("'" + model.name + "' was released " + fixed(drop * 1e3, 1) + " mm above '" + onto +
+                             "' and dropped onto it");
+        object_poses_[object] = released;
+        object_poses_[object].pretranslate(-drop * up);
+        world_.setPose(body, object_poses_[object]);
       }
     } else {
       warnings.push_back("'" + model.name + "' was released with no support below it; it stays where it is");

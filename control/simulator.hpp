@@ -68,7 +68,7 @@ using SegmentMask = std::array<bool, 10>;
 
 struct GraspRequest {
   modeling::HandConfiguration target;
-  double max_force = 10.0;  // N
+  std::array<double, 3> max_force{10.0, 10.0, 10.0};  // N, per finger
   SegmentMask allowed{};    // fingertips may always touch the object
   std::array<bool, 3> moving{true, true, true};
   // Whether every moving finger is meant to end on the object (a grasp, not a preshape):
@@ -98,6 +98,8 @@ class Simulator {
   // Current pose of scene object `index` (it moves while held).
   const Eigen::Isometry3d& objectPose(std::size_t index) const { return object_poses_[index]; }
   std::optional<std::size_t> heldObject() const { return held_; }
+  // Where the held object sits in the hand (palm_T_object, frozen when the grasp closed).
+  const Eigen::Isometry3d& palmTHeld() const { return palm_T_held_; }
   // Holding (§3) at the current contacts, for the object they touch.
   HoldingResult holding() const;
   std::vector<TraceContact> contacts() const;

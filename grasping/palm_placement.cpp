@@ -202,6 +202,10 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
   // exactly in that order: the first that passes has the largest accumulated clearance the
   // estimate can tell apart, at the price of a few exact checks instead of one per pose.
   const auto evaluate = [&](std::vector<PoseCandidate>& poses) {
+    if (options.arm_accepts)
+      poses.erase(std::remove_if(poses.begin(), poses.end(),
+                                 [&](const PoseCandidate& pose) { return !options.arm_accepts(pose.world_T_palm); }),
+                  poses.end());
     if (poses.empty()) return;
     const std::size_t count = std::min(poses.size(), options.max_collision_checks);
     std::vector<std::pair<double, std::size_t>> ranked;

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct PalmPlacementOptions {
   // (the estimate ranks colliding poses low, so the rest would collide too).
   std::size_t max_exact_checks = 4;
   modeling::FingerIkOptions ik;
+  // Whether the robot that carries the hand can take the palm to a pose (its arm's inverse
+  // kinematics within the joint limits, say): poses the hand alone could take but the arm cannot
+  // are left out. Called on every candidate pose before the ranking, so it should be cheap.
+  // Empty: every pose is the arm's.
+  std::function<bool(const Eigen::Isometry3d& world_T_palm)> arm_accepts;
 };
 
 // Where the hand goes for a grasp: its palm pose, its joints, which seat each finger holds.

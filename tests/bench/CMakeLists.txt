@@ -27,3 +27,21 @@ add_executable(robot_collision_bench robot_collision_bench.cpp puma_ik_bench.cpp
 target_link_libraries(robot_collision_bench PRIVATE srps::modeling benchmark::benchmark_main)
 target_compile_definitions(robot_collision_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srps_warnings(robot_collision_bench)
+
+# Arm path planning: planArmPath against plain OMPL RRTConnect + PathSimplifier on 100 feasible
+# queries in three cluttered scenes, and planArmPath's OMPL planners side by side (goals in the
+# file's header). OMPL is found and linked as control/CMakeLists.txt does it.
+find_package(ompl 1.5 REQUIRED)
+find_library(SRPS_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+add_executable(path_planning_bench path_planning_bench.cpp)
+target_link_libraries(path_planning_bench PRIVATE srps::control srps_test_support benchmark::benchmark_main
+                      ${SRPS_OMPL_LIBRARY})
+target_include_directories(path_planning_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_compile_definitions(path_planning_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+srps_warnings(path_planning_bench)
+
+# GRASPIN end to end on the five YCB objects standing on a table (goal: median ≤ 1 s per object).
+add_executable(graspin_bench graspin_bench.cpp)
+target_link_libraries(graspin_bench PRIVATE srps::control srps_test_support benchmark::benchmark_main)
+target_compile_definitions(graspin_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+srps_warnings(graspin_bench)

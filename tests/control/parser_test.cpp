@@ -133,13 +133,13 @@ TEST(Parser, MoveTargets) {
 TEST(Parser, Grasp) {
   const auto plain = only<GraspCommand>("GRASP tripod");
   EXPECT_EQ(std::get<std::string>(plain.posture.value), "tripod");
-  EXPECT_FALSE(plain.force);
+  EXPECT_TRUE(plain.force.empty());
   EXPECT_TRUE(plain.touch.empty());
 
   const auto full = only<GraspCommand>("GRASP tripod FORCE 8.5 TOUCH F1.3 F2.3 F3.3");
-  ASSERT_TRUE(full.force);
-  EXPECT_EQ(full.force->value, 8.5);
-  EXPECT_EQ(full.force->column, 20);
+  ASSERT_EQ(full.force.size(), 1u);
+  EXPECT_EQ(full.force[0].value, 8.5);
+  EXPECT_EQ(full.force[0].column, 20);
   ASSERT_EQ(full.touch.size(), 3u);
   EXPECT_EQ(full.touch[1].value, "F2.3");
   EXPECT_EQ(full.touch[2].column, 40);
@@ -148,7 +148,8 @@ TEST(Parser, Grasp) {
 
   const auto inline_posture = only<GraspCommand>("GRASP H 0 1 2 3 4 5 6 7 8 9 10 11 FORCE 3");
   EXPECT_EQ(std::get<HandPosture>(inline_posture.posture.value).q[11].value.si(), 11 * kDeg);
-  EXPECT_EQ(inline_posture.force->value, 3.0);
+  ASSERT_EQ(inline_posture.force.size(), 1u);
+  EXPECT_EQ(inline_posture.force[0].value, 3.0);
   // The parser keeps segments as written; the checker judges them.
   EXPECT_EQ(only<GraspCommand>("GRASP x TOUCH F9.9 palm").touch[1].value, "palm");
 }

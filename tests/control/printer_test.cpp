@@ -193,11 +193,13 @@ class RandomProgram {
     return p;
   }
   Target target() {
-    switch (uniform(0, 2)) {
+    switch (uniform(0, 3)) {
       case 0:
         return {name(), column()};
       case 1:
         return {joints(), column()};
+      case 2:
+        return {HeldObjectPose{pose()}, column()};
       default:
         return {pose(), column()};
     }
@@ -245,7 +247,11 @@ class RandomProgram {
       case 4:
         return GosCommand{location(), target()};
       case 5: {
-        GraspCommand c{location(), {}, maybeNumber(), segments()};
+        // No FORCE, one for every finger, or one per finger.
+        std::vector<Arg<double>> forces;
+        const int force_count = uniform(0, 2);
+        for (int i = 0; i < (force_count == 2 ? kFingers : force_count); ++i) forces.push_back({number(), column()});
+        GraspCommand c{location(), {}, forces, segments()};
         c.posture.column = column();
         if (uniform(0, 1))
           c.posture.value = name();
