@@ -73,9 +73,11 @@ bool MotionCertifier::segment(const Sample& a, const Sample& b, int depth, Motio
   bool proven = true;
   for (std::size_t p = 0; p < moved.size() && proven; ++p)
     proven = a.report.part[p] + b.report.part[p] - moved[p] >= margin;
-  for (std::size_t k = 0; k < a.report.self_pair.size() && proven; ++k) {
-    const auto [i, j] = clearance_.selfPair(k);
-    proven = a.report.self_pair[k] + b.report.self_pair[k] - moved[i] - moved[j] >= margin;
+  if (proven && !a.report.self_pair.empty()) {
+    std::vector<double> relative;
+    clearance_.selfPairDisplacements(a.q, b.q, relative);
+    for (std::size_t k = 0; k < relative.size() && proven; ++k)
+      proven = a.report.self_pair[k] + b.report.self_pair[k] - relative[k] >= margin;
   }
   if (proven && options_.tilt) proven = a.tilt_margin + b.tilt_margin - (b.q - a.q).cwiseAbs().sum() >= 0.0;
   if (proven) return true;

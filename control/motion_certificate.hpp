@@ -51,10 +51,11 @@ struct MotionCertificate {
 // Proves straight joint-space segments free by bisection on conservative advancement: a segment
 // from a to b is free when, for every part, clearance(a) + clearance(b) − displacement(a, b)
 // ≥ 2 · min_clearance (a point of the part at fraction t has moved at most t·D from a and
-// (1 − t)·D from b, so it keeps at least the average less D / 2), with the two parts'
-// displacements added for a self pair, and likewise for the tilt margin, which changes at most
-// Σ|Δq_i| (the palm's turn is bounded by the joints' turns). A segment that does not pass is
-// split at its middle, recursively. The proof covers the continuous motion, not samples of it.
+// (1 − t)·D from b, so it keeps at least the average less D / 2); for a self pair the
+// displacement is the bound on how much the two parts' distance changes (only the joints between
+// their links count); and likewise for the tilt margin, which changes at most Σ|Δq_i| (the
+// palm's turn is bounded by the joints' turns). A segment that does not pass is split at its
+// middle, recursively. The proof covers the continuous motion, not samples of it.
 class MotionCertifier {
  public:
   MotionCertifier(const modeling::RobotClearance& clearance, MotionCertificateOptions options = {});

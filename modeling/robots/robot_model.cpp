@@ -59,16 +59,16 @@ RobotModel::RobotModel(const DhChain& chain, std::vector<double> link_radii, Han
     beyond += std::abs(j.a) + std::abs(j.d);
     reach_from_joint_[i] = beyond;
   }
-  for (std::size_t link = 1; link <= 6; ++link) {
-    // From the axis of joint i to any point of link `link`: the DH lengths of links i..link
-    // and the link's radius.
-    for (std::size_t i = 0; i < link; ++i) {
-      double reach = link_radii_[link - 1];
-      for (std::size_t j = i; j < link; ++j) reach += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
-      link_reach_[link - 1][i] = reach;
-    }
-  }
-  for (std::size_t i = 0; i < 6; ++i) link_reach_[6][i] = reach_from_joint_[i];
+  // From the axis of joint i to any point of a body beyond it: the DH lengths from there to the
+  // body, but for joint i's own offset d_i, which runs along that axis, and the body's extent.
+  const auto along = [&](std::size_t i, std::size_t last) {
+    double reach = std::abs(arm_.chain().joint(i).a);
+    for (std::size_t j = i + 1; j <= last; ++j) reach += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
+    return reach;
+  };
+  for (std::size_t link = 1; link <= 6; ++link)
+    for (std::size_t i = 0; i < link; ++i) link_reach_[link - 1][i] = along(i, link - 1) + link_radii_[link - 1];
+  for (std::size_t i = 0; i < 6; ++i) link_reach_[6][i] = along(i, 5) + hand_reach + max_radius;
   for (const FingerDescription& f : hand_.description().fingers) {
     double beyond_finger = hand_.tipRadius();
     std::array<double, 4> reach{};
@@ -132,10 +132,9 @@ const std::array<double, 6>& RobotModel::linkReach(int link) const {
 
 std::array<double, 6> RobotModel::attachedReach(double extent) const {
   std::array<double, 6> reach{};
-  double beyond = extent;
-  for (std::size_t i = 6; i-- > 0;) {
-    beyond += std::abs(arm_.chain().joint(i).a) + std::abs(arm_.chain().joint(i).d);
-    reach[i] = beyond;
+  for (std::size_t i = 0; i < 6; ++i) {
+    reach[i] = std::abs(arm_.chain().joint(i).a) + extent;
+    for (std::size_t j = i + 1; j < 6; ++j) reach[i] += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
   }
   return reach;
 }

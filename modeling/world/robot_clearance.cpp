@@ -73,6 +73,19 @@ void RobotClearance::displacements(const PumaJoints& from, const PumaJoints& to,
     for (int i = 0; i < 6; ++i) out[p] += parts_[p].reach[static_cast<std::size_t>(i)] * std::abs(to[i] - from[i]);
 }
 
+void RobotClearance::selfPairDisplacements(const PumaJoints& from, const PumaJoints& to, std::vector<double>& out) const {
+  out.assign(self_pairs_.size(), 0.0);
+  for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
+    const Part& a = parts_[self_pairs_[k].first];
+    const Part& b = parts_[self_pairs_[k].second];
+    const Part& near = a.link < b.link ? a : b;
+    const Part& far = a.link < b.link ? b : a;
+    // Link L is turned by joints 1..L (the hand by all six); joints 1..near.link move both.
+    for (int i = near.link; i < std::min(far.link, 6); ++i)
+      out[k] += far.reach[static_cast<std::size_t>(i)] * std::abs(to[i] - from[i]);
+  }
+}
+
 std::optional<Eigen::Isometry3d> RobotClearance::carriedPose(const PumaJoints& q) const {
   if (!carried_) return std::nullopt;
   return robot_.world_T_palm(q) * carried_->palm_T_object;

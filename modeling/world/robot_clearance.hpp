@@ -63,6 +63,10 @@ class RobotClearance {
   // Per part, an upper bound on how far any of its points moves along the straight joint-space
   // segment from `from` to `to`: Σ_i reach_i · |Δq_i|.
   void displacements(const PumaJoints& from, const PumaJoints& to, std::vector<double>& out) const;
+  // Per self pair, an upper bound on how much their distance can change along the segment: the
+  // joints up to the nearer part's link move both rigidly and leave it as it is, so only the
+  // joints between the two links count, each with the farther part's reach.
+  void selfPairDisplacements(const PumaJoints& from, const PumaJoints& to, std::vector<double>& out) const;
 
   void clearance(const PumaJoints& q, ClearanceReport& out) const;
 

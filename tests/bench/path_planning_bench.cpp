@@ -1,5 +1,5 @@
 // Arm path planning: srps::control::planArmPath (the straight motion when it is proven free, else
-// seeded RRTConnect with motions checked every 10 mm of robot motion, PathSimplifier, every
+// seeded RRTConnect with motions checked every 200 mm of robot motion, PathSimplifier, every
 // segment proven free, proven-motion replanning when a proof fails) against a baseline run in the
 // same process on the same queries: plain OMPL RRTConnect in the 6-D RealVectorStateSpace of the
 // PUMA 560's joint limits, the same collision checker as validity (RobotCollisionChecker::check
@@ -8,10 +8,10 @@
 // 0.14 rad of joint motion here) and OMPL's default simplifier run to convergence
 // (PathSimplifier::simplifyMax, which ends in B-spline smoothing).
 //
-// Goals: every path planArmPath returns is free under the fine re-check below (colliding 0 %:
-// its motions are proven, not sampled); on the feasible queries it solves at least as many as
-// the baseline within the same time per query; its times and path lengths stand next to the
-// baseline's so that the price of the proof is visible.
+// Goals: 0 colliding paths among planArmPath's under the fine re-check below (its motions are
+// proven, not sampled), success on at least 99 % of the feasible queries, median time with the
+// proofs and simplification at most 2 ms, path length within 10 % of the baseline's simplified
+// length.
 //
 // Scenes: three, each the table of tests/control/simulation_support.hpp (top at z = −0.3 m, with
 // its block) and 12 obstacles, 6 boxes (edges 5–15 cm) and 6 cylinders (diameter and length
