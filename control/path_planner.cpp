@@ -294,8 +294,13 @@ OmplOutcome runOmpl(const ArmWorld& arm, ArmChecker& checker, const modeling::Pu
   const Clock::time_point simplifying = Clock::now();
   if (options.simplify) {
     SeededSimplifier simplifier(si, derivedSeed(seed, 100 * pass + 2));
+    // Two shortcut passes: on path_planning_bench the planned paths came out 13.7 % longer than
+    // the baseline's fully simplified ones after one, 8.5 % after two, 4.7 % with B-spline
+    // smoothing as well, which however hugs obstacles: 21 of 100 proofs then failed, not 12, and
+    // the median time rose from 1.6 to 2.6 ms.
     simplifier.reduceVertices(path);
     simplifier.collapseCloseVertices(path);
+    simplifier.shortcutPath(path);
     simplifier.shortcutPath(path);
     simplifier.reduceVertices(path);
   }

@@ -44,10 +44,11 @@ struct PathPlanningOptions {
   // While planning, motions are checked at configurations no more than this far apart in
   // robot motion (m, RobotModel::displacementBound); the emitted path is then proven free, so the
   // step trades planning time against paths whose proof fails and are planned again. On 100
-  // queries among 12 obstacles (path_planning_bench) the median time per query was 12.3 ms at
+  // queries among 12 obstacles (path_planning_bench, one shortcut pass) the median time was 12.3 ms at
   // 0.01, 2.9 ms at 0.06, 2.1 ms at 0.12 and 1.7 ms at 0.2, planning again on 1, 3, 5 and 9 of them.
   double planning_step = 0.2;
-  // Shortcutting passes of OMPL's PathSimplifier (none: the path as planned).
+  // OMPL's PathSimplifier: vertex reduction and two shortcutting passes (false: the path as
+  // planned).
   bool simplify = true;
   MotionCertificateOptions certificate;
 };
