@@ -156,14 +156,11 @@ class GraspTrial {
     // The fingers preshaped clear of the object where the arm is, as `GRASP H ...` runs it, so
     // that the arm travels with the hand in the shape it approaches in.
     modeling::HandConfiguration preshape_written;
-    const HandPosture preshape_text = handPosture(preshape, preshape_written);
-    GraspRequest open_request;
-    open_request.target = preshape_written;
-    open_request.max_force.fill(sim_.options().default_force);
-    open_request.allowed.fill(true);
-    open_request.expect_contact = false;
+    const Statement preshape_line = graspH(handPosture(preshape, preshape_written), std::nullopt);
     std::vector<std::string> warnings;
-    if (sim_.grasp(open_request, warnings)) return fail(Stage::pre_grasp);
+    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(preshape_line), preshape_written, sim_.options().default_force),
+                   warnings))
+      return fail(Stage::pre_grasp);
 
     // A proven path to the pre-grasp configuration, run.
     PathPlanningOptions path = options_.path;
@@ -176,7 +173,7 @@ class GraspTrial {
     if (!certifyArmMotion(sim_.armWorld(), written, path.certificate).proven()) return fail(Stage::no_path);
     for (std::size_t i = 1; i < written.size(); ++i)
       if (sim_.moveJoints(written[i])) return fail(Stage::no_path);
-    attempt.statements.push_back(graspH(preshape_text, std::nullopt));
+    attempt.statements.push_back(preshape_line);
     attempt.statements.insert(attempt.statements.end(), go.begin(), go.end());
 
     // The straight approach, as `GOS J q_grasp` runs it, proven free.
@@ -186,18 +183,14 @@ class GraspTrial {
 
     // Closing onto the contacts, fingertips only, at most FORCE.
     modeling::HandConfiguration closing_written;
-    const HandPosture closing_text = handPosture(closing, closing_written);
-    GraspRequest close_request;
-    close_request.target = closing_written;
     const modeling::SceneObject& object = sim_.scene().objects[object_];
-    close_request.max_force = pressingForces(grasp, sim_.objectPose(object_) * object.centre_of_gravity, object.mass, mu_,
-                                             sim_.options().gravity, force_);
-    close_request.allowed.fill(false);
-    for (std::size_t f = 0; f < 3; ++f) close_request.allowed[1 + 3 * f + 2] = true;
-    close_request.expect_contact = true;
-    if (sim_.grasp(close_request, warnings)) return fail(Stage::closing);
+    const Statement closing_line =
+        graspH(handPosture(closing, closing_written),
+               pressingForces(grasp, sim_.objectPose(object_) * object.centre_of_gravity, object.mass, mu_, sim_.options().gravity, force_));
+    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(closing_line), closing_written, sim_.options().default_force), warnings))
+      return fail(Stage::closing);
     if (sim_.heldObject() != object_) return fail(Stage::not_held);
-    attempt.statements.push_back(graspH(closing_text, close_request.max_force));
+    attempt.statements.push_back(closing_line);
 
     ArmWorld carrying = sim_.armWorld();
     if (carrying.tilt) {

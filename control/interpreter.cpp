@@ -46,6 +46,11 @@ std::string fixed(double value, int digits = 1) {
   return buffer;
 }
 
+// Index of a segment in a SegmentMask: 0 the palm, 1 + 3·(finger − 1) + (phalanx − 1).
+std::size_t maskIndex(const HandSegment& s) {
+  return s.finger == 0 ? 0 : static_cast<std::size_t>(1 + 3 * (s.finger - 1) + (s.phalanx - 1));
+}
+
 class Interpreter {
  public:
   Interpreter(const Program& program, Simulator& simulator, HighLevelExpander* expander)
@@ -133,15 +138,9 @@ class Interpreter {
   }
 
   std::optional<std::string> operator()(const GraspCommand& c) {
-    GraspRequest request;
-    if (auto error = postureFor(c.posture.value, request.target)) return error;
-    for (std::size_t f = 0; f < request.max_force.size(); ++f)
-      request.max_force[f] = c.force.empty() ? sim_.options().default_force : c.force[std::min(f, c.force.size() - 1)].value;
-    request.allowed.fill(c.touch.empty());
-    for (const auto& segment : c.touch)
-      if (const auto s = parseHandSegment(segment.value)) request.allowed[maskIndex(*s)] = true;
-    request.expect_contact = !c.force.empty() || !c.touch.empty();
-    return grasp(request);
+    modeling::HandConfiguration target;
+    if (auto error = postureFor(c.posture.value, target)) return error;
+    return grasp(graspRequestFor(c, target, sim_.options().default_force));
   }
 
   std::optional<std::string> operator()(const PinchCommand& c) {
@@ -236,9 +235,6 @@ class Interpreter {
   }
 
  private:
-  static std::size_t maskIndex(const HandSegment& s) {
-    return s.finger == 0 ? 0 : static_cast<std::size_t>(1 + 3 * (s.finger - 1) + (s.phalanx - 1));
-  }
 
   static std::vector<const Target*> goinTargets(const GoinCommand& c) {
     std::vector<const Target*> targets;
@@ -409,6 +405,18 @@ std::optional<modeling::HandConfiguration> namedHandPosture(const std::string& n
     for (std::size_t k = 0; k < 4; ++k)
       c.fingers[f][static_cast<int>(k)] = std::clamp(c.fingers[f][static_cast<int>(k)], hand.finger(f).q_min[k], hand.finger(f).q_max[k]);
   return c;
+}
+
+GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandConfiguration& target, double default_force) {
+  GraspRequest request;
+  request.target = target;
+  for (std::size_t f = 0; f < request.max_force.size(); ++f)
+    request.max_force[f] = command.force.empty() ? default_force : command.force[std::min(f, command.force.size() - 1)].value;
+  request.allowed.fill(command.touch.empty());
+  for (const auto& segment : command.touch)
+    if (const auto s = parseHandSegment(segment.value)) request.allowed[maskIndex(*s)] = true;
+  request.expect_contact = !command.force.empty() || !command.touch.empty();
+  return request;
 }
 
 std::string formatRunError(const RunMessage& e) {

@@ -16,6 +16,11 @@ namespace srps::control {
 // three fingers: nullopt for a name that is not one of them.
 std::optional<modeling::HandConfiguration> namedHandPosture(const std::string& name, const modeling::HandModel& hand);
 
+// What `GRASP posture [FORCE ...] [TOUCH ...]` asks of the simulator, the posture resolved to
+// `target`: the force limits (one for every finger, or one each; default_force without FORCE),
+// the segments TOUCH allows (all without it) and whether the fingers are meant to touch.
+GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandConfiguration& target, double default_force);
+
 // A run-time error or warning, at the statement that caused it.
 struct RunMessage {
   SourceLocation location;
