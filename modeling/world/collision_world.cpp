@@ -248,6 +248,33 @@ double CollisionWorld::estimateClearance(const ProbeShape& probe, std::size_t bo
   return nearest;
 }
 
+double CollisionWorld::distanceLowerBound(const ProbeShape& probe, std::size_t body, double cap, double spacing) const {
+  const Impl::Body& b = impl_->bodies.at(body);
+  const auto* capsule = std::get_if<Capsule>(&probe);
+  const auto* sphere = std::get_if<Sphere>(&probe);
+  if (!b.caster || !(capsule || sphere)) return std::min(proximity(probe, body).distance, cap);
+  std::vector<Eigen::Vector3d> points;
+  double margin = 0.0;
+  if (sphere) {
+    points = {sphere->centre};
+    margin = sphere->radius;
+  } else {
+    const double length = (capsule->b - capsule->a).norm();
+    const int gaps = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+    for (int k = 0; k <= gaps; ++k) points.push_back(capsule->a + (capsule->b - capsule->a) * (static_cast<double>(k) / gaps));
+    margin = capsule->radius + 0.5 * length / gaps;
+  }
+  double nearest = cap;
+  int hint = -1;
+  for (const Eigen::Vector3d& point : points) {
+    const auto closest = b.caster->closestPoint(b.body_T_world * point, nearest + margin, hint);
+    if (!closest) continue;
+    hint = closest->triangle;
+    nearest = std::min(nearest, closest->distance - margin);
+  }
+  return std::max(nearest, 0.0);
+}
+
 Proximity CollisionWorld::nearest(const ProbeShape& probe) const {
   Proximity best;
   best.distance = std::numeric_limits<double>::infinity();

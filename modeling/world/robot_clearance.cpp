@@ -105,8 +105,9 @@ void RobotClearance::clearance(const PumaJoints& q, ClearanceReport& out) const 
       if (is_carried && carried_->ignore_support && support_ && w == *support_) continue;
       double d = world_.isHalfSpace(w) ? 0.0 : boundsDistance(bounds, world_bounds_[w]);
       if (d >= out.part[part]) continue;  // cannot lower this part's least clearance
-      // FCL's distances are exact to its GJK tolerance (1e-6 m), taken off so that they stay bounds.
-      if (d < exact_below_ || world_.isHalfSpace(w)) d = std::max(world_.proximity(shape, w).distance - 1e-6, 0.0);
+      // Less the distance solvers' tolerance (1e-6 m), so that they stay bounds.
+      if (d < exact_below_ || world_.isHalfSpace(w))
+        d = std::max(world_.distanceLowerBound(shape, w, out.part[part]) - 1e-6, 0.0);
       if (d < out.part[part]) {
         out.part[part] = d;
         out.nearest_body[part] = w;

@@ -40,8 +40,9 @@ struct ClearanceReport {
 // paths", 2002). The parts are the arm links that have collision capsules (each its own part),
 // the hand in its fixed posture (palm, phalanges and fingertips) and a carried object. A part's
 // clearance takes the distance between axis-aligned bounds where that is already large
-// (`exact_below` or more) and FCL's exact distance otherwise; a carried object is represented
-// by its oriented bounding box, which contains it. Self pairs are the ones the collision
+// (`exact_below` or more) and CollisionWorld::distanceLowerBound otherwise; a carried object is
+// represented by its oriented bounding box, which contains it. Distances are to surfaces: a proof
+// holds for motions that start outside every body, as the collision checker sees to. Self pairs are the ones the collision
 // checker tests while the fingers stand still: arm links two or more apart, and the hand
 // against links 1–3.
 class RobotClearance {

@@ -66,6 +66,35 @@ TEST(CollisionWorld, RejectsBodiesThatCannotExist) {
   EXPECT_THROW(world.proximity(Sphere{{5.0, 0.0, 0.0}, -1.0}, cube), std::invalid_argument);
 }
 
+// The cheap lower bound the motion proofs use, against FCL's exact distance to the same mesh (a
+// fine icosphere), over random capsules and spheres around it: it must never exceed FCL's, and
+// must stay within half the capsule's axis sampling (2 mm here) of it.
+TEST(CollisionWorld, TheDistanceLowerBoundIsBelowFclAndWithinHalfItsSampling) {
+  CollisionWorld world;
+  const double R = 0.1;
+  const std::size_t ball = world.addMesh("ball", makeIcosphere(Eigen::Vector3d::Zero(), R, 5));
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-0.3, 0.3), radius(0.005, 0.03);
+  int near = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d a(coordinate(random), coordinate(random), coordinate(random));
+    const Eigen::Vector3d b = a + 0.05 * Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random));
+    const Capsule capsule{a, b, radius(random)};
+    const Sphere sphere{a, radius(random)};
+    for (const ProbeShape& probe : {ProbeShape(capsule), ProbeShape(sphere)}) {
+      const Proximity exact = world.proximity(probe, ball);
+      if (exact.overlapping) continue;
+      const double bound = world.distanceLowerBound(probe, ball, 1.0, 0.004);
+      EXPECT_LE(bound, exact.distance + 1e-6) << "probe " << i;
+      EXPECT_GE(bound, exact.distance - 0.002 - 1e-6) << "probe " << i;
+      near += exact.distance < 0.05;
+    }
+  }
+  EXPECT_GT(near, 50);  // the battery reaches close to the surface
+  // Capped: a far probe comes back as the cap.
+  EXPECT_EQ(world.distanceLowerBound(Sphere{Eigen::Vector3d(1.0, 0.0, 0.0), 0.01}, ball, 0.2), 0.2);
+}
+
 TEST(ShapeDistance, SegmentsAgainstDenseSampling) {
   std::mt19937 random(5u);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
