@@ -272,6 +272,9 @@ double CollisionWorld::distanceLowerBound(const ProbeShape& probe, std::size_t b
     hint = closest->triangle;
     nearest = std::min(nearest, closest->distance - margin);
   }
+  // Near the surface the sampling's slack matters (a proof needs a millimetre or two): FCL's exact
+  // distance there.
+  if (capsule && nearest < spacing) return std::min(proximity(probe, body).distance, cap);
   return std::max(nearest, 0.0);
 }
 

@@ -62,8 +62,9 @@ class CollisionWorld {
   // comes back as `cap`). Against a mesh, a sphere's is its centre's distance to the surface less
   // its radius (exact), a capsule's the least of its axis points `spacing` apart less half the
   // spacing and its radius (every axis point lies within half a spacing of one of them), both
-  // through the ray-casting hierarchy's closest points, several times cheaper than FCL's distance;
-  // everything else is FCL's distance. Distances are to the surface, as FCL's are.
+  // through the ray-casting hierarchy's closest points, several times cheaper than FCL's distance
+  // (a capsule that comes out nearer than `spacing` gets FCL's exact distance instead); everything
+  // else is FCL's distance. Distances are to the surface, as FCL's are.
   double distanceLowerBound(const ProbeShape& probe, std::size_t body, double cap, double spacing = 0.004) const;
   // The nearest body; distance +∞ in an empty world.
   Proximity nearest(const ProbeShape& probe) const;
