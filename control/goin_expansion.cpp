@@ -66,7 +66,8 @@ std::vector<Statement> goLines(const std::vector<modeling::PumaJoints>& waypoint
 namespace {
 
 // A Cartesian leg as one straight line of the palm (GOS J q, q the configuration the line ends
-// in, as the text writes it): run on the simulator and proven free, or nullopt.
+// in, as the text writes it): run on the simulator, which it leaves at the line's end, and proven
+// free; or nullopt, with the simulator as it was.
 std::optional<Statement> straightLeg(Simulator& simulator, const Eigen::Isometry3d& world_T_palm,
                                      const MotionCertificateOptions& certificate) {
   const Simulator::Snapshot before = simulator.snapshot();
