@@ -87,6 +87,24 @@ TEST(Scene, ErrorsNameTheFileTheFieldAndTheLine) {
   EXPECT_THAT(errorOf("robot: {base: {translation: [0, 0], rpy: [0, 0, 0]}}\n"),
               HasSubstr("robot.base.translation: expected a sequence of 3 numbers, got 2 entries (line 1"));
   EXPECT_THAT(errorOf("objects: [\n"), HasSubstr("bad.yaml: invalid YAML"));
+  const std::string box = "objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n";
+  EXPECT_THAT(errorOf(box + "    orientation_constraint: {axis: [0, 0, 0], max_angle: 15}\n"),
+              HasSubstr("objects[0].orientation_constraint.axis: expected a non-zero direction (line 4"));
+  EXPECT_THAT(errorOf(box + "    orientation_constraint: {axis: [0, 0, 1], max_angle: 0}\n"),
+              HasSubstr("objects[0].orientation_constraint.max_angle: expected an angle in degrees between 0 and 180"));
+  EXPECT_THAT(errorOf(box + "    orientation_constraint: {axis: [0, 0, 1]}\n"),
+              HasSubstr("objects[0].orientation_constraint.max_angle: missing"));
+}
+
+TEST(Scene, AnOrientationConstraintIsAUnitAxisAndAnAngleInRadians) {
+  const Scene scene = parseScene(
+      "objects:\n  - name: cup\n    box: {size: [0.1, 0.1, 0.1]}\n"
+      "    orientation_constraint: {axis: [0, 0, 2], max_angle: 15}\n  - name: plate\n    box: {size: [0.1, 0.1, 0.1]}\n",
+      "cups.yaml", ".");
+  ASSERT_TRUE(scene.objects[0].orientation_constraint);
+  EXPECT_EQ(scene.objects[0].orientation_constraint->axis, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(scene.objects[0].orientation_constraint->max_angle, 15.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_FALSE(scene.objects[1].orientation_constraint);
 }
 
 TEST(RobotDescription, CollisionRadiiAreReadAndCheckedStrictly) {
