@@ -193,10 +193,8 @@ class GraspTrial {
     attempt.statements.push_back(closing_line);
 
     ArmWorld carrying = sim_.armWorld();
-    if (carrying.tilt) {
-      const Eigen::Vector3d axis = sim_.robot().world_T_palm(sim_.arm()).linear() * carrying.tilt->palm_axis;
-      if (std::acos(std::clamp(axis.dot(carrying.tilt->up), -1.0, 1.0)) > carrying.tilt->max_angle) return fail(Stage::orientation);
-    }
+    if (carrying.tilt && tiltFromUp(*carrying.tilt, sim_.robot().world_T_palm(sim_.arm()).linear()) > carrying.tilt->max_angle)
+      return fail(Stage::orientation);
     // The lift: straight up with the object. It starts resting on its support, so that pair is
     // left out of the proof; a pure translation upwards takes every point of it away from the
     // support plane.

@@ -29,10 +29,12 @@ const char* describe(CertificateStatus status) {
 MotionCertifier::MotionCertifier(const modeling::RobotClearance& clearance, MotionCertificateOptions options)
     : clearance_(clearance), options_(std::move(options)) {}
 
+double tiltFromUp(const TiltLimit& limit, const Eigen::Matrix3d& world_R_palm) {
+  return std::acos(std::clamp((world_R_palm * limit.palm_axis).normalized().dot(limit.up), -1.0, 1.0));
+}
+
 double MotionCertifier::tilt(const modeling::PumaJoints& q) const {
-  if (!options_.tilt) return 0.0;
-  const Eigen::Vector3d axis = clearance_.robot().world_T_palm(q).linear() * options_.tilt->palm_axis;
-  return std::acos(std::clamp(axis.normalized().dot(options_.tilt->up), -1.0, 1.0));
+  return options_.tilt ? tiltFromUp(*options_.tilt, clearance_.robot().world_T_palm(q).linear()) : 0.0;
 }
 
 MotionCertifier::Sample MotionCertifier::evaluate(const modeling::PumaJoints& q, MotionCertificate& certificate) const {

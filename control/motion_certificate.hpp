@@ -19,6 +19,9 @@ struct TiltLimit {
   double max_angle = 0.0;                                // rad
 };
 
+// How far (rad) the limited axis points from up with the palm at world_R_palm.
+double tiltFromUp(const TiltLimit& limit, const Eigen::Matrix3d& world_R_palm);
+
 struct MotionCertificateOptions {
   // Every part keeps at least this far from what it must avoid along the whole motion (m). It
   // also absorbs the distance solver's tolerance.

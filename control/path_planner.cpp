@@ -87,8 +87,7 @@ class ArmChecker {
     }
     if (const auto pair = checker_.check(q, arm_.hand, query)) return pair->first + " and " + pair->second;
     if (arm_.tilt) {
-      const Eigen::Vector3d axis = arm_.robot->world_T_palm(q).linear() * arm_.tilt->palm_axis;
-      const double tilt = std::acos(std::clamp(axis.normalized().dot(arm_.tilt->up), -1.0, 1.0));
+      const double tilt = tiltFromUp(*arm_.tilt, arm_.robot->world_T_palm(q).linear());
       if (tilt > arm_.tilt->max_angle)
         return "the carried object tilted " + shortNumber(tilt * 180.0 / 3.14159265358979323846) +
                " deg from up, past its limit of " + shortNumber(arm_.tilt->max_angle * 180.0 / 3.14159265358979323846) +
