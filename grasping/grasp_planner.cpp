@@ -315,6 +315,12 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
       const double turn = roll(random);
       tryStar(GraspType::force, search.startAtFace(triangle, turn), std::nullopt);
     }
+    for (std::size_t start = 0; start < options.max_pinch_starts && !collector.full(); ++start) {
+      const int triangle = face(random);
+      const double turn = roll(random);
+      ++statistics.pinch_starts;
+      tryStar(GraspType::force, search.pinchStartAtFace(triangle, turn), std::nullopt);
+    }
   }
 
   plan.grasps = collector.take();

@@ -69,6 +69,9 @@ struct GraspPlanningOptions {
   std::size_t max_triplets = 200;      // Algorithm 1 candidates tried
   std::size_t max_mixed_starts = 20;   // stars started from corners
   std::size_t max_star_starts = 1600;  // stars started from faces (many are given up after two moves)
+  // Two-on-one stars started from faces (StarSearch::pinchStartAtFace) when the others left the
+  // grasps short of `count`: a thin object (a banana lying flat) that no 120° star holds.
+  std::size_t max_pinch_starts = 1600;
   // Two grasps whose fingertips are all within this distance of each other are one (m).
   double duplicate_distance = 0.005;
 };
@@ -78,6 +81,7 @@ struct GraspPlanStatistics {
   std::size_t accessible_corners = 0;
   std::size_t triplets = 0;
   std::size_t star_starts = 0;
+  std::size_t pinch_starts = 0;  // of star_starts, two-on-one starts
   std::size_t star_candidates = 0;  // stars whose arms all reached their cones
   std::size_t force_closure = 0;    // candidates with force closure
   std::size_t duplicates = 0;

@@ -73,7 +73,7 @@ std::string emptyPlanReason(const GraspPlanningProblem& problem, const GraspPlan
   }
   if (s.force_closure == 0) {
     why << "no candidate was force closure with mu = " << options.mu << ": of " << s.star_starts
-        << " grasp stars started, " << s.star_candidates << " brought every arm into its friction cone";
+        << " grasp stars started (" << s.pinch_starts << " of them two-on-one), " << s.star_candidates << " brought every arm into its friction cone";
     if (s.triplets > 0) why << ", and " << s.triplets << " concave-corner triplets were tried";
   } else {
     why << s.force_closure << " force-closure candidates were found, but the hand fits none of them: its palm, "

@@ -84,7 +84,13 @@ StarSearch::StarSearch(const modeling::ContactSurface& surface, const modeling::
   size_ = std::max((box.max - box.min).norm(), 1e-9);
 }
 
-std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) const {
+struct StarSearch::FaceStart {
+  Eigen::Vector3d p;
+  Eigen::Vector3d outward;
+  FingertipSeat seat;  // the fingertip at P
+};
+
+std::optional<StarSearch::FaceStart> StarSearch::faceStart(int triangle) const {
   const modeling::Mesh& mesh = surface_.mesh();
   const auto t = static_cast<std::size_t>(triangle);
   if (triangle < 0 || t >= mesh.triangles.size()) return std::nullopt;
@@ -98,12 +104,60 @@ std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) cons
   if (sharp_edges_.anyNearerThan(p, options_.min_edge_distance)) return std::nullopt;
   // So is a P where the fingertip cannot rest (a crevice narrower than the tip, or one it slides
   // out of): on bunny00 such starts were 37% of those cast and gave 12% of the stars.
-  if (!seatOnContact(surface_, Contact{p, -outward, options_.seat.mu}, options_.seat, triangle)) return std::nullopt;
-  const auto hits = surface_.caster().allHits(p, -outward);
+  std::optional<FingertipSeat> seat = seatOnContact(surface_, Contact{p, -outward, options_.seat.mu}, options_.seat, triangle);
+  if (!seat) return std::nullopt;
+  return FaceStart{p, outward, std::move(*seat)};
+}
+
+std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) const {
+  const std::optional<FaceStart> start = faceStart(triangle);
+  if (!start) return std::nullopt;
+  const auto hits = surface_.caster().allHits(start->p, -start->outward);
   if (hits.empty()) return std::nullopt;
   // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.
-  const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
-  return bestRoll(centre, p - centre, roll, std::nullopt);
+  const Eigen::Vector3d centre = start->p + (2.0 / 3.0) * (hits.back().point - start->p);
+  const Eigen::Vector3d first = start->p - centre;
+  return bestRoll([&](double r) { return starAround(centre, first, r); }, options_.start_rolls, roll, std::nullopt);
+}
+
+std::optional<GraspStar> StarSearch::pinchStartAtFace(int triangle, double roll) const {
+  const std::optional<FaceStart> start = faceStart(triangle);
+  if (!start) return std::nullopt;
+  Eigen::Vector3d inward = -start->outward;
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  if (options_.support_z) {
+    // On a support the hand comes from above and squeezes along it: the pinch goes across
+    // level, from a P whose normal is within the cone of level (arm 0 then lies in its cone).
+    // A pinch along a steeper normal would reach the far wall below the widest section, where
+    // the fingertips come down onto the support.
+    if (std::abs(inward.z()) > std::sin(options_.cone_fraction * std::atan(options_.seat.mu))) return std::nullopt;
+    // Arm 0 stays at P: a fingertip there too near the support is given up before a ray is cast.
+    if (supportViolations(start->seat) > 0) return std::nullopt;
+    inward.z() = 0.0;
+    inward.normalize();
+  }
+  const auto hits = surface_.caster().allHits(start->p, inward);
+  const auto near_wall =
+      std::find_if(hits.begin(), hits.end(), [](const modeling::RayHit& hit) { return hit.distance > 1e-6; });
+  if (near_wall == hits.end()) return std::nullopt;
+  const Eigen::Vector3d centre = start->p + 0.25 * (near_wall->point - start->p);
+  const Eigen::Vector3d across = near_wall->point - centre;
+  if (!(across.norm() > 1e-9)) return std::nullopt;
+  const double half = 0.5 * options_.pinch_spread * options_.min_tip_separation;
+  const auto pinch = [&](const Eigen::Vector3d& plane_normal) {
+    const Eigen::Vector3d sideways = plane_normal.cross(across).normalized();
+    GraspStar star;
+    star.centre = centre;
+    star.directions = {(start->p - centre).normalized(), (across + half * sideways).normalized(),
+                       (across - half * sideways).normalized()};
+    return star;
+  };
+  if (options_.support_z) return pinch(up);
+  // Only the planes across the object's length let both arms reach the wall: the cheapest of
+  // several turns about CP is kept.
+  const Eigen::Vector3d axis = across.normalized();
+  return bestRoll([&](double r) { return pinch(Eigen::AngleAxisd(r, axis) * anyPerpendicular(axis)); },
+                  options_.pinch_rolls, roll, std::nullopt);
 }
 
 std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, double roll) const {
@@ -111,13 +165,14 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
   const auto hits = surface_.caster().allHits(seat.centre, seat.approach);
   if (hits.size() < 2) return std::nullopt;
   const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
-  return bestRoll(centre, seat.centre - centre, roll, seat);
+  const Eigen::Vector3d first = seat.centre - centre;
+  return bestRoll([&](double r) { return starAround(centre, first, r); }, options_.start_rolls, roll, seat);
 }
 
-std::optional<GraspStar> StarSearch::bestRoll(const Eigen::Vector3d& centre, const Eigen::Vector3d& first, double roll,
+std::optional<GraspStar> StarSearch::bestRoll(const std::function<GraspStar(double)>& star_at, int rolls, double roll,
                                               const std::optional<FingertipSeat>& fixed_first) const {
-  const int rolls = std::max(1, options_.start_rolls);
-  if (rolls == 1) return starAround(centre, first, roll);
+  rolls = std::max(1, rolls);
+  if (rolls == 1) return star_at(roll);
   // Turning the star by π swaps arms 1 and 2, so the rolls tried are spread over [roll, roll + π).
   // Arm 0 is the same in all of them: it is cast once. A roll already costlier than the best
   // so far is left before its last arm is cast.
@@ -125,8 +180,8 @@ std::optional<GraspStar> StarSearch::bestRoll(const Eigen::Vector3d& centre, con
   std::optional<Evaluation> first_arm;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int k = 0; k < rolls; ++k) {
-    GraspStar star = starAround(centre, first, roll + kPi * k / rolls);
-    if (fixed_first) star.directions[0] = (fixed_first->centre - centre).normalized();
+    GraspStar star = star_at(roll + kPi * k / rolls);
+    if (fixed_first) star.directions[0] = (fixed_first->centre - star.centre).normalized();
     const auto worse = [&](double bound) { return bound >= best_cost; };
     const auto e = evaluate(star, fixed_first, false, worse, nullptr, first_arm ? &*first_arm : nullptr);
     if (!e) continue;

@@ -52,6 +52,10 @@ struct StarSearchOptions {
   // can), but on the cracker box those stars are less often ones the hand can take: the planner's
   // time to ten grasps rose from 240 to 310 ms. So one by default.
   int start_rolls = 1;
+  // Separation of a pinch start's two arms at the near wall, in units of min_tip_separation.
+  double pinch_spread = 1.1;
+  // Turns of a pinch start's plane tried, the cheapest kept.
+  int pinch_rolls = 6;
   // Weights of the compensation criteria in the cost: b) distance of C from the centre of
   // gravity (relative to the object's size), c) irregularity of the PQR triangle.
   double gravity_weight = 0.2;
@@ -78,6 +82,13 @@ class StarSearch {
   // does not pass through the object, when P is nearer a sharp edge than criterion c) allows, or
   // when a fingertip cannot be seated at P.
   std::optional<GraspStar> startAtFace(int triangle, double roll) const;
+  // A two-on-one start for objects thinner than the star is wide (a banana lying flat): arm 0 at
+  // P as above, C a quarter of the way to the near wall P′, the other two arms across to that
+  // wall on either side of P′, `pinch_spread` times the fingertip separation apart, in the
+  // cheapest of `pinch_rolls` planes turned from `roll` about CP. The 120° star cannot hold such
+  // an object: two of its arms would meet the far wall 60° from its normal. On a support the
+  // pinch goes level, in the support's plane, from a P whose normal lies within the cone of it.
+  std::optional<GraspStar> pinchStartAtFace(int triangle, double roll) const;
   // The same from a concave corner's fingertip seat (a mixed grasp): P is the seat's centre.
   std::optional<GraspStar> startAtSeat(const FingertipSeat& seat, double roll) const;
 
@@ -106,9 +117,13 @@ class StarSearch {
   struct ArmExit;
   struct ArmPlacement;
   struct Evaluation;
-  // The star about `centre` with arm 0 along `first` (at the fixed seat, if any), the cheapest
-  // of the options' start rolls.
-  std::optional<GraspStar> bestRoll(const Eigen::Vector3d& centre, const Eigen::Vector3d& first, double roll,
+  // The face's centre P and outward normal when a start there can be made (criterion c and a
+  // fingertip seated at P), and the ray's crossings of the object along the inward normal.
+  struct FaceStart;
+  std::optional<FaceStart> faceStart(int triangle) const;
+  // The cheapest of `rolls` stars `star_at(roll + kπ / rolls)`, arm 0 aimed at the fixed seat if
+  // any.
+  std::optional<GraspStar> bestRoll(const std::function<GraspStar(double)>& star_at, int rolls, double roll,
                                     const std::optional<FingertipSeat>& fixed_first) const;
   // With `settle`, each fingertip is seated on the facets (seatOnContact); without, it is placed
   // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves

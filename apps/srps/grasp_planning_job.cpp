@@ -64,6 +64,7 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
                     {"accessible_corners", s.accessible_corners},
                     {"triplets", s.triplets},
                     {"star_starts", s.star_starts},
+                    {"pinch_starts", s.pinch_starts},
                     {"star_candidates", s.star_candidates},
                     {"force_closure", s.force_closure},
                     {"duplicates", s.duplicates},

@@ -15,31 +15,18 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct YcbCase {
-  test::YcbObject object;
-  // The banana lying flat is 37.5 mm tall: the grasp planner finds no force-closure star on it
-  // above the support's exclusion band (with mu 0.5), and GRASPIN must say so.
-  bool graspable = true;
-};
-
-class GraspinOnYcb : public ::testing::TestWithParam<YcbCase> {};
+class GraspinOnYcb : public ::testing::TestWithParam<test::YcbObject> {};
 
 TEST_P(GraspinOnYcb, HoldsLiftsAndKeepsTheObjectUpright) {
   const auto data = srps::test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "the shared data folder (ycb_meshes)");
-  const std::filesystem::path file = *data / "ycb_meshes" / GetParam().object.file;
+  const std::filesystem::path file = *data / "ycb_meshes" / GetParam().file;
   SRPS_REQUIRE_DATA(std::filesystem::exists(file) ? std::optional<std::filesystem::path>(file) : std::nullopt, file.string());
-  const modeling::Scene scene = test::ycbOnTable(file, GetParam().object.mass);
+  const modeling::Scene scene = test::ycbOnTable(file, GetParam().mass);
   const ParseResult source = parseProgram("GRASPIN ycb FORCE 20\n", "pick_ycb.srps");
   ASSERT_TRUE(source.ok());
   Simulator planning(scene, test::shippedRobot());
   const CompileResult compiled = compileProgram(source.program, planning);
-  if (!GetParam().graspable) {
-    ASSERT_FALSE(compiled.ok());
-    EXPECT_NE(compiled.run.error->message.find("the grasp planner found no grasp of 'ycb'"), std::string::npos)
-        << compiled.run.error->message;
-    return;
-  }
   ASSERT_TRUE(compiled.ok()) << formatRunError(*compiled.run.error);
 
   // The compiled program alone, re-read from its text, on a fresh simulator.
@@ -64,11 +51,8 @@ TEST_P(GraspinOnYcb, HoldsLiftsAndKeepsTheObjectUpright) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FiveObjects, GraspinOnYcb,
-                         ::testing::Values(YcbCase{test::kYcbObjects[0], false}, YcbCase{test::kYcbObjects[1]},
-                                           YcbCase{test::kYcbObjects[2]}, YcbCase{test::kYcbObjects[3]},
-                                           YcbCase{test::kYcbObjects[4]}),
-                         [](const auto& info) {
-                           std::string name = info.param.object.file;
+                         ::testing::ValuesIn(test::kYcbObjects), [](const auto& info) {
+                           std::string name = info.param.file;
                            return name.substr(0, name.find('.'));
                          });
 

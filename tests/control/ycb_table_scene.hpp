@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <numbers>
+#include <ostream>
 
 namespace srps::control::test {
 
@@ -18,6 +19,9 @@ struct YcbObject {
   const char* file;
   double mass;  // kg
 };
+
+// Test listings name the object rather than dumping the parameter's bytes.
+inline void PrintTo(const YcbObject& object, std::ostream* out) { *out << object.file; }
 
 inline constexpr YcbObject kYcbObjects[] = {{"YcbBanana.obj", 0.066},
                                             {"YcbCrackerBox.obj", 0.411},

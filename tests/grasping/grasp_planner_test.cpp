@@ -104,6 +104,45 @@ TEST(GraspPlanner, SupportPlaneKeepsFingertipsOffTheTable) {
     test::expectValidGrasp(scene, plan.grasps[i], options, "on the table " + std::to_string(i));
 }
 
+TEST(GraspPlanner, ABarLyingOnTheTableIsPinchedTwoOnOneFromAbove) {
+  // A bar 200 × 50 × 40 mm lying on the table, μ = 0.5 (cone half-angle 26.6°, 22.6° at 85 %).
+  // A 120° star cannot hold it: in a level plane two arms meet a side 60° from its normal; in
+  // a cross-section the arms that are not vertical meet the sides 30° from theirs. A two-on-one
+  // pinch can: with C near the single finger's side, the pair 30 mm apart on the other side are
+  // reached by arms down to atan(15 / 50) = 16.7° from their normal. Its end faces may not be
+  // touched (near an end a side, the other side and the end face hold it too).
+  const modeling::Mesh bar = modeling::makeBox(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.2, 0.05, 0.04));
+  const PlanningScene scene(bar, 0.0);
+  GraspPlanningOptions options = fewGrasps(4);
+  for (std::size_t t = 0; t < bar.triangleCount(); ++t)
+    options.untouchable_triangles.push_back(std::abs(bar.areaNormal(t).normalized().x()) > 0.5);
+  options.max_pinch_starts = 0;
+  const GraspPlan stars = scene.plan(options);
+  EXPECT_TRUE(stars.grasps.empty()) << stars.grasps.size() << " grasps from 120° stars";
+  EXPECT_EQ(stars.statistics.pinch_starts, 0u);
+
+  options.max_pinch_starts = 1600;
+  const GraspPlan pinches = scene.plan(options);
+  ASSERT_FALSE(pinches.grasps.empty());
+  EXPECT_GT(pinches.statistics.pinch_starts, 0u);
+  for (std::size_t i = 0; i < pinches.grasps.size(); ++i) {
+    const PlannedGrasp& planned = pinches.grasps[i];
+    const std::string label = "pinch " + std::to_string(i);
+    test::expectValidGrasp(scene, planned, options, label);
+    // Every contact on a long side, two on one, one on the other, none below the exclusion band.
+    int on_front = 0, on_back = 0;
+    for (const Contact& c : planned.grasp.contacts) {
+      EXPECT_GE(c.position.z(), options.support_exclusion) << label;
+      if (c.normal.y() > 0.99) ++on_front;   // inward normal of the face y = 0
+      if (c.normal.y() < -0.99) ++on_back;   // of the face y = 0.05
+    }
+    EXPECT_EQ(on_front + on_back, 3) << label;
+    EXPECT_EQ(std::min(on_front, on_back), 1) << label;
+    // The hand comes from above: its palm faces down.
+    EXPECT_LT(planned.hand.world_T_palm.linear().col(2).z(), -0.9) << label;
+  }
+}
+
 // ---- Real meshes ---------------------------------------------------------------------------------
 
 struct CorpusMesh {

@@ -61,7 +61,7 @@ TEST(PlanDiagnosis, AnEmptyPlanSaysWhereItsCandidatesRanOut) {
   const GraspPlan frictionless = cube.plan(options);
   ASSERT_TRUE(frictionless.grasps.empty());
   const std::string reason = emptyPlanReason(cube.problem(), options, frictionless);
-  EXPECT_EQ(reason.find("no candidate was force closure with mu = 0: of 1600 grasp stars started"), 0u) << reason;
+  EXPECT_EQ(reason.find("no candidate was force closure with mu = 0: of 3200 grasp stars started (1600 of them two-on-one)"), 0u) << reason;
   EXPECT_EQ(reason.find("surface"), std::string::npos) << reason;  // nothing limited where to touch
   // A 5 mm cube (a mesh in millimetres read as metres, say) is far smaller than the hand.
   const test::PlanningScene tiny(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.005)));
