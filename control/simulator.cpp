@@ -500,7 +500,7 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
 std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
   const modeling::HandModel& hand = robot_.hand();
   const modeling::HandConfiguration start = hand_;
-  const modeling::HandConfiguration goal = hand.openConfiguration();
+  const modeling::HandConfiguration goal = hand.releaseConfiguration();
   // A segment touching an object when OPEN starts may go on touching it while it withdraws.
   std::set<std::pair<std::string, std::size_t>> touching;
   for (const ActiveContact& c : contacts_) touching.insert({segmentName(c.finger, c.phalanx), c.object});

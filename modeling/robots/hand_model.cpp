@@ -99,6 +99,13 @@ HandConfiguration HandModel::openConfiguration() const {
   return configuration;
 }
 
+HandConfiguration HandModel::releaseConfiguration() const {
+  HandConfiguration configuration = openConfiguration();
+  for (std::size_t f = 0; f < description_.fingers.size(); ++f)
+    if (description_.fingers[f].q_min[1] < 0.0) configuration.fingers[f][1] = description_.fingers[f].q_min[1];
+  return configuration;
+}
+
 HandBodies HandModel::bodies(const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) const {
   if (configuration.fingers.size() != description_.fingers.size())
     throw std::invalid_argument("hand: a configuration of " + std::to_string(configuration.fingers.size()) +

@@ -94,6 +94,12 @@ class HandModel {
 
   // Every finger straight and centred (all joints 0, clamped into the limits).
   HandConfiguration openConfiguration() const;
+  // The posture OPEN moves to (§3: OPEN "straightens the fingers and translates them to the edge
+  // of the palm"): this hand's finger bases cannot slide, so each straight finger is turned out
+  // at its knuckle as far as the limits allow (the first flexion joint at its lower limit when
+  // that is below 0), taking the fingertips out past the palm's edge, clear of what they held.
+  // Abduction and the other flexions 0, clamped into the limits.
+  HandConfiguration releaseConfiguration() const;
 
   HandBodies bodies(const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) const;
 

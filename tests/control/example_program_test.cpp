@@ -75,6 +75,9 @@ TEST(ExampleProgram, PicksTheBottleAmongTheClutterAndStandsItUprightOnTheShelf) 
   EXPECT_NEAR(bottle.translation().y(), -0.42, 1e-3);
   EXPECT_NEAR(bottle.translation().z(), -0.16 + 0.083973, 1.5e-3);
   EXPECT_FALSE(sim.heldObject());
+  // Home again, the arm straight up, with nothing left in the hand.
+  const modeling::PumaJoints home = (modeling::PumaJoints() << 0.0, 90.0, -90.0, 0.0, 0.0, 0.0).finished() * std::numbers::pi / 180.0;
+  EXPECT_LT((sim.arm() - home).cwiseAbs().maxCoeff(), 1e-9);
   bool held = false;
   for (const TraceStep& step : sim.trace()) {
     if (!step.held) continue;

@@ -88,6 +88,25 @@ TEST(HandModel, BodiesCoverPalmPhalangesAndTips) {
   }
 }
 
+TEST(HandModel, ReleaseTurnsTheStraightFingersOutPastThePalmEdge) {
+  // data/robots/hand.yaml: bases on a circle of 50 mm, links 16.4 (before the first flexion),
+  // 54, 38.4 and 38.7 mm, flexion limits -17.2 deg .. 97.4 deg, palm 130 mm square.
+  const HandModel hand = loadHandModel(shippedHand());
+  const HandConfiguration release = hand.releaseConfiguration();
+  const double turned_out = 17.2 * std::numbers::pi / 180.0;
+  const double beyond_knuckle = 0.054 + 0.0384 + 0.0387;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(hand.withinLimits(i, release.fingers[i]));
+    EXPECT_NEAR(release.fingers[i][1], -turned_out, 1e-12);
+    const Eigen::Vector3d tip = hand.tipCentre(i, release.fingers[i]);
+    // Straight from the knuckle, out from the palm's axis by the turned-out angle (the YAML
+    // writes the bases' coordinates to 0.1 µm).
+    EXPECT_NEAR(tip.head<2>().norm(), 0.05 + beyond_knuckle * std::sin(turned_out), 1e-7) << "finger " << i;
+    EXPECT_NEAR(tip.z(), 0.0164 + beyond_knuckle * std::cos(turned_out), 1e-9) << "finger " << i;
+    EXPECT_GT(tip.head<2>().norm() - hand.tipRadius(), 0.065);  // clear of the palm's edge
+  }
+}
+
 class HandDescriptionFiles : public ::testing::Test {
  protected:
   void SetUp() override {
