@@ -13,6 +13,7 @@ srps_library(carving
     octree_export.cpp
     cross_sections.cpp
     photo_hull.cpp
+    carve_model.cpp
   PUBLIC_DEPS srps::perception srps::modeling Eigen3::Eigen
   PRIVATE_DEPS ${OCTOMAP_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)
 target_include_directories(srps_carving SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

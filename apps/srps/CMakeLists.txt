@@ -15,6 +15,7 @@ add_executable(srps
   calibrate_command.cpp
   overlay_command.cpp
   carve_command.cpp
+  carve_report_json.cpp
   demo_command.cpp
   plan_command.cpp
   grasp_planning_job.cpp

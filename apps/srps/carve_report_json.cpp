@@ -1,0 +1,93 @@
+#include "apps/srps/carve_report_json.hpp"
+
+#include "apps/srps/json_output.hpp"
+#include "modeling/atomic_file.hpp"
+
+namespace srps::app {
+
+nlohmann::json sectionsJson(const carving::CarvedModel& model) {
+  nlohmann::json slices = nlohmann::json::array();
+  for (const auto& section : model.sections) {
+    nlohmann::json polygons = nlohmann::json::array();
+    for (const auto& polygon : section.polygons) {
+      nlohmann::json points = nlohmann::json::array();
+      for (const auto& p : polygon.points) points.push_back({p.x(), p.y()});
+      polygons.push_back({{"hole", polygon.hole}, {"area", carving::signedArea(polygon)}, {"points", points}});
+    }
+    slices.push_back({{"z", section.z}, {"polygons", polygons}});
+  }
+  return {{"units", "m"}, {"thickness", model.lattice.leaf_size}, {"slices", slices}};
+}
+
+void writeCarveOutputs(const carving::CarvedModel& model, const std::filesystem::path& folder) {
+  carving::writeCarvedModelFiles(model, folder);
+  modeling::writeFileAtomically(folder / "sections.json", sectionsJson(model).dump(1) + "\n");
+}
+
+nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::string& dataset,
+                               const carving::CarveModelOptions& options) {
+  nlohmann::json views = nlohmann::json::array();
+  for (const carving::ViewAgreement& v : model.views) {
+    nlohmann::json view = {{"image", v.image},
+                           {"silhouette", v.silhouette},
+                           {"backdrop_cleared_px", v.backdrop_cleared_px},
+                           {"iou", v.mesh_iou},
+                           {"leaf_iou", v.leaf_iou},
+                           {"uncovered_band_px", v.uncovered_band_px}};
+    if (v.correction) {
+      const carving::ViewCorrection& c = *v.correction;
+      view["camera_correction"] = {{"shift_px", {c.shift_px.x(), c.shift_px.y()}},
+                                   {"roll_mrad", c.rotation_rad * 1e3},
+                                   {"largest_motion_px", c.largest_motion_px},
+                                   {"iou_before", c.iou_before},
+                                   {"iou_after", c.iou_after}};
+    }
+    views.push_back(view);
+  }
+  nlohmann::json timings = nlohmann::json::object();
+  for (const auto& [stage, seconds] : model.timings) timings[stage] = seconds;
+
+  nlohmann::json result;
+  result["dataset"] = dataset;
+  result["views_used"] = model.views_used;
+  result["views_total"] = model.views_total;
+  result["resolution"] = options.resolution;
+  result["leaf_size"] = model.lattice.leaf_size;
+  result["working_volume"] = {
+      {"min", vec(model.volume.min)}, {"max", vec(model.volume.max)}, {"from", model.volume_from_views ? "views" : "bbox"}};
+  const carving::LeafLattice& lattice = model.lattice;
+  result["lattice"] = {{"min", vec(lattice.box().min)},
+                       {"max", vec(lattice.box().max)},
+                       {"leaves", {lattice.count.x(), lattice.count.y(), lattice.count.z()}}};
+  result["voxels"] = {{"visual_hull", model.hull.occupied_leaves},
+                      {"unseen", model.unseen_leaves},
+                      {"model", model.occupiedLeaves()},
+                      {"volume_m3", model.volumeM3()},
+                      {"inside_nodes", model.hull.inside_nodes},
+                      {"node_tests", model.hull.node_tests},
+                      {"leaf_tests", model.hull.leaf_tests},
+                      {"coloured_surface_leaves", model.colours.size()}};
+  if (model.photo)
+    result["photo_hull"] = {{"removed", model.photo->removed},
+                            {"checked", model.photo->checked},
+                            {"sweeps", model.photo->sweeps},
+                            {"passes", model.photo->passes},
+                            {"max_std_dev", options.photo_hull.max_std_dev}};
+  const modeling::OccupancyMeshReport& mesh = model.mesh_report;
+  result["mesh"] = {{"triangles", model.mesh.triangleCount()},
+                    {"vertices", model.mesh.vertexCount()},
+                    {"voxel_triangles", mesh.voxel_triangles},
+                    {"filled_voxels", mesh.filled_voxels},
+                    {"removed_voxels", mesh.removed_voxels},
+                    {"closed", mesh.closed},
+                    {"manifold", mesh.manifold}};
+  result["sections"] = model.sections.size();
+  result["cameras_refined"] = options.refine_cameras;
+  result["views"] = views;
+  result["min_iou"] = model.min_mesh_iou;  // of model.ply's projection
+  result["timings_s"] = timings;
+  result["files"] = {"model.bt", "model.ot", "model.ply", "sections.json", "carve.json"};
+  return result;
+}
+
+}  // namespace srps::app

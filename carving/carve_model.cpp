@@ -1,0 +1,148 @@
+#include "carving/carve_model.hpp"
+
+#include "carving/model_silhouette.hpp"
+#include "carving/octree_export.hpp"
+#include "carving/silhouette_coverage.hpp"
+#include "modeling/atomic_file.hpp"
+#include "modeling/geometry/mesh_io.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace srps::carving {
+namespace {
+
+// A camera corrected by more than this is named: beyond calibration error, more likely a wrong
+// camera or a silhouette of something else.
+constexpr double kLargeCameraCorrectionPx = 10.0;
+
+class StageClock {
+ public:
+  StageClock(CarvedModel& model, const CarveModelOptions& options) : model_(model), options_(options) {}
+  // Closes the running stage (if any) and opens `name`.
+  void start(const std::string& name) {
+    stop();
+    name_ = name;
+    started_ = std::chrono::steady_clock::now();
+    if (options_.progress) options_.progress(name, 0.0);
+  }
+  void stop() {
+    if (name_.empty()) return;
+    model_.timings.emplace_back(name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+    name_.clear();
+  }
+
+ private:
+  CarvedModel& model_;
+  const CarveModelOptions& options_;
+  std::string name_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace
+
+std::size_t CarvedModel::occupiedLeaves() const { return countOccupied(occupancy); }
+
+double CarvedModel::volumeM3() const { return static_cast<double>(occupiedLeaves()) * std::pow(lattice.leaf_size, 3); }
+
+CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveModelOptions& options) {
+  CarvedModel model;
+  StageClock clock(model, options);
+
+  clock.start("load_and_silhouettes");
+  CarvingInputOptions input_options;
+  input_options.good_views_only = !options.all_views;
+  input_options.load_colour = true;
+  input_options.silhouette.clear_contour_backdrop = !options.raw_contours;
+  CarvingInput input = prepareCarvingInput(dataset, input_options);
+  model.views_used = input.views.size();
+  model.views_total = dataset.views.size();
+
+  clock.start("working_volume");
+  model.volume_from_views = !options.volume;
+  model.volume = options.volume ? *options.volume : workingVolumeFromViews(input.views);
+  model.lattice = makeLattice(model.volume, options.resolution);
+
+  std::vector<ViewCorrection> corrections;
+  if (options.refine_cameras) {
+    clock.start("camera_refinement");
+    CameraRefinementOptions refine_options;
+    refine_options.threads = options.threads;
+    CameraRefinement refined = refineCameras(input.views, model.volume, refine_options);
+    input.views = std::move(refined.views);
+    corrections = std::move(refined.corrections);
+    for (std::size_t v = 0; v < corrections.size(); ++v)
+      if (corrections[v].largest_motion_px > kLargeCameraCorrectionPx) {
+        std::ostringstream warning;
+        warning << "the camera of " << dataset.views[input.dataset_index[v]].image.filename().string()
+                << " disagrees with the other views by " << corrections[v].largest_motion_px << " px";
+        model.warnings.push_back(warning.str());
+      }
+  }
+
+  clock.start("visual_hull");
+  VisualHullOptions hull_options;
+  hull_options.threads = options.threads;
+  if (options.progress) hull_options.progress = [&options](double f) { options.progress("visual_hull", f); };
+  VisualHull hull = carveVisualHull(input.views, model.lattice, hull_options);
+  model.hull = hull.stats;
+  if (hull.stats.occupied_leaves == 0)
+    throw CarvingError(
+        "the visual hull is empty: the silhouettes' cones do not meet inside the working volume (check the "
+        "cameras, the silhouettes or the working volume)");
+  model.unseen_leaves = countUnseenLeaves(hull.occupancy, model.lattice, input.views);
+  if (model.unseen_leaves > 0)
+    model.warnings.push_back(std::to_string(model.unseen_leaves) + " of " + std::to_string(hull.stats.occupied_leaves) +
+                             " leaves are seen by no view and kept; the working volume reaches beyond the cameras' views");
+  model.occupancy = std::move(hull.occupancy);
+
+  if (options.photo) {
+    clock.start("photo_hull");
+    PhotoHull photo = carvePhotoHull(model.occupancy, model.lattice, input.views, input.colours, options.photo_hull);
+    model.photo = photo.stats;
+    model.occupancy = std::move(photo.occupancy);
+    if (countOccupied(model.occupancy) == 0) {
+      std::ostringstream why;
+      why << "the photo hull is empty: no leaf is photo-consistent at a colour deviation of "
+          << options.photo_hull.max_std_dev;
+      throw CarvingError(why.str());
+    }
+  }
+
+  clock.start("octree_colours");
+  model.colours = surfaceColours(model.occupancy, model.lattice, input.views, input.colours);
+
+  clock.start("mesh");
+  model.mesh = modeling::meshFromOccupancy(model.occupancy, options.mesh, &model.mesh_report);
+
+  clock.start("sections");
+  model.sections = crossSections(model.occupancy);
+
+  clock.start("silhouette_consistency");
+  for (std::size_t v = 0; v < input.views.size(); ++v) {
+    const perception::Mask& silhouette = input.views[v].silhouette;
+    const perception::Mask leaves = projectOccupancy(model.occupancy, input.views[v].camera);
+    ViewAgreement view;
+    view.image = dataset.views[input.dataset_index[v]].image.filename().string();
+    view.silhouette = input.silhouette_source[v];
+    view.backdrop_cleared_px = input.backdrop_cleared_px[v];
+    view.mesh_iou = maskIoU(projectMesh(model.mesh, input.views[v].camera), silhouette);
+    view.leaf_iou = maskIoU(leaves, silhouette);
+    view.uncovered_band_px = silhouetteCoverage(silhouette, leaves).uncoveredBandPx();
+    if (!corrections.empty()) view.correction = corrections[v];
+    model.min_mesh_iou = std::min(model.min_mesh_iou, view.mesh_iou);
+    model.views.push_back(std::move(view));
+  }
+  clock.stop();
+  return model;
+}
+
+void writeCarvedModelFiles(const CarvedModel& model, const std::filesystem::path& folder) {
+  modeling::writeFileAtomically(folder / "model.bt", octreeBinary(model.occupancy, model.lattice));
+  modeling::writeFileAtomically(folder / "model.ot", colorOctree(model.occupancy, model.lattice, model.colours));
+  modeling::saveMesh(model.mesh, folder / "model.ply");
+}
+
+}  // namespace srps::carving

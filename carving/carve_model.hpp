@@ -1,0 +1,88 @@
+#pragma once
+
+#include "carving/camera_refinement.hpp"
+#include "carving/carving_input.hpp"
+#include "carving/cross_sections.hpp"
+#include "carving/photo_hull.hpp"
+#include "carving/surface_colours.hpp"
+#include "carving/visual_hull.hpp"
+#include "modeling/geometry/mesh.hpp"
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+#include "perception/multiview_dataset.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace srps::carving {
+
+// The carving job of `srps carve` and `srps pipeline`: a data set's views in, the model out.
+struct CarveModelOptions {
+  int resolution = 128;  // leaves along the working volume's longest side
+  // The working volume (data set frame, m); nullopt: from the views (workingVolumeFromViews).
+  std::optional<modeling::AlignedBox> volume;
+  bool photo = false;  // also carve the photo hull inside the visual hull
+  PhotoHullOptions photo_hull;
+  bool all_views = false;       // also carve with views the data set marks as bad silhouettes
+  bool refine_cameras = false;  // silhouette coherence before carving (refineCameras)
+  bool raw_contours = false;    // polygon contours as drawn, not cleared where the photo shows the backdrop
+  modeling::OccupancyMeshOptions mesh;
+  int threads = 0;  // 0: one per core
+  // Called with each stage's name as it starts and the share of it done (0..1) where the stage
+  // reports one (the visual hull); may be empty.
+  std::function<void(const std::string& stage, double fraction)> progress;
+};
+
+// How one view's silhouette agrees with the model.
+struct ViewAgreement {
+  std::string image;       // file name of the view's photograph
+  std::string silhouette;  // "mask", "contour", "threshold"
+  std::size_t backdrop_cleared_px = 0;
+  double mesh_iou = 0.0;  // of model.ply's projection with the silhouette
+  double leaf_iou = 0.0;  // of the model's leaves' projection
+  double uncovered_band_px = 0.0;
+  std::optional<ViewCorrection> correction;  // with refine_cameras
+};
+
+struct CarvedModel {
+  std::size_t views_used = 0;
+  std::size_t views_total = 0;
+  modeling::AlignedBox volume;
+  bool volume_from_views = true;
+  LeafLattice lattice;
+  VisualHullStats hull;
+  std::size_t unseen_leaves = 0;  // of the hull: seen by no view, kept
+  std::optional<PhotoHullStats> photo;
+  // The model's leaves: the photo hull when carved, else the visual hull.
+  modeling::VoxelGrid occupancy{1, 1, 1, 1.0, Eigen::Vector3d::Zero()};
+  std::vector<LeafColour> colours;
+  modeling::Mesh mesh;  // B-Rep of the occupancy, data set frame, m
+  modeling::OccupancyMeshReport mesh_report;
+  std::vector<CrossSection> sections;
+  std::vector<ViewAgreement> views;
+  double min_mesh_iou = 1.0;
+  // Seconds per stage, in the order they ran.
+  std::vector<std::pair<std::string, double>> timings;
+  // What a user should know and the carving went on regardless (cameras that disagree with the
+  // others, leaves no view sees).
+  std::vector<std::string> warnings;
+
+  std::size_t occupiedLeaves() const;
+  double volumeM3() const;
+};
+
+// Silhouettes, working volume, optional camera refinement, visual hull, optional photo hull,
+// surface colours, mesh, cross-sections and each view's agreement with the model. Throws
+// CarvingError when the hull (or the photo hull) is empty, DatasetError / SilhouetteError for
+// unreadable views.
+CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveModelOptions& options = {});
+
+// model.bt (OctoMap binary occupancy), model.ot (colour octree) and model.ply, each written
+// atomically into `folder`.
+void writeCarvedModelFiles(const CarvedModel& model, const std::filesystem::path& folder);
+
+}  // namespace srps::carving
