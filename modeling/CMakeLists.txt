@@ -30,6 +30,7 @@ srps_library(modeling
     world/shape_distance.cpp
     world/scene.cpp
     world/scene_description.cpp
+    world/scene_writer.cpp
     world/robot_collision.cpp
     world/robot_clearance.cpp
     robots/robot_model.cpp

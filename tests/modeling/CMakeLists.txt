@@ -18,6 +18,7 @@ srps_test(modeling_tests
     collision_world_test.cpp
     sharp_edges_test.cpp
     scene_test.cpp
+    scene_writer_test.cpp
     robot_collision_test.cpp
   DEPS srps::modeling)
 # The robot description test reads the shipped data/robots/*.yaml.
