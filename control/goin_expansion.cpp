@@ -65,6 +65,9 @@ std::vector<Statement> goLines(const std::vector<modeling::PumaJoints>& waypoint
 
 namespace {
 
+// How far the hand backs out along its approach to leave what it let go of, tried in turn (m).
+constexpr double kRetreatDistances[] = {0.02, 0.035, 0.05, 0.1};
+
 // A Cartesian leg as one straight line of the palm (GOS J q, q the configuration the line ends
 // in, as the text writes it): run on the simulator, which it leaves at the line's end, and proven
 // free; or nullopt, with the simulator as it was.
@@ -105,6 +108,36 @@ Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulat
     expansion.column = column;
     return expansion;
   };
+  // A finger still touching what OPEN let go of: the hand first backs out along its approach
+  // (the palm's −z), the way it came in, or else straight up, until it is clear and a motion
+  // from there can be proven free; the path is planned from there.
+  if (const auto released = simulator.releasedObject()) {
+    const Eigen::Isometry3d world_T_palm = simulator.robot().world_T_palm(simulator.arm());
+    const Eigen::Vector3d ways[] = {-world_T_palm.linear().col(2), Eigen::Vector3d::UnitZ()};
+    bool clear = false;
+    for (const Eigen::Vector3d& way : ways) {
+      for (const double distance : kRetreatDistances) {
+        const Eigen::Isometry3d backed_off = Eigen::Translation3d(distance * way) * world_T_palm;
+        const Simulator::Snapshot before = simulator.snapshot();
+        std::optional<Statement> retreat = straightLeg(simulator, backed_off, options.certificate);
+        const std::vector<modeling::PumaJoints> here{simulator.arm(), simulator.arm()};
+        if (retreat && !simulator.releasedObject() &&
+            certifyArmMotion(simulator.armWorld(), here, options.certificate).proven()) {
+          expansion.statements.push_back(std::move(*retreat));
+          clear = true;
+          break;
+        }
+        simulator.restore(before);
+      }
+      if (clear) break;
+    }
+    if (!clear)
+      return fail("the hand still touches '" + simulator.scene().objects[*released].name +
+                      "', which it let go of, and backing out along its approach or up by up to " +
+                      std::to_string(static_cast<int>(1000.0 * kRetreatDistances[std::size(kRetreatDistances) - 1])) +
+                      " mm does not free it",
+                  0);
+  }
   for (const ResolvedTarget& leg : legs) {
     const modeling::PumaJoints from = simulator.arm();
     const ArmWorld arm = simulator.armWorld();

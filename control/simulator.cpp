@@ -11,6 +11,17 @@
 namespace srps::control {
 namespace {
 
+// The fingers' phalanges and fingertips (and, with `palm`, the palm) as robot bodies at a posture.
+std::vector<modeling::RobotBody> handParts(const modeling::HandModel& hand, const Eigen::Isometry3d& world_T_palm,
+                                           const modeling::HandConfiguration& posture, bool palm) {
+  const modeling::HandBodies bodies = hand.bodies(world_T_palm, posture);
+  std::vector<modeling::RobotBody> parts;
+  for (const auto& p : bodies.phalanges) parts.push_back({p.segment, p.capsule, modeling::RobotModel::kHandLink});
+  for (const auto& t : bodies.fingertips) parts.push_back({t.segment, t.sphere, modeling::RobotModel::kHandLink});
+  if (palm) parts.push_back({"PALM", bodies.palm, modeling::RobotModel::kHandLink});
+  return parts;
+}
+
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 std::string fixed(double value, int digits = 2) {
@@ -79,6 +90,7 @@ std::optional<std::size_t> Simulator::objectOfWorldBody(std::size_t body) const 
 
 modeling::CollisionQuery Simulator::armQuery() const {
   modeling::CollisionQuery query;
+  if (released_) query.hand_may_touch.push_back(bodies_.objects[*released_]);
   if (held_) {
     query.held = bodies_.objects[*held_];
     query.world_T_held = object_poses_[*held_];
@@ -195,6 +207,7 @@ std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& tar
       object_poses_[*held_] = world_T_palm() * palm_T_held_;
       world_.setPose(bodies_.objects[*held_], object_poses_[*held_]);
     }
+    releaseSettled();
     record(k == steps);
   }
   return std::nullopt;
@@ -283,6 +296,7 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
       object_poses_[*held_] = world_T_palm() * palm_T_held_;
       world_.setPose(bodies_.objects[*held_], object_poses_[*held_]);
     }
+    releaseSettled();
     record(s >= 1.0);
     if (moved < 0.5 * options_.max_step) ds *= 1.5;
   }
@@ -299,6 +313,7 @@ struct Simulator::FingerProbe {
 };
 
 std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::vector<std::string>& warnings) {
+  released_.reset();  // the hand closes again: its contacts are what it touches now
   const modeling::HandModel& hand = robot_.hand();
   const std::size_t fingers = hand.fingerCount();
   if (request.target.fingers.size() != fingers) return "the posture has " + std::to_string(request.target.fingers.size()) + " fingers, the hand " + std::to_string(fingers);
@@ -500,34 +515,80 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
 std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
   const modeling::HandModel& hand = robot_.hand();
   const modeling::HandConfiguration start = hand_;
-  const modeling::HandConfiguration goal = hand.releaseConfiguration();
   // A segment touching an object when OPEN starts may go on touching it while it withdraws.
   std::set<std::pair<std::string, std::size_t>> touching;
   for (const ActiveContact& c : contacts_) touching.insert({segmentName(c.finger, c.phalanx), c.object});
-  const double bound = robot_.fingerDisplacementBound(start, goal);
-  const int steps = std::max(1, static_cast<int>(std::ceil(bound / options_.finger_step)));
-  double largest = 0.0;
-  for (std::size_t f = 0; f < hand.fingerCount(); ++f)
-    largest = std::max(largest, (goal.fingers[f] - start.fingers[f]).cwiseAbs().maxCoeff());
   const Eigen::Isometry3d palm = world_T_palm();
-  for (int k = 1; k <= steps; ++k) {
+  const auto stepsTo = [&](const modeling::HandConfiguration& goal) {
+    const double bound = robot_.fingerDisplacementBound(start, goal);
+    return std::max(1, static_cast<int>(std::ceil(bound / options_.finger_step)));
+  };
+  const auto postureAt = [&](const modeling::HandConfiguration& goal, int k, int steps) {
     modeling::HandConfiguration configuration = start;
     for (std::size_t f = 0; f < hand.fingerCount(); ++f)
       configuration.fingers[f] = start.fingers[f] + (goal.fingers[f] - start.fingers[f]) * (static_cast<double>(k) / steps);
-    const modeling::HandBodies bodies = hand.bodies(palm, configuration);
-    std::vector<modeling::RobotBody> moving;
-    for (const auto& p : bodies.phalanges) moving.push_back({p.segment, p.capsule, modeling::RobotModel::kHandLink});
-    for (const auto& t : bodies.fingertips) moving.push_back({t.segment, t.sphere, modeling::RobotModel::kHandLink});
-    for (const modeling::RobotBody& body : moving)
-      for (std::size_t w = 0; w < world_.size(); ++w) {
-        if (!checker_->overlaps(body, w)) continue;
-        const auto object = objectOfWorldBody(w);
-        if (object && touching.count({body.name, *object})) continue;
-        record(true);
-        return "collision between " + body.name + " and " + world_.name(w) + " while opening, at " + describeArm() +
-               ", " + describeHand();
-      }
-    hand_ = configuration;
+    return configuration;
+  };
+  // The first collision of the opening motion to `goal`, at step `at` of `steps`.
+  const auto collisionOnTheWay = [&](const modeling::HandConfiguration& goal, int& at) -> std::optional<std::string> {
+    const int steps = stepsTo(goal);
+    for (int k = 1; k <= steps; ++k) {
+      for (const modeling::RobotBody& body : handParts(hand, palm, postureAt(goal, k, steps), false))
+        for (std::size_t w = 0; w < world_.size(); ++w) {
+          if (!checker_->overlaps(body, w)) continue;
+          const auto object = objectOfWorldBody(w);
+          if (object && touching.count({body.name, *object})) continue;
+          at = k;
+          return "collision between " + body.name + " and " + world_.name(w);
+        }
+    }
+    return std::nullopt;
+  };
+  // Whether the hand at `posture` touches nothing at all.
+  const auto clearAt = [&](const modeling::HandConfiguration& posture) {
+    for (const modeling::RobotBody& body : handParts(hand, palm, posture, false))
+      for (std::size_t w = 0; w < world_.size(); ++w)
+        if (checker_->overlaps(body, w)) return false;
+    return true;
+  };
+  // §3: OPEN straightens the fingers and takes them to the edge of the palm. This hand turns the
+  // straight fingers out at the knuckle instead (HandModel::releaseConfiguration), as far as they
+  // go without touching anything: fully, half way, or not at all (a finger beside the support
+  // after a grasp from the side would sweep into it). A posture that leaves the fingers clear of
+  // what they held is preferred, so that the arm can leave from there.
+  const modeling::HandConfiguration straight = hand.openConfiguration();
+  const modeling::HandConfiguration wide = hand.releaseConfiguration();
+  std::vector<modeling::HandConfiguration> candidates;
+  for (const double share : {1.0, 0.5, 0.0}) {
+    modeling::HandConfiguration turned = straight;
+    for (std::size_t f = 0; f < hand.fingerCount(); ++f)
+      turned.fingers[f] = straight.fingers[f] + share * (wide.fingers[f] - straight.fingers[f]);
+    candidates.push_back(turned);
+  }
+  std::optional<modeling::HandConfiguration> free_motion;
+  std::optional<modeling::HandConfiguration> free_end;
+  for (const modeling::HandConfiguration& candidate : candidates) {
+    int at = 0;
+    if (collisionOnTheWay(candidate, at)) continue;
+    if (!free_motion) free_motion = candidate;
+    if (clearAt(candidate)) {
+      free_end = candidate;
+      break;
+    }
+  }
+  const modeling::HandConfiguration goal = free_end ? *free_end : free_motion ? *free_motion : straight;
+  const int steps = stepsTo(goal);
+  int collided_at = steps + 1;
+  const std::optional<std::string> collision = collisionOnTheWay(goal, collided_at);
+  double largest = 0.0;
+  for (std::size_t f = 0; f < hand.fingerCount(); ++f)
+    largest = std::max(largest, (goal.fingers[f] - start.fingers[f]).cwiseAbs().maxCoeff());
+  for (int k = 1; k <= steps; ++k) {
+    if (k == collided_at) {
+      record(true);
+      return *collision + " while opening, at " + describeArm() + ", " + describeHand();
+    }
+    hand_ = postureAt(goal, k, steps);
     time_ += largest / options_.finger_speed / steps;
     if (k == 1) contacts_.clear();
     record(k == steps);
@@ -587,9 +648,28 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
     }
     checker_->refreshBounds();
   }
+  // A finger that pressed on an object may still touch it once open: the arm's next motion may
+  // go on touching it until the hand is clear (releaseSettled), as a hand backs out of a place.
+  released_.reset();
+  for (const auto& [segment, object] : touching)
+    if (handTouches(object)) {
+      released_ = object;
+      break;
+    }
   updateHolding();
   record(true);
   return std::nullopt;
+}
+
+bool Simulator::handTouches(std::size_t object) const {
+  const std::size_t body = bodies_.objects[object];
+  for (const modeling::RobotBody& part : handParts(robot_.hand(), world_T_palm(), hand_, true))
+    if (checker_->overlaps(part, body)) return true;
+  return false;
+}
+
+void Simulator::releaseSettled() {
+  if (released_ && !handTouches(*released_)) released_.reset();
 }
 
 }  // namespace srps::control
@@ -606,6 +686,7 @@ ArmWorld Simulator::armWorld() {
     arm.support_height = scene_.support->height;
   }
   arm.hand = hand_;
+  if (released_) arm.hand_may_touch.push_back(bodies_.objects[*released_]);
   if (held_) {
     const modeling::SceneObject& object = scene_.objects[*held_];
     modeling::CarriedObject carried;
@@ -623,7 +704,7 @@ ArmWorld Simulator::armWorld() {
 
 Simulator::Snapshot Simulator::snapshot() const {
   return Snapshot{q_,      hand_,    time_,   trace_.size(), object_poses_, held_,        palm_T_held_,
-                  holding_, command_, line_,  recorded_q_,   recorded_hand_, contacts_};
+                  holding_, command_, line_,  recorded_q_,   recorded_hand_, contacts_, released_};
 }
 
 void Simulator::restore(const Snapshot& s) {
@@ -642,6 +723,7 @@ void Simulator::restore(const Snapshot& s) {
   recorded_q_ = s.recorded_q;
   recorded_hand_ = s.recorded_hand;
   contacts_ = s.contacts;
+  released_ = s.released;
 }
 
 }  // namespace srps::control

@@ -98,6 +98,9 @@ class Simulator {
   // Current pose of scene object `index` (it moves while held).
   const Eigen::Isometry3d& objectPose(std::size_t index) const { return object_poses_[index]; }
   std::optional<std::size_t> heldObject() const { return held_; }
+  // The object OPEN let go of while a finger still touches it: the arm's motions may touch it
+  // with the hand until the hand is first clear of it.
+  std::optional<std::size_t> releasedObject() const { return released_; }
   // Where the held object sits in the hand (palm_T_object, frozen when the grasp closed).
   const Eigen::Isometry3d& palmTHeld() const { return palm_T_held_; }
   // Holding (§3) at the current contacts, for the object they touch.
@@ -153,6 +156,7 @@ class Simulator {
     modeling::PumaJoints recorded_q;
     modeling::HandConfiguration recorded_hand;
     std::vector<ActiveContact> contacts;
+    std::optional<std::size_t> released;
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& snapshot);
@@ -187,6 +191,9 @@ class Simulator {
   double time_ = 0.0;
   std::vector<ActiveContact> contacts_;
   std::optional<std::size_t> held_;
+  std::optional<std::size_t> released_;
+  bool handTouches(std::size_t object) const;
+  void releaseSettled();
   Eigen::Isometry3d palm_T_held_ = Eigen::Isometry3d::Identity();
   HoldingResult holding_;
 

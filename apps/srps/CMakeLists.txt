@@ -16,6 +16,10 @@ add_executable(srps
   overlay_command.cpp
   carve_command.cpp
   carve_report_json.cpp
+  pipeline_job.cpp
+  pipeline_command.cpp
+  trace_json.cpp
+  robot_overlays.cpp
   demo_command.cpp
   plan_command.cpp
   grasp_planning_job.cpp

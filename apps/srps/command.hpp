@@ -26,5 +26,6 @@ Command addOverlayCommand(CLI::App& app);
 Command addCarveCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
 Command addCompileCommand(CLI::App& app);
+Command addPipelineCommand(CLI::App& app);
 
 }  // namespace srps::app

@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
-#include "apps/srps/scene_drawing.hpp"
+#include "apps/srps/robot_overlays.hpp"
+#include "apps/srps/trace_json.hpp"
 #include "apps/srps/scene_robot.hpp"
 #include "apps/srps/json_output.hpp"
 
@@ -30,6 +31,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::vector<RobotFrame> traceFramesOfFile(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open the trace");
+  nlohmann::json trace;
+  try {
+    trace = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw std::invalid_argument(file.string() + ": not a trace: " + error.what());
+  }
+  return traceKeyFrames(trace.value("steps", nlohmann::json()), file.string());
+}
+
 struct OverlayOptions {
   std::string dataset;
   std::string object;
@@ -45,89 +58,6 @@ struct OverlayOptions {
 };
 
 // One picture of the robot: the arm and hand joints and where the scene's objects are.
-struct RobotFrame {
-  std::string label;  // file name suffix, empty for a single frame
-  modeling::PumaJoints arm = modeling::PumaJoints::Zero();
-  modeling::HandConfiguration hand;
-  std::vector<Eigen::Isometry3d> objects;
-  nlohmann::json describe;
-};
-
-modeling::HandConfiguration handFromValues(const std::vector<double>& values, const std::string& where) {
-  if (values.size() != 12) throw std::invalid_argument(where + ": expected 12 hand joint values, got " + std::to_string(values.size()));
-  modeling::HandConfiguration hand;
-  for (int f = 0; f < 3; ++f)
-    hand.fingers.emplace_back(values[4 * f], values[4 * f + 1], values[4 * f + 2], values[4 * f + 3]);
-  return hand;
-}
-
-// Key frames of a trace written by `srps run`: the first step of every program line and the last
-// step.
-std::vector<RobotFrame> traceFrames(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument(file.string() + ": cannot open the trace");
-  nlohmann::json trace;
-  try {
-    trace = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw std::invalid_argument(file.string() + ": not a trace: " + error.what());
-  }
-  if (!trace.contains("steps") || !trace["steps"].is_array() || trace["steps"].empty())
-    throw std::invalid_argument(file.string() + ": no \"steps\" in the trace");
-  const nlohmann::json& steps = trace["steps"];
-  std::vector<RobotFrame> frames;
-  int last_line = -1;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const nlohmann::json& step = steps[i];
-    const std::string where = file.string() + ": steps[" + std::to_string(i) + "]";
-    try {
-      const int line = step.at("line").get<int>();
-      if (line == last_line && i + 1 != steps.size()) continue;
-      last_line = line;
-      RobotFrame frame;
-      const auto arm = step.at("arm").get<std::vector<double>>();
-      if (arm.size() != 6) throw std::invalid_argument("expected 6 arm joint values");
-      for (int k = 0; k < 6; ++k) frame.arm[k] = arm[static_cast<std::size_t>(k)];
-      frame.hand = handFromValues(step.at("hand").get<std::vector<double>>(), where);
-      for (const auto& rows : step.value("objects", nlohmann::json::array())) {
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 4; ++c) pose.matrix()(r, c) = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
-        frame.objects.push_back(pose);
-      }
-      char label[16];
-      std::snprintf(label, sizeof label, "_k%02zu", frames.size());
-      frame.label = label;
-      frame.describe = {{"step", i}, {"line", line}, {"command", step.value("command", "")}, {"time", step.value("time", 0.0)}};
-      frames.push_back(std::move(frame));
-    } catch (const nlohmann::json::exception& error) {
-      throw std::invalid_argument(where + ": " + error.what());
-    }
-  }
-  return frames;
-}
-
-// Views side by side, each scaled to `cell_width`, in rows of ceil(sqrt(n)).
-perception::ColorImage contactSheet(const std::vector<perception::ColorImage>& views, int cell_width) {
-  const int n = static_cast<int>(views.size());
-  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const int rows = (n + columns - 1) / columns;
-  int cell_height = 1;
-  for (const auto& v : views)
-    cell_height = std::max(cell_height, static_cast<int>(std::lround(static_cast<double>(v.height) * cell_width / v.width)));
-  constexpr int kGap = 4;
-  perception::ColorImage sheet(columns * cell_width + (columns + 1) * kGap, rows * cell_height + (rows + 1) * kGap, 40);
-  for (int i = 0; i < n; ++i) {
-    const auto& v = views[static_cast<std::size_t>(i)];
-    const int h = std::max(1, static_cast<int>(std::lround(static_cast<double>(v.height) * cell_width / v.width)));
-    const perception::ColorImage thumb = perception::resizeImage(v, cell_width, h);
-    const int x0 = kGap + (i % columns) * (cell_width + kGap), y0 = kGap + (i / columns) * (cell_height + kGap);
-    for (int y = 0; y < thumb.height; ++y)
-      std::copy_n(thumb.pixel(0, y), static_cast<std::size_t>(thumb.width) * 3, sheet.pixel(x0, y0 + y));
-  }
-  return sheet;
-}
-
 }  // namespace
 
 Command addOverlayCommand(CLI::App& app) {
@@ -209,7 +139,7 @@ Command addOverlayCommand(CLI::App& app) {
       scene = modeling::loadScene(options->scene);
       robot = robotForScene(*scene);
       if (!options->trace.empty()) {
-        frames = traceFrames(options->trace);
+        frames = traceFramesOfFile(options->trace);
       } else {
         RobotFrame frame;
         frame.arm = control::SimulationOptions().start;
@@ -230,34 +160,15 @@ Command addOverlayCommand(CLI::App& app) {
 
     const fs::path out = options->out;
     fs::create_directories(out);
-    std::vector<perception::ColorImage> rendered;
-    nlohmann::json views = nlohmann::json::array();
-    for (std::size_t v = 0; v < dataset.views.size(); ++v) {
-      const auto& view = dataset.views[v];
-      std::cerr << "\roverlay: view " << (v + 1) << "/" << dataset.views.size() << std::flush;
-      const perception::ColorImage photo = perception::loadColorImage(view.image);
-      for (const RobotFrame& frame : frames) {
-        SceneDrawing drawing;
-        std::vector<perception::OverlayItem> all = items;
-        if (scene) {
-          drawScene(*scene, frame.objects, options->alpha, drawing);
-          drawRobot(*robot, frame.arm, frame.hand, options->alpha, drawing);
-          all.insert(all.end(), drawing.items.begin(), drawing.items.end());
-        }
-        const perception::RenderResult r = perception::renderOverlay(photo, view.camera, all);
-        const fs::path file = out / (view.image.stem().string() + frame.label + ".png");
-        perception::saveImage(r.image, file);
-        const auto covered = std::count_if(r.item.begin(), r.item.end(), [](int id) { return id >= 0; });
-        nlohmann::json entry{{"image", view.image.string()},
-                             {"out", file.string()},
-                             {"pixels_drawn", covered},
-                             {"fraction_drawn", static_cast<double>(covered) / static_cast<double>(r.item.size())}};
-        if (!frame.describe.is_null()) entry["frame"] = frame.describe;
-        views.push_back(entry);
-        rendered.push_back(r.image);
-      }
-    }
-    std::cerr << '\n';
+    OverlayContent content;
+    content.items = items;
+    content.scene = scene ? &*scene : nullptr;
+    content.robot = robot ? &*robot : nullptr;
+    content.frames = std::move(frames);
+    content.alpha = options->alpha;
+    const OverlayPictures pictures = drawOverlays(dataset.views, content, out);
+    const std::vector<perception::ColorImage>& rendered = pictures.images;
+    const nlohmann::json& views = pictures.views;
     const fs::path sheet = out / "contact_sheet.png";
     perception::saveImage(contactSheet(rendered, options->thumbnail_width), sheet);
 

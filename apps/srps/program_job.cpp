@@ -32,8 +32,8 @@ control::CheckContext checkContextFor(const modeling::Scene& scene, const modeli
 }
 
 std::optional<control::Program> parseAndCheck(const std::string& path, const modeling::Scene& scene,
-                                              const modeling::RobotModel& robot) {
-  control::ParseResult parsed = control::parseProgram(readProgramText(path), path);
+                                              const modeling::RobotModel& robot, const std::string& shown_as) {
+  control::ParseResult parsed = control::parseProgram(readProgramText(path), shown_as.empty() ? path : shown_as);
   if (!parsed.ok()) {
     for (const auto& d : parsed.diagnostics) std::cerr << control::formatDiagnostic(d) << '\n';
     return std::nullopt;

@@ -22,9 +22,9 @@ std::string readProgramText(const std::string& path);
 control::CheckContext checkContextFor(const modeling::Scene& scene, const modeling::RobotModel& robot);
 
 // Parses and checks the program for the scene, printing errors and warnings on stderr as
-// file:line:col; nullopt when there are errors.
+// file:line:col (the file named `shown_as` when given); nullopt when there are errors.
 std::optional<control::Program> parseAndCheck(const std::string& path, const modeling::Scene& scene,
-                                              const modeling::RobotModel& robot);
+                                              const modeling::RobotModel& robot, const std::string& shown_as = "");
 
 // The planners' options of `srps compile` and `srps run`.
 struct ProgramPlanning {

@@ -2,6 +2,7 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/scene_robot.hpp"
+#include "apps/srps/trace_json.hpp"
 
 #include "control/checker.hpp"
 #include "control/interpreter.hpp"
@@ -27,28 +28,6 @@ struct RunOptions {
   std::string trace;
   ProgramPlanning planning;
 };
-
-nlohmann::json traceJson(const std::vector<control::TraceStep>& trace) {
-  nlohmann::json steps = nlohmann::json::array();
-  for (const control::TraceStep& step : trace) {
-    nlohmann::json contacts = nlohmann::json::array();
-    for (const control::TraceContact& c : step.contacts)
-      contacts.push_back({{"segment", c.segment}, {"fingertip", c.fingertip}, {"object", c.object}, {"point", vec(c.point)},
-                          {"normal", vec(c.normal)}, {"depth", c.depth}, {"force", vec(c.force)}});
-    nlohmann::json objects = nlohmann::json::array();
-    for (const Eigen::Isometry3d& pose : step.objects) objects.push_back(poseRows(pose));
-    steps.push_back({{"time", step.time},
-                     {"arm", std::vector<double>(step.arm.data(), step.arm.data() + 6)},
-                     {"hand", step.hand},
-                     {"contacts", contacts},
-                     {"held", step.held},
-                     {"held_object", step.held ? nlohmann::json(step.held_object) : nlohmann::json(nullptr)},
-                     {"command", step.command},
-                     {"line", step.line},
-                     {"objects", objects}});
-  }
-  return steps;
-}
 
 }  // namespace
 

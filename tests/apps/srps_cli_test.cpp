@@ -477,9 +477,10 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   ProcessResult run = srps("demo --out " + out.string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
-  EXPECT_EQ(summary, nlohmann::json::parse(slurp(out / "demo.json")));
+  EXPECT_EQ(summary, nlohmann::json::parse(slurp(out / "summary.json")));
+  EXPECT_TRUE(summary["ok"].get<bool>());
   // Twelve photographs with their cameras and masks: a data set as any other.
-  EXPECT_EQ(summary["views"]["count"], 12);
+  EXPECT_EQ(summary["demo"]["views"], 12);
   for (int v = 0; v < 12; ++v) {
     const std::string stem = std::string("view_") + (v < 10 ? "0" : "") + std::to_string(v);
     EXPECT_TRUE(fs::exists(out / "views" / (stem + ".png"))) << stem;
@@ -491,17 +492,19 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   EXPECT_EQ(nlohmann::json::parse(info.out)["views"].size(), 12u);
   // The carved model: a closed solid containing the L-shaped block (a visual hull is never
   // smaller than the object) and not much larger, its silhouettes matching the photographs.
-  const auto& carving = summary["carving"];
-  EXPECT_EQ(carving["closed"], true);
-  EXPECT_EQ(carving["manifold"], true);
-  EXPECT_NEAR(carving["true_volume"].get<double>(), 3 * 0.03 * 0.03 * 0.06, 1e-15);
-  EXPECT_GT(carving["model_volume"].get<double>(), 0.97 * carving["true_volume"].get<double>());
-  EXPECT_LT(carving["model_volume"].get<double>(), 1.35 * carving["true_volume"].get<double>());
-  EXPECT_GT(carving["min_silhouette_iou"].get<double>(), 0.9);
+  const nlohmann::json carve = nlohmann::json::parse(slurp(out / "carve.json"));
+  EXPECT_EQ(carve["mesh"]["closed"], true);
+  EXPECT_EQ(carve["mesh"]["manifold"], true);
+  const double true_volume = summary["demo"]["true_volume"].get<double>();
+  EXPECT_NEAR(true_volume, 3 * 0.03 * 0.03 * 0.06, 1e-15);
+  EXPECT_GT(summary["demo"]["model_volume"].get<double>(), 0.97 * true_volume);
+  EXPECT_LT(summary["demo"]["model_volume"].get<double>(), 1.35 * true_volume);
+  EXPECT_GT(carve["min_iou"].get<double>(), 0.9);
   ProcessResult mesh = srps("mesh-info " + (out / "model.ply").string(), scratch_);
   ASSERT_EQ(mesh.exit_code, 0) << mesh.err;
   EXPECT_EQ(nlohmann::json::parse(mesh.out)["closed"], true);
-  // Grasps of the hand on the carved model, each confirmed by srps eval.
+  // Grasps of the hand on the carved model where it stands in the cell, each confirmed by
+  // srps eval; nothing touches the table (its top at z = -0.3).
   const auto grasps = nlohmann::json::parse(slurp(out / "grasps.json"))["grasps"];
   ASSERT_GE(grasps.size(), 1u);
   for (std::size_t i = 0; i < grasps.size(); ++i) {
@@ -510,10 +513,16 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
     ProcessResult eval = srps("eval " + file.string(), scratch_);
     ASSERT_EQ(eval.exit_code, 0) << eval.err;
     EXPECT_TRUE(nlohmann::json::parse(eval.out)["force_closure"].get<bool>());
-    // Nothing touches the table: every contact is above it.
-    for (const auto& contact : grasps[i]["contacts"]) EXPECT_GT(contact["p"][2].get<double>(), 0.0);
+    for (const auto& contact : grasps[i]["contacts"]) EXPECT_GT(contact["p"][2].get<double>(), -0.3);
   }
   EXPECT_TRUE(fs::exists(out / "grasps.png"));
+  // The rest of the chain: the program, compiled, run (srps run again, on the files alone), and
+  // the robot drawn over every photograph at every key frame.
+  for (const char* file : {"scene.yaml", "program.srps", "program.low.srps", "trace.json", "overlays/contact_sheet.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  ProcessResult rerun = srps("run " + (out / "program.low.srps").string() + " --scene " + (out / "scene.yaml").string(), scratch_);
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  EXPECT_TRUE(nlohmann::json::parse(rerun.out)["ok"].get<bool>());
 }
 
 // The alien's contours fill the holes through its loops (view 16: the table seen through the
@@ -545,7 +554,8 @@ TEST_F(SrpsCli, CarveClearsTheBackdropAndRefinesTheAliensCameras) {
                                (scratch_ / "alien-raw").string(),
                            scratch_);
   ASSERT_EQ(raw.exit_code, 0) << raw.err;
-  for (const auto& view : nlohmann::json::parse(raw.out)["views"]) {
+  const nlohmann::json raw_report = nlohmann::json::parse(raw.out);
+  for (const auto& view : raw_report["views"]) {
     EXPECT_EQ(view["backdrop_cleared_px"].get<int>(), 0);
     EXPECT_FALSE(view.contains("camera_correction"));
   }

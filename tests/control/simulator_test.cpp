@@ -61,6 +61,11 @@ TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
   EXPECT_FALSE(sim2.holding().holds);
   EXPECT_FALSE(sim2.heldObject());
   EXPECT_TRUE(sim2.contacts().empty());
+  // Open above the table with nothing beside the fingers: turned out all the way, clear of the
+  // block, so the arm's next motion needs no leave to touch it.
+  const modeling::HandConfiguration wide = sim2.robot().hand().releaseConfiguration();
+  for (std::size_t f = 0; f < 3; ++f) EXPECT_EQ(sim2.hand().fingers[f], wide.fingers[f]) << "finger " << f;
+  EXPECT_FALSE(sim2.releasedObject());
   double lowest = 1e9;
   for (const auto& v : sim2.scene().objects[0].mesh.vertices) lowest = std::min(lowest, (sim2.objectPose(0) * v).z());
   EXPECT_NEAR(lowest, -0.3, 1e-9);  // dropped the 2 mm back onto the table

@@ -1,0 +1,95 @@
+#include "apps/srps/command.hpp"
+#include "apps/srps/json_output.hpp"
+#include "apps/srps/pipeline_job.hpp"
+
+#include "modeling/geometry/roll_pitch_yaw.hpp"
+#include "modeling/world/scene_description.hpp"
+
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace srps::app {
+namespace {
+
+struct PipelineCommandOptions {
+  std::string dataset;
+  std::string out = "srps-pipeline";
+  std::string scene;
+  std::vector<double> object_pose;  // x y z (m), roll pitch yaw (degrees)
+  std::vector<double> bbox;         // min xyz, max xyz (m, data set frame)
+  std::vector<double> place_shift;  // dx dy (m)
+  PipelineOptions pipeline;
+};
+
+}  // namespace
+
+Command addPipelineCommand(CLI::App& app) {
+  auto options = std::make_shared<PipelineCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "pipeline",
+      "From a multi-view data set to a robot program that picks the object: carve the model, stand it in the "
+      "cell, plan grasps, write the pick-and-place program, compile it, simulate it and draw the robot over "
+      "every photograph; writes model.*, scene.yaml, grasps.json, program.srps, program.low.srps, trace.json, "
+      "overlays/ and summary.json");
+  sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
+  sub->add_option("--out", options->out, "output folder")->capture_default_str();
+  sub->add_option("--scene", options->scene,
+                  "the cell (scene YAML: robot, support, obstacles); default: the PUMA 560 and a table in reach");
+  sub->add_option("--object-pose", options->object_pose,
+                  "the data set's frame in the world: X Y Z (metres) ROLL PITCH YAW (degrees); the object is then "
+                  "set down on the support")
+      ->expected(6);
+  sub->add_option("--seed", options->pipeline.seed, "seed of every random choice")->capture_default_str();
+  sub->add_option("--plan-time", options->pipeline.plan_time, "seconds per GOIN leg at most")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 3600.0));
+  sub->add_option("--resolution", options->pipeline.carving.resolution, "leaf voxels along the working volume's longest side")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1024));
+  sub->add_option("--bbox", options->bbox, "working volume X0 Y0 Z0 X1 Y1 Z1 in metres, data set frame (default: from the views)")
+      ->expected(6);
+  sub->add_option("--faces", options->pipeline.carving.mesh.target_triangles, "triangles of the decimated model (0: no decimation)")
+      ->capture_default_str();
+  sub->add_option("--smoothing", options->pipeline.carving.mesh.smoothing_iterations, "Taubin smoothing iterations of the model")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  sub->add_option("--mu", options->pipeline.mu, "friction coefficient of the object's surface")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--density", options->pipeline.density, "the object's density (kg/m³): its mass is the model's volume times it")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 30000.0));
+  sub->add_option("--place-shift", options->place_shift, "where the program sets the object down: DX DY (metres) from where it stood")
+      ->expected(2);
+
+  auto run = [options]() {
+    PipelineOptions pipeline = options->pipeline;
+    pipeline.dataset = options->dataset;
+    pipeline.out = options->out;
+    if (!options->scene.empty()) {
+      pipeline.cell = modeling::loadScene(options->scene);
+      pipeline.cell_source = options->scene;
+    }
+    if (!options->object_pose.empty()) {
+      const auto& p = options->object_pose;
+      constexpr double kDegree = std::numbers::pi / 180.0;
+      pipeline.world_T_dataset.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
+      pipeline.world_T_dataset.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    if (!options->bbox.empty()) {
+      const auto& b = options->bbox;
+      const Eigen::Vector3d lo(b[0], b[1], b[2]), hi(b[3], b[4], b[5]);
+      if (!(lo.array() < hi.array()).all()) throw std::invalid_argument("--bbox: each minimum must be below its maximum");
+      pipeline.carving.volume = modeling::AlignedBox{lo, hi};
+    }
+    if (!options->place_shift.empty()) pipeline.place_shift = Eigen::Vector2d(options->place_shift[0], options->place_shift[1]);
+    const nlohmann::json summary = runPipeline(pipeline);
+    emitJson(summary);
+    return summary.value("ok", false) ? 0 : 1;
+  };
+  return {sub, run};
+}
+
+}  // namespace srps::app

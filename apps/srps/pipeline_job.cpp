@@ -1,0 +1,340 @@
+#include "apps/srps/pipeline_job.hpp"
+
+#include "apps/srps/carve_report_json.hpp"
+#include "apps/srps/grasp_picture.hpp"
+#include "apps/srps/grasp_planning_job.hpp"
+#include "apps/srps/json_output.hpp"
+#include "apps/srps/program_job.hpp"
+#include "apps/srps/robot_overlays.hpp"
+#include "apps/srps/scene_robot.hpp"
+#include "apps/srps/trace_json.hpp"
+
+#include "control/interpreter.hpp"
+#include "control/parser.hpp"
+#include "control/program_compiler.hpp"
+#include "control/simulator.hpp"
+#include "modeling/atomic_file.hpp"
+#include "modeling/geometry/mesh_io.hpp"
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/world/scene_writer.hpp"
+#include "perception/multiview_dataset.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace srps::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+// The carved object's name in the scene and the program ("object" is an SRPS keyword).
+constexpr const char* kObjectName = "carved";
+// The program lowers the object to this height above the place spot before OPEN (mm): it drops
+// the last millimetre, as a hand that cannot feel the support lets go a little above it.
+constexpr double kReleaseHeightMm = 1.0;
+// ... after coming over it this high, round whatever is on the support (mm).
+constexpr double kApproachHeightMm = 30.0;
+
+std::string fixed(double value, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+// The object as the scene holds it: its frame level with the world, its origin at the centre of
+// its footprint on the support's top; the mesh moved into that frame.
+struct PlacedObject {
+  modeling::SceneObject object;
+  Eigen::Isometry3d world_T_dataset = Eigen::Isometry3d::Identity();  // after setting it down
+};
+
+PlacedObject placeOnSupport(const modeling::Mesh& carved, const Eigen::Isometry3d& world_T_dataset,
+                            const modeling::Support& support, const PipelineOptions& options) {
+  if ((support.up - Eigen::Vector3d::UnitZ()).norm() > 1e-9)
+    throw std::runtime_error("the cell's support is not level (its up is not the world's z): the object cannot be stood on it");
+  modeling::Mesh world_mesh = carved;
+  for (auto& v : world_mesh.vertices) v = world_T_dataset * v;
+  const modeling::AlignedBox box = modeling::boundingBox(world_mesh);
+  const Eigen::Vector3d origin(0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()), box.min.z());
+  PlacedObject placed;
+  modeling::SceneObject& object = placed.object;
+  object.name = kObjectName;
+  object.mesh = std::move(world_mesh);
+  for (auto& v : object.mesh.vertices) v -= origin;
+  object.mesh_source = "carved";
+  object.world_T_object.translation() = Eigen::Vector3d(origin.x(), origin.y(), support.height);
+  object.mu = options.mu;
+  const double volume = modeling::signedVolume(object.mesh);
+  if (!(volume > 0.0)) throw std::runtime_error("the carved model encloses no volume");
+  object.mass = options.density * volume;
+  object.centre_of_gravity = *modeling::volumeCentroid(object.mesh);
+  object.damping = 50.0;
+  object.touchable.assign(object.mesh.triangleCount(), true);
+  placed.world_T_dataset = Eigen::Translation3d(0.0, 0.0, support.height - origin.z()) * world_T_dataset;
+  return placed;
+}
+
+// program.srps: GRASPIN the object (which lifts it), carry it round the cell to the place spot,
+// set it down, let go, go home.
+std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::SceneObject& object,
+                                const modeling::PumaJoints& home) {
+  const Eigen::Vector3d place =
+      object.world_T_object.translation() + Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
+  std::ostringstream text;
+  text << "; Written by srps pipeline for " << options.dataset.filename().string()
+       << ": pick the carved object up and set it down " << fixed(1000.0 * options.place_shift.norm(), 0)
+       << " mm away on the support.\n"
+       << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' is the\n"
+       << "; spot on the support (world, mm) where the object's frame (its footprint centre) goes.\n\n"
+       << "GRASPIN " << object.name << "\n"
+       << "FRAME place = " << fixed(1000.0 * place.x(), 3) << " " << fixed(1000.0 * place.y(), 3) << " "
+       << fixed(1000.0 * place.z(), 3) << " 0 0 0\n"
+       << "GOIN HELD 0 0 " << fixed(kApproachHeightMm, 0) << " 0 0 0\n"
+       << "GOS HELD 0 0 " << fixed(kReleaseHeightMm, 0) << " 0 0 0\n"
+       << "OPEN\n"
+       << "UNFRAME place\n"
+       << "GOIN J";
+  for (int k = 0; k < 6; ++k) text << " " << fixed(home[k] / kDegree, 6);
+  text << "\n";
+  return text.str();
+}
+
+class StageFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The stages in order, each timed and reported; the first that throws stops the rest.
+class StageRunner {
+ public:
+  StageRunner(nlohmann::json& summary, std::size_t count) : summary_(summary), count_(count) {
+    summary_["stages"] = nlohmann::json::array();
+  }
+  bool ok() const { return ok_; }
+  void run(const std::string& name, const std::function<nlohmann::json()>& stage) {
+    if (!ok_) {
+      summary_["stages"].push_back({{"name", name}, {"status", "not run"}});
+      return;
+    }
+    ++index_;
+    std::cerr << "pipeline: [" << index_ << "/" << count_ << "] " << name << "...\n";
+    const auto started = std::chrono::steady_clock::now();
+    nlohmann::json record{{"name", name}};
+    try {
+      record["result"] = stage();
+      record["status"] = "ok";
+    } catch (const std::exception& error) {
+      ok_ = false;
+      record["status"] = "failed";
+      record["reason"] = error.what();
+      summary_["failed_stage"] = name;
+      summary_["reason"] = error.what();
+      std::cerr << "pipeline: " << name << " failed: " << error.what() << "\n";
+    }
+    record["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    summary_["stages"].push_back(record);
+  }
+
+ private:
+  nlohmann::json& summary_;
+  std::size_t count_;
+  std::size_t index_ = 0;
+  bool ok_ = true;
+};
+
+}  // namespace
+
+carving::CarveModelOptions PipelineOptions::defaultCarving() {
+  carving::CarveModelOptions carving;
+  carving.mesh.smoothing_iterations = 40;
+  carving.mesh.target_triangles = 4000;
+  carving.mesh.largest_component_only = true;
+  return carving;
+}
+
+modeling::Scene defaultCell() {
+  modeling::Scene cell;
+  cell.source = "the default cell";
+  modeling::Support table;
+  table.name = "table";
+  modeling::OrientedBox top;
+  top.world_T_box.translation() = Eigen::Vector3d(0.65, 0.0, -0.32);
+  top.half_extents = Eigen::Vector3d(0.3, 0.5, 0.02);
+  table.shape = top;
+  table.height = -0.3;
+  cell.support = table;
+  return cell;
+}
+
+nlohmann::json runPipeline(const PipelineOptions& options) {
+  const fs::path& out = options.out;
+  fs::create_directories(out);
+  const auto started = std::chrono::steady_clock::now();
+  nlohmann::json summary{{"dataset", options.dataset.string()}, {"cell", options.cell_source}, {"seed", options.seed}};
+  StageRunner stages(summary, 8);
+
+  std::optional<perception::MultiViewDataset> dataset;
+  std::optional<carving::CarvedModel> model;
+  modeling::Scene scene = options.cell ? *options.cell : defaultCell();
+  std::optional<modeling::RobotModel> robot;
+  Eigen::Isometry3d world_T_dataset = options.world_T_dataset;
+  std::optional<control::Program> program;
+  std::optional<control::Program> compiled_program;
+  std::vector<control::TraceStep> trace;
+
+  stages.run("cameras", [&] {
+    dataset = perception::loadDataset(options.dataset);
+    if (dataset->views.empty()) throw StageFailed(options.dataset.string() + ": the data set has no views");
+    return nlohmann::json{{"format", std::string(perception::formatName(dataset->format))}, {"views", dataset->views.size()}};
+  });
+
+  stages.run("carving", [&] {
+    carving::CarveModelOptions carve = options.carving;
+    carve.progress = [last = std::string()](const std::string& stage, double) mutable {
+      if (stage == last) return;
+      last = stage;
+      std::cerr << "pipeline:   carving: " << stage << "\n";
+    };
+    model = carving::carveModel(*dataset, carve);
+    for (const std::string& warning : model->warnings) std::cerr << "pipeline: warning: " << warning << "\n";
+    writeCarveOutputs(*model, out);
+    const nlohmann::json report = carveReportJson(*model, dataset->folder.string(), carve);
+    modeling::writeFileAtomically(out / "carve.json", report.dump(2) + "\n");
+    if (!model->mesh_report.closed)
+      throw StageFailed("the carved mesh is not closed, so it has no inside to grasp (see carve.json)");
+    return nlohmann::json{{"views_used", model->views_used},
+                          {"leaves", model->occupiedLeaves()},
+                          {"volume_m3", model->volumeM3()},
+                          {"min_iou", model->min_mesh_iou},
+                          {"triangles", model->mesh.triangleCount()},
+                          {"closed", model->mesh_report.closed},
+                          {"manifold", model->mesh_report.manifold}};
+  });
+
+  stages.run("scene", [&] {
+    if (!scene.support) throw StageFailed(options.cell_source + " has no support to stand the object on");
+    if (scene.findObject(kObjectName))
+      throw StageFailed(options.cell_source + " already has an object named '" + std::string(kObjectName) + "'");
+    PlacedObject placed = placeOnSupport(model->mesh, options.world_T_dataset, *scene.support, options);
+    world_T_dataset = placed.world_T_dataset;
+    scene.objects.push_back(std::move(placed.object));
+    robot = robotForScene(scene);
+    modeling::saveScene(scene, out / "scene.yaml");
+    const modeling::SceneObject& object = scene.objects.back();
+    return nlohmann::json{{"object_pose", poseRows(object.world_T_object)},
+                          {"world_T_dataset", poseRows(world_T_dataset)},
+                          {"mass_kg", object.mass},
+                          {"mu", object.mu},
+                          {"file", "scene.yaml"}};
+  });
+
+  stages.run("grasps", [&] {
+    const modeling::SceneObject& object = scene.objects.back();
+    GraspPlanRequest request;
+    request.mu = object.mu;
+    request.count = options.grasp_count;
+    request.seed = options.seed;
+    request.hand_file = scene.hand_file.string();
+    request.scene = &scene;
+    request.object = scene.objects.size() - 1;
+    modeling::Mesh mesh = object.mesh;
+    for (auto& v : mesh.vertices) v = object.world_T_object * v;
+    const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), "the carved object", request);
+    modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
+    writeGraspPicture(out / "grasps.png", planned.surface->mesh(), planned.hand, planned.plan.grasps, request.mu);
+    if (planned.plan.grasps.empty())
+      throw StageFailed("no grasp of the carved object: " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
+    nlohmann::json ranked = nlohmann::json::array();
+    for (const auto& grasp : planned.plan.grasps)
+      ranked.push_back({{"type", grasping::toString(grasp.type)}, {"epsilon", grasp.quality.epsilon}});
+    return nlohmann::json{{"count", planned.plan.grasps.size()}, {"grasps", ranked}, {"file", "grasps.json"}};
+  });
+
+  stages.run("program", [&] {
+    const std::string text = pickAndPlaceProgram(options, scene.objects.back(), control::SimulationOptions().start);
+    modeling::writeFileAtomically(out / "program.srps", text);
+    // Named as in the folder, so that the compiled program's comments depend on the inputs alone.
+    program = parseAndCheck((out / "program.srps").string(), scene, *robot, "program.srps");
+    if (!program) throw StageFailed("program.srps does not pass the checker (the errors are on stderr)");
+    return nlohmann::json{{"file", "program.srps"}, {"statements", program->statements.size()}};
+  });
+
+  stages.run("compile", [&] {
+    ProgramPlanning planning;
+    planning.seed = options.seed;
+    planning.plan_time = options.plan_time;
+    const control::CompileResult compiled = compileInScene(*program, scene, planning);
+    if (!compiled.ok()) throw StageFailed(control::formatRunError(*compiled.run.error));
+    const std::string text = control::printCompiledProgram(*program, compiled);
+    modeling::writeFileAtomically(out / "program.low.srps", text);
+    control::ParseResult reparsed = control::parseProgram(text, "program.low.srps");
+    if (!reparsed.ok()) throw std::logic_error("the compiled program does not parse: " + control::formatDiagnostic(reparsed.diagnostics.front()));
+    compiled_program = std::move(reparsed.program);
+    return nlohmann::json{{"file", "program.low.srps"}, {"statements", compiled_program->statements.size()}};
+  });
+
+  stages.run("simulate", [&] {
+    control::Simulator simulator(scene, *robot);
+    const control::RunResult run = control::runProgram(*compiled_program, simulator);
+    trace = simulator.trace();
+    modeling::writeFileAtomically(
+        out / "trace.json",
+        nlohmann::json{{"program", "program.low.srps"}, {"scene", "scene.yaml"}, {"steps", traceJson(trace)}}
+                .dump(1) +
+            "\n");
+    for (const auto& w : run.warnings) std::cerr << "pipeline:   " << control::formatRunWarning(w) << "\n";
+    if (!run.ok()) throw StageFailed(control::formatRunError(*run.error));
+    const std::size_t index = scene.objects.size() - 1;
+    double highest = -std::numeric_limits<double>::infinity();
+    bool held = false;
+    for (const control::TraceStep& step : trace)
+      if (step.held) {
+        held = true;
+        highest = std::max(highest, step.objects[index].translation().z());
+      }
+    if (!held) throw StageFailed("the hand never held the object");
+    const Eigen::Vector3d start = scene.objects[index].world_T_object.translation();
+    const Eigen::Vector3d end = simulator.objectPose(index).translation();
+    const Eigen::Vector3d wanted = start + Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
+    return nlohmann::json{{"file", "trace.json"},
+                          {"steps", trace.size()},
+                          {"time_s", simulator.time()},
+                          {"held", held},
+                          {"lifted_m", highest - start.z()},
+                          {"placed_at", vec(end)},
+                          {"place_error_m", (end - wanted).norm()}};
+  });
+
+  stages.run("overlays", [&] {
+    std::vector<perception::View> views = dataset->views;
+    for (perception::View& view : views) view.camera.world_T_camera = world_T_dataset * view.camera.world_T_camera;
+    OverlayContent content;
+    content.scene = &scene;
+    content.robot = &*robot;
+    content.frames = traceKeyFrames(traceJson(trace), "the trace");
+    const fs::path folder = out / "overlays";
+    fs::create_directories(folder);
+    const OverlayPictures pictures = drawOverlays(views, content, folder);
+    perception::saveImage(contactSheet(pictures.images, 160), folder / "contact_sheet.png");
+    return nlohmann::json{{"folder", "overlays"},
+                          {"pictures", pictures.images.size()},
+                          {"key_frames", content.frames.size()},
+                          {"contact_sheet", "overlays/contact_sheet.png"}};
+  });
+
+  summary["ok"] = stages.ok();
+  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  modeling::writeFileAtomically(out / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace srps::app

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "carving/carve_model.hpp"
+#include "modeling/world/scene.hpp"
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace srps::app {
+
+// `srps pipeline` (and `srps demo`): a multi-view data set in, a robot program that picks the
+// object out, every stage's result written into `out`.
+struct PipelineOptions {
+  std::filesystem::path dataset;
+  std::filesystem::path out;
+  // The cell the object joins (robot, support, obstacles); nullopt: defaultCell().
+  std::optional<modeling::Scene> cell;
+  std::string cell_source = "the default cell";
+  // The data set's frame in the world (--object-pose); identity when not given. Either way the
+  // object is then set down on the support: its lowest point on the support's top.
+  Eigen::Isometry3d world_T_dataset = Eigen::Isometry3d::Identity();
+  std::uint64_t seed = 1;
+  double plan_time = 5.0;  // s per GOIN leg
+  carving::CarveModelOptions carving = defaultCarving();
+  double mu = 0.5;          // of the object's surface
+  double density = 700.0;   // kg/m³: the object's mass is its model's volume times this
+  // Where the program sets the object down: this far from where it stood, along the support (m).
+  Eigen::Vector2d place_shift = Eigen::Vector2d(0.0, 0.2);
+  std::size_t grasp_count = 10;  // ranked in grasps.json
+
+  // Carving for grasping: the largest piece only (one object), smoothed well past the voxel
+  // staircase (the planner keeps contacts off creases, and a lightly smoothed voxel surface is
+  // creases everywhere) and decimated to 4000 triangles.
+  static carving::CarveModelOptions defaultCarving();
+};
+
+// The PUMA 560 with its built-in hand at the world origin and a table 0.6 × 1.0 m whose top is
+// 300 mm below the shoulder, its near edge 350 mm in front of the robot.
+modeling::Scene defaultCell();
+
+// Runs the stages in the order of the data flow: cameras, carving, scene, grasps, program,
+// compile, simulate, overlays. Each writes its files into options.out as it finishes and reports
+// on stderr; the first that fails stops the pipeline, its reason in the summary. summary.json is
+// written in every case and returned.
+nlohmann::json runPipeline(const PipelineOptions& options);
+
+}  // namespace srps::app

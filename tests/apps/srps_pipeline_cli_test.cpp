@@ -1,0 +1,113 @@
+// `srps pipeline` as a user meets it: a real multi-view set in, every output of every stage on
+// disk, the compiled program re-run on its own files; a stage that fails says so in summary.json.
+#include "tests/apps/cli_process.hpp"
+#include "tests/support/test_data.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace srps {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = SRPS_SOURCE_DIR;
+
+nlohmann::json stage(const nlohmann::json& summary, const std::string& name) {
+  for (const auto& s : summary["stages"])
+    if (s["name"] == name) return s;
+  ADD_FAILURE() << "no stage " << name;
+  return {};
+}
+
+void expectEveryOutput(const fs::path& out) {
+  for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json", "carve.json", "scene.yaml", "grasps.json",
+                           "grasps.png", "program.srps", "program.low.srps", "trace.json", "overlays/contact_sheet.png",
+                           "summary.json"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+}
+
+// The Middlebury dino (16 views) stood on the table of data/scenes/pipeline_cell.yaml, 0.6 m in
+// front of the robot, with the data set's −y up (the cameras' ring lies on the +y side).
+TEST(SrpsPipelineCli, TheDinoRingBecomesAProgramThatPicksTheDinoUp) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "the shared data folder (middlebury_dinoSparseRing)");
+  if (!fs::exists(*data / "middlebury_dinoSparseRing")) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  const fs::path scratch = test::scratchDir("srps_pipeline_dino");
+  const fs::path out = scratch / "dino";
+  const test::ProcessResult run = test::srps("pipeline " + (*data / "middlebury_dinoSparseRing").string() + " --out " +
+                                                 out.string() + " --scene " + kSource +
+                                                 "/data/scenes/pipeline_cell.yaml --object-pose 0.6 -0.1 0 -90 0 0"
+                                                 " --bbox -0.07 -0.03 -0.07 0.02 0.08 0.025",
+                                             scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json summary = nlohmann::json::parse(run.out);
+  EXPECT_EQ(summary, nlohmann::json::parse(test::slurp(out / "summary.json")));
+  ASSERT_TRUE(summary["ok"].get<bool>()) << summary.dump(1);
+  for (const auto& s : summary["stages"]) EXPECT_EQ(s["status"], "ok") << s["name"];
+  expectEveryOutput(out);
+  // Carved from the good views (15 of 16), closed, its silhouettes matching the photographs.
+  const nlohmann::json carving = stage(summary, "carving")["result"];
+  EXPECT_EQ(carving["views_used"], 15);
+  EXPECT_TRUE(carving["closed"].get<bool>());
+  EXPECT_GT(carving["min_iou"].get<double>(), 0.9);
+  // Standing on the table: the object's frame on its top plane.
+  EXPECT_NEAR(stage(summary, "scene")["result"]["object_pose"][2][3].get<double>(), -0.3, 1e-12);
+  // Held, lifted, put down where the program says, by the simulator.
+  const nlohmann::json simulated = stage(summary, "simulate")["result"];
+  EXPECT_TRUE(simulated["held"].get<bool>());
+  EXPECT_GE(simulated["lifted_m"].get<double>(), 0.05);
+  EXPECT_LT(simulated["place_error_m"].get<double>(), 0.002);
+  // The compiled program alone: no high-level line, accepted by srps check, and srps run on
+  // the written scene holds the object again.
+  const std::string low = test::slurp(out / "program.low.srps");
+  for (const char* word : {"\nGOIN ", "\nGRASPIN "}) EXPECT_EQ(low.find(word), std::string::npos) << word;
+  const test::ProcessResult check =
+      test::srps("check " + (out / "program.low.srps").string() + " --scene " + (out / "scene.yaml").string(), scratch);
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  const test::ProcessResult rerun = test::srps("run " + (out / "program.low.srps").string() + " --scene " +
+                                                   (out / "scene.yaml").string() + " --trace " + (scratch / "trace.json").string(),
+                                               scratch);
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  bool held = false;
+  const nlohmann::json trace = nlohmann::json::parse(test::slurp(scratch / "trace.json"));
+  for (const auto& step : trace["steps"]) held = held || step["held"].get<bool>();
+  EXPECT_TRUE(held);
+  // The robot over every photograph (all 16) at every key frame.
+  const nlohmann::json overlays = stage(summary, "overlays")["result"];
+  EXPECT_EQ(overlays["pictures"].get<std::size_t>(), 16 * overlays["key_frames"].get<std::size_t>());
+  EXPECT_TRUE(fs::exists(out / "overlays" / "dinoSR0001_k00.png"));
+  fs::remove_all(scratch);
+}
+
+// The demo's photographs, put through the pipeline twice with one seed: the same program, byte
+// for byte. With no friction no grasp holds: the grasps stage fails, says why, and the stages
+// before it keep their files.
+TEST(SrpsPipelineCli, SameSeedSameProgramAndAFailedStageSaysWhy) {
+  const fs::path scratch = test::scratchDir("srps_pipeline_demo_views");
+  ASSERT_EQ(test::srps("demo --out " + (scratch / "demo").string(), scratch).exit_code, 0);
+  const std::string views = (scratch / "demo" / "views").string();
+  const std::string common = " --object-pose 0.57 -0.13 0 0 0 0 --bbox -0.05 -0.05 0 0.11 0.11 0.12 --seed 3";
+  ASSERT_EQ(test::srps("pipeline " + views + " --out " + (scratch / "a").string() + common, scratch).exit_code, 0);
+  ASSERT_EQ(test::srps("pipeline " + views + " --out " + (scratch / "b").string() + common, scratch).exit_code, 0);
+  EXPECT_EQ(test::slurp(scratch / "a" / "program.low.srps"), test::slurp(scratch / "b" / "program.low.srps"));
+  EXPECT_EQ(test::slurp(scratch / "a" / "grasps.json"), test::slurp(scratch / "b" / "grasps.json"));
+
+  const fs::path out = scratch / "frictionless";
+  const test::ProcessResult failed = test::srps("pipeline " + views + " --out " + out.string() + common + " --mu 0", scratch);
+  EXPECT_EQ(failed.exit_code, 1);
+  const nlohmann::json summary = nlohmann::json::parse(test::slurp(out / "summary.json"));
+  EXPECT_FALSE(summary["ok"].get<bool>());
+  EXPECT_EQ(summary["failed_stage"], "grasps");
+  EXPECT_NE(summary["reason"].get<std::string>().find("mu = 0"), std::string::npos) << summary["reason"];
+  EXPECT_EQ(stage(summary, "grasps")["status"], "failed");
+  for (const char* later : {"program", "compile", "simulate", "overlays"}) EXPECT_EQ(stage(summary, later)["status"], "not run");
+  for (const char* kept : {"model.ply", "carve.json", "scene.yaml", "grasps.json"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
+  EXPECT_FALSE(fs::exists(out / "program.srps"));
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace srps
