@@ -77,7 +77,7 @@ Grasp graspFromJson(const nlohmann::json& json, const std::string& source) {
   return grasp;
 }
 
-Grasp readGraspFile(const std::filesystem::path& path) {
+Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t> index) {
   const std::string source = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) throw GraspFileError(source + ": cannot open the file");
@@ -93,6 +93,23 @@ Grasp readGraspFile(const std::filesystem::path& path) {
     throw GraspFileError(source + ":" + lineColumn(text, e.byte) + ": " +
                          (colon == std::string::npos ? what : what.substr(colon + 3)));
   }
+  if (json.is_object() && json.contains("grasps")) {
+    const nlohmann::json& grasps = json["grasps"];
+    if (!grasps.is_array()) throw GraspFileError(source + ": grasps: expected an array of grasps");
+    if (grasps.empty()) {
+      std::string why = source + ": the plan holds no grasps";
+      if (json.contains("no_grasps_reason") && json["no_grasps_reason"].is_string())
+        why += " (" + json["no_grasps_reason"].get<std::string>() + ")";
+      throw GraspFileError(why);
+    }
+    const std::size_t k = index.value_or(0);
+    if (k >= grasps.size())
+      throw GraspFileError(source + ": grasps[" + std::to_string(k) + "]: the plan holds " + std::to_string(grasps.size()) +
+                           " grasps (indices 0 to " + std::to_string(grasps.size() - 1) + ")");
+    return graspFromJson(grasps[k], source + ": grasps[" + std::to_string(k) + "]");
+  }
+  if (index && *index != 0)
+    throw GraspFileError(source + ": a single grasp, not a plan: there is no grasp " + std::to_string(*index));
   return graspFromJson(json, source);
 }
 

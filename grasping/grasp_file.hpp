@@ -4,7 +4,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -20,7 +22,11 @@ class GraspFileError : public std::runtime_error {
 // The grasp file of DESIGN.md: {"contacts": [{"p": [x,y,z], "n": [nx,ny,nz], "mu": 0.5}],
 // "com": [x,y,z], "lambda": 10.0}, "lambda" and "star_centre" optional. Normals are normalised;
 // a zero normal is kept as it is so that the evaluator reports the grasp as degenerate.
-Grasp readGraspFile(const std::filesystem::path& path);
+//
+// A grasps file of the planner ({"grasps": [...]}, `srps plan`, `srps pipeline`) gives its grasp
+// `index` (the best, 0, when not given); an index beyond the plan, an empty plan (with its
+// reason) or an index into a single-grasp file is a GraspFileError.
+Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t> index = std::nullopt);
 Grasp graspFromJson(const nlohmann::json& json, const std::string& source);
 nlohmann::json graspToJson(const Grasp& grasp);
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct EvalOptions {
   std::string cone = "linear";
   bool bracket = false;
   double tolerance = 1e-6;
+  std::optional<std::size_t> index;
 };
 
 std::string statusName(grasping::ExactConeStatus status) {
@@ -72,7 +74,10 @@ Command addEvalCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "eval", "Evaluate a grasp file (§5): force closure, epsilon (the largest origin-centred ball in the grasp "
               "wrench space), its volume and facets, and the star-centre equilibrium of eq. (4)");
-  sub->add_option("GRASP", options->grasp_file, "grasp file (JSON: contacts with p, n, mu; com; lambda)")->required();
+  sub->add_option("GRASP", options->grasp_file,
+                  "grasp file (JSON: contacts with p, n, mu; com; lambda), or a grasps file of srps plan / srps pipeline")
+      ->required();
+  sub->add_option("--index", options->index, "which grasp of a grasps file (0: the best)");
   sub->add_option("--edges", options->edges, "primitive forces per friction cone (m)")
       ->capture_default_str()
       ->check(CLI::Range(3, 256));
@@ -94,7 +99,7 @@ Command addEvalCommand(CLI::App& app) {
       ->check(CLI::Range(1, 10'000'000));
 
   auto run = [options, spaces]() {
-    const grasping::Grasp grasp = grasping::readGraspFile(options->grasp_file);
+    const grasping::Grasp grasp = grasping::readGraspFile(options->grasp_file, options->index);
     grasping::EvaluationOptions evaluation;
     evaluation.edges = options->edges;
     evaluation.space = options->space;
@@ -113,6 +118,7 @@ Command addEvalCommand(CLI::App& app) {
                           {"lambda", quality.lambda},
                           {"equilibrium", equilibriumJson(grasp)},
                           {"options", {{"edges", options->edges}, {"gws", gws}}}};
+    if (options->index) result["index"] = *options->index;
     if (!quality.degenerate.empty()) result["degenerate"] = quality.degenerate;
     result["options"]["cone"] = options->cone;
     if (options->cone == "exact") {

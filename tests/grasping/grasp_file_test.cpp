@@ -80,5 +80,35 @@ TEST_F(GraspFile, ErrorsNameTheFileAndTheField) {
   }
 }
 
+TEST_F(GraspFile, APlanFileGivesTheGraspAtItsIndex) {
+  // The shape of srps plan's grasps.json: ranked grasps, each a grasp file with more fields.
+  const fs::path plan = write("plan.json", R"({"mesh": "m.off", "grasps": [
+      {"type": "force", "epsilon": 0.2, "contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]},
+      {"type": "force", "epsilon": 0.1, "contacts": [{"p": [0, 2, 0], "n": [0, -1, 0], "mu": 0.4}], "com": [0, 0, 1]}]})");
+  const Grasp best = readGraspFile(plan);
+  EXPECT_EQ(best.contacts.at(0).position, Eigen::Vector3d(1, 0, 0));
+  const Grasp second = readGraspFile(plan, 1);
+  EXPECT_EQ(second.contacts.at(0).position, Eigen::Vector3d(0, 2, 0));
+  EXPECT_EQ(second.contacts.at(0).mu, 0.4);
+  EXPECT_EQ(second.centre_of_mass, Eigen::Vector3d(0, 0, 1));
+  const auto message = [](const auto& call) {
+    try {
+      call();
+    } catch (const GraspFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([&] { readGraspFile(plan, 2); }), plan.string() + ": grasps[2]: the plan holds 2 grasps (indices 0 to 1)");
+  const fs::path empty = write("empty.json", R"({"grasps": [], "no_grasps_reason": "no candidate was force closure"})");
+  EXPECT_EQ(message([&] { readGraspFile(empty); }), empty.string() + ": the plan holds no grasps (no candidate was force closure)");
+  const fs::path single = write("single.json", R"({"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  EXPECT_NO_THROW(readGraspFile(single, 0));
+  EXPECT_EQ(message([&] { readGraspFile(single, 1); }), single.string() + ": a single grasp, not a plan: there is no grasp 1");
+  // A broken grasp inside a plan is named by its index.
+  const fs::path broken = write("broken.json", R"({"grasps": [{"contacts": [{"p": [1, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]}]})");
+  EXPECT_NE(message([&] { readGraspFile(broken); }).find("grasps[0]"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace srps::grasping
