@@ -10,6 +10,8 @@ srps_library(perception
     backdrop_clearing.cpp
     contour_masks.cpp
     multiview_dataset.cpp
+    colmap_dataset.cpp
+    pmvs_dataset.cpp
     overlay_meshes.cpp
     overlay_renderer.cpp
     silhouette.cpp

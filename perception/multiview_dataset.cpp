@@ -1,5 +1,8 @@
 #include "perception/multiview_dataset.hpp"
 
+#include "perception/colmap_dataset.hpp"
+#include "perception/pmvs_dataset.hpp"
+
 #include "perception/camera_yaml.hpp"
 
 #include <opencv2/imgcodecs.hpp>
@@ -172,6 +175,8 @@ std::pair<int, int> imageSizeOrFail(const fs::path& image, const fs::path& file,
 std::optional<fs::path> findMask(const fs::path& folder, const fs::path& image) {
   const fs::path masks = folder / "masks";
   if (!isFolder(masks)) return std::nullopt;
+  // COLMAP's convention first: the image's whole name with .png appended.
+  if (isFile(masks / (image.filename().string() + ".png"))) return masks / (image.filename().string() + ".png");
   const std::string stem = image.stem().string();
   for (const char* ext : {".png", ".pbm", ".pgm", ".bmp", ".tif", ".tiff", ".jpg"}) {
     const fs::path candidate = masks / (stem + ext);
@@ -182,7 +187,7 @@ std::optional<fs::path> findMask(const fs::path& folder, const fs::path& image) 
 
 void attachMasks(MultiViewDataset& dataset) {
   for (auto& view : dataset.views) {
-    view.mask = findMask(dataset.folder, view.image);
+    if (!view.mask) view.mask = findMask(dataset.folder, view.image);
     if (!view.mask) continue;
     const auto size = readImageSize(*view.mask);
     if (!size) fail(*view.mask, "mask is not a readable image");
@@ -396,6 +401,10 @@ std::string_view formatName(CameraFormat format) {
       return "projection_matrices";
     case CameraFormat::opencv_yaml:
       return "opencv_yaml";
+    case CameraFormat::colmap_text:
+      return "colmap_text";
+    case CameraFormat::pmvs:
+      return "pmvs";
   }
   return "unknown";
 }
@@ -432,6 +441,10 @@ MultiViewDataset loadDataset(const fs::path& path) {
     } else {
       dataset = loadWithCameraFile(folder, path);
     }
+  } else if (const auto colmap = isFolder(path) ? findColmapModel(path) : std::nullopt) {
+    dataset = loadColmapDataset(path, *colmap);
+  } else if (const auto pmvs = isFolder(path) ? findPmvsCameras(path) : std::nullopt) {
+    dataset = loadPmvsDataset(path, *pmvs);
   } else if (isFolder(path)) {
     std::vector<fs::path> par, projection, yaml;
     for (const auto& file : listFiles(path)) {

@@ -21,6 +21,8 @@ enum class CameraFormat {
   middlebury,           // <name>_par.txt: a count, then "image k11..k33 r11..r33 t1 t2 t3" per line
   projection_matrices,  // <name>camera.txt: 3×4 matrices, 3 rows each, in the order of the images
   opencv_yaml,          // <stem>.yaml (or .yml) beside each <stem>.png/.jpg, see camera_yaml.hpp
+  colmap_text,          // COLMAP's cameras.txt and images.txt, see colmap_dataset.hpp
+  pmvs,                 // txt/ or calib/ CONTOUR files, visualize/ images, silhouettes/, see pmvs_dataset.hpp
 };
 
 std::string_view formatName(CameraFormat format);
@@ -29,6 +31,7 @@ struct View {
   std::filesystem::path image;
   Camera camera;
   std::optional<std::filesystem::path> mask;  // masks/<image stem>.<png|...> when present
+  bool mask_object_dark = false;  // the mask marks the object black (PMVS / Kolev silhouettes), not white
   // False when the data set lists its good-silhouette views (Middlebury's
   // *_good_silhouette_images.txt) and this one is not among them.
   bool good_silhouette = true;
@@ -43,7 +46,8 @@ struct MultiViewDataset {
 };
 
 // Loads a folder (or the camera file inside it). The format is detected from the folder's content,
-// in this order: one *_par.txt file; one *camera.txt / *cameras.txt file of projection matrices,
+// in this order: a COLMAP text model (cameras.txt and images.txt in the folder, sparse/ or
+// sparse/0/); a PMVS layout (txt/ or calib/ of CONTOUR files); one *_par.txt file; one *camera.txt / *cameras.txt file of projection matrices,
 // matched in name order with the images of images/ (or of the folder itself when it has no
 // images/); *.yaml / *.yml cameras with the stem of an image (images without one are ignored).
 // Image sizes are read from the image files. Every camera is validated (skew refused except for

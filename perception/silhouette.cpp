@@ -181,6 +181,8 @@ Silhouette extractSilhouette(const View& view, const SilhouetteOptions& options)
       if (!view.mask) fail(view.image.string() + ": no mask file for this view (expected masks/" +
                            view.image.stem().string() + ".png)");
       result.mask = loadMask(*view.mask);
+      if (view.mask_object_dark)
+        for (auto& pixel : result.mask.pixels) pixel = pixel ? 0 : 255;
       break;
     case SilhouetteMethod::threshold:
       result.mask = thresholdSilhouette(loadColorImage(view.image), options);
