@@ -18,6 +18,8 @@ add_executable(srps
   carve_report_json.cpp
   pipeline_job.cpp
   pipeline_command.cpp
+  regression_manifest.cpp
+  regress_command.cpp
   trace_json.cpp
   robot_overlays.cpp
   demo_command.cpp
@@ -31,6 +33,6 @@ add_executable(srps
   scene_robot.cpp
   scene_drawing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
-target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)

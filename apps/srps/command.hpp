@@ -27,5 +27,6 @@ Command addCarveCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
 Command addCompileCommand(CLI::App& app);
 Command addPipelineCommand(CLI::App& app);
+Command addRegressCommand(CLI::App& app);
 
 }  // namespace srps::app

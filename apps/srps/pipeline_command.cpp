@@ -1,11 +1,15 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/pipeline_job.hpp"
+#include "apps/srps/regression_manifest.hpp"
 
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/scene_description.hpp"
 
+#include <iostream>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -20,8 +24,52 @@ struct PipelineCommandOptions {
   std::vector<double> object_pose;  // x y z (m), roll pitch yaw (degrees)
   std::vector<double> bbox;         // min xyz, max xyz (m, data set frame)
   std::vector<double> place_shift;  // dx dy (m)
+  std::string manifest;
+  std::string shard;  // "I/N"
   PipelineOptions pipeline;
 };
+
+// "I/N" with 0 ≤ I < N.
+std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  std::size_t i = 0, n = 0, used_i = 0, used_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    i = std::stoul(text.substr(0, slash), &used_i);
+    n = std::stoul(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    used_i = 0;
+  }
+  if (used_i != slash || used_n != text.size() - slash - 1 || n == 0 || i >= n)
+    throw std::invalid_argument("--shard: expected I/N with 0 <= I < N (the share of the manifest's runs k with k mod N = I), not " + text);
+  return {i, n};
+}
+
+// The share of a manifest's runs, each into its own folder of `out`.
+int runShard(const PipelineCommandOptions& options) {
+  const auto [index, count] = options.shard.empty() ? std::pair<std::size_t, std::size_t>(0, 1) : parseShard(options.shard);
+  const std::vector<RegressionRun> runs = loadManifest(options.manifest);
+  nlohmann::json results = nlohmann::json::array();
+  bool ok = true;
+  for (std::size_t k = index; k < runs.size(); k += count) {
+    const RegressionRun& run = runs[k];
+    std::string why;
+    const auto pipeline = pipelineOptionsFor(run, std::filesystem::path(options.out) / run.name, why);
+    if (!pipeline) {
+      std::cerr << "pipeline: " << run.name << " skipped: " << why << "\n";
+      results.push_back({{"name", run.name}, {"status", "skipped"}, {"reason", why}});
+      continue;
+    }
+    const nlohmann::json summary = runPipeline(*pipeline);
+    nlohmann::json result{{"name", run.name}, {"status", summary.value("ok", false) ? "ok" : "failed"},
+                          {"summary", (std::filesystem::path(options.out) / run.name / "summary.json").string()}};
+    if (summary.contains("failed_stage")) result["failed_stage"] = summary["failed_stage"];
+    ok = ok && summary.value("ok", false);
+    results.push_back(result);
+  }
+  emitJson({{"manifest", options.manifest}, {"shard", {index, count}}, {"runs", results}});
+  return ok ? 0 : 1;
+}
 
 }  // namespace
 
@@ -33,7 +81,12 @@ Command addPipelineCommand(CLI::App& app) {
       "cell, plan grasps, write the pick-and-place program, compile it, simulate it and draw the robot over "
       "every photograph; writes model.*, scene.yaml, grasps.json, program.srps, program.low.srps, trace.json, "
       "overlays/ and summary.json");
-  sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
+  sub->add_option("DATASET", options->dataset, "data set folder or its camera file");
+  sub->add_option("--manifest", options->manifest,
+                  "instead of DATASET: the runs of a regression manifest (data/regression/), each into DIR/<name>")
+      ->excludes("DATASET");
+  sub->add_option("--shard", options->shard, "with --manifest: run only the share I/N (runs k with k mod N = I)")
+      ->needs("--manifest");
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
   sub->add_option("--scene", options->scene,
                   "the cell (scene YAML: robot, support, obstacles); default: the PUMA 560 and a table in reach");
@@ -65,6 +118,8 @@ Command addPipelineCommand(CLI::App& app) {
       ->expected(2);
 
   auto run = [options]() {
+    if (!options->manifest.empty()) return runShard(*options);
+    if (options->dataset.empty()) throw std::invalid_argument("srps pipeline needs a DATASET, or --manifest FILE");
     PipelineOptions pipeline = options->pipeline;
     pipeline.dataset = options->dataset;
     pipeline.out = options->out;

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace srps {
 namespace {
@@ -20,6 +23,18 @@ nlohmann::json stage(const nlohmann::json& summary, const std::string& name) {
     if (s["name"] == name) return s;
   ADD_FAILURE() << "no stage " << name;
   return {};
+}
+
+// Whether a line of the table starts with these words.
+bool hasRow(const std::string& table, const std::vector<std::string>& words) {
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream in(line);
+    std::vector<std::string> found;
+    for (std::string w; in >> w && found.size() < words.size();) found.push_back(w);
+    if (found == words) return true;
+  }
+  return false;
 }
 
 void expectEveryOutput(const fs::path& out) {
@@ -106,6 +121,46 @@ TEST(SrpsPipelineCli, SameSeedSameProgramAndAFailedStageSaysWhy) {
   for (const char* later : {"program", "compile", "simulate", "overlays"}) EXPECT_EQ(stage(summary, later)["status"], "not run");
   for (const char* kept : {"model.ply", "carve.json", "scene.yaml", "grasps.json"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
   EXPECT_FALSE(fs::exists(out / "program.srps"));
+  fs::remove_all(scratch);
+}
+
+// srps regress on a manifest of its own: a metric the demo cannot meet is a regression (exit 1,
+// named in the table), a data set that is not there is skipped, and --shard I/N runs the runs
+// k with k mod N = I. A bad manifest names its line.
+TEST(SrpsPipelineCli, RegressTellsARegressionAndShardsSplitTheRuns) {
+  const fs::path scratch = test::scratchDir("srps_regress");
+  std::ofstream(scratch / "manifest.yaml") << "runs:\n"
+                                              "  - name: demo\n"
+                                              "    dataset: demo\n"
+                                              "    object_pose: [0.57, -0.13, 0, 0, 0, 0]\n"
+                                              "    bbox: [-0.05, -0.05, 0, 0.11, 0.11, 0.12]\n"
+                                              "    expect: {min_iou: 0.9, min_grasps: 1000, holds: true}\n"
+                                              "  - name: absent\n"
+                                              "    dataset: no/such/set\n"
+                                              "    expect: {holds: true}\n";
+  const test::ProcessResult regress =
+      test::srps("regress " + (scratch / "manifest.yaml").string() + " --out " + (scratch / "regress").string(), scratch);
+  EXPECT_EQ(regress.exit_code, 1) << regress.err;
+  EXPECT_TRUE(hasRow(regress.out, {"demo", "min_grasps", "10", "≥", "1000", "REGRESSION"})) << regress.out;
+  EXPECT_TRUE(hasRow(regress.out, {"demo", "holds", "yes", "yes", "ok"})) << regress.out;
+  EXPECT_TRUE(hasRow(regress.out, {"absent", "-", "-", "-", "skipped:", "the", "data", "set"})) << regress.out;
+  EXPECT_NE(regress.out.find("0 passed, 1 regressed, 1 skipped"), std::string::npos) << regress.out;
+
+  const test::ProcessResult second = test::srps("pipeline --manifest " + (scratch / "manifest.yaml").string() +
+                                                    " --shard 1/2 --out " + (scratch / "shard").string(),
+                                                scratch);
+  EXPECT_EQ(second.exit_code, 0) << second.err;
+  const nlohmann::json shard = nlohmann::json::parse(second.out);
+  ASSERT_EQ(shard["runs"].size(), 1u);
+  EXPECT_EQ(shard["runs"][0]["name"], "absent");
+  EXPECT_EQ(shard["runs"][0]["status"], "skipped");
+  EXPECT_FALSE(fs::exists(scratch / "shard" / "demo"));
+  EXPECT_EQ(test::srps("pipeline --manifest " + (scratch / "manifest.yaml").string() + " --shard 2/2", scratch).exit_code, 1);
+
+  std::ofstream(scratch / "bad.yaml") << "runs:\n  - name: demo\n    dataset: demo\n    expect: {min_ioo: 0.9}\n";
+  const test::ProcessResult bad = test::srps("regress " + (scratch / "bad.yaml").string(), scratch);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("bad.yaml:4: unknown metric 'min_ioo'"), std::string::npos) << bad.err;
   fs::remove_all(scratch);
 }
 
