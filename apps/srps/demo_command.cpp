@@ -34,10 +34,10 @@ int runDemo(const DemoOptions& options) {
   pipeline.carving.resolution = options.resolution;
   // The cell's workspace: the table top z = 0 under the cameras, up to 12 cm above it. (From the
   // views alone the working volume would also keep what no camera sees: the space above them.)
-  pipeline.carving.volume = modeling::AlignedBox{Eigen::Vector3d(-0.05, -0.05, 0.0), Eigen::Vector3d(0.11, 0.11, 0.12)};
+  pipeline.setWorkingVolume({-0.05, -0.05, 0.0, 0.11, 0.11, 0.12});
   // The block's footprint is centred at (0.03, 0.03) of the data set's frame: 0.6 m in front of
   // the robot, 0.1 m to its right.
-  pipeline.world_T_dataset.translation() = Eigen::Vector3d(0.57, -0.13, 0.0);
+  pipeline.setObjectPose({0.57, -0.13, 0.0, 0.0, 0.0, 0.0});
   nlohmann::json summary = runPipeline(pipeline);
   const double model_volume = std::filesystem::exists(out / "model.ply")
                                   ? modeling::signedVolume(modeling::loadMesh(out / "model.ply"))

@@ -3,14 +3,12 @@
 #include "apps/srps/pipeline_job.hpp"
 #include "apps/srps/regression_manifest.hpp"
 
-#include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/scene_description.hpp"
 
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <utility>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -127,18 +125,8 @@ Command addPipelineCommand(CLI::App& app) {
       pipeline.cell = modeling::loadScene(options->scene);
       pipeline.cell_source = options->scene;
     }
-    if (!options->object_pose.empty()) {
-      const auto& p = options->object_pose;
-      constexpr double kDegree = std::numbers::pi / 180.0;
-      pipeline.world_T_dataset.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
-      pipeline.world_T_dataset.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-    }
-    if (!options->bbox.empty()) {
-      const auto& b = options->bbox;
-      const Eigen::Vector3d lo(b[0], b[1], b[2]), hi(b[3], b[4], b[5]);
-      if (!(lo.array() < hi.array()).all()) throw std::invalid_argument("--bbox: each minimum must be below its maximum");
-      pipeline.carving.volume = modeling::AlignedBox{lo, hi};
-    }
+    if (!options->object_pose.empty()) pipeline.setObjectPose(options->object_pose);
+    if (!options->bbox.empty()) pipeline.setWorkingVolume(options->bbox);
     if (!options->place_shift.empty()) pipeline.place_shift = Eigen::Vector2d(options->place_shift[0], options->place_shift[1]);
     const nlohmann::json summary = runPipeline(pipeline);
     emitJson(summary);

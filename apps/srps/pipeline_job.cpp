@@ -16,6 +16,7 @@
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/scene_writer.hpp"
 #include "perception/multiview_dataset.hpp"
 
@@ -152,6 +153,20 @@ class StageRunner {
 };
 
 }  // namespace
+
+void PipelineOptions::setObjectPose(const std::vector<double>& p) {
+  if (p.size() != 6) throw std::invalid_argument("an object pose is X Y Z ROLL PITCH YAW, 6 numbers");
+  world_T_dataset = Eigen::Isometry3d::Identity();
+  world_T_dataset.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
+  world_T_dataset.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+void PipelineOptions::setWorkingVolume(const std::vector<double>& b) {
+  if (b.size() != 6) throw std::invalid_argument("a working volume is X0 Y0 Z0 X1 Y1 Z1, 6 numbers");
+  const Eigen::Vector3d lo(b[0], b[1], b[2]), hi(b[3], b[4], b[5]);
+  if (!(lo.array() < hi.array()).all()) throw std::invalid_argument("the working volume's minimum must be below its maximum on every axis");
+  carving.volume = modeling::AlignedBox{lo, hi};
+}
 
 carving::CarveModelOptions PipelineOptions::defaultCarving() {
   carving::CarveModelOptions carving;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace srps::app {
 
@@ -32,6 +33,12 @@ struct PipelineOptions {
   // Where the program sets the object down: this far from where it stood, along the support (m).
   Eigen::Vector2d place_shift = Eigen::Vector2d(0.0, 0.2);
   std::size_t grasp_count = 10;  // ranked in grasps.json
+
+  // world_T_dataset from X Y Z (m) ROLL PITCH YAW (deg), as --object-pose and scene files write it.
+  void setObjectPose(const std::vector<double>& xyz_rpy_degrees);
+  // The carving's working volume from X0 Y0 Z0 X1 Y1 Z1 (m, data set frame); throws
+  // std::invalid_argument when a minimum is not below its maximum.
+  void setWorkingVolume(const std::vector<double>& box);
 
   // Carving for grasping: the largest piece only (one object), smoothed well past the voxel
   // staircase (the planner keeps contacts off creases, and a lightly smoothed voxel surface is

@@ -1,7 +1,6 @@
 #include "apps/srps/regression_manifest.hpp"
 
 #include "apps/srps/demo_dataset.hpp"
-#include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/scene_description.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -9,7 +8,6 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
-#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -160,16 +158,8 @@ std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run, cons
     options.cell = modeling::loadScene(*run.scene);
     options.cell_source = run.scene->string();
   }
-  if (run.object_pose) {
-    const auto& p = *run.object_pose;
-    constexpr double kDegree = std::numbers::pi / 180.0;
-    options.world_T_dataset.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
-    options.world_T_dataset.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  }
-  if (run.bbox) {
-    const auto& b = *run.bbox;
-    options.carving.volume = modeling::AlignedBox{Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])};
-  }
+  if (run.object_pose) options.setObjectPose(*run.object_pose);
+  if (run.bbox) options.setWorkingVolume(*run.bbox);
   if (run.resolution) options.carving.resolution = *run.resolution;
   return options;
 }
