@@ -126,6 +126,8 @@ CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveM
     const perception::Mask leaves = projectOccupancy(model.occupancy, input.views[v].camera);
     ViewAgreement view;
     view.image = dataset.views[input.dataset_index[v]].image.filename().string();
+    view.photograph = dataset.views[input.dataset_index[v]].image;
+    view.mask = silhouette;
     view.silhouette = input.silhouette_source[v];
     view.backdrop_cleared_px = input.backdrop_cleared_px[v];
     view.mesh_iou = maskIoU(projectMesh(model.mesh, input.views[v].camera), silhouette);

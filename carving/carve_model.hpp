@@ -9,6 +9,7 @@
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "perception/multiview_dataset.hpp"
+#include "perception/silhouette.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -40,6 +41,8 @@ struct CarveModelOptions {
 // How one view's silhouette agrees with the model.
 struct ViewAgreement {
   std::string image;       // file name of the view's photograph
+  std::filesystem::path photograph;
+  perception::Mask mask;  // the silhouette the carving used
   std::string silhouette;  // "mask", "contour", "threshold"
   std::size_t backdrop_cleared_px = 0;
   double mesh_iou = 0.0;  // of model.ply's projection with the silhouette

@@ -20,6 +20,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   opencv-doc           # real chessboard images and clouds read in place by tests
   libcgal-demo         # real meshes (data.tar.gz) read in place by tests
+  chromium             # headless screenshots: the tests look at report.html as a person does
 )
 
 missing=()

@@ -17,6 +17,7 @@ add_executable(srps
   carve_command.cpp
   carve_report_json.cpp
   pipeline_job.cpp
+  pipeline_report.cpp
   pipeline_command.cpp
   regression_manifest.cpp
   regress_command.cpp

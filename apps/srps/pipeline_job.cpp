@@ -4,6 +4,7 @@
 #include "apps/srps/grasp_picture.hpp"
 #include "apps/srps/grasp_planning_job.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/pipeline_report.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/robot_overlays.hpp"
 #include "apps/srps/scene_robot.hpp"
@@ -19,6 +20,7 @@
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/scene_writer.hpp"
 #include "perception/multiview_dataset.hpp"
+#include "perception/silhouette.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -107,6 +109,28 @@ std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::
   for (int k = 0; k < 6; ++k) text << " " << fixed(home[k] / kDegree, 6);
   text << "\n";
   return text.str();
+}
+
+// Each carved view's photograph with its silhouette tinted.
+std::vector<ReportView> reportViews(const carving::CarvedModel& model) {
+  std::vector<ReportView> views;
+  for (const carving::ViewAgreement& agreement : model.views) {
+    ReportView view;
+    view.name = agreement.image;
+    view.iou = agreement.mesh_iou;
+    view.picture = perception::loadColorImage(agreement.photograph);
+    const perception::Mask& mask = agreement.mask;
+    if (mask.width == view.picture.width && mask.height == view.picture.height)
+      for (int y = 0; y < mask.height; ++y)
+        for (int x = 0; x < mask.width; ++x)
+          if (mask.at(x, y)) {
+            std::uint8_t* bgr = view.picture.pixel(x, y);
+            const std::uint8_t tint[3] = {255, 200, 0};  // BGR: a light blue that shows on any object
+            for (int c = 0; c < 3; ++c) bgr[c] = static_cast<std::uint8_t>(0.55 * bgr[c] + 0.45 * tint[c]);
+          }
+    views.push_back(std::move(view));
+  }
+  return views;
 }
 
 class StageFailed : public std::runtime_error {
@@ -266,6 +290,11 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), "the carved object", request);
     modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
     writeGraspPicture(out / "grasps.png", planned.surface->mesh(), planned.hand, planned.plan.grasps, request.mu);
+    // One picture per ranked grasp, for the report.
+    fs::create_directories(out / "grasps");
+    for (std::size_t k = 0; k < planned.plan.grasps.size(); ++k)
+      writeGraspPicture(out / "grasps" / ("rank_" + std::to_string(k + 1) + ".png"), planned.surface->mesh(), planned.hand,
+                        {planned.plan.grasps[k]}, request.mu);
     if (planned.plan.grasps.empty())
       throw StageFailed("no grasp of the carved object: " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
     nlohmann::json ranked = nlohmann::json::array();
@@ -349,6 +378,9 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
   summary["ok"] = stages.ok();
   summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   modeling::writeFileAtomically(out / "summary.json", summary.dump(2) + "\n");
+  // The report, whatever happened: it says which stage failed and shows what the others made.
+  std::cerr << "pipeline: report.html...\n";
+  modeling::writeFileAtomically(out / "report.html", pipelineReportHtml(summary, out, model ? reportViews(*model) : std::vector<ReportView>{}));
   return summary;
 }
 

@@ -3,9 +3,12 @@
 #include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
 
+#include "perception/silhouette.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -97,6 +100,42 @@ TEST(SrpsPipelineCli, TheDinoRingBecomesAProgramThatPicksTheDinoUp) {
   fs::remove_all(scratch);
 }
 
+// report.html as a person sees it: headless Chromium renders it; every picture on the page has
+// decoded (the page counts them once loaded) and the screenshot shows the status banner in the
+// colour of the outcome over a page that is not blank.
+struct ReportLook {
+  std::string images_loaded;  // "k/n" from the page, empty when Chromium did not run
+  double ink = 0.0;           // share of the screenshot's pixels that are not white
+  std::size_t banner = 0;     // pixels of the banner's colour
+  std::string dom;
+};
+
+ReportLook lookAtReport(const fs::path& report, const fs::path& scratch, unsigned banner_rgb) {
+  ReportLook look;
+  const std::string chromium = "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars ";
+  const fs::path dom = scratch / "dom.html", shot = scratch / "shot.png";
+  if (std::system((chromium + "--dump-dom file://" + report.string() + " >" + dom.string() + " 2>/dev/null").c_str()) != 0)
+    return look;
+  look.dom = test::slurp(dom);
+  const auto at = look.dom.find("data-images-loaded=\"");
+  if (at != std::string::npos) look.images_loaded = look.dom.substr(at + 20, look.dom.find('"', at + 20) - at - 20);
+  if (std::system((chromium + "--window-size=1280,1600 --screenshot=" + shot.string() + " file://" + report.string() +
+                   " >/dev/null 2>&1").c_str()) != 0)
+    return look;
+  const perception::ColorImage picture = perception::loadColorImage(shot);
+  std::size_t inked = 0;
+  for (int y = 0; y < picture.height; ++y)
+    for (int x = 0; x < picture.width; ++x) {
+      const std::uint8_t* bgr = picture.pixel(x, y);
+      inked += bgr[0] < 245 || bgr[1] < 245 || bgr[2] < 245;
+      look.banner += bgr[2] == ((banner_rgb >> 16) & 255) && bgr[1] == ((banner_rgb >> 8) & 255) && bgr[0] == (banner_rgb & 255);
+    }
+  look.ink = static_cast<double>(inked) / (static_cast<double>(picture.width) * picture.height);
+  return look;
+}
+
+bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
+
 // The demo's photographs, put through the pipeline twice with one seed: the same program, byte
 // for byte. With no friction no grasp holds: the grasps stage fails, says why, and the stages
 // before it keep their files.
@@ -109,6 +148,18 @@ TEST(SrpsPipelineCli, SameSeedSameProgramAndAFailedStageSaysWhy) {
   ASSERT_EQ(test::srps("pipeline " + views + " --out " + (scratch / "b").string() + common, scratch).exit_code, 0);
   EXPECT_EQ(test::slurp(scratch / "a" / "program.low.srps"), test::slurp(scratch / "b" / "program.low.srps"));
   EXPECT_EQ(test::slurp(scratch / "a" / "grasps.json"), test::slurp(scratch / "b" / "grasps.json"));
+  if (haveChromium()) {
+    const ReportLook passed = lookAtReport(scratch / "a" / "report.html", scratch, 0xd8f0d8);
+    ASSERT_FALSE(passed.images_loaded.empty()) << "chromium did not render report.html";
+    const auto slash = passed.images_loaded.find('/');
+    EXPECT_EQ(passed.images_loaded.substr(0, slash), passed.images_loaded.substr(slash + 1));
+    EXPECT_GE(std::stoi(passed.images_loaded.substr(slash + 1)), 12 + 10 + 12 * 10);  // views, grasps, overlays
+    EXPECT_GT(passed.ink, 0.2);
+    EXPECT_GT(passed.banner, 20000u);  // the green banner, 1250 × 30 pixels or so
+    EXPECT_NE(passed.dom.find("Every stage passed"), std::string::npos);
+  } else {
+    ADD_FAILURE() << "chromium is not installed (scripts/install-deps.sh installs it): report.html is not looked at";
+  }
 
   const fs::path out = scratch / "frictionless";
   const test::ProcessResult failed = test::srps("pipeline " + views + " --out " + out.string() + common + " --mu 0", scratch);
@@ -121,6 +172,12 @@ TEST(SrpsPipelineCli, SameSeedSameProgramAndAFailedStageSaysWhy) {
   for (const char* later : {"program", "compile", "simulate", "overlays"}) EXPECT_EQ(stage(summary, later)["status"], "not run");
   for (const char* kept : {"model.ply", "carve.json", "scene.yaml", "grasps.json"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
   EXPECT_FALSE(fs::exists(out / "program.srps"));
+  // The report of the failed run says so, in red.
+  if (haveChromium()) {
+    const ReportLook failed_look = lookAtReport(out / "report.html", scratch, 0xf6d5d5);
+    EXPECT_GT(failed_look.banner, 20000u);
+    EXPECT_NE(failed_look.dom.find("Stage grasps failed: no grasp of the carved object"), std::string::npos);
+  }
   fs::remove_all(scratch);
 }
 
