@@ -20,6 +20,7 @@ find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(TinyGLTF REQUIRED)  # scene.glb (Debian ships TinyGLTF as a shared library)
 find_package(fcl 0.7 REQUIRED)
 find_package(Threads REQUIRED)
 

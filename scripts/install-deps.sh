@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev   # JSON input and output
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing
+  libtinygltf-dev      # glTF 2.0 (scene.glb) that Blender and other viewers open
   libgtest-dev libgmock-dev libbenchmark-dev
   opencv-doc           # real chessboard images and clouds read in place by tests
   libcgal-demo         # real meshes (data.tar.gz) read in place by tests

@@ -18,6 +18,7 @@ add_executable(srps
   carve_report_json.cpp
   pipeline_job.cpp
   pipeline_report.cpp
+  scene_gltf.cpp
   pipeline_command.cpp
   regression_manifest.cpp
   regress_command.cpp
@@ -34,6 +35,6 @@ add_executable(srps
   scene_robot.cpp
   scene_drawing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
-target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp TinyGLTF::TinyGLTF)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)

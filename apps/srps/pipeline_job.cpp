@@ -7,6 +7,8 @@
 #include "apps/srps/pipeline_report.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/robot_overlays.hpp"
+#include "apps/srps/scene_drawing.hpp"
+#include "apps/srps/scene_gltf.hpp"
 #include "apps/srps/scene_robot.hpp"
 #include "apps/srps/trace_json.hpp"
 
@@ -20,6 +22,7 @@
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/scene_writer.hpp"
 #include "perception/multiview_dataset.hpp"
+#include "perception/overlay_meshes.hpp"
 #include "perception/silhouette.hpp"
 
 #include <chrono>
@@ -219,7 +222,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
   fs::create_directories(out);
   const auto started = std::chrono::steady_clock::now();
   nlohmann::json summary{{"dataset", options.dataset.string()}, {"cell", options.cell_source}, {"seed", options.seed}};
-  StageRunner stages(summary, 8);
+  StageRunner stages(summary, 9);
 
   std::optional<perception::MultiViewDataset> dataset;
   std::optional<carving::CarvedModel> model;
@@ -229,6 +232,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
   std::optional<control::Program> program;
   std::optional<control::Program> compiled_program;
   std::vector<control::TraceStep> trace;
+  std::vector<std::vector<Eigen::Vector3d>> grasp_contacts;  // of each ranked grasp, world
 
   stages.run("cameras", [&] {
     dataset = perception::loadDataset(options.dataset);
@@ -297,6 +301,10 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                         {planned.plan.grasps[k]}, request.mu);
     if (planned.plan.grasps.empty())
       throw StageFailed("no grasp of the carved object: " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
+    for (const auto& grasp : planned.plan.grasps) {
+      grasp_contacts.emplace_back();
+      for (const auto& contact : grasp.grasp.contacts) grasp_contacts.back().push_back(contact.position);
+    }
     nlohmann::json ranked = nlohmann::json::array();
     for (const auto& grasp : planned.plan.grasps)
       ranked.push_back({{"type", grasping::toString(grasp.type)}, {"epsilon", grasp.quality.epsilon}});
@@ -373,6 +381,36 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                           {"pictures", pictures.images.size()},
                           {"key_frames", content.frames.size()},
                           {"contact_sheet", "overlays/contact_sheet.png"}};
+  });
+
+  stages.run("gltf", [&] {
+    const std::vector<RobotFrame> frames = traceKeyFrames(traceJson(trace), "the trace");
+    // A drawing's items point into its own meshes: the groups are built in place, never moved.
+    std::vector<GltfGroup> groups;
+    groups.reserve(2 + grasp_contacts.size() + frames.size());
+    modeling::Scene cell = scene;
+    cell.objects.clear();
+    drawScene(cell, {}, 1.0, groups.emplace_back(GltfGroup{"cell", {}}).drawing);
+    modeling::Scene objects = scene;
+    objects.support.reset();
+    objects.obstacles.clear();
+    drawScene(objects, {}, 1.0, groups.emplace_back(GltfGroup{"carved object", {}}).drawing);
+    for (std::size_t k = 0; k < grasp_contacts.size(); ++k) {
+      SceneDrawing& grasp = groups.emplace_back(GltfGroup{"grasp " + std::to_string(k + 1), {}}).drawing;
+      for (const Eigen::Vector3d& p : grasp_contacts[k]) {
+        grasp.meshes.push_back(perception::makeContactMarker(p, 0.003));
+        grasp.items.push_back({&grasp.meshes.back(), Eigen::Isometry3d::Identity(), {230, 40, 40}, 1.0, false});
+      }
+    }
+    for (const RobotFrame& frame : frames) {
+      SceneDrawing& drawing =
+          groups.emplace_back(GltfGroup{"robot at key frame " + frame.label.substr(2) + " (" + frame.describe.value("command", "") + ")", {}})
+              .drawing;
+      drawRobot(*robot, frame.arm, frame.hand, 0.6, drawing);
+      drawScene(objects, frame.objects, 0.6, drawing);
+    }
+    modeling::writeFileAtomically(out / "scene.glb", gltfBinary(groups));
+    return nlohmann::json{{"file", "scene.glb"}, {"groups", groups.size()}, {"key_frames", frames.size()}};
   });
 
   summary["ok"] = stages.ok();

@@ -3,6 +3,7 @@
 #include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -523,6 +524,41 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   ProcessResult rerun = srps("run " + (out / "program.low.srps").string() + " --scene " + (out / "scene.yaml").string(), scratch_);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
   EXPECT_TRUE(nlohmann::json::parse(rerun.out)["ok"].get<bool>());
+
+  // scene.glb, read back by TinyGLTF's own loader: the carved object's mesh as scene_carved.ply
+  // holds it, at the object's pose; a group per grasp and per key frame.
+  tinygltf::Model glb;
+  std::string error, warning;
+  tinygltf::TinyGLTF loader;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&glb, &error, &warning, (out / "scene.glb").string())) << error;
+  EXPECT_EQ(glb.asset.version, "2.0");
+  ASSERT_EQ(glb.scenes.size(), 1u);
+  std::size_t grasp_groups = 0, frame_groups = 0;
+  const tinygltf::Node* carved = nullptr;
+  ASSERT_EQ(glb.scenes[0].nodes.size(), 1u);  // the root, turning srps's z up into glTF's y up
+  for (const int child : glb.nodes[static_cast<std::size_t>(glb.scenes[0].nodes[0])].children) {
+    const tinygltf::Node& node = glb.nodes[static_cast<std::size_t>(child)];
+    grasp_groups += node.name.rfind("grasp ", 0) == 0;
+    frame_groups += node.name.rfind("robot at key frame ", 0) == 0;
+    if (node.name == "carved object") carved = &node;
+  }
+  EXPECT_EQ(grasp_groups, grasps.size());
+  const nlohmann::json& stages = summary["stages"];
+  EXPECT_EQ(frame_groups, stages[7]["result"]["key_frames"].get<std::size_t>());
+  ASSERT_NE(carved, nullptr);
+  ASSERT_EQ(carved->children.size(), 1u);
+  const tinygltf::Node& object = glb.nodes[static_cast<std::size_t>(carved->children[0])];
+  const nlohmann::json object_pose = stages[2]["result"]["object_pose"];
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(object.matrix[12 + r], object_pose[r][3].get<double>(), 1e-12);  // column-major
+  const tinygltf::Accessor& positions = glb.accessors[static_cast<std::size_t>(glb.meshes[static_cast<std::size_t>(object.mesh)].primitives[0].attributes.at("POSITION"))];
+  ProcessResult placed = srps("mesh-info " + (out / "scene_carved.ply").string(), scratch_);
+  ASSERT_EQ(placed.exit_code, 0) << placed.err;
+  const nlohmann::json placed_info = nlohmann::json::parse(placed.out);
+  EXPECT_EQ(positions.count, placed_info["vertices"].get<std::size_t>());
+  for (std::size_t a = 0; a < 3; ++a) {
+    EXPECT_NEAR(positions.minValues[a], placed_info["bbox"]["min"][a].get<double>(), 1e-6);
+    EXPECT_NEAR(positions.maxValues[a], placed_info["bbox"]["max"][a].get<double>(), 1e-6);
+  }
 }
 
 // The alien's contours fill the holes through its loops (view 16: the table seen through the

@@ -43,7 +43,7 @@ bool hasRow(const std::string& table, const std::vector<std::string>& words) {
 void expectEveryOutput(const fs::path& out) {
   for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json", "carve.json", "scene.yaml", "grasps.json",
                            "grasps.png", "program.srps", "program.low.srps", "trace.json", "overlays/contact_sheet.png",
-                           "summary.json"})
+                           "scene.glb", "report.html", "summary.json"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
 }
 
@@ -169,7 +169,7 @@ TEST(SrpsPipelineCli, SameSeedSameProgramAndAFailedStageSaysWhy) {
   EXPECT_EQ(summary["failed_stage"], "grasps");
   EXPECT_NE(summary["reason"].get<std::string>().find("mu = 0"), std::string::npos) << summary["reason"];
   EXPECT_EQ(stage(summary, "grasps")["status"], "failed");
-  for (const char* later : {"program", "compile", "simulate", "overlays"}) EXPECT_EQ(stage(summary, later)["status"], "not run");
+  for (const char* later : {"program", "compile", "simulate", "overlays", "gltf"}) EXPECT_EQ(stage(summary, later)["status"], "not run");
   for (const char* kept : {"model.ply", "carve.json", "scene.yaml", "grasps.json"}) EXPECT_TRUE(fs::exists(out / kept)) << kept;
   EXPECT_FALSE(fs::exists(out / "program.srps"));
   // The report of the failed run says so, in red.
