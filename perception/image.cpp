@@ -2,6 +2,9 @@
 
 #include "modeling/atomic_file.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -56,6 +59,44 @@ ColorImage resizeImage(const ColorImage& image, int width, int height) {
   const bool shrinking = width < image.width && height < image.height;
   cv::resize(wrap(image), target, cv::Size(width, height), 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
   return out;
+}
+
+namespace {
+
+// Hershey's simplex font is about 21 units from baseline to cap at scale 1... in pixels, 22.
+constexpr double kCapPerScale = 22.0;
+
+}  // namespace
+
+void drawText(ColorImage& image, int x, int y, const std::string& text, double height, std::uint8_t red,
+              std::uint8_t green, std::uint8_t blue) {
+  if (image.empty() || text.empty() || !(height > 0.0)) return;
+  cv::Mat target = wrap(image);
+  const double scale = height / kCapPerScale;
+  const int thickness = std::max(1, static_cast<int>(std::lround(height / 10.0)));
+  cv::putText(target, text, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(blue, green, red), thickness,
+              cv::LINE_AA);
+}
+
+int textWidth(const std::string& text, double height) {
+  int baseline = 0;
+  const double scale = height / kCapPerScale;
+  const int thickness = std::max(1, static_cast<int>(std::lround(height / 10.0)));
+  return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline).width;
+}
+
+void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t red, std::uint8_t green, std::uint8_t blue,
+              double alpha) {
+  x0 = std::max(x0, 0);
+  y0 = std::max(y0, 0);
+  x1 = std::min(x1, image.width - 1);
+  y1 = std::min(y1, image.height - 1);
+  const std::uint8_t colour[3] = {blue, green, red};
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(std::lround((1.0 - alpha) * p[c] + alpha * colour[c]));
+    }
 }
 
 }  // namespace srps::perception

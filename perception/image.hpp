@@ -39,4 +39,14 @@ void saveImage(const ColorImage& image, const std::filesystem::path& path);
 // Area-averaged downscale (or bilinear upscale) to width × height.
 ColorImage resizeImage(const ColorImage& image, int width, int height);
 
+// Captions on pictures: a line of ASCII text (OpenCV's Hershey sans, anti-aliased) with its
+// baseline's left end at (x, y), `height` pixels from baseline to cap, in `red, green, blue`;
+// and a filled rectangle from (x0, y0) to (x1, y1) inclusive, blended with `alpha`. Both clip at
+// the image's edges. textWidth is how wide drawText would write `text`.
+void drawText(ColorImage& image, int x, int y, const std::string& text, double height, std::uint8_t red,
+              std::uint8_t green, std::uint8_t blue);
+int textWidth(const std::string& text, double height);
+void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t red, std::uint8_t green, std::uint8_t blue,
+              double alpha = 1.0);
+
 }  // namespace srps::perception

@@ -293,12 +293,16 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     for (auto& v : mesh.vertices) v = object.world_T_object * v;
     const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), "the carved object", request);
     modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
-    writeGraspPicture(out / "grasps.png", planned.surface->mesh(), planned.hand, planned.plan.grasps, request.mu);
+    GraspPictureContext context;
+    context.scene = &scene;
+    writeGraspPicture(out / "grasps.png", planned.surface->mesh(), planned.hand, planned.plan.grasps, request.mu, context);
     // One picture per ranked grasp, for the report.
     fs::create_directories(out / "grasps");
-    for (std::size_t k = 0; k < planned.plan.grasps.size(); ++k)
+    for (std::size_t k = 0; k < planned.plan.grasps.size(); ++k) {
+      context.first_rank = k + 1;
       writeGraspPicture(out / "grasps" / ("rank_" + std::to_string(k + 1) + ".png"), planned.surface->mesh(), planned.hand,
-                        {planned.plan.grasps[k]}, request.mu);
+                        {planned.plan.grasps[k]}, request.mu, context);
+    }
     if (planned.plan.grasps.empty())
       throw StageFailed("no grasp of the carved object: " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
     for (const auto& grasp : planned.plan.grasps) {

@@ -68,7 +68,8 @@ int runPlan(const PlanOptions& options, bool mu_given) {
   outcome.json["scale"] = options.scale;
   emitJson(outcome.json, options.out ? std::optional<std::filesystem::path>(*options.out) : std::nullopt);
   if (options.picture)
-    writeGraspPicture(*options.picture, outcome.surface->mesh(), outcome.hand, outcome.plan.grasps, options.mu);
+    writeGraspPicture(*options.picture, outcome.surface->mesh(), outcome.hand, outcome.plan.grasps, request.mu,
+                      GraspPictureContext{request.support_z, request.scene, 1});
   return 0;
 }
 

@@ -26,7 +26,16 @@ OverlayPictures drawOverlays(const std::vector<perception::View>& views, const O
         drawRobot(*content.robot, frame.arm, frame.hand, content.alpha, drawing);
         all.insert(all.end(), drawing.items.begin(), drawing.items.end());
       }
-      const perception::RenderResult r = perception::renderOverlay(photo, view.camera, all);
+      perception::RenderResult r = perception::renderOverlay(photo, view.camera, all);
+      // Which camera and which moment of the run, on the picture itself.
+      std::string caption = view.image.stem().string();
+      if (!frame.describe.is_null())
+        caption += "   key frame " + frame.label.substr(2) + ": " + frame.describe.value("command", std::string()) + " (line " +
+                   std::to_string(frame.describe.value("line", 0)) + ")";
+      const double text = std::clamp(r.image.height / 30.0, 10.0, 28.0);
+      perception::fillRect(r.image, 0, 0, std::min(r.image.width - 1, perception::textWidth(caption, text) + 16),
+                           static_cast<int>(text * 1.8), 0, 0, 0, 0.55);
+      perception::drawText(r.image, 8, static_cast<int>(text * 1.35), caption, text, 255, 255, 255);
       const std::filesystem::path file = folder / (view.image.stem().string() + frame.label + ".png");
       perception::saveImage(r.image, file);
       const auto covered = std::count_if(r.item.begin(), r.item.end(), [](int id) { return id >= 0; });

@@ -32,7 +32,8 @@ struct OverlayPictures {
 
 // One PNG per view and frame into `folder` (`<image stem><frame label>.png`), each view's
 // photograph under the content drawn through its camera (lens distortion, z-buffer,
-// transparency, outlines). Progress goes to stderr.
+// transparency, outlines), captioned with the view's name and the frame's command and line.
+// Progress goes to stderr.
 OverlayPictures drawOverlays(const std::vector<perception::View>& views, const OverlayContent& content,
                              const std::filesystem::path& folder);
 

@@ -401,7 +401,8 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
   // The same inputs and seed write the same bytes.
   ASSERT_EQ(srps(args + " --out " + (scratch_ / "b.json").string(), scratch_).exit_code, 0);
   EXPECT_EQ(slurp(scratch_ / "a.json"), slurp(scratch_ / "b.json"));
-  // The picture is a PNG of two tiles by two (the last one empty).
+  // The picture is a PNG of two tiles by two (the last one empty), 480 × 360 each, over a 64-pixel
+  // legend band.
   const std::string png = slurp(scratch_ / "grasps.png");
   ASSERT_GT(png.size(), 24u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
@@ -410,7 +411,7 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
            (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
   };
   EXPECT_EQ(be32(16), 960);
-  EXPECT_EQ(be32(20), 720);
+  EXPECT_EQ(be32(20), 720 + 64);
 }
 
 TEST_F(SrpsCli, PlanInASceneTakesTheObjectsPropertiesAndTheTable) {
