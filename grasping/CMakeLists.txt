@@ -24,5 +24,6 @@ srps_library(grasping
     grasp_planner.cpp
     plan_diagnosis.cpp
     scene_grasp_planning.cpp
+    grasp_plan_file.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS Qhull::qhull_r)

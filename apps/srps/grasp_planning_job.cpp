@@ -2,7 +2,7 @@
 
 #include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
-#include "grasping/grasp_file.hpp"
+#include "grasping/grasp_plan_file.hpp"
 #include "grasping/scene_grasp_planning.hpp"
 #include "modeling/robots/hand_description.hpp"
 
@@ -52,60 +52,15 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
             << s.family_members << " family members; seconds: corners " << s.corner_seconds << ", stars "
             << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement " << s.placement_seconds
             << ", refinement " << s.refinement_seconds << ", regions " << s.region_seconds << ")\n";
-  nlohmann::json grasps = nlohmann::json::array();
-  for (const auto& planned : outcome.plan.grasps) grasps.push_back(plannedGraspJson(planned, outcome.hand));
-  outcome.json = {{"mesh", source},
-                  {"mu", request.mu},
-                  {"seed", request.seed},
-                  {"hand", outcome.hand.description().name},
-                  {"com", vec(centre_of_gravity)},
-                  {"statistics",
-                   {{"concave_corners", s.concave_corners},
-                    {"accessible_corners", s.accessible_corners},
-                    {"triplets", s.triplets},
-                    {"star_starts", s.star_starts},
-                    {"pinch_starts", s.pinch_starts},
-                    {"star_candidates", s.star_candidates},
-                    {"force_closure", s.force_closure},
-                    {"duplicates", s.duplicates},
-                    {"hand_placed", s.hand_placed},
-                    {"family_members", s.family_members},
-                    {"refined", s.refined}}},
-                  {"grasps", grasps}};
-  if (planning.support_z) outcome.json["support_z"] = *planning.support_z;
-  if (!no_grasps.empty()) outcome.json["no_grasps_reason"] = no_grasps;
-  if (request.scene) outcome.json["scene"] = request.scene->source;
+  grasping::GraspPlanSource source_info;
+  source_info.mesh = source;
+  source_info.mu = request.mu;
+  source_info.seed = request.seed;
+  source_info.support_z = planning.support_z;
+  source_info.no_grasps_reason = no_grasps;
+  if (request.scene) source_info.scene = request.scene->source;
+  outcome.json = grasping::graspPlanJson(outcome.plan, outcome.hand, centre_of_gravity, source_info);
   return outcome;
-}
-
-nlohmann::json plannedGraspJson(const grasping::PlannedGrasp& planned, const modeling::HandModel& hand) {
-  nlohmann::json json = grasping::graspToJson(planned.grasp);
-  json["type"] = grasping::toString(planned.type);
-  json["epsilon"] = planned.quality.epsilon;
-  if (planned.irregularity) json["w"] = *planned.irregularity;
-  json["palm_pose"] = poseRows(planned.hand.world_T_palm);
-  nlohmann::json joints = nlohmann::json::array();
-  nlohmann::json fingertips = nlohmann::json::array();
-  std::size_t first_contact = 0;
-  for (std::size_t k = 0; k < planned.seats.size(); ++k) {
-    const modeling::FingerJoints& q = planned.hand.configuration.fingers[k];
-    for (int j = 0; j < 4; ++j) joints.push_back(q[j]);
-    const grasping::FingertipSeat& seat = planned.seats[k];
-    nlohmann::json contacts = nlohmann::json::array();
-    for (std::size_t c = 0; c < seat.contacts.size(); ++c) contacts.push_back(first_contact + c);
-    first_contact += seat.contacts.size();
-    nlohmann::json fingertip{{"finger", hand.finger(k).name}, {"centre", vec(seat.centre)}, {"contacts", contacts}};
-    if (k < planned.regions.size()) {
-      nlohmann::json region = nlohmann::json::array();
-      for (const grasping::FingertipSeat& place : planned.regions[k]) region.push_back(vec(place.contacts.front().position));
-      fingertip["region"] = region;
-    }
-    fingertips.push_back(std::move(fingertip));
-  }
-  json["joints"] = joints;
-  json["fingertips"] = fingertips;
-  json["min_clearance"] = planned.hand.min_clearance;
-  return json;
 }
 
 }  // namespace srps::app

@@ -44,10 +44,4 @@ struct GraspPlanOutcome {
 // timings go to stderr.
 GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request);
 
-// One planned grasp as the grasps file holds it: the grasp file of DESIGN.md (contacts, com,
-// star_centre) with the grasp's type, ε, w (form grasps), the palm pose (4×4, world_T_palm), the
-// 12 finger joints (rad, finger by finger), each fingertip's centre and contacts, and the hand's
-// estimated least clearance.
-nlohmann::json plannedGraspJson(const grasping::PlannedGrasp& planned, const modeling::HandModel& hand);
-
 }  // namespace srps::app
