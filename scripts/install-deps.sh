@@ -22,6 +22,7 @@ packages=(
   opencv-doc           # real chessboard images and clouds read in place by tests
   libcgal-demo         # real meshes (data.tar.gz) read in place by tests
   chromium             # headless screenshots: the tests look at report.html as a person does
+  libjs-three          # three.js: report.html's 3-D view of scene.glb (copied beside the report)
 )
 
 missing=()

@@ -414,7 +414,10 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
       drawScene(objects, frame.objects, 0.6, drawing);
     }
     modeling::writeFileAtomically(out / "scene.glb", gltfBinary(groups));
-    return nlohmann::json{{"file", "scene.glb"}, {"groups", groups.size()}, {"key_frames", frames.size()}};
+    // The report's 3-D view reads it with three.js, copied beside the report.
+    const bool viewer = copyViewer(out / "viewer");
+    if (!viewer) std::cerr << "pipeline: warning: three.js (Debian libjs-three) is not installed: report.html has no 3-D view\n";
+    return nlohmann::json{{"file", "scene.glb"}, {"groups", groups.size()}, {"key_frames", frames.size()}, {"viewer", viewer}};
   });
 
   summary["ok"] = stages.ok();

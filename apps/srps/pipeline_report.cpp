@@ -121,6 +121,51 @@ std::string resultLine(const nlohmann::json& stage) {
   return "";
 }
 
+// The 3-D view: scene.glb (inside the page) parsed by three.js's GLTFLoader from viewer/ beside
+// the report, turned with the mouse (OrbitControls). The page says how it went in
+// <body data-viewer="…">: "N meshes", or the error.
+constexpr const char* kViewer = R"(<script src="viewer/three.min.js"></script>
+<script src="viewer/GLTFLoader.js"></script>
+<script src="viewer/OrbitControls.js"></script>
+<script>
+(function () {
+  function status(text) {
+    document.body.setAttribute('data-viewer', text);
+    document.getElementById('viewer-status').textContent = text;
+  }
+  try {
+    var text = document.getElementById('scene-glb').textContent.replace(/\s+/g, '');
+    var bytes = Uint8Array.from(atob(text), function (c) { return c.charCodeAt(0); });
+    var canvas = document.getElementById('viewer');
+    var renderer = new THREE.WebGLRenderer({canvas: canvas, antialias: true, preserveDrawingBuffer: true});
+    renderer.setClearColor(0xf0f0f0);
+    var scene = new THREE.Scene();
+    scene.add(new THREE.AmbientLight(0xffffff, 0.6));
+    var light = new THREE.DirectionalLight(0xffffff, 0.8);
+    light.position.set(1, 2, 1.5);
+    scene.add(light);
+    var camera = new THREE.PerspectiveCamera(40, canvas.width / canvas.height, 0.01, 50);
+    new THREE.GLTFLoader().parse(bytes.buffer, '', function (gltf) {
+      scene.add(gltf.scene);
+      var box = new THREE.Box3().setFromObject(gltf.scene);
+      var centre = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3()).length();
+      camera.position.copy(centre).add(new THREE.Vector3(0.5, 0.45, 0.7).multiplyScalar(size));
+      var controls = new THREE.OrbitControls(camera, canvas);
+      controls.target.copy(centre);
+      controls.update();
+      var meshes = 0;
+      gltf.scene.traverse(function (o) { if (o.isMesh) ++meshes; });
+      var draw = function () { renderer.render(scene, camera); };
+      controls.addEventListener('change', draw);
+      draw();
+      status(meshes + ' meshes');
+    }, function (error) { status('error: ' + error); });
+  } catch (error) {
+    status('error: ' + error.message);
+  }
+})();
+</script>)";
+
 constexpr const char* kStyle = R"(
 body { font-family: sans-serif; margin: 24px; color: #222; background: #fff; }
 h1 { font-size: 22px; } h2 { font-size: 18px; margin-top: 28px; border-bottom: 1px solid #ccc; }
@@ -144,6 +189,17 @@ window.addEventListener('load', function () {
 </script>)";
 
 }  // namespace
+
+bool copyViewer(const fs::path& folder) {
+  const fs::path three = "/usr/share/javascript/three";
+  const fs::path files[] = {three / "three.min.js", three / "examples/js/loaders/GLTFLoader.js",
+                            three / "examples/js/controls/OrbitControls.js"};
+  for (const fs::path& file : files)
+    if (!fs::exists(file)) return false;
+  fs::create_directories(folder);
+  for (const fs::path& file : files) fs::copy_file(file, folder / file.filename(), fs::copy_options::overwrite_existing);
+  return true;
+}
 
 std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& folder, const std::vector<ReportView>& views) {
   std::ostringstream html;
@@ -202,6 +258,15 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
     if (!epsilons.empty()) html << barChart("ε of the ranked grasps (L1, m = 8)", epsilons, 4, "") << "\n";
   }
 
+  const bool viewer = fs::exists(folder / "scene.glb") && fs::exists(folder / "viewer" / "three.min.js") &&
+                      fs::exists(folder / "viewer" / "GLTFLoader.js") && fs::exists(folder / "viewer" / "OrbitControls.js");
+  if (viewer)
+    html << "<h2>The cell in 3-D (scene.glb)</h2>\n<p>Drag to turn, scroll to zoom: the cell, the carved object, each "
+            "grasp's contacts (red) and the robot at every key frame (translucent). <span id=\"viewer-status\"></span></p>\n"
+            "<canvas id=\"viewer\" width=\"960\" height=\"540\" style=\"border:1px solid #ccc\"></canvas>\n"
+            "<script type=\"application/octet-stream\" id=\"scene-glb\">"
+         << base64(readText(folder / "scene.glb")) << "</script>\n";
+
   for (const char* file : {"program.srps", "program.low.srps"})
     if (fs::exists(folder / file))
       html << "<h2>" << (std::string(file) == "program.srps" ? "The program" : "The compiled program") << " (" << file
@@ -233,7 +298,9 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
     html << barChart("Silhouette IoU of the model per view", ious, 3, "") << "\n";
   }
   html << barChart("Stage timings", timings, 2, " s") << "\n";
-  html << kImageCheck << "\n</body></html>\n";
+  html << kImageCheck << "\n";
+  if (viewer) html << kViewer << "\n";
+  html << "</body></html>\n";
   return html.str();
 }
 

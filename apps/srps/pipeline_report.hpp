@@ -23,7 +23,13 @@ struct ReportView {
 // `folder` (summary.json's content, grasps.json, grasps/, program.srps, program.low.srps,
 // overlays/) and `views`. Whatever a failed stage did not write is left out, and the page says
 // which stage failed and why. When the page has loaded, <body data-images-loaded="k/n"> says how
-// many of its n pictures the browser decoded.
+// many of its n pictures the browser decoded. With scene.glb and the three.js viewer in
+// `folder`/viewer/ (copyViewer), an interactive 3-D view of the cell too, whose outcome
+// <body data-viewer="N meshes"> (or the error) says.
+// three.js (Debian's libjs-three: three.min.js, its GLTFLoader and OrbitControls) copied into
+// `folder`; false, copying nothing, when it is not installed.
+bool copyViewer(const std::filesystem::path& folder);
+
 std::string pipelineReportHtml(const nlohmann::json& summary, const std::filesystem::path& folder,
                                const std::vector<ReportView>& views);
 

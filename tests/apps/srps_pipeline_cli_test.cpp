@@ -157,6 +157,12 @@ TEST(SrpsPipelineCli, SameSeedSameProgramAndAFailedStageSaysWhy) {
     EXPECT_GT(passed.ink, 0.2);
     EXPECT_GT(passed.banner, 20000u);  // the green banner, 1250 × 30 pixels or so
     EXPECT_NE(passed.dom.find("Every stage passed"), std::string::npos);
+    // The 3-D view: three.js (copied into viewer/) read scene.glb out of the page and drew it.
+    const auto viewer = passed.dom.find("data-viewer=\"");
+    ASSERT_NE(viewer, std::string::npos) << "no 3-D view in report.html";
+    const std::string meshes = passed.dom.substr(viewer + 13, passed.dom.find('"', viewer + 13) - viewer - 13);
+    EXPECT_NE(meshes.find(" meshes"), std::string::npos) << meshes;
+    EXPECT_GT(std::atoi(meshes.c_str()), 100) << meshes;
   } else {
     ADD_FAILURE() << "chromium is not installed (scripts/install-deps.sh installs it): report.html is not looked at";
   }
