@@ -16,6 +16,7 @@ add_executable(srps
   overlay_command.cpp
   carve_command.cpp
   carve_report_json.cpp
+  stage_progress.cpp
   pipeline_job.cpp
   pipeline_report.cpp
   scene_gltf.cpp

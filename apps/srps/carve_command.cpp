@@ -1,6 +1,7 @@
 #include "apps/srps/carve_report_json.hpp"
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/stage_progress.hpp"
 
 #include "carving/carve_model.hpp"
 #include "perception/multiview_dataset.hpp"
@@ -24,38 +25,6 @@ struct CarveOptions {
   carving::CarveModelOptions carving;
   std::vector<double> bbox;
   std::string out = "srps-carve";
-};
-
-// A progress bar on stderr, redrawn in place while a stage reports its share done; the other
-// stages get a line each.
-class StageProgress {
- public:
-  ~StageProgress() { finish(); }
-  void operator()(const std::string& stage, double fraction) {
-    if (stage != stage_) {
-      finish();
-      stage_ = stage;
-      if (stage != "visual_hull") std::cerr << "carve: " << stage << "...\n";
-    }
-    if (stage != "visual_hull") return;
-    const int percent = static_cast<int>(fraction * 100 + 0.5);
-    if (percent == percent_) return;
-    percent_ = percent;
-    const int width = 30, filled = static_cast<int>(fraction * width + 0.5);
-    std::cerr << "\rcarve: " << stage << " [" << std::string(static_cast<std::size_t>(filled), '#')
-              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << percent << "%" << std::flush;
-    drawn_ = true;
-  }
-
- private:
-  void finish() {
-    if (drawn_) std::cerr << '\n';
-    drawn_ = false;
-    percent_ = -1;
-  }
-  std::string stage_;
-  int percent_ = -1;
-  bool drawn_ = false;
 };
 
 }  // namespace
@@ -109,7 +78,7 @@ Command addCarveCommand(CLI::App& app) {
       const auto& b = options->bbox;
       carve.volume = modeling::AlignedBox{Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])};
     }
-    auto progress = std::make_shared<StageProgress>();
+    auto progress = std::make_shared<StageProgress>("carve: ");
     carve.progress = [progress](const std::string& stage, double fraction) { (*progress)(stage, fraction); };
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
     const carving::CarvedModel model = carving::carveModel(dataset, carve);

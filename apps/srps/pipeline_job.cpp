@@ -10,6 +10,7 @@
 #include "apps/srps/scene_drawing.hpp"
 #include "apps/srps/scene_gltf.hpp"
 #include "apps/srps/scene_robot.hpp"
+#include "apps/srps/stage_progress.hpp"
 #include "apps/srps/trace_json.hpp"
 
 #include "control/interpreter.hpp"
@@ -30,6 +31,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -242,12 +244,10 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
 
   stages.run("carving", [&] {
     carving::CarveModelOptions carve = options.carving;
-    carve.progress = [last = std::string()](const std::string& stage, double) mutable {
-      if (stage == last) return;
-      last = stage;
-      std::cerr << "pipeline:   carving: " << stage << "\n";
-    };
+    auto progress = std::make_shared<StageProgress>("pipeline:   carving: ");
+    carve.progress = [progress](const std::string& stage, double fraction) { (*progress)(stage, fraction); };
     model = carving::carveModel(*dataset, carve);
+    progress.reset();
     for (const std::string& warning : model->warnings) std::cerr << "pipeline: warning: " << warning << "\n";
     writeCarveOutputs(*model, out);
     const nlohmann::json report = carveReportJson(*model, dataset->folder.string(), carve);

@@ -1,6 +1,7 @@
 #include "apps/srps/robot_overlays.hpp"
 
 #include "apps/srps/scene_drawing.hpp"
+#include "apps/srps/stage_progress.hpp"
 #include "perception/silhouette.hpp"
 
 #include <algorithm>
@@ -16,7 +17,7 @@ OverlayPictures drawOverlays(const std::vector<perception::View>& views, const O
   if (frames.empty()) frames.emplace_back();
   for (std::size_t v = 0; v < views.size(); ++v) {
     const perception::View& view = views[v];
-    std::cerr << "\roverlay: view " << (v + 1) << "/" << views.size() << std::flush;
+    if (StageProgress::onTerminal()) std::cerr << "\roverlay: view " << (v + 1) << "/" << views.size() << std::flush;
     const perception::ColorImage photo = perception::loadColorImage(view.image);
     for (const RobotFrame& frame : frames) {
       SceneDrawing drawing;
@@ -48,7 +49,7 @@ OverlayPictures drawOverlays(const std::vector<perception::View>& views, const O
       pictures.images.push_back(r.image);
     }
   }
-  std::cerr << '\n';
+  if (StageProgress::onTerminal()) std::cerr << '\n';
   return pictures;
 }
 

@@ -607,7 +607,10 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
                                " --resolution 48 --faces 1500 --photo --out " + out.string(),
                            scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("100%"), std::string::npos) << "no progress bar";
+  // stderr is a file here, not a terminal: a plain line per stage, no bar redrawn with \r.
+  EXPECT_NE(run.err.find("carve: visual_hull...\n"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("carve: photo_hull...\n"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos) << "a progress bar in a log";
   const auto report = nlohmann::json::parse(run.out);
   EXPECT_EQ(report, nlohmann::json::parse(slurp(out / "carve.json")));
   EXPECT_EQ(report["views_used"].get<int>(), 15);
