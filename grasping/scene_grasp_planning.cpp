@@ -4,12 +4,29 @@
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace srps::grasping {
 
 MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& source, const modeling::HandModel& hand,
                                     GraspPlanningOptions options, const GraspSurroundings& surroundings) {
+  // The ray caster and the planner's grids work in metres around a robot cell: a coordinate that
+  // is not finite or lies farther out than this is a corrupt file or a mesh in other units, and
+  // is refused before anything is built for it (a vertex at 1e30 m broke the ray caster; one at
+  // 1e6 m grew the sharp-edge grid past 8 GB).
+  constexpr double kMaxCoordinate = 100.0;  // m
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& v = mesh.vertices[i];
+    if (!v.allFinite() || v.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      std::ostringstream why;
+      why.precision(17);
+      why << source << ": vertex " << i << " at (" << v.x() << ", " << v.y() << ", " << v.z()
+          << ") m lies outside the " << kMaxCoordinate << " m the planner works in around the world's origin"
+          << " (a corrupt coordinate, or a mesh in other units than metres: --scale converts)";
+      throw std::runtime_error(why.str());
+    }
+  }
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
   if (!topology.closed())
     throw std::runtime_error(source + ": the mesh is not closed (" + std::to_string(topology.boundary_edges.size()) +

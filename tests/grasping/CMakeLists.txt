@@ -4,6 +4,7 @@ srps_test(grasping_tests
     grasp_quality_test.cpp
     grasp_file_test.cpp
     grasp_plan_file_test.cpp
+    scene_grasp_planning_test.cpp
     star_equilibrium_test.cpp
     l1_three_contacts_test.cpp
     linf_incremental_test.cpp
