@@ -4,6 +4,7 @@
 #include "control/parser.hpp"
 #include "control/simulator.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -12,6 +13,15 @@
 namespace srps::app {
 
 std::string readProgramText(const std::string& path) {
+  // A folder or a device (/dev/zero) is no program, and a program of more than this is a mistake
+  // (100,000 lines are about 3 MB): refused before reading, so that nothing reads without end.
+  constexpr std::uintmax_t kMaxProgramBytes = 64u << 20;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": not a program file (a folder or a device)");
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxProgramBytes)
+    throw std::runtime_error(path + ": " + std::to_string(std::filesystem::file_size(path, ec)) +
+                             " bytes; a program may have at most 64 MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the program");
   std::ostringstream text;

@@ -52,6 +52,24 @@ TEST(SrpsRunCli, ThePickExampleRunsAndWritesATrace) {
   fs::remove_all(scratch);
 }
 
+// A folder or a device given as a program or a grasp file is an error at once (check and run
+// exited 0 on a folder; check and eval read /dev/zero without end).
+TEST(SrpsRunCli, FoldersAndDevicesAreNeitherProgramsNorGraspFiles) {
+  const fs::path scratch = test::scratchDir("srps_not_files");
+  for (const std::string& command : {std::string("check ") + scratch.string(), std::string("check /dev/zero"),
+                                     "run " + scratch.string() + " --scene " + kSource + "/data/scenes/table_block.yaml"}) {
+    const Outcome r = run(command, scratch);
+    EXPECT_EQ(r.exit_code, 1) << command;
+    EXPECT_NE(r.err.find(": not a program file (a folder or a device)"), std::string::npos) << command << ": " << r.err;
+  }
+  for (const std::string& command : {"eval " + scratch.string(), std::string("eval /dev/zero")}) {
+    const Outcome r = run(command, scratch);
+    EXPECT_EQ(r.exit_code, 1) << command;
+    EXPECT_NE(r.err.find(": not a grasp file (a folder or a device)"), std::string::npos) << command << ": " << r.err;
+  }
+  fs::remove_all(scratch);
+}
+
 TEST(SrpsRunCli, ACollisionIsReportedWithItsLineAndExitsNonZero) {
   const fs::path scratch = test::scratchDir("srps_run_collision");
   std::ofstream(scratch / "down.srps") << "; into the table\nGO P 700 0 0 180 0 0\nGOS P 700 0 -300 180 0 0\n";
