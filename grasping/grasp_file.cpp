@@ -1,5 +1,7 @@
 #include "grasping/grasp_file.hpp"
 
+#include "modeling/input_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -79,15 +81,7 @@ Grasp graspFromJson(const nlohmann::json& json, const std::string& source) {
 
 Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t> index) {
   const std::string source = path.string();
-  // A folder or a device (/dev/zero) is no grasp file, and one of more than this is a mistake:
-  // refused before reading, so that nothing reads without end.
-  constexpr std::uintmax_t kMaxGraspFileBytes = 64u << 20;
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw GraspFileError(source + ": not a grasp file (a folder or a device)");
-  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxGraspFileBytes)
-    throw GraspFileError(source + ": " + std::to_string(std::filesystem::file_size(path, ec)) +
-                         " bytes; a grasp file may have at most 64 MiB");
+  if (auto problem = modeling::inputFileProblem(path, "grasp file", 64u << 20)) throw GraspFileError(*problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw GraspFileError(source + ": cannot open the file");
   std::ostringstream buffer;

@@ -3,6 +3,7 @@ find_package(OpenMesh REQUIRED)
 srps_library(modeling
   SOURCES
     atomic_file.cpp
+    input_file.cpp
     geometry/mesh_io.cpp
     geometry/off_format.cpp
     geometry/ply_format.cpp

@@ -3,8 +3,8 @@
 #include "apps/srps/scene_robot.hpp"
 #include "control/parser.hpp"
 #include "control/simulator.hpp"
+#include "modeling/input_file.hpp"
 
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -13,15 +13,8 @@
 namespace srps::app {
 
 std::string readProgramText(const std::string& path) {
-  // A folder or a device (/dev/zero) is no program, and a program of more than this is a mistake
-  // (100,000 lines are about 3 MB): refused before reading, so that nothing reads without end.
-  constexpr std::uintmax_t kMaxProgramBytes = 64u << 20;
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw std::runtime_error(path + ": not a program file (a folder or a device)");
-  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxProgramBytes)
-    throw std::runtime_error(path + ": " + std::to_string(std::filesystem::file_size(path, ec)) +
-                             " bytes; a program may have at most 64 MiB");
+  // 100,000 lines are about 3 MB.
+  if (auto problem = modeling::inputFileProblem(path, "program file", 64u << 20)) throw std::runtime_error(*problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the program");
   std::ostringstream text;

@@ -1,6 +1,7 @@
 srps_test(modeling_tests
   SOURCES
     atomic_file_test.cpp
+    input_file_test.cpp
     mesh_io_test.cpp
     ray_caster_test.cpp
     mesh_topology_test.cpp
