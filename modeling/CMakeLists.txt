@@ -30,11 +30,14 @@ srps_library(modeling
     world/collision_world.cpp
     world/shape_distance.cpp
     world/scene.cpp
+    world/scene_entry_reader.cpp
     world/scene_description.cpp
+    world/object_library.cpp
     world/scene_writer.cpp
     world/robot_collision.cpp
     world/robot_clearance.cpp
     robots/robot_model.cpp
     geometry/sharp_edges.cpp
+    geometry/surface_samples.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS embree yaml-cpp fcl OpenMeshTools)

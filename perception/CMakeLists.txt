@@ -1,6 +1,10 @@
 # OpenCV stays private: perception's headers expose only Eigen and our own types.
 # aruco (ChArUco boards) comes from the contrib modules (libopencv-contrib-dev).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+# PCL (recognition and point clouds) stays private too. VTK's config, which PCL pulls in, needs
+# MPI's C target to exist first (DESIGN.md, known build pitfalls).
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters registration sample_consensus)
 srps_library(perception
   SOURCES
     calibration.cpp
@@ -14,6 +18,14 @@ srps_library(perception
     pmvs_dataset.cpp
     overlay_meshes.cpp
     overlay_renderer.cpp
+    point_cloud.cpp
+    pose_consensus.cpp
+    recognition.cpp
     silhouette.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen
-  PRIVATE_DEPS ${OpenCV_LIBS})
+  PRIVATE_DEPS ${OpenCV_LIBS} ${PCL_LIBRARIES})
+target_include_directories(srps_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(srps_perception PRIVATE ${PCL_DEFINITIONS})
+# GCC 12 reports false -Warray-bounds inside Eigen's SSE loads of 3-float vectors that PCL's
+# registration templates instantiate (Eigen issue 2506, GCC bug 106247).
+set_source_files_properties(recognition.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)

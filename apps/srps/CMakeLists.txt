@@ -23,6 +23,8 @@ add_executable(srps
   pipeline_command.cpp
   regression_manifest.cpp
   regress_command.cpp
+  recognize_command.cpp
+  output_check.cpp
   trace_json.cpp
   robot_overlays.cpp
   demo_command.cpp

@@ -28,5 +28,6 @@ Command addRunCommand(CLI::App& app);
 Command addCompileCommand(CLI::App& app);
 Command addPipelineCommand(CLI::App& app);
 Command addRegressCommand(CLI::App& app);
+Command addRecognizeCommand(CLI::App& app);
 
 }  // namespace srps::app

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                                           srps::app::addCalibrateCommand(app), srps::app::addOverlayCommand(app),
                                           srps::app::addCarveCommand(app),
                                           srps::app::addCompileCommand(app), srps::app::addRunCommand(app),
-                                          srps::app::addPipelineCommand(app), srps::app::addRegressCommand(app),
+                                          srps::app::addPipelineCommand(app), srps::app::addRegressCommand(app), srps::app::addRecognizeCommand(app),
                                           srps::app::addDemoCommand(app)};
 
   try {

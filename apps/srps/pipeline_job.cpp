@@ -185,9 +185,7 @@ class StageRunner {
 
 void PipelineOptions::setObjectPose(const std::vector<double>& p) {
   if (p.size() != 6) throw std::invalid_argument("an object pose is X Y Z ROLL PITCH YAW, 6 numbers");
-  world_T_dataset = Eigen::Isometry3d::Identity();
-  world_T_dataset.linear() = modeling::rotationFromRpy(p[3] * kDegree, p[4] * kDegree, p[5] * kDegree);
-  world_T_dataset.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  world_T_dataset = modeling::poseFromXyzRpyDegrees(p[0], p[1], p[2], p[3], p[4], p[5]);
 }
 
 void PipelineOptions::setWorkingVolume(const std::vector<double>& b) {

@@ -149,8 +149,34 @@ OrientationReport orientOutward(Mesh& mesh) {
   }
   std::vector<char> reverse(topo.components, 0);
   const bool nested_possible = topo.components > 1;
+  const bool any_open = std::find(component_closed.begin(), component_closed.end(), 0) != component_closed.end();
   std::unique_ptr<RayCaster> caster;
-  if (nested_possible) caster = std::make_unique<RayCaster>(mesh);
+  if (nested_possible || any_open) caster = std::make_unique<RayCaster>(mesh);
+  // Open components (a scan with holes, a model missing a face): each triangle's normal votes by
+  // the parity of the surface crossings ahead of it, odd meaning it looks into the solid; the
+  // majority of up to 31 triangles spread over the component decides.
+  if (any_open) {
+    std::vector<std::vector<int>> members(topo.components);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      if (!component_closed[topo.component_of_triangle[t]]) members[topo.component_of_triangle[t]].push_back(static_cast<int>(t));
+    const double offset = 1e-7 * (box.max - box.min).norm();
+    for (int c = 0; c < topo.components; ++c) {
+      if (component_closed[c] || members[c].empty()) continue;
+      int inward = 0, outward = 0;
+      const std::size_t step = std::max<std::size_t>(1, members[c].size() / 31);
+      for (std::size_t k = 0; k < members[c].size(); k += step) {
+        const int t = members[c][k];
+        const Eigen::Vector3d area_normal = mesh.areaNormal(static_cast<std::size_t>(t));
+        if (!(area_normal.norm() > 0.0)) continue;
+        const Eigen::Vector3d n = area_normal.normalized();
+        const Eigen::Vector3d from = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0 + offset * n;
+        const Eigen::Vector3d dir = n + 0.01 * Eigen::Vector3d(0.5773, 0.5774, 0.5775);
+        const std::size_t crossings = caster->allHits(from, dir).size();
+        (crossings % 2 == 1 ? inward : outward) += 1;
+      }
+      reverse[c] = inward > outward;
+    }
+  }
   for (int c = 0; c < topo.components; ++c) {
     if (!component_closed[c] || volume[c] == 0.0) continue;
     int depth = 0;  // how many other closed components enclose this one

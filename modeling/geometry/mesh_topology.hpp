@@ -40,7 +40,8 @@ struct OrientationReport {
 
 // Makes the winding consistent across every manifold edge and, for closed components, outward:
 // a closed component nested inside an odd number of others bounds a cavity and faces inward.
-// Open components keep the winding of their first triangle.
+// Open components (scans with holes) face the side that most of their triangles see out of the
+// solid: a normal that crosses the surface an odd number of times looks inward.
 OrientationReport orientOutward(Mesh& mesh);
 
 }  // namespace srps::modeling

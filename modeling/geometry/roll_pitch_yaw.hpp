@@ -15,6 +15,15 @@ inline Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw) {
       .toRotationMatrix();
 }
 
+// The pose a command line gives as X Y Z (m) ROLL PITCH YAW (degrees).
+inline Eigen::Isometry3d poseFromXyzRpyDegrees(double x, double y, double z, double roll, double pitch, double yaw) {
+  constexpr double degree = 0.017453292519943295;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = rotationFromRpy(roll * degree, pitch * degree, yaw * degree);
+  pose.translation() = Eigen::Vector3d(x, y, z);
+  return pose;
+}
+
 // (roll, pitch, yaw) of a rotation, pitch in [−π/2, π/2]; at pitch = ±π/2 only roll ∓ yaw is
 // determined and yaw is reported for the whole turn.
 inline Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& r) {

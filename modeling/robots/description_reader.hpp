@@ -59,14 +59,18 @@ class DescriptionReader {
   // and its default used without a word.
   void requireMapping(const YAML::Node& node, const std::string& field,
                       std::initializer_list<const char*> allowed) const {
+    requireMapping(node, field, std::vector<std::string>(allowed.begin(), allowed.end()));
+  }
+  void requireMapping(const YAML::Node& node, const std::string& field,
+                      const std::vector<std::string>& allowed) const {
     if (!node.IsMap()) fail(field, "expected a mapping, got " + describeNode(node), node);
     for (const auto& entry : node) {
       const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
       bool known = false;
-      for (const char* name : allowed) known = known || key == name;
+      for (const std::string& name : allowed) known = known || key == name;
       if (!known) {
         std::string list;
-        for (const char* name : allowed) list += std::string(list.empty() ? "" : ", ") + name;
+        for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
         fail(field.empty() ? key : field + "." + key,
              "unknown field (expected one of: " + list + ")", entry.first);
       }

@@ -2,6 +2,8 @@ srps_test(modeling_tests
   SOURCES
     atomic_file_test.cpp
     input_file_test.cpp
+    object_library_test.cpp
+    surface_samples_test.cpp
     mesh_io_test.cpp
     ray_caster_test.cpp
     mesh_topology_test.cpp

@@ -9,4 +9,7 @@ srps_test(perception_tests
     multiview_dataset_test.cpp
     overlay_renderer_test.cpp
     silhouette_test.cpp
+    recognition_test.cpp
+    pose_consensus_test.cpp
+    point_cloud_test.cpp
   DEPS srps::perception ${OpenCV_LIBS})

@@ -1,0 +1,469 @@
+#include "perception/recognition.hpp"
+
+#include "perception/pose_consensus.hpp"
+
+#include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/ray_caster.hpp"
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
+#include <pcl/console/print.h>
+#include <pcl/features/fpfh_omp.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+#include <pcl/registration/icp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <optional>
+#include <thread>
+
+namespace srps::perception {
+namespace {
+
+using Point = pcl::PointNormal;
+using Cloud = pcl::PointCloud<Point>;
+using Feature = pcl::FPFHSignature33;
+using Features = pcl::PointCloud<Feature>;
+
+// Neighbourhoods in leaves: normals over a few leaves are smooth but still local; FPFH needs the
+// neighbours' normals' neighbours, so its radius is about twice as large (PCL's alignment
+// tutorial uses the same proportions).
+constexpr double kNormalRadius = 2.5;
+constexpr double kFeatureRadius = 5.0;
+// A voxel grid of more cells than this is a leaf far too small for the cloud.
+constexpr double kMaxVoxels = 1e12;
+// Consensus poses per object that ICP refines, best verified first.
+constexpr std::size_t kRefinedHypotheses = 2;
+
+Point toPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+  Point point;
+  point.getVector3fMap() = p.cast<float>();
+  point.getNormalVector3fMap() = n.cast<float>();
+  point.curvature = 0.0f;
+  return point;
+}
+
+Cloud::Ptr toCloud(const PointCloud& cloud) {
+  Cloud::Ptr out(new Cloud);
+  out->reserve(cloud.points.size());
+  for (std::size_t i = 0; i < cloud.points.size(); ++i)
+    out->push_back(toPoint(cloud.points[i], cloud.normals.empty() ? Eigen::Vector3d::Zero() : cloud.normals[i]));
+  return out;
+}
+
+void checkLeaf(const Cloud& cloud, double leaf, const std::string& what) {
+  Eigen::Vector4f low, high;
+  pcl::getMinMax3D(cloud, low, high);
+  const Eigen::Vector3d cells = ((high - low).head<3>().cast<double>() / leaf).array() + 1.0;
+  if (!(cells.prod() <= kMaxVoxels))
+    throw RecognitionError(what + " spans " + std::to_string(cells.prod()) + " voxels of " + std::to_string(leaf) +
+                           " m, more than " + std::to_string(kMaxVoxels) + ": the leaf is too small for it (or the units are wrong)");
+}
+
+// One point per occupied voxel at the voxel's centroid; averaged normals are made unit again.
+Cloud::Ptr thin(const Cloud::Ptr& cloud, double leaf) {
+  Cloud::Ptr out(new Cloud);
+  pcl::VoxelGrid<Point> grid;
+  grid.setLeafSize(static_cast<float>(leaf), static_cast<float>(leaf), static_cast<float>(leaf));
+  grid.setInputCloud(cloud);
+  grid.filter(*out);
+  for (Point& p : out->points) {
+    const Eigen::Vector3f n = p.getNormalVector3fMap();
+    p.getNormalVector3fMap() = n.norm() > 1e-6f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::Zero();
+  }
+  return out;
+}
+
+// Normals from the neighbourhood, turned towards the viewpoint (a scan) or away from the
+// cloud's centroid (samples around a whole object).
+void estimateNormals(Cloud& cloud, double leaf, const std::optional<Eigen::Vector3d>& viewpoint) {
+  Cloud::Ptr input(new Cloud(cloud));
+  pcl::NormalEstimationOMP<Point, Point> estimation;
+  estimation.setRadiusSearch(kNormalRadius * leaf);
+  estimation.setInputCloud(input);
+  Eigen::Vector4f centre;
+  pcl::compute3DCentroid(*input, centre);
+  if (viewpoint) estimation.setViewPoint(static_cast<float>(viewpoint->x()), static_cast<float>(viewpoint->y()), static_cast<float>(viewpoint->z()));
+  estimation.compute(cloud);
+  for (Point& p : cloud.points) {
+    Eigen::Vector3f n = p.getNormalVector3fMap();
+    if (!n.allFinite()) {
+      p.getNormalVector3fMap() = Eigen::Vector3f::Zero();
+      continue;
+    }
+    if (!viewpoint && n.dot(p.getVector3fMap() - centre.head<3>()) < 0.0f) p.getNormalVector3fMap() = -n;
+  }
+}
+
+// Points without a usable normal cannot be described: dropped.
+Cloud::Ptr withNormals(const Cloud::Ptr& cloud) {
+  Cloud::Ptr out(new Cloud);
+  for (const Point& p : cloud->points)
+    if (p.getNormalVector3fMap().norm() > 0.5f) out->push_back(p);
+  return out;
+}
+
+Features::Ptr describe(const Cloud::Ptr& cloud, double leaf, unsigned threads) {
+  Features::Ptr features(new Features);
+  pcl::FPFHEstimationOMP<Point, Point, Feature> estimation;
+  estimation.setNumberOfThreads(threads);
+  estimation.setRadiusSearch(kFeatureRadius * leaf);
+  estimation.setInputCloud(cloud);
+  estimation.setInputNormals(cloud);
+  estimation.compute(*features);
+  return features;
+}
+
+// An object's surface as the recognizer sees it: samples three to a leaf, one kept per voxel.
+Cloud::Ptr surfaceCloud(const modeling::Mesh& mesh, double leaf, std::uint32_t seed, const std::string& name) {
+  const Cloud::Ptr dense = toCloud(cloudFromMesh(mesh, leaf / 3.0, seed));
+  checkLeaf(*dense, leaf, name);
+  return withNormals(thin(dense, leaf));
+}
+
+// The input on a grid of `leaf`, with its own normals averaged per voxel or, when it has none,
+// normals estimated from the neighbourhood.
+Cloud::Ptr inputCloud(const Cloud::Ptr& raw, double leaf, bool has_normals, const std::optional<Eigen::Vector3d>& viewpoint) {
+  Cloud::Ptr cloud = thin(raw, leaf);
+  if (!has_normals) estimateNormals(*cloud, leaf, viewpoint);
+  return withNormals(cloud);
+}
+
+struct PreparedObject {
+  const modeling::LibraryObject* entry = nullptr;
+  Cloud::Ptr cloud;  // thinned surface samples, object frame
+  Features::Ptr features;
+  std::shared_ptr<const modeling::RayCaster> caster;  // the object's mesh, for what hides what
+};
+
+struct PreparedInput {
+  Cloud::Ptr cloud;
+  OrientedPoints oriented;  // the same points for the consensus
+  Features::Ptr features;
+  pcl::KdTreeFLANN<Feature> feature_tree;
+  pcl::KdTreeFLANN<Point> tree;
+  std::optional<Eigen::Vector3d> viewpoint;
+};
+
+struct Candidate {
+  Detection detection;
+  std::vector<char> explained;  // per thinned input point: within inlier_distance of the object
+};
+
+// Which object samples the input could show at this pose: all of them for a cloud around the
+// object, else those facing the viewpoint that the object itself does not hide.
+std::vector<int> visibleSamples(const PreparedObject& object, const Eigen::Isometry3d& input_T_object,
+                                const std::optional<Eigen::Vector3d>& viewpoint, double leaf) {
+  std::vector<int> visible;
+  const Cloud& samples = *object.cloud;
+  if (!viewpoint) {
+    visible.resize(samples.size());
+    std::iota(visible.begin(), visible.end(), 0);
+    return visible;
+  }
+  const Eigen::Vector3d eye = input_T_object.inverse() * *viewpoint;  // object frame
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector3d p = samples[i].getVector3fMap().cast<double>();
+    const Eigen::Vector3d n = samples[i].getNormalVector3fMap().cast<double>();
+    const Eigen::Vector3d towards = eye - p;
+    if (n.dot(towards) <= 0.0) continue;
+    // Leave the surface by a fraction of a leaf so that the sample's own triangle is not hit.
+    const Eigen::Vector3d start = p + 0.05 * leaf * n;
+    if (object.caster->firstHit(start, eye - start, (eye - start).norm())) continue;
+    visible.push_back(static_cast<int>(i));
+  }
+  return visible;
+}
+
+// Whether a placed object sample lies on an input point's surface: the point is within a leaf
+// (the grid's spacing, so a neighbour always exists on a matched surface), the sample is within
+// `surface_distance` of the point's tangent plane, and the two normals agree to within 45°.
+// Clutter near a wrong pose passes the first test easily and the other two rarely.
+std::optional<double> surfaceGap(const Point& sample, const Point& point, double leaf, double surface_distance) {
+  const Eigen::Vector3d q = sample.getVector3fMap().cast<double>(), s = point.getVector3fMap().cast<double>();
+  const Eigen::Vector3d nq = sample.getNormalVector3fMap().cast<double>(), ns = point.getNormalVector3fMap().cast<double>();
+  if ((q - s).norm() > leaf || nq.dot(ns) < std::cos(std::numbers::pi / 4)) return std::nullopt;
+  const double gap = std::abs(ns.dot(q - s));
+  if (gap > surface_distance) return std::nullopt;
+  return gap;
+}
+
+// The object's samples, points and normals, in the input frame.
+Cloud::Ptr placedSamples(const PreparedObject& object, const Eigen::Isometry3d& input_T_object) {
+  Cloud::Ptr placed(new Cloud);
+  const Eigen::Matrix3f rotation = input_T_object.linear().cast<float>();
+  for (const Point& sample : object.cloud->points) {
+    Point q = sample;
+    q.getVector3fMap() = (input_T_object * sample.getVector3fMap().cast<double>()).cast<float>();
+    q.getNormalVector3fMap() = rotation * sample.getNormalVector3fMap();
+    placed->push_back(q);
+  }
+  return placed;
+}
+
+// Scores a pose: the share of visible object samples on the input's surface and their RMS
+// distance from it.
+Candidate verify(const PreparedObject& object, const PreparedInput& input, const Eigen::Isometry3d& input_T_object,
+                 double leaf, double surface_distance) {
+  Candidate candidate;
+  Detection& d = candidate.detection;
+  d.name = d.best_match = object.entry->object.name;
+  d.input_T_object = input_T_object;
+  const std::vector<int> visible = visibleSamples(object, input_T_object, input.viewpoint, leaf);
+  d.visible_samples = visible.size();
+  std::vector<int> index(1);
+  std::vector<float> squared(1);
+  double sum = 0.0;
+  const Cloud::Ptr placed = placedSamples(object, input_T_object);
+  for (const int i : visible) {
+    const Point& q = (*placed)[static_cast<std::size_t>(i)];
+    if (input.tree.nearestKSearch(q, 1, index, squared) < 1) continue;
+    if (const auto gap = surfaceGap(q, (*input.cloud)[static_cast<std::size_t>(index[0])], leaf, surface_distance)) {
+      ++d.inlier_samples;
+      sum += *gap * *gap;
+    }
+  }
+  d.score = visible.empty() ? 0.0 : static_cast<double>(d.inlier_samples) / static_cast<double>(visible.size());
+  d.rms = d.inlier_samples == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(d.inlier_samples));
+  return candidate;
+}
+
+// Which input points lie on the placed object's surface, and their share of the input.
+void explainInput(Candidate& candidate, const PreparedObject& object, const PreparedInput& input, double leaf,
+                  double surface_distance) {
+  Cloud::Ptr placed = placedSamples(object, candidate.detection.input_T_object);
+  pcl::KdTreeFLANN<Point> object_tree;
+  object_tree.setInputCloud(placed);
+  std::vector<int> index(1);
+  std::vector<float> squared(1);
+  candidate.explained.assign(input.cloud->size(), 0);
+  std::size_t explained = 0;
+  for (std::size_t i = 0; i < input.cloud->size(); ++i)
+    if (object_tree.nearestKSearch((*input.cloud)[i], 1, index, squared) == 1 &&
+        surfaceGap((*placed)[static_cast<std::size_t>(index[0])], (*input.cloud)[i], leaf, surface_distance)) {
+      candidate.explained[i] = 1;
+      ++explained;
+    }
+  candidate.detection.input_share =
+      input.cloud->empty() ? 0.0 : static_cast<double>(explained) / static_cast<double>(input.cloud->size());
+}
+
+Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& matrix) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Matrix3d r = matrix.block<3, 3>(0, 0).cast<double>();
+  // Re-orthonormalise: the float matrix is a rotation only to about 1e-7.
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  pose.linear() = svd.matrixU() * svd.matrixV().transpose();
+  pose.translation() = matrix.block<3, 1>(0, 3).cast<double>();
+  return pose;
+}
+
+// Point-to-plane ICP of the object's samples that the input can show (the far side of a scanned
+// object has no partner) onto `target`, reaching out `reaches` in turn.
+Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
+                         const std::optional<Eigen::Vector3d>& viewpoint, const Eigen::Isometry3d& guess,
+                         double leaf, std::initializer_list<double> reaches) {
+  const std::vector<int> visible = visibleSamples(object, guess, viewpoint, leaf);
+  if (visible.size() < 10) return guess;
+  // Every step of ICP searches the input once per source point; an even subset of at most this
+  // many constrains the six degrees of freedom as well.
+  constexpr std::size_t kMaxSource = 1500;
+  const std::size_t stride = (visible.size() + kMaxSource - 1) / kMaxSource;
+  Cloud::Ptr source(new Cloud);
+  for (std::size_t k = 0; k < visible.size(); k += stride) source->push_back((*object.cloud)[static_cast<std::size_t>(visible[k])]);
+  Eigen::Matrix4f pose = guess.matrix().cast<float>();
+  for (const double reach : reaches) {
+    pcl::IterativeClosestPointWithNormals<Point, Point> icp;
+    icp.setInputSource(source);
+    icp.setInputTarget(target);
+    icp.setMaxCorrespondenceDistance(reach);
+    icp.setMaximumIterations(15);
+    icp.setTransformationEpsilon(1e-8);
+    Cloud aligned;
+    icp.align(aligned, pose);
+    if (!icp.hasConverged() || !icp.getFinalTransformation().allFinite()) break;
+    pose = icp.getFinalTransformation();
+  }
+  return toIsometry(pose);
+}
+
+OrientedPoints orientedPoints(const Cloud& cloud) {
+  OrientedPoints out;
+  for (const Point& p : cloud.points) {
+    out.points.push_back(p.getVector3fMap().cast<double>());
+    out.normals.push_back(p.getNormalVector3fMap().cast<double>());
+  }
+  return out;
+}
+
+// Each object point matched to the input points of the `per_point` most similar features
+// (FPFH histograms compared by Euclidean distance, as PCL's own registration does).
+std::vector<PointMatch> featureMatches(const Features& object, const pcl::KdTreeFLANN<Feature>& input_features,
+                                       int per_point) {
+  std::vector<PointMatch> matches;
+  std::vector<int> index(static_cast<std::size_t>(per_point));
+  std::vector<float> squared(static_cast<std::size_t>(per_point));
+  for (std::size_t i = 0; i < object.size(); ++i) {
+    if (!std::isfinite(object[i].histogram[0])) continue;  // too few neighbours to describe
+    const int found = input_features.nearestKSearch(object[i], per_point, index, squared);
+    for (int k = 0; k < found; ++k) matches.push_back({static_cast<int>(i), index[static_cast<std::size_t>(k)]});
+  }
+  return matches;
+}
+
+Candidate registerObject(const PreparedObject& object, const PreparedInput& input, const RecognitionOptions& options,
+                         double leaf, double inlier_distance, std::size_t object_index) {
+  Candidate best;
+  best.detection.name = best.detection.best_match = object.entry->object.name;
+  best.detection.score = -1.0;
+  PoseConsensusOptions consensus;
+  consensus.iterations = options.iterations;
+  consensus.inlier_distance = 1.5 * leaf;
+  consensus.min_edge = 2.0 * leaf;
+  consensus.hypotheses = static_cast<std::size_t>(options.hypotheses);
+  consensus.seed = options.seed + 104729u * static_cast<std::uint32_t>(object_index);
+  const std::vector<PointMatch> matches = featureMatches(*object.features, input.feature_tree, 2);
+  const std::vector<PoseHypothesis> hypotheses = consensusPoses(orientedPoints(*object.cloud), input.oriented, matches, consensus);
+  // Every hypothesis is scored as it stands; ICP, the expensive part, refines the two best.
+  std::vector<Candidate> scored;
+  for (const PoseHypothesis& hypothesis : hypotheses) scored.push_back(verify(object, input, hypothesis.input_T_object, leaf, inlier_distance));
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
+  for (std::size_t k = 0; k < scored.size() && k < kRefinedHypotheses; ++k) {
+    const Eigen::Isometry3d refined =
+        refine(object, input.cloud, input.viewpoint, scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
+    Candidate candidate = verify(object, input, refined, leaf, inlier_distance);
+    if (candidate.detection.score < scored[k].detection.score) candidate = std::move(scored[k]);
+    if (candidate.detection.score > best.detection.score) best = std::move(candidate);
+  }
+  if (best.detection.score < 0.0) {
+    best.detection.score = 0.0;
+    best.explained.assign(input.cloud->size(), 0);
+  } else {
+    explainInput(best, object, input, leaf, inlier_distance);
+  }
+  return best;
+}
+
+double diameter(const modeling::Mesh& mesh) {
+  const modeling::AlignedBox box = modeling::boundingBox(mesh);
+  return (box.max - box.min).norm();
+}
+
+}  // namespace
+
+double defaultRecognitionLeaf(const modeling::ObjectLibrary& library) {
+  std::vector<double> sizes;
+  for (const modeling::LibraryObject& entry : library.objects) sizes.push_back(diameter(entry.object.mesh));
+  if (sizes.empty()) return 0.0;
+  std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2), sizes.end());
+  return sizes[sizes.size() / 2] / 64.0;
+}
+
+RecognitionResult recognizeObjects(const PointCloud& input, const modeling::ObjectLibrary& library,
+                                   const RecognitionOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  if (input.points.empty()) throw RecognitionError("the input has no points");
+  if (!input.normals.empty() && input.normals.size() != input.points.size())
+    throw RecognitionError("the input has " + std::to_string(input.normals.size()) + " normals for " +
+                           std::to_string(input.points.size()) + " points");
+  if (library.objects.empty()) throw RecognitionError("the library holds no objects");
+  if (!(options.min_score >= 0.0 && options.min_score <= 1.0))
+    throw RecognitionError("the minimum score must lie in [0, 1]");
+  if (options.iterations < 1 || options.iterations > 10'000'000)
+    throw RecognitionError("the consensus iterations must lie in [1, 10000000]");
+  const double leaf = options.leaf > 0.0 ? options.leaf : defaultRecognitionLeaf(library);
+  if (!(leaf > 0.0) || !std::isfinite(leaf)) throw RecognitionError("the voxel leaf must be a positive length");
+  const double inlier_distance = options.inlier_distance > 0.0 ? options.inlier_distance : leaf / 3.0;
+
+  PreparedInput prepared;
+  const Cloud::Ptr raw = toCloud(input);
+  checkLeaf(*raw, leaf, "the input");
+  prepared.viewpoint = input.viewpoint;
+  prepared.cloud = inputCloud(raw, leaf, !input.normals.empty(), input.viewpoint);
+  if (prepared.cloud->size() < 10)
+    throw RecognitionError("the input has " + std::to_string(prepared.cloud->size()) + " points on a " +
+                           std::to_string(leaf) + " m grid; recognition needs at least 10 (is the leaf or the unit right?)");
+  const unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
+                                               : std::max(1u, std::thread::hardware_concurrency());
+  prepared.features = describe(prepared.cloud, leaf, threads);
+  prepared.tree.setInputCloud(prepared.cloud);
+  prepared.oriented = orientedPoints(*prepared.cloud);
+  // Matching in the 33-dimensional feature space is the costliest search; a neighbour within
+  // twice the true nearest distance serves as well (measured: the same detections and poses on
+  // the surface-matching scans, half the matching time).
+  prepared.feature_tree.setEpsilon(1.0f);
+  prepared.feature_tree.setInputCloud(prepared.features);
+
+  // The objects are registered in parallel, one per thread (each with its own seed, so the
+  // outcome does not depend on the order); the input is shared read-only.
+  std::vector<std::optional<Candidate>> found(library.objects.size());
+  std::vector<std::exception_ptr> failures(library.objects.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&]() {
+    for (std::size_t k = next++; k < library.objects.size(); k = next++) {
+      try {
+        const modeling::LibraryObject& entry = library.objects[k];
+        PreparedObject object;
+        object.entry = &entry;
+        object.cloud = surfaceCloud(entry.object.mesh, leaf, options.seed, entry.object.name);
+        if (object.cloud->size() < 10) continue;  // smaller than a few leaves: it cannot be told apart
+        object.caster = std::make_shared<modeling::RayCaster>(entry.object.mesh);
+        object.features = describe(object.cloud, leaf, 1);
+        found[k] = registerObject(object, prepared, options, leaf, inlier_distance, k);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads, library.objects.size()); ++t) workers.emplace_back(work);
+  work();
+  for (std::thread& worker : workers) worker.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  std::vector<Candidate> candidates;
+  for (std::optional<Candidate>& candidate : found)
+    if (candidate) candidates.push_back(std::move(*candidate));
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
+
+  RecognitionResult result;
+  result.leaf = leaf;
+  result.inlier_distance = inlier_distance;
+  result.input_points = prepared.cloud->size();
+  for (const Candidate& candidate : candidates) result.candidates.push_back(candidate.detection);
+  std::vector<const Candidate*> accepted;
+  for (const Candidate& candidate : candidates) {
+    if (candidate.detection.score < options.min_score) break;
+    const std::size_t own = static_cast<std::size_t>(std::count(candidate.explained.begin(), candidate.explained.end(), 1));
+    bool duplicate = false;
+    for (const Candidate* better : accepted) {
+      std::size_t shared = 0;
+      for (std::size_t i = 0; i < candidate.explained.size(); ++i) shared += candidate.explained[i] && better->explained[i];
+      duplicate = duplicate || 2 * shared > own;
+    }
+    if (duplicate) continue;
+    accepted.push_back(&candidate);
+  }
+  for (const Candidate* candidate : accepted) result.detections.push_back(candidate->detection);
+  if (result.detections.empty()) {
+    Detection unknown = candidates.empty() ? Detection{} : candidates.front().detection;
+    if (candidates.empty()) unknown.best_match = "";
+    unknown.name = "unknown";
+    result.detections.push_back(unknown);
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace srps::perception

@@ -1,0 +1,104 @@
+// `srps recognize` as a user runs it, on OpenCV's surface-matching scans (opencv-doc).
+
+#include "modeling/world/scene_description.hpp"
+#include "tests/apps/cli_process.hpp"
+#include "tests/support/test_data.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Geometry>
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace srps;
+using ::testing::HasSubstr;
+
+namespace {
+
+const fs::path kSurfaceMatching = "/usr/share/doc/opencv-doc/examples/surface_matching/data";
+
+fs::path writeLibrary(const fs::path& folder) {
+  fs::create_directories(folder);
+  std::ofstream(folder / "library.yaml") << "units: mm\nobjects:\n  - name: parasaurolophus\n    mesh: "
+                                         << (kSurfaceMatching / "parasaurolophus_6700.ply").string()
+                                         << "\n    mu: 0.6\n    mass: 0.25\n";
+  return folder;
+}
+
+}  // namespace
+
+TEST(RecognizeCli, FindsTheParasaurolophusAndWritesASceneOfIt) {
+  if (!fs::exists(kSurfaceMatching / "rs22_proc2.ply"))
+    GTEST_SKIP() << "OpenCV's surface-matching data (opencv-doc) not found; install it with scripts/install-deps.sh";
+  const fs::path dir = test::scratchDir("recognize_cli");
+  const fs::path library = writeLibrary(dir / "library");
+  const std::string cell = std::string(SRPS_SOURCE_DIR) + "/data/scenes/pipeline_cell.yaml";
+  const test::ProcessResult run =
+      test::srps("recognize --library " + library.string() + " " + (kSurfaceMatching / "rs22_proc2.ply").string() +
+                     " --units mm --out " + (dir / "detections.json").string() + " --scene-out " +
+                     (dir / "scene.yaml").string() + " --scene " + cell + " --input-pose 0.6 0 0.2 0 0 90",
+                 dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(test::slurp(dir / "detections.json"));
+  ASSERT_EQ(result["detections"].size(), 1u);
+  const nlohmann::json& found = result["detections"][0];
+  EXPECT_EQ(found["name"], "parasaurolophus");
+  EXPECT_GT(found["score"].get<double>(), 0.4);
+  EXPECT_EQ(result["inputs"][0]["kind"], "scan mesh");
+  Eigen::Matrix4d pose;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) pose(r, c) = found["pose"][r][c].get<double>();
+  const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
+  EXPECT_LT((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+  EXPECT_NEAR(rotation.determinant(), 1.0, 1e-9);
+  EXPECT_EQ(pose.row(3), Eigen::RowVector4d(0, 0, 0, 1));
+
+  // The scene: the cell's bodies plus the detection, placed by world_T_input, with the library's
+  // properties.
+  const modeling::Scene scene = modeling::loadScene(dir / "scene.yaml");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_EQ(scene.objects[0].name, "parasaurolophus");
+  EXPECT_DOUBLE_EQ(scene.objects[0].mu, 0.6);
+  EXPECT_DOUBLE_EQ(scene.objects[0].mass, 0.25);
+  EXPECT_EQ(scene.obstacles.size(), 3u);
+  Eigen::Isometry3d world_T_input = Eigen::Isometry3d::Identity();
+  world_T_input.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  world_T_input.translation() = Eigen::Vector3d(0.6, 0, 0.2);
+  EXPECT_LT((scene.objects[0].world_T_object.matrix() - (world_T_input * Eigen::Isometry3d(pose)).matrix()).norm(), 1e-9);
+}
+
+TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
+  const fs::path dir = test::scratchDir("recognize_cli_bad");
+  const fs::path library = dir / "library";
+  fs::create_directories(library);
+  std::ofstream(library / "cube.off") << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                                         "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  std::ofstream(dir / "empty.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
+                                      "HEIGHT 1\nPOINTS 0\nDATA ascii\n";
+
+  test::ProcessResult run = test::srps("recognize --library " + (dir / "none").string() + " " + (dir / "empty.pcd").string(), dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("none: no such folder (a model library is a folder of meshes)"));
+
+  run = test::srps("recognize --library " + library.string() + " " + (dir / "empty.pcd").string(), dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("empty.pcd: the cloud has no points with finite coordinates"));
+
+  run = test::srps("recognize --library " + library.string() + " " + (dir / "missing.ply").string(), dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("missing.ply"));
+
+  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --out " +
+                       (dir / "no" / "such" / "folder.json").string(),
+                   dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("folder.json: cannot write it: the folder"));
+
+  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --min-score 2", dir);
+  EXPECT_EQ(run.exit_code, 2);
+  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --units inch", dir);
+  EXPECT_EQ(run.exit_code, 2);
+}
