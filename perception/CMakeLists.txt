@@ -4,7 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 # PCL (recognition and point clouds) stays private too. VTK's config, which PCL pulls in, needs
 # MPI's C target to exist first (DESIGN.md, known build pitfalls).
 find_package(MPI COMPONENTS C)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters registration sample_consensus)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters registration sample_consensus segmentation)
 srps_library(perception
   SOURCES
     calibration.cpp

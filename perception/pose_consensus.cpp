@@ -1,5 +1,6 @@
 #include "perception/pose_consensus.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -145,6 +146,42 @@ std::vector<PoseHypothesis> consensusPoses(const OrientedPoints& object, const O
     if (count >= kept[k].inliers) kept[k] = {refit, count};
   }
   return kept;
+}
+
+namespace {
+
+struct PrincipalFrame {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns, largest spread first
+};
+
+PrincipalFrame principalFrame(const std::vector<Eigen::Vector3d>& points) {
+  PrincipalFrame frame;
+  for (const Eigen::Vector3d& p : points) frame.centroid += p;
+  frame.centroid /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) covariance += (p - frame.centroid) * (p - frame.centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  // Eigen sorts the eigenvalues increasingly.
+  for (int k = 0; k < 3; ++k) frame.axes.col(k) = solver.eigenvectors().col(2 - k);
+  if (frame.axes.determinant() < 0) frame.axes.col(2) = -frame.axes.col(2);
+  return frame;
+}
+
+}  // namespace
+
+std::vector<PoseHypothesis> principalAxisPoses(const OrientedPoints& object, const OrientedPoints& input) {
+  std::vector<PoseHypothesis> poses;
+  if (object.points.size() < 3 || input.points.size() < 3) return poses;
+  const PrincipalFrame from = principalFrame(object.points), to = principalFrame(input.points);
+  for (const Eigen::Vector3d& signs : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1), Eigen::Vector3d(-1, 1, -1),
+                                      Eigen::Vector3d(-1, -1, 1)}) {
+    PoseHypothesis pose;
+    pose.input_T_object.linear() = to.axes * signs.asDiagonal() * from.axes.transpose();
+    pose.input_T_object.translation() = to.centroid - pose.input_T_object.linear() * from.centroid;
+    poses.push_back(pose);
+  }
+  return poses;
 }
 
 }  // namespace srps::perception

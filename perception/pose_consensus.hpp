@@ -47,4 +47,11 @@ struct PoseHypothesis {
 std::vector<PoseHypothesis> consensusPoses(const OrientedPoints& object, const OrientedPoints& input,
                                            const std::vector<PointMatch>& matches, const PoseConsensusOptions& options);
 
+// The four poses that lay the object's principal axes (of its points' covariance) onto the
+// input's, centroid onto centroid: one per choice of axis directions that keeps a rotation. For
+// an input that is the object alone seen all round (a carved model), one of them is close to the
+// truth whatever the surface looks like; flat faces, which give features nothing to tell apart,
+// need it most. Inliers are left 0.
+std::vector<PoseHypothesis> principalAxisPoses(const OrientedPoints& object, const OrientedPoints& input);
+
 }  // namespace srps::perception

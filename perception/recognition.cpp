@@ -14,8 +14,11 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
+#include <limits>
 #include <atomic>
 #include <exception>
 #include <chrono>
@@ -151,6 +154,8 @@ struct PreparedInput {
   pcl::KdTreeFLANN<Feature> feature_tree;
   pcl::KdTreeFLANN<Point> tree;
   std::optional<Eigen::Vector3d> viewpoint;
+  std::vector<std::size_t> cluster_of;     // per point
+  std::vector<std::size_t> cluster_sizes;  // points per cluster
 };
 
 struct Candidate {
@@ -231,12 +236,15 @@ Candidate verify(const PreparedObject& object, const PreparedInput& input, const
       sum += *gap * *gap;
     }
   }
-  d.score = visible.empty() ? 0.0 : static_cast<double>(d.inlier_samples) / static_cast<double>(visible.size());
+  d.surface_share = visible.empty() ? 0.0 : static_cast<double>(d.inlier_samples) / static_cast<double>(visible.size());
+  d.score = d.surface_share;
   d.rms = d.inlier_samples == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(d.inlier_samples));
   return candidate;
 }
 
-// Which input points lie on the placed object's surface, and their share of the input.
+// Which input points lie on the placed object's surface, and their share of the clusters they
+// belong to (a cluster counts when the object explains at least a twentieth of it). For an input
+// seen all round this also completes the score (Detection::score).
 void explainInput(Candidate& candidate, const PreparedObject& object, const PreparedInput& input, double leaf,
                   double surface_distance) {
   Cloud::Ptr placed = placedSamples(object, candidate.detection.input_T_object);
@@ -245,15 +253,43 @@ void explainInput(Candidate& candidate, const PreparedObject& object, const Prep
   std::vector<int> index(1);
   std::vector<float> squared(1);
   candidate.explained.assign(input.cloud->size(), 0);
-  std::size_t explained = 0;
+  std::vector<std::size_t> explained_in(input.cluster_sizes.size(), 0);
   for (std::size_t i = 0; i < input.cloud->size(); ++i)
     if (object_tree.nearestKSearch((*input.cloud)[i], 1, index, squared) == 1 &&
         surfaceGap((*placed)[static_cast<std::size_t>(index[0])], (*input.cloud)[i], leaf, surface_distance)) {
       candidate.explained[i] = 1;
-      ++explained;
+      ++explained_in[input.cluster_of[i]];
     }
-  candidate.detection.input_share =
-      input.cloud->empty() ? 0.0 : static_cast<double>(explained) / static_cast<double>(input.cloud->size());
+  std::size_t explained = 0, touched = 0;
+  for (std::size_t c = 0; c < explained_in.size(); ++c)
+    if (20 * explained_in[c] >= input.cluster_sizes[c]) {
+      explained += explained_in[c];
+      touched += input.cluster_sizes[c];
+    }
+  Detection& d = candidate.detection;
+  d.input_share = touched == 0 ? 0.0 : static_cast<double>(explained) / static_cast<double>(touched);
+  if (!input.viewpoint) d.score = std::sqrt(d.surface_share * d.input_share);
+}
+
+// Each input point's cluster: points closer than `tolerance` are in one (PCL's Euclidean
+// clustering); the cloud's separate objects, when nothing joins them.
+void clusterInput(PreparedInput& input, double tolerance) {
+  pcl::search::KdTree<Point>::Ptr tree(new pcl::search::KdTree<Point>);
+  tree->setInputCloud(input.cloud);
+  pcl::EuclideanClusterExtraction<Point> extraction;
+  extraction.setClusterTolerance(tolerance);
+  extraction.setMinClusterSize(1);
+  extraction.setMaxClusterSize(std::numeric_limits<int>::max());
+  extraction.setSearchMethod(tree);
+  extraction.setInputCloud(input.cloud);
+  std::vector<pcl::PointIndices> clusters;
+  extraction.extract(clusters);
+  input.cluster_of.assign(input.cloud->size(), 0);
+  input.cluster_sizes.clear();
+  for (const pcl::PointIndices& cluster : clusters) {
+    for (const int i : cluster.indices) input.cluster_of[static_cast<std::size_t>(i)] = input.cluster_sizes.size();
+    input.cluster_sizes.push_back(cluster.indices.size());
+  }
 }
 
 Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& matrix) {
@@ -295,6 +331,52 @@ Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
   return toIsometry(pose);
 }
 
+// ICP for an input that encloses its object (a visual hull): the object must lie inside the
+// input's surface and touch it, but need not fill it. Point-to-plane Gauss-Newton steps in which
+// a sample outside the surface is pushed in, one within half a leaf inside it is drawn to it, and
+// one deeper inside is left alone (the hull stands off the object there: a roof over a box, a
+// bridged concavity), so that the hull's excess does not pull the object off its true place.
+Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput& input, const Eigen::Isometry3d& guess,
+                               double leaf) {
+  constexpr std::size_t kMaxSamples = 1500;
+  const std::size_t stride = (object.cloud->size() + kMaxSamples - 1) / kMaxSamples;
+  Eigen::Isometry3d pose = guess;
+  std::vector<int> index(1);
+  std::vector<float> squared(1);
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < object.cloud->size(); k += stride) {
+      const Point& sample = (*object.cloud)[k];
+      const Eigen::Vector3d q = pose * sample.getVector3fMap().cast<double>();
+      Point query;
+      query.getVector3fMap() = q.cast<float>();
+      if (input.tree.nearestKSearch(query, 1, index, squared) < 1 || squared[0] > 4.0 * leaf * leaf) continue;
+      const Point& wall = (*input.cloud)[static_cast<std::size_t>(index[0])];
+      const Eigen::Vector3d n = wall.getNormalVector3fMap().cast<double>();
+      if ((pose.linear() * sample.getNormalVector3fMap().cast<double>()).dot(n) < 0.5) continue;
+      const double gap = n.dot(q - wall.getVector3fMap().cast<double>());
+      if (gap < -0.5 * leaf) continue;
+      Eigen::Matrix<double, 6, 1> row;
+      row << q.cross(n), n;
+      normal_matrix += row * row.transpose();
+      gradient += row * gap;
+      ++used;
+    }
+    if (used < 10) break;
+    const Eigen::Matrix<double, 6, 1> step = normal_matrix.ldlt().solve(-gradient);
+    if (!step.allFinite()) break;
+    Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
+    const double angle = step.head<3>().norm();
+    if (angle > 0.0) delta.linear() = Eigen::AngleAxisd(angle, step.head<3>() / angle).toRotationMatrix();
+    delta.translation() = step.tail<3>();
+    pose = delta * pose;
+    if (step.tail<3>().norm() < 1e-6 && angle < 1e-6) break;
+  }
+  return pose;
+}
+
 OrientedPoints orientedPoints(const Cloud& cloud) {
   OrientedPoints out;
   for (const Point& p : cloud.points) {
@@ -331,15 +413,19 @@ Candidate registerObject(const PreparedObject& object, const PreparedInput& inpu
   consensus.hypotheses = static_cast<std::size_t>(options.hypotheses);
   consensus.seed = options.seed + 104729u * static_cast<std::uint32_t>(object_index);
   const std::vector<PointMatch> matches = featureMatches(*object.features, input.feature_tree, 2);
-  const std::vector<PoseHypothesis> hypotheses = consensusPoses(orientedPoints(*object.cloud), input.oriented, matches, consensus);
+  const OrientedPoints object_points = orientedPoints(*object.cloud);
+  std::vector<PoseHypothesis> hypotheses = consensusPoses(object_points, input.oriented, matches, consensus);
+  if (!input.viewpoint)
+    for (const PoseHypothesis& pose : principalAxisPoses(object_points, input.oriented)) hypotheses.push_back(pose);
   // Every hypothesis is scored as it stands; ICP, the expensive part, refines the two best.
   std::vector<Candidate> scored;
   for (const PoseHypothesis& hypothesis : hypotheses) scored.push_back(verify(object, input, hypothesis.input_T_object, leaf, inlier_distance));
   std::stable_sort(scored.begin(), scored.end(),
                    [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
   for (std::size_t k = 0; k < scored.size() && k < kRefinedHypotheses; ++k) {
-    const Eigen::Isometry3d refined =
+    Eigen::Isometry3d refined =
         refine(object, input.cloud, input.viewpoint, scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
+    if (!input.viewpoint) refined = refineInside(object, input, refined, leaf);
     Candidate candidate = verify(object, input, refined, leaf, inlier_distance);
     if (candidate.detection.score < scored[k].detection.score) candidate = std::move(scored[k]);
     if (candidate.detection.score > best.detection.score) best = std::move(candidate);
@@ -383,7 +469,10 @@ RecognitionResult recognizeObjects(const PointCloud& input, const modeling::Obje
     throw RecognitionError("the consensus iterations must lie in [1, 10000000]");
   const double leaf = options.leaf > 0.0 ? options.leaf : defaultRecognitionLeaf(library);
   if (!(leaf > 0.0) || !std::isfinite(leaf)) throw RecognitionError("the voxel leaf must be a positive length");
-  const double inlier_distance = options.inlier_distance > 0.0 ? options.inlier_distance : leaf / 3.0;
+  // A scan lies on the object's surface to within its noise; a carved visual hull is a superset
+  // whose surface stands up to about a leaf off the object even where the views touch it.
+  const double inlier_distance =
+      options.inlier_distance > 0.0 ? options.inlier_distance : (input.viewpoint ? leaf / 3.0 : leaf);
 
   PreparedInput prepared;
   const Cloud::Ptr raw = toCloud(input);
@@ -398,6 +487,7 @@ RecognitionResult recognizeObjects(const PointCloud& input, const modeling::Obje
   prepared.features = describe(prepared.cloud, leaf, threads);
   prepared.tree.setInputCloud(prepared.cloud);
   prepared.oriented = orientedPoints(*prepared.cloud);
+  clusterInput(prepared, 2.0 * leaf);
   // Matching in the 33-dimensional feature space is the costliest search; a neighbour within
   // twice the true nearest distance serves as well (measured: the same detections and poses on
   // the surface-matching scans, half the matching time).

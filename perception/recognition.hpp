@@ -18,7 +18,7 @@ namespace srps::perception {
 struct RecognitionOptions {
   double leaf = 0.0;             // voxel edge, m; 0: 1/64 of the median object's diameter
   double inlier_distance = 0.0;  // an object sample this near the input's surface is on it, m; 0: leaf / 3
-  double min_score = 0.4;        // below this share of visible object samples on the input: unknown
+  double min_score = 0.35;       // a best score below this is unknown (Detection::score)
   int iterations = 20000;        // consensus draws per object
   int hypotheses = 5;            // poses per object refined and verified; the best is kept
   std::uint32_t seed = 1;
@@ -29,11 +29,16 @@ struct Detection {
   std::string name;        // the library object, or "unknown" when no object scores min_score
   std::string best_match;  // the object that came closest (the same as name unless unknown)
   Eigen::Isometry3d input_T_object = Eigen::Isometry3d::Identity();  // object frame to input frame
-  double score = 0.0;      // share of the object's visible surface samples within inlier_distance
-  double rms = 0.0;        // of those samples' distances to the input, m
+  // What the decision rests on. For a scan (an input with a viewpoint): surface_share. For an
+  // input seen all round, such as a carved visual hull, the geometric mean of surface_share and
+  // input_share: a hull is a superset of its object, so the object must both lie on it and
+  // account for it; a smaller object inside a larger hull does the first only.
+  double score = 0.0;
+  double surface_share = 0.0;  // of the object's visible surface samples, those within inlier_distance of the input
+  double input_share = 0.0;    // of the input points in the clusters the object lies on, those it explains
+  double rms = 0.0;            // of the inlier samples' distances to the input, m
   std::size_t visible_samples = 0;  // object samples facing the viewpoint and not hidden by the object
   std::size_t inlier_samples = 0;
-  double input_share = 0.0;  // share of the (thinned) input points within inlier_distance of the object
 };
 
 struct RecognitionResult {

@@ -96,6 +96,7 @@ nlohmann::json detectionJson(const perception::Detection& d, const modeling::Obj
   nlohmann::json j = {{"name", d.name},
                       {"pose", poseRows(d.input_T_object)},
                       {"score", d.score},
+                      {"surface_share", d.surface_share},
                       {"rms", d.rms},
                       {"visible_samples", d.visible_samples},
                       {"inlier_samples", d.inlier_samples},

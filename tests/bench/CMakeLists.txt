@@ -45,3 +45,11 @@ add_executable(graspin_bench graspin_bench.cpp)
 target_link_libraries(graspin_bench PRIVATE srps::control srps_test_support benchmark::benchmark_main)
 target_compile_definitions(graspin_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srps_warnings(graspin_bench)
+
+# 3-D recognition against OpenCV's point-pair-feature detector on the same scans, and on carved
+# YCB models (goals in the file's header).
+find_package(OpenCV 4 REQUIRED COMPONENTS core surface_matching imgproc)
+add_executable(recognition_bench recognition_bench.cpp)
+target_link_libraries(recognition_bench PRIVATE srps::carving srps::perception srps_test_support
+                      benchmark::benchmark_main ${OpenCV_LIBS})
+srps_warnings(recognition_bench)

@@ -12,7 +12,8 @@ srps_test(carving_tests
     carving_regression_test.cpp
     silhouette_coverage_test.cpp
     camera_refinement_test.cpp
-  DEPS srps::carving ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
+    carved_recognition_test.cpp
+  DEPS srps::carving srps::perception ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
 target_include_directories(carving_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 # The regression test reads data/regression/carving.json.
 target_compile_definitions(carving_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

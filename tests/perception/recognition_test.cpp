@@ -8,6 +8,7 @@
 #include "modeling/geometry/vertex_normals.hpp"
 #include "modeling/world/object_library.hpp"
 #include "perception/recognition.hpp"
+#include "tests/support/pose_error.hpp"
 #include "tests/support/test_data.hpp"
 
 #include <gmock/gmock.h>
@@ -19,7 +20,6 @@
 #include <random>
 #include <fstream>
 #include <sstream>
-#include <unordered_map>
 
 namespace fs = std::filesystem;
 using namespace srps;
@@ -34,37 +34,6 @@ const fs::path kSurfaceMatching = "/usr/share/doc/opencv-doc/examples/surface_ma
       GTEST_SKIP() << "OpenCV's surface-matching data (opencv-doc) not found; install it with "   \
                       "scripts/install-deps.sh";                                                   \
   } while (0)
-
-// Nearest-neighbour distances by a uniform hash grid: the test's own search, independent of PCL.
-class PointGrid {
- public:
-  PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : points_(points), cell_(cell) {
-    for (std::size_t i = 0; i < points.size(); ++i) cells_[key(cellOf(points[i]))].push_back(i);
-  }
-  bool anyWithin(const Eigen::Vector3d& q, double radius) const {
-    const Eigen::Vector3i c = cellOf(q);
-    const int reach = static_cast<int>(std::ceil(radius / cell_));
-    for (int dx = -reach; dx <= reach; ++dx)
-      for (int dy = -reach; dy <= reach; ++dy)
-        for (int dz = -reach; dz <= reach; ++dz) {
-          const auto found = cells_.find(key(c + Eigen::Vector3i(dx, dy, dz)));
-          if (found == cells_.end()) continue;
-          for (const std::size_t i : found->second)
-            if ((points_[i] - q).norm() <= radius) return true;
-        }
-    return false;
-  }
-
- private:
-  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
-  static long long key(const Eigen::Vector3i& c) {
-    return (static_cast<long long>(c.x()) * 73856093LL) ^ (static_cast<long long>(c.y()) * 19349663LL) ^
-           (static_cast<long long>(c.z()) * 83492791LL);
-  }
-  const std::vector<Eigen::Vector3d>& points_;
-  double cell_;
-  std::unordered_map<long long, std::vector<std::size_t>> cells_;
-};
 
 // A library: the parasaurolophus (millimetres) and four libcgal-demo meshes scaled to its size.
 fs::path writeLibrary(const std::string& name) {
@@ -89,36 +58,6 @@ fs::path writeLibrary(const std::string& name) {
     }
   }
   return folder;
-}
-
-// Where the placed model's vertices stand against the scan. A vertex is seen when its normal
-// (from the model file) faces the scanner at the origin and the line of sight from `radius` in
-// front of it to the scanner crosses neither the model nor the scanned scene (another object in
-// front hides it). `near` counts seen vertices within `radius` of a scene vertex; `covered`
-// counts seen vertices that have scan data within 10 mm at all (the scanner leaves holes).
-struct ScanAgreement {
-  std::size_t seen = 0, near = 0, covered = 0, near_and_covered = 0;
-};
-
-ScanAgreement agreementWithScan(const perception::PointCloud& model, const modeling::Mesh& model_mesh,
-                                const Eigen::Isometry3d& pose, const modeling::Mesh& scene, double radius) {
-  modeling::Mesh placed = model_mesh;
-  for (Eigen::Vector3d& v : placed.vertices) v = pose * v;
-  const modeling::RayCaster model_caster(placed), scene_caster(scene);
-  const PointGrid grid(scene.vertices, radius);
-  ScanAgreement agreement;
-  for (std::size_t i = 0; i < model.points.size(); ++i) {
-    const Eigen::Vector3d p = pose * model.points[i];
-    if ((pose.linear() * model.normals[i]).dot(-p) <= 0.0) continue;
-    const Eigen::Vector3d start = p + radius * (-p).normalized();
-    if (model_caster.firstHit(start, -start, start.norm()) || scene_caster.firstHit(start, -start, start.norm())) continue;
-    ++agreement.seen;
-    const bool near = grid.anyWithin(p, radius), covered = grid.anyWithin(p, 0.010);
-    agreement.near += near;
-    agreement.covered += covered;
-    agreement.near_and_covered += near && covered;
-  }
-  return agreement;
 }
 
 void expectParasaurolophusFound(const std::string& scene_file) {
@@ -146,7 +85,7 @@ void expectParasaurolophusFound(const std::string& scene_file) {
   ASSERT_EQ(model.normals.size(), model.points.size());
   modeling::Mesh scan = modeling::loadMesh(kSurfaceMatching / scene_file);
   for (Eigen::Vector3d& v : scan.vertices) v *= 0.001;
-  const ScanAgreement agreement = agreementWithScan(model, model_mesh, best.input_T_object, scan, 0.003);
+  const test::ScanAgreement agreement = test::agreementWithScan(model, model_mesh, best.input_T_object, scan, 0.003);
   const double share = static_cast<double>(agreement.near) / static_cast<double>(agreement.seen);
   const double covered_share = static_cast<double>(agreement.near_and_covered) / static_cast<double>(agreement.covered);
   std::cout << "  " << agreement.seen << " model vertices seen by the scanner: " << 100 * share
@@ -192,22 +131,6 @@ std::optional<modeling::ObjectLibrary> cgalLibrary(const std::string& name) {
   return modeling::loadObjectLibrary(folder);
 }
 
-// The symmetric average distance (ADD-S, Hodaň et al. 2016, the BOP benchmark): the mean, over
-// the object's vertices placed by the estimate, of the distance to the nearest vertex placed by
-// the truth.
-double addS(const modeling::Mesh& mesh, const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
-  std::vector<Eigen::Vector3d> placed;
-  for (const Eigen::Vector3d& v : mesh.vertices) placed.push_back(truth * v);
-  double sum = 0.0;
-  for (const Eigen::Vector3d& v : mesh.vertices) {
-    const Eigen::Vector3d p = estimate * v;
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& q : placed) nearest = std::min(nearest, (p - q).norm());
-    sum += nearest;
-  }
-  return sum / static_cast<double>(mesh.vertices.size());
-}
-
 }  // namespace
 
 // Each object of the library, moved to a random pose and sampled all round (a closed mesh, as a
@@ -230,7 +153,7 @@ TEST(Recognition, TellsLibraryObjectsApartAndPlacesThem) {
     const perception::Detection& best = result.detections.front();
     EXPECT_EQ(best.name, entry.object.name);
     EXPECT_GT(best.score, 0.9) << entry.object.name;
-    const double error = addS(entry.object.mesh, best.input_T_object, truth);
+    const double error = test::addS(entry.object.mesh, best.input_T_object, truth);
     std::cout << entry.object.name << ": score " << best.score << ", ADD-S " << 1000 * error << " mm, "
               << result.seconds << " s\n";
     EXPECT_LT(error, 0.001) << entry.object.name;
