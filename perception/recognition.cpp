@@ -26,6 +26,7 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 namespace srps::perception {
@@ -43,7 +44,7 @@ constexpr double kNormalRadius = 2.5;
 constexpr double kFeatureRadius = 5.0;
 // A voxel grid of more cells than this is a leaf far too small for the cloud.
 constexpr double kMaxVoxels = 1e12;
-// Consensus poses per object that ICP refines, best verified first.
+// Poses per object that ICP refines, best verified first.
 constexpr std::size_t kRefinedHypotheses = 2;
 
 Point toPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
@@ -127,7 +128,12 @@ Features::Ptr describe(const Cloud::Ptr& cloud, double leaf, unsigned threads) {
 
 // An object's surface as the recognizer sees it: samples three to a leaf, one kept per voxel.
 Cloud::Ptr surfaceCloud(const modeling::Mesh& mesh, double leaf, std::uint32_t seed, const std::string& name) {
-  const Cloud::Ptr dense = toCloud(cloudFromMesh(mesh, leaf / 3.0, seed));
+  Cloud::Ptr dense;
+  try {
+    dense = toCloud(cloudFromMesh(mesh, leaf / 3.0, seed));
+  } catch (const std::invalid_argument& error) {
+    throw RecognitionError(name + ": a leaf of " + std::to_string(leaf) + " m is too small for it: " + error.what());
+  }
   checkLeaf(*dense, leaf, name);
   return withNormals(thin(dense, leaf));
 }
@@ -401,11 +407,10 @@ std::vector<PointMatch> featureMatches(const Features& object, const pcl::KdTree
   return matches;
 }
 
-Candidate registerObject(const PreparedObject& object, const PreparedInput& input, const RecognitionOptions& options,
-                         double leaf, double inlier_distance, std::size_t object_index) {
-  Candidate best;
-  best.detection.name = best.detection.best_match = object.entry->object.name;
-  best.detection.score = -1.0;
+// An object's consensus and principal-axis poses, each verified as it stands, best first.
+std::vector<Candidate> poseCandidates(const PreparedObject& object, const PreparedInput& input,
+                                      const RecognitionOptions& options, double leaf, double inlier_distance,
+                                      std::size_t object_index) {
   PoseConsensusOptions consensus;
   consensus.iterations = options.iterations;
   consensus.inlier_distance = 1.5 * leaf;
@@ -417,25 +422,33 @@ Candidate registerObject(const PreparedObject& object, const PreparedInput& inpu
   std::vector<PoseHypothesis> hypotheses = consensusPoses(object_points, input.oriented, matches, consensus);
   if (!input.viewpoint)
     for (const PoseHypothesis& pose : principalAxisPoses(object_points, input.oriented)) hypotheses.push_back(pose);
-  // Every hypothesis is scored as it stands; ICP, the expensive part, refines the two best.
   std::vector<Candidate> scored;
-  for (const PoseHypothesis& hypothesis : hypotheses) scored.push_back(verify(object, input, hypothesis.input_T_object, leaf, inlier_distance));
+  for (const PoseHypothesis& hypothesis : hypotheses)
+    scored.push_back(verify(object, input, hypothesis.input_T_object, leaf, inlier_distance));
   std::stable_sort(scored.begin(), scored.end(),
                    [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
-  for (std::size_t k = 0; k < scored.size() && k < kRefinedHypotheses; ++k) {
-    Eigen::Isometry3d refined =
+  if (scored.empty()) {
+    Candidate none;
+    none.detection.name = none.detection.best_match = object.entry->object.name;
+    scored.push_back(std::move(none));
+  }
+  return scored;
+}
+
+// The object's best pose: with `refined`, the best verified poses after ICP (kept only where ICP
+// does not lower the score), else the best as it stands; then what it explains of the input.
+Candidate bestPose(const PreparedObject& object, const PreparedInput& input, std::vector<Candidate> scored,
+                   bool refined, double leaf, double inlier_distance) {
+  Candidate best = scored.front();
+  for (std::size_t k = 0; refined && k < scored.size() && k < kRefinedHypotheses; ++k) {
+    Eigen::Isometry3d pose =
         refine(object, input.cloud, input.viewpoint, scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
-    if (!input.viewpoint) refined = refineInside(object, input, refined, leaf);
-    Candidate candidate = verify(object, input, refined, leaf, inlier_distance);
+    if (!input.viewpoint) pose = refineInside(object, input, pose, leaf);
+    Candidate candidate = verify(object, input, pose, leaf, inlier_distance);
     if (candidate.detection.score < scored[k].detection.score) candidate = std::move(scored[k]);
-    if (candidate.detection.score > best.detection.score) best = std::move(candidate);
+    if (candidate.detection.score > best.detection.score || k == 0) best = std::move(candidate);
   }
-  if (best.detection.score < 0.0) {
-    best.detection.score = 0.0;
-    best.explained.assign(input.cloud->size(), 0);
-  } else {
-    explainInput(best, object, input, leaf, inlier_distance);
-  }
+  explainInput(best, object, input, leaf, inlier_distance);
   return best;
 }
 
@@ -444,7 +457,66 @@ double diameter(const modeling::Mesh& mesh) {
   return (box.max - box.min).norm();
 }
 
+// Runs `job(k)` for k in [0, count) on `threads` threads (the caller's among them), each k
+// once; the first exception, by k, is rethrown after all have finished.
+template <typename Job>
+void forEachParallel(std::size_t count, unsigned threads, const Job& job) {
+  std::vector<std::exception_ptr> failures(count);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&]() {
+    for (std::size_t k = next++; k < count; k = next++) {
+      try {
+        job(k);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads, count); ++t) workers.emplace_back(work);
+  work();
+  for (std::thread& worker : workers) worker.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+}
+
+unsigned threadCount(int requested) {
+  return requested > 0 ? static_cast<unsigned>(requested) : std::max(1u, std::thread::hardware_concurrency());
+}
+
 }  // namespace
+
+struct PreparedLibrary::Impl {
+  const modeling::ObjectLibrary* library = nullptr;
+  double leaf = 0.0;
+  std::vector<PreparedObject> objects;  // one per library object; an empty cloud: too small to tell apart
+};
+
+PreparedLibrary::PreparedLibrary(const modeling::ObjectLibrary& library, double leaf, std::uint32_t seed, int threads) {
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  if (library.objects.empty()) throw RecognitionError("the library holds no objects");
+  if (leaf <= 0.0) leaf = defaultRecognitionLeaf(library);
+  if (!(leaf > 0.0) || !std::isfinite(leaf)) throw RecognitionError("the voxel leaf must be a positive length");
+  auto impl = std::make_shared<Impl>();
+  impl->library = &library;
+  impl->leaf = leaf;
+  impl->objects.resize(library.objects.size());
+  forEachParallel(library.objects.size(), threadCount(threads), [&](std::size_t k) {
+    const modeling::LibraryObject& entry = library.objects[k];
+    PreparedObject& object = impl->objects[k];
+    object.entry = &entry;
+    object.cloud = surfaceCloud(entry.object.mesh, leaf, seed, entry.object.name);
+    if (object.cloud->size() < 10) return;  // smaller than a few leaves: it cannot be told apart
+    object.caster = std::make_shared<modeling::RayCaster>(entry.object.mesh);
+    object.features = describe(object.cloud, leaf, 1);
+  });
+  impl_ = std::move(impl);
+}
+
+double PreparedLibrary::leaf() const { return impl_->leaf; }
+
+const modeling::ObjectLibrary& PreparedLibrary::library() const { return *impl_->library; }
+
 
 double defaultRecognitionLeaf(const modeling::ObjectLibrary& library) {
   std::vector<double> sizes;
@@ -457,18 +529,25 @@ double defaultRecognitionLeaf(const modeling::ObjectLibrary& library) {
 RecognitionResult recognizeObjects(const PointCloud& input, const modeling::ObjectLibrary& library,
                                    const RecognitionOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const PreparedLibrary prepared(library, options.leaf, options.seed, options.threads);
+  RecognitionResult result = recognizeObjects(input, prepared, options);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrary& prepared_library,
+                                   const RecognitionOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   if (input.points.empty()) throw RecognitionError("the input has no points");
   if (!input.normals.empty() && input.normals.size() != input.points.size())
     throw RecognitionError("the input has " + std::to_string(input.normals.size()) + " normals for " +
                            std::to_string(input.points.size()) + " points");
-  if (library.objects.empty()) throw RecognitionError("the library holds no objects");
   if (!(options.min_score >= 0.0 && options.min_score <= 1.0))
     throw RecognitionError("the minimum score must lie in [0, 1]");
   if (options.iterations < 1 || options.iterations > 10'000'000)
     throw RecognitionError("the consensus iterations must lie in [1, 10000000]");
-  const double leaf = options.leaf > 0.0 ? options.leaf : defaultRecognitionLeaf(library);
-  if (!(leaf > 0.0) || !std::isfinite(leaf)) throw RecognitionError("the voxel leaf must be a positive length");
+  const double leaf = prepared_library.leaf();
   // A scan lies on the object's surface to within its noise; a carved visual hull is a superset
   // whose surface stands up to about a leaf off the object even where the views touch it.
   const double inlier_distance =
@@ -482,8 +561,7 @@ RecognitionResult recognizeObjects(const PointCloud& input, const modeling::Obje
   if (prepared.cloud->size() < 10)
     throw RecognitionError("the input has " + std::to_string(prepared.cloud->size()) + " points on a " +
                            std::to_string(leaf) + " m grid; recognition needs at least 10 (is the leaf or the unit right?)");
-  const unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                               : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = threadCount(options.threads);
   prepared.features = describe(prepared.cloud, leaf, threads);
   prepared.tree.setInputCloud(prepared.cloud);
   prepared.oriented = orientedPoints(*prepared.cloud);
@@ -495,32 +573,25 @@ RecognitionResult recognizeObjects(const PointCloud& input, const modeling::Obje
   prepared.feature_tree.setInputCloud(prepared.features);
 
   // The objects are registered in parallel, one per thread (each with its own seed, so the
-  // outcome does not depend on the order); the input is shared read-only.
-  std::vector<std::optional<Candidate>> found(library.objects.size());
-  std::vector<std::exception_ptr> failures(library.objects.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&]() {
-    for (std::size_t k = next++; k < library.objects.size(); k = next++) {
-      try {
-        const modeling::LibraryObject& entry = library.objects[k];
-        PreparedObject object;
-        object.entry = &entry;
-        object.cloud = surfaceCloud(entry.object.mesh, leaf, options.seed, entry.object.name);
-        if (object.cloud->size() < 10) continue;  // smaller than a few leaves: it cannot be told apart
-        object.caster = std::make_shared<modeling::RayCaster>(entry.object.mesh);
-        object.features = describe(object.cloud, leaf, 1);
-        found[k] = registerObject(object, prepared, options, leaf, inlier_distance, k);
-      } catch (...) {
-        failures[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned t = 1; t < std::min<std::size_t>(threads, library.objects.size()); ++t) workers.emplace_back(work);
-  work();
-  for (std::thread& worker : workers) worker.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+  // outcome does not depend on the order); the input is shared read-only. ICP, the costliest
+  // step, refines only the objects that can matter: the three best before it and any within
+  // 60 % of the best (the others would stay far below; their unrefined score is reported).
+  const auto& objects = prepared_library.impl_->objects;
+  std::vector<std::vector<Candidate>> poses(objects.size());
+  forEachParallel(objects.size(), threads, [&](std::size_t k) {
+    if (objects[k].features) poses[k] = poseCandidates(objects[k], prepared, options, leaf, inlier_distance, k);
+  });
+  std::vector<std::pair<double, std::size_t>> ranking;
+  for (std::size_t k = 0; k < objects.size(); ++k)
+    if (!poses[k].empty()) ranking.emplace_back(poses[k].front().detection.score, k);
+  std::stable_sort(ranking.begin(), ranking.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<char> refined(objects.size(), 0);
+  for (std::size_t r = 0; r < ranking.size(); ++r)
+    refined[ranking[r].second] = r < 3 || ranking[r].first >= 0.6 * ranking.front().first;
+  std::vector<std::optional<Candidate>> found(objects.size());
+  forEachParallel(objects.size(), threads, [&](std::size_t k) {
+    if (!poses[k].empty()) found[k] = bestPose(objects[k], prepared, std::move(poses[k]), refined[k], leaf, inlier_distance);
+  });
   std::vector<Candidate> candidates;
   for (std::optional<Candidate>& candidate : found)
     if (candidate) candidates.push_back(std::move(*candidate));

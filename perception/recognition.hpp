@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,11 +58,33 @@ class RecognitionError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A library made ready for recognition at one leaf: each object's surface samples, features and
+// ray caster. Preparing takes about as long as registering the objects to one input, so a
+// program that recognises many inputs prepares once. Holds a reference to `library`, which
+// must outlive it. Copies share the prepared data.
+class PreparedLibrary {
+ public:
+  // leaf 0: defaultRecognitionLeaf(library). Throws RecognitionError for an empty library or an
+  // object too large for the leaf.
+  explicit PreparedLibrary(const modeling::ObjectLibrary& library, double leaf = 0.0, std::uint32_t seed = 1,
+                           int threads = 0);
+  double leaf() const;
+  const modeling::ObjectLibrary& library() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+  friend RecognitionResult recognizeObjects(const PointCloud&, const PreparedLibrary&, const RecognitionOptions&);
+};
+
 // Each library object registered to `input` on its own; an object is detected when its score
 // reaches min_score, and of two detections that explain the same input points (more than half
 // of the weaker one's) only the better stays. The input should be in metres, like the library.
 // Deterministic for a given seed.
 RecognitionResult recognizeObjects(const PointCloud& input, const modeling::ObjectLibrary& library,
+                                   const RecognitionOptions& options = {});
+// The same with a prepared library, whose leaf is used (options.leaf is not).
+RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrary& library,
                                    const RecognitionOptions& options = {});
 
 // The leaf recognizeObjects uses when options.leaf is 0.

@@ -159,8 +159,9 @@ Command addRecognizeCommand(CLI::App& app) {
     if (!options->out.empty()) checkOutputFile(options->out);
     if (!options->scene_out.empty()) checkOutputFile(options->scene_out);
     const modeling::ObjectLibrary library = modeling::loadObjectLibrary(options->library);
-    const double leaf =
-        options->recognition.leaf > 0.0 ? options->recognition.leaf : perception::defaultRecognitionLeaf(library);
+    const perception::PreparedLibrary prepared(library, options->recognition.leaf, options->recognition.seed,
+                                               options->recognition.threads);
+    const double leaf = prepared.leaf();
     // The scene is read first so that a bad cell is reported before any recognition work.
     std::optional<modeling::Scene> scene;
     if (!options->scene_out.empty())
@@ -177,9 +178,7 @@ Command addRecognizeCommand(CLI::App& app) {
     for (const std::string& file : options->inputs) {
       const RecognitionInput input =
           readInput(file, unitScale(options->units), leaf, options->resolution, options->recognition.seed);
-      perception::RecognitionOptions recognition = options->recognition;
-      recognition.leaf = leaf;
-      const perception::RecognitionResult found = perception::recognizeObjects(input.cloud, library, recognition);
+      const perception::RecognitionResult found = perception::recognizeObjects(input.cloud, prepared, options->recognition);
       nlohmann::json summary = {{"input", file},
                                 {"kind", input.kind},
                                 {"points", input.cloud.points.size()},

@@ -4,20 +4,25 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
-#include <string>
 
 namespace srps::modeling {
 
 std::vector<SurfaceSample> sampleSurface(const Mesh& mesh, double spacing, std::uint32_t seed,
                                          std::size_t max_samples) {
-  if (!(spacing > 0.0) || !std::isfinite(spacing))
-    throw std::invalid_argument("surface sampling needs a positive spacing, got " + std::to_string(spacing));
+  if (!(spacing > 0.0) || !std::isfinite(spacing)) {
+    std::ostringstream message;
+    message << "surface sampling needs a positive spacing, got " << spacing;
+    throw std::invalid_argument(message.str());
+  }
   const double expected = surfaceArea(mesh) / (spacing * spacing);
-  if (!(expected <= static_cast<double>(max_samples)))
-    throw std::invalid_argument("sampling the surface every " + std::to_string(spacing) + " would take " +
-                                std::to_string(expected) + " points, more than the limit of " +
-                                std::to_string(max_samples));
+  if (!(expected <= static_cast<double>(max_samples))) {
+    std::ostringstream message;
+    message << "sampling the surface every " << spacing << " would take " << expected
+            << " points, more than the limit of " << max_samples;
+    throw std::invalid_argument(message.str());
+  }
   std::vector<SurfaceSample> samples;
   samples.reserve(static_cast<std::size_t>(expected) + 1);
   std::mt19937 random(seed);

@@ -12,7 +12,9 @@
 //   ADD-S ≤ 3 mm share, median / 95th percentile / largest ADD-S. Goal: type always right, ≥ 95 %
 //   within 3 mm.
 // - CarvedTenObjects: one carved YCB drill against a library of ten (the five YCB and five
-//   libcgal-demo meshes scaled to their sizes). Goal: ≤ 1 s on 2 cores.
+//   libcgal-demo meshes scaled to their sizes), with the library prepared in the call (/0) and
+//   before it (/1, PreparedLibrary, as a program that recognises many inputs does). Goal: ≤ 1 s
+//   on 2 cores.
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/world/object_library.hpp"
@@ -185,11 +187,16 @@ void CarvedTenObjects(benchmark::State& state) {
   const double leaf = perception::defaultRecognitionLeaf(library);
   const perception::PointCloud input = perception::cloudFromMesh(carving::test::carvedOnTable(placed, 192), leaf / 3.0, 1);
   perception::RecognitionResult result;
-  for (auto _ : state) result = perception::recognizeObjects(input, library);
-  state.SetLabel(result.detections.front().name);
+  if (state.range(0) == 0) {
+    for (auto _ : state) result = perception::recognizeObjects(input, library);
+  } else {
+    const perception::PreparedLibrary prepared(library);
+    for (auto _ : state) result = perception::recognizeObjects(input, prepared);
+  }
+  state.SetLabel(result.detections.front().name + (state.range(0) == 0 ? ", library prepared in the call" : ", library prepared before"));
   state.counters["objects"] = static_cast<double>(library.objects.size());
   state.counters["adds_mm"] = 1000 * test::addS(drill.object.mesh, result.detections.front().input_T_object, truth);
 }
-BENCHMARK(CarvedTenObjects)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(CarvedTenObjects)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
