@@ -2,6 +2,8 @@
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/world/object_library.hpp"
+#include "modeling/robots/robot_description.hpp"
+#include "modeling/world/scene_description.hpp"
 #include "tests/support/test_data.hpp"
 
 #include <gmock/gmock.h>
@@ -94,4 +96,23 @@ TEST(ObjectLibrary, BadLibrariesAreNamedErrors) {
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].pose: unknown field"));
   write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    symmetry: {axis: [0, 0, 0]}\n");
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].symmetry.axis: expected a non-zero direction"));
+}
+
+// A scene's mesh object may be in other units: `scale` brings it to metres before its centre of
+// gravity is computed.
+TEST(SceneObjects, AMeshObjectIsScaledIntoMetres) {
+  const fs::path folder = test::scratchDir("scene_scale");
+  modeling::saveMesh(modeling::makeBox({0, 0, 0}, {40, 20, 10}), folder / "brick_mm.ply");
+  write(folder / "scene.yaml", "objects:\n  - name: brick\n    mesh: brick_mm.ply\n    scale: 0.001\n");
+  const modeling::Scene scene = modeling::loadScene(folder / "scene.yaml");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_NEAR(modeling::boundingBox(scene.objects[0].mesh).max.x(), 0.04, 1e-12);
+  EXPECT_NEAR((scene.objects[0].centre_of_gravity - Eigen::Vector3d(0.02, 0.01, 0.005)).norm(), 0.0, 1e-12);
+  write(folder / "scene.yaml", "objects:\n  - name: brick\n    box: {size: [1, 1, 1]}\n    scale: 0.001\n");
+  try {
+    modeling::loadScene(folder / "scene.yaml");
+    ADD_FAILURE() << "a scaled box was accepted";
+  } catch (const modeling::RobotDescriptionError& error) {
+    EXPECT_THAT(std::string(error.what()), HasSubstr("objects[0].scale: applies to a mesh file only"));
+  }
 }
