@@ -1,6 +1,6 @@
 # OpenCV stays private: perception's headers expose only Eigen and our own types.
 # aruco (ChArUco boards) comes from the contrib modules (libopencv-contrib-dev).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d aruco)
 # PCL (recognition and point clouds) stays private too. VTK's config, which PCL pulls in, needs
 # MPI's C target to exist first (DESIGN.md, known build pitfalls).
 find_package(MPI COMPONENTS C)
@@ -19,6 +19,7 @@ srps_library(perception
     overlay_meshes.cpp
     overlay_renderer.cpp
     point_cloud.cpp
+    planar_recognition.cpp
     pose_consensus.cpp
     recognition.cpp
     silhouette.cpp

@@ -8,9 +8,12 @@
 #include "modeling/world/object_library.hpp"
 #include "modeling/world/scene_description.hpp"
 #include "modeling/world/scene_writer.hpp"
+#include "perception/camera_yaml.hpp"
 #include "perception/multiview_dataset.hpp"
+#include "perception/planar_recognition.hpp"
 #include "perception/point_cloud.hpp"
 #include "perception/recognition.hpp"
+#include "perception/silhouette.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -35,6 +38,7 @@ struct RecognizeOptions {
   std::string scene_out;
   std::string scene;
   std::vector<double> input_pose;
+  std::string camera;
   int resolution = 128;
   perception::RecognitionOptions recognition;
 };
@@ -92,6 +96,51 @@ RecognitionInput readInput(const std::filesystem::path& path, double scale, doub
                            ": expected a point cloud (.ply, .pcd), a mesh (.ply, .off, .obj, .stl) or a data set folder");
 }
 
+bool isImage(const std::filesystem::path& path) {
+  const std::string extension = lower(path.extension().string());
+  return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".bmp" ||
+         extension == ".tif" || extension == ".tiff";
+}
+
+// 2-D recognition of one photograph against every library object with a reference image; the
+// input frame of a detection's pose is the camera's. Detections go into `all` and, with a pose,
+// to `place`.
+template <typename Place>
+nlohmann::json recognizeInImage(const std::string& file, const modeling::ObjectLibrary& library,
+                                const std::optional<perception::Camera>& camera, nlohmann::json& all, const Place& place) {
+  const perception::ColorImage photo = perception::loadColorImage(file);
+  nlohmann::json summary = {{"input", file}, {"kind", "image"}, {"candidates", nlohmann::json::array()}};
+  bool any = false;
+  for (const modeling::LibraryObject& entry : library.objects) {
+    if (!entry.image) continue;
+    any = true;
+    const auto found = perception::findPlanarTarget(perception::loadColorImage(entry.image->file), photo, {},
+                                                    camera ? &*camera : nullptr, entry.image->width);
+    const double score = found ? static_cast<double>(found->inliers) / static_cast<double>(found->matches) : 0.0;
+    summary["candidates"].push_back({{"name", entry.object.name}, {"score", score}});
+    if (!found) continue;
+    nlohmann::json j = {{"name", entry.object.name}, {"input", file}, {"score", score},
+                        {"matches", found->matches}, {"inliers", found->inliers},
+                        {"inlier_rms_px", found->inlier_rms_px}, {"corners_px", nlohmann::json::array()}};
+    for (const Eigen::Vector2d& corner : found->corners) j["corners_px"].push_back({corner.x(), corner.y()});
+    std::cerr << file << ": " << entry.object.name << " (" << found->inliers << " of " << found->matches
+              << " matches agree)\n";
+    if (found->camera_T_target) {
+      const Eigen::Isometry3d camera_T_object = *found->camera_T_target * entry.image->object_T_image.inverse();
+      j["pose"] = poseRows(camera_T_object);
+      j["pose_rms_px"] = found->pose_rms_px;
+      place(entry.object.name, camera_T_object);
+    } else {
+      std::cerr << file << ": no --camera, so " << entry.object.name << " has corners but no pose\n";
+    }
+    all.push_back(j);
+  }
+  if (!any)
+    throw std::runtime_error(library.folder.string() +
+                             ": no library object has a reference image for 2-D recognition (library.yaml: image: {file, width})");
+  return summary;
+}
+
 nlohmann::json detectionJson(const perception::Detection& d, const modeling::ObjectLibrary& library) {
   nlohmann::json j = {{"name", d.name},
                       {"pose", poseRows(d.input_T_object)},
@@ -128,7 +177,8 @@ Command addRecognizeCommand(CLI::App& app) {
   sub->add_option("--library", options->library, "model library folder (meshes, optional library.yaml)")
       ->required();
   sub->add_option("INPUT", options->inputs,
-                  "point cloud (.ply, .pcd), mesh (.ply, .off, .obj, .stl) or multi-view data set folder")
+                  "point cloud (.ply, .pcd), mesh (.ply, .off, .obj, .stl), multi-view data set folder, or "
+                  "photograph (.png, .jpg, ...) for the library objects with a reference image")
       ->required();
   sub->add_option("--units", options->units, "length unit of the point clouds and meshes given")
       ->capture_default_str()
@@ -147,6 +197,8 @@ Command addRecognizeCommand(CLI::App& app) {
   sub->add_option("--resolution", options->resolution, "leaves along a data set's working volume when carving it")
       ->capture_default_str()
       ->check(CLI::Range(16, 512));
+  sub->add_option("--camera", options->camera,
+                  "calibration (OpenCV YAML) of the camera that took the image inputs: their detections get a pose");
   sub->add_option("--out", options->out, "also write the detections to this JSON file");
   sub->add_option("--scene-out", options->scene_out,
                   "write a scene whose objects are the detections, with their library properties");
@@ -159,26 +211,46 @@ Command addRecognizeCommand(CLI::App& app) {
     if (!options->out.empty()) checkOutputFile(options->out);
     if (!options->scene_out.empty()) checkOutputFile(options->scene_out);
     const modeling::ObjectLibrary library = modeling::loadObjectLibrary(options->library);
-    const perception::PreparedLibrary prepared(library, options->recognition.leaf, options->recognition.seed,
-                                               options->recognition.threads);
-    const double leaf = prepared.leaf();
+    // Prepared once, when the first 3-D input needs it.
+    std::optional<perception::PreparedLibrary> prepared;
+    const auto preparedLibrary = [&]() -> const perception::PreparedLibrary& {
+      if (!prepared) prepared.emplace(library, options->recognition.leaf, options->recognition.seed, options->recognition.threads);
+      return *prepared;
+    };
     // The scene is read first so that a bad cell is reported before any recognition work.
     std::optional<modeling::Scene> scene;
     if (!options->scene_out.empty())
       scene = options->scene.empty() ? modeling::Scene{} : modeling::loadScene(options->scene);
+    std::optional<perception::Camera> camera;
+    if (!options->camera.empty()) camera = perception::loadCameraYaml(options->camera);
     Eigen::Isometry3d world_T_input = Eigen::Isometry3d::Identity();
     if (!options->input_pose.empty()) {
       const auto& p = options->input_pose;
       world_T_input = modeling::poseFromXyzRpyDegrees(p[0], p[1], p[2], p[3], p[4], p[5]);
     }
 
-    nlohmann::json result = {{"library", options->library}, {"leaf", leaf}, {"inputs", nlohmann::json::array()}};
+    nlohmann::json result = {{"library", options->library}, {"inputs", nlohmann::json::array()}};
     nlohmann::json all = nlohmann::json::array();
     std::map<std::string, int> placed;  // objects of the scene per library name
+    const auto place = [&](const std::string& name, const Eigen::Isometry3d& input_T_object) {
+      if (!scene) return;
+      modeling::SceneObject object = libraryObject(library, name).object;
+      const int count = ++placed[name];
+      if (count > 1) object.name += "_" + std::to_string(count);
+      object.world_T_object = world_T_input * input_T_object;
+      scene->objects.push_back(std::move(object));
+    };
     for (const std::string& file : options->inputs) {
+      if (isImage(file)) {
+        result["inputs"].push_back(recognizeInImage(file, library, camera, all, place));
+        continue;
+      }
+      const double leaf = preparedLibrary().leaf();
+      result["leaf"] = leaf;
       const RecognitionInput input =
           readInput(file, unitScale(options->units), leaf, options->resolution, options->recognition.seed);
-      const perception::RecognitionResult found = perception::recognizeObjects(input.cloud, prepared, options->recognition);
+      const perception::RecognitionResult found =
+          perception::recognizeObjects(input.cloud, preparedLibrary(), options->recognition);
       nlohmann::json summary = {{"input", file},
                                 {"kind", input.kind},
                                 {"points", input.cloud.points.size()},
@@ -193,12 +265,7 @@ Command addRecognizeCommand(CLI::App& app) {
         j["input"] = file;
         all.push_back(j);
         std::cerr << file << ": " << detection.name << " (score " << detection.score << ")\n";
-        if (!scene || detection.name == "unknown") continue;
-        modeling::SceneObject object = libraryObject(library, detection.name).object;
-        const int count = ++placed[detection.name];
-        if (count > 1) object.name += "_" + std::to_string(count);
-        object.world_T_object = world_T_input * detection.input_T_object;
-        scene->objects.push_back(std::move(object));
+        if (detection.name != "unknown") place(detection.name, detection.input_T_object);
       }
     }
     std::stable_sort(all.begin(), all.end(), [](const nlohmann::json& a, const nlohmann::json& b) {

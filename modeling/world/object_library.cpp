@@ -46,6 +46,18 @@ class LibraryIndexReader : public SceneEntryReader {
  public:
   using SceneEntryReader::SceneEntryReader;
 
+  ReferenceImage image(const YAML::Node& node, const std::string& field) const {
+    requireMapping(node, field, {"file", "width", "pose"});
+    ReferenceImage image;
+    image.file = path(required(node, "file", field + ".file"), field + ".file");
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(image.file, error))
+      fail(field + ".file", "no such image: " + image.file.string(), node["file"]);
+    image.width = positive(required(node, "width", field + ".width"), field + ".width");
+    image.object_T_image = optionalPose(node, field);
+    return image;
+  }
+
   ObjectSymmetry symmetry(const YAML::Node& node, const std::string& field) const {
     requireMapping(node, field, {"axis", "point", "order"});
     ObjectSymmetry symmetry;
@@ -103,9 +115,10 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
           const std::string field = "objects[" + std::to_string(i) + "]";
           if (!list[i]["mesh"]) reader.fail(field, "a library object needs its mesh file ('mesh')", list[i]);
           LibraryObject entry;
-          entry.object = reader.object(list[i], field, names, ObjectEntryKeys{false, {"symmetry"}});
+          entry.object = reader.object(list[i], field, names, ObjectEntryKeys{false, {"symmetry", "image"}});
           entry.file = reader.path(list[i]["mesh"], field + ".mesh");
           if (list[i]["symmetry"]) entry.symmetry = reader.symmetry(list[i]["symmetry"], field + ".symmetry");
+          if (list[i]["image"]) entry.image = reader.image(list[i]["image"], field + ".image");
           if (!(surfaceArea(entry.object.mesh) > 0.0))
             reader.fail(field + ".mesh", "the mesh " + entry.file.string() + " has no area", list[i]["mesh"]);
           indexed.insert(normalised(entry.file));

@@ -2,7 +2,7 @@
 
 #include "modeling/world/scene.hpp"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <filesystem>
 #include <optional>
@@ -25,9 +25,19 @@ struct ObjectSymmetry {
   int order = 0;
 };
 
+// A photograph of one flat face of the object, for 2-D recognition: the image spans `width`
+// metres on the face; object_T_image places its top-left corner (x along the image's rows, y down
+// its columns, z into the object) in the object frame.
+struct ReferenceImage {
+  std::filesystem::path file;
+  double width = 0.0;
+  Eigen::Isometry3d object_T_image = Eigen::Isometry3d::Identity();
+};
+
 struct LibraryObject {
   SceneObject object;  // mesh in metres in the object's own frame; world_T_object is identity
   std::optional<ObjectSymmetry> symmetry;
+  std::optional<ReferenceImage> image;
   std::filesystem::path file;  // the mesh file
 };
 

@@ -102,3 +102,30 @@ TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
   run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --units inch", dir);
   EXPECT_EQ(run.exit_code, 2);
 }
+
+// 2-D: box.png as the reference image of a library object, found in box_in_scene.png (opencv-doc).
+TEST(RecognizeCli, FindsAPlanarTargetInAPhotograph) {
+  const fs::path data = "/usr/share/doc/opencv-doc/examples/data";
+  if (!fs::exists(data / "box_in_scene.png"))
+    GTEST_SKIP() << "opencv-doc's box images not found; install them with scripts/install-deps.sh";
+  const fs::path dir = test::scratchDir("recognize_cli_image");
+  const fs::path library = dir / "library";
+  fs::create_directories(library);
+  std::ofstream(library / "biscuits.off") << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                                              "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  std::ofstream(library / "library.yaml") << "objects:\n  - name: biscuits\n    mesh: biscuits.off\n    scale: 0.1\n"
+                                             "    image: {file: " << (data / "box.png").string() << ", width: 0.1}\n";
+  const test::ProcessResult run =
+      test::srps("recognize --library " + library.string() + " " + (data / "box_in_scene.png").string(), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  ASSERT_EQ(result["detections"].size(), 1u);
+  const nlohmann::json& found = result["detections"][0];
+  EXPECT_EQ(found["name"], "biscuits");
+  EXPECT_GE(found["inliers"].get<int>(), 20);
+  // The box's top-left corner, read by hand (tests/perception/planar_recognition_test.cpp).
+  EXPECT_NEAR(found["corners_px"][0][0].get<double>(), 118.1, 5.0);
+  EXPECT_NEAR(found["corners_px"][0][1].get<double>(), 160.2, 5.0);
+  EXPECT_FALSE(found.contains("pose"));  // no --camera
+  EXPECT_THAT(run.err, HasSubstr("no --camera"));
+}

@@ -96,6 +96,18 @@ TEST(ObjectLibrary, BadLibrariesAreNamedErrors) {
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].pose: unknown field"));
   write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    symmetry: {axis: [0, 0, 0]}\n");
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].symmetry.axis: expected a non-zero direction"));
+  write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    image: {file: face.png, width: 0.1}\n");
+  EXPECT_THAT(libraryError(units), HasSubstr("objects[0].image.file: no such image"));
+  write(units / "face.png", "not decoded here");
+  write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    image: {file: face.png, width: -1}\n");
+  EXPECT_THAT(libraryError(units), HasSubstr("objects[0].image.width: expected a positive number"));
+  write(units / "library.yaml",
+        "objects:\n  - name: part\n    mesh: part.ply\n"
+        "    image: {file: face.png, width: 0.1, pose: {translation: [0, 0, 1], rpy: [180, 0, 0]}}\n");
+  const modeling::ObjectLibrary with_image = modeling::loadObjectLibrary(units);
+  ASSERT_TRUE(with_image.objects[0].image.has_value());
+  EXPECT_DOUBLE_EQ(with_image.objects[0].image->width, 0.1);
+  EXPECT_NEAR(with_image.objects[0].image->object_T_image.translation().z(), 1.0, 1e-12);
 }
 
 // A scene's mesh object may be in other units: `scale` brings it to metres before its centre of

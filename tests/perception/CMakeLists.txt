@@ -12,4 +12,5 @@ srps_test(perception_tests
     recognition_test.cpp
     pose_consensus_test.cpp
     point_cloud_test.cpp
+    planar_recognition_test.cpp
   DEPS srps::perception ${OpenCV_LIBS})
