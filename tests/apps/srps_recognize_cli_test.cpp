@@ -129,3 +129,28 @@ TEST(RecognizeCli, FindsAPlanarTargetInAPhotograph) {
   EXPECT_FALSE(found.contains("pose"));  // no --camera
   EXPECT_THAT(run.err, HasSubstr("no --camera"));
 }
+
+// A data set folder is carved and its hull recognised. The demo's L-shaped block comes out of the
+// visual hull with its notch filled and a centimetre of roof, nearly a cube, so this checks the
+// wiring (every library object scored, the input carved), not which object wins: a hull cannot
+// tell an L from a cube until concavities are carved.
+TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
+  const fs::path dir = test::scratchDir("recognize_cli_dataset");
+  ASSERT_EQ(test::srps("demo --out " + (dir / "demo").string(), dir).exit_code, 0);
+  const fs::path library = dir / "library";
+  fs::create_directories(library);
+  std::ofstream(library / "cube.off") << "OFF\n8 6 0\n0 0 0\n0.06 0 0\n0.06 0.06 0\n0 0.06 0\n0 0 0.06\n0.06 0 0.06\n"
+                                         "0.06 0.06 0.06\n0 0.06 0.06\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  std::ofstream(library / "rod.off") << "OFF\n8 6 0\n0 0 0\n0.01 0 0\n0.01 0.01 0\n0 0.01 0\n0 0 0.2\n0.01 0 0.2\n"
+                                        "0.01 0.01 0.2\n0 0.01 0.2\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  const test::ProcessResult run =
+      test::srps("recognize --library " + library.string() + " " + (dir / "demo" / "views").string(), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  ASSERT_EQ(result["inputs"].size(), 1u);
+  EXPECT_EQ(result["inputs"][0]["kind"], "data set (carved)");
+  EXPECT_EQ(result["inputs"][0]["candidates"].size(), 2u);
+  ASSERT_FALSE(result["detections"].empty());
+  // A 20 cm rod does not fit a 6 cm hull: whatever wins, the rod does not.
+  EXPECT_NE(result["detections"][0]["name"], "rod");
+}
