@@ -166,6 +166,16 @@ TEST(Recognition, SameSeedSamePoseAndBadInputsAreErrors) {
   const perception::PointCloud input = perception::cloudFromMesh(library->objects[1].object.mesh, 0.001, 2);
   const auto a = perception::recognizeObjects(input, *library), b = perception::recognizeObjects(input, *library);
   EXPECT_EQ(a.detections.front().input_T_object.matrix(), b.detections.front().input_T_object.matrix());
+  // Nor does the number of threads change anything.
+  perception::RecognitionOptions one_thread;
+  one_thread.threads = 1;
+  const auto c = perception::recognizeObjects(input, *library, one_thread);
+  ASSERT_EQ(c.candidates.size(), a.candidates.size());
+  for (std::size_t k = 0; k < a.candidates.size(); ++k) {
+    EXPECT_EQ(c.candidates[k].name, a.candidates[k].name);
+    EXPECT_EQ(c.candidates[k].input_T_object.matrix(), a.candidates[k].input_T_object.matrix());
+    EXPECT_EQ(c.candidates[k].score, a.candidates[k].score);
+  }
 
   perception::PointCloud empty;
   EXPECT_THROW(perception::recognizeObjects(empty, *library), perception::RecognitionError);
