@@ -18,11 +18,12 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
-#include <limits>
 #include <atomic>
-#include <exception>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <optional>
@@ -42,8 +43,9 @@ using Features = pcl::PointCloud<Feature>;
 // tutorial uses the same proportions).
 constexpr double kNormalRadius = 2.5;
 constexpr double kFeatureRadius = 5.0;
-// A voxel grid of more cells than this is a leaf far too small for the cloud.
-constexpr double kMaxVoxels = 1e12;
+// PCL's voxel grid indexes its cells with 32-bit integers and, past that, returns the cloud
+// unthinned with only a console warning; a leaf that small for the cloud is refused instead.
+constexpr double kMaxVoxels = static_cast<double>(std::numeric_limits<std::int32_t>::max());
 // Poses per object that ICP refines, best verified first.
 constexpr std::size_t kRefinedHypotheses = 2;
 
@@ -69,7 +71,7 @@ void checkLeaf(const Cloud& cloud, double leaf, const std::string& what) {
   const Eigen::Vector3d cells = ((high - low).head<3>().cast<double>() / leaf).array() + 1.0;
   if (!(cells.prod() <= kMaxVoxels))
     throw RecognitionError(what + " spans " + std::to_string(cells.prod()) + " voxels of " + std::to_string(leaf) +
-                           " m, more than " + std::to_string(kMaxVoxels) + ": the leaf is too small for it (or the units are wrong)");
+                           " m, more than the grid's 2147483647: the leaf is too small for it (or the units are wrong)");
 }
 
 // One point per occupied voxel at the voxel's centroid; averaged normals are made unit again.
