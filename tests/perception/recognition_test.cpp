@@ -36,14 +36,16 @@ const fs::path kSurfaceMatching = "/usr/share/doc/opencv-doc/examples/surface_ma
   } while (0)
 
 // A library: the parasaurolophus (millimetres) and four libcgal-demo meshes scaled to its size.
-fs::path writeLibrary(const std::string& name) {
+fs::path writeLibrary(const std::string& name, bool with_parasaurolophus = true) {
   const fs::path folder = test::scratchDir(name);
   const modeling::Mesh para = modeling::loadMesh(kSurfaceMatching / "parasaurolophus_6700.ply");
   const modeling::AlignedBox para_box = modeling::boundingBox(para);
   const double para_size = 0.001 * (para_box.max - para_box.min).norm();
   std::ofstream index(folder / "library.yaml");
-  index << "units: mm\nobjects:\n  - name: parasaurolophus\n    mesh: " << (kSurfaceMatching / "parasaurolophus_6700.ply").string()
-        << "\n    mu: 0.6\n";
+  index << "units: mm\nobjects:\n";
+  if (with_parasaurolophus)
+    index << "  - name: parasaurolophus\n    mesh: " << (kSurfaceMatching / "parasaurolophus_6700.ply").string()
+          << "\n    mu: 0.6\n";
   const auto cgal = test::cgalMeshDir();
   if (cgal) {
     for (const char* distractor : {"diplodocus.off", "elephant.off", "cow.off", "camel.off"}) {
@@ -112,6 +114,24 @@ TEST(Recognition, FindsTheParasaurolophusInScanRs1) {
 TEST(Recognition, FindsTheParasaurolophusInScanRs22) {
   SRPS_REQUIRE_SURFACE_MATCHING();
   expectParasaurolophusFound("rs22_proc2.ply");
+}
+
+// Without the parasaurolophus in the library nothing in the scan is recognised: the one
+// detection is unknown, naming the object that came closest.
+TEST(Recognition, AScanOfNoLibraryObjectIsUnknown) {
+  SRPS_REQUIRE_SURFACE_MATCHING();
+  const auto cgal = test::cgalMeshDir();
+  SRPS_REQUIRE_DATA(cgal, "libcgal-demo meshes");
+  const modeling::ObjectLibrary library = modeling::loadObjectLibrary(writeLibrary("recognition_unknown", false));
+  ASSERT_EQ(library.objects.size(), 4u);
+  perception::RecognitionOptions options;
+  options.leaf = 0.0056877;  // the leaf of the library with the parasaurolophus, so the scan is seen alike
+  const perception::RecognitionResult result =
+      perception::recognizeObjects(perception::loadPointCloud(kSurfaceMatching / "rs1_normals.ply", 0.001), library, options);
+  ASSERT_EQ(result.detections.size(), 1u);
+  EXPECT_EQ(result.detections.front().name, "unknown");
+  EXPECT_FALSE(result.detections.front().best_match.empty());
+  EXPECT_LT(result.detections.front().score, options.min_score);
 }
 
 namespace {
