@@ -39,10 +39,11 @@ using Feature = pcl::FPFHSignature33;
 using Features = pcl::PointCloud<Feature>;
 
 // Neighbourhoods in leaves: normals over a few leaves are smooth but still local; FPFH needs the
-// neighbours' normals' neighbours, so its radius is about twice as large (PCL's alignment
-// tutorial uses the same proportions).
+// neighbours' normals' neighbours, so its radius is larger. 4 leaves rather than PCL's tutorial's
+// 5: measured the same on the scans (every leaf 4.5-6.5 mm, seeds 1-2) and on the carved YCB study
+// (type 100 %, ADD-S within 3 mm 96 %), in two thirds of the time.
 constexpr double kNormalRadius = 2.5;
-constexpr double kFeatureRadius = 5.0;
+constexpr double kFeatureRadius = 4.0;
 // PCL's voxel grid indexes its cells with 32-bit integers and, past that, returns the cloud
 // unthinned with only a console warning; a leaf that small for the cloud is refused instead.
 constexpr double kMaxVoxels = static_cast<double>(std::numeric_limits<std::int32_t>::max());

@@ -163,10 +163,11 @@ void CarvedYcb(benchmark::State& state) {
 }
 BENCHMARK(CarvedYcb)->Unit(benchmark::kSecond)->Iterations(1);
 
-void CarvedTenObjects(benchmark::State& state) {
+// The five YCB meshes and five libcgal-demo meshes scaled to their sizes, in one folder.
+std::optional<modeling::ObjectLibrary> tenObjectLibrary() {
   const auto ycb = ycbLibrary();
   const auto cgal = test::cgalMeshDir();
-  if (!ycb || !cgal) return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
+  if (!ycb || !cgal) return std::nullopt;
   const fs::path folder = test::scratchDir("recognition_bench_ten");
   for (const modeling::LibraryObject& entry : ycb->objects) modeling::saveMesh(entry.object.mesh, folder / (entry.object.name + ".ply"));
   const char* const others[] = {"elephant.off", "cow.off", "fandisk.off", "joint.off", "camel.off"};
@@ -178,7 +179,14 @@ void CarvedTenObjects(benchmark::State& state) {
     for (Eigen::Vector3d& v : mesh.vertices) v = scale * (v - box.min);
     modeling::saveMesh(mesh, folder / (fs::path(others[k]).stem().string() + ".ply"));
   }
-  const modeling::ObjectLibrary library = modeling::loadObjectLibrary(folder);
+  return modeling::loadObjectLibrary(folder);
+}
+
+void CarvedTenObjects(benchmark::State& state) {
+  const auto ycb = ycbLibrary();
+  const auto ten = tenObjectLibrary();
+  if (!ycb || !ten) return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
+  const modeling::ObjectLibrary& library = *ten;
   const modeling::LibraryObject& drill = ycb->objects[3];
   std::mt19937 random(5);
   const Eigen::Isometry3d truth = carving::test::restingPose(drill.object.mesh, random, false);
@@ -198,5 +206,14 @@ void CarvedTenObjects(benchmark::State& state) {
   state.counters["adds_mm"] = 1000 * test::addS(drill.object.mesh, result.detections.front().input_T_object, truth);
 }
 BENCHMARK(CarvedTenObjects)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Preparing the ten-object library alone (the difference between the two cases above).
+void PrepareTenObjects(benchmark::State& state) {
+  const auto ten = tenObjectLibrary();
+  if (!ten) return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
+  for (auto _ : state) benchmark::DoNotOptimize(perception::PreparedLibrary(*ten, 0.0, 1, static_cast<int>(state.range(0))));
+  state.SetLabel(std::to_string(state.range(0)) + " thread(s)");
+}
+BENCHMARK(PrepareTenObjects)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
