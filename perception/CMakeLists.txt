@@ -28,5 +28,5 @@ srps_library(perception
 target_include_directories(srps_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(srps_perception PRIVATE ${PCL_DEFINITIONS})
 # GCC 12 reports false -Warray-bounds inside Eigen's SSE loads of 3-float vectors that PCL's
-# registration templates instantiate (Eigen issue 2506, GCC bug 106247).
+# registration templates instantiate (the reported accesses are inside Eigen's own headers).
 set_source_files_properties(recognition.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)

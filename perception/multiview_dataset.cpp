@@ -1,5 +1,6 @@
 #include "perception/multiview_dataset.hpp"
 
+#include "modeling/ascii_case.hpp"
 #include "perception/colmap_dataset.hpp"
 #include "perception/pmvs_dataset.hpp"
 
@@ -81,11 +82,6 @@ bool hasImageExtension(const fs::path& file) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   static const std::set<std::string> known{".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm", ".pbm"};
   return known.count(ext) > 0;
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -357,15 +353,15 @@ MultiViewDataset loadYamlCameras(const fs::path& folder, const std::vector<fs::p
   return dataset;
 }
 
-bool isParFile(const fs::path& file) { return endsWith(lower(file.filename().string()), "_par.txt"); }
+bool isParFile(const fs::path& file) { return endsWith(modeling::asciiLower(file.filename().string()), "_par.txt"); }
 
 bool isProjectionFile(const fs::path& file) {
-  const std::string name = lower(file.filename().string());
+  const std::string name = modeling::asciiLower(file.filename().string());
   return endsWith(name, "camera.txt") || endsWith(name, "cameras.txt");
 }
 
 bool isYaml(const fs::path& file) {
-  const std::string ext = lower(file.extension().string());
+  const std::string ext = modeling::asciiLower(file.extension().string());
   return ext == ".yaml" || ext == ".yml";
 }
 

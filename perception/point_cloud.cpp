@@ -1,5 +1,6 @@
 #include "perception/point_cloud.hpp"
 
+#include "modeling/ascii_case.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/surface_samples.hpp"
 #include "modeling/input_file.hpp"
@@ -12,7 +13,6 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
-#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -23,11 +23,6 @@ namespace {
 
 // 2 GB of text holds about 60 million points: more than any scan recognition is meant for.
 constexpr std::uintmax_t kMaxCloudBytes = 2'000'000'000;
-
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
 
 // PCL's PCD reader trusts the header it parses (a file with none crashes it), so the header is
 // checked first: every line up to DATA is a comment or one of the format's keywords, and the
@@ -74,7 +69,7 @@ PointCloud loadPointCloud(const std::filesystem::path& path, double scale) {
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   int version = 0;
-  const std::string extension = lower(path.extension().string());
+  const std::string extension = modeling::asciiLower(path.extension().string());
   int status = -1;
   try {
     if (extension == ".pcd") {

@@ -3,6 +3,7 @@
 #include "apps/srps/output_check.hpp"
 
 #include "carving/carve_model.hpp"
+#include "modeling/ascii_case.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/world/object_library.hpp"
@@ -16,7 +17,6 @@
 #include "perception/silhouette.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -42,11 +42,6 @@ struct RecognizeOptions {
   int resolution = 128;
   perception::RecognitionOptions recognition;
 };
-
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
 
 double unitScale(const std::string& units) {
   if (units == "m") return 1.0;
@@ -81,7 +76,7 @@ RecognitionInput readInput(const std::filesystem::path& path, double scale, doub
     input.kind = "data set (carved)";
     return input;
   }
-  const std::string extension = lower(path.extension().string());
+  const std::string extension = modeling::asciiLower(path.extension().string());
   if (extension == ".pcd") return {"point cloud", perception::loadPointCloud(path, scale)};
   if (extension == ".ply" || extension == ".off" || extension == ".obj" || extension == ".stl") {
     modeling::Mesh mesh = modeling::loadMesh(path);
@@ -97,7 +92,7 @@ RecognitionInput readInput(const std::filesystem::path& path, double scale, doub
 }
 
 bool isImage(const std::filesystem::path& path) {
-  const std::string extension = lower(path.extension().string());
+  const std::string extension = modeling::asciiLower(path.extension().string());
   return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".bmp" ||
          extension == ".tif" || extension == ".tiff";
 }

@@ -1,11 +1,11 @@
 #include "modeling/world/object_library.hpp"
 
+#include "modeling/ascii_case.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/world/scene_entry_reader.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <set>
 
@@ -14,13 +14,8 @@ namespace {
 
 constexpr const char* kIndexName = "library.yaml";
 
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
 bool isMeshFile(const std::filesystem::path& path) {
-  const std::string extension = lower(path.extension().string());
+  const std::string extension = asciiLower(path.extension().string());
   return extension == ".off" || extension == ".ply" || extension == ".obj" || extension == ".stl";
 }
 
@@ -141,13 +136,13 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
     LibraryObject entry;
     entry.file = file;
     entry.object.name = file.stem().string();
-    if (!names.insert(lower(entry.object.name)).second) {
-      const auto other = by_name.find(lower(entry.object.name));
+    if (!names.insert(asciiLower(entry.object.name)).second) {
+      const auto other = by_name.find(asciiLower(entry.object.name));
       throw ObjectLibraryError(file.string() + ": the name '" + entry.object.name + "' is already taken" +
                                (other != by_name.end() ? " by " + other->second.string() : " by an index entry") +
                                " (objects are named by their file stems)");
     }
-    by_name[lower(entry.object.name)] = file;
+    by_name[asciiLower(entry.object.name)] = file;
     try {
       entry.object.mesh = loadMesh(file);
     } catch (const MeshFileError& failure) {

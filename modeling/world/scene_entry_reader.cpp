@@ -1,22 +1,13 @@
 #include "modeling/world/scene_entry_reader.hpp"
 
+#include "modeling/ascii_case.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 
-#include <cctype>
 #include <cmath>
 
 namespace srps::modeling {
-namespace {
-
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-}  // namespace
-
 YAML::Node SceneEntryReader::sequence(const YAML::Node& node, const std::string& field) const {
   if (!node.IsSequence()) fail(field, "expected a sequence, got " + describeNode(node), node);
   return node;
@@ -33,7 +24,7 @@ std::string SceneEntryReader::name(const YAML::Node& node, const std::string& fi
   const YAML::Node n = required(node, "name", field + ".name");
   const std::string value = text(n, field + ".name");
   if (value.empty()) fail(field + ".name", "expected a name, got an empty string", n);
-  if (!seen.insert(lower(value)).second) fail(field + ".name", "the name '" + value + "' is used twice", n);
+  if (!seen.insert(asciiLower(value)).second) fail(field + ".name", "the name '" + value + "' is used twice", n);
   return value;
 }
 

@@ -1,5 +1,7 @@
 // `srps recognize` as a user runs it, on OpenCV's surface-matching scans (opencv-doc).
 
+#include "modeling/geometry/mesh_io.hpp"
+#include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/world/scene_description.hpp"
 #include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
@@ -74,8 +76,7 @@ TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
   const fs::path dir = test::scratchDir("recognize_cli_bad");
   const fs::path library = dir / "library";
   fs::create_directories(library);
-  std::ofstream(library / "cube.off") << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                                         "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  modeling::saveMesh(modeling::makeBox({0, 0, 0}, {1, 1, 1}), library / "cube.ply");
   std::ofstream(dir / "empty.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
                                       "HEIGHT 1\nPOINTS 0\nDATA ascii\n";
 
@@ -91,15 +92,15 @@ TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("missing.ply"));
 
-  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --out " +
+  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() + " --out " +
                        (dir / "no" / "such" / "folder.json").string(),
                    dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("folder.json: cannot write it: the folder"));
 
-  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --min-score 2", dir);
+  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() + " --min-score 2", dir);
   EXPECT_EQ(run.exit_code, 2);
-  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.off").string() + " --units inch", dir);
+  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() + " --units inch", dir);
   EXPECT_EQ(run.exit_code, 2);
 }
 
@@ -111,9 +112,8 @@ TEST(RecognizeCli, FindsAPlanarTargetInAPhotograph) {
   const fs::path dir = test::scratchDir("recognize_cli_image");
   const fs::path library = dir / "library";
   fs::create_directories(library);
-  std::ofstream(library / "biscuits.off") << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                                              "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
-  std::ofstream(library / "library.yaml") << "objects:\n  - name: biscuits\n    mesh: biscuits.off\n    scale: 0.1\n"
+  modeling::saveMesh(modeling::makeBox({0, 0, 0}, {1, 1, 1}), library / "biscuits.ply");
+  std::ofstream(library / "library.yaml") << "objects:\n  - name: biscuits\n    mesh: biscuits.ply\n    scale: 0.1\n"
                                              "    image: {file: " << (data / "box.png").string() << ", width: 0.1}\n";
   const test::ProcessResult run =
       test::srps("recognize --library " + library.string() + " " + (data / "box_in_scene.png").string(), dir);
@@ -139,10 +139,8 @@ TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
   ASSERT_EQ(test::srps("demo --out " + (dir / "demo").string(), dir).exit_code, 0);
   const fs::path library = dir / "library";
   fs::create_directories(library);
-  std::ofstream(library / "cube.off") << "OFF\n8 6 0\n0 0 0\n0.06 0 0\n0.06 0.06 0\n0 0.06 0\n0 0 0.06\n0.06 0 0.06\n"
-                                         "0.06 0.06 0.06\n0 0.06 0.06\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
-  std::ofstream(library / "rod.off") << "OFF\n8 6 0\n0 0 0\n0.01 0 0\n0.01 0.01 0\n0 0.01 0\n0 0 0.2\n0.01 0 0.2\n"
-                                        "0.01 0.01 0.2\n0 0.01 0.2\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  modeling::saveMesh(modeling::makeBox({0, 0, 0}, {0.06, 0.06, 0.06}), library / "cube.ply");
+  modeling::saveMesh(modeling::makeBox({0, 0, 0}, {0.01, 0.01, 0.2}), library / "rod.ply");
   const test::ProcessResult run =
       test::srps("recognize --library " + library.string() + " " + (dir / "demo" / "views").string(), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
