@@ -25,6 +25,7 @@ add_executable(srps
   regress_command.cpp
   recognize_command.cpp
   output_check.cpp
+  command_suggestion.cpp
   trace_json.cpp
   robot_overlays.cpp
   demo_command.cpp

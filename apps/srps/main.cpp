@@ -1,10 +1,13 @@
 #include "apps/srps/command.hpp"
+#include "apps/srps/command_suggestion.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <new>
+#include <string>
 #include <vector>
 
 int main(int argc, char** argv) {
@@ -21,6 +24,16 @@ int main(int argc, char** argv) {
                                           srps::app::addPipelineCommand(app), srps::app::addRegressCommand(app), srps::app::addRecognizeCommand(app),
                                           srps::app::addDemoCommand(app)};
 
+  // A first word that is neither an option nor a subcommand is a mistyped command: say which
+  // exist and the nearest (CLI11 alone says only that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& command : commands) names.push_back(command.parser->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::cerr << "srps: " << srps::app::unknownCommandMessage(argv[1], names) << "\nRun with --help for more information.\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

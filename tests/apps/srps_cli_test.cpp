@@ -2,6 +2,7 @@
 #include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
@@ -52,6 +53,14 @@ TEST_F(SrpsCli, HelpAndVersion) {
 TEST_F(SrpsCli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(srps("", scratch_).exit_code, 2);
   EXPECT_EQ(srps("no-such-command", scratch_).exit_code, 2);
+  // A mistyped command names the nearest and lists them all; a far-off word only lists them.
+  const auto typo = srps("recognise lib in.ply", scratch_);
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_THAT(typo.err, ::testing::HasSubstr("unknown command 'recognise'; did you mean 'recognize'? The commands are: mesh-info"));
+  EXPECT_THAT(srps("plna", scratch_).err, ::testing::HasSubstr("did you mean 'plan'?"));
+  const auto far = srps("xyzzy", scratch_);
+  EXPECT_THAT(far.err, ::testing::HasSubstr("unknown command 'xyzzy'. The commands are:"));
+  EXPECT_THAT(far.err, ::testing::Not(::testing::HasSubstr("did you mean")));
   EXPECT_EQ(srps("mesh-info", scratch_).exit_code, 2);
 }
 
