@@ -92,6 +92,8 @@ Command addPipelineCommand(CLI::App& app) {
                   "the data set's frame in the world: X Y Z (metres) ROLL PITCH YAW (degrees); the object is then "
                   "set down on the support")
       ->expected(6);
+  sub->add_option("--library", options->pipeline.library,
+                  "model library (docs/recognition.md): a recognised object takes the carved model's place");
   sub->add_option("--seed", options->pipeline.seed, "seed of every random choice")->capture_default_str();
   sub->add_option("--plan-time", options->pipeline.plan_time, "seconds per GOIN leg at most")
       ->capture_default_str()

@@ -21,9 +21,11 @@
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
+#include "modeling/world/object_library.hpp"
 #include "modeling/world/scene_writer.hpp"
 #include "perception/multiview_dataset.hpp"
 #include "perception/overlay_meshes.hpp"
+#include "perception/recognition.hpp"
 #include "perception/silhouette.hpp"
 
 #include <chrono>
@@ -97,15 +99,22 @@ std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::
                                 const modeling::PumaJoints& home) {
   const Eigen::Vector3d place =
       object.world_T_object.translation() + Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
+  // The object is set down turned as it stood (a carved model's frame is the world's; a
+  // recognised object's is its own).
+  std::string turn = "0 0 0";
+  if (!object.world_T_object.linear().isIdentity(1e-12)) {
+    const Eigen::Vector3d rpy = modeling::rpyFromRotation(object.world_T_object.linear()) / kDegree;
+    turn = fixed(rpy.x(), 6) + " " + fixed(rpy.y(), 6) + " " + fixed(rpy.z(), 6);
+  }
   std::ostringstream text;
   text << "; Written by srps pipeline for " << options.dataset.filename().string()
-       << ": pick the carved object up and set it down " << fixed(1000.0 * options.place_shift.norm(), 0)
+       << ": pick " << object.name << " up and set it down " << fixed(1000.0 * options.place_shift.norm(), 0)
        << " mm away on the support.\n"
        << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' is the\n"
-       << "; spot on the support (world, mm) where the object's frame (its footprint centre) goes.\n\n"
+       << "; spot on the support (world, mm, deg) where the object's frame goes.\n\n"
        << "GRASPIN " << object.name << "\n"
        << "FRAME place = " << fixed(1000.0 * place.x(), 3) << " " << fixed(1000.0 * place.y(), 3) << " "
-       << fixed(1000.0 * place.z(), 3) << " 0 0 0\n"
+       << fixed(1000.0 * place.z(), 3) << " " << turn << "\n"
        << "GOIN HELD 0 0 " << fixed(kApproachHeightMm, 0) << " 0 0 0\n"
        << "GOS HELD 0 0 " << fixed(kReleaseHeightMm, 0) << " 0 0 0\n"
        << "OPEN\n"
@@ -222,7 +231,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
   fs::create_directories(out);
   const auto started = std::chrono::steady_clock::now();
   nlohmann::json summary{{"dataset", options.dataset.string()}, {"cell", options.cell_source}, {"seed", options.seed}};
-  StageRunner stages(summary, 9);
+  StageRunner stages(summary, options.library.empty() ? 9 : 10);
 
   std::optional<perception::MultiViewDataset> dataset;
   std::optional<carving::CarvedModel> model;
@@ -233,6 +242,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
   std::optional<control::Program> compiled_program;
   std::vector<control::TraceStep> trace;
   std::vector<std::vector<Eigen::Vector3d>> grasp_contacts;  // of each ranked grasp, world
+  std::optional<modeling::ObjectLibrary> library;
+  std::optional<perception::Detection> recognised;  // a library object, data set frame
 
   stages.run("cameras", [&] {
     dataset = perception::loadDataset(options.dataset);
@@ -261,12 +272,42 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                           {"manifold", model->mesh_report.manifold}};
   });
 
+  if (!options.library.empty())
+    stages.run("recognition", [&] {
+      library = modeling::loadObjectLibrary(options.library);
+      perception::RecognitionOptions recognition;
+      recognition.seed = static_cast<std::uint32_t>(options.seed);
+      const perception::PreparedLibrary prepared(*library, 0.0, recognition.seed);
+      const perception::RecognitionResult found = perception::recognizeObjects(
+          perception::cloudFromMesh(model->mesh, prepared.leaf() / 3.0, recognition.seed), prepared, recognition);
+      const perception::Detection& best = found.detections.front();
+      nlohmann::json candidates = nlohmann::json::array();
+      for (const perception::Detection& candidate : found.candidates)
+        candidates.push_back({{"name", candidate.name}, {"score", candidate.score}});
+      if (best.name != "unknown") recognised = best;
+      std::cerr << "pipeline:   recognised " << best.name << " (score " << best.score << ")"
+                << (recognised ? "" : "; the carved model stands in for it") << "\n";
+      return nlohmann::json{{"name", best.name},
+                            {"score", best.score},
+                            {"pose", poseRows(best.input_T_object)},
+                            {"candidates", candidates},
+                            {"object", recognised ? best.name : std::string(kObjectName)}};
+    });
+
   stages.run("scene", [&] {
     if (!scene.support) throw StageFailed(options.cell_source + " has no support to stand the object on");
-    if (scene.findObject(kObjectName))
-      throw StageFailed(options.cell_source + " already has an object named '" + std::string(kObjectName) + "'");
+    const std::string name = recognised ? recognised->name : std::string(kObjectName);
+    if (scene.findObject(name))
+      throw StageFailed(options.cell_source + " already has an object named '" + name + "'");
+    // The carved model decides where the object stands on the support; a recognised object
+    // takes its place at the recognised pose, carried along by the same placement.
     PlacedObject placed = placeOnSupport(model->mesh, options.world_T_dataset, *scene.support, options);
     world_T_dataset = placed.world_T_dataset;
+    if (recognised) {
+      for (const modeling::LibraryObject& entry : library->objects)
+        if (entry.object.name == recognised->name) placed.object = entry.object;
+      placed.object.world_T_object = world_T_dataset * recognised->input_T_object;
+    }
     scene.objects.push_back(std::move(placed.object));
     robot = robotForScene(scene);
     modeling::saveScene(scene, out / "scene.yaml");
@@ -289,7 +330,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     request.object = scene.objects.size() - 1;
     modeling::Mesh mesh = object.mesh;
     for (auto& v : mesh.vertices) v = object.world_T_object * v;
-    const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), "the carved object", request);
+    const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), "the object " + object.name, request);
     modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
     GraspPictureContext context;
     context.scene = &scene;
@@ -302,7 +343,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                         {planned.plan.grasps[k]}, request.mu, context);
     }
     if (planned.plan.grasps.empty())
-      throw StageFailed("no grasp of the carved object: " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
+      throw StageFailed("no grasp of " + object.name + ": " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
     for (const auto& grasp : planned.plan.grasps) {
       grasp_contacts.emplace_back();
       for (const auto& contact : grasp.grasp.contacts) grasp_contacts.back().push_back(contact.position);

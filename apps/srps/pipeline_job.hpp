@@ -33,6 +33,10 @@ struct PipelineOptions {
   // Where the program sets the object down: this far from where it stood, along the support (m).
   Eigen::Vector2d place_shift = Eigen::Vector2d(0.0, 0.2);
   std::size_t grasp_count = 10;  // ranked in grasps.json
+  // A model library (docs/recognition.md): the carved model is recognised against it, and a
+  // recognised object takes the carved model's place in the scene with its own mesh, pose and
+  // properties; an unrecognised one leaves the carved model in place. Empty: no recognition.
+  std::filesystem::path library;
 
   // world_T_dataset from X Y Z (m) ROLL PITCH YAW (deg), as --object-pose and scene files write it.
   void setObjectPose(const std::vector<double>& xyz_rpy_degrees);
@@ -50,8 +54,8 @@ struct PipelineOptions {
 // 300 mm below the shoulder, its near edge 350 mm in front of the robot.
 modeling::Scene defaultCell();
 
-// Runs the stages in the order of the data flow: cameras, carving, scene, grasps, program,
-// compile, simulate, overlays. Each writes its files into options.out as it finishes and reports
+// Runs the stages in the order of the data flow: cameras, carving, recognition (with a library),
+// scene, grasps, program, compile, simulate, overlays. Each writes its files into options.out as it finishes and reports
 // on stderr; the first that fails stops the pipeline, its reason in the summary. summary.json is
 // written in every case and returned.
 nlohmann::json runPipeline(const PipelineOptions& options);

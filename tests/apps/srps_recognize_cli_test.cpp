@@ -130,10 +130,11 @@ TEST(RecognizeCli, FindsAPlanarTargetInAPhotograph) {
   EXPECT_THAT(run.err, HasSubstr("no --camera"));
 }
 
-// A data set folder is carved and its hull recognised. The demo's L-shaped block comes out of the
-// visual hull with its notch filled and a centimetre of roof, nearly a cube, so this checks the
-// wiring (every library object scored, the input carved), not which object wins: a hull cannot
-// tell an L from a cube until concavities are carved.
+// A data set folder is carved and its hull recognised, by `srps recognize` and inside
+// `srps pipeline`. The demo's L-shaped block comes out of the visual hull with its notch filled
+// and a centimetre of roof, nearly a cube, so this checks the wiring (every library object scored,
+// the input carved, the winner placed in the scene and the program), not which object should
+// win: a hull cannot tell an L from a cube until concavities are carved.
 TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
   const fs::path dir = test::scratchDir("recognize_cli_dataset");
   ASSERT_EQ(test::srps("demo --out " + (dir / "demo").string(), dir).exit_code, 0);
@@ -151,4 +152,26 @@ TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
   ASSERT_FALSE(result["detections"].empty());
   // A 20 cm rod does not fit a 6 cm hull: whatever wins, the rod does not.
   EXPECT_NE(result["detections"][0]["name"], "rod");
+
+  // The pipeline with the library: the recognised object takes the carved model's place in the
+  // scene and the program, and the program still compiles, runs and holds.
+  const test::ProcessResult pipeline = test::srps("pipeline " + (dir / "demo" / "views").string() + " --library " +
+                                                      library.string() + " --object-pose 0.57 -0.13 0 0 0 0 --out " +
+                                                      (dir / "pipeline").string(),
+                                                  dir);
+  const nlohmann::json summary = nlohmann::json::parse(test::slurp(dir / "pipeline" / "summary.json"));
+  ASSERT_EQ(pipeline.exit_code, 0) << summary.dump(2);
+  const std::string recognised = result["detections"][0]["name"];
+  ASSERT_NE(recognised, "unknown");
+  bool found_stage = false;
+  for (const nlohmann::json& stage : summary["stages"])
+    if (stage["name"] == "recognition") {
+      found_stage = true;
+      EXPECT_EQ(stage["result"]["object"], recognised);
+    }
+  EXPECT_TRUE(found_stage);
+  const modeling::Scene scene = modeling::loadScene(dir / "pipeline" / "scene.yaml");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_EQ(scene.objects[0].name, recognised);
+  EXPECT_THAT(test::slurp(dir / "pipeline" / "program.srps"), HasSubstr("GRASPIN " + recognised + "\n"));
 }
