@@ -330,7 +330,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     request.object = scene.objects.size() - 1;
     modeling::Mesh mesh = object.mesh;
     for (auto& v : mesh.vertices) v = object.world_T_object * v;
-    const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), "the object " + object.name, request);
+    const std::string what = object.name == kObjectName ? "the carved object" : "the recognised object " + object.name;
+    const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), what, request);
     modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
     GraspPictureContext context;
     context.scene = &scene;
@@ -343,7 +344,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                         {planned.plan.grasps[k]}, request.mu, context);
     }
     if (planned.plan.grasps.empty())
-      throw StageFailed("no grasp of " + object.name + ": " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
+      throw StageFailed("no grasp of " + what + ": " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
     for (const auto& grasp : planned.plan.grasps) {
       grasp_contacts.emplace_back();
       for (const auto& contact : grasp.grasp.contacts) grasp_contacts.back().push_back(contact.position);
