@@ -93,6 +93,11 @@ PlacedObject placeOnSupport(const modeling::Mesh& carved, const Eigen::Isometry3
   return placed;
 }
 
+// How messages and comments name the object: the carved model, or the library object recognised.
+std::string describedObject(const modeling::SceneObject& object) {
+  return object.name == kObjectName ? "the carved object" : "the recognised object " + object.name;
+}
+
 // program.srps: GRASPIN the object (which lifts it), carry it round the cell to the place spot,
 // set it down, let go, go home.
 std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::SceneObject& object,
@@ -108,7 +113,7 @@ std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::
   }
   std::ostringstream text;
   text << "; Written by srps pipeline for " << options.dataset.filename().string()
-       << ": pick " << object.name << " up and set it down " << fixed(1000.0 * options.place_shift.norm(), 0)
+       << ": pick " << describedObject(object) << " up and set it down " << fixed(1000.0 * options.place_shift.norm(), 0)
        << " mm away on the support.\n"
        << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' is the\n"
        << "; spot on the support (world, mm, deg) where the object's frame goes.\n\n"
@@ -330,7 +335,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     request.object = scene.objects.size() - 1;
     modeling::Mesh mesh = object.mesh;
     for (auto& v : mesh.vertices) v = object.world_T_object * v;
-    const std::string what = object.name == kObjectName ? "the carved object" : "the recognised object " + object.name;
+    const std::string what = describedObject(object);
     const GraspPlanOutcome planned = planGraspsOnMesh(std::move(mesh), what, request);
     modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
     GraspPictureContext context;
