@@ -166,9 +166,10 @@ Command addRecognizeCommand(CLI::App& app) {
   auto options = std::make_shared<RecognizeOptions>();
   CLI::App* sub = app.add_subcommand(
       "recognize",
-      "Find known objects (a model library: a folder of meshes) in point clouds, meshes or carved "
-      "data sets: FPFH features, consensus, ICP and a visibility-aware verification; writes the "
-      "detections as JSON (best first) and, with --scene-out, a scene of them");
+      "Find known objects (a model library: a folder of meshes) in point clouds, meshes and carved "
+      "data sets (FPFH features, consensus, ICP and a visibility-aware verification) and in "
+      "photographs (SIFT, homography, PnP); writes the detections as JSON (best first) and, with "
+      "--scene-out, a scene of them");
   sub->add_option("--library", options->library, "model library folder (meshes, optional library.yaml)")
       ->required();
   sub->add_option("INPUT", options->inputs,
@@ -182,7 +183,8 @@ Command addRecognizeCommand(CLI::App& app) {
                   "voxel edge in metres (default: 1/64 of the median library object's diameter)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--min-score", options->recognition.min_score,
-                  "share of an object's visible surface that must lie on the input for a detection")
+                  "score a detection needs: for a scan the share of the object's visible surface on it; for a "
+                  "carved hull that share combined with the share of the hull the object explains")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--iterations", options->recognition.iterations, "consensus draws per object")
