@@ -26,6 +26,7 @@ add_executable(srps
   recognize_command.cpp
   output_check.cpp
   command_suggestion.cpp
+  number_checks.cpp
   trace_json.cpp
   robot_overlays.cpp
   demo_command.cpp

@@ -1,6 +1,7 @@
 #include "apps/srps/carve_report_json.hpp"
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
 #include "apps/srps/stage_progress.hpp"
 
 #include "carving/carve_model.hpp"
@@ -47,7 +48,7 @@ Command addCarveCommand(CLI::App& app) {
   sub->add_option("--photo-threshold", options->carving.photo_hull.max_std_dev,
                   "largest colour standard deviation (grey levels) of a photo-consistent leaf")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 255.0));
+      ->check(finiteIn(0.0, 255.0));
   sub->add_option("--bbox", options->bbox,
                   "working volume X0 Y0 Z0 X1 Y1 Z1 in metres (default: from the views)")
       ->expected(6);
@@ -67,7 +68,8 @@ Command addCarveCommand(CLI::App& app) {
                 "carve with polygon contours as drawn (default: cleared where the photograph shows "
                 "the backdrop, the holes a polygon cannot hold)");
   sub->add_option("--threads", options->carving.threads, "carving threads (0: one per core)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
 
   auto run = [options]() {

@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
 
 #include "perception/contour_masks.hpp"
 #include "perception/multiview_dataset.hpp"
@@ -48,7 +49,7 @@ Command addDatasetInfoCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "threshold", "background", "grabcut", "given"}));
   sub->add_option("--background", options->background, "background image for --silhouette background");
   sub->add_option("--threshold", options->threshold, "grey (or colour distance) threshold, 0..1")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteIn(0.0, 1.0));
   sub->add_option("--out", options->out, "also write the JSON to this file");
 
   auto run = [options]() {

@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/mesh_report_json.hpp"
+#include "apps/srps/number_checks.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_report.hpp"
@@ -30,7 +31,7 @@ Command addMeshInfoCommand(CLI::App& app) {
   sub->add_option("--out", options->out, "also write the JSON to this file");
   sub->add_option("--min-edge-elevation", options->min_edge_elevation,
                   "smallest angle (rad) between a concave corner's edges and its separating plane")
-      ->check(CLI::Range(0.0, 1.5));
+      ->check(finiteIn(0.0, 1.5));
 
   auto run = [options]() {
     modeling::Mesh mesh = modeling::loadMesh(options->mesh);

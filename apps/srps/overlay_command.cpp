@@ -1,4 +1,5 @@
 #include "apps/srps/command.hpp"
+#include "apps/srps/number_checks.hpp"
 #include "apps/srps/robot_overlays.hpp"
 #include "apps/srps/trace_json.hpp"
 #include "apps/srps/scene_robot.hpp"
@@ -82,7 +83,7 @@ Command addOverlayCommand(CLI::App& app) {
   sub->add_option("--trace", options->trace, "a trace of `srps run`: one picture per view and key frame")
       ->needs("--scene")
       ->excludes("--config");
-  sub->add_option("--alpha", options->alpha, "opacity of the drawn meshes")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  sub->add_option("--alpha", options->alpha, "opacity of the drawn meshes")->check(finiteIn(0.0, 1.0))->capture_default_str();
   sub->add_option("--thumbnail", options->thumbnail_width, "contact sheet cell width, pixels")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();

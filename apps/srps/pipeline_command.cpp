@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
 #include "apps/srps/pipeline_job.hpp"
 #include "apps/srps/regression_manifest.hpp"
 
@@ -97,7 +98,7 @@ Command addPipelineCommand(CLI::App& app) {
   sub->add_option("--seed", options->pipeline.seed, "seed of every random choice")->capture_default_str();
   sub->add_option("--plan-time", options->pipeline.plan_time, "seconds per GOIN leg at most")
       ->capture_default_str()
-      ->check(CLI::Range(0.01, 3600.0));
+      ->check(finiteIn(0.01, 3600.0));
   sub->add_option("--resolution", options->pipeline.carving.resolution, "leaf voxels along the working volume's longest side")
       ->capture_default_str()
       ->check(CLI::Range(8, 1024));
@@ -110,10 +111,10 @@ Command addPipelineCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->add_option("--mu", options->pipeline.mu, "friction coefficient of the object's surface")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(finiteIn(0.0, 10.0));
   sub->add_option("--density", options->pipeline.density, "the object's density (kg/m³): its mass is the model's volume times it")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 30000.0));
+      ->check(finiteIn(1.0, 30000.0));
   sub->add_option("--place-shift", options->place_shift, "where the program sets the object down: DX DY (metres) from where it stood")
       ->expected(2);
 

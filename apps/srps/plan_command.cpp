@@ -2,6 +2,7 @@
 #include "apps/srps/grasp_picture.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/grasp_planning_job.hpp"
+#include "apps/srps/number_checks.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -80,22 +81,15 @@ Command addPlanCommand(CLI::App& app) {
   CLI::App* plan = app.add_subcommand("plan", "Plan ranked force-closure grasps of the three-fingered hand on a mesh");
   plan->add_option("MESH", options->mesh,
                    "closed object mesh (OFF, PLY, OBJ, STL), in world metres unless --scale; not with --object");
-  plan->add_option("--mu", options->mu, "friction coefficient of the object's surface")->capture_default_str();
+  plan->add_option("--mu", options->mu, "friction coefficient of the object's surface")
+      ->capture_default_str()
+      ->check(finiteAtLeast(0.0));
   plan->add_option("--count", options->count, "grasps to return")->capture_default_str()->check(CLI::Range(1, 100000));
   plan->add_option("--seed", options->seed, "seed of every random choice")->capture_default_str();
-  plan->add_option("--support-z", options->support_z, "height of the supporting table plane (m)");
+  plan->add_option("--support-z", options->support_z, "height of the supporting table plane (m)")->check(finite());
   plan->add_option("--scale", options->scale, "factor from the mesh's units to metres")
       ->capture_default_str()
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            // CLI::PositiveNumber would say "not in range 0.000000 to 1797693…".
-            char* end = nullptr;
-            const double value = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
-              return "the scale must be a positive number, not " + text;
-            return {};
-          },
-          "POSITIVE"));
+      ->check(finitePositive());
   plan->add_option("--hand", options->hand, "hand description YAML (default: the built-in data/robots/hand.yaml)");
   plan->add_option("--scene", options->scene,
                    "scene YAML (docs/simulation.md): its support, obstacles and other objects surround the object");

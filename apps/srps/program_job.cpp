@@ -1,5 +1,6 @@
 #include "apps/srps/program_job.hpp"
 
+#include "apps/srps/number_checks.hpp"
 #include "apps/srps/scene_robot.hpp"
 #include "control/parser.hpp"
 #include "control/simulator.hpp"
@@ -52,7 +53,7 @@ void addPlanningOptions(CLI::App& command, ProgramPlanning& planning) {
   command.add_option("--seed", planning.seed, "seed of the planners: the same program, scene and seed give the same lines")
       ->capture_default_str();
   command.add_option("--plan-time", planning.plan_time, "seconds the path planner may take per GOIN leg")
-      ->check(CLI::PositiveNumber)
+      ->check(finitePositive())
       ->capture_default_str();
 }
 

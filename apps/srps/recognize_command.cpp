@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
 #include "apps/srps/output_check.hpp"
 
 #include "carving/carve_model.hpp"
@@ -181,12 +182,12 @@ Command addRecognizeCommand(CLI::App& app) {
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   sub->add_option("--leaf", options->recognition.leaf,
                   "voxel edge in metres (default: 1/64 of the median library object's diameter)")
-      ->check(CLI::PositiveNumber);
+      ->check(finitePositive());
   sub->add_option("--min-score", options->recognition.min_score,
                   "score a detection needs: for a scan the share of the object's visible surface on it; for a "
                   "carved hull that share combined with the share of the hull the object explains")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteIn(0.0, 1.0));
   sub->add_option("--iterations", options->recognition.iterations, "consensus draws per object")
       ->capture_default_str()
       ->check(CLI::Range(1, 10'000'000));

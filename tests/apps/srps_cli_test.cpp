@@ -58,6 +58,21 @@ TEST_F(SrpsCli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(typo.exit_code, 2);
   EXPECT_THAT(typo.err, ::testing::HasSubstr("unknown command 'recognise'; did you mean 'recognize'? The commands are: mesh-info"));
   EXPECT_THAT(srps("plna", scratch_).err, ::testing::HasSubstr("did you mean 'plan'?"));
+  // Numbers out of their bounds, NaN and infinity among them, are usage errors that state the rule.
+  const std::string cube = (scratch_ / "cube.off").string();
+  write(scratch_ / "cube.off", "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                               "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"plan " + cube + " --mu -1", "--mu: expected a finite number of at least 0, got -1"},
+           {"plan " + cube + " --mu inf", "--mu: expected a finite number of at least 0, got inf"},
+           {"plan " + cube + " --support-z nan", "--support-z: expected a finite number, got nan"},
+           {"mesh-info " + cube + " --min-edge-elevation nan", "--min-edge-elevation: expected a number from 0 to 1.5, got nan"},
+           {"carve " + cube + " --threads -1", "--threads: Value -1 not in range 0 to 1024"},
+           {"recognize --library x " + cube + " --min-score nan", "--min-score: expected a number from 0 to 1, got nan"}}) {
+    const auto run = srps(args, scratch_);
+    EXPECT_EQ(run.exit_code, 2) << args;
+    EXPECT_THAT(run.err, ::testing::HasSubstr(message)) << args;
+  }
   const auto far = srps("xyzzy", scratch_);
   EXPECT_THAT(far.err, ::testing::HasSubstr("unknown command 'xyzzy'. The commands are:"));
   EXPECT_THAT(far.err, ::testing::Not(::testing::HasSubstr("did you mean")));
@@ -477,7 +492,7 @@ TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
   // Usage errors name the option and the value.
   ProcessResult negative = srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_);
   EXPECT_EQ(negative.exit_code, 2);
-  EXPECT_NE(negative.err.find("--scale: the scale must be a positive number, not -1"), std::string::npos) << negative.err;
+  EXPECT_NE(negative.err.find("--scale: expected a finite positive number, got -1"), std::string::npos) << negative.err;
   ProcessResult none = srps("plan " + (scratch_ / "open.off").string() + " --count 0", scratch_);
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("--count: Value 0 not in range 1 to 100000"), std::string::npos) << none.err;
