@@ -1,9 +1,12 @@
 #include "perception/image.hpp"
 
+#include "modeling/ascii_case.hpp"
 #include "modeling/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -47,6 +50,11 @@ void saveImage(const ColorImage& image, const std::filesystem::path& path) {
     throw ImageWriteError(path.string() + ": " + e.what());
   }
   modeling::writeFileAtomically(path, bytes);
+}
+
+bool hasImageExtension(const std::filesystem::path& file) {
+  static const std::set<std::string> known{".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm", ".pbm"};
+  return known.count(modeling::asciiLower(file.extension().string())) > 0;
 }
 
 ColorImage resizeImage(const ColorImage& image, int width, int height) {

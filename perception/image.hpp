@@ -36,6 +36,10 @@ std::string encodeImage(const ColorImage& image, const std::string& extension = 
 // Encodes by the path's extension and writes the bytes atomically.
 void saveImage(const ColorImage& image, const std::filesystem::path& path);
 
+// Whether the file's extension is one of the image formats srps reads (PNG, JPEG, BMP, TIFF,
+// PNM), ignoring case.
+bool hasImageExtension(const std::filesystem::path& file);
+
 // Area-averaged downscale (or bilinear upscale) to width × height.
 ColorImage resizeImage(const ColorImage& image, int width, int height);
 

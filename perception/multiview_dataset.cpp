@@ -5,6 +5,7 @@
 #include "perception/pmvs_dataset.hpp"
 
 #include "perception/camera_yaml.hpp"
+#include "perception/image.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -75,13 +76,6 @@ double parseNumber(const fs::path& file, const Line& line, std::size_t index, co
     fail(file, line.number,
          "field " + std::to_string(index + 1) + " (" + what + ") '" + token + "' is not a finite number");
   return value;
-}
-
-bool hasImageExtension(const fs::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  static const std::set<std::string> known{".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm", ".pbm"};
-  return known.count(ext) > 0;
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {

@@ -11,6 +11,7 @@
 #include "modeling/world/scene_description.hpp"
 #include "modeling/world/scene_writer.hpp"
 #include "perception/camera_yaml.hpp"
+#include "perception/image.hpp"
 #include "perception/multiview_dataset.hpp"
 #include "perception/planar_recognition.hpp"
 #include "perception/point_cloud.hpp"
@@ -43,12 +44,6 @@ struct RecognizeOptions {
   int resolution = 128;
   perception::RecognitionOptions recognition;
 };
-
-double unitScale(const std::string& units) {
-  if (units == "m") return 1.0;
-  if (units == "cm") return 0.01;
-  return 0.001;  // "mm"; CLI11 checks the choice
-}
 
 // What an input is, and the cloud recognition works on.
 struct RecognitionInput {
@@ -90,12 +85,6 @@ RecognitionInput readInput(const std::filesystem::path& path, double scale, doub
   }
   throw std::runtime_error(path.string() +
                            ": expected a point cloud (.ply, .pcd), a mesh (.ply, .off, .obj, .stl) or a data set folder");
-}
-
-bool isImage(const std::filesystem::path& path) {
-  const std::string extension = modeling::asciiLower(path.extension().string());
-  return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".bmp" ||
-         extension == ".tif" || extension == ".tiff";
 }
 
 // 2-D recognition of one photograph against every library object with a reference image; the
@@ -239,14 +228,14 @@ Command addRecognizeCommand(CLI::App& app) {
       scene->objects.push_back(std::move(object));
     };
     for (const std::string& file : options->inputs) {
-      if (isImage(file)) {
+      if (perception::hasImageExtension(file)) {
         result["inputs"].push_back(recognizeInImage(file, library, camera, all, place));
         continue;
       }
       const double leaf = preparedLibrary().leaf();
       result["leaf"] = leaf;
       const RecognitionInput input =
-          readInput(file, unitScale(options->units), leaf, options->resolution, options->recognition.seed);
+          readInput(file, *modeling::metresPerUnit(options->units), leaf, options->resolution, options->recognition.seed);
       const perception::RecognitionResult found =
           perception::recognizeObjects(input.cloud, preparedLibrary(), options->recognition);
       nlohmann::json summary = {{"input", file},

@@ -75,14 +75,19 @@ class LibraryIndexReader : public SceneEntryReader {
 };
 
 double unitScale(const DescriptionReader& reader, const YAML::Node& node) {
-  const std::string unit = reader.text(node, "units");
-  if (unit == "m") return 1.0;
-  if (unit == "cm") return 0.01;
-  if (unit == "mm") return 0.001;
-  reader.fail("units", "expected m, cm or mm, got " + DescriptionReader::describeNode(node), node);
+  const auto scale = metresPerUnit(reader.text(node, "units"));
+  if (!scale) reader.fail("units", "expected m, cm or mm, got " + DescriptionReader::describeNode(node), node);
+  return *scale;
 }
 
 }  // namespace
+
+std::optional<double> metresPerUnit(const std::string& unit) {
+  if (unit == "m") return 1.0;
+  if (unit == "cm") return 0.01;
+  if (unit == "mm") return 0.001;
+  return std::nullopt;
+}
 
 ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
   std::error_code error;

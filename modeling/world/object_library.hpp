@@ -57,4 +57,8 @@ class ObjectLibraryError : public std::runtime_error {
 
 ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder);
 
+// The length of the unit "m", "cm" or "mm" in metres (library.yaml's units, srps recognize
+// --units); nullopt for any other name.
+std::optional<double> metresPerUnit(const std::string& unit);
+
 }  // namespace srps::modeling

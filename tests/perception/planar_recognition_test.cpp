@@ -4,6 +4,7 @@
 
 #include "perception/planar_recognition.hpp"
 #include "perception/silhouette.hpp"
+#include "tests/perception/opencv_images.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
@@ -25,13 +26,6 @@ const fs::path kData = "/usr/share/doc/opencv-doc/examples/data";
     if (!fs::exists(kData / "box_in_scene.png"))                                                         \
       GTEST_SKIP() << "opencv-doc's box.png / box_in_scene.png not found; install it with scripts/install-deps.sh"; \
   } while (0)
-
-perception::ColorImage fromMat(const cv::Mat& bgr) {
-  perception::ColorImage image(bgr.cols, bgr.rows);
-  cv::Mat target(bgr.rows, bgr.cols, CV_8UC3, image.bgr.data());
-  bgr.copyTo(target);
-  return image;
-}
 
 }  // namespace
 
@@ -106,7 +100,7 @@ TEST(PlanarRecognition, RecoversTheTargetPoseWithACalibratedCamera) {
   cv::Mat scene(480, 640, CV_8UC3, cv::Scalar(90, 110, 120));
   cv::warpPerspective(box, scene, Hcv, scene.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
 
-  const auto found = perception::findPlanarTarget(fromMat(box), fromMat(scene), {}, &camera, width_m);
+  const auto found = perception::findPlanarTarget(test::fromMat(box), test::fromMat(scene), {}, &camera, width_m);
   ASSERT_TRUE(found.has_value());
   ASSERT_TRUE(found->camera_T_target.has_value());
   const Eigen::Isometry3d error = truth.inverse() * *found->camera_T_target;
