@@ -10,6 +10,7 @@ packages=(
   libqhull-dev         # convex hulls of grasp wrench spaces
   libopencv-dev        # cameras, calibration, images and silhouettes
   libopencv-contrib-dev # ArUco / ChArUco board detection (also pulled in by libopencv-dev)
+  libpcl-dev           # point clouds, FPFH features and ICP for recognition
   libfcl-dev           # collision and distance queries (hand, robot links, scene)
   libompl-dev          # sampling-based joint-space path planning for GOIN
   liboctomap-dev       # occupancy octrees of visual hulls and carved models
@@ -19,6 +20,8 @@ packages=(
   libcli11-dev         # command-line parsing
   libtinygltf-dev      # glTF 2.0 (scene.glb) that Blender and other viewers open
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev # sanitizer builds of the suite and the libFuzzer targets (tests/fuzz)
+  llvm                 # llvm-symbolizer: sanitizer reports with file and line
   opencv-doc           # real chessboard images and clouds read in place by tests
   libcgal-demo         # real meshes (data.tar.gz) read in place by tests
   chromium             # headless screenshots: the tests look at report.html as a person does
