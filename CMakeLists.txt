@@ -14,6 +14,22 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(SRPS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRPS_BUILD_BENCHMARKS "Build the Google Benchmark targets (never run by ctest)" ON)
+option(SRPS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+set(SRPS_SANITIZE "" CACHE STRING
+    "Sanitizers every target is built with: address,undefined or thread (empty: none)")
+
+# A sanitizer build stops at the first finding, so that a test fails on it instead of printing it.
+if(SRPS_SANITIZE)
+  add_compile_options(-fsanitize=${SRPS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SRPS_SANITIZE})
+endif()
+# libFuzzer steers by coverage, so every library the targets reach is instrumented for it.
+if(SRPS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SRPS_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
@@ -52,4 +68,7 @@ add_subdirectory(apps/srps)
 if(SRPS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SRPS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

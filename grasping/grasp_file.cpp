@@ -90,11 +90,25 @@ Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     std::string what = e.what();
-    const auto colon = what.find("]: ");  // drop nlohmann's "[json.exception.parse_error.101] "
-    throw GraspFileError(source + ":" + lineColumn(text, e.byte) + ": " +
-                         (colon == std::string::npos ? what : what.substr(colon + 3)));
+    // nlohmann's "[json.exception.parse_error.101] parse error at line 3, column 2: syntax error ..."
+    // loses its prefix and its position, which leads the message as file:line:column instead.
+    if (const auto bracket = what.find("] "); what.starts_with("[json.exception.") && bracket != std::string::npos)
+      what.erase(0, bracket + 2);
+    if (const auto colon = what.find(": "); what.starts_with("parse error at line ") && colon != std::string::npos)
+      what.erase(0, colon + 2);
+    // A syntax error knows its byte; a number beyond a double (out_of_range.406) only names
+    // itself, in quotes, so it is looked up in the text.
+    std::size_t byte = 0;
+    if (const auto* syntax = dynamic_cast<const nlohmann::json::parse_error*>(&e)) {
+      byte = syntax->byte;
+    } else if (const auto open = what.find('\''), close = what.rfind('\'');
+               open != std::string::npos && close > open) {
+      const std::size_t at = text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string::npos) byte = at + 1;
+    }
+    throw GraspFileError(source + (byte > 0 ? ":" + lineColumn(text, byte) : std::string()) + ": " + what);
   }
   if (json.is_object() && json.contains("grasps")) {
     const nlohmann::json& grasps = json["grasps"];

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace srps::perception {
@@ -25,23 +26,36 @@ cv::Mat toMat(const Eigen::MatrixXd& m) {
   return out;
 }
 
-cv::Mat readMatrix(const cv::FileStorage& fs, const fs::path& path, const char* key, bool required) {
+// The largest matrix a camera file holds: OpenCV's 14 distortion coefficients.
+constexpr int kMaxMatrixEntries = 16;
+
+// An opencv-matrix node read entry by entry: OpenCV's own reader sizes its buffer from `rows` and
+// `cols` before it looks at `data`, so a corrupt size would allocate gigabytes.
+Eigen::MatrixXd readMatrix(const cv::FileStorage& fs, const fs::path& path, const char* key, bool required) {
   const cv::FileNode node = fs[key];
+  const std::string name = std::string("'") + key + "'";
   if (node.empty() || node.isNone()) {
-    if (required) fail(path, std::string("missing '") + key + "'");
+    if (required) fail(path, "missing " + name);
     return {};
   }
-  cv::Mat m;
-  try {
-    node >> m;
-  } catch (const cv::Exception& e) {
-    fail(path, std::string("'") + key + "' is not a matrix: " + e.msg);
+  if (!node.isMap()) fail(path, name + " is not a matrix (expected an opencv-matrix node)");
+  const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+  if (!rows.isInt() || !cols.isInt()) fail(path, name + ": 'rows' and 'cols' must be integers");
+  const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+  if (r < 1 || c < 1 || r > kMaxMatrixEntries || c > kMaxMatrixEntries || r * c > kMaxMatrixEntries)
+    fail(path, name + " is " + std::to_string(r) + "x" + std::to_string(c) + ", not a camera's matrix (at most " +
+                   std::to_string(kMaxMatrixEntries) + " entries)");
+  if (!data.isSeq()) fail(path, name + ": 'data' must be a list of numbers");
+  if (data.size() != static_cast<std::size_t>(r * c))
+    fail(path, name + " has " + std::to_string(data.size()) + " entries in 'data', but rows x cols = " +
+                   std::to_string(r * c));
+  Eigen::MatrixXd m(r, c);
+  for (int k = 0; k < r * c; ++k) {
+    const cv::FileNode entry = data[k];
+    if (!entry.isReal() && !entry.isInt()) fail(path, name + ": 'data' entry " + std::to_string(k) + " is not a number");
+    m(k / c, k % c) = static_cast<double>(entry);
   }
-  if (m.empty()) fail(path, std::string("'") + key + "' is not a matrix (expected an opencv-matrix node)");
-  if (m.channels() != 1) fail(path, std::string("'") + key + "' has more than one channel");
-  cv::Mat d;
-  m.convertTo(d, CV_64F);
-  return d;
+  return m;
 }
 
 int readSize(const cv::FileStorage& fs, const fs::path& path, const char* key) {
@@ -84,19 +98,18 @@ Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
     camera.width = readSize(fs, path, "image_width");
     camera.height = readSize(fs, path, "image_height");
 
-    const cv::Mat K = readMatrix(fs, path, "camera_matrix", true);
-    if (K.rows != 3 || K.cols != 3)
-      fail(path, "'camera_matrix' is " + std::to_string(K.rows) + "x" + std::to_string(K.cols) + ", expected 3x3");
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) camera.K(r, c) = K.at<double>(r, c);
+    const Eigen::MatrixXd K = readMatrix(fs, path, "camera_matrix", true);
+    if (K.rows() != 3 || K.cols() != 3)
+      fail(path, "'camera_matrix' is " + std::to_string(K.rows()) + "x" + std::to_string(K.cols()) + ", expected 3x3");
+    camera.K = K;
 
-    const cv::Mat dist = readMatrix(fs, path, "distortion_coefficients", false);
-    if (!dist.empty()) {
-      if (dist.rows != 1 && dist.cols != 1) fail(path, "'distortion_coefficients' is not a vector");
-      const int n = static_cast<int>(dist.total());
+    const Eigen::MatrixXd dist = readMatrix(fs, path, "distortion_coefficients", false);
+    if (dist.size() > 0) {
+      if (dist.rows() != 1 && dist.cols() != 1) fail(path, "'distortion_coefficients' is not a vector");
+      const int n = static_cast<int>(dist.size());
       if (n < 4) fail(path, "'distortion_coefficients' has " + std::to_string(n) + " entries, expected 4 or 5");
       for (int i = 0; i < n; ++i) {
-        const double value = dist.at<double>(i);
+        const double value = dist.reshaped()(i);
         if (i < 5) {
           camera.distortion[i] = value;
         } else if (value != 0) {
@@ -106,17 +119,19 @@ Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
       }
     }
 
-    const cv::Mat pose = readMatrix(fs, path, "world_T_camera", false);
-    if (!pose.empty()) {
-      if (pose.rows != 4 || pose.cols != 4)
-        fail(path, "'world_T_camera' is " + std::to_string(pose.rows) + "x" + std::to_string(pose.cols) +
+    const Eigen::MatrixXd pose = readMatrix(fs, path, "world_T_camera", false);
+    if (pose.size() > 0) {
+      if (pose.rows() != 4 || pose.cols() != 4)
+        fail(path, "'world_T_camera' is " + std::to_string(pose.rows()) + "x" + std::to_string(pose.cols()) +
                        ", expected 4x4");
-      for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) camera.world_T_camera.matrix()(r, c) = pose.at<double>(r, c);
+      camera.world_T_camera.matrix() = pose;
     }
   } catch (const cv::Exception& e) {
     // FileStorage's parser reports the line of a syntax error in its message.
     fail(path, "cannot parse: " + e.msg);
+  } catch (const std::length_error& e) {
+    // FileStorage's parser lets a few corrupt inputs through to std::string (found by fuzzing).
+    fail(path, std::string("cannot parse: OpenCV's YAML reader failed (") + e.what() + ")");
   }
 
   try {

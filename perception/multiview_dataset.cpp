@@ -236,10 +236,11 @@ MultiViewDataset loadMiddlebury(const fs::path& folder, const fs::path& par_file
     for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = parseNumber(par_file, line, 10 + k, kFields[10 + k]);
     for (int k = 0; k < 3; ++k) t(k) = parseNumber(par_file, line, 19 + k, kFields[19 + k]);
     const fs::path image = folder / name;
-    const auto [width, height] = imageSizeOrFail(image, par_file, line.number);
+    const std::pair<int, int> size = imageSizeOrFail(image, par_file, line.number);
     View view;
     view.image = image;
-    view.camera = checkedCamera(par_file, line.number, [&] { return cameraFromKRt(K, R, t, width, height); });
+    view.camera =
+        checkedCamera(par_file, line.number, [&] { return cameraFromKRt(K, R, t, size.first, size.second); });
     dataset.views.push_back(std::move(view));
   }
   return dataset;
@@ -304,10 +305,11 @@ MultiViewDataset loadProjectionMatrices(const fs::path& folder, const fs::path& 
   }
   for (std::size_t v = 0; v < matrices.size(); ++v) {
     const auto& [line, P] = matrices[v];
-    const auto [width, height] = imageSizeOrFail(images[v], camera_file, line);
+    const std::pair<int, int> size = imageSizeOrFail(images[v], camera_file, line);
     View view;
     view.image = images[v];
-    view.camera = checkedCamera(camera_file, line, [&, &P = P] { return cameraFromProjection(P, width, height); });
+    view.camera =
+        checkedCamera(camera_file, line, [&, &P = P] { return cameraFromProjection(P, size.first, size.second); });
     dataset.views.push_back(std::move(view));
   }
   return dataset;

@@ -17,10 +17,6 @@ namespace srps::app {
 
 namespace {
 
-// A camera corrected by more than this is named on stderr: beyond calibration error, more likely
-// a wrong camera or a silhouette of something else.
-constexpr double kLargeCameraCorrectionPx = 10.0;
-
 struct CarveOptions {
   std::string dataset;
   carving::CarveModelOptions carving;

@@ -38,7 +38,7 @@ std::vector<RobotFrame> traceFramesOfFile(const fs::path& file) {
   nlohmann::json trace;
   try {
     trace = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(file.string() + ": not a trace: " + error.what());
   }
   return traceKeyFrames(trace.value("steps", nlohmann::json()), file.string());

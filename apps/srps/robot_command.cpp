@@ -96,7 +96,7 @@ Command addRobotCommand(CLI::App& app) {
   fk->add_flag("--degrees", options->degrees, "joint values in degrees (default radians)");
   ik->add_flag("--degrees", options->degrees, "RX RY RZ and --near in degrees (default radians)");
 
-  auto run = [options, fk, ik]() {
+  auto run = [options, fk]() {
     const modeling::Puma560 robot = robotOf(*options);
     if (fk->parsed()) {
       const modeling::PumaJoints q = jointsFrom(options->joints, options->degrees);

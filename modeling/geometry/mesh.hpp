@@ -7,6 +7,11 @@
 
 namespace srps::modeling {
 
+// The largest vertex coordinate srps's geometry holds. Every query on a mesh (rays, closest
+// points) runs in single precision through Embree, which traces rays only from origins within
+// ±1.844e18 (FLT_LARGE in its ray.h) and asserts otherwise; readers refuse coordinates beyond it.
+inline constexpr double kMaxMeshCoordinate = 1e18;
+
 // The paper's B-Rep: an object is a set of flat triangles over shared vertices (§2).
 // Triangles are wound counter-clockwise seen from outside once `orientOutward` has run.
 struct Mesh {

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <span>
 #include <string>
 #include <string_view>
@@ -27,13 +28,27 @@ Mesh readPly(const std::string& path, std::string_view bytes);
 Mesh readObj(const std::string& path, std::string_view bytes);
 Mesh readStl(const std::string& path, std::string_view bytes);
 
-// "nan", "inf" or "-inf" for the first non-finite coordinate, or nullptr when all are finite.
-inline const char* nonFiniteName(const Eigen::Vector3d& v) {
+// "a non-finite coordinate (nan)" (or inf, -inf) for a vertex with one, else an empty string.
+inline std::string nonFiniteDefect(const Eigen::Vector3d& v) {
   for (int k = 0; k < 3; ++k) {
-    if (std::isnan(v[k])) return "nan";
-    if (std::isinf(v[k])) return v[k] > 0 ? "inf" : "-inf";
+    if (std::isnan(v[k])) return "a non-finite coordinate (nan)";
+    if (std::isinf(v[k])) return v[k] > 0 ? "a non-finite coordinate (inf)" : "a non-finite coordinate (-inf)";
   }
-  return nullptr;
+  return {};
+}
+
+// What makes a vertex's coordinates unusable for srps, or an empty string: nonFiniteDefect, or
+// "a coordinate beyond ±1e18 (4e+38)" (kMaxMeshCoordinate).
+inline std::string coordinateDefect(const Eigen::Vector3d& v) {
+  if (std::string defect = nonFiniteDefect(v); !defect.empty()) return defect;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(v[k]) > kMaxMeshCoordinate) {
+      char text[64];
+      std::snprintf(text, sizeof text, "a coordinate beyond ±%.0e (%.3g)", kMaxMeshCoordinate, v[k]);
+      return text;
+    }
+  }
+  return {};
 }
 
 // Appends the triangles of one face whose corners are valid indices into mesh.vertices.

@@ -132,9 +132,8 @@ void checkSavable(const Mesh& mesh, const std::string& shown) {
   }
   const auto vertex_count = static_cast<int>(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (const char* bad = detail::nonFiniteName(mesh.vertices[i])) {
-      throw MeshFileError(
-          cat(shown, ": cannot save: vertex ", i, " has a non-finite coordinate (", bad, ')'));
+    if (const std::string bad = detail::nonFiniteDefect(mesh.vertices[i]); !bad.empty()) {
+      throw MeshFileError(cat(shown, ": cannot save: vertex ", i, " has ", bad));
     }
   }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {

@@ -54,8 +54,8 @@ Mesh readObj(const std::string& path, std::string_view bytes) {
         }
       }
       const Eigen::Vector3d v(c[0], c[1], c[2]);
-      if (const char* bad = nonFiniteName(v)) {
-        in.fail(cat("vertex ", number, " has a non-finite coordinate (", bad, ')'));
+      if (const std::string bad = coordinateDefect(v); !bad.empty()) {
+        in.fail(cat("vertex ", number, " has ", bad));
       }
       mesh.vertices.push_back(v);
     } else if (keyword == "f") {

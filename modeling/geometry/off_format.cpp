@@ -103,8 +103,8 @@ Mesh readOff(const std::string& path, std::string_view bytes) {
       }
     }
     const Eigen::Vector3d p = Eigen::Vector3d(c[0], c[1], c[2]) / c[3];
-    if (const char* bad = nonFiniteName(p)) {
-      in.fail(cat("vertex ", i, " has a non-finite coordinate (", bad, ')'));
+    if (const std::string bad = coordinateDefect(p); !bad.empty()) {
+      in.fail(cat("vertex ", i, " has ", bad));
     }
     mesh.vertices.push_back(p);
     in.skipLine();

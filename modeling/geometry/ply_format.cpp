@@ -406,8 +406,8 @@ void readBody(Source& source, const Header& header, const Layout& layout, std::s
           }
         }
         const Eigen::Vector3d v(c[0], c[1], c[2]);
-        if (const char* bad = nonFiniteName(v)) {
-          source.fail(cat("vertex ", i, " has a non-finite coordinate (", bad, ')'));
+        if (const std::string bad = coordinateDefect(v); !bad.empty()) {
+          source.fail(cat("vertex ", i, " has ", bad));
         }
         mesh.vertices.push_back(v);
       }

@@ -52,8 +52,8 @@ constexpr double kOutsideWeight = 1e-9;
 constexpr double kDegenerateRatio = 1e-10;
 
 constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
-// Coordinates Embree can hold at all, with room for the slack arithmetic.
-constexpr double kFloatRange = 1e30;
+// Coordinates Embree can trace from (see kMaxMeshCoordinate).
+constexpr double kFloatRange = kMaxMeshCoordinate;
 
 // Narrowing a double beyond float range is undefined behaviour; saturate instead.
 float toFloat(double value) {
@@ -432,7 +432,7 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
       if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kFloatRange) {
         throw std::invalid_argument("RayCaster: triangle " + std::to_string(t) + " uses vertex " +
                                     std::to_string(index) +
-                                    ", which is not finite in single precision");
+                                    ", which is not finite or beyond ±1e18 (kMaxMeshCoordinate)");
       }
       lower = lower.cwiseMin(p);
       upper = upper.cwiseMax(p);

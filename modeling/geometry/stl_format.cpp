@@ -93,10 +93,9 @@ Mesh readBinary(const std::string& path, std::string_view bytes, std::uint32_t c
       const Vector3d p(std::bit_cast<float>(loadLittle32(corner)),
                        std::bit_cast<float>(loadLittle32(corner + 4)),
                        std::bit_cast<float>(loadLittle32(corner + 8)));
-      if (const char* bad = nonFiniteName(p)) {
+      if (const std::string bad = coordinateDefect(p); !bad.empty()) {
         throwMeshError(cat(path, ": byte ", static_cast<std::size_t>(corner - bytes.data()),
-                           ": facet ", f, " vertex ", k, " has a non-finite coordinate (", bad,
-                           ')'));
+                           ": facet ", f, " vertex ", k, " has ", bad));
       }
       index[k] = welder.indexOf(p);
     }
@@ -141,9 +140,8 @@ class AsciiStlReader {
           if (!equalsNoCase(item, "vertex")) unexpected("'vertex' or 'endloop'", item);
           Vector3d p;
           for (int k = 0; k < 3; ++k) p[k] = number();
-          if (const char* bad = nonFiniteName(p)) {
-            in_.fail(cat("facet ", facet_, " vertex ", corners.size(),
-                         " has a non-finite coordinate (", bad, ')'));
+          if (const std::string bad = coordinateDefect(p); !bad.empty()) {
+            in_.fail(cat("facet ", facet_, " vertex ", corners.size(), " has ", bad));
           }
           corners.push_back(welder.indexOf(p));
         }

@@ -72,6 +72,11 @@ TEST_F(GraspFile, ErrorsNameTheFileAndTheField) {
   const std::string syntax = errorOf("{\n  \"contacts\": [\n    {\"p\": [1, 0, 0],, }\n");
   EXPECT_NE(syntax.find("g.json:3:"), std::string::npos) << syntax;
   EXPECT_NE(errorOf("").find("g.json:"), std::string::npos);
+  // A number beyond a double is located too, in words of our own (found by the grasp fuzzer: it
+  // left as nlohmann's raw out_of_range exception).
+  const std::string overflow = errorOf("{\"com\": [0, 0,\n 1e999]}");
+  EXPECT_NE(overflow.find("g.json:2:2: number overflow parsing '1e999'"), std::string::npos) << overflow;
+  EXPECT_EQ(overflow.find("json.exception"), std::string::npos) << overflow;
   try {
     readGraspFile(dir_ / "absent.json");
     FAIL();

@@ -56,9 +56,8 @@ TEST(MeshFromOccupancy, WellComposedFillGivesAClosedManifoldVoxelSurfaceOnRandom
       ASSERT_FALSE(wellComposed(grid) && density == 0.5) << "the random grid should need repairs";
       const std::size_t added = makeWellComposed(grid);
       EXPECT_TRUE(wellComposed(grid)) << "seed " << seed << " density " << density;
-      std::size_t kept = 0, extra = 0;
+      std::size_t extra = 0;
       for (std::size_t p = 0; p < grid.occupied.size(); ++p) {
-        kept += original.occupied[p] && grid.occupied[p];
         extra += !original.occupied[p] && grid.occupied[p];
         EXPECT_FALSE(original.occupied[p] && !grid.occupied[p]);
       }

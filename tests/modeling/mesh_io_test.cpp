@@ -409,6 +409,13 @@ TEST_F(MeshIoTest, OffErrorsNameFileLineAndElement) {
   msg = loadError(write("overflow.off", "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n"));
   EXPECT_CONTAINS(msg, ":4: vertex 1 has a non-finite coordinate (inf)");
 
+  // Finite, but beyond where the ray caster can trace from (found by the mesh fuzzers: inside
+  // srps mesh-info the caster threw an undocumented error at 4e38, Embree aborted at 1e20).
+  msg = loadError(write("beyond_float.off", "OFF\n3 1 0\n0 0 0\n0 -4e38 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_CONTAINS(msg, ":4: vertex 1 has a coordinate beyond ±1e+18 (-4e+38)");
+  msg = loadError(write("beyond_rays.off", "OFF\n3 1 0\n0 0 0\n0 0 2e18\n0 1 0\n3 0 1 2\n"));
+  EXPECT_CONTAINS(msg, ":4: vertex 1 has a coordinate beyond ±1e+18 (2e+18)");
+
   msg = loadError(write("header.off", "OFX\n3 1 0\n"));
   EXPECT_CONTAINS(msg, "header.off:1: expected the OFF keyword but found 'OFX'");
 
@@ -883,14 +890,15 @@ TEST_F(MeshIoTest, ValidEmptyMeshesLoad) {
 // ---------------------------------------------------------------------------------------------
 // Saving
 
+// Numbers whose every digit matters, up to the largest coordinate a reader accepts.
 Mesh awkwardMesh() {
   Mesh mesh;
   mesh.vertices = {
       {1.0 / 3.0, -2.0 / 7.0, 1e-300},
       {12345.678901234567, -0.0, std::numbers::pi},
-      {std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min(), -1e300},
+      {srps::modeling::kMaxMeshCoordinate, std::numeric_limits<double>::denorm_min(), -srps::modeling::kMaxMeshCoordinate},
       {0.1, 0.2, 0.30000000000000004},
-      {-7.0, 8.5, 1e22}};
+      {-7.0, 8.5, std::nextafter(srps::modeling::kMaxMeshCoordinate, 0.0)}};
   mesh.triangles = {{0, 1, 2}, {2, 3, 4}, {4, 0, 1}};
   return mesh;
 }

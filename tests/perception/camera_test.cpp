@@ -261,6 +261,20 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
                                      "world_T_camera: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n   data: [ "
                                      "2., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1. ]\n"),
               "not a rotation");
+  // A matrix size is checked before anything is allocated (found by the camera fuzzer: OpenCV's
+  // reader sized a 2 GB buffer from a corrupt `cols`).
+  expectError(write("huge.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n" + good_K +
+                                     "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 200000000\n"
+                                     "   dt: d\n   data: [ 0.1, -0.2, 0., 0., 0. ]\n"),
+              "'distortion_coefficients' is 1x200000000, not a camera's matrix (at most 16 entries)");
+  expectError(write("short.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
+                                  "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 320. ]\n"),
+              "'camera_matrix' has 3 entries in 'data', but rows x cols = 9");
+  // OpenCV's reader throws std::length_error on this one (found by the camera fuzzer).
+  expectError(write("length.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: "
+                                   "!!opeicv-matrix\n   rows: 6\n   cols: 3\n   dt: cols: 4\n   dt: d\n   :ata: [ 1., 0., "
+                                   "0.,, 1. ]"),
+              "cannot parse");
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,25 @@
+# How the sanitizer builds are configured; sourced by scripts/test.sh and scripts/fuzz.sh.
+#
+# Both are Debug builds (assertions on, Eigen's included) at -O1, the optimisation the
+# sanitizers' authors recommend for usable speed, by clang, whose libFuzzer the fuzz targets need.
+# Benchmarks are left out: they are never part of a test run.
+sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O1"
+                  "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" -DSRPS_BUILD_BENCHMARKS=OFF)
+
+# AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer, plus the fuzz targets.
+configure_address_build() {
+  CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=address,undefined \
+    -DSRPS_BUILD_FUZZERS=ON >/dev/null
+}
+
+# ThreadSanitizer, for the tests of the code that runs threads.
+configure_thread_build() {
+  CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=thread >/dev/null
+}
+
+# Findings end the process with a report that names file and line; leaks inside the libraries
+# srps uses (not srps's own) are listed in tests/sanitizer/lsan.supp with why.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0}
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizer/tsan.supp}
