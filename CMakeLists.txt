@@ -15,6 +15,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(SRPS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRPS_BUILD_BENCHMARKS "Build the Google Benchmark targets (never run by ctest)" ON)
 option(SRPS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+include(CMakeDependentOption)
 set(SRPS_SANITIZE "" CACHE STRING
     "Sanitizers every target is built with: address,undefined or thread (empty: none)")
 
@@ -23,11 +24,15 @@ if(SRPS_SANITIZE)
   add_compile_options(-fsanitize=${SRPS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${SRPS_SANITIZE})
 endif()
-# libFuzzer steers by coverage, so every library the targets reach is instrumented for it.
-if(SRPS_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "SRPS_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
-  endif()
+if(SRPS_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SRPS_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
+endif()
+# libFuzzer steers by coverage, so for real fuzzing every library the targets reach is
+# instrumented for it; a build that only smoke-tests the targets (and runs the suite) goes without,
+# since the instrumentation of every comparison slows everything it touches.
+cmake_dependent_option(SRPS_FUZZ_COVERAGE "Instrument every target for libFuzzer's coverage" ON
+                       "SRPS_BUILD_FUZZERS" OFF)
+if(SRPS_FUZZ_COVERAGE)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 

@@ -1,5 +1,6 @@
 #include "grasping/wrench_space.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -20,8 +21,12 @@ WrenchSpacePoints wrenchSpacePoints(const std::vector<std::vector<Wrench>>& prim
   double count = 1.0;
   for (const auto& w : primitive) count *= static_cast<double>(w.size() + 1);
   if (count > static_cast<double>(max_points))
-    throw std::length_error("the L-infinity wrench space would have " + std::to_string(count) +
-                            " Minkowski sums (limit " + std::to_string(max_points) + ")");
+  {
+    char sums[32];
+    std::snprintf(sums, sizeof sums, "%.3g", count);
+    throw std::length_error(std::string("the L-infinity wrench space would have ") + sums + " Minkowski sums (limit " +
+                            std::to_string(max_points) + ")");
+  }
   std::vector<std::size_t> choice(primitive.size(), 0);  // 0 = no force, j = primitive j − 1
   for (;;) {
     Wrench sum = Wrench::Zero();

@@ -424,6 +424,29 @@ std::optional<std::pair<int, int>> readImageSize(const fs::path& image) {
   }
 }
 
+namespace {
+
+// Views with the same intrinsics are one camera, or cameras of one make, and take images of one
+// size: an image of another size among them is a resized or foreign photograph, and its camera
+// would carve with a principal point and focal length for the wrong pixels.
+void checkImageSizesAgree(const MultiViewDataset& dataset, const fs::path& path) {
+  for (std::size_t v = 1; v < dataset.views.size(); ++v) {
+    const Camera& camera = dataset.views[v].camera;
+    for (std::size_t u = 0; u < v; ++u) {
+      const Camera& other = dataset.views[u].camera;
+      if (camera.K != other.K || camera.distortion != other.distortion) continue;
+      if (camera.width == other.width && camera.height == other.height) break;
+      fail(dataset.camera_file.empty() ? path : dataset.camera_file,
+           "'" + dataset.views[v].image.filename().string() + "' is " + std::to_string(camera.width) + "x" +
+               std::to_string(camera.height) + " but '" + dataset.views[u].image.filename().string() +
+               "', taken with the same intrinsics, is " + std::to_string(other.width) + "x" +
+               std::to_string(other.height) + " (a resized or foreign image?)");
+    }
+  }
+}
+
+}  // namespace
+
 MultiViewDataset loadDataset(const fs::path& path) {
   MultiViewDataset dataset;
   if (isFile(path)) {
@@ -462,6 +485,7 @@ MultiViewDataset loadDataset(const fs::path& path) {
     fail(path, "no such file or folder");
   }
   if (dataset.views.empty()) fail(dataset.camera_file.empty() ? path : dataset.camera_file, "the data set has no views");
+  checkImageSizesAgree(dataset, path);
   attachMasks(dataset);
   return dataset;
 }

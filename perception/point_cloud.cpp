@@ -90,6 +90,9 @@ PointCloud loadPointCloud(const std::filesystem::path& path, double scale) {
     throw PointCloudError(path.string() + ": the points have no x, y, z coordinates");
   const bool has_normals = pcl::getFieldIndex(blob, "normal_x") >= 0 && pcl::getFieldIndex(blob, "normal_y") >= 0 &&
                            pcl::getFieldIndex(blob, "normal_z") >= 0;
+  // PCL's conversion indexes the first point of an empty cloud, so an empty file stops here.
+  if (static_cast<std::size_t>(blob.width) * blob.height == 0)
+    throw PointCloudError(path.string() + ": the cloud has no points");
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::PointCloud<pcl::Normal> normals;
   pcl::fromPCLPointCloud2(blob, xyz);

@@ -135,7 +135,8 @@ std::vector<PoseHypothesis> consensusPoses(const OrientedPoints& object, const O
     if (!kept.empty()) {
       const double share = static_cast<double>(kept.front().inliers) / static_cast<double>(matches.size());
       const double blind = std::log(0.001) / std::log1p(-std::min(0.999, share * share * share));
-      needed = std::min(needed, std::max(iteration + 1, static_cast<int>(std::ceil(blind))));
+      // In double until it is known to fit: at a share of a few percent `blind` passes 2^31.
+      if (blind < static_cast<double>(needed)) needed = std::max(iteration + 1, static_cast<int>(std::ceil(blind)));
     }
   }
   // Each pose refitted to everything that agrees with it, kept when that does not lose support.

@@ -6,8 +6,9 @@
 #
 #   scripts/fuzz.sh [--build DIR] [--time SECONDS] [TARGET...]
 #
-# --build  the clang build with SRPS_BUILD_FUZZERS=ON (default build-sanitize, configured and
-#          built when missing, as scripts/test.sh does)
+# --build  a clang build with SRPS_BUILD_FUZZERS=ON (default build-fuzz: AddressSanitizer and
+#          UndefinedBehaviorSanitizer, every library instrumented for coverage; configured when
+#          missing). scripts/test.sh's smoke run uses build-sanitize, without coverage.
 # --time   seconds per target (default 60); targets run side by side, one per core
 # TARGET   fuzz_program, fuzz_mesh_ply, ... (default: all)
 #
@@ -18,7 +19,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-builds.sh
 
-build=build-sanitize
+build=build-fuzz
 seconds=60
 targets=()
 while [ $# -gt 0 ]; do
@@ -31,7 +32,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-if [ ! -f "$build/CMakeCache.txt" ]; then configure_address_build "$build"; fi
+if [ ! -f "$build/CMakeCache.txt" ]; then configure_fuzz_build "$build"; fi
 cmake --build "$build" --target fuzzers --parallel "$(nproc)" >/dev/null
 if [ ${#targets[@]} -eq 0 ]; then
   mapfile -t targets < <(cd "$build/bin" && ls fuzz_* | sort)

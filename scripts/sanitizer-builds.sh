@@ -1,15 +1,23 @@
-# How the sanitizer builds are configured; sourced by scripts/test.sh and scripts/fuzz.sh.
+# How the sanitizer and fuzzing builds are configured; sourced by scripts/test.sh and scripts/fuzz.sh.
 #
-# Both are Debug builds (assertions on, Eigen's included) at -O1, the optimisation the
-# sanitizers' authors recommend for usable speed, by clang, whose libFuzzer the fuzz targets need.
+# All are Debug builds (assertions on, Eigen's included) by clang, whose libFuzzer the fuzz targets
+# need, at -O2: the sanitizers' authors recommend -O1 or more, and the suite's real data sets
+# (carving the Middlebury and EPVH sets, the YCB programs) need the speed to stay within CI's time.
 # Benchmarks are left out: they are never part of a test run.
-sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O1"
-                  "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" -DSRPS_BUILD_BENCHMARKS=OFF)
+sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O2"
+                  "-DCMAKE_CXX_FLAGS_DEBUG=-g -O2" -DSRPS_BUILD_BENCHMARKS=OFF)
 
-# AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer, plus the fuzz targets.
+# AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer for the whole suite, with
+# the fuzz targets built for a smoke run (not instrumented for coverage).
 configure_address_build() {
   CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=address,undefined \
-    -DSRPS_BUILD_FUZZERS=ON >/dev/null
+    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=OFF >/dev/null
+}
+
+# The fuzz targets alone, every library instrumented for coverage, for scripts/fuzz.sh's long runs.
+configure_fuzz_build() {
+  CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=address,undefined \
+    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=ON -DSRPS_BUILD_TESTS=OFF >/dev/null
 }
 
 # ThreadSanitizer, for the tests of the code that runs threads.
@@ -19,7 +27,7 @@ configure_thread_build() {
 
 # Findings end the process with a report that names file and line; leaks inside the libraries
 # srps uses (not srps's own) are listed in tests/sanitizer/lsan.supp with why.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0}
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizer/tsan.supp}

@@ -38,6 +38,7 @@ for part in "${parts[@]}"; do
       cmake --build build-thread --parallel "$jobs" --target modeling_tests perception_tests carving_tests grasping_tests
       ctest --test-dir build-thread --output-on-failure --parallel "$jobs" -R "$thread_tests" ;;
     fuzz)
+      [ -f build-sanitize/CMakeCache.txt ] || configure_address_build build-sanitize
       scripts/fuzz.sh --build build-sanitize --time 5 ;;
     *)
       echo "test.sh: unknown part '$part' (release, address, thread, fuzz)" >&2

@@ -1,5 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
+#include "apps/srps/output_check.hpp"
 
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "perception/calibration.hpp"
@@ -42,8 +44,19 @@ Command addCalibrateCommand(CLI::App& app) {
   sub->add_option("IMAGES", options->images, "calibration images")->required();
   sub->add_option("--board", options->board,
                   "chessboard inner corners COLUMNSxROWS (9x6 for OpenCV's sample), or ChArUco squares with --charuco")
-      ->capture_default_str();
-  sub->add_option("--square", options->square, "square side, metres")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            try {
+              const auto [columns, rows] = perception::parseBoardSize(text);
+              if (columns < 2 || rows < 2) return "a board needs at least 2x2, got " + text;
+            } catch (const std::exception& e) {
+              return e.what();
+            }
+            return {};
+          },
+          "COLUMNSxROWS"));
+  sub->add_option("--square", options->square, "square side, metres")->capture_default_str()->check(finitePositive());
   sub->add_flag("--charuco", options->charuco, "the board is a ChArUco board (needs --marker)");
   sub->add_option("--marker", options->marker, "ChArUco marker side, metres");
   sub->add_option("--dictionary", options->dictionary, "ChArUco marker dictionary (OpenCV's DICT_ names: 4X4_50, 5X5_100, ...)")
@@ -57,6 +70,7 @@ Command addCalibrateCommand(CLI::App& app) {
       ->expected(6);
 
   auto run = [options]() {
+    if (!options->out.empty()) checkOutputFile(options->out);
     perception::CalibrationBoard board;
     board.type = options->charuco ? perception::BoardType::charuco : perception::BoardType::chessboard;
     std::tie(board.columns, board.rows) = perception::parseBoardSize(options->board);

@@ -2,6 +2,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/number_checks.hpp"
+#include "apps/srps/output_check.hpp"
 #include "apps/srps/stage_progress.hpp"
 
 #include "carving/carve_model.hpp"
@@ -69,8 +70,7 @@ Command addCarveCommand(CLI::App& app) {
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
 
   auto run = [options]() {
-    const std::filesystem::path out = options->out;
-    std::filesystem::create_directories(out);
+    StagedOutputFolder out(options->out);
     carving::CarveModelOptions carve = options->carving;
     if (!options->bbox.empty()) {
       const auto& b = options->bbox;
@@ -79,12 +79,20 @@ Command addCarveCommand(CLI::App& app) {
     auto progress = std::make_shared<StageProgress>("carve: ");
     carve.progress = [progress](const std::string& stage, double fraction) { (*progress)(stage, fraction); };
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
-    const carving::CarvedModel model = carving::carveModel(dataset, carve);
+    // The carving names views by number; the data set is named here.
+    const carving::CarvedModel model = [&] {
+      try {
+        return carving::carveModel(dataset, carve);
+      } catch (const carving::CarvingError& e) {
+        throw carving::CarvingError(options->dataset + ": " + e.what());
+      }
+    }();
     progress.reset();
     std::cerr << "carve: " << model.views_used << " of " << model.views_total << " views\n";
     for (const std::string& warning : model.warnings) std::cerr << "carve: warning: " << warning << "\n";
-    writeCarveOutputs(model, out);
-    emitJson(carveReportJson(model, dataset.folder.string(), carve), out / "carve.json");
+    writeCarveOutputs(model, out.path());
+    emitJson(carveReportJson(model, dataset.folder.string(), carve), out.path() / "carve.json");
+    out.commit();
     return 0;
   };
   return {sub, run};

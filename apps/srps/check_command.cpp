@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/output_check.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/scene_robot.hpp"
 
@@ -55,6 +56,7 @@ Command addCheckCommand(CLI::App& app) {
   sub->add_option("--out", options->out, "also write the JSON summary to this file");
 
   auto run = [options]() {
+    if (!options->out.empty()) checkOutputFile(options->out);
     const std::string text = readProgramText(options->program);
     const control::ParseResult parsed = control::parseProgram(text, options->program);
     std::vector<control::Diagnostic> diagnostics = parsed.diagnostics;

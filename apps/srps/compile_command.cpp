@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/output_check.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/scene_robot.hpp"
 
@@ -37,6 +38,7 @@ Command addCompileCommand(CLI::App& app) {
   addPlanningOptions(*sub, options->planning);
 
   auto run = [options]() {
+    if (!options->out.empty()) checkOutputFile(options->out);
     const modeling::Scene scene = modeling::loadScene(options->scene);
     const std::optional<control::Program> program = parseAndCheck(options->program, scene, robotForScene(scene));
     if (!program) return 1;

@@ -1,6 +1,7 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/number_checks.hpp"
+#include "apps/srps/output_check.hpp"
 
 #include "perception/contour_masks.hpp"
 #include "perception/multiview_dataset.hpp"
@@ -53,6 +54,7 @@ Command addDatasetInfoCommand(CLI::App& app) {
   sub->add_option("--out", options->out, "also write the JSON to this file");
 
   auto run = [options]() {
+    if (!options->out.empty()) checkOutputFile(options->out);
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
     perception::SilhouetteOptions silhouette;
     silhouette.threshold = options->threshold;

@@ -4,19 +4,25 @@
 #include "grasping/cone_refinement.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/grasp_file.hpp"
+#include "grasping/grasp_quality.hpp"
 #include "grasping/star_equilibrium.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace srps::app {
 
 namespace {
+
+// Primitive wrenches (contacts × cone edges) of an L1 wrench space srps eval builds a hull of.
+constexpr std::size_t kMaxPrimitiveWrenches = 2048;
 
 struct EvalOptions {
   std::string grasp_file;
@@ -100,6 +106,17 @@ Command addEvalCommand(CLI::App& app) {
 
   auto run = [options, spaces]() {
     const grasping::Grasp grasp = grasping::readGraspFile(options->grasp_file, options->index);
+    // The L1 hull's cost grows with the contacts' count times the cone edges far faster than
+    // linearly: 50 contacts take 0.9 s at 8 edges, 10 s at 32 and 55 s and 1.4 GB at 64.
+    const std::size_t primitives = grasp.contacts.size() * static_cast<std::size_t>(options->edges);
+    if (options->space == grasping::WrenchSpaceKind::l1 && primitives > kMaxPrimitiveWrenches)
+      throw std::runtime_error(options->grasp_file + ": " + std::to_string(grasp.contacts.size()) + " contacts x " +
+                               std::to_string(options->edges) + " edges = " + std::to_string(primitives) +
+                               " primitive wrenches; srps eval takes at most " +
+                               std::to_string(kMaxPrimitiveWrenches) + " (fewer --edges)");
+    if (const std::string why = grasping::degeneracyOf(grasping::normalizedGrasp(grasp)); !why.empty())
+      std::cerr << "srps eval: " << options->grasp_file << ": warning: degenerate grasp (" << why
+                << "): evaluated as without force closure\n";
     grasping::EvaluationOptions evaluation;
     evaluation.edges = options->edges;
     evaluation.space = options->space;

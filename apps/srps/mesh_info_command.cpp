@@ -2,6 +2,7 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/mesh_report_json.hpp"
 #include "apps/srps/number_checks.hpp"
+#include "apps/srps/output_check.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_report.hpp"
@@ -34,6 +35,7 @@ Command addMeshInfoCommand(CLI::App& app) {
       ->check(finiteIn(0.0, 1.5));
 
   auto run = [options]() {
+    if (!options->out.empty()) checkOutputFile(options->out);
     modeling::Mesh mesh = modeling::loadMesh(options->mesh);
     const modeling::MeshReport report = modeling::inspectMesh(mesh, {options->min_edge_elevation});
     for (const auto& defect : report.defects) std::cerr << options->mesh << ": warning: " << defect << '\n';

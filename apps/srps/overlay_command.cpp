@@ -4,6 +4,7 @@
 #include "apps/srps/trace_json.hpp"
 #include "apps/srps/scene_robot.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/output_check.hpp"
 
 #include "control/simulator.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -144,8 +145,24 @@ Command addOverlayCommand(CLI::App& app) {
       } else {
         RobotFrame frame;
         frame.arm = control::SimulationOptions().start;
-        if (!options->config.empty())
-          for (int k = 0; k < 6; ++k) frame.arm[k] = options->config[static_cast<std::size_t>(k)] * kDegree;
+        if (!options->config.empty()) {
+          const auto& joints = robot->arm().chain().joints();
+          const auto formatDegrees = [](double value) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.6g", value);
+            return std::string(text);
+          };
+          for (int k = 0; k < 6; ++k) {
+            const double value = options->config[static_cast<std::size_t>(k)];
+            const modeling::DhJoint& joint = joints[static_cast<std::size_t>(k)];
+            if (value * kDegree < joint.q_min - 1e-9 || value * kDegree > joint.q_max + 1e-9)
+              throw CLI::ValidationError("--config", "joint " + std::to_string(k + 1) + " (" + joint.name + ") is " +
+                                                         formatDegrees(value) + " deg, outside its limits " +
+                                                         formatDegrees(joint.q_min / kDegree) + " to " +
+                                                         formatDegrees(joint.q_max / kDegree) + " deg");
+            frame.arm[k] = value * kDegree;
+          }
+        }
         frame.hand = robot->hand().openConfiguration();
         if (!options->hand_config.empty()) {
           std::vector<double> radians;
@@ -159,8 +176,8 @@ Command addOverlayCommand(CLI::App& app) {
       frames.emplace_back();
     }
 
-    const fs::path out = options->out;
-    fs::create_directories(out);
+    StagedOutputFolder staged(options->out);
+    const fs::path out = staged.path();
     OverlayContent content;
     content.items = items;
     content.scene = scene ? &*scene : nullptr;
@@ -169,9 +186,12 @@ Command addOverlayCommand(CLI::App& app) {
     content.alpha = options->alpha;
     const OverlayPictures pictures = drawOverlays(dataset.views, content, out);
     const std::vector<perception::ColorImage>& rendered = pictures.images;
-    const nlohmann::json& views = pictures.views;
-    const fs::path sheet = out / "contact_sheet.png";
-    perception::saveImage(contactSheet(rendered, options->thumbnail_width), sheet);
+    perception::saveImage(contactSheet(rendered, options->thumbnail_width), out / "contact_sheet.png");
+    staged.commit();
+    // Reported where they now are, in the output folder.
+    const fs::path sheet = fs::path(options->out) / "contact_sheet.png";
+    nlohmann::json views = pictures.views;
+    for (auto& view : views) view["out"] = (fs::path(options->out) / fs::path(view["out"].get<std::string>()).filename()).string();
 
     nlohmann::json result;
     result["dataset"] = dataset.folder.string();

@@ -3,6 +3,7 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/grasp_planning_job.hpp"
 #include "apps/srps/number_checks.hpp"
+#include "apps/srps/output_check.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -32,6 +33,8 @@ struct PlanOptions {
 };
 
 int runPlan(const PlanOptions& options, bool mu_given) {
+  if (options.out) checkOutputFile(*options.out);
+  if (options.picture) checkOutputFile(*options.picture);
   GraspPlanRequest request;
   request.mu = options.mu;
   request.count = options.count;

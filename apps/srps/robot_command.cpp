@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
 
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/robots/puma560.hpp"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -85,14 +87,20 @@ Command addRobotCommand(CLI::App& app) {
   sub->require_subcommand(1);
   sub->add_option("--robot", options->robot, "robot description YAML (default: the built-in PUMA 560)");
   CLI::App* fk = sub->add_subcommand("fk", "forward kinematics: the flange pose (4×4, metres) and the link frames");
-  fk->add_option("Q", options->joints, "six joint values (rad, or deg with --degrees)")->required()->expected(6);
+  fk->add_option("Q", options->joints, "six joint values (rad, or deg with --degrees)")
+      ->required()
+      ->expected(6)
+      ->check(finite());
   CLI::App* ik = sub->add_subcommand(
       "ik", "inverse kinematics of a flange pose: every solution within the joint limits, of the eight");
   ik->add_option("POSE", options->pose,
                  "16 numbers (4×4, row by row) or X Y Z (m) RX RY RZ (rad, fixed axes X then Y then Z)")
       ->required()
-      ->expected(6, 16);
-  ik->add_option("--near", options->near, "also pick the within-limits solution nearest Q1..Q6")->expected(6);
+      ->expected(6, 16)
+      ->check(finite());
+  ik->add_option("--near", options->near, "also pick the within-limits solution nearest Q1..Q6")
+      ->expected(6)
+      ->check(finite());
   fk->add_flag("--degrees", options->degrees, "joint values in degrees (default radians)");
   ik->add_flag("--degrees", options->degrees, "RX RY RZ and --near in degrees (default radians)");
 
@@ -130,7 +138,10 @@ Command addRobotCommand(CLI::App& app) {
       out["nearest_status"] = std::string(modeling::describe(nearest.status));
     }
     emitJson(out);
-    return result.reachable() ? 0 : 3;  // a valid question with no answer, not bad input
+    if (result.reachable()) return 0;
+    // A valid question without an answer, not bad input.
+    std::cerr << "srps robot ik: no solution: " << modeling::describe(result.status) << "\n";
+    return 3;
   };
   return {sub, run};
 }

@@ -1,5 +1,6 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/output_check.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/scene_robot.hpp"
 #include "apps/srps/trace_json.hpp"
@@ -44,6 +45,7 @@ Command addRunCommand(CLI::App& app) {
   addPlanningOptions(*sub, options->planning);
 
   auto run = [options]() {
+    if (!options->trace.empty()) checkOutputFile(options->trace);
     const modeling::Scene scene = modeling::loadScene(options->scene);
     std::optional<control::Program> program = parseAndCheck(options->program, scene, robotForScene(scene));
     if (!program) return 1;

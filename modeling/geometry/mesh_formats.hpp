@@ -38,13 +38,13 @@ inline std::string nonFiniteDefect(const Eigen::Vector3d& v) {
 }
 
 // What makes a vertex's coordinates unusable for srps, or an empty string: nonFiniteDefect, or
-// "a coordinate beyond ±1e18 (4e+38)" (kMaxMeshCoordinate).
+// "a coordinate beyond 1e+18 in magnitude (4e+38)" (kMaxMeshCoordinate).
 inline std::string coordinateDefect(const Eigen::Vector3d& v) {
   if (std::string defect = nonFiniteDefect(v); !defect.empty()) return defect;
   for (int k = 0; k < 3; ++k) {
     if (std::abs(v[k]) > kMaxMeshCoordinate) {
       char text[64];
-      std::snprintf(text, sizeof text, "a coordinate beyond ±%.0e (%.3g)", kMaxMeshCoordinate, v[k]);
+      std::snprintf(text, sizeof text, "a coordinate beyond %.0e in magnitude (%.3g)", kMaxMeshCoordinate, v[k]);
       return text;
     }
   }

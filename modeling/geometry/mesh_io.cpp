@@ -1,6 +1,7 @@
 #include "modeling/geometry/mesh_io.hpp"
 
 #include "modeling/atomic_file.hpp"
+#include "modeling/input_file.hpp"
 
 #include "modeling/geometry/mesh_formats.hpp"
 #include "modeling/geometry/polygon_triangulation.hpp"
@@ -214,6 +215,9 @@ std::string encodeObj(const Mesh& mesh) {
 
 Mesh loadMesh(const std::filesystem::path& path) {
   const std::string shown = path.string();
+  // A folder or a device is no mesh, and /dev/zero would be read without end; 512 MiB holds a
+  // binary mesh of some 20 million triangles.
+  if (auto problem = inputFileProblem(path, "mesh file", std::uintmax_t{512} << 20)) throw MeshFileError(*problem);
   const std::string ext = lowerExtension(path);
   Mesh (*reader)(const std::string&, std::string_view) = nullptr;
   if (ext == ".off") {

@@ -25,11 +25,16 @@ inline std::string slurp(const std::filesystem::path& file) {
   return s.str();
 }
 
-// `srps ARGS` with stdout and stderr captured through files in `scratch`.
-inline ProcessResult srps(const std::string& args, const std::filesystem::path& scratch) {
+// `srps ARGS` with stdout and stderr captured through files in `scratch`, run from `folder` when
+// one is given (relative paths in ARGS then start there), stopped after `timeout_s` seconds when
+// positive (exit code 124).
+inline ProcessResult srps(const std::string& args, const std::filesystem::path& scratch,
+                          const std::filesystem::path& folder = {}, int timeout_s = 0) {
   const std::filesystem::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command =
-      std::string(SRPS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string command = (folder.empty() ? std::string() : "cd '" + folder.string() + "' && ") +
+                              (timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : std::string()) +
+                              std::string(SRPS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() +
+                              " </dev/null";
   const int status = std::system(command.c_str());
   ProcessResult run;
   // The shell reports a child killed by a signal as 128 + signal.

@@ -339,7 +339,7 @@ TEST_F(SrpsCli, CalibrateOpenCvsChessboardSample) {
   EXPECT_EQ(wrong.exit_code, 1);
   EXPECT_NE(wrong.err.find("left14.jpg: board not found"), std::string::npos) << wrong.err;
   ProcessResult usage = srps("calibrate --board 9by6" + images, scratch_);
-  EXPECT_EQ(usage.exit_code, 1);
+  EXPECT_EQ(usage.exit_code, 2);  // a usage error, found while the command line is read
   EXPECT_NE(usage.err.find("'9by6'"), std::string::npos) << usage.err;
 }
 

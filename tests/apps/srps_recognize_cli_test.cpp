@@ -86,7 +86,7 @@ TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
 
   run = test::srps("recognize --library " + library.string() + " " + (dir / "empty.pcd").string(), dir);
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_THAT(run.err, HasSubstr("empty.pcd: the cloud has no points with finite coordinates"));
+  EXPECT_THAT(run.err, HasSubstr("empty.pcd: the cloud has no points"));
 
   run = test::srps("recognize --library " + library.string() + " " + (dir / "missing.ply").string(), dir);
   EXPECT_EQ(run.exit_code, 1);

@@ -86,7 +86,9 @@ TEST(CollisionWorld, TheDistanceLowerBoundIsBelowFclAndWithinHalfItsSampling) {
       if (exact.overlapping) continue;
       const double bound = world.distanceLowerBound(probe, ball, 1.0, 0.004);
       EXPECT_LE(bound, exact.distance + 1e-6) << "probe " << i;
-      EXPECT_GE(bound, exact.distance - 0.002 - 1e-6) << "probe " << i;
+      // Tight to 10 µm beyond the sampling: float closest points and FCL's iterative GJK each
+      // carry micrometres (a clang -O1 build lands 3 µm past 1e-6).
+      EXPECT_GE(bound, exact.distance - 0.002 - 1e-5) << "probe " << i;
       near += exact.distance < 0.05;
     }
   }

@@ -412,9 +412,9 @@ TEST_F(MeshIoTest, OffErrorsNameFileLineAndElement) {
   // Finite, but beyond where the ray caster can trace from (found by the mesh fuzzers: inside
   // srps mesh-info the caster threw an undocumented error at 4e38, Embree aborted at 1e20).
   msg = loadError(write("beyond_float.off", "OFF\n3 1 0\n0 0 0\n0 -4e38 0\n0 1 0\n3 0 1 2\n"));
-  EXPECT_CONTAINS(msg, ":4: vertex 1 has a coordinate beyond ±1e+18 (-4e+38)");
+  EXPECT_CONTAINS(msg, ":4: vertex 1 has a coordinate beyond 1e+18 in magnitude (-4e+38)");
   msg = loadError(write("beyond_rays.off", "OFF\n3 1 0\n0 0 0\n0 0 2e18\n0 1 0\n3 0 1 2\n"));
-  EXPECT_CONTAINS(msg, ":4: vertex 1 has a coordinate beyond ±1e+18 (2e+18)");
+  EXPECT_CONTAINS(msg, ":4: vertex 1 has a coordinate beyond 1e+18 in magnitude (2e+18)");
 
   msg = loadError(write("header.off", "OFX\n3 1 0\n"));
   EXPECT_CONTAINS(msg, "header.off:1: expected the OFF keyword but found 'OFX'");
@@ -866,7 +866,9 @@ TEST_F(MeshIoTest, MissingFileUnknownExtensionDirectoryAndEmptyFiles) {
 
   fs::create_directory(dir_ / "folder.ply");
   msg = loadError(dir_ / "folder.ply");
-  EXPECT_CONTAINS(msg, "is a directory");
+  EXPECT_CONTAINS(msg, "folder.ply: not a mesh file (a folder or a device)");
+  // A device is refused before it is read (/dev/zero would never end).
+  EXPECT_CONTAINS(loadError("/dev/zero"), "/dev/zero: not a mesh file (a folder or a device)");
 
   for (const char* name : {"empty.off", "empty.ply", "empty.obj", "empty.stl"}) {
     msg = loadError(write(name, ""));
