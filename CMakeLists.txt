@@ -15,7 +15,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(SRPS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRPS_BUILD_BENCHMARKS "Build the Google Benchmark targets (never run by ctest)" ON)
 option(SRPS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
-include(CMakeDependentOption)
 set(SRPS_SANITIZE "" CACHE STRING
     "Sanitizers every target is built with: address,undefined or thread (empty: none)")
 
@@ -27,13 +26,16 @@ endif()
 if(SRPS_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SRPS_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
 endif()
-# libFuzzer steers by coverage, so for real fuzzing every library the targets reach is
-# instrumented for it; a build that only smoke-tests the targets (and runs the suite) goes without,
-# since the instrumentation of every comparison slows everything it touches.
-cmake_dependent_option(SRPS_FUZZ_COVERAGE "Instrument every target for libFuzzer's coverage" ON
-                       "SRPS_BUILD_FUZZERS" OFF)
-if(SRPS_FUZZ_COVERAGE)
+# libFuzzer steers by coverage, so every library the targets reach is instrumented for it: `full`
+# (edges, comparisons, calls: what real fuzzing wants) or `edges` (edge counters alone, cheap
+# enough for a build that also runs the whole suite and only smoke-tests the fuzz targets).
+set(SRPS_FUZZ_COVERAGE "full" CACHE STRING "Coverage instrumentation for the fuzz targets: full or edges")
+if(SRPS_BUILD_FUZZERS AND SRPS_FUZZ_COVERAGE STREQUAL "full")
   add_compile_options(-fsanitize=fuzzer-no-link)
+elseif(SRPS_BUILD_FUZZERS AND SRPS_FUZZ_COVERAGE STREQUAL "edges")
+  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+elseif(SRPS_BUILD_FUZZERS)
+  message(FATAL_ERROR "SRPS_FUZZ_COVERAGE is full or edges, not '${SRPS_FUZZ_COVERAGE}'")
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

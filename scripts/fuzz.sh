@@ -4,12 +4,13 @@
 # leak, a timeout or an out-of-memory; the input that found it is left as crash-*, leak-*,
 # timeout-* or oom-* in the build folder's fuzz-findings/.
 #
-#   scripts/fuzz.sh [--build DIR] [--time SECONDS] [TARGET...]
+#   scripts/fuzz.sh [--build DIR] [--time SECONDS] [--seed N] [TARGET...]
 #
 # --build  a clang build with SRPS_BUILD_FUZZERS=ON (default build-fuzz: AddressSanitizer and
 #          UndefinedBehaviorSanitizer, every library instrumented for coverage; configured when
 #          missing). scripts/test.sh's smoke run uses build-sanitize, without coverage.
 # --time   seconds per target (default 60); targets run side by side, one per core
+# --seed   libFuzzer's random seed (default 1: the same run twice mutates alike)
 # TARGET   fuzz_program, fuzz_mesh_ply, ... (default: all)
 #
 # Seeds: tests/fuzz/seeds/<target>/, the files of data/ each target reads, the small meshes of
@@ -21,12 +22,14 @@ source scripts/sanitizer-builds.sh
 
 build=build-fuzz
 seconds=60
+seed=1
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=$2; shift 2 ;;
     --time) seconds=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --seed) seed=$2; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -74,7 +77,7 @@ run_one() {
   seeds=$(seed_folder "$target")
   mkdir -p "$corpus"
   # Leaks are findings; a unit slower than 10 s or past 2 GB is a timeout or out-of-memory finding.
-  if "$build/bin/$target" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if "$build/bin/$target" "$corpus" "$seeds" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
        -max_len=16384 -print_final_stats=1 -artifact_prefix="$findings/$target-" >"$logs/$target.log" 2>&1; then
     outcome=ok
   else
@@ -86,7 +89,7 @@ run_one() {
   [ "$outcome" = ok ]
 }
 export -f run_one seed_folder
-export build seconds findings logs cgal_meshes
+export build seconds seed findings logs cgal_meshes
 
 status=0
 printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'run_one {}' || status=1

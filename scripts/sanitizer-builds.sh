@@ -8,16 +8,17 @@ sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O
                   "-DCMAKE_CXX_FLAGS_DEBUG=-g -O2" -DSRPS_BUILD_BENCHMARKS=OFF)
 
 # AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer for the whole suite, with
-# the fuzz targets built for a smoke run (not instrumented for coverage).
+# the fuzz targets built for a smoke run (edge coverage only: comparison tracing would slow the
+# suite).
 configure_address_build() {
   CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=address,undefined \
-    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=OFF >/dev/null
+    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=edges >/dev/null
 }
 
 # The fuzz targets alone, every library instrumented for coverage, for scripts/fuzz.sh's long runs.
 configure_fuzz_build() {
   CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=address,undefined \
-    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=ON -DSRPS_BUILD_TESTS=OFF >/dev/null
+    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=full -DSRPS_BUILD_TESTS=OFF >/dev/null
 }
 
 # ThreadSanitizer, for the tests of the code that runs threads.
