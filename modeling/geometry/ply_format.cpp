@@ -161,6 +161,13 @@ Header readHeader(const std::string& path, std::string_view bytes, TextCursor& i
     in.skipLine();
   }
   if (!has_format) throwMeshError(cat(path, ": the PLY header has no 'format' line"));
+  // Entries without properties take no bytes, so nothing bounds their count by the file's size:
+  // skipping 2e13 of them would never end.
+  for (const Element& element : header.elements) {
+    if (element.properties.empty() && element.count > 0)
+      throwMeshError(cat(path, ":", element.line, ": element '", element.name, "' has ", element.count,
+                         " entries but no properties"));
+  }
   return header;
 }
 

@@ -605,6 +605,12 @@ TEST_F(MeshIoTest, PlyErrorsNameFileLineOrByteAndElement) {
       loadError(write("nan.ply", simpleAsciiPly("0 0 0\n1 0 0\n1 1 0\n0 nan 0\n", "3 0 1 2\n")));
   EXPECT_CONTAINS(msg, "nan.ply:13: vertex 3 has a non-finite coordinate (nan)");
 
+  // An element of no properties takes no bytes: its count cannot be checked against the file, and
+  // the reader skipped 2e13 of them (found by the PLY fuzzer as a timeout).
+  msg = loadError(write("empty_element.ply", "ply\nformat ascii 1.0\nelement ex 20016004989434\nelement vertex 0\n"
+                                             "property float x\nend_header\n"));
+  EXPECT_CONTAINS(msg, "empty_element.ply:3: element 'ex' has 20016004989434 entries but no properties");
+
   msg = loadError(write("inf.ply", simpleAsciiPly("0 0 0\ninf 0 0\n1 1 0\n0 1 0\n", "3 0 1 2\n")));
   EXPECT_CONTAINS(msg, "inf.ply:11: vertex 1 has a non-finite coordinate (inf)");
 
