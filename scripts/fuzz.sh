@@ -13,9 +13,9 @@
 # --seed   libFuzzer's random seed (default 1: the same run twice mutates alike)
 # TARGET   fuzz_program, fuzz_mesh_ply, ... (default: all)
 #
-# Seeds: tests/fuzz/seeds/<target>/, the files of data/ each target reads, the small meshes of
-# libcgal-demo and the camera files of opencv-doc. What a run adds to the corpus is kept in the
-# build folder (fuzz-corpus/<target>/) for the next run.
+# Seeds: tests/fuzz/seeds/<target>/ (binary ones as base64 text, *.b64), the files of data/
+# each target reads, the small meshes of libcgal-demo and the camera files of opencv-doc. What a
+# run adds to the corpus is kept in the build folder (fuzz-corpus/<target>/) for the next run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-builds.sh
@@ -52,6 +52,11 @@ seed_folder() {
   rm -rf "$seeds"
   mkdir -p "$seeds"
   cp tests/fuzz/seeds/"${target#fuzz_}"/* "$seeds"/ 2>/dev/null || true
+  # Binary seeds are kept as base64 text (name.b64) and decoded here.
+  for encoded in "$seeds"/*.b64; do
+    [ -e "$encoded" ] || continue
+    base64 -d "$encoded" > "${encoded%.b64}" && rm "$encoded"
+  done
   case "$target" in
     fuzz_program) cp data/programs/*.srps "$seeds"/ ;;
     fuzz_scene) cp data/scenes/*.yaml "$seeds"/ ;;
