@@ -32,4 +32,18 @@ GraspQuality evaluateGrasp(const Grasp& grasp, const EvaluationOptions& options,
   return quality;
 }
 
+GraspQuality evaluateFormClosure(const Grasp& grasp) {
+  constexpr std::size_t kLeastContacts = 7;
+  Grasp frictionless = grasp;
+  for (Contact& contact : frictionless.contacts) contact.mu = 0.0;
+  GraspQuality quality;
+  quality.degenerate = degeneracyOf(frictionless);
+  if (!quality.degenerate.empty() || frictionless.contacts.size() < kLeastContacts) return quality;
+  EvaluationOptions options;
+  options.edges = 1;  // a frictionless cone is its normal
+  options.space = WrenchSpaceKind::l1;
+  options.hull_measures = false;
+  return evaluateGrasp(frictionless, options);
+}
+
 }  // namespace srps::grasping

@@ -25,6 +25,12 @@ inline EvaluationOptions rankingEvaluation(int friction_edges) {
   return evaluation;
 }
 
+// Form closure: whether the contacts hold the object without friction (each pushes only along its
+// normal, μ = 0), and the L1 ε of those normal wrenches. It takes at least seven frictionless
+// contacts to hold a body in space (Markenscoff, Ni and Papadimitriou 1990), so fewer are not form
+// closure without a hull being built.
+GraspQuality evaluateFormClosure(const Grasp& grasp);
+
 // The same on given primitive wrenches (contact i's in primitive[i], in cone order).
 GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
                               bool hull_measures, EpsilonMethod method = EpsilonMethod::automatic);

@@ -15,10 +15,22 @@ nlohmann::json poseRows(const Eigen::Isometry3d& pose) {
 
 }  // namespace
 
+nlohmann::json starEquilibriumJson(const StarEquilibrium& equilibrium) {
+  return {{"holds", equilibrium.holds()},
+          {"balanced", equilibrium.balanced},
+          {"within_friction_cones", equilibrium.within_friction_cones},
+          {"coplanar", equilibrium.coplanar},
+          {"balance_terms", equilibrium.balance_terms},
+          {"cone_angles", equilibrium.cone_angles},
+          {"cone_limits", equilibrium.cone_limits}};
+}
+
 nlohmann::json plannedGraspJson(const PlannedGrasp& planned, const modeling::HandModel& hand) {
   nlohmann::json json = graspToJson(planned.grasp);
   json["type"] = toString(planned.type);
   json["epsilon"] = planned.quality.epsilon;
+  json["form_epsilon"] = planned.form_epsilon;
+  if (planned.equilibrium) json["equilibrium"] = starEquilibriumJson(*planned.equilibrium);
   if (planned.irregularity) json["w"] = *planned.irregularity;
   json["palm_pose"] = poseRows(planned.hand.world_T_palm);
   nlohmann::json joints = nlohmann::json::array();
@@ -42,6 +54,7 @@ nlohmann::json plannedGraspJson(const PlannedGrasp& planned, const modeling::Han
   json["joints"] = joints;
   json["fingertips"] = fingertips;
   json["min_clearance"] = planned.hand.min_clearance;
+  json["nearest"] = {{"hand_part", planned.hand.nearest_part}, {"body", planned.hand.nearest_body}};
   return json;
 }
 
@@ -65,6 +78,8 @@ nlohmann::json graspPlanJson(const GraspPlan& plan, const modeling::HandModel& h
                         {"force_closure", s.force_closure},
                         {"duplicates", s.duplicates},
                         {"hand_placed", s.hand_placed},
+                        {"form_relabelled", s.form_relabelled},
+                        {"star_equilibria", s.star_equilibria},
                         {"family_members", s.family_members},
                         {"refined", s.refined}}},
                       {"grasps", grasps}};

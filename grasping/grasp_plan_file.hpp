@@ -20,10 +20,15 @@ struct GraspPlanSource {
   std::string no_grasps_reason;     // empty when the plan has grasps
 };
 
+// Eq. (4)'s check as the grasps file and `srps eval` report it: the verdicts and, per contact,
+// the balance term, the angle to the normal and its limit.
+nlohmann::json starEquilibriumJson(const StarEquilibrium& equilibrium);
+
 // One planned grasp as the grasps file holds it: the grasp file of DESIGN.md (contacts, com,
-// star_centre) with the grasp's type, ε, w (form grasps), the palm pose (4×4, world_T_palm), the
-// 12 finger joints (rad, finger by finger), each fingertip's centre and contacts (and, for force
-// grasps, its region), and the hand's estimated least clearance.
+// star_centre) with the grasp's type, ε, the frictionless ε (form_epsilon), eq. (4)'s check (star
+// grasps), w (form grasps), the palm pose (4×4, world_T_palm), the 12 finger joints (rad, finger by
+// finger), each fingertip's centre and contacts (and, for force grasps, its region), and the hand's
+// measured least clearance with the part and body that come that near.
 nlohmann::json plannedGraspJson(const PlannedGrasp& planned, const modeling::HandModel& hand);
 
 // The grasps file of `srps plan` and `srps pipeline`: the source, the hand, the centre of gravity,

@@ -3,6 +3,7 @@
 #include "grasping/contact_regions.hpp"
 #include "grasping/corner_triplets.hpp"
 #include "grasping/grasp_evaluator.hpp"
+#include "grasping/star_centre.hpp"
 #include "modeling/geometry/concave_corners.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/sharp_edges.hpp"
@@ -155,6 +156,12 @@ class Collector {
     PlannedGrasp planned;
     planned.type = type;
     planned.quality = candidate.quality;
+    const GraspQuality frictionless = evaluateFormClosure(candidate.grasp);
+    planned.form_epsilon = frictionless.force_closure ? frictionless.epsilon : 0.0;
+    if (type == GraspType::form && !frictionless.force_closure) {
+      planned.type = GraspType::force;
+      ++statistics_.form_relabelled;
+    }
     planned.hand = *placement;
     planned.irregularity = irregularity;
     // Contacts and seats in finger order, so that finger k's joints go with seats[k].
@@ -337,6 +344,24 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     planned.regions.assign(moves.begin(), moves.end());
   }
   statistics.region_seconds = secondsSince(regions_started);
+  // The search's star centre guided the arms; three forces in equilibrium meet in a point of the
+  // contacts' plane inside their triangle, which the search's centre seldom is (the contacts lie on
+  // the fingertip spheres, off the arms). Each star grasp of three contacts reports the centre
+  // within the friction cones where its forces do balance, when there is one, and eq. (4)'s check
+  // at the centre it reports.
+  for (PlannedGrasp& planned : plan.grasps) {
+    if (!planned.grasp.star_centre) continue;
+    const std::vector<Contact>& contacts = planned.grasp.contacts;
+    if (contacts.size() == 3) {
+      double mu = contacts[0].mu;
+      for (const Contact& c : contacts) mu = std::min(mu, c.mu);
+      const auto centre = centreWithinCones({contacts[0].position, contacts[1].position, contacts[2].position},
+                                            {contacts[0].normal, contacts[1].normal, contacts[2].normal}, std::atan(mu));
+      if (centre) planned.grasp.star_centre = *centre;
+    }
+    planned.equilibrium = checkStarEquilibrium(planned.grasp);
+    if (planned.equilibrium && planned.equilibrium->holds()) ++statistics.star_equilibria;
+  }
   statistics.seconds = secondsSince(started);
   return plan;
 }

@@ -4,6 +4,7 @@
 #include "grasping/fingertip_seat.hpp"
 #include "grasping/grasp_quality.hpp"
 #include "grasping/palm_placement.hpp"
+#include "grasping/star_equilibrium.hpp"
 #include "grasping/star_family.hpp"
 #include "grasping/star_search.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
@@ -32,6 +33,13 @@ struct PlannedGrasp {
   Grasp grasp;                       // every contact of every fingertip, the centre of gravity, C
   std::vector<FingertipSeat> seats;  // finger k rests in seats[k]
   GraspQuality quality;              // L1 wrench space of the grasp's contacts
+  // ε of the same contacts without friction (evaluateFormClosure): > 0 exactly when the grasp is
+  // form closure. Every grasp typed `form` has it; a corner triplet without it is typed `force`
+  // (it holds by friction alone).
+  double form_epsilon = 0.0;
+  // Eq. (4) and the cones at grasp.star_centre, for star grasps (force and mixed) of three
+  // contacts: the forces through the centre balance within their cones when it holds.
+  std::optional<StarEquilibrium> equilibrium;
   HandPlacement hand;
   std::optional<double> irregularity;  // w of eq. (3), for form grasps
   // Force grasps: per finger, the places a step about its seat it may land at instead, alone,
@@ -86,6 +94,8 @@ struct GraspPlanStatistics {
   std::size_t force_closure = 0;    // candidates with force closure
   std::size_t duplicates = 0;
   std::size_t hand_placed = 0;
+  std::size_t form_relabelled = 0;  // corner triplets typed `force`: no form closure without friction
+  std::size_t star_equilibria = 0;  // star grasps whose forces balance through their star centre (eq. 4)
   std::size_t family_members = 0;  // family members of accepted force grasps, evaluated
   std::size_t refined = 0;         // accepted grasps replaced by a better member of their family
   double seconds = 0.0;            // wall time of the whole plan

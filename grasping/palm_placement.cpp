@@ -160,6 +160,41 @@ void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats
 
 }  // namespace
 
+MeasuredClearance measureClearance(const modeling::CollisionWorld& world, std::size_t object_body,
+                                   const HandBodies& bodies) {
+  struct Pair {
+    double lower_bound;
+    std::size_t part;
+    std::size_t body;
+  };
+  // Caps the lower bounds (a capped lower bound is still one) far beyond any hand's reach.
+  constexpr double kFar = 1e6;
+  std::vector<std::pair<std::string, modeling::ProbeShape>> parts{{"PALM", bodies.palm}};
+  for (const auto& phalanx : bodies.phalanges) parts.emplace_back(phalanx.segment, phalanx.capsule);
+  const std::size_t first_tip = parts.size();
+  for (const auto& tip : bodies.fingertips) parts.emplace_back(tip.segment, tip.sphere);
+  MeasuredClearance nearest{std::numeric_limits<double>::infinity(), "", ""};
+  std::vector<Pair> pairs;
+  for (std::size_t part = 0; part < parts.size(); ++part)
+    for (std::size_t body = 0; body < world.size(); ++body) {
+      if (part >= first_tip && body == object_body) continue;  // the fingertips rest on the object
+      const modeling::ProbeShape& probe = parts[part].second;
+      // A box lies inside its circumscribed sphere, so the estimate for it (its centre's distance
+      // less its half-diagonal) is a lower bound as well.
+      const double bound = std::holds_alternative<modeling::OrientedBox>(probe)
+                               ? world.estimateClearance(probe, body, kFar)
+                               : world.distanceLowerBound(probe, body, kFar);
+      pairs.push_back({bound, part, body});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& l, const Pair& r) { return l.lower_bound < r.lower_bound; });
+  for (const Pair& pair : pairs) {
+    if (pair.lower_bound >= nearest.distance) break;
+    const double distance = world.proximity(parts[pair.part].second, pair.body).distance;
+    if (distance < nearest.distance) nearest = {distance, parts[pair.part].first, world.name(pair.body)};
+  }
+  return nearest;
+}
+
 double fingertipSpan(const HandModel& hand) {
   std::vector<std::vector<Eigen::Vector3d>> tips(hand.fingerCount());
   for (std::size_t f = 0; f < hand.fingerCount(); ++f) {
@@ -220,8 +255,9 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
       const PoseCandidate& pose = poses[index];
       const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);
       if (!keepsClear(hand, world, object_body, bodies, options.min_clearance)) continue;
-      const double score = estimatedClearance(world, bodies, options);
-      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger, score, options.min_clearance};
+      const MeasuredClearance measured = measureClearance(world, object_body, bodies);
+      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger,
+                           estimatedClearance(world, bodies, options), measured.distance, measured.part, measured.body};
       return;
     }
   };

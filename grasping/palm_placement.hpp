@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace srps::grasping {
@@ -54,12 +55,13 @@ struct HandPlacement {
   // The score maximised: clearance of the palm and each phalanx to each body, capped and summed
   // (m), as CollisionWorld::estimateClearance gives them.
   double accumulated_clearance = 0.0;
-  // How far the palm, the phalanges and the fingertips (these but from the object) keep from every
-  // body at least (m): PalmPlacementOptions::min_clearance, which placeHand checks with each part
-  // grown by it. (It once held the score's smallest estimate, which is negative for a palm box
-  // whose centre is nearer to a body than its half-diagonal, and read as a collision. Measuring
-  // more than the minimum by bisecting the grown parts' overlap tests cost 5-28 ms per grasp.)
+  // The least distance between the placed hand and any body of the world (m): the palm and every
+  // phalanx to everything, the fingertips to everything but the object they rest on. Measured
+  // with FCL's exact distances on the chosen placement (every placement tried only had to keep
+  // PalmPlacementOptions::min_clearance, which is why this is at least that).
   double min_clearance = 0.0;
+  std::string nearest_part;  // the hand's segment that comes that near (PALM, F1.1 … F3.3)
+  std::string nearest_body;  // and the world's body it comes near to
 };
 
 // §4: "the palm position is selected so that the accumulated distance of the palm and the
@@ -71,6 +73,18 @@ struct HandPlacement {
 std::optional<HandPlacement> placeHand(const modeling::HandModel& hand, const modeling::CollisionWorld& world,
                                        std::size_t object_body, const std::vector<FingertipSeat>& seats,
                                        const PalmPlacementOptions& options = {});
+
+// The exact clearance of a placed hand as HandPlacement reports it (min_clearance, nearest_part,
+// nearest_body filled in; +∞ in a world with no body but the object). Each pair of hand part and
+// body is bounded from below cheaply first, and FCL's distance is computed only where the bound
+// is below the least distance found so far.
+struct MeasuredClearance {
+  double distance = 0.0;
+  std::string part;
+  std::string body;
+};
+MeasuredClearance measureClearance(const modeling::CollisionWorld& world, std::size_t object_body,
+                                   const modeling::HandBodies& bodies);
 
 // The largest distance between two fingertip centres the hand can reach, over every joint at its
 // limits or at zero (where the extremes lie): no placement can hold fingertips farther apart,

@@ -5,6 +5,7 @@
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/grasp_file.hpp"
 #include "grasping/grasp_quality.hpp"
+#include "grasping/grasp_plan_file.hpp"
 #include "grasping/star_equilibrium.hpp"
 
 #include <algorithm>
@@ -49,13 +50,7 @@ std::string statusName(grasping::ExactConeStatus status) {
 nlohmann::json equilibriumJson(const grasping::Grasp& grasp) {
   const auto check = grasping::checkStarEquilibrium(grasp);
   if (!check) return nullptr;
-  return {{"holds", check->holds()},
-          {"balanced", check->balanced},
-          {"within_friction_cones", check->within_friction_cones},
-          {"coplanar", check->coplanar},
-          {"balance_terms", check->balance_terms},
-          {"cone_angles", check->cone_angles},
-          {"cone_limits", check->cone_limits}};
+  return grasping::starEquilibriumJson(*check);
 }
 
 // Median wall time of one ε evaluation (what a planner pays per candidate), microseconds.

@@ -213,8 +213,12 @@ Proximity CollisionWorld::proximity(const ProbeShape& probe, std::size_t body) c
     proximity.distance = 0.0;
     return proximity;
   }
+  // libccd's GJK, not FCL's own: on a phalanx 1-30 mm from a mesh the latter comes out up to
+  // 45 µm long (tests/bench/fcl_distance_bench.cpp), and a clearance must never be overstated.
+  // libccd agrees with an exact feature-by-feature distance to about its 1e-6 m tolerance, at
+  // 1.2-1.3 times the time.
   fcl::DistanceRequestd request;
-  request.gjk_solver_type = fcl::GST_INDEP;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::DistanceResultd result;
   fcl::distance(&probe_object, b.object.get(), request, result);
   proximity.distance = std::max(result.min_distance, 0.0);

@@ -28,6 +28,11 @@ target_link_libraries(robot_collision_bench PRIVATE srps::modeling benchmark::be
 target_compile_definitions(robot_collision_bench PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srps_warnings(robot_collision_bench)
 
+# FCL's narrow-phase solvers on CollisionWorld's distance query, side by side (time and agreement).
+add_executable(fcl_distance_bench fcl_distance_bench.cpp)
+target_link_libraries(fcl_distance_bench PRIVATE srps::modeling fcl benchmark::benchmark_main)
+srps_warnings(fcl_distance_bench)
+
 # Arm path planning: planArmPath against plain OMPL RRTConnect + PathSimplifier on 100 feasible
 # queries in three cluttered scenes, and planArmPath's OMPL planners side by side (goals in the
 # file's header). OMPL is found and linked as control/CMakeLists.txt does it.

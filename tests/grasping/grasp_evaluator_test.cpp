@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace srps::grasping {
 namespace {
@@ -89,6 +91,88 @@ TEST(GraspEvaluator, EpsilonGrowsWithFriction) {
     EXPECT_GT(q.epsilon, last) << "mu " << mu;
     last = q.epsilon;
   }
+}
+
+}  // namespace
+}  // namespace srps::grasping
+
+namespace srps::grasping {
+namespace {
+
+// Two contacts on each face of the cube [−0.5, 0.5]³, off the face's centre so that each pair
+// resists a turn about a different axis (+x face about z, −x about y, +y about x, −y about z,
+// +z about y, −z about x), each pushing along the inward normal: every force and every torque
+// of both signs is resisted without friction.
+Grasp cubeHeldByTwelve(double mu) {
+  Grasp grasp;
+  const auto add = [&](Eigen::Vector3d p, Eigen::Vector3d inward) { grasp.contacts.push_back({p, inward, mu}); };
+  for (const double s : {-0.25, 0.25}) {
+    add({0.5, s, 0.0}, -Eigen::Vector3d::UnitX());
+    add({-0.5, 0.0, s}, Eigen::Vector3d::UnitX());
+    add({0.0, 0.5, s}, -Eigen::Vector3d::UnitY());
+    add({s, -0.5, 0.0}, Eigen::Vector3d::UnitY());
+    add({s, 0.0, 0.5}, -Eigen::Vector3d::UnitZ());
+    add({0.0, s, -0.5}, Eigen::Vector3d::UnitZ());
+  }
+  return grasp;
+}
+
+// The least of max_i u·w_i over `samples` random unit directions u: no less than ε for a hull
+// holding the origin (its support function is at least ε in every direction), and ≤ 0 in some
+// direction when it does not.
+double leastSupport(const Grasp& grasp, int samples) {
+  double reach = 0.0;
+  for (const Contact& c : grasp.contacts) reach = std::max(reach, (c.position - grasp.centre_of_mass).norm());
+  std::vector<Eigen::Matrix<double, 6, 1>> wrenches;
+  for (const Contact& c : grasp.contacts) {
+    Eigen::Matrix<double, 6, 1> w;
+    w << c.normal, (c.position - grasp.centre_of_mass).cross(c.normal) / reach;
+    wrenches.push_back(w);
+  }
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  double least = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < samples; ++k) {
+    Eigen::Matrix<double, 6, 1> u;
+    for (int i = 0; i < 6; ++i) u[i] = g(rng);
+    u.normalize();
+    double support = -std::numeric_limits<double>::infinity();
+    for (const auto& w : wrenches) support = std::max(support, u.dot(w));
+    least = std::min(least, support);
+  }
+  return least;
+}
+
+TEST(FormClosure, TwelveFrictionlessContactsHoldACube) {
+  const GraspQuality form = evaluateFormClosure(cubeHeldByTwelve(0.5));  // μ is ignored
+  ASSERT_TRUE(form.force_closure);
+  EXPECT_GT(form.epsilon, 0.01);
+  EXPECT_LE(form.epsilon, leastSupport(cubeHeldByTwelve(0.0), 20000) + 1e-12);
+  // The frictional evaluation tends to it as μ → 0 (eight nearly equal wrenches per contact).
+  EvaluationOptions options;
+  options.hull_measures = false;
+  const GraspQuality nearly = evaluateGrasp(cubeHeldByTwelve(1e-9), options);
+  EXPECT_NEAR(nearly.epsilon, form.epsilon, 1e-7);
+}
+
+TEST(FormClosure, WithoutTheTopAndBottomContactsNothingResistsALift) {
+  Grasp grasp = cubeHeldByTwelve(0.5);
+  std::erase_if(grasp.contacts, [](const Contact& c) { return std::abs(c.normal.z()) > 0.5; });
+  ASSERT_EQ(grasp.contacts.size(), 8u);
+  EXPECT_FALSE(evaluateFormClosure(grasp).force_closure);
+  EXPECT_EQ(evaluateFormClosure(grasp).epsilon, 0.0);
+}
+
+TEST(FormClosure, SixContactsAreNeverEnoughButHoldWithFriction) {
+  Grasp grasp;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {-0.5, 0.5}) {
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      p[axis] = side;
+      grasp.contacts.push_back({p, -p.normalized(), 0.5});
+    }
+  EXPECT_TRUE(evaluateGrasp(grasp, {}).force_closure);
+  EXPECT_FALSE(evaluateFormClosure(grasp).force_closure);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "grasping/grasp_plan_file.hpp"
 
 #include "grasping/grasp_file.hpp"
+#include "grasping/star_equilibrium.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "tests/grasping/planning_scene.hpp"
 #include "tests/support/test_data.hpp"
@@ -25,6 +26,8 @@ TEST(GraspPlanFile, EveryGraspOfThePlanReadsBackAsPlanned) {
   const nlohmann::json json = graspPlanJson(plan, scene.hand, scene.centre_of_gravity, source);
   EXPECT_EQ(json["mesh"], "ball");
   EXPECT_EQ(json["statistics"]["star_starts"], plan.statistics.star_starts);
+  EXPECT_EQ(json["statistics"]["star_equilibria"], plan.statistics.star_equilibria);
+  EXPECT_EQ(json["statistics"]["form_relabelled"], 0u);
   EXPECT_FALSE(json.contains("support_z"));
   const auto file = srps::test::scratchDir("grasp-plan-file") / "grasps.json";
   std::ofstream(file) << json.dump(2);
@@ -38,6 +41,16 @@ TEST(GraspPlanFile, EveryGraspOfThePlanReadsBackAsPlanned) {
       EXPECT_EQ(read.contacts[c].mu, planned.contacts[c].mu);
     }
     EXPECT_EQ(json["grasps"][k]["epsilon"].get<double>(), plan.grasps[k].quality.epsilon);
+    const nlohmann::json& g = json["grasps"][k];
+    EXPECT_EQ(g["form_epsilon"].get<double>(), plan.grasps[k].form_epsilon);
+    EXPECT_EQ(g["min_clearance"].get<double>(), plan.grasps[k].hand.min_clearance);
+    EXPECT_EQ(g["nearest"]["hand_part"], plan.grasps[k].hand.nearest_part);
+    EXPECT_EQ(g["nearest"]["body"], plan.grasps[k].hand.nearest_body);
+    // A grasp of a ball's star: eq. (4)'s check at its centre, and `srps eval` of the same grasp
+    // (its file read back) finds the same.
+    ASSERT_TRUE(plan.grasps[k].equilibrium);
+    EXPECT_EQ(g["equilibrium"]["holds"].get<bool>(), plan.grasps[k].equilibrium->holds());
+    EXPECT_EQ(checkStarEquilibrium(read)->holds(), plan.grasps[k].equilibrium->holds());
     EXPECT_EQ(json["grasps"][k]["joints"].size(), 12u);
     EXPECT_EQ(json["grasps"][k]["fingertips"].size(), 3u);
   }

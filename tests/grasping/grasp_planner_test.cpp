@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <ostream>
 #include <string>
 
@@ -47,8 +48,38 @@ TEST(GraspPlanner, PittedPrismGivesFormGraspsAtItsThreeCorners) {
     EXPECT_EQ(seat.contacts.size(), 4u);
   }
   EXPECT_EQ(form.grasp.contacts.size(), 12u);
+  EXPECT_GT(form.form_epsilon, 0.0);  // holds without friction: form closure, as typed
+  EXPECT_FALSE(form.equilibrium);     // no star
+  EXPECT_EQ(plan.statistics.form_relabelled, 0u);
   EXPECT_TRUE(form.regions.empty());  // regions are a star's: a corner holds its fingertip
   for (const PlannedGrasp& planned : plan.grasps) test::expectValidGrasp(scene, planned, options, "pitted prism");
+}
+
+TEST(GraspPlanner, CornersThatHoldOnlyByFrictionAreNotCalledForm) {
+  // Fingertips wider than the slots rest on the slots' long sides: every contact normal lies in
+  // the vertical plane through its face's normal, so without friction nothing resists a turn
+  // about the prism's axis. The corner triplet is force closure at μ = 0.5 but no form closure.
+  const PlanningScene scene(test::makeSlottedPrism(0.025, 0.006, 0.006));
+  const GraspPlanningOptions options = fewGrasps(3);
+  const GraspPlan plan = scene.plan(options);
+  EXPECT_EQ(plan.statistics.accessible_corners, 3u);
+  EXPECT_EQ(plan.statistics.triplets, 1u);
+  EXPECT_EQ(plan.statistics.form_relabelled, 1u);
+  const auto corner_triplet = std::find_if(plan.grasps.begin(), plan.grasps.end(),
+                                           [](const PlannedGrasp& g) { return g.irregularity.has_value(); });
+  ASSERT_NE(corner_triplet, plan.grasps.end());
+  EXPECT_EQ(corner_triplet->type, GraspType::force);
+  EXPECT_EQ(corner_triplet->form_epsilon, 0.0);
+  EXPECT_TRUE(corner_triplet->quality.force_closure);
+  for (const FingertipSeat& seat : corner_triplet->seats)
+    for (const Contact& c : seat.contacts) {
+      const Eigen::Vector3d face_normal(seat.centre.x(), seat.centre.y(), 0.0);
+      EXPECT_NEAR(c.normal.dot(face_normal.normalized().cross(Eigen::Vector3d::UnitZ())), 0.0, 1e-6);
+    }
+  for (const PlannedGrasp& planned : plan.grasps) {
+    EXPECT_NE(planned.type, GraspType::form);
+    test::expectValidGrasp(scene, planned, options, "slotted prism");
+  }
 }
 
 TEST(GraspPlanner, SphereHasNoCornersAndGetsForceGrasps) {
@@ -61,6 +92,10 @@ TEST(GraspPlanner, SphereHasNoCornersAndGetsForceGrasps) {
   for (std::size_t i = 0; i < plan.grasps.size(); ++i) {
     EXPECT_EQ(plan.grasps[i].type, GraspType::force);
     ASSERT_TRUE(plan.grasps[i].grasp.star_centre);
+    // Three forces towards the reported centre balance within their cones (eq. 4).
+    ASSERT_TRUE(plan.grasps[i].equilibrium);
+    EXPECT_TRUE(plan.grasps[i].equilibrium->holds());
+    EXPECT_EQ(plan.grasps[i].form_epsilon, 0.0);  // three frictionless contacts never hold
     if (i > 0) {
       EXPECT_GE(plan.grasps[i - 1].quality.epsilon, plan.grasps[i].quality.epsilon);
     }
