@@ -10,6 +10,8 @@ srps_library(control
     checker.cpp
     contact_force.cpp
     holding.cpp
+    rigid_contact.cpp
+    nonnegative_least_squares.cpp
     simulator.cpp
     interpreter.cpp
     motion_certificate.cpp

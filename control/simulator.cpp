@@ -1,6 +1,8 @@
 #include "control/simulator.hpp"
 
+#include "control/rigid_contact.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/world/robot_collision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,6 +81,7 @@ std::string Simulator::describeHand() const {
 }
 
 std::string Simulator::segmentName(int finger, int phalanx) const {
+  if (finger < 0) return "PALM";
   return robot_.hand().finger(static_cast<std::size_t>(finger)).name + "." + std::to_string(phalanx);
 }
 
@@ -175,8 +178,15 @@ void Simulator::updateHolding() {
   const modeling::SceneObject& model = scene_.objects[object];
   const Eigen::Isometry3d& world_T_object = object_poses_[object];
   std::vector<HoldingContact> forces;
-  for (const ActiveContact& c : contacts_)
-    if (c.fingertip) forces.push_back({world_T_object * c.contact.surface_point, world_T_object.linear() * c.force, model.mu});
+  for (const ActiveContact& c : contacts_) {
+    HoldingContact contact{world_T_object * c.contact.surface_point, world_T_object.linear() * c.force, model.mu};
+    if (!c.fingertip) {
+      contact.rigid = true;
+      contact.normal = -(world_T_object.linear() * c.contact.normal);  // it pushes into the object
+      contact.max_normal_force = c.max_force;
+    }
+    forces.push_back(contact);
+  }
   holding_ = checkHolding(forces, world_T_object * model.centre_of_gravity, model.mass, options_.gravity);
   if (holding_.holds) {
     held_ = object;
@@ -306,6 +316,7 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
 // One finger's bodies against the world: what it touches and what it collides with.
 struct Simulator::FingerProbe {
   std::optional<std::string> collision;  // with an obstacle, the support or a body not allowed
+  std::optional<std::string> blocked_by;  // another finger or the palm in the finger's way
   int phalanx_contact = 0;               // the most proximal phalanx overlapping an object (0: none)
   std::size_t phalanx_object = 0;
   std::optional<FingertipForce> tip;
@@ -321,7 +332,7 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
   // Contacts made earlier by fingers that do not move stay; the moving fingers start afresh.
   std::vector<ActiveContact> kept;
   for (const ActiveContact& c : contacts_)
-    if (!request.moving[static_cast<std::size_t>(c.finger)]) kept.push_back(c);
+    if (c.finger >= 0 && !request.moving[static_cast<std::size_t>(c.finger)]) kept.push_back(c);
   contacts_ = kept;
 
   const auto probe = [&](std::size_t f, const modeling::FingerJoints& q) {
@@ -355,6 +366,17 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
       }
     }
     if (result.collision) return result;
+    // The other fingers and the palm: a finger closing onto them stops there, as on an object.
+    const std::vector<modeling::RobotBody> robot_bodies = robot_.bodies(q_, configuration);
+    for (const modeling::RobotBody& u : robot_bodies) {
+      if (u.link != modeling::RobotModel::kHandLink || u.finger != static_cast<int>(f)) continue;
+      for (const modeling::RobotBody& v : robot_bodies)
+        if (v.link == modeling::RobotModel::kHandLink && v.finger != static_cast<int>(f) &&
+            modeling::handPartsMustStayApart(u, v) && modeling::shapesOverlap(u.shape, v.shape)) {
+          result.blocked_by = u.name + " against " + v.name;
+          return result;
+        }
+    }
     const modeling::Sphere& tip = bodies.fingertips[f].sphere;
     for (std::size_t w = 0; w < world_.size(); ++w) {
       const modeling::RobotBody body{segmentName(static_cast<int>(f), 3), tip, modeling::RobotModel::kHandLink};
@@ -435,6 +457,12 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
         record(true);
         return *p.collision + " at " + describeArm() + ", " + describeHand();
       }
+      if (p.blocked_by) {
+        // The step that overlapped is not taken; the finger rests where it is.
+        s.done = true;
+        s.stop = *p.blocked_by;
+        continue;
+      }
       if (p.phalanx_contact > 0) {
         // The phalanx stops at its first contact, and with it every joint that moves it; the
         // joints beyond go on.
@@ -445,6 +473,25 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
         c.finger = static_cast<int>(f);
         c.phalanx = p.phalanx_contact;
         c.object = p.phalanx_object;
+        c.max_force = request.max_force[f];
+        // Where it touches: the finger stays at `previous`, the step that overlapped not taken.
+        modeling::HandConfiguration stopped = hand_;
+        stopped.fingers[f] = previous;
+        const modeling::HandBodies at = hand.bodies(world_T_palm_now, stopped);
+        const std::size_t per_finger = at.phalanges.size() / fingers;
+        const Eigen::Isometry3d object_T_world = object_poses_[c.object].inverse();
+        std::optional<RigidTouch> nearest;
+        for (std::size_t j = 0; j < per_finger; ++j) {
+          if (std::max(static_cast<int>(j) - static_cast<int>(per_finger) + 4, 1) != c.phalanx) continue;
+          const modeling::Capsule& capsule = at.phalanges[per_finger * f + j].capsule;
+          const auto touch = touchOfSegment(*surfaces_[c.object], object_T_world * capsule.a, object_T_world * capsule.b);
+          if (touch && (!nearest || touch->surface.distance < nearest->surface.distance)) nearest = touch;
+        }
+        if (nearest) {
+          c.contact.surface_point = nearest->surface.point;
+          c.contact.triangle = nearest->surface.triangle;
+          c.contact.normal = nearest->outward;
+        }
         phalanges[f] = c;
         if (std::none_of(s.active.begin(), s.active.end(), [](bool a) { return a; })) {
           s.done = true;
@@ -503,6 +550,27 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
       const modeling::SceneObject& model = scene_.objects[c.object];
       c.force = contactForce(c.contact.penetration, c.contact.normal, 0.0, {model.stiffness, model.damping});
     }
+  // The palm, where the grasp lets it touch (GRIP), bears on an object it rests against: one
+  // finger step away or nearer (the closing fingers stop as near).
+  if (request.allowed[0]) {
+    const modeling::OrientedBox palm = hand.bodies(world_T_palm_now, hand_).palm;
+    for (std::size_t object = 0; object < scene_.objects.size(); ++object) {
+      if (world_.proximity(palm, bodies_.objects[object]).distance > options_.finger_step) continue;
+      const Eigen::Isometry3d object_T_world = object_poses_[object].inverse();
+      modeling::OrientedBox local = palm;
+      local.world_T_box = object_T_world * palm.world_T_box;
+      const auto touch = touchOfBoxFace(*surfaces_[object], local);
+      if (!touch) continue;
+      ActiveContact c;
+      c.finger = -1;
+      c.object = object;
+      c.contact.surface_point = touch->surface.point;
+      c.contact.triangle = touch->surface.triangle;
+      c.contact.normal = touch->outward;
+      c.max_force = std::numeric_limits<double>::infinity();
+      contacts_.push_back(c);
+    }
+  }
   if (request.expect_contact)
     for (std::size_t f = 0; f < fingers; ++f)
       if (request.moving[f] && !state[f].touched)

@@ -133,12 +133,15 @@ class Simulator {
 
   // A contact the hand makes with an object, in the object's frame.
   struct ActiveContact {
-    int finger = 0;
+    int finger = 0;          // −1: the palm
     int phalanx = 0;
     bool fingertip = false;
     std::size_t object = 0;  // scene object index
-    modeling::FingertipContact contact;  // object frame (fingertip contacts)
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();  // object frame
+    // Object frame. A fingertip's is eq. (1)'s; a phalanx's or the palm's (rigid, touching) has
+    // the surface point nearest the part, `normal` pointing from it to the part, depth 0.
+    modeling::FingertipContact contact;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();  // object frame; a rigid contact's is not simulated
+    double max_force = 0.0;  // what a rigid contact can push with (the finger's limit; +∞ for the palm)
   };
 
   // Everything a motion changes, so that a planner can try moves and take them back.

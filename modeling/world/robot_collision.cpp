@@ -90,6 +90,12 @@ AlignedBox boundsOf(const ProbeShape& shape) {
   return {box.world_T_box.translation() - extent, box.world_T_box.translation() + extent};
 }
 
+bool handPartsMustStayApart(const RobotBody& u, const RobotBody& v) {
+  const bool fingers = u.finger >= 0 && v.finger >= 0 && u.finger != v.finger;
+  const bool palm = (u.finger < 0 && v.finger >= 0 && v.phalanx >= 2) || (v.finger < 0 && u.finger >= 0 && u.phalanx >= 2);
+  return fingers || palm;
+}
+
 bool shapesOverlap(const ProbeShape& first, const ProbeShape& second) {
   if (first.index() > second.index()) return shapesOverlap(second, first);  // Capsule < Sphere < Box
   if (const auto* a = std::get_if<Capsule>(&first)) {
@@ -154,13 +160,9 @@ std::optional<CollisionPair> RobotCollisionChecker::check(const PumaJoints& q, c
     for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
       const int a = bodies_[i].link, b = bodies_[j].link;
       if (a == RobotModel::kHandLink && b == RobotModel::kHandLink) {
-        // Within the hand: fingers against each other, and the middle and distal phalanges and
-        // the tips against the palm (the knuckles and proximal phalanges start on it).
         const RobotBody& u = bodies_[i];
         const RobotBody& v = bodies_[j];
-        const bool fingers = u.finger >= 0 && v.finger >= 0 && u.finger != v.finger;
-        const bool palm = (u.finger < 0 && v.finger >= 0 && v.phalanx >= 2) || (v.finger < 0 && u.finger >= 0 && u.phalanx >= 2);
-        if (!fingers && !palm) continue;
+        if (!handPartsMustStayApart(u, v)) continue;
         if (!boundsOverlap(body_bounds_[i], body_bounds_[j])) continue;
         if (shapesOverlap(u.shape, v.shape)) return CollisionPair{u.name, v.name};
         continue;

@@ -73,6 +73,10 @@ class RobotCollisionChecker {
 // Axis-aligned bounds of a probe shape.
 AlignedBox boundsOf(const ProbeShape& shape);
 
+// Whether two bodies of the hand must not overlap: parts of different fingers, and the palm with
+// a middle or distal phalanx or a fingertip (the knuckles and proximal phalanges start on it).
+bool handPartsMustStayApart(const RobotBody& u, const RobotBody& v);
+
 // Whether two probe shapes overlap (capsules, spheres and boxes; exact for capsules and spheres,
 // the box cases by a convex 1-D search along the capsule axis).
 bool shapesOverlap(const ProbeShape& first, const ProbeShape& second);

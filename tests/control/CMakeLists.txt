@@ -5,6 +5,7 @@ srps_test(control_tests
     printer_test.cpp
     checker_test.cpp
     contact_force_test.cpp
+    nonnegative_least_squares_test.cpp
     simulator_test.cpp
     path_planner_test.cpp
     program_compiler_test.cpp

@@ -3,9 +3,13 @@
 #include "control/holding.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
 
 namespace srps::control {
 namespace {
@@ -70,6 +74,62 @@ TEST(Holding, UnbalancedPushOrATorqueTwoPointsCannotResistIsNotHolding) {
   EXPECT_FALSE(off.holds);
   EXPECT_GT(off.residual, 1e-3);
   EXPECT_FALSE(checkHolding({}, Eigen::Vector3d::Zero(), 0.1).holds);
+}
+
+}  // namespace
+}  // namespace srps::control
+
+namespace srps::control {
+namespace {
+
+// A 1 kg bar along y of radius 30 mm, its centre of gravity on its axis at the origin, μ 0.5:
+// two fingertips squeeze it at (±30, 0, 0) mm with 3 N each, and two rigid phalanges touch it
+// from below at 60° either side of the bottom, pushing along their normals (0.866 up).
+std::vector<HoldingContact> barInAPowerGrasp(double phalanx_limit) {
+  constexpr double r = 0.03;
+  std::vector<HoldingContact> contacts{{{r, 0.0, 0.0}, {-3.0, 0.0, 0.0}, 0.5}, {{-r, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5}};
+  for (const double angle : {-std::numbers::pi / 3.0, -2.0 * std::numbers::pi / 3.0}) {
+    HoldingContact phalanx;
+    phalanx.point = r * Eigen::Vector3d(std::cos(angle), 0.0, std::sin(angle));
+    phalanx.normal = -phalanx.point.normalized();
+    phalanx.mu = 0.5;
+    phalanx.rigid = true;
+    phalanx.max_normal_force = phalanx_limit;
+    contacts.push_back(phalanx);
+  }
+  return contacts;
+}
+
+TEST(Holding, APowerGraspHoldsByItsPhalangesWhatTheFingertipsCannot) {
+  std::vector<HoldingContact> tips = barInAPowerGrasp(10.0);
+  tips.resize(2);
+  // The fingertips' friction lifts at most μ·(3 + 3) = 3 N of the 9.81 N.
+  EXPECT_FALSE(checkHolding(tips, Eigen::Vector3d::Zero(), 1.0).holds);
+  // The phalanges need 9.81 / (2 · sin 60°) = 5.66 N each without friction, within 10 N.
+  const HoldingResult held = checkHolding(barInAPowerGrasp(10.0), Eigen::Vector3d::Zero(), 1.0);
+  EXPECT_TRUE(held.holds) << held.reason;
+  EXPECT_TRUE(held.needs_rigid_contacts);
+  EXPECT_LE(held.friction_ratio, 1.0 + 1e-9);  // the pyramid's edges lie on the cone
+  // At 2 N each they lift at most 2 · 2 · (sin 60° + μ cos 60°) = 4.46 N, the fingertips 3 N:
+  // 7.46 N < 9.81 N.
+  const HoldingResult weak = checkHolding(barInAPowerGrasp(2.0), Eigen::Vector3d::Zero(), 1.0);
+  EXPECT_FALSE(weak.holds);
+  EXPECT_FALSE(weak.needs_rigid_contacts);
+  EXPECT_THAT(weak.reason, ::testing::HasSubstr("phalanges and palm included"));
+}
+
+TEST(Holding, ThePalmUnderAnObjectCarriesItAlone) {
+  // A palm face (unbounded: the arm holds it) under the centre of gravity, frictionless.
+  HoldingContact palm;
+  palm.point = Eigen::Vector3d(0.0, 0.0, -0.03);
+  palm.normal = Eigen::Vector3d::UnitZ();
+  palm.mu = 0.0;
+  palm.rigid = true;
+  palm.max_normal_force = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(checkHolding({palm}, Eigen::Vector3d::Zero(), 2.0).holds);
+  // 10 mm to the side of the centre of gravity it cannot resist the weight's torque.
+  palm.point.x() = 0.01;
+  EXPECT_FALSE(checkHolding({palm}, Eigen::Vector3d::Zero(), 2.0).holds);
 }
 
 }  // namespace

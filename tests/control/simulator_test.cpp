@@ -2,6 +2,7 @@
 // collisions that stop the program at their line, a 5 mm plate included.
 #include "tests/control/simulation_support.hpp"
 
+#include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/world/robot_collision.hpp"
 #include "modeling/world/scene_description.hpp"
 
@@ -22,6 +23,14 @@ using test::kApproach;
 using test::runText;
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The palm of `GO P 600 -150 0 180 0 0`: at (0.6, −0.15, 0) m, facing down.
+Eigen::Isometry3d palmDown() {
+  Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
+  world_T_palm.translation() = Eigen::Vector3d(0.6, -0.15, 0.0);
+  world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  return world_T_palm;
+}
 
 TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
@@ -124,18 +133,16 @@ TEST(Simulator, AGraspWhoseFingersCannotReachIsReportedAndDoesNotHold) {
 }
 
 TEST(Simulator, ASegmentOutsideTouchIsAnError) {
-  // A 20 mm cube held in the air on the inner side of F1's proximal phalanx (palm frame: F1's
-  // base at x = 50 mm, the fingers along z): closing, that phalanx meets it long before any
-  // fingertip could, and only F2.3 may touch.
+  // A 20 mm cube held in the air against the inner side of F1's proximal phalanx (palm frame:
+  // F1's base at x = 50 mm, the fingers along z, the cube 20-40 mm out): closing, that phalanx
+  // meets it long before any fingertip could, and only F2.3 may touch.
   modeling::RobotModel robot = test::shippedRobot();
-  Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
-  world_T_palm.translation() = Eigen::Vector3d(0.6, -0.15, 0.0);
-  world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  const Eigen::Isometry3d world_T_palm = palmDown();
   modeling::Scene scene;
   modeling::SceneObject cube;
   cube.name = "cube";
   cube.mesh = modeling::makeBox(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
-  cube.world_T_object = world_T_palm * Eigen::Translation3d(0.02, 0.0, 0.04);
+  cube.world_T_object = world_T_palm * Eigen::Translation3d(0.03, 0.0, 0.04);
   cube.touchable.assign(cube.mesh.triangleCount(), true);
   scene.objects.push_back(cube);
   Simulator sim(scene, std::move(robot));
@@ -149,8 +156,11 @@ TEST(Simulator, ASegmentOutsideTouchIsAnError) {
   ASSERT_TRUE(ok.ok()) << formatRunError(*ok.error);
   const modeling::FingerJoints f1 = allowed.hand().fingers[0];
   EXPECT_LT(f1[1], 40.0 * kPi / 180.0 - 1e-3);  // stopped short of the posture
-  EXPECT_NEAR(f1[2], 30.0 * kPi / 180.0, 1e-9);  // went on to it
-  EXPECT_NEAR(f1[3], 30.0 * kPi / 180.0, 1e-9);
+  // The joints beyond went on past where the phalanx's stop found them (all joints move in
+  // proportion, 30/40 of the proximal one), until the fingertips met below the palm.
+  EXPECT_GT(f1[2], 30.0 / 40.0 * f1[1] + 0.1);
+  EXPECT_EQ(f1[2], f1[3]);
+  EXPECT_LE(f1[2], 30.0 * kPi / 180.0 + 1e-9);
   ASSERT_FALSE(allowed.contacts().empty());
   EXPECT_EQ(allowed.contacts().front().segment, "F1.1");
 }
@@ -331,6 +341,106 @@ TEST(Simulator, HighLevelCommandsAreNotRun) {
   const RunResult result = runText("GRASPIN block\n", sim);
   ASSERT_FALSE(result.ok());
   EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:1:1: GRASPIN: GRASPIN is a high-level command"));
+}
+
+}  // namespace
+}  // namespace srps::control
+
+namespace srps::control {
+namespace {
+
+// A closed cylinder along y, centred at the origin, as a 64-sided prism.
+modeling::Mesh cylinderAlongY(double radius, double length) {
+  modeling::Mesh mesh;
+  constexpr int kSides = 64;
+  for (const double y : {-0.5 * length, 0.5 * length})
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * kPi * k / kSides;
+      mesh.vertices.emplace_back(radius * std::cos(a), y, radius * std::sin(a));
+    }
+  mesh.vertices.emplace_back(0.0, -0.5 * length, 0.0);
+  mesh.vertices.emplace_back(0.0, 0.5 * length, 0.0);
+  for (int k = 0; k < kSides; ++k) {
+    const int n = (k + 1) % kSides;
+    mesh.triangles.emplace_back(k, n, kSides + n);
+    mesh.triangles.emplace_back(k, kSides + n, kSides + k);
+    mesh.triangles.emplace_back(2 * kSides, n, k);
+    mesh.triangles.emplace_back(2 * kSides + 1, kSides + k, kSides + n);
+  }
+  modeling::orientOutward(mesh);
+  return mesh;
+}
+
+TEST(Simulator, APowerGraspIsHeldByWhatTouchesNotByTheFingertipsAlone) {
+  // A 2 kg can (radius 35 mm, 200 mm tall, μ 0.5) standing in the air 20 mm below the palm, on
+  // its axis. The fingers first close at the proximal joints with the outer ones bent back, so
+  // that the middle phalanges meet the can; GRIP then curls the rest until the fingertips press
+  // their 10 N. Every normal force is horizontal: the weight hangs on friction alone.
+  const Eigen::Isometry3d world_T_palm = palmDown();
+  modeling::Scene scene;
+  modeling::SceneObject can;
+  can.name = "can";
+  can.mesh = cylinderAlongY(0.035, 0.2);
+  can.world_T_object =
+      world_T_palm * Eigen::Translation3d(0.0, 0.0, 0.12) * Eigen::AngleAxisd(0.5 * kPi, Eigen::Vector3d::UnitX());
+  can.touchable.assign(can.mesh.triangleCount(), true);
+  can.mass = 2.0;
+  can.mu = 0.5;
+  can.stiffness = 2000.0;
+  can.centre_of_gravity = Eigen::Vector3d::Zero();
+  scene.objects.push_back(can);
+  Simulator sim(scene, test::shippedRobot());
+  const RunResult result = runText(
+      "OPEN\nGO P 600 -150 300 180 0 0\nGOS P 600 -150 0 180 0 0\n"
+      "GRASP H 0 60 -17 -17  0 60 -17 -17  0 60 -17 -17\nGRIP\n",
+      sim);
+  ASSERT_TRUE(result.ok()) << formatRunError(*result.error);
+
+  const Eigen::Vector3d weight(0.0, 0.0, -2.0 * 9.81);
+  const Eigen::Vector3d axis = sim.objectPose(0).linear().col(1);
+  double tip_normal_forces = 0.0;
+  std::vector<std::string> phalanges;
+  std::vector<HoldingContact> tips_only;
+  for (const TraceContact& c : sim.contacts()) {
+    SCOPED_TRACE(c.segment);
+    EXPECT_EQ(c.object, "can");
+    // On the can's side: 35 mm from its axis, the normal radial and level.
+    const Eigen::Vector3d local = sim.objectPose(0).inverse() * c.point;
+    EXPECT_NEAR(std::hypot(local.x(), local.z()), 0.035, 0.0002);
+    EXPECT_NEAR(c.normal.dot(axis), 0.0, 1e-6);
+    if (c.fingertip) {
+      tip_normal_forces += c.force.norm();
+      tips_only.push_back({c.point, c.force, 0.5});
+    } else {
+      phalanges.push_back(c.segment);
+      EXPECT_EQ(c.force.norm(), 0.0);  // a rigid contact's force is not simulated
+    }
+  }
+  EXPECT_EQ(phalanges, (std::vector<std::string>{"F1.2", "F2.2", "F3.2"}));
+  // The fingertips alone: their friction carries at most μ·ΣN = 15 N of the 19.62 N.
+  EXPECT_NEAR(tip_normal_forces, 30.0, 0.1);
+  EXPECT_LT(0.5 * tip_normal_forces, weight.norm());
+  EXPECT_FALSE(checkHolding(tips_only, sim.objectPose(0).translation(), 2.0).holds);
+  // With the middle phalanges pushing too (at most GRIP's 10 N each) it is held, and carried.
+  EXPECT_TRUE(sim.holding().holds) << sim.holding().reason;
+  EXPECT_TRUE(sim.holding().needs_rigid_contacts);
+  EXPECT_LE(sim.holding().friction_ratio, 1.0 + 1e-9);  // the pyramid's edges lie on the cone
+  const Eigen::Vector3d before = sim.objectPose(0).translation();
+  const RunResult lift = runText("GOS P 600 -150 100 180 0 0\n", sim);
+  ASSERT_TRUE(lift.ok()) << formatRunError(*lift.error);
+  EXPECT_NEAR(sim.objectPose(0).translation().z() - before.z(), 0.1, 1e-6);
+}
+
+TEST(Simulator, ClosingFingersStopAtEachOther) {
+  // Closed on nothing, the long fingers of this hand meet below the palm long before their
+  // posture: each stops where it would enter another, and none passes through.
+  Simulator sim(test::tableAndBlock(), test::shippedRobot());
+  const RunResult result = runText("GO P 600 -150 200 180 0 0\nGRIP\n", sim);
+  ASSERT_TRUE(result.ok()) << formatRunError(*result.error);
+  for (std::size_t f = 0; f < 3; ++f) EXPECT_LT(sim.hand().fingers[f][3], 0.5 * kPi - 0.1) << "finger " << f;
+  // The hand as it stands passes the arm's own collision check.
+  const RunResult next = runText("GO P 600 -150 250 180 0 0\n", sim);
+  EXPECT_TRUE(next.ok()) << formatRunError(*next.error);
 }
 
 }  // namespace
