@@ -1,5 +1,14 @@
 # OpenMesh (quadric decimation) stays private, inside mesh_from_occupancy.cpp.
 find_package(OpenMesh REQUIRED)
+# CGAL (Polygon Mesh Processing, header-only) stays private, inside the file that uses it. It is
+# built as objects of its own so that CGAL's compile options (-frounding-math, which
+# its exact predicates need under GCC) and its defines reach it alone, not every file of the
+# library; the objects go into srps_modeling.
+find_package(CGAL 5.5 REQUIRED)
+add_library(srps_modeling_cgal OBJECT geometry/mesh_self_intersection.cpp)
+target_include_directories(srps_modeling_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(srps_modeling_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
+srps_warnings(srps_modeling_cgal)
 srps_library(modeling
   SOURCES
     atomic_file.cpp
@@ -40,4 +49,4 @@ srps_library(modeling
     geometry/sharp_edges.cpp
     geometry/surface_samples.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS embree yaml-cpp fcl OpenMeshTools)
+  PRIVATE_DEPS embree yaml-cpp fcl OpenMeshTools srps_modeling_cgal)

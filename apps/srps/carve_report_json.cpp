@@ -80,7 +80,9 @@ nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::str
                     {"filled_voxels", mesh.filled_voxels},
                     {"removed_voxels", mesh.removed_voxels},
                     {"closed", mesh.closed},
-                    {"manifold", mesh.manifold}};
+                    {"manifold", mesh.manifold},
+                    {"pieces", mesh.pieces},
+                    {"self_intersections", mesh.self_intersections}};
   result["sections"] = model.sections.size();
   result["cameras_refined"] = options.refine_cameras;
   result["views"] = views;

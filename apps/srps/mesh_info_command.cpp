@@ -27,7 +27,8 @@ Command addMeshInfoCommand(CLI::App& app) {
   auto options = std::make_shared<MeshInfoOptions>();
   CLI::App* sub = app.add_subcommand(
       "mesh-info", "Load a mesh (OFF, PLY, OBJ, STL), orient it outward and print counts, closedness, "
-                   "volume, area, bounding box, defects and concave corners as one JSON object");
+                   "pieces, self-intersections, volume, area, bounding box, defects and concave corners as one "
+                   "JSON object");
   sub->add_option("MESH", options->mesh, "mesh file")->required();
   sub->add_option("--out", options->out, "also write the JSON to this file");
   sub->add_option("--min-edge-elevation", options->min_edge_elevation,
@@ -38,6 +39,10 @@ Command addMeshInfoCommand(CLI::App& app) {
     if (!options->out.empty()) checkOutputFile(options->out);
     modeling::Mesh mesh = modeling::loadMesh(options->mesh);
     const modeling::MeshReport report = modeling::inspectMesh(mesh, {options->min_edge_elevation});
+    std::cerr << options->mesh << ": " << (report.closed ? "closed" : "open") << ", "
+              << (report.manifold ? "manifold" : "non-manifold") << ", " << report.components
+              << (report.components == 1 ? " piece, " : " pieces, ") << report.self_intersections
+              << " pairs of self-intersecting triangles\n";
     for (const auto& defect : report.defects) std::cerr << options->mesh << ": warning: " << defect << '\n';
     nlohmann::json result = toJson(report);
     result["file"] = options->mesh;

@@ -18,6 +18,8 @@ nlohmann::json toJson(const modeling::MeshReport& report) {
           {"manifold", report.manifold},
           {"orientable", report.orientable},
           {"components", report.components},
+          {"pieces", report.components},
+          {"self_intersections", report.self_intersections},
           {"volume", report.volume ? nlohmann::json(*report.volume) : nlohmann::json(nullptr)},
           {"area", report.area},
           {"bbox", {{"min", vec(report.bbox.min)}, {"max", vec(report.bbox.max)}}},

@@ -274,7 +274,9 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                           {"min_iou", model->min_mesh_iou},
                           {"triangles", model->mesh.triangleCount()},
                           {"closed", model->mesh_report.closed},
-                          {"manifold", model->mesh_report.manifold}};
+                          {"manifold", model->mesh_report.manifold},
+                          {"pieces", model->mesh_report.pieces},
+                          {"self_intersections", model->mesh_report.self_intersections}};
   });
 
   if (!options.library.empty())

@@ -1,5 +1,6 @@
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 
+#include "modeling/geometry/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -276,7 +277,11 @@ Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& option
   r.triangles = mesh.triangleCount();
   r.closed = topology.closed();
   r.manifold = topology.manifold();
-  if (report) *report = r;
+  r.pieces = static_cast<std::size_t>(topology.components);
+  if (report) {
+    r.self_intersections = findSelfIntersections(mesh, 0).count;
+    *report = r;
+  }
   return mesh;
 }
 

@@ -51,10 +51,13 @@ struct OccupancyMeshReport {
   std::size_t flipped_triangles = 0;
   bool closed = false;
   bool manifold = false;
+  std::size_t pieces = 0;              // connected through shared edges
+  std::size_t self_intersections = 0;  // pairs of crossing triangles (findSelfIntersections)
 };
 
 // Well-composed fill, voxel surface, Taubin smoothing, decimation, orientOutward, and a check by
-// analyzeTopology reported in `report`. An empty grid gives an empty mesh.
+// analyzeTopology and findSelfIntersections reported in `report` (smoothing and decimation move
+// vertices, so a closed manifold result can still cross itself where the model is thin). An empty grid gives an empty mesh.
 Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options = {},
                        OccupancyMeshReport* report = nullptr);
 

@@ -1,6 +1,7 @@
 #include "modeling/geometry/mesh_report.hpp"
 
 #include "modeling/geometry/mesh_measures.hpp"
+#include "modeling/geometry/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 
@@ -47,6 +48,8 @@ MeshReport inspectMesh(Mesh& mesh, const ConcaveCornerOptions& corner_options) {
   report.degenerate_triangles = topo.degenerate_triangles;
   report.area = surfaceArea(mesh);
   report.bbox = boundingBox(mesh);
+  const SelfIntersections crossings = findSelfIntersections(mesh, kExamples);
+  report.self_intersections = crossings.count;
   if (report.closed && report.orientable) report.volume = signedVolume(mesh);
 
   auto edge = [&](int e) { return edgeName(topo, e); };
@@ -61,6 +64,14 @@ MeshReport inspectMesh(Mesh& mesh, const ConcaveCornerOptions& corner_options) {
   if (!topo.degenerate_triangles.empty())
     report.defects.push_back(listed("degenerate triangles (repeated vertex or zero area)", topo.degenerate_triangles,
                                     [](int t) { return "triangle " + std::to_string(t); }));
+  if (crossings.count > 0) {
+    std::ostringstream out;
+    out << crossings.count << " pairs of self-intersecting triangles (the surface crosses itself): ";
+    for (std::size_t i = 0; i < crossings.first_pairs.size(); ++i)
+      out << (i ? ", " : "") << "triangles " << crossings.first_pairs[i].first << " and " << crossings.first_pairs[i].second;
+    if (crossings.count > crossings.first_pairs.size()) out << " and " << crossings.count - crossings.first_pairs.size() << " more";
+    report.defects.push_back(out.str());
+  }
 
   report.concave_corners = findConcaveCorners(mesh, topo, areaWeightedVertexNormals(mesh), corner_options);
   return report;

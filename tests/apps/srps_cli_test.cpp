@@ -87,6 +87,9 @@ TEST_F(SrpsCli, MeshInfoOfAUnitCube) {
   EXPECT_EQ(info["vertices"], 8);
   EXPECT_EQ(info["triangles"], 12);
   EXPECT_EQ(info["closed"], true);
+  EXPECT_EQ(info["pieces"], 1);
+  EXPECT_EQ(info["self_intersections"], 0);
+  EXPECT_THAT(run.err, ::testing::HasSubstr("cube.off: closed, manifold, 1 piece, 0 pairs of self-intersecting triangles\n"));
   EXPECT_NEAR(info["volume"].get<double>(), 1.0, 1e-15);
   EXPECT_NEAR(info["area"].get<double>(), 6.0, 1e-15);
   EXPECT_EQ(info["bbox"]["min"], nlohmann::json({0.0, 0.0, 0.0}));
@@ -521,6 +524,8 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   const nlohmann::json carve = nlohmann::json::parse(slurp(out / "carve.json"));
   EXPECT_EQ(carve["mesh"]["closed"], true);
   EXPECT_EQ(carve["mesh"]["manifold"], true);
+  EXPECT_EQ(carve["mesh"]["pieces"], 1);
+  EXPECT_EQ(carve["mesh"]["self_intersections"], 0);
   const double true_volume = summary["demo"]["true_volume"].get<double>();
   EXPECT_NEAR(true_volume, 3 * 0.03 * 0.03 * 0.06, 1e-15);
   EXPECT_GT(summary["demo"]["model_volume"].get<double>(), 0.97 * true_volume);

@@ -7,6 +7,7 @@ srps_test(modeling_tests
     mesh_io_test.cpp
     ray_caster_test.cpp
     mesh_topology_test.cpp
+    mesh_self_intersection_test.cpp
     mesh_measures_test.cpp
     vertex_normals_test.cpp
     concave_corners_test.cpp
