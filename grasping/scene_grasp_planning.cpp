@@ -10,7 +10,8 @@
 namespace srps::grasping {
 
 MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& source, const modeling::HandModel& hand,
-                                    GraspPlanningOptions options, const GraspSurroundings& surroundings) {
+                                    GraspPlanningOptions options, const GraspSurroundings& surroundings,
+                                    const std::optional<modeling::HoleFillingOptions>& fill_holes) {
   // The ray caster and the planner's grids work in metres around a robot cell: a coordinate that
   // is not finite or lies farther out than this is a corrupt file or a mesh in other units, and
   // is refused before anything is built for it (a vertex at 1e30 m broke the ray caster; one at
@@ -28,16 +29,30 @@ MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& sour
     }
   }
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
-  if (!topology.closed())
-    throw std::runtime_error(source + ": the mesh is not closed (" + std::to_string(topology.boundary_edges.size()) +
-                             " boundary and " + std::to_string(topology.nonmanifold_edges.size()) +
-                             " non-manifold edges): grasp stars need a solid");
   modeling::orientOutward(mesh);
+  const std::size_t measured_triangles = mesh.triangleCount();
+  std::vector<modeling::FilledHole> filled_holes;
+  if (!topology.closed()) {
+    const std::string not_closed = source + ": the mesh is not closed (" +
+                                   std::to_string(topology.boundary_edges.size()) + " boundary and " +
+                                   std::to_string(topology.nonmanifold_edges.size()) +
+                                   " non-manifold edges): grasp stars need a solid";
+    if (!fill_holes || !topology.nonmanifold_edges.empty()) throw std::runtime_error(not_closed);
+    try {
+      modeling::HoleFilling filled = modeling::fillHoles(mesh, *fill_holes);
+      mesh = std::move(filled.mesh);
+      filled_holes = std::move(filled.holes);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(not_closed + ", and its holes cannot be filled: " + e.what());
+    }
+    modeling::orientOutward(mesh);
+  }
   const auto centre = modeling::volumeCentroid(mesh);
   if (!centre) throw std::runtime_error(source + ": the mesh encloses no volume");
   if (!(options.mu >= 0.0)) throw std::runtime_error("the friction coefficient must be non-negative");
 
   MeshGraspPlan result;
+  result.filled_holes = filled_holes;
   result.centre_of_gravity = *centre;
   modeling::CollisionWorld world;
   std::size_t object_body = 0;
@@ -63,6 +78,10 @@ MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& sour
   } else {
     object_body = world.addMesh("object", mesh);
     if (options.support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *options.support_z});
+  }
+  if (!filled_holes.empty()) {
+    options.untouchable_triangles.resize(measured_triangles, false);
+    options.untouchable_triangles.resize(mesh.triangleCount(), true);
   }
   result.depth_below_support = depthBelowSupport(mesh, options.support_z);
   result.surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));

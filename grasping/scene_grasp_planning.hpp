@@ -2,6 +2,7 @@
 
 #include "grasping/grasp_planner.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
+#include "modeling/geometry/hole_filling.hpp"
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/robots/hand_model.hpp"
 #include "modeling/world/collision_world.hpp"
@@ -33,14 +34,19 @@ struct MeshGraspPlan {
   GraspPlanningOptions options;  // as planned with (support, untouchable faces filled in)
   std::string no_grasps_reason;  // empty when the plan has grasps
   double depth_below_support = 0.0;  // how far the mesh reaches below the support (m)
+  std::vector<modeling::FilledHole> filled_holes;  // closed before planning, when asked to
 };
 
 // §4 on a mesh given in world coordinates (metres): checks that it is a solid (closed, with
 // volume; errors name `source`), orients it outward, puts it with its surroundings into a
 // collision world (a scene object keeps its centre of gravity and touchable faces; the scene's
 // support, when horizontal, becomes the support plane) and runs planGrasps, with the reason
-// when it finds none.
+// when it finds none. With `fill_holes`, an open mesh whose holes are small (fillHoles) is
+// closed first, and the patches' triangles are untouchable: they were never measured, so no
+// fingertip is planned onto them. A mesh that stays open is refused, naming why its holes could
+// not be filled.
 MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& source, const modeling::HandModel& hand,
-                                    GraspPlanningOptions options, const GraspSurroundings& surroundings = {});
+                                    GraspPlanningOptions options, const GraspSurroundings& surroundings = {},
+                                    const std::optional<modeling::HoleFillingOptions>& fill_holes = std::nullopt);
 
 }  // namespace srps::grasping

@@ -1,13 +1,14 @@
 # OpenMesh (quadric decimation) stays private, inside mesh_from_occupancy.cpp.
 find_package(OpenMesh REQUIRED)
-# CGAL (Polygon Mesh Processing, header-only) stays private, inside the file that uses it. It is
-# built as objects of its own so that CGAL's compile options (-frounding-math, which
-# its exact predicates need under GCC) and its defines reach it alone, not every file of the
+# CGAL (Polygon Mesh Processing, header-only) stays private, inside the two files that use it.
+# They are built as objects of their own so that CGAL's compile options (-frounding-math, which
+# its exact predicates need under GCC) and its defines reach them alone, not every file of the
 # library; the objects go into srps_modeling.
 find_package(CGAL 5.5 REQUIRED)
-add_library(srps_modeling_cgal OBJECT geometry/mesh_self_intersection.cpp)
+include(CGAL_Eigen3_support)  # the sparse solver that fairs filled holes
+add_library(srps_modeling_cgal OBJECT geometry/mesh_self_intersection.cpp geometry/hole_filling.cpp)
 target_include_directories(srps_modeling_cgal PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(srps_modeling_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(srps_modeling_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support Eigen3::Eigen)
 srps_warnings(srps_modeling_cgal)
 srps_library(modeling
   SOURCES

@@ -29,8 +29,20 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   grasping::GraspSurroundings surroundings;
   surroundings.scene = request.scene;
   surroundings.object = request.object;
-  grasping::MeshGraspPlan planned = grasping::planGraspsOnWorldMesh(std::move(mesh), source, outcome.hand, planning, surroundings);
+  grasping::MeshGraspPlan planned = grasping::planGraspsOnWorldMesh(std::move(mesh), source, outcome.hand, planning,
+                                                                    surroundings, modeling::HoleFillingOptions{});
   planning = planned.options;
+  if (!planned.filled_holes.empty()) {
+    std::cerr << "srps: warning: " << source << ": closed " << planned.filled_holes.size()
+              << (planned.filled_holes.size() == 1 ? " hole" : " holes")
+              << " before planning (no fingertip is placed on the patches):";
+    for (std::size_t i = 0; i < planned.filled_holes.size(); ++i) {
+      const modeling::FilledHole& hole = planned.filled_holes[i];
+      std::cerr << (i ? ";" : "") << " at vertex " << hole.first_vertex << ", " << hole.boundary_edges
+                << " edges, perimeter " << hole.perimeter << " m";
+    }
+    std::cerr << "\n";
+  }
   // An object that reaches well below its table is likelier on a wrong --support-z than rough
   // at its bottom (a carved model dips a fraction of a voxel): the contacts' exclusion band above
   // the support then sits elsewhere than meant. Warned once it moves the band by a tenth.

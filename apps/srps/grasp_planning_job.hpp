@@ -39,7 +39,8 @@ struct GraspPlanOutcome {
 };
 
 // Plans on a mesh in metres, in world coordinates: checks that it is a solid (closed, with
-// volume; errors name `source`), orients it outward, puts it with its surroundings (the support
+// volume; errors name `source`; small holes are filled first, with a warning naming them),
+// orients it outward, puts it with its surroundings (the support
 // plane, or the request's scene) into a collision world and runs the planner. Progress and
 // timings go to stderr.
 GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request);

@@ -441,6 +441,27 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
   EXPECT_EQ(be32(20), 720 + 64);
 }
 
+// libcgal-demo's pig is open at its four feet, its snout and two small places (55 boundary
+// edges in 7 holes): srps plan closes them, says so, and plans on the closed pig, scaled to 10 cm.
+TEST_F(SrpsCli, PlanClosesTheSmallHolesOfAnOpenMeshAndSaysSo) {
+  const auto pig = srps::test::cgalMesh("pig.off");
+  SRPS_REQUIRE_DATA(pig, "libcgal-demo mesh pig.off (set SRPS_CGAL_MESHES)");
+  ProcessResult run = srps("plan " + pig->string() + " --scale 0.1 --count 4 --seed 1", scratch_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.err, ::testing::HasSubstr("pig.off: closed 7 holes before planning (no fingertip is placed on the "
+                                            "patches): at vertex 0, 3 edges, perimeter 0.0157262 m; at vertex 14, "
+                                            "11 edges, perimeter 0.0413361 m;"));
+  const nlohmann::json plan = nlohmann::json::parse(run.out);
+  ASSERT_FALSE(plan["grasps"].empty()) << run.err;
+  for (std::size_t i = 0; i < plan["grasps"].size(); ++i) {
+    const fs::path file = scratch_ / ("pig_grasp" + std::to_string(i) + ".json");
+    write(file, plan["grasps"][i].dump());
+    ProcessResult eval = srps("eval " + file.string(), scratch_);
+    ASSERT_EQ(eval.exit_code, 0) << eval.err;
+    EXPECT_TRUE(nlohmann::json::parse(eval.out)["force_closure"].get<bool>()) << i;
+  }
+}
+
 TEST_F(SrpsCli, PlanInASceneTakesTheObjectsPropertiesAndTheTable) {
   const std::string scene = std::string(SRPS_SOURCE_DIR) + "/data/scenes/table_block.yaml";
   ProcessResult run = srps("plan --scene " + scene + " --object BLOCK --count 3", scratch_);

@@ -42,5 +42,21 @@ TEST(SceneGraspPlanning, CoordinatesOutsideTheCellAreAnInputErrorNamingTheVertex
   EXPECT_EQ(refusal(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.06))), "planned");
 }
 
+TEST(SceneGraspPlanning, SmallHolesAreFilledOnlyWhenAskedAndTheirPatchesAreNotTouched) {
+  modeling::Mesh ball = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.04, 2);
+  ball.triangles.pop_back();
+  EXPECT_EQ(refusal(ball), "m.ply: the mesh is not closed (3 boundary and 0 non-manifold edges): grasp stars need a solid");
+  const modeling::HandModel hand = modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
+  const MeshGraspPlan plan =
+      planGraspsOnWorldMesh(ball, "m.ply", hand, GraspPlanningOptions{}, GraspSurroundings{}, modeling::HoleFillingOptions{});
+  ASSERT_EQ(plan.filled_holes.size(), 1u);
+  EXPECT_EQ(plan.filled_holes[0].boundary_edges, 3u);
+  const std::size_t triangles = plan.surface->mesh().triangleCount();
+  ASSERT_GT(triangles, ball.triangleCount());
+  ASSERT_EQ(plan.options.untouchable_triangles.size(), triangles);
+  for (std::size_t t = 0; t < triangles; ++t) EXPECT_EQ(plan.options.untouchable_triangles[t], t >= ball.triangleCount()) << t;
+  EXPECT_FALSE(plan.plan.grasps.empty()) << plan.no_grasps_reason;
+}
+
 }  // namespace
 }  // namespace srps::grasping

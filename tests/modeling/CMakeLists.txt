@@ -8,6 +8,7 @@ srps_test(modeling_tests
     ray_caster_test.cpp
     mesh_topology_test.cpp
     mesh_self_intersection_test.cpp
+    hole_filling_test.cpp
     mesh_measures_test.cpp
     vertex_normals_test.cpp
     concave_corners_test.cpp
