@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
-# C is enabled because VTK's config (pulled in by PCL) needs it; see DESIGN.md.
+# C is enabled because VTK's config, which PCL's pulls in, links VTK::mpi against MPI::MPI_C:
+# without C, configuring fails there (DESIGN.md, known build pitfalls).
 project(srps VERSION 0.1.0 DESCRIPTION "images in, verified dextrous grasp and robot program out"
         LANGUAGES C CXX)
 

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -19,9 +21,8 @@ namespace {
   throw FileWriteError(path.string() + ": cannot write: " + why);
 }
 
-}  // namespace
-
-void writeFileAtomically(const fs::path& path, std::string_view content) {
+// The bytes in a fresh, synced file beside `path`; its name. Removes it again on failure.
+fs::path stageFile(const fs::path& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
   const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   fs::path temp;
@@ -62,6 +63,10 @@ void writeFileAtomically(const fs::path& path, std::string_view content) {
     fs::remove(temp, ignored);
     fail(path, std::strerror(errno));
   }
+  return temp;
+}
+
+void moveIntoPlace(const fs::path& temp, const fs::path& path) {
   std::error_code ec;
   fs::rename(temp, path, ec);
   if (ec) {
@@ -69,6 +74,24 @@ void writeFileAtomically(const fs::path& path, std::string_view content) {
     fs::remove(temp, ignored);
     fail(path, ec.message());
   }
+}
+
+}  // namespace
+
+void writeFileAtomically(const fs::path& path, std::string_view content) { moveIntoPlace(stageFile(path, content), path); }
+
+void writeFilesAtomically(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::vector<fs::path> staged;
+  try {
+    for (const auto& [path, content] : files) staged.push_back(stageFile(path, content));
+  } catch (const FileWriteError&) {
+    for (const fs::path& temp : staged) {
+      std::error_code ignored;
+      fs::remove(temp, ignored);
+    }
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) moveIntoPlace(staged[i], files[i].first);
 }
 
 }  // namespace srps::modeling

@@ -2,7 +2,10 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace srps::modeling {
 
@@ -16,5 +19,10 @@ class FileWriteError : public std::runtime_error {
 // which is synced to disk and renamed over `path`. On failure the temporary file is removed and
 // FileWriteError says "<path>: cannot write: <reason>".
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
+
+// Files that appear together or not at all (a command's outputs): each is staged beside its path
+// as above, and only when every one is on disk are they renamed into place (renames need no
+// space). A failure to stage removes every staged file and throws for the file that failed.
+void writeFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace srps::modeling

@@ -67,7 +67,7 @@ int readSize(const cv::FileStorage& fs, const fs::path& path, const char* key) {
 
 }  // namespace
 
-void saveCameraYaml(const Camera& camera, const fs::path& path) {
+void saveCameraYaml(const Camera& camera, const fs::path& path, SavedPose pose) {
   std::string text;
   try {
     cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
@@ -75,7 +75,7 @@ void saveCameraYaml(const Camera& camera, const fs::path& path) {
     fs << "image_height" << camera.height;
     fs << "camera_matrix" << toMat(camera.K);
     fs << "distortion_coefficients" << toMat(camera.distortion.transpose());
-    fs << "world_T_camera" << toMat(camera.world_T_camera.matrix());
+    if (pose == SavedPose::included) fs << "world_T_camera" << toMat(camera.world_T_camera.matrix());
     text = fs.releaseAndGetString();
   } catch (const cv::Exception& e) {
     throw modeling::FileWriteError(path.string() + ": cannot write: " + e.msg);
@@ -84,6 +84,15 @@ void saveCameraYaml(const Camera& camera, const fs::path& path) {
 }
 
 Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
+  CameraFile file = readCameraYaml(path, check);
+  if (!file.has_pose)
+    fail(path, "no 'world_T_camera': the camera's pose in the world is needed (srps calibrate solves it "
+               "with --pose-image and --board-pose)");
+  return file.camera;
+}
+
+CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
+  CameraFile file;
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open");
   std::ostringstream buffer;
@@ -125,6 +134,7 @@ Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
         fail(path, "'world_T_camera' is " + std::to_string(pose.rows()) + "x" + std::to_string(pose.cols()) +
                        ", expected 4x4");
       camera.world_T_camera.matrix() = pose;
+      file.has_pose = true;
     }
   } catch (const cv::Exception& e) {
     // FileStorage's parser reports the line of a syntax error in its message.
@@ -139,7 +149,8 @@ Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
   } catch (const CameraError& e) {
     fail(path, e.what());
   }
-  return camera;
+  file.camera = camera;
+  return file;
 }
 
 }  // namespace srps::perception

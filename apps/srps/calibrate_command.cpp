@@ -127,7 +127,10 @@ Command addCalibrateCommand(CLI::App& app) {
                             {"corners", extrinsic.corners}};
     }
     if (!options->out.empty()) {
-      perception::saveCameraYaml(result.camera, options->out);
+      // Without a pose image nothing measured where the camera is: the file says so by leaving
+      // world_T_camera out.
+      perception::saveCameraYaml(result.camera, options->out,
+                                 options->pose_image.empty() ? perception::SavedPose::left_out : perception::SavedPose::included);
       json["out"] = options->out;
     }
     emitJson(json);

@@ -148,8 +148,9 @@ void drawLegend(perception::ColorImage& sheet, int top, double mu, const GraspPi
 
 }  // namespace
 
-void writeGraspPicture(const std::filesystem::path& path, const modeling::Mesh& object, const modeling::HandModel& hand,
-                       const std::vector<grasping::PlannedGrasp>& grasps, double mu, const GraspPictureContext& context) {
+perception::ColorImage drawGraspPicture(const modeling::Mesh& object, const modeling::HandModel& hand,
+                                        const std::vector<grasping::PlannedGrasp>& grasps, double mu,
+                                        const GraspPictureContext& context) {
   const int tiles = static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(grasps.size(), 1), 4));
   const int columns = tiles == 1 ? 1 : 2, rows = (tiles + 1) / 2;
   perception::ColorImage sheet(columns * kTileWidth, rows * kTileHeight + kLegendHeight, 235);
@@ -161,7 +162,12 @@ void writeGraspPicture(const std::filesystem::path& path, const modeling::Mesh& 
     for (int y = 0; y < kTileHeight; ++y)
       std::copy_n(tile.pixel(0, y), 3 * kTileWidth, sheet.pixel(x0, y0 + y));
   }
-  perception::saveImage(sheet, path);
+  return sheet;
+}
+
+void writeGraspPicture(const std::filesystem::path& path, const modeling::Mesh& object, const modeling::HandModel& hand,
+                       const std::vector<grasping::PlannedGrasp>& grasps, double mu, const GraspPictureContext& context) {
+  perception::saveImage(drawGraspPicture(object, hand, grasps, mu, context), path);
 }
 
 }  // namespace srps::app

@@ -4,6 +4,7 @@
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/robots/hand_model.hpp"
 #include "modeling/world/scene.hpp"
+#include "perception/image.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -22,7 +23,12 @@ struct GraspPictureContext {
 // `srps plan --picture`: the object with each grasp's contacts, friction cones and hand, seen
 // from a virtual camera above and in front of it, the best grasps side by side (up to four),
 // each captioned with its rank, type, ε and clearance and a scale bar, above a legend of the
-// colours and what the plan was made against; written atomically as a PNG.
+// colours and what the plan was made against.
+perception::ColorImage drawGraspPicture(const modeling::Mesh& object, const modeling::HandModel& hand,
+                                        const std::vector<grasping::PlannedGrasp>& grasps, double mu,
+                                        const GraspPictureContext& context = {});
+
+// The same written atomically as a PNG.
 void writeGraspPicture(const std::filesystem::path& path, const modeling::Mesh& object, const modeling::HandModel& hand,
                        const std::vector<grasping::PlannedGrasp>& grasps, double mu, const GraspPictureContext& context = {});
 

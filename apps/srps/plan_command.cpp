@@ -1,19 +1,22 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/grasp_picture.hpp"
-#include "apps/srps/json_output.hpp"
 #include "apps/srps/grasp_planning_job.hpp"
 #include "apps/srps/number_checks.hpp"
 #include "apps/srps/output_check.hpp"
 
+#include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/world/scene_description.hpp"
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace srps::app {
 namespace {
@@ -70,10 +73,22 @@ int runPlan(const PlanOptions& options, bool mu_given) {
   }
   GraspPlanOutcome outcome = planGraspsOnMesh(std::move(mesh), source, request);
   outcome.json["scale"] = options.scale;
-  emitJson(outcome.json, options.out ? std::optional<std::filesystem::path>(*options.out) : std::nullopt);
-  if (options.picture)
-    writeGraspPicture(*options.picture, outcome.surface->mesh(), outcome.hand, outcome.plan.grasps, request.mu,
-                      GraspPictureContext{request.support_z, request.scene, 1});
+  // The grasps file and the picture appear together or not at all.
+  const std::string text = outcome.json.dump(2) + "\n";
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (options.out) files.emplace_back(*options.out, text);
+  if (options.picture) {
+    const perception::ColorImage picture = drawGraspPicture(outcome.surface->mesh(), outcome.hand, outcome.plan.grasps,
+                                                            request.mu, GraspPictureContext{request.support_z, request.scene, 1});
+    try {
+      files.emplace_back(*options.picture,
+                         perception::encodeImage(picture, std::filesystem::path(*options.picture).extension().string()));
+    } catch (const perception::ImageWriteError& e) {
+      throw perception::ImageWriteError(*options.picture + ": " + e.what());
+    }
+  }
+  modeling::writeFilesAtomically(files);
+  std::cout << text << std::flush;
   return 0;
 }
 

@@ -209,7 +209,8 @@ Command addRecognizeCommand(CLI::App& app) {
     if (!options->scene_out.empty())
       scene = options->scene.empty() ? modeling::Scene{} : modeling::loadScene(options->scene);
     std::optional<perception::Camera> camera;
-    if (!options->camera.empty()) camera = perception::loadCameraYaml(options->camera);
+    // Intrinsics only: 2-D detections are in the camera's frame, placed by --input-pose.
+    if (!options->camera.empty()) camera = perception::readCameraYaml(options->camera).camera;
     Eigen::Isometry3d world_T_input = Eigen::Isometry3d::Identity();
     if (!options->input_pose.empty()) {
       const auto& p = options->input_pose;

@@ -214,11 +214,12 @@ Proximity CollisionWorld::proximity(const ProbeShape& probe, std::size_t body) c
     return proximity;
   }
   // libccd's GJK, not FCL's own: on a phalanx 1-30 mm from a mesh the latter comes out up to
-  // 45 µm long (tests/bench/fcl_distance_bench.cpp), and a clearance must never be overstated.
-  // libccd agrees with an exact feature-by-feature distance to about its 1e-6 m tolerance, at
-  // 1.2-1.3 times the time.
+  // 45 µm long (tests/bench/fcl_distance_bench.cpp), and a clearance must not be overstated. At
+  // libccd's default tolerance (1e-6) it still came out 2.9 µm long on a clang build; at 1e-8 it
+  // agrees with an exact feature-by-feature distance to well under a micrometre.
   fcl::DistanceRequestd request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
+  request.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd result;
   fcl::distance(&probe_object, b.object.get(), request, result);
   proximity.distance = std::max(result.min_distance, 0.0);

@@ -23,6 +23,9 @@ struct Proximity {
   std::size_t body = 0;  // index in the world
 };
 
+// The tolerance FCL's distance queries are asked to stop within (m).
+inline constexpr double kDistanceTolerance = 1e-8;
+
 // The static bodies of a scene (objects as triangle meshes, obstacles, the table) behind FCL's
 // bounding-volume hierarchies, queried with probe shapes for overlap and clearance. FCL types
 // stay in the .cpp. Queries are const and may run concurrently.

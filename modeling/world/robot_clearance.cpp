@@ -105,7 +105,7 @@ void RobotClearance::clearance(const PumaJoints& q, ClearanceReport& out) const 
       if (is_carried && carried_->ignore_support && support_ && w == *support_) continue;
       double d = world_.isHalfSpace(w) ? 0.0 : boundsDistance(bounds, world_bounds_[w]);
       if (d >= out.part[part]) continue;  // cannot lower this part's least clearance
-      // Less the distance solvers' tolerance (1e-6 m), so that they stay bounds.
+      // Less a micrometre for the distance solver's slack, so that they stay bounds.
       if (d < exact_below_ || world_.isHalfSpace(w))
         d = std::max(world_.distanceLowerBound(shape, w, out.part[part]) - 1e-6, 0.0);
       if (d < out.part[part]) {

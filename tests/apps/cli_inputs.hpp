@@ -123,6 +123,9 @@ inline void writeCliInputs(const fs::path& dir) {
   writeViews(dir / "blind", 6, -1, true);
   writeViews(dir / "mismatched", 6);
   cv::imwrite((dir / "mismatched" / "view2.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
+  writeViews(dir / "unposed", 6);
+  perception::saveCameraYaml(perception::readCameraYaml(dir / "unposed" / "view3.yaml").camera, dir / "unposed" / "view3.yaml",
+                             perception::SavedPose::left_out);
   writeViews(dir / "mismatched_par", 6, -1, false, true);
   cv::imwrite((dir / "mismatched_par" / "view2.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
   fs::create_directories(dir / "no_cameras");

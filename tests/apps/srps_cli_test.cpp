@@ -334,6 +334,9 @@ TEST_F(SrpsCli, CalibrateOpenCvsChessboardSample) {
   const std::string text = slurp(yaml);
   EXPECT_NE(text.find("camera_matrix"), std::string::npos);
   EXPECT_NE(text.find("distortion_coefficients"), std::string::npos);
+  // No pose image: nothing measured where the camera is, and the file claims no pose.
+  EXPECT_EQ(text.find("world_T_camera"), std::string::npos);
+  EXPECT_FALSE(summary.contains("extrinsics"));
 
   ProcessResult missing = srps("calibrate " + (scratch_ / "nothere.jpg").string(), scratch_);
   EXPECT_EQ(missing.exit_code, 1);

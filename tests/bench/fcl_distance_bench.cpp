@@ -4,6 +4,7 @@
 // solvers over the poses (µm). The grasp-planning tests measure each solver's error against an
 // exact feature-by-feature distance (tests/grasping/planning_fixture.cpp).
 #include "modeling/geometry/primitive_meshes.hpp"
+#include "modeling/world/collision_world.hpp"
 
 #include <benchmark/benchmark.h>
 #include <fcl/fcl.h>
@@ -48,6 +49,7 @@ std::vector<Eigen::Isometry3d> capsulePoses(double reach) {
 double distance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, fcl::GJKSolverType solver) {
   fcl::DistanceRequestd request;
   request.gjk_solver_type = solver;
+  if (solver == fcl::GST_LIBCCD) request.distance_tolerance = srps::modeling::kDistanceTolerance;  // as CollisionWorld asks
   fcl::DistanceResultd result;
   fcl::distance(&a, &b, request, result);
   return result.min_distance;

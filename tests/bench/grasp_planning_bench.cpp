@@ -1,9 +1,9 @@
-// Grasp planning speed (issue goals), side by side in one process on bunny00 (scaled to 10 cm)
+// Grasp planning speed against its goals, side by side in one process on bunny00 (scaled to 10 cm)
 // and the YCB meshes of ../shared/data:
 //   BM_PlanTenGrasps      time to the first 10 ranked force-closure grasps the hand can take
 //                         (goal ≤ 0.3 s on one core); counters per second: `grasps` returned,
 //                         `force_closure` candidates evaluated (before deduplication and placement).
-//   BM_RandomTriples      the issue's baseline: three random surface points (area-weighted), eq. (1)
+//   BM_RandomTriples      the baseline: three random surface points (area-weighted), eq. (1)
 //                         normals, evaluated (L1, m = 8), nothing else in the loop; counter per
 //                         second: `force_closure`.
 //   BM_RandomTriplesSeated the same carried as far as the star search's stars go: force-closure
@@ -28,7 +28,7 @@
 //                         second; recentre:0|1 without and with the family's recentring (the
 //                         default). The planner refines over the moved stars and, of the regions'
 //                         choices, over the single moves and their best combination only.
-//   BM_PairedRate         the issue's ratio, families (the default options) against the baseline;
+//   BM_PairedRate         the ratio of families (the default options) against the baseline;
 //                         each iteration gives the two 20 ms of CPU time in turn, so that the
 //                         host's drift over the run falls on both alike; counters:
 //                         `baseline_fc_per_s`, `families_fc_per_s` and their `ratio`; regions:0
@@ -166,7 +166,7 @@ class RandomTriples {
 
 EvaluationOptions rankingEvaluation() { return grasping::rankingEvaluation(GraspPlanningOptions{}.friction_edges); }
 
-// The issue's baseline as it stands: sample, evaluate, nothing else in the loop.
+// The baseline as it stands: sample, evaluate, nothing else in the loop.
 class BaselineSampler {
  public:
   explicit BaselineSampler(const PlanningScene& scene) : triples_(scene) {}
@@ -327,7 +327,7 @@ void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) 
   if (families) state.counters["members"] = rate(stars.members);
 }
 
-// The issue's ratio with the baseline in the same run, measured so that the host's drift falls
+// The families' rate over the baseline's in the same run, measured so that the host's drift falls
 // on both sides alike: each iteration gives the baseline and the families (the default options)
 // one slice of CPU time each, in turn, and their rates come from their own slices.
 void pairedRate(benchmark::State& state, const BenchMesh& entry) {

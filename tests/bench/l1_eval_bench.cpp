@@ -1,6 +1,6 @@
 // The paper's Table 1 (§5): the L1 grasp wrench space of three contacts with m = 3 … 16 primitive
 // wrenches each, timed for the one-call Qhull baseline (BM_L1OneCall, hull_measures = false) and
-// for the facet-pattern enumeration (BM_L1ThreeContact), side by side, on the published equator
+// for the facet-pattern enumeration (BM_L1ThreeContact), side by side, on the equator
 // grasp and on a generic asymmetric one. Run by hand, e.g.
 //   <build>/bin/l1_eval_bench --benchmark_filter=BM_L1 --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true

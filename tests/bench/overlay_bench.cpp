@@ -1,6 +1,6 @@
 // Overlay rendering and silhouette extraction at camera resolution, one core. Run by hand, e.g.
 //   <build>/bin/perception_bench --benchmark_filter=Overlay
-// Goals (issue 6): arm + hand + a 70k-triangle object over a 640x480 image in 20 ms or less;
+// Goals: arm + hand + a 70k-triangle object over a 640x480 image in 20 ms or less;
 // silhouettes of 16 views of 640x480 in 50 ms or less.
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"

@@ -1,4 +1,4 @@
-// PUMA 560 inverse kinematics, all eight solutions of one flange pose (issue goal ≤ 2 µs), on
+// PUMA 560 inverse kinematics, all eight solutions of one flange pose (goal ≤ 2 µs), on
 // poses of random configurations within the limits (seeded). Run by hand:
 //   <build>/bin/robot_collision_bench --benchmark_filter=Ik --benchmark_repetitions=5
 #include "modeling/robots/puma560.hpp"

@@ -1,5 +1,5 @@
 // FK + the full collision check of the PUMA 560 and the hand against a 20-body scene (goal
-// ≤ 20 µs per configuration, issue 5): a table, 9 obstacle boxes and cylinders, 10 object
+// ≤ 20 µs per configuration): a table, 9 obstacle boxes and cylinders, 10 object
 // meshes (blocks and icospheres) spread over the workspace, random configurations within the
 // joint limits (seeded). Also the narrow-phase-only cost for reference: every world body
 // against every robot body with no bounds culling.

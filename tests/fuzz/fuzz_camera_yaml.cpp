@@ -5,7 +5,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = srps::fuzz::writeScratchFile("camera.yaml", srps::fuzz::asText(data, size));
   try {
-    (void)srps::perception::loadCameraYaml(path);
+    (void)srps::perception::readCameraYaml(path);
   } catch (const srps::perception::CameraFileError&) {
   }
   return 0;

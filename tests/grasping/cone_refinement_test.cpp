@@ -191,7 +191,8 @@ TEST(EpsilonBracket, ContainsTheTrueConeEpsilonOnRandomGraspsLinf) {
 }
 
 TEST(EpsilonBracket, UnscaledCircumscribedGeneratorsAreLooseByTheNormalisation) {
-  // The generators n + (μ / cos(π/m)) u(θ_j), without 1/√(1 + μ²), are the tight ones
+  // The circumscribed generators as often written, n + (μ / cos(π/m)) u(θ_j), without
+  // 1/√(1 + μ²), are the tight ones
   // scaled by √(1 + μ²) about the origin: a valid upper bound that never closes the gap.
   const Grasp grasp = equatorGrasp(0.5);
   const double lambda = torqueScale(grasp);
@@ -214,7 +215,7 @@ TEST(EpsilonBracket, UnscaledCircumscribedGeneratorsAreLooseByTheNormalisation) 
 }
 
 TEST(TrueConeEpsilon, GrowsWithFriction) {
-  // The published linearised value at μ = 0.5, m = 8 (L1) lies below the true cone's.
+  // The linearised regression value at μ = 0.5, m = 8 (L1) lies below the true cone's.
   EXPECT_NEAR(inscribedEpsilon(equatorGrasp(0.5), 8, WrenchSpaceKind::l1), 0.246795, 5e-7);
   double previous_upper = 0.0;
   for (double mu : {0.3, 0.5, 0.8}) {

@@ -12,7 +12,7 @@ namespace {
 
 using test::equatorGrasp;
 
-TEST(GraspQualityOneCall, ReproducesThePublishedEquatorReference) {
+TEST(GraspQualityOneCall, ReproducesTheEquatorRegressionValue) {
   const GraspQuality q = evaluateGraspOneCall(equatorGrasp(0.5), {});
   EXPECT_TRUE(q.force_closure);
   EXPECT_NEAR(q.epsilon, 0.246795, 5e-7);

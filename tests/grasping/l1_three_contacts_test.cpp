@@ -1,5 +1,5 @@
-// The exact L1 ε of three contacts (grasping/l1_three_contacts.*) against the paper's published
-// equator value, the one-call Qhull method on a random battery, and a brute force over every
+// The exact L1 ε of three contacts (grasping/l1_three_contacts.*) against the equator grasp's
+// regression value (this project's own, tests/grasping/reference_grasps.hpp), the one-call Qhull method on a random battery, and a brute force over every
 // 6-subset of the wrenches written here without any of the method's structure.
 #include "grasping/l1_three_contacts.hpp"
 
@@ -244,7 +244,7 @@ Case makeCase(GraspSource& source, int index) {
   return c;
 }
 
-TEST(L1ThreeContacts, ReproducesThePublishedEquatorReference) {
+TEST(L1ThreeContacts, ReproducesTheEquatorRegressionValue) {
   const Primitive primitive = wrenchesOf(equatorGrasp(0.5), 8);
   const std::optional<EpsilonResult> fast = l1ThreeContactEpsilon(primitive);
   ASSERT_TRUE(fast.has_value());

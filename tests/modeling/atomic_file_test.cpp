@@ -50,5 +50,25 @@ TEST(AtomicFile, AMissingFolderIsNamedAndTheOldFileSurvives) {
   fs::remove_all(dir);
 }
 
+TEST(AtomicFile, ASetOfFilesAppearsWholeOrNotAtAll) {
+  const fs::path dir = test::scratchDir("atomic-set");
+  writeFilesAtomically({{dir / "grasps.json", "{}"}, {dir / "grasps.png", "png"}});
+  EXPECT_EQ(slurp(dir / "grasps.json"), "{}");
+  EXPECT_EQ(slurp(dir / "grasps.png"), "png");
+  // The second cannot be written: the first keeps its old content, and nothing is left behind.
+  try {
+    writeFilesAtomically({{dir / "grasps.json", "new"}, {dir / "missing" / "grasps.png", "png"}});
+    FAIL() << "expected FileWriteError";
+  } catch (const FileWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "missing" / "grasps.png").string() + ": cannot write:"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(slurp(dir / "grasps.json"), "{}");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 2u);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace srps::modeling

@@ -230,6 +230,31 @@ TEST(CameraYaml, RoundTripKeepsEveryNumberAndIsReadableByOpenCv) {
   fs::remove_all(dir);
 }
 
+TEST(CameraYaml, APoseNobodyMeasuredIsNeitherWrittenNorAssumed) {
+  std::mt19937 rng(6);
+  const fs::path dir = test::scratchDir("camera-yaml-pose");
+  const Camera camera = sampleCamera(rng);
+  const fs::path file = dir / "intrinsics.yaml";
+  saveCameraYaml(camera, file, SavedPose::left_out);
+  cv::FileStorage fs(file.string(), cv::FileStorage::READ);
+  ASSERT_TRUE(fs.isOpened());
+  EXPECT_TRUE(fs["world_T_camera"].empty());
+  EXPECT_FALSE(fs["camera_matrix"].empty());
+  // Read for its intrinsics it says it has no pose; placed in the world it is refused by name.
+  const CameraFile intrinsics = readCameraYaml(file);
+  EXPECT_FALSE(intrinsics.has_pose);
+  EXPECT_LT((intrinsics.camera.K - camera.K).norm(), 1e-12 * camera.K.norm());
+  try {
+    loadCameraYaml(file);
+    ADD_FAILURE() << "a camera without a pose was placed at the world origin";
+  } catch (const CameraFileError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": no 'world_T_camera'", 0), 0u) << e.what();
+  }
+  saveCameraYaml(camera, file);
+  EXPECT_TRUE(readCameraYaml(file).has_pose);
+  fs::remove_all(dir);
+}
+
 TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
   const fs::path dir = test::scratchDir("camera-yaml-bad");
   const auto write = [&](const std::string& name, const std::string& text) {
