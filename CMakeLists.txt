@@ -45,6 +45,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(TinyGLTF REQUIRED)  # scene.glb (Debian ships TinyGLTF as a shared library)
+# The sanitizer builds are Debug builds at -O2, which CGAL's end-of-configuration notice about
+# Debug builds (read at the top level, so set here) does not know.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(fcl 0.7 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -4,8 +4,6 @@ find_package(OpenMesh REQUIRED)
 # They are built as objects of their own so that CGAL's compile options (-frounding-math, which
 # its exact predicates need under GCC) and its defines reach them alone, not every file of the
 # library; the objects go into srps_modeling.
-# The sanitizer builds are Debug builds at -O2, which CGAL's Debug-build notice does not know.
-set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
 include(CGAL_Eigen3_support)  # the sparse solver that fairs filled holes
 add_library(srps_modeling_cgal OBJECT geometry/mesh_self_intersection.cpp geometry/hole_filling.cpp)
