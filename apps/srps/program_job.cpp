@@ -6,6 +6,7 @@
 #include "control/simulator.hpp"
 #include "modeling/input_file.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -21,7 +22,17 @@ std::string readProgramText(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw std::runtime_error(path + ": cannot read the program");
-  return text.str();
+  // Checking takes about 1 KB of memory per line, 2.3 KB when the line is wrong (1,000,000 lines:
+  // 0.9 GB and 3.6 s, or 2.3 GB and 17 s), so the file size alone (64 MiB of `GO p` lines is 13
+  // million of them) does not bound it.
+  constexpr std::size_t kMaxLines = 1'000'000;
+  const std::string program = text.str();
+  const auto lines = static_cast<std::size_t>(std::count(program.begin(), program.end(), '\n')) +
+                     (program.empty() || program.back() == '\n' ? 0 : 1);
+  if (lines > kMaxLines)
+    throw std::runtime_error(path + ": " + std::to_string(lines) + " lines; a program may have at most " +
+                             std::to_string(kMaxLines) + " (about 1 GB to check)");
+  return program;
 }
 
 control::CheckContext checkContextFor(const modeling::Scene& scene, const modeling::RobotModel& robot) {

@@ -116,6 +116,10 @@ inline void writeCliInputs(const fs::path& dir) {
   cv::imwrite((dir / "photo.png").string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(90, 120, 30)));
   write(dir / "not_an_image.png", "not a PNG\n");
 
+  std::string long_program;
+  for (int line = 0; line < 1'000'001; ++line) long_program += "GO p\n";
+  write(dir / "long.srps", long_program);
+
   writeViews(dir / "views", 6);
   writeViews(dir / "one_view", 1);
   writeViews(dir / "dark", 6, 0);
