@@ -3,9 +3,11 @@
 # All are Debug builds (assertions on, Eigen's included) by clang, whose libFuzzer the fuzz targets
 # need, at -O2: the sanitizers' authors recommend -O1 or more, and the suite's real data sets
 # (carving the Middlebury and EPVH sets, the YCB programs) need the speed to stay within CI's time.
+# Line tables are the debug information a sanitizer report needs (file and line of each frame);
+# full -g made the compiles about 7 % slower (recognition.cpp, address build: 64.6 s against 60.1 s).
 # Benchmarks are left out: they are never part of a test run.
-sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-g -O2"
-                  "-DCMAKE_CXX_FLAGS_DEBUG=-g -O2" -DSRPS_BUILD_BENCHMARKS=OFF)
+sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-gline-tables-only -O2"
+                  "-DCMAKE_CXX_FLAGS_DEBUG=-gline-tables-only -O2" -DSRPS_BUILD_BENCHMARKS=OFF)
 
 # AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer for the whole suite, with
 # the fuzz targets built for a smoke run (edge coverage only: comparison tracing would slow the
@@ -21,9 +23,10 @@ configure_fuzz_build() {
     -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=full -DSRPS_BUILD_TESTS=OFF >/dev/null
 }
 
-# ThreadSanitizer, for the tests of the code that runs threads.
+# ThreadSanitizer, for the tests of the code that runs threads (tests/CMakeLists.txt names them).
 configure_thread_build() {
-  CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=thread >/dev/null
+  CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=thread \
+    -DSRPS_TEST_SET=concurrency >/dev/null
 }
 
 # Findings end the process with a report that names file and line; leaks inside the libraries

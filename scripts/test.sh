@@ -17,10 +17,6 @@ jobs=$(nproc)
 parts=("$@")
 [ ${#parts[@]} -eq 0 ] && parts=(release address thread fuzz)
 
-# The suites whose code runs threads: the visual hull, camera refinement, recognition, the ray
-# caster's concurrent queries and the evaluators' parallel checks.
-thread_tests='VisualHull|CarveModel|CameraRefinement|Recognition|RayCaster|Linf|L1ThreeContacts'
-
 # The Middlebury dino's pick (the pipeline test and the regression manifest's dino run) succeeds
 # in GCC's Release build but not in clang's: there the planner places 4 grasps instead of 3
 # (presumably rounding; the carved model is the same) and GRASPIN lands none of them. No sanitizer
@@ -41,8 +37,8 @@ for part in "${parts[@]}"; do
       ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -E "$clang_fragile_tests" ;;
     thread)
       configure_thread_build build-thread
-      cmake --build build-thread --parallel "$jobs" --target modeling_tests perception_tests carving_tests grasping_tests
-      ctest --test-dir build-thread --output-on-failure --parallel "$jobs" -R "$thread_tests" ;;
+      cmake --build build-thread --parallel "$jobs" --target concurrency_tests
+      ctest --test-dir build-thread --output-on-failure --parallel "$jobs" ;;
     fuzz)
       [ -f build-sanitize/CMakeCache.txt ] || configure_address_build build-sanitize
       scripts/fuzz.sh --build build-sanitize --time 5 ;;

@@ -29,6 +29,28 @@ target_compile_definitions(srps_test_support PRIVATE
   SRPS_DEFAULT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 srps_warnings(srps_test_support)
 
+# The ThreadSanitizer build needs only the tests of the code that runs threads: the visual hull and
+# the carving of a model, camera refinement, recognition, the ray caster's concurrent queries and
+# the evaluators' concurrent calls. Building the rest there would double its compile time for
+# nothing, so that build asks for this set alone.
+set(SRPS_TEST_SET "all" CACHE STRING "Which tests to build: all, or concurrency (see above)")
+if(SRPS_TEST_SET STREQUAL "concurrency")
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+  srps_test(concurrency_tests
+    SOURCES
+      modeling/ray_caster_test.cpp
+      perception/recognition_test.cpp
+      carving/visual_hull_test.cpp
+      carving/camera_refinement_test.cpp
+      carving/carved_recognition_test.cpp
+      grasping/l1_three_contacts_test.cpp
+      grasping/linf_incremental_test.cpp
+    DEPS srps::carving srps::perception srps::grasping ${OpenCV_LIBS})
+  return()
+elseif(NOT SRPS_TEST_SET STREQUAL "all")
+  message(FATAL_ERROR "SRPS_TEST_SET is all or concurrency, not '${SRPS_TEST_SET}'")
+endif()
+
 add_subdirectory(modeling)
 add_subdirectory(perception)
 add_subdirectory(carving)
