@@ -39,8 +39,7 @@ Eigen::Matrix3d motion(const MotionParameters& q, const Eigen::Vector2d& centre)
   const double c = std::cos(q.rotation_mrad * 1e-3), n = std::sin(q.rotation_mrad * 1e-3);
   Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
   H.topLeftCorner<2, 2>() << c, -n, n, c;
-  H.topRightCorner<2, 1>() =
-      centre - H.topLeftCorner<2, 2>() * centre + Eigen::Vector2d(q.x, q.y);
+  H.topRightCorner<2, 1>() = centre - H.topLeftCorner<2, 2>() * centre + Eigen::Vector2d(q.x, q.y);
   return H;
 }
 
@@ -74,7 +73,8 @@ class SilhouetteFit {
     // The same motion in the level's coordinates, relative to the region's corner.
     Eigen::Matrix3d to_level = Eigen::Matrix3d::Identity();
     to_level.topLeftCorner<2, 2>() *= level ? 0.5 : 1.0;
-    to_level.topRightCorner<2, 1>() = -to_level.topLeftCorner<2, 2>() * Eigen::Vector2d(roi_.x, roi_.y);
+    to_level.topRightCorner<2, 1>() =
+        -to_level.topLeftCorner<2, 2>() * Eigen::Vector2d(roi_.x, roi_.y);
     const Eigen::Matrix3d M = to_level * H * to_level.inverse();
     const cv::Mat A =
         (cv::Mat_<double>(2, 3) << M(0, 0), M(0, 1), M(0, 2), M(1, 0), M(1, 1), M(1, 2));
@@ -180,8 +180,9 @@ CameraRefinement refineCameras(const std::vector<CarvingView>& views,
   const LeafLattice lattice = makeLattice(volume, options.resolution);
   CameraRefinement result{views, std::vector<ViewCorrection>(views.size())};
   std::vector<Eigen::Matrix3d> total(views.size(), Eigen::Matrix3d::Identity());
-  const int threads = std::max(
-      1, options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads =
+      std::max(1, options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::thread::hardware_concurrency()));
 
   for (int round = 0; round < options.rounds; ++round) {
     std::vector<RoundResult> rounds(views.size());
@@ -217,8 +218,8 @@ CameraRefinement refineCameras(const std::vector<CarvingView>& views,
     const perception::Mask& silhouette = views[v].silhouette;
     const cv::Rect box = cv::boundingRect(wrap(silhouette));
     const cv::Moments m = cv::moments(wrap(silhouette), true);
-    const Eigen::Vector2d centroid = m.m00 > 0 ? Eigen::Vector2d(m.m10 / m.m00, m.m01 / m.m00)
-                                               : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d centroid =
+        m.m00 > 0 ? Eigen::Vector2d(m.m10 / m.m00, m.m01 / m.m00) : Eigen::Vector2d::Zero();
     ViewCorrection& c = result.corrections[v];
     const Eigen::Matrix2d A = H.topLeftCorner<2, 2>();
     c.rotation_rad = std::atan2(A(1, 0), A(0, 0));
@@ -227,8 +228,8 @@ CameraRefinement refineCameras(const std::vector<CarvingView>& views,
          {Eigen::Vector2d(box.x, box.y), Eigen::Vector2d(box.x + box.width, box.y),
           Eigen::Vector2d(box.x, box.y + box.height),
           Eigen::Vector2d(box.x + box.width, box.y + box.height)})
-      c.largest_motion_px = std::max(
-          c.largest_motion_px, (A * corner + H.topRightCorner<2, 1>() - corner).norm());
+      c.largest_motion_px =
+          std::max(c.largest_motion_px, (A * corner + H.topRightCorner<2, 1>() - corner).norm());
   }
   return result;
 }

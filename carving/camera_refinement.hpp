@@ -21,7 +21,8 @@ struct CameraRefinementOptions {
   int resolution = 192;  // leaves of the others' hull along the working volume's longest side
   int rounds = 2;
   int threads = 0;  // views corrected in parallel; 0: std::thread::hardware_concurrency()
-  int max_fit_evaluations = 100;  // of the coarse simplex search per view and round (a third more for the fine one)
+  int max_fit_evaluations =
+      100;  // of the coarse simplex search per view and round (a third more for the fine one)
 };
 
 struct ViewCorrection {

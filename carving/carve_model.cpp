@@ -20,7 +20,8 @@ constexpr double kLargeCameraCorrectionPx = 10.0;
 
 class StageClock {
  public:
-  StageClock(CarvedModel& model, const CarveModelOptions& options) : model_(model), options_(options) {}
+  StageClock(CarvedModel& model, const CarveModelOptions& options)
+      : model_(model), options_(options) {}
   // Closes the running stage (if any) and opens `name`.
   void start(const std::string& name) {
     stop();
@@ -30,7 +31,8 @@ class StageClock {
   }
   void stop() {
     if (name_.empty()) return;
-    model_.timings.emplace_back(name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+    model_.timings.emplace_back(
+        name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
     name_.clear();
   }
 
@@ -45,9 +47,12 @@ class StageClock {
 
 std::size_t CarvedModel::occupiedLeaves() const { return countOccupied(occupancy); }
 
-double CarvedModel::volumeM3() const { return static_cast<double>(occupiedLeaves()) * std::pow(lattice.leaf_size, 3); }
+double CarvedModel::volumeM3() const {
+  return static_cast<double>(occupiedLeaves()) * std::pow(lattice.leaf_size, 3);
+}
 
-CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveModelOptions& options) {
+CarvedModel carveModel(const perception::MultiViewDataset& dataset,
+                       const CarveModelOptions& options) {
   CarvedModel model;
   StageClock clock(model, options);
 
@@ -76,8 +81,10 @@ CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveM
     for (std::size_t v = 0; v < corrections.size(); ++v)
       if (corrections[v].largest_motion_px > kLargeCameraCorrectionPx) {
         std::ostringstream warning;
-        warning << "the camera of " << dataset.views[input.dataset_index[v]].image.filename().string()
-                << " disagrees with the other views by " << corrections[v].largest_motion_px << " px";
+        warning << "the camera of "
+                << dataset.views[input.dataset_index[v]].image.filename().string()
+                << " disagrees with the other views by " << corrections[v].largest_motion_px
+                << " px";
         model.warnings.push_back(warning.str());
       }
   }
@@ -85,22 +92,27 @@ CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveM
   clock.start("visual_hull");
   VisualHullOptions hull_options;
   hull_options.threads = options.threads;
-  if (options.progress) hull_options.progress = [&options](double f) { options.progress("visual_hull", f); };
+  if (options.progress)
+    hull_options.progress = [&options](double f) { options.progress("visual_hull", f); };
   VisualHull hull = carveVisualHull(input.views, model.lattice, hull_options);
   model.hull = hull.stats;
   if (hull.stats.occupied_leaves == 0)
     throw CarvingError(
-        "the visual hull is empty: the silhouettes' cones do not meet inside the working volume (check the "
+        "the visual hull is empty: the silhouettes' cones do not meet inside the working volume "
+        "(check the "
         "cameras, the silhouettes or the working volume)");
   model.unseen_leaves = countUnseenLeaves(hull.occupancy, model.lattice, input.views);
   if (model.unseen_leaves > 0)
-    model.warnings.push_back(std::to_string(model.unseen_leaves) + " of " + std::to_string(hull.stats.occupied_leaves) +
-                             " leaves are seen by no view and kept; the working volume reaches beyond the cameras' views");
+    model.warnings.push_back(std::to_string(model.unseen_leaves) + " of " +
+                             std::to_string(hull.stats.occupied_leaves) +
+                             " leaves are seen by no view and kept; the working volume reaches "
+                             "beyond the cameras' views");
   model.occupancy = std::move(hull.occupancy);
 
   if (options.photo) {
     clock.start("photo_hull");
-    PhotoHull photo = carvePhotoHull(model.occupancy, model.lattice, input.views, input.colours, options.photo_hull);
+    PhotoHull photo = carvePhotoHull(model.occupancy, model.lattice, input.views, input.colours,
+                                     options.photo_hull);
     model.photo = photo.stats;
     model.occupancy = std::move(photo.occupancy);
     if (countOccupied(model.occupancy) == 0) {
@@ -143,7 +155,8 @@ CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveM
 
 void writeCarvedModelFiles(const CarvedModel& model, const std::filesystem::path& folder) {
   modeling::writeFileAtomically(folder / "model.bt", octreeBinary(model.occupancy, model.lattice));
-  modeling::writeFileAtomically(folder / "model.ot", colorOctree(model.occupancy, model.lattice, model.colours));
+  modeling::writeFileAtomically(folder / "model.ot",
+                                colorOctree(model.occupancy, model.lattice, model.colours));
   modeling::saveMesh(model.mesh, folder / "model.ply");
 }
 

@@ -30,7 +30,8 @@ struct CarveModelOptions {
   PhotoHullOptions photo_hull;
   bool all_views = false;       // also carve with views the data set marks as bad silhouettes
   bool refine_cameras = false;  // silhouette coherence before carving (refineCameras)
-  bool raw_contours = false;    // polygon contours as drawn, not cleared where the photo shows the backdrop
+  bool raw_contours =
+      false;  // polygon contours as drawn, not cleared where the photo shows the backdrop
   modeling::OccupancyMeshOptions mesh;
   int threads = 0;  // 0: one per core
   // Called with each stage's name as it starts and the share of it done (0..1) where the stage
@@ -40,9 +41,9 @@ struct CarveModelOptions {
 
 // How one view's silhouette agrees with the model.
 struct ViewAgreement {
-  std::string image;       // file name of the view's photograph
+  std::string image;  // file name of the view's photograph
   std::filesystem::path photograph;
-  perception::Mask mask;  // the silhouette the carving used
+  perception::Mask mask;   // the silhouette the carving used
   std::string silhouette;  // "mask", "contour", "threshold"
   std::size_t backdrop_cleared_px = 0;
   double mesh_iou = 0.0;  // of model.ply's projection with the silhouette
@@ -82,7 +83,8 @@ struct CarvedModel {
 // surface colours, mesh, cross-sections and each view's agreement with the model. Throws
 // CarvingError when the hull (or the photo hull) is empty, DatasetError / SilhouetteError for
 // unreadable views.
-CarvedModel carveModel(const perception::MultiViewDataset& dataset, const CarveModelOptions& options = {});
+CarvedModel carveModel(const perception::MultiViewDataset& dataset,
+                       const CarveModelOptions& options = {});
 
 // model.bt (OctoMap binary occupancy), model.ot (colour octree) and model.ply, each written
 // atomically into `folder`.

@@ -19,10 +19,10 @@ struct CarvingInputOptions {
 
 struct CarvingInput {
   std::vector<CarvingView> views;
-  std::vector<std::size_t> dataset_index;       // view of the data set each carving view comes from
-  std::vector<std::string> silhouette_source;   // "mask", "contour", "threshold"
+  std::vector<std::size_t> dataset_index;      // view of the data set each carving view comes from
+  std::vector<std::string> silhouette_source;  // "mask", "contour", "threshold"
   std::vector<std::size_t> backdrop_cleared_px;  // contour pixels the photograph shows as backdrop
-  std::vector<perception::ColorImage> colours;  // parallel to views when load_colour, else empty
+  std::vector<perception::ColorImage> colours;   // parallel to views when load_colour, else empty
 };
 
 // The silhouette of each view: its mask file when it has one, else the data set's polygon

@@ -129,7 +129,8 @@ SilhouetteDistanceMap::SilhouetteDistanceMap(const perception::Mask& mask)
   // faults cost as much as the distances.
   const std::size_t size = static_cast<std::size_t>(tw_) * th;
   const auto maskRow = [&](int y) {
-    return &mask.pixels[static_cast<std::size_t>(y + ty0_) * width_ + static_cast<std::size_t>(tx0_)];
+    return &mask.pixels[static_cast<std::size_t>(y + ty0_) * width_ +
+                        static_cast<std::size_t>(tx0_)];
   };
   distance_.reset(new std::uint8_t[size]);
   std::uint8_t* d = distance_.get();

@@ -47,8 +47,8 @@ class SilhouetteDistanceMap {
 
   int width_ = 0, height_ = 0;
   int tx0_ = 0, ty0_ = 0, tx1_ = -1, ty1_ = -1, tw_ = 0;  // stored rectangle, inclusive
-  int ox0_ = 0, oy0_ = 0, ox1_ = -1, oy1_ = -1;            // the silhouette's bounding rectangle
-  std::unique_ptr<std::uint8_t[]> distance_;  // signed distances, two's complement
+  int ox0_ = 0, oy0_ = 0, ox1_ = -1, oy1_ = -1;           // the silhouette's bounding rectangle
+  std::unique_ptr<std::uint8_t[]> distance_;              // signed distances, two's complement
 };
 
 }  // namespace srps::carving

@@ -80,7 +80,8 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
       if (!where[l]) continue;
       const int r = static_cast<int>(std::ceil(0.5 * diagonal * focal / where[l]->depth));
       const int x0 = std::max(where[l]->x - r, 0), x1 = std::min(where[l]->x + r, camera.width - 1);
-      const int y0 = std::max(where[l]->y - r, 0), y1 = std::min(where[l]->y + r, camera.height - 1);
+      const int y0 = std::max(where[l]->y - r, 0),
+                y1 = std::min(where[l]->y + r, camera.height - 1);
       const float d = static_cast<float>(where[l]->depth);
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {

@@ -2,11 +2,10 @@
 
 #include "carving/silhouette_distance.hpp"
 
-
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -232,8 +231,8 @@ struct Carver {
       // The centres exactly as the dense loop computes them, so that the leaves are the same.
       std::array<Eigen::Vector3d, 8> centres;
       for (int c = 0; c < 8; ++c)
-        centres[static_cast<std::size_t>(c)] =
-            lattice.leafCentre(min.x() + (c & 1), min.y() + ((c >> 1) & 1), min.z() + ((c >> 2) & 1));
+        centres[static_cast<std::size_t>(c)] = lattice.leafCentre(
+            min.x() + (c & 1), min.y() + ((c >> 1) & 1), min.z() + ((c >> 2) & 1));
       everyViewPasses(pending, [&](int v) {
         const ViewTester& tester = testers[static_cast<std::size_t>(v)];
         const std::uint8_t before = leaves;
@@ -513,8 +512,8 @@ modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& view
     centres_max = centres_max.cwiseMax(view.camera.world_T_camera.translation());
     const auto quality = perception::assessSilhouette(view.silhouette);
     if (quality.empty || quality.touches_border) continue;
-    Cone cone{view.camera.projectionMatrix(), view.silhouette.width, view.silhouette.height, -1,
-              -1, {}};
+    Cone cone{
+        view.camera.projectionMatrix(), view.silhouette.width, view.silhouette.height, -1, -1, {}};
     for (int y = 0; y < view.silhouette.height; ++y)
       for (int x = 0; x < view.silhouette.width; ++x)
         if (view.silhouette.at(x, y)) {

@@ -64,7 +64,8 @@ LeafLattice makeLattice(const modeling::AlignedBox& volume, int resolution);
 // touch the image border (only those cones certainly contain the whole object). Computed by a few
 // rounds of a coarse conservative test, each in the previous round's box: a cell is dropped when it
 // lies wholly outside one of a cone's half-spaces (in front of the camera, inside each edge of the
-// rectangle grown by a pixel). The result is enlarged by one coarse cell. Throws CarvingError when fewer than two views qualify.
+// rectangle grown by a pixel). The result is enlarged by one coarse cell. Throws CarvingError when
+// fewer than two views qualify.
 modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& views);
 
 // The leaf rule shared by both algorithms: a leaf is kept unless some view sees its centre (in
@@ -96,14 +97,14 @@ struct VisualHullOptions {
 
 // Hierarchical visual hull: each octree node's cube of leaf centres is projected into every view
 // (the 8 corners bound the image region for a pinhole camera) and its bounding rectangle tested
-// against the silhouette's distance map (SilhouetteDistanceMap): all object or off the image → inside for that
-// view, all background on the image → outside (carved), anything else → partial. Only partial
-// nodes are split; a view in which a node is inside is not tested again below it; at the leaf level
-// the centre rule of leafInsideHull decides, so the leaves are identical to denseVisualHull's for
-// pinhole cameras. A node with a corner behind a camera is partial for that view. Views with lens
-// distortion widen each node's rectangle by kDistortionMarginPx pixels, which keeps the result
-// conservative but is not proven identical to the dense loop. Top-level blocks are carved on
-// `threads` std::threads.
+// against the silhouette's distance map (SilhouetteDistanceMap): all object or off the image →
+// inside for that view, all background on the image → outside (carved), anything else → partial.
+// Only partial nodes are split; a view in which a node is inside is not tested again below it; at
+// the leaf level the centre rule of leafInsideHull decides, so the leaves are identical to
+// denseVisualHull's for pinhole cameras. A node with a corner behind a camera is partial for that
+// view. Views with lens distortion widen each node's rectangle by kDistortionMarginPx pixels, which
+// keeps the result conservative but is not proven identical to the dense loop. Top-level blocks are
+// carved on `threads` std::threads.
 VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLattice& lattice,
                            const VisualHullOptions& options = {});
 inline constexpr double kDistortionMarginPx = 2.0;

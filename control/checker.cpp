@@ -275,12 +275,14 @@ class Checker {
       if (finger >= context_.hand->fingerCount()) break;
       const modeling::FingerDescription& f = context_.hand->finger(finger);
       const Arg<Angle>& q = posture.q[i];
-      const std::string which = "hand joint " + std::to_string(i + 1) + " (" + f.name + " " + joint_names[k] + ") is " +
-                                formatNumber(q.value.edge()) + " deg, ";
+      const std::string which = "hand joint " + std::to_string(i + 1) + " (" + f.name + " " +
+                                joint_names[k] + ") is " + formatNumber(q.value.edge()) + " deg, ";
       if (q.value.si() < f.q_min[k] - kLimitTolerance)
-        add(Severity::Error, q.column, which + "below its lower limit " + degrees(f.q_min[k]) + " deg");
+        add(Severity::Error, q.column,
+            which + "below its lower limit " + degrees(f.q_min[k]) + " deg");
       else if (q.value.si() > f.q_max[k] + kLimitTolerance)
-        add(Severity::Error, q.column, which + "above its upper limit " + degrees(f.q_max[k]) + " deg");
+        add(Severity::Error, q.column,
+            which + "above its upper limit " + degrees(f.q_max[k]) + " deg");
     }
   }
 
@@ -369,8 +371,10 @@ class Checker {
       return jointGoal(*joints);
     } else if (std::holds_alternative<HeldObjectPose>(target.value)) {
       add(Severity::Note, target.column,
-          who + " target HELD is not checked for reachability: where the hand holds the object is known when the "
-                "program runs");
+          who +
+              " target HELD is not checked for reachability: where the hand holds the object is "
+              "known when the "
+              "program runs");
       return goal;
     } else {
       pose = &std::get<CartesianPose>(target.value);

@@ -13,11 +13,13 @@ Eigen::Vector3d contactForce(const Eigen::Vector3d& penetration, const Eigen::Ve
 
 std::optional<FingertipForce> fingertipForce(const modeling::ContactSurface& surface,
                                              const modeling::FingertipSphere& fingertip,
-                                             const ContactMaterial& material, double previous_depth, double dt) {
+                                             const ContactMaterial& material, double previous_depth,
+                                             double dt) {
   const std::optional<modeling::FingertipContact> contact = surface.touch(fingertip);
   if (!contact) return std::nullopt;
   const double rate = dt > 0.0 ? (contact->depth - previous_depth) / dt : 0.0;
-  return FingertipForce{*contact, contactForce(contact->penetration, contact->normal, rate, material)};
+  return FingertipForce{*contact,
+                        contactForce(contact->penetration, contact->normal, rate, material)};
 }
 
 }  // namespace srps::control

@@ -33,7 +33,7 @@ struct FingertipForce {
 // / dt when dt > 0, else 0 (at rest). nullopt when the sphere does not touch.
 std::optional<FingertipForce> fingertipForce(const modeling::ContactSurface& surface,
                                              const modeling::FingertipSphere& fingertip,
-                                             const ContactMaterial& material, double previous_depth = 0.0,
-                                             double dt = 0.0);
+                                             const ContactMaterial& material,
+                                             double previous_depth = 0.0, double dt = 0.0);
 
 }  // namespace srps::control

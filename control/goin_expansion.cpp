@@ -10,7 +10,8 @@ namespace {
 
 std::string millimetres(const Eigen::Vector3d& p) {
   char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "(%.1f, %.1f, %.1f) mm", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3);
+  std::snprintf(buffer, sizeof buffer, "(%.1f, %.1f, %.1f) mm", p.x() * 1e3, p.y() * 1e3,
+                p.z() * 1e3);
   return buffer;
 }
 
@@ -20,7 +21,8 @@ double weightedDistance(const modeling::PumaJoints& a, const modeling::PumaJoint
 
 }  // namespace
 
-std::vector<modeling::PumaJoints> palmPoseConfigurations(const modeling::Puma560& arm, const Eigen::Isometry3d& world_T_palm,
+std::vector<modeling::PumaJoints> palmPoseConfigurations(const modeling::Puma560& arm,
+                                                         const Eigen::Isometry3d& world_T_palm,
                                                          const modeling::PumaJoints& reference) {
   const modeling::IkResult ik = arm.inverseKinematics(arm.flangePoseFor(world_T_palm), reference);
   std::vector<modeling::PumaJoints> out;
@@ -38,16 +40,19 @@ std::vector<modeling::PumaJoints> palmPoseConfigurations(const modeling::Puma560
       q[i] = best;
     }
     // Solutions that coincide at a singularity are one.
-    if (std::none_of(out.begin(), out.end(), [&](const modeling::PumaJoints& o) { return (o - q).norm() < 1e-9; }))
+    if (std::none_of(out.begin(), out.end(),
+                     [&](const modeling::PumaJoints& o) { return (o - q).norm() < 1e-9; }))
       out.push_back(q);
   }
-  std::stable_sort(out.begin(), out.end(), [&](const modeling::PumaJoints& a, const modeling::PumaJoints& b) {
-    return weightedDistance(a, reference) < weightedDistance(b, reference);
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const modeling::PumaJoints& a, const modeling::PumaJoints& b) {
+                     return weightedDistance(a, reference) < weightedDistance(b, reference);
+                   });
   return out;
 }
 
-std::vector<Statement> goLines(const std::vector<modeling::PumaJoints>& waypoints, const SourceLocation& location,
+std::vector<Statement> goLines(const std::vector<modeling::PumaJoints>& waypoints,
+                               const SourceLocation& location,
                                std::vector<modeling::PumaJoints>* as_written) {
   std::vector<Statement> lines;
   if (as_written) as_written->clear();
@@ -94,8 +99,8 @@ std::optional<Statement> straightLeg(Simulator& simulator, const Eigen::Isometry
 
 }  // namespace
 
-Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulator, const PathPlanningOptions& options,
-                     std::vector<PathStatistics>* statistics) {
+Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulator,
+                     const PathPlanningOptions& options, std::vector<PathStatistics>* statistics) {
   Expansion expansion;
   const modeling::Puma560& puma = simulator.robot().arm();
   // Each leg runs on the simulator as it is planned, so that the next starts where it ends (a held
@@ -134,7 +139,8 @@ Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulat
     if (!clear)
       return fail("the hand still touches '" + simulator.scene().objects[*released].name +
                       "', which it let go of, and backing out along its approach or up by up to " +
-                      std::to_string(static_cast<int>(1000.0 * kRetreatDistances[std::size(kRetreatDistances) - 1])) +
+                      std::to_string(static_cast<int>(
+                          1000.0 * kRetreatDistances[std::size(kRetreatDistances) - 1])) +
                       " mm does not free it",
                   0);
   }
@@ -143,14 +149,17 @@ Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulat
     const ArmWorld arm = simulator.armWorld();
     std::vector<modeling::PumaJoints> goals;
     if (leg.joints) {
-      if (!puma.chain().withinLimits(*leg.joints, 1e-12)) return fail(leg.described + " is outside the joint limits", leg.column);
+      if (!puma.chain().withinLimits(*leg.joints, 1e-12))
+        return fail(leg.described + " is outside the joint limits", leg.column);
       goals.push_back(*leg.joints);
     } else {
       goals = palmPoseConfigurations(puma, *leg.world_T_palm, from);
       if (goals.empty()) {
-        const modeling::NearestIkResult nearest = puma.nearestSolution(puma.flangePoseFor(*leg.world_T_palm), from);
-        return fail(leg.described + " is unreachable: palm at " + millimetres(leg.world_T_palm->translation()) +
-                        " in the world (IK: " + std::string(modeling::describe(nearest.status)) + ")",
+        const modeling::NearestIkResult nearest =
+            puma.nearestSolution(puma.flangePoseFor(*leg.world_T_palm), from);
+        return fail(leg.described + " is unreachable: palm at " +
+                        millimetres(leg.world_T_palm->translation()) + " in the world (IK: " +
+                        std::string(modeling::describe(nearest.status)) + ")",
                     leg.column);
       }
       // Carrying an object that must stay upright, the straight line of the palm keeps its
@@ -174,24 +183,28 @@ Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulat
       case PathStatus::found:
         break;
       case PathStatus::start_in_collision:
-        return fail("the arm cannot start: " + planned.message + " (" + simulator.describeArm() + ")", 0);
+        return fail(
+            "the arm cannot start: " + planned.message + " (" + simulator.describeArm() + ")", 0);
       case PathStatus::goal_in_collision:
         return fail(leg.described + " is in collision: " + planned.message, leg.column);
       case PathStatus::no_path:
-        return fail("no collision-free path to " + leg.described + ": " + planned.message, leg.column);
+        return fail("no collision-free path to " + leg.described + ": " + planned.message,
+                    leg.column);
     }
     // The lines hold the joint values as the text writes them, a rounding away from the planned
     // ones at most: the path is proven again as it will run.
     std::vector<modeling::PumaJoints> written;
     std::vector<Statement> lines = goLines(planned.waypoints, SourceLocation{}, &written);
     written.front() = simulator.arm();
-    const MotionCertificate proof = certifyArmMotion(simulator.armWorld(), written, options.certificate);
+    const MotionCertificate proof =
+        certifyArmMotion(simulator.armWorld(), written, options.certificate);
     if (!proof.proven())
       return fail("the planned path, rounded to the program's numbers, could not be proven free: " +
                       std::string(describe(proof.status)) + " (" + proof.what + ")",
                   leg.column);
     for (std::size_t i = 1; i < written.size(); ++i)
-      if (auto error = simulator.moveJoints(written[i])) return fail("the planned path collides when run: " + *error, leg.column);
+      if (auto error = simulator.moveJoints(written[i]))
+        return fail("the planned path collides when run: " + *error, leg.column);
     expansion.statements.insert(expansion.statements.end(), lines.begin(), lines.end());
   }
   simulator.restore(start);

@@ -18,7 +18,8 @@ namespace {
 // The hand posture that puts each fingertip `offset` out from its seat along the seat's approach
 // (negative: inside the surface), with the palm at world_T_palm; nullopt when a finger cannot.
 std::optional<modeling::HandConfiguration> fingertipsOffset(const modeling::HandModel& hand,
-                                                            const grasping::PlannedGrasp& grasp, double offset) {
+                                                            const grasping::PlannedGrasp& grasp,
+                                                            double offset) {
   const Eigen::Isometry3d palm_T_world = grasp.hand.world_T_palm.inverse();
   modeling::FingerIkOptions ik;
   ik.classify_failures = false;
@@ -26,7 +27,8 @@ std::optional<modeling::HandConfiguration> fingertipsOffset(const modeling::Hand
   for (std::size_t k = 0; k < hand.fingerCount() && k < grasp.seats.size(); ++k) {
     const grasping::FingertipSeat& seat = grasp.seats[k];
     const Eigen::Vector3d tip = palm_T_world * (seat.centre - offset * seat.approach);
-    const modeling::FingerIkResult solved = modeling::solveFingerIk(hand, k, tip, palm_T_world.linear() * seat.approach, ik);
+    const modeling::FingerIkResult solved =
+        modeling::solveFingerIk(hand, k, tip, palm_T_world.linear() * seat.approach, ik);
     if (solved.status != modeling::FingerIkStatus::reached) return std::nullopt;
     posture.fingers.push_back(solved.q);
   }
@@ -34,7 +36,8 @@ std::optional<modeling::HandConfiguration> fingertipsOffset(const modeling::Hand
 }
 
 // The first offset of `offsets` the fingers reach.
-std::optional<modeling::HandConfiguration> firstReached(const modeling::HandModel& hand, const grasping::PlannedGrasp& grasp,
+std::optional<modeling::HandConfiguration> firstReached(const modeling::HandModel& hand,
+                                                        const grasping::PlannedGrasp& grasp,
                                                         std::initializer_list<double> offsets) {
   for (double offset : offsets)
     if (auto posture = fingertipsOffset(hand, grasp, offset)) return posture;
@@ -43,7 +46,8 @@ std::optional<modeling::HandConfiguration> firstReached(const modeling::HandMode
 
 // Hand postures to approach a grasp in, most closed first: the fingertips backed out along their
 // approach, then the grasp's joints scaled towards the open hand (the fingers straightened).
-std::vector<modeling::HandConfiguration> preshapes(const modeling::HandModel& hand, const grasping::PlannedGrasp& grasp,
+std::vector<modeling::HandConfiguration> preshapes(const modeling::HandModel& hand,
+                                                   const grasping::PlannedGrasp& grasp,
                                                    double clearance) {
   std::vector<modeling::HandConfiguration> out;
   for (const double offset : {clearance, 0.5 * clearance})
@@ -59,7 +63,8 @@ std::vector<modeling::HandConfiguration> preshapes(const modeling::HandModel& ha
 }
 
 // A hand posture as the SRPS text holds it (degrees, Quantity::fromSi), and the radians it runs as.
-HandPosture handPosture(const modeling::HandConfiguration& configuration, modeling::HandConfiguration& as_written) {
+HandPosture handPosture(const modeling::HandConfiguration& configuration,
+                        modeling::HandConfiguration& as_written) {
   HandPosture posture;
   as_written = configuration;
   for (std::size_t f = 0; f < configuration.fingers.size() && f < 3; ++f)
@@ -71,7 +76,9 @@ HandPosture handPosture(const modeling::HandConfiguration& configuration, modeli
   return posture;
 }
 
-modeling::PumaJoints asWritten(const modeling::PumaJoints& q) { return JointPosition::fromRadians(q).radians(); }
+modeling::PumaJoints asWritten(const modeling::PumaJoints& q) {
+  return JointPosition::fromRadians(q).radians();
+}
 
 Statement gosJ(const modeling::PumaJoints& q) {
   GosCommand gos;
@@ -85,7 +92,8 @@ Statement graspH(const HandPosture& posture, const std::optional<std::array<doub
   grasp.posture.value = posture;
   if (forces) {
     for (const double f : *forces) grasp.force.push_back(Arg<double>{f, 0});
-    for (const char* tip : {"F1.3", "F2.3", "F3.3"}) grasp.touch.push_back(Arg<std::string>{tip, 0});
+    for (const char* tip : {"F1.3", "F2.3", "F3.3"})
+      grasp.touch.push_back(Arg<std::string>{tip, 0});
   }
   return grasp;
 }
@@ -95,8 +103,9 @@ Statement graspH(const HandPosture& posture, const std::optional<std::array<doub
 // one face, one on the other) unbalanced, and friction must carry the difference besides the
 // weight. The ratios are chosen on a grid (steps of 0.05, then 0.01 about the best) to need the
 // least friction in the holding test (checkHolding's friction ratio) at the planned contacts.
-std::array<double, 3> pressingForces(const grasping::PlannedGrasp& grasp, const Eigen::Vector3d& centre_of_gravity,
-                                     double mass, double mu, const Eigen::Vector3d& gravity, double force) {
+std::array<double, 3> pressingForces(const grasping::PlannedGrasp& grasp,
+                                     const Eigen::Vector3d& centre_of_gravity, double mass,
+                                     double mu, const Eigen::Vector3d& gravity, double force) {
   const auto ratio = [&](const std::array<double, 3>& forces) {
     std::vector<HoldingContact> contacts;
     for (std::size_t k = 0; k < 3 && k < grasp.seats.size(); ++k) {
@@ -141,12 +150,14 @@ struct Attempt {
 
 class GraspTrial {
  public:
-  GraspTrial(Simulator& simulator, std::size_t object, const GraspinOptions& options, double force, double mu)
+  GraspTrial(Simulator& simulator, std::size_t object, const GraspinOptions& options, double force,
+             double mu)
       : sim_(simulator), object_(object), options_(options), force_(force), mu_(mu) {}
 
   // Runs one grasp from the simulator's state; the caller restores it.
-  Attempt run(const grasping::PlannedGrasp& grasp, const modeling::PumaJoints& q_pre, const modeling::PumaJoints& q_grasp,
-              const modeling::HandConfiguration& preshape, const modeling::HandConfiguration& closing, std::uint64_t seed) {
+  Attempt run(const grasping::PlannedGrasp& grasp, const modeling::PumaJoints& q_pre,
+              const modeling::PumaJoints& q_grasp, const modeling::HandConfiguration& preshape,
+              const modeling::HandConfiguration& closing, std::uint64_t seed) {
     Attempt attempt;
     const auto fail = [&](Stage stage) {
       attempt.stage = stage;
@@ -158,7 +169,8 @@ class GraspTrial {
     modeling::HandConfiguration preshape_written;
     const Statement preshape_line = graspH(handPosture(preshape, preshape_written), std::nullopt);
     std::vector<std::string> warnings;
-    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(preshape_line), preshape_written, sim_.options().default_force),
+    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(preshape_line), preshape_written,
+                                   sim_.options().default_force),
                    warnings))
       return fail(Stage::pre_grasp);
 
@@ -170,7 +182,8 @@ class GraspTrial {
     std::vector<modeling::PumaJoints> written;
     std::vector<Statement> go = goLines(planned.waypoints, SourceLocation{}, &written);
     written.front() = sim_.arm();
-    if (!certifyArmMotion(sim_.armWorld(), written, path.certificate).proven()) return fail(Stage::no_path);
+    if (!certifyArmMotion(sim_.armWorld(), written, path.certificate).proven())
+      return fail(Stage::no_path);
     for (std::size_t i = 1; i < written.size(); ++i)
       if (sim_.moveJoints(written[i])) return fail(Stage::no_path);
     attempt.statements.push_back(preshape_line);
@@ -178,7 +191,8 @@ class GraspTrial {
 
     // The straight approach, as `GOS J q_grasp` runs it, proven free.
     if (sim_.moveStraight(sim_.robot().world_T_palm(q_grasp))) return fail(Stage::approach);
-    if (!certifyArmMotion(sim_.armWorld(), sim_.lastMotion(), path.certificate).proven()) return fail(Stage::approach);
+    if (!certifyArmMotion(sim_.armWorld(), sim_.lastMotion(), path.certificate).proven())
+      return fail(Stage::approach);
     attempt.statements.push_back(gosJ(q_grasp));
 
     // Closing onto the contacts, fingertips only, at most FORCE.
@@ -186,14 +200,19 @@ class GraspTrial {
     const modeling::SceneObject& object = sim_.scene().objects[object_];
     const Statement closing_line =
         graspH(handPosture(closing, closing_written),
-               pressingForces(grasp, sim_.objectPose(object_) * object.centre_of_gravity, object.mass, mu_, sim_.options().gravity, force_));
-    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(closing_line), closing_written, sim_.options().default_force), warnings))
+               pressingForces(grasp, sim_.objectPose(object_) * object.centre_of_gravity,
+                              object.mass, mu_, sim_.options().gravity, force_));
+    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(closing_line), closing_written,
+                                   sim_.options().default_force),
+                   warnings))
       return fail(Stage::closing);
     if (sim_.heldObject() != object_) return fail(Stage::not_held);
     attempt.statements.push_back(closing_line);
 
     ArmWorld carrying = sim_.armWorld();
-    if (carrying.tilt && tiltFromUp(*carrying.tilt, sim_.robot().world_T_palm(sim_.arm()).linear()) > carrying.tilt->max_angle)
+    if (carrying.tilt &&
+        tiltFromUp(*carrying.tilt, sim_.robot().world_T_palm(sim_.arm()).linear()) >
+            carrying.tilt->max_angle)
       return fail(Stage::orientation);
     // The lift: straight up with the object. It starts resting on its support, so that pair is
     // left out of the proof; a pure translation upwards takes every point of it away from the
@@ -206,7 +225,8 @@ class GraspTrial {
     const modeling::PumaJoints q_lift = asWritten(ik.solution->q);
     if (sim_.moveStraight(sim_.robot().world_T_palm(q_lift))) return fail(Stage::lift);
     if (carrying.carried) carrying.carried->ignore_support = true;
-    if (!certifyArmMotion(carrying, sim_.lastMotion(), path.certificate).proven()) return fail(Stage::lift);
+    if (!certifyArmMotion(carrying, sim_.lastMotion(), path.certificate).proven())
+      return fail(Stage::lift);
     if (sim_.heldObject() != object_) return fail(Stage::not_held);
     attempt.statements.push_back(gosJ(q_lift));
     return attempt;
@@ -270,8 +290,8 @@ std::string GraspinTally::summary() const {
   return text + " (a grasp counts at the last step reached with its best arm solution)";
 }
 
-Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, const GraspinOptions& options,
-                        GraspinTally* tally_out) {
+Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator,
+                        const GraspinOptions& options, GraspinTally* tally_out) {
   Expansion expansion;
   GraspinTally tally;
   const modeling::Scene& scene = simulator.scene();
@@ -304,8 +324,8 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
   planning.palm.arm_accepts = [&arm, &options](const Eigen::Isometry3d& world_T_palm) {
     const modeling::IkResult at = arm.inverseKinematics(arm.flangePoseFor(world_T_palm));
     for (const double standoff : options.standoffs) {
-      const modeling::IkResult before =
-          arm.inverseKinematics(arm.flangePoseFor(world_T_palm * Eigen::Translation3d(0.0, 0.0, -standoff)));
+      const modeling::IkResult before = arm.inverseKinematics(
+          arm.flangePoseFor(world_T_palm * Eigen::Translation3d(0.0, 0.0, -standoff)));
       for (const modeling::IkSolution& a : at.solutions)
         for (const modeling::IkSolution& b : before.solutions)
           if (a.within_limits && b.within_limits && a.configuration == b.configuration) return true;
@@ -317,10 +337,11 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
   surroundings.object = *index;
   surroundings.object_poses = &poses;
   const modeling::HandModel& hand = simulator.robot().hand();
-  const grasping::MeshGraspPlan plan =
-      grasping::planGraspsOnWorldMesh(std::move(mesh), "object '" + object.name + "'", hand, planning, surroundings);
+  const grasping::MeshGraspPlan plan = grasping::planGraspsOnWorldMesh(
+      std::move(mesh), "object '" + object.name + "'", hand, planning, surroundings);
   if (plan.plan.grasps.empty()) {
-    expansion.error = "the grasp planner found no grasp of '" + object.name + "': " + plan.no_grasps_reason;
+    expansion.error =
+        "the grasp planner found no grasp of '" + object.name + "': " + plan.no_grasps_reason;
     expansion.column = command.object.column;
     return expansion;
   }
@@ -344,12 +365,14 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
     Candidate c;
     c.grasp = &grasp;
     c.shapes = preshapes(hand, grasp, options.preshape_clearance);
-    c.closing = firstReached(hand, grasp, {-options.press_depth, -0.6 * options.press_depth, -0.4 * options.press_depth,
-                                           -0.2 * options.press_depth});
+    c.closing = firstReached(hand, grasp,
+                             {-options.press_depth, -0.6 * options.press_depth,
+                              -0.4 * options.press_depth, -0.2 * options.press_depth});
     c.arm_solutions = palmPoseConfigurations(arm, grasp.hand.world_T_palm, simulator.arm());
     if (c.arm_solutions.empty()) {
       ++tally.no_arm_solution;
-    } else if (!c.closing) {  // no finger posture presses into the contacts: the fingers would stop short
+    } else if (!c.closing) {  // no finger posture presses into the contacts: the fingers would stop
+                              // short
       ++tally.closing;
     } else {
       candidates.push_back(std::move(c));
@@ -358,7 +381,8 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
   const auto clearOfLimits = [&](const modeling::PumaJoints& q) {
     for (std::size_t i = 0; i < 3; ++i) {
       const modeling::DhJoint& joint = arm.chain().joint(i);
-      if (q[static_cast<int>(i)] - joint.q_min < options.joint_margin || joint.q_max - q[static_cast<int>(i)] < options.joint_margin)
+      if (q[static_cast<int>(i)] - joint.q_min < options.joint_margin ||
+          joint.q_max - q[static_cast<int>(i)] < options.joint_margin)
         return false;
     }
     return true;
@@ -371,28 +395,34 @@ Expansion expandGraspin(const GraspinCommand& command, Simulator& simulator, con
         const modeling::PumaJoints q_grasp = asWritten(solution);
         // The most closed preshape clear of everything with the palm at the grasp.
         ArmWorld preshaped = simulator.armWorld();
-        const auto clear = std::find_if(candidate.shapes.begin(), candidate.shapes.end(), [&](const modeling::HandConfiguration& shape) {
-          preshaped.hand = shape;
-          return !armCollision(preshaped, q_grasp);
-        });
+        const auto clear = std::find_if(candidate.shapes.begin(), candidate.shapes.end(),
+                                        [&](const modeling::HandConfiguration& shape) {
+                                          preshaped.hand = shape;
+                                          return !armCollision(preshaped, q_grasp);
+                                        });
         if (clear == candidate.shapes.end()) continue;
         preshaped.hand = *clear;
         const modeling::ArmConfiguration branch =
-            arm.nearestSolution(arm.flangePoseFor(grasp.hand.world_T_palm), q_grasp).solution->configuration;
+            arm.nearestSolution(arm.flangePoseFor(grasp.hand.world_T_palm), q_grasp)
+                .solution->configuration;
         for (const double standoff : options.standoffs) {
-          const Eigen::Isometry3d pre_pose = grasp.hand.world_T_palm * Eigen::Translation3d(0.0, 0.0, -standoff);
-          const modeling::NearestIkResult pre = arm.nearestSolution(arm.flangePoseFor(pre_pose), q_grasp);
+          const Eigen::Isometry3d pre_pose =
+              grasp.hand.world_T_palm * Eigen::Translation3d(0.0, 0.0, -standoff);
+          const modeling::NearestIkResult pre =
+              arm.nearestSolution(arm.flangePoseFor(pre_pose), q_grasp);
           if (!pre.solution || pre.solution->configuration != branch) continue;
           const modeling::PumaJoints q_pre = asWritten(pre.solution->q);
           if (armCollision(preshaped, q_pre)) continue;
-          const Attempt attempt = trial.run(grasp, q_pre, q_grasp, *clear, *candidate.closing, attempt_seed++);
+          const Attempt attempt =
+              trial.run(grasp, q_pre, q_grasp, *clear, *candidate.closing, attempt_seed++);
           simulator.restore(start);
           if (attempt.stage == Stage::passed) {
             expansion.statements = attempt.statements;
             if (tally_out) *tally_out = tally;
             return expansion;
           }
-          if (static_cast<int>(attempt.stage) > static_cast<int>(candidate.furthest)) candidate.furthest = attempt.stage;
+          if (static_cast<int>(attempt.stage) > static_cast<int>(candidate.furthest))
+            candidate.furthest = attempt.stage;
           break;  // the approach was tried from this standoff: a nearer one meets the same grasp
         }
       }

@@ -51,7 +51,8 @@ struct HoldingResult {
 //    maximum. Whether such forces balance the weight is a non-negative least-squares problem
 //    (solveNonnegativeLeastSquares, with a slack per bounded contact): held when the residual is
 //    ≤ 1e-6 of the weight. The inscribed pyramid is 2 % narrower than the cone.
-HoldingResult checkHolding(const std::vector<HoldingContact>& contacts, const Eigen::Vector3d& centre_of_gravity,
-                           double mass, const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
+HoldingResult checkHolding(const std::vector<HoldingContact>& contacts,
+                           const Eigen::Vector3d& centre_of_gravity, double mass,
+                           const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
 
 }  // namespace srps::control

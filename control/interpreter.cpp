@@ -36,7 +36,8 @@ const std::map<std::string, Posture>& postureTable() {
 modeling::HandConfiguration uniform(const modeling::HandModel& hand, const Posture& p) {
   modeling::HandConfiguration c;
   for (std::size_t f = 0; f < hand.fingerCount(); ++f)
-    c.fingers.push_back(modeling::FingerJoints(p.abduction * kRad, p.f1 * kRad, p.f2 * kRad, p.f3 * kRad));
+    c.fingers.push_back(
+        modeling::FingerJoints(p.abduction * kRad, p.f1 * kRad, p.f2 * kRad, p.f3 * kRad));
   return c;
 }
 
@@ -118,9 +119,11 @@ class Interpreter {
   }
 
   std::optional<std::string> operator()(const UnframeCommand& c) {
-    if (stack_.empty()) return std::string("UNFRAME with an empty frame stack (frame stack underflow)");
+    if (stack_.empty())
+      return std::string("UNFRAME with an empty frame stack (frame stack underflow)");
     if (c.name && !equalsIgnoreCase(c.name->value, stack_.back().first))
-      return "UNFRAME '" + c.name->value + "', but the frame on top of the stack is '" + stack_.back().first + "'";
+      return "UNFRAME '" + c.name->value + "', but the frame on top of the stack is '" +
+             stack_.back().first + "'";
     stack_.pop_back();
     return std::nullopt;
   }
@@ -171,14 +174,16 @@ class Interpreter {
         if (gap(q1) < gap(hi)) hi = q1;
       }
       if (wanted > gap(lo) || wanted < gap(hi))
-        return "PINCH width " + fixed(c.width->value.edge()) + " mm is outside what the hand can preshape (" +
-               fixed((gap(hi) - 2.0 * hand.tipRadius()) * 1e3) + " to " + fixed((gap(lo) - 2.0 * hand.tipRadius()) * 1e3) +
-               " mm)";
+        return "PINCH width " + fixed(c.width->value.edge()) +
+               " mm is outside what the hand can preshape (" +
+               fixed((gap(hi) - 2.0 * hand.tipRadius()) * 1e3) + " to " +
+               fixed((gap(lo) - 2.0 * hand.tipRadius()) * 1e3) + " mm)";
       for (int i = 0; i < 60; ++i) {
         const double mid = 0.5 * (lo + hi);
         (gap(mid) > wanted ? lo : hi) = mid;
       }
-      preshape.target.fingers[0] = preshape.target.fingers[2] = modeling::FingerJoints(0.0, lo, 0.0, 0.0);
+      preshape.target.fingers[0] = preshape.target.fingers[2] =
+          modeling::FingerJoints(0.0, lo, 0.0, 0.0);
       if (auto error = grasp(preshape)) return error;
     }
     request.target = sim_.hand();
@@ -235,7 +240,6 @@ class Interpreter {
   }
 
  private:
-
   static std::vector<const Target*> goinTargets(const GoinCommand& c) {
     std::vector<const Target*> targets;
     for (const Target& via : c.via) targets.push_back(&via);
@@ -251,7 +255,9 @@ class Interpreter {
     }
     const std::size_t index = index_;
     for (const Statement& line : expansion.statements) {
-      if (isHighLevel(line)) return std::string("the expansion holds a high-level line: ") + std::string(commandName(line));
+      if (isHighLevel(line))
+        return std::string("the expansion holds a high-level line: ") +
+               std::string(commandName(line));
       const std::string outer = command_;
       command_ = std::string(commandName(line));
       sim_.setCommand(command_, location_.line);
@@ -264,7 +270,9 @@ class Interpreter {
   }
 
   std::optional<std::string> highLevel() const {
-    return command_ + " is a high-level command: the planners expand it into GO, GOS and GRASP lines before a run";
+    return command_ +
+           " is a high-level command: the planners expand it into GO, GOS and GRASP lines before a "
+           "run";
   }
 
   std::optional<std::string> grasp(const GraspRequest& request) {
@@ -284,13 +292,19 @@ class Interpreter {
     }
   }
 
-  Eigen::Isometry3d top() const { return stack_.empty() ? Eigen::Isometry3d::Identity() : stack_.back().second; }
+  Eigen::Isometry3d top() const {
+    return stack_.empty() ? Eigen::Isometry3d::Identity() : stack_.back().second;
+  }
 
-  std::string frameClause() const { return stack_.empty() ? "" : " in frame '" + stack_.back().first + "'"; }
+  std::string frameClause() const {
+    return stack_.empty() ? "" : " in frame '" + stack_.back().first + "'";
+  }
 
   // The target as joints or as a palm pose in the world.
-  std::optional<std::string> resolve(const Target& target, std::optional<modeling::PumaJoints>& joints,
-                                     std::optional<Eigen::Isometry3d>& pose, std::string& described) const {
+  std::optional<std::string> resolve(const Target& target,
+                                     std::optional<modeling::PumaJoints>& joints,
+                                     std::optional<Eigen::Isometry3d>& pose,
+                                     std::string& described) const {
     described = "target";
     const TargetValue* value = &target.value;
     if (const auto* name = std::get_if<std::string>(&target.value)) {
@@ -298,9 +312,12 @@ class Interpreter {
       if (it == positions_.end()) return "unknown position '" + *name + "'";
       described = "target '" + *name + "'";
       const auto& held = it->second->value.value;
-      if (const auto* j = std::get_if<JointPosition>(&held)) joints = j->radians();
-      else if (const auto* p = std::get_if<CartesianPose>(&held)) pose = top() * p->transform();
-      else return "'" + *name + "' is a hand posture, not an arm position";
+      if (const auto* j = std::get_if<JointPosition>(&held))
+        joints = j->radians();
+      else if (const auto* p = std::get_if<CartesianPose>(&held))
+        pose = top() * p->transform();
+      else
+        return "'" + *name + "' is a hand posture, not an arm position";
       return std::nullopt;
     }
     if (const auto* j = std::get_if<JointPosition>(value)) {
@@ -308,7 +325,8 @@ class Interpreter {
     } else if (const auto* held = std::get_if<HeldObjectPose>(value)) {
       if (!sim_.heldObject()) return std::string("a HELD target, but the hand holds nothing");
       described = "HELD target";
-      // world_T_palm = world_T_object · object_T_palm, the object staying where it sits in the hand.
+      // world_T_palm = world_T_object · object_T_palm, the object staying where it sits in the
+      // hand.
       pose = top() * held->pose.transform() * sim_.palmTHeld().inverse();
     } else {
       pose = top() * std::get<CartesianPose>(*value).transform();
@@ -322,14 +340,16 @@ class Interpreter {
     std::string described;
     if (auto error = resolve(target, joints, pose, described)) return error;
     if (joints) {
-      if (!sim_.robot().arm().chain().withinLimits(*joints, 1e-12)) return described + " is outside the joint limits";
+      if (!sim_.robot().arm().chain().withinLimits(*joints, 1e-12))
+        return described + " is outside the joint limits";
       q = *joints;
       return std::nullopt;
     }
     const modeling::Puma560& arm = sim_.robot().arm();
     const modeling::NearestIkResult ik = arm.nearestSolution(arm.flangePoseFor(*pose), sim_.arm());
     if (!ik.solution)
-      return described + frameClause() + " is unreachable: palm at " + millimetres(pose->translation()) +
+      return described + frameClause() + " is unreachable: palm at " +
+             millimetres(pose->translation()) +
              " in the world (IK: " + std::string(modeling::describe(ik.status)) + ")";
     q = ik.solution->q;
     return std::nullopt;
@@ -344,7 +364,8 @@ class Interpreter {
     return std::nullopt;
   }
 
-  std::optional<std::string> postureFor(const PostureValue& value, modeling::HandConfiguration& out) const {
+  std::optional<std::string> postureFor(const PostureValue& value,
+                                        modeling::HandConfiguration& out) const {
     const modeling::HandModel& hand = sim_.robot().hand();
     const HandPosture* posture = std::get_if<HandPosture>(&value);
     std::string described = "posture";
@@ -362,24 +383,27 @@ class Interpreter {
       }
     }
     if (hand.fingerCount() * 4 != static_cast<std::size_t>(kHandJoints))
-      return "H gives " + std::to_string(kHandJoints) + " joints; the hand has " + std::to_string(hand.fingerCount() * 4);
+      return "H gives " + std::to_string(kHandJoints) + " joints; the hand has " +
+             std::to_string(hand.fingerCount() * 4);
     out.fingers.clear();
     for (std::size_t f = 0; f < hand.fingerCount(); ++f) {
       modeling::FingerJoints q;
       for (int k = 0; k < 4; ++k) q[k] = posture->q[4 * f + static_cast<std::size_t>(k)].value.si();
       const modeling::FingerDescription& d = hand.finger(f);
       for (std::size_t k = 0; k < 4; ++k)
-        if (q[static_cast<int>(k)] < d.q_min[k] - 1e-12 || q[static_cast<int>(k)] > d.q_max[k] + 1e-12)
+        if (q[static_cast<int>(k)] < d.q_min[k] - 1e-12 ||
+            q[static_cast<int>(k)] > d.q_max[k] + 1e-12)
           return described + " puts finger " + d.name + " joint " + std::to_string(k) + " at " +
-                 fixed(q[static_cast<int>(k)] / kRad) + " deg, outside its limits [" + fixed(d.q_min[k] / kRad) + ", " +
-                 fixed(d.q_max[k] / kRad) + "] deg";
+                 fixed(q[static_cast<int>(k)] / kRad) + " deg, outside its limits [" +
+                 fixed(d.q_min[k] / kRad) + ", " + fixed(d.q_max[k] / kRad) + "] deg";
       out.fingers.push_back(q);
     }
     return std::nullopt;
   }
 
   static std::string millimetres(const Eigen::Vector3d& p) {
-    return "(" + fixed(p.x() * 1e3) + ", " + fixed(p.y() * 1e3) + ", " + fixed(p.z() * 1e3) + ") mm";
+    return "(" + fixed(p.x() * 1e3) + ", " + fixed(p.y() * 1e3) + ", " + fixed(p.z() * 1e3) +
+           ") mm";
   }
 
   const Program& program_;
@@ -397,21 +421,26 @@ class Interpreter {
 
 }  // namespace
 
-std::optional<modeling::HandConfiguration> namedHandPosture(const std::string& name, const modeling::HandModel& hand) {
+std::optional<modeling::HandConfiguration> namedHandPosture(const std::string& name,
+                                                            const modeling::HandModel& hand) {
   const auto it = postureTable().find(toLower(name));
   if (it == postureTable().end()) return std::nullopt;
   modeling::HandConfiguration c = uniform(hand, it->second);
   for (std::size_t f = 0; f < hand.fingerCount(); ++f)
     for (std::size_t k = 0; k < 4; ++k)
-      c.fingers[f][static_cast<int>(k)] = std::clamp(c.fingers[f][static_cast<int>(k)], hand.finger(f).q_min[k], hand.finger(f).q_max[k]);
+      c.fingers[f][static_cast<int>(k)] = std::clamp(
+          c.fingers[f][static_cast<int>(k)], hand.finger(f).q_min[k], hand.finger(f).q_max[k]);
   return c;
 }
 
-GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandConfiguration& target, double default_force) {
+GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandConfiguration& target,
+                             double default_force) {
   GraspRequest request;
   request.target = target;
   for (std::size_t f = 0; f < request.max_force.size(); ++f)
-    request.max_force[f] = command.force.empty() ? default_force : command.force[std::min(f, command.force.size() - 1)].value;
+    request.max_force[f] = command.force.empty()
+                               ? default_force
+                               : command.force[std::min(f, command.force.size() - 1)].value;
   request.allowed.fill(command.touch.empty());
   for (const auto& segment : command.touch)
     if (const auto s = parseHandSegment(segment.value)) request.allowed[maskIndex(*s)] = true;
@@ -420,13 +449,13 @@ GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandCo
 }
 
 std::string formatRunError(const RunMessage& e) {
-  return e.location.file + ":" + std::to_string(e.location.line) + ":" + std::to_string(e.location.column) + ": " +
-         e.command + ": " + e.message;
+  return e.location.file + ":" + std::to_string(e.location.line) + ":" +
+         std::to_string(e.location.column) + ": " + e.command + ": " + e.message;
 }
 
 std::string formatRunWarning(const RunMessage& w) {
-  return w.location.file + ":" + std::to_string(w.location.line) + ":" + std::to_string(w.location.column) +
-         ": warning: " + w.command + ": " + w.message;
+  return w.location.file + ":" + std::to_string(w.location.line) + ":" +
+         std::to_string(w.location.column) + ": warning: " + w.command + ": " + w.message;
 }
 
 RunResult runProgram(const Program& program, Simulator& simulator, HighLevelExpander* expander) {

@@ -14,12 +14,14 @@ namespace srps::control {
 
 // The hand postures GRASP knows by name (defaultHandPostures()), in radians for a hand with
 // three fingers: nullopt for a name that is not one of them.
-std::optional<modeling::HandConfiguration> namedHandPosture(const std::string& name, const modeling::HandModel& hand);
+std::optional<modeling::HandConfiguration> namedHandPosture(const std::string& name,
+                                                            const modeling::HandModel& hand);
 
 // What `GRASP posture [FORCE ...] [TOUCH ...]` asks of the simulator, the posture resolved to
 // `target`: the force limits (one for every finger, or one each; default_force without FORCE),
 // the segments TOUCH allows (all without it) and whether the fingers are meant to touch.
-GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandConfiguration& target, double default_force);
+GraspRequest graspRequestFor(const GraspCommand& command, const modeling::HandConfiguration& target,
+                             double default_force);
 
 // A run-time error or warning, at the statement that caused it.
 struct RunMessage {
@@ -67,7 +69,8 @@ class HighLevelExpander {
  public:
   virtual ~HighLevelExpander() = default;
   // `legs`: the VIA targets in order, then the target.
-  virtual Expansion goin(const GoinCommand& command, const std::vector<ResolvedTarget>& legs, Simulator& simulator) = 0;
+  virtual Expansion goin(const GoinCommand& command, const std::vector<ResolvedTarget>& legs,
+                         Simulator& simulator) = 0;
   virtual Expansion graspin(const GraspinCommand& command, Simulator& simulator) = 0;
 };
 
@@ -76,6 +79,7 @@ class HighLevelExpander {
 // TOUCH, PINCH, SNAP, GRIP and OPEN. GOIN and GRASPIN are handed to `expander` and the lines it
 // returns run in their place; without one they are errors. Stops at the first error, which
 // names the line, the command and what went wrong.
-RunResult runProgram(const Program& program, Simulator& simulator, HighLevelExpander* expander = nullptr);
+RunResult runProgram(const Program& program, Simulator& simulator,
+                     HighLevelExpander* expander = nullptr);
 
 }  // namespace srps::control

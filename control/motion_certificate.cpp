@@ -26,40 +26,49 @@ const char* describe(CertificateStatus status) {
   return "unknown";
 }
 
-MotionCertifier::MotionCertifier(const modeling::RobotClearance& clearance, MotionCertificateOptions options)
+MotionCertifier::MotionCertifier(const modeling::RobotClearance& clearance,
+                                 MotionCertificateOptions options)
     : clearance_(clearance), options_(std::move(options)) {}
 
 double tiltFromUp(const TiltLimit& limit, const Eigen::Matrix3d& world_R_palm) {
-  return std::acos(std::clamp((world_R_palm * limit.palm_axis).normalized().dot(limit.up), -1.0, 1.0));
+  return std::acos(
+      std::clamp((world_R_palm * limit.palm_axis).normalized().dot(limit.up), -1.0, 1.0));
 }
 
 double MotionCertifier::tilt(const modeling::PumaJoints& q) const {
-  return options_.tilt ? tiltFromUp(*options_.tilt, clearance_.robot().world_T_palm(q).linear()) : 0.0;
+  return options_.tilt ? tiltFromUp(*options_.tilt, clearance_.robot().world_T_palm(q).linear())
+                       : 0.0;
 }
 
-MotionCertifier::Sample MotionCertifier::evaluate(const modeling::PumaJoints& q, MotionCertificate& certificate) const {
+MotionCertifier::Sample MotionCertifier::evaluate(const modeling::PumaJoints& q,
+                                                  MotionCertificate& certificate) const {
   Sample s;
   s.q = q;
   clearance_.clearance(q, s.report);
   ++certificate.evaluations;
-  for (double d : s.report.part) certificate.least_clearance = std::min(certificate.least_clearance, d);
-  for (double d : s.report.self_pair) certificate.least_clearance = std::min(certificate.least_clearance, d);
+  for (double d : s.report.part)
+    certificate.least_clearance = std::min(certificate.least_clearance, d);
+  for (double d : s.report.self_pair)
+    certificate.least_clearance = std::min(certificate.least_clearance, d);
   if (options_.tilt) s.tilt_margin = options_.tilt->max_angle - tilt(q);
   return s;
 }
 
-std::optional<CertificateStatus> MotionCertifier::failure(const Sample& s, MotionCertificate& certificate) const {
+std::optional<CertificateStatus> MotionCertifier::failure(const Sample& s,
+                                                          MotionCertificate& certificate) const {
   const double margin = options_.min_clearance;
   for (std::size_t p = 0; p < s.report.part.size(); ++p)
     if (s.report.part[p] < margin) {
-      certificate.what = clearance_.partName(p) + " and " + clearance_.world().name(s.report.nearest_body[p]);
+      certificate.what =
+          clearance_.partName(p) + " and " + clearance_.world().name(s.report.nearest_body[p]);
       return s.report.part[p] <= 0.0 ? CertificateStatus::collides : CertificateStatus::too_close;
     }
   for (std::size_t k = 0; k < s.report.self_pair.size(); ++k)
     if (s.report.self_pair[k] < margin) {
       const auto [a, b] = clearance_.selfPair(k);
       certificate.what = clearance_.partName(a) + " and " + clearance_.partName(b);
-      return s.report.self_pair[k] <= 0.0 ? CertificateStatus::collides : CertificateStatus::too_close;
+      return s.report.self_pair[k] <= 0.0 ? CertificateStatus::collides
+                                          : CertificateStatus::too_close;
     }
   if (s.tilt_margin < 0.0) {
     certificate.what = "the carried object's axis";
@@ -68,7 +77,8 @@ std::optional<CertificateStatus> MotionCertifier::failure(const Sample& s, Motio
   return std::nullopt;
 }
 
-bool MotionCertifier::segment(const Sample& a, const Sample& b, int depth, MotionCertificate& certificate) const {
+bool MotionCertifier::segment(const Sample& a, const Sample& b, int depth,
+                              MotionCertificate& certificate) const {
   std::vector<double> moved;
   clearance_.displacements(a.q, b.q, moved);
   const double margin = 2.0 * options_.min_clearance;
@@ -81,7 +91,8 @@ bool MotionCertifier::segment(const Sample& a, const Sample& b, int depth, Motio
     for (std::size_t k = 0; k < relative.size() && proven; ++k)
       proven = a.report.self_pair[k] + b.report.self_pair[k] - relative[k] >= margin;
   }
-  if (proven && options_.tilt) proven = a.tilt_margin + b.tilt_margin - (b.q - a.q).cwiseAbs().sum() >= 0.0;
+  if (proven && options_.tilt)
+    proven = a.tilt_margin + b.tilt_margin - (b.q - a.q).cwiseAbs().sum() >= 0.0;
   if (proven) return true;
   const Sample middle = evaluate(0.5 * (a.q + b.q), certificate);
   if (const auto failed = failure(middle, certificate)) {
@@ -98,7 +109,8 @@ bool MotionCertifier::segment(const Sample& a, const Sample& b, int depth, Motio
   return segment(a, middle, depth + 1, certificate) && segment(middle, b, depth + 1, certificate);
 }
 
-MotionCertificate MotionCertifier::certify(const std::vector<modeling::PumaJoints>& waypoints) const {
+MotionCertificate MotionCertifier::certify(
+    const std::vector<modeling::PumaJoints>& waypoints) const {
   MotionCertificate certificate;
   certificate.least_clearance = std::numeric_limits<double>::infinity();
   if (waypoints.empty()) return certificate;
@@ -122,7 +134,8 @@ MotionCertificate MotionCertifier::certify(const std::vector<modeling::PumaJoint
   return certificate;
 }
 
-MotionCertificate MotionCertifier::certify(const modeling::PumaJoints& from, const modeling::PumaJoints& to) const {
+MotionCertificate MotionCertifier::certify(const modeling::PumaJoints& from,
+                                           const modeling::PumaJoints& to) const {
   return certify(std::vector<modeling::PumaJoints>{from, to});
 }
 

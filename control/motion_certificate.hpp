@@ -33,10 +33,10 @@ struct MotionCertificateOptions {
 };
 
 enum class CertificateStatus {
-  free,          // proven: nothing comes nearer than min_clearance, the tilt stays within its limit
-  collides,      // a configuration on the motion overlaps something
-  too_close,     // a configuration on the motion comes nearer than min_clearance
-  tilts,         // a configuration on the motion tilts the carried object past its limit
+  free,       // proven: nothing comes nearer than min_clearance, the tilt stays within its limit
+  collides,   // a configuration on the motion overlaps something
+  too_close,  // a configuration on the motion comes nearer than min_clearance
+  tilts,      // a configuration on the motion tilts the carried object past its limit
 };
 
 struct MotionCertificate {

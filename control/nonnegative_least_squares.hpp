@@ -14,6 +14,7 @@ struct NonnegativeLeastSquares {
 // Squares Problems, 1974, ch. 23): variables leave the zero set one at a time, the one whose
 // gradient promises most, and the unconstrained least-squares step on the free set is cut back
 // where it would make a free variable negative. Finite: at most 3·columns outer steps here.
-NonnegativeLeastSquares solveNonnegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b);
+NonnegativeLeastSquares solveNonnegativeLeastSquares(const Eigen::MatrixXd& a,
+                                                     const Eigen::VectorXd& b);
 
 }  // namespace srps::control

@@ -313,8 +313,8 @@ class Parser {
         c.force.push_back(number("FORCE", "a force in N"));
         while (peek().kind == TokenKind::Number) c.force.push_back(number("FORCE", "a force in N"));
         if (c.force.size() != 1 && c.force.size() != static_cast<std::size_t>(kFingers))
-          fail(peek(), "FORCE expects one force in N, or one per finger (" + std::to_string(kFingers) + "), got " +
-                           std::to_string(c.force.size()));
+          fail(peek(), "FORCE expects one force in N, or one per finger (" +
+                           std::to_string(kFingers) + "), got " + std::to_string(c.force.size()));
       } else if (isKeyword(option, "TOUCH")) {
         if (touch_seen) fail(option, "GRASP: TOUCH given twice");
         touch_seen = true;

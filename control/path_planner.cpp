@@ -16,8 +16,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 namespace srps::control {
@@ -28,7 +28,9 @@ namespace og = ompl::geometric;
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 // A number for messages: 1 mm, 2.5 s (up to three decimals, trailing zeros dropped).
 std::string shortNumber(double value) {
@@ -44,7 +46,8 @@ std::string shortNumber(double value) {
 // before the first generator exists; every generator here gets its own seed instead, derived from
 // the request's, so that each plan repeats whatever ran before it in the process.
 std::uint_fast32_t derivedSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + stream * 0xBF58476D1CE4E5B9ULL + 0x94D049BB133111EBULL;
+  std::uint64_t z =
+      seed * 0x9E3779B97F4A7C15ULL + stream * 0xBF58476D1CE4E5B9ULL + 0x94D049BB133111EBULL;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   z ^= z >> 31;
@@ -68,7 +71,8 @@ void setJoints(ob::State* state, const modeling::PumaJoints& q) {
 class ArmChecker {
  public:
   explicit ArmChecker(const ArmWorld& arm)
-      : arm_(arm), checker_(*arm.robot, *arm.world, arm.support, arm.support_up, arm.support_height) {
+      : arm_(arm),
+        checker_(*arm.robot, *arm.world, arm.support, arm.support_up, arm.support_height) {
     if (arm_.carried) saved_pose_ = arm_.world->pose(arm_.carried->world_body);
   }
   ~ArmChecker() {
@@ -85,13 +89,14 @@ class ArmChecker {
       query.world_T_held = arm_.robot->world_T_palm(q) * arm_.carried->palm_T_object;
       query.held_mesh = arm_.carried_mesh;
     }
-    if (const auto pair = checker_.check(q, arm_.hand, query)) return pair->first + " and " + pair->second;
+    if (const auto pair = checker_.check(q, arm_.hand, query))
+      return pair->first + " and " + pair->second;
     if (arm_.tilt) {
       const double tilt = tiltFromUp(*arm_.tilt, arm_.robot->world_T_palm(q).linear());
       if (tilt > arm_.tilt->max_angle)
         return "the carried object tilted " + shortNumber(tilt * 180.0 / 3.14159265358979323846) +
-               " deg from up, past its limit of " + shortNumber(arm_.tilt->max_angle * 180.0 / 3.14159265358979323846) +
-               " deg";
+               " deg from up, past its limit of " +
+               shortNumber(arm_.tilt->max_angle * 180.0 / 3.14159265358979323846) + " deg";
     }
     return std::nullopt;
   }
@@ -104,7 +109,8 @@ class ArmChecker {
 
 class Validity : public ob::StateValidityChecker {
  public:
-  Validity(const ob::SpaceInformationPtr& si, ArmChecker& checker) : ob::StateValidityChecker(si), checker_(checker) {}
+  Validity(const ob::SpaceInformationPtr& si, ArmChecker& checker)
+      : ob::StateValidityChecker(si), checker_(checker) {}
   bool isValid(const ob::State* state) const override {
     return si_->satisfiesBounds(state) && !checker_.collision(jointsOf(state));
   }
@@ -117,9 +123,13 @@ class Validity : public ob::StateValidityChecker {
 // proves it free (the certified pass).
 class ArmMotionValidator : public ob::MotionValidator {
  public:
-  ArmMotionValidator(const ob::SpaceInformationPtr& si, const modeling::RobotModel& robot, ArmChecker& checker,
-                     double step, const MotionCertifier* certifier)
-      : ob::MotionValidator(si), robot_(robot), checker_(checker), step_(step), certifier_(certifier) {}
+  ArmMotionValidator(const ob::SpaceInformationPtr& si, const modeling::RobotModel& robot,
+                     ArmChecker& checker, double step, const MotionCertifier* certifier)
+      : ob::MotionValidator(si),
+        robot_(robot),
+        checker_(checker),
+        step_(step),
+        certifier_(certifier) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     if (certifier_) {
@@ -131,9 +141,11 @@ class ArmMotionValidator : public ob::MotionValidator {
     return checkMotion(s1, s2, unused);
   }
 
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
     const modeling::PumaJoints a = jointsOf(s1), b = jointsOf(s2);
-    const int steps = std::max(1, static_cast<int>(std::ceil(robot_.displacementBound(a, b) / step_)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(robot_.displacementBound(a, b) / step_)));
     for (int k = 1; k <= steps; ++k) {
       const double t = static_cast<double>(k) / steps;
       // Between two states within the joint limits, the whole segment is.
@@ -159,7 +171,8 @@ class ArmMotionValidator : public ob::MotionValidator {
 // Uniform joint samples from a seeded generator.
 class SeededJointSampler : public ob::RealVectorStateSampler {
  public:
-  SeededJointSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+  SeededJointSampler(const ob::StateSpace* space, std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
   }
 };
@@ -170,8 +183,9 @@ class SeededJointSampler : public ob::RealVectorStateSampler {
 // samples would meet a 15° limit about one time in sixty.
 class UprightSampler : public SeededJointSampler {
  public:
-  UprightSampler(const ob::StateSpace* space, std::uint_fast32_t seed, const modeling::RobotModel& robot,
-                 const Eigen::Matrix3d& world_R_palm, const Eigen::Vector3d& up)
+  UprightSampler(const ob::StateSpace* space, std::uint_fast32_t seed,
+                 const modeling::RobotModel& robot, const Eigen::Matrix3d& world_R_palm,
+                 const Eigen::Vector3d& up)
       : SeededJointSampler(space, seed), robot_(robot), world_R_palm_(world_R_palm), up_(up) {
     const Eigen::Isometry3d& base = robot_.arm().chain().world_T_base();
     centre_ = base.translation();
@@ -183,14 +197,19 @@ class UprightSampler : public SeededJointSampler {
     for (int attempt = 0; attempt < 32; ++attempt) {
       Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
       world_T_palm.translation() =
-          centre_ + reach_ * Eigen::Vector3d(rng_.uniformReal(-1, 1), rng_.uniformReal(-1, 1), rng_.uniformReal(-1, 1));
-      world_T_palm.linear() = Eigen::AngleAxisd(rng_.uniformReal(-M_PI, M_PI), up_).toRotationMatrix() * world_R_palm_;
+          centre_ + reach_ * Eigen::Vector3d(rng_.uniformReal(-1, 1), rng_.uniformReal(-1, 1),
+                                             rng_.uniformReal(-1, 1));
+      world_T_palm.linear() =
+          Eigen::AngleAxisd(rng_.uniformReal(-M_PI, M_PI), up_).toRotationMatrix() * world_R_palm_;
       const modeling::IkResult ik = arm.inverseKinematics(arm.flangePoseFor(world_T_palm));
       std::vector<const modeling::IkSolution*> within;
       for (const auto& s : ik.solutions)
         if (s.within_limits) within.push_back(&s);
       if (within.empty()) continue;
-      setJoints(state, within[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(within.size()) - 1))]->q);
+      setJoints(
+          state,
+          within[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(within.size()) - 1))]
+              ->q);
       return;
     }
     ob::RealVectorStateSampler::sampleUniform(state);
@@ -206,19 +225,22 @@ class UprightSampler : public SeededJointSampler {
 
 class SeededRrtConnect : public og::RRTConnect {
  public:
-  SeededRrtConnect(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::RRTConnect(si) {
+  SeededRrtConnect(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed)
+      : og::RRTConnect(si) {
     rng_.setLocalSeed(seed);
   }
 };
 
 class SeededSimplifier : public og::PathSimplifier {
  public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::PathSimplifier(si) {
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed)
+      : og::PathSimplifier(si) {
     rng_.setLocalSeed(seed);
   }
 };
 
-ob::PlannerPtr makePlanner(PathPlanner which, const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) {
+ob::PlannerPtr makePlanner(PathPlanner which, const ob::SpaceInformationPtr& si,
+                           std::uint_fast32_t seed) {
   switch (which) {
     case PathPlanner::bitrrt:
       return std::make_shared<og::BiTRRT>(si);
@@ -239,8 +261,9 @@ struct OmplOutcome {
 
 // One OMPL run: plan, simplify. `certifier` set: every motion is proven rather than sampled.
 OmplOutcome runOmpl(const ArmWorld& arm, ArmChecker& checker, const modeling::PumaJoints& start,
-                    const std::vector<modeling::PumaJoints>& goals, const PathPlanningOptions& options,
-                    const MotionCertifier* certifier, std::uint64_t pass, double time_left) {
+                    const std::vector<modeling::PumaJoints>& goals,
+                    const PathPlanningOptions& options, const MotionCertifier* certifier,
+                    std::uint64_t pass, double time_left) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   const modeling::DhChain& chain = arm.robot->arm().chain();
   auto space = std::make_shared<ob::RealVectorStateSpace>(6);
@@ -257,12 +280,14 @@ OmplOutcome runOmpl(const ArmWorld& arm, ArmChecker& checker, const modeling::Pu
   const Eigen::Matrix3d world_R_palm = robot.world_T_palm(start).linear();
   space->setStateSamplerAllocator([=, &robot](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     const std::uint_fast32_t sampler_seed = derivedSeed(seed, 100 * pass + 10 + (*sampler_count)++);
-    if (tilt) return std::make_shared<UprightSampler>(s, sampler_seed, robot, world_R_palm, tilt->up);
+    if (tilt)
+      return std::make_shared<UprightSampler>(s, sampler_seed, robot, world_R_palm, tilt->up);
     return std::make_shared<SeededJointSampler>(s, sampler_seed);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<Validity>(si, checker));
-  si->setMotionValidator(std::make_shared<ArmMotionValidator>(si, robot, checker, options.planning_step, certifier));
+  si->setMotionValidator(
+      std::make_shared<ArmMotionValidator>(si, robot, checker, options.planning_step, certifier));
   si->setup();
 
   auto problem = std::make_shared<ob::ProblemDefinition>(si);
@@ -279,13 +304,13 @@ OmplOutcome runOmpl(const ArmWorld& arm, ArmChecker& checker, const modeling::Pu
 
   OmplOutcome outcome;
   const Clock::time_point began = Clock::now();
-  const ob::PlannerPtr planner = makePlanner(options.planner, si, derivedSeed(seed, 100 * pass + 1));
+  const ob::PlannerPtr planner =
+      makePlanner(options.planner, si, derivedSeed(seed, 100 * pass + 1));
   planner->setProblemDefinition(problem);
   planner->setup();
   std::size_t iterations = 0;
-  const ob::PlannerTerminationCondition stop([&] {
-    return ++iterations > options.max_iterations || secondsSince(began) > time_left;
-  });
+  const ob::PlannerTerminationCondition stop(
+      [&] { return ++iterations > options.max_iterations || secondsSince(began) > time_left; });
   const ob::PlannerStatus status = planner->solve(stop);
   outcome.planning_seconds = secondsSince(began);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return outcome;
@@ -304,13 +329,15 @@ OmplOutcome runOmpl(const ArmWorld& arm, ArmChecker& checker, const modeling::Pu
     simplifier.reduceVertices(path);
   }
   outcome.simplification_seconds = secondsSince(simplifying);
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) outcome.waypoints.push_back(jointsOf(path.getState(i)));
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    outcome.waypoints.push_back(jointsOf(path.getState(i)));
   outcome.solved = true;
   return outcome;
 }
 
 modeling::RobotClearance clearanceOf(const ArmWorld& arm) {
-  return modeling::RobotClearance(*arm.robot, *arm.world, arm.hand, arm.carried, arm.hand_may_touch, arm.support);
+  return modeling::RobotClearance(*arm.robot, *arm.world, arm.hand, arm.carried, arm.hand_may_touch,
+                                  arm.support);
 }
 
 MotionCertificateOptions withTilt(const ArmWorld& arm, MotionCertificateOptions options) {
@@ -337,14 +364,16 @@ std::optional<std::string> armCollision(const ArmWorld& world, const modeling::P
   return checker.collision(q);
 }
 
-MotionCertificate certifyArmMotion(const ArmWorld& world, const std::vector<modeling::PumaJoints>& waypoints,
+MotionCertificate certifyArmMotion(const ArmWorld& world,
+                                   const std::vector<modeling::PumaJoints>& waypoints,
                                    const MotionCertificateOptions& options) {
   const modeling::RobotClearance clearance = clearanceOf(world);
   return MotionCertifier(clearance, withTilt(world, options)).certify(waypoints);
 }
 
 PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& start,
-                           const std::vector<modeling::PumaJoints>& goals, const PathPlanningOptions& options) {
+                           const std::vector<modeling::PumaJoints>& goals,
+                           const PathPlanningOptions& options) {
   const Clock::time_point began = Clock::now();
   PathPlanResult result;
   ArmChecker checker(arm);
@@ -354,8 +383,11 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
     result.statistics.seconds = secondsSince(began);
     return result;
   };
-  if (!arm.robot->arm().chain().withinLimits(start, 1e-9)) return finish(PathStatus::start_in_collision, "the start is outside the joint limits");
-  if (const auto collision = checker.collision(start)) return finish(PathStatus::start_in_collision, "collision between " + *collision + " at the start");
+  if (!arm.robot->arm().chain().withinLimits(start, 1e-9))
+    return finish(PathStatus::start_in_collision, "the start is outside the joint limits");
+  if (const auto collision = checker.collision(start))
+    return finish(PathStatus::start_in_collision,
+                  "collision between " + *collision + " at the start");
 
   std::vector<modeling::PumaJoints> free_goals;
   std::vector<std::size_t> goal_index;
@@ -366,11 +398,16 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
       free_goals.push_back(goals[g]);
       goal_index.push_back(g);
     } else if (first_goal_collision.empty()) {
-      first_goal_collision = collision ? "collision between " + *collision : std::string("outside the joint limits");
+      first_goal_collision =
+          collision ? "collision between " + *collision : std::string("outside the joint limits");
     }
   }
   if (free_goals.empty())
-    return finish(PathStatus::goal_in_collision, (goals.size() == 1 ? "the goal: " : "every goal configuration (" + std::to_string(goals.size()) + "), the first: ") + first_goal_collision);
+    return finish(PathStatus::goal_in_collision,
+                  (goals.size() == 1 ? "the goal: "
+                                     : "every goal configuration (" + std::to_string(goals.size()) +
+                                           "), the first: ") +
+                      first_goal_collision);
 
   const modeling::RobotClearance clearance = clearanceOf(arm);
   const MotionCertifier certifier(clearance, withTilt(arm, options.certificate));
@@ -392,8 +429,10 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
   // The straight motion first: most moves in an open cell need no planning.
   const MotionCertificate start_proof = certified({start});
   if (!start_proof.proven())
-    return finish(PathStatus::start_in_collision, "the start keeps less than " + shortNumber(options.certificate.min_clearance * 1e3) +
-                                                      " mm between " + start_proof.what + ", so no motion from it can be proven free");
+    return finish(PathStatus::start_in_collision,
+                  "the start keeps less than " +
+                      shortNumber(options.certificate.min_clearance * 1e3) + " mm between " +
+                      start_proof.what + ", so no motion from it can be proven free");
   // A goal nearer anything than the margin cannot be reached by a proven motion: dropped here, so
   // that planning does not spend its budget on it.
   std::string first_close_goal;
@@ -405,8 +444,10 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
     goal_index.erase(goal_index.begin() + static_cast<std::ptrdiff_t>(g));
   }
   if (free_goals.empty())
-    return finish(PathStatus::goal_in_collision, "the goal keeps less than " + shortNumber(options.certificate.min_clearance * 1e3) +
-                                                     " mm between " + first_close_goal + ", so no motion into it can be proven free");
+    return finish(PathStatus::goal_in_collision,
+                  "the goal keeps less than " +
+                      shortNumber(options.certificate.min_clearance * 1e3) + " mm between " +
+                      first_close_goal + ", so no motion into it can be proven free");
   for (std::size_t g = 0; g < free_goals.size(); ++g) {
     const MotionCertificate proof = certified({start, free_goals[g]});
     if (proof.proven()) {
@@ -424,15 +465,18 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
   for (std::uint64_t pass = 0; pass < 2; ++pass) {
     const double time_left = options.plan_time - secondsSince(began);
     if (time_left <= 0.0) {
-      failure += (failure.empty() ? "" : "; ") + std::string("no time left to plan again with proven motions");
+      failure += (failure.empty() ? "" : "; ") +
+                 std::string("no time left to plan again with proven motions");
       break;
     }
-    const OmplOutcome outcome = runOmpl(arm, checker, start, free_goals, options, pass == 0 ? nullptr : &certifier, pass, time_left);
+    const OmplOutcome outcome = runOmpl(arm, checker, start, free_goals, options,
+                                        pass == 0 ? nullptr : &certifier, pass, time_left);
     result.statistics.planning_seconds += outcome.planning_seconds;
     result.statistics.simplification_seconds += outcome.simplification_seconds;
     if (!outcome.solved) {
-      failure += (failure.empty() ? "" : "; planning again with proven motions: ") + std::string("no path found within ") +
-                 shortNumber(options.plan_time) + " s or " + std::to_string(options.max_iterations) + " iterations";
+      failure += (failure.empty() ? "" : "; planning again with proven motions: ") +
+                 std::string("no path found within ") + shortNumber(options.plan_time) + " s or " +
+                 std::to_string(options.max_iterations) + " iterations";
       break;
     }
     const MotionCertificate proof = certified(outcome.waypoints);
@@ -443,8 +487,10 @@ PathPlanResult planArmPath(const ArmWorld& arm, const modeling::PumaJoints& star
       result.statistics.least_clearance = proof.least_clearance;
       return finish(PathStatus::found, "");
     }
-    failure += (failure.empty() ? "" : "; ") + std::string("the path found could not be proven free: segment ") +
-               std::to_string(proof.segment + 1) + " " + describe(proof.status) + " (" + proof.what + ")";
+    failure += (failure.empty() ? "" : "; ") +
+               std::string("the path found could not be proven free: segment ") +
+               std::to_string(proof.segment + 1) + " " + describe(proof.status) + " (" +
+               proof.what + ")";
   }
   return finish(PathStatus::no_path, failure);
 }

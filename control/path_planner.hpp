@@ -38,14 +38,16 @@ const char* toString(PathPlanner planner);
 
 struct PathPlanningOptions {
   PathPlanner planner = PathPlanner::rrt_connect;
-  double plan_time = 5.0;              // s of wall time at most
-  std::size_t max_iterations = 20000;  // planner iterations at most: the bound that keeps results seeded
+  double plan_time = 5.0;  // s of wall time at most
+  std::size_t max_iterations =
+      20000;  // planner iterations at most: the bound that keeps results seeded
   std::uint64_t seed = 1;
   // While planning, motions are checked at configurations no more than this far apart in
   // robot motion (m, RobotModel::displacementBound); the emitted path is then proven free, so the
   // step trades planning time against paths whose proof fails and are planned again. On 100
-  // queries among 12 obstacles (path_planning_bench, one shortcut pass) the median time was 12.3 ms at
-  // 0.01, 2.9 ms at 0.06, 2.1 ms at 0.12 and 1.7 ms at 0.2, planning again on 1, 3, 5 and 9 of them.
+  // queries among 12 obstacles (path_planning_bench, one shortcut pass) the median time was 12.3 ms
+  // at 0.01, 2.9 ms at 0.06, 2.1 ms at 0.12 and 1.7 ms at 0.2, planning again on 1, 3, 5 and 9 of
+  // them.
   double planning_step = 0.2;
   // OMPL's PathSimplifier: vertex reduction and two shortcutting passes (false: the path as
   // planned).
@@ -61,8 +63,9 @@ enum class PathStatus {
 };
 
 struct PathStatistics {
-  bool direct = false;      // the straight joint-space motion was proven free: no planning
-  bool fallback = false;    // the fast plan's proof failed, and planning again with proven motions was needed
+  bool direct = false;  // the straight joint-space motion was proven free: no planning
+  bool fallback =
+      false;  // the fast plan's proof failed, and planning again with proven motions was needed
   double planning_seconds = 0.0;
   double simplification_seconds = 0.0;
   double certification_seconds = 0.0;
@@ -75,8 +78,8 @@ struct PathPlanResult {
   PathStatus status = PathStatus::no_path;
   // From the start to the goal reached, every segment proven free (status found).
   std::vector<modeling::PumaJoints> waypoints;
-  std::size_t goal = 0;   // index of the goal configuration reached
-  std::string message;    // why not, naming the bodies
+  std::size_t goal = 0;  // index of the goal configuration reached
+  std::string message;   // why not, naming the bodies
   PathStatistics statistics;
 };
 
@@ -87,14 +90,16 @@ struct PathPlanResult {
 // every segment proven free by MotionCertifier; a path whose proof fails is planned again with
 // the proof as OMPL's motion validator. Seeded: the same inputs give the same path.
 PathPlanResult planArmPath(const ArmWorld& world, const modeling::PumaJoints& start,
-                           const std::vector<modeling::PumaJoints>& goals, const PathPlanningOptions& options = {});
+                           const std::vector<modeling::PumaJoints>& goals,
+                           const PathPlanningOptions& options = {});
 
 // The collision checker's verdict at one configuration of the arm world: nullopt when free, else
 // "F1.3 and table" (or the carried object's tilt).
 std::optional<std::string> armCollision(const ArmWorld& world, const modeling::PumaJoints& q);
 
 // The certificate of a polyline in the arm world.
-MotionCertificate certifyArmMotion(const ArmWorld& world, const std::vector<modeling::PumaJoints>& waypoints,
+MotionCertificate certifyArmMotion(const ArmWorld& world,
+                                   const std::vector<modeling::PumaJoints>& waypoints,
                                    const MotionCertificateOptions& options = {});
 
 }  // namespace srps::control

@@ -11,11 +11,13 @@ namespace {
 
 class PlannerExpander : public HighLevelExpander {
  public:
-  PlannerExpander(const CompileOptions& options, CompileStatistics& statistics) : options_(options), statistics_(statistics) {
+  PlannerExpander(const CompileOptions& options, CompileStatistics& statistics)
+      : options_(options), statistics_(statistics) {
     path_.seed = options.seed;
   }
 
-  Expansion goin(const GoinCommand&, const std::vector<ResolvedTarget>& legs, Simulator& simulator) override {
+  Expansion goin(const GoinCommand&, const std::vector<ResolvedTarget>& legs,
+                 Simulator& simulator) override {
     PathPlanningOptions options = path_;
     options.seed = path_.seed + 104729 * goin_count_++;
     return expandGoin(legs, simulator, options, &statistics_.paths);
@@ -38,7 +40,8 @@ class PlannerExpander : public HighLevelExpander {
 
 }  // namespace
 
-CompileResult compileProgram(const Program& program, Simulator& simulator, const CompileOptions& options) {
+CompileResult compileProgram(const Program& program, Simulator& simulator,
+                             const CompileOptions& options) {
   const auto began = std::chrono::steady_clock::now();
   CompileResult result;
   PlannerExpander expander(options, result.statistics);
@@ -54,12 +57,14 @@ CompileResult compileProgram(const Program& program, Simulator& simulator, const
       for (const Statement& line : expanded->second) result.program.statements.push_back(line);
     }
   }
-  result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  result.statistics.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return result;
 }
 
 std::string printCompiledProgram(const Program& source, const CompileResult& compiled) {
-  std::string text = "; " + source.file + " compiled by srps: low-level lines only; each expansion follows a comment\n" +
+  std::string text = "; " + source.file +
+                     " compiled by srps: low-level lines only; each expansion follows a comment\n" +
                      "; naming the high-level line it replaces.\n";
   for (std::size_t i = 0; i < source.statements.size(); ++i) {
     const Statement& statement = source.statements[i];
@@ -68,7 +73,8 @@ std::string printCompiledProgram(const Program& source, const CompileResult& com
       text += printStatement(statement) + "\n";
       continue;
     }
-    text += "; " + source.file + ":" + std::to_string(locationOf(statement).line) + ": " + printStatement(statement) + "\n";
+    text += "; " + source.file + ":" + std::to_string(locationOf(statement).line) + ": " +
+            printStatement(statement) + "\n";
     for (const Statement& line : expanded->second) text += printStatement(line) + "\n";
   }
   return text;

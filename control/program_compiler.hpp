@@ -24,8 +24,8 @@ struct CompileStatistics {
 };
 
 struct CompileResult {
-  RunResult run;       // the simulated run of the program with its expansions
-  Program program;     // low-level only: the statements that ran, expansions in place
+  RunResult run;    // the simulated run of the program with its expansions
+  Program program;  // low-level only: the statements that ran, expansions in place
   CompileStatistics statistics;
   bool ok() const { return run.ok(); }
 };
@@ -34,7 +34,8 @@ struct CompileResult {
 // stands, has the planners replace it with low-level lines planned from the state the program
 // has brought the robot to; those lines then run like any other. The result holds only
 // low-level lines and has already been simulated once, start to end.
-CompileResult compileProgram(const Program& program, Simulator& simulator, const CompileOptions& options = {});
+CompileResult compileProgram(const Program& program, Simulator& simulator,
+                             const CompileOptions& options = {});
 
 // The compiled program as SRPS text: a header, then each line, every expansion preceded by a
 // comment naming the high-level line it replaces ("; pick.srps:12: GOIN place VIA above").

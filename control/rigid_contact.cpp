@@ -5,8 +5,9 @@
 
 namespace srps::control {
 
-std::optional<RigidTouch> touchOfSegment(const modeling::ContactSurface& surface, const Eigen::Vector3d& a,
-                                         const Eigen::Vector3d& b, double spacing) {
+std::optional<RigidTouch> touchOfSegment(const modeling::ContactSurface& surface,
+                                         const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                         double spacing) {
   const int gaps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
   std::optional<RigidTouch> best;
   for (int k = 0; k <= gaps; ++k) {
@@ -20,8 +21,8 @@ std::optional<RigidTouch> touchOfSegment(const modeling::ContactSurface& surface
   return best;
 }
 
-std::optional<RigidTouch> touchOfBoxFace(const modeling::ContactSurface& surface, const modeling::OrientedBox& box,
-                                         double spacing) {
+std::optional<RigidTouch> touchOfBoxFace(const modeling::ContactSurface& surface,
+                                         const modeling::OrientedBox& box, double spacing) {
   const Eigen::Vector3d& h = box.half_extents;
   const int nx = std::max(1, static_cast<int>(std::ceil(2.0 * h.x() / spacing)));
   const int ny = std::max(1, static_cast<int>(std::ceil(2.0 * h.y() / spacing)));
@@ -29,7 +30,8 @@ std::optional<RigidTouch> touchOfBoxFace(const modeling::ContactSurface& surface
   std::optional<RigidTouch> best;
   for (int i = 0; i <= nx; ++i)
     for (int j = 0; j <= ny; ++j) {
-      const Eigen::Vector3d local(-h.x() + 2.0 * h.x() * i / nx, -h.y() + 2.0 * h.y() * j / ny, h.z());
+      const Eigen::Vector3d local(-h.x() + 2.0 * h.x() * i / nx, -h.y() + 2.0 * h.y() * j / ny,
+                                  h.z());
       const auto closest = surface.caster().closestPoint(box.world_T_box * local);
       if (closest && (!best || closest->distance < best->surface.distance))
         best = RigidTouch{*closest, -face_normal};

@@ -17,13 +17,14 @@ struct RigidTouch {
 
 // Nearest to a capsule's axis a–b (its radius does not move the nearest point): the surface's
 // closest point to axis points `spacing` apart, the nearest kept.
-std::optional<RigidTouch> touchOfSegment(const modeling::ContactSurface& surface, const Eigen::Vector3d& a,
-                                         const Eigen::Vector3d& b, double spacing = 0.0005);
+std::optional<RigidTouch> touchOfSegment(const modeling::ContactSurface& surface,
+                                         const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                         double spacing = 0.0005);
 
 // Nearest to the face of `box` whose outward normal is the box's +z axis (the palm's grasping
 // face), sampled on a grid `spacing` apart; the face pushes along its normal, so `outward` is
 // the face's normal turned back.
-std::optional<RigidTouch> touchOfBoxFace(const modeling::ContactSurface& surface, const modeling::OrientedBox& box,
-                                         double spacing = 0.002);
+std::optional<RigidTouch> touchOfBoxFace(const modeling::ContactSurface& surface,
+                                         const modeling::OrientedBox& box, double spacing = 0.002);
 
 }  // namespace srps::control

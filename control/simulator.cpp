@@ -14,12 +14,15 @@ namespace srps::control {
 namespace {
 
 // The fingers' phalanges and fingertips (and, with `palm`, the palm) as robot bodies at a posture.
-std::vector<modeling::RobotBody> handParts(const modeling::HandModel& hand, const Eigen::Isometry3d& world_T_palm,
+std::vector<modeling::RobotBody> handParts(const modeling::HandModel& hand,
+                                           const Eigen::Isometry3d& world_T_palm,
                                            const modeling::HandConfiguration& posture, bool palm) {
   const modeling::HandBodies bodies = hand.bodies(world_T_palm, posture);
   std::vector<modeling::RobotBody> parts;
-  for (const auto& p : bodies.phalanges) parts.push_back({p.segment, p.capsule, modeling::RobotModel::kHandLink});
-  for (const auto& t : bodies.fingertips) parts.push_back({t.segment, t.sphere, modeling::RobotModel::kHandLink});
+  for (const auto& p : bodies.phalanges)
+    parts.push_back({p.segment, p.capsule, modeling::RobotModel::kHandLink});
+  for (const auto& t : bodies.fingertips)
+    parts.push_back({t.segment, t.sphere, modeling::RobotModel::kHandLink});
   if (palm) parts.push_back({"PALM", bodies.palm, modeling::RobotModel::kHandLink});
   return parts;
 }
@@ -33,7 +36,8 @@ std::string fixed(double value, int digits = 2) {
 }
 
 std::string millimetres(const Eigen::Vector3d& p) {
-  return "(" + fixed(p.x() * 1e3, 1) + ", " + fixed(p.y() * 1e3, 1) + ", " + fixed(p.z() * 1e3, 1) + ") mm";
+  return "(" + fixed(p.x() * 1e3, 1) + ", " + fixed(p.y() * 1e3, 1) + ", " + fixed(p.z() * 1e3, 1) +
+         ") mm";
 }
 
 std::string describe(const modeling::ArmConfiguration& c) {
@@ -44,12 +48,14 @@ std::string describe(const modeling::ArmConfiguration& c) {
 
 }  // namespace
 
-Simulator::Simulator(const modeling::Scene& scene, modeling::RobotModel robot, SimulationOptions options)
+Simulator::Simulator(const modeling::Scene& scene, modeling::RobotModel robot,
+                     SimulationOptions options)
     : scene_(scene), robot_(std::move(robot)), options_(std::move(options)) {
   bodies_ = modeling::addToCollisionWorld(scene_, world_);
   const Eigen::Vector3d up = scene_.support ? scene_.support->up : Eigen::Vector3d::UnitZ();
   const double height = scene_.support ? scene_.support->height : 0.0;
-  checker_ = std::make_unique<modeling::RobotCollisionChecker>(robot_, world_, bodies_.support, up, height);
+  checker_ = std::make_unique<modeling::RobotCollisionChecker>(robot_, world_, bodies_.support, up,
+                                                               height);
   for (const modeling::SceneObject& object : scene_.objects) {
     surfaces_.push_back(std::make_unique<modeling::ContactSurface>(object.mesh));
     object_poses_.push_back(object.world_T_object);
@@ -82,7 +88,8 @@ std::string Simulator::describeHand() const {
 
 std::string Simulator::segmentName(int finger, int phalanx) const {
   if (finger < 0) return "PALM";
-  return robot_.hand().finger(static_cast<std::size_t>(finger)).name + "." + std::to_string(phalanx);
+  return robot_.hand().finger(static_cast<std::size_t>(finger)).name + "." +
+         std::to_string(phalanx);
 }
 
 std::optional<std::size_t> Simulator::objectOfWorldBody(std::size_t body) const {
@@ -102,7 +109,8 @@ modeling::CollisionQuery Simulator::armQuery() const {
   return query;
 }
 
-std::optional<std::string> Simulator::collisionAt(const modeling::PumaJoints& q, const modeling::HandConfiguration& hand) {
+std::optional<std::string> Simulator::collisionAt(const modeling::PumaJoints& q,
+                                                  const modeling::HandConfiguration& hand) {
   modeling::CollisionQuery query = armQuery();
   if (held_) query.world_T_held = robot_.world_T_palm(q) * palm_T_held_;
   const auto pair = checker_->check(q, hand, query);
@@ -113,13 +121,15 @@ std::optional<std::string> Simulator::collisionAt(const modeling::PumaJoints& q,
 std::optional<std::string> Simulator::collisionMessage(const modeling::CollisionPair& pair) const {
   std::string message = "collision between " + pair.first + " and " + pair.second;
   if (!held_ && !contacts_.empty())
-    message += " (the hand touches '" + scene_.objects[contacts_.front().object].name + "' but does not hold it)";
+    message += " (the hand touches '" + scene_.objects[contacts_.front().object].name +
+               "' but does not hold it)";
   return message;
 }
 
 std::optional<std::string> Simulator::checkStart() {
   record(true);
-  if (auto collision = collisionAt(q_, hand_)) return *collision + " at " + describeArm() + " (the start)";
+  if (auto collision = collisionAt(q_, hand_))
+    return *collision + " at " + describeArm() + " (the start)";
   return std::nullopt;
 }
 
@@ -179,7 +189,8 @@ void Simulator::updateHolding() {
   const Eigen::Isometry3d& world_T_object = object_poses_[object];
   std::vector<HoldingContact> forces;
   for (const ActiveContact& c : contacts_) {
-    HoldingContact contact{world_T_object * c.contact.surface_point, world_T_object.linear() * c.force, model.mu};
+    HoldingContact contact{world_T_object * c.contact.surface_point,
+                           world_T_object.linear() * c.force, model.mu};
     if (!c.fingertip) {
       contact.rigid = true;
       contact.normal = -(world_T_object.linear() * c.contact.normal);  // it pushes into the object
@@ -187,7 +198,8 @@ void Simulator::updateHolding() {
     }
     forces.push_back(contact);
   }
-  holding_ = checkHolding(forces, world_T_object * model.centre_of_gravity, model.mass, options_.gravity);
+  holding_ =
+      checkHolding(forces, world_T_object * model.centre_of_gravity, model.mass, options_.gravity);
   if (holding_.holds) {
     held_ = object;
     palm_T_held_ = world_T_palm().inverse() * world_T_object;
@@ -228,7 +240,8 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
   const Eigen::Quaterniond r_start(world_T_start.linear()), r_goal(world_T_goal.linear());
   const double distance = (world_T_goal.translation() - world_T_start.translation()).norm();
   const double angle = r_start.angularDistance(r_goal);
-  const double duration = std::max(distance / options_.cartesian_speed, angle / options_.angular_speed);
+  const double duration =
+      std::max(distance / options_.cartesian_speed, angle / options_.angular_speed);
   const auto poseAt = [&](double s) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = (1.0 - s) * world_T_start.translation() + s * world_T_goal.translation();
@@ -242,7 +255,8 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
   std::optional<modeling::ArmConfiguration> branch;
   {
     const auto first = arm.nearestSolution(arm.flangePoseFor(world_T_start), q_);
-    if (first.solution && !first.solution->singularity.any()) branch = first.solution->configuration;
+    if (first.solution && !first.solution->singularity.any())
+      branch = first.solution->configuration;
   }
   double s = 0.0;
   double ds = std::min(1.0, options_.max_step / std::max(distance + 0.5 * angle, 1e-9));
@@ -252,8 +266,9 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
     const modeling::NearestIkResult ik = arm.nearestSolution(arm.flangePoseFor(pose), q_);
     if (!ik.solution) {
       record(true);
-      return "the straight line leaves the reachable workspace " + fixed(100.0 * next, 0) + "% of the way, palm at " +
-             millimetres(pose.translation()) + " (IK: " + std::string(modeling::describe(ik.status)) + ")";
+      return "the straight line leaves the reachable workspace " + fixed(100.0 * next, 0) +
+             "% of the way, palm at " + millimetres(pose.translation()) +
+             " (IK: " + std::string(modeling::describe(ik.status)) + ")";
     }
     const modeling::PumaJoints q = ik.solution->q;
     const double moved = robot_.displacementBound(q_, q);
@@ -264,29 +279,40 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
         // The joints would have to jump: near a singularity, where a joint's speed is unbounded.
         const modeling::SingularityReport sing = arm.singularities(q_);
         std::string near;
-        if (sing.wrist_measure < 0.05) near = "near a wrist singularity, |sin q5| = " + fixed(sing.wrist_measure, 4);
-        else if (sing.elbow_distance < 0.01) near = "near an elbow singularity, " + fixed(sing.elbow_distance * 1e3, 1) + " mm from it";
-        else if (sing.shoulder_distance < 0.01) near = "near a shoulder singularity, " + fixed(sing.shoulder_distance * 1e3, 1) + " mm from it";
-        else near = "the joints would jump to another branch";
-        return "the straight line cannot be followed continuously at palm " + millimetres(pose.translation()) + " (" +
-               near + ") at " + describeArm();
+        if (sing.wrist_measure < 0.05)
+          near = "near a wrist singularity, |sin q5| = " + fixed(sing.wrist_measure, 4);
+        else if (sing.elbow_distance < 0.01)
+          near =
+              "near an elbow singularity, " + fixed(sing.elbow_distance * 1e3, 1) + " mm from it";
+        else if (sing.shoulder_distance < 0.01)
+          near = "near a shoulder singularity, " + fixed(sing.shoulder_distance * 1e3, 1) +
+                 " mm from it";
+        else
+          near = "the joints would jump to another branch";
+        return "the straight line cannot be followed continuously at palm " +
+               millimetres(pose.translation()) + " (" + near + ") at " + describeArm();
       }
       continue;
     }
     if (branch && ik.solution->configuration != *branch && !ik.solution->singularity.any()) {
       // The eight branches meet only at singularities: changing one means passing through it.
       const modeling::ArmConfiguration& to = ik.solution->configuration;
-      const char* which = to.shoulder != branch->shoulder ? "shoulder" : to.elbow != branch->elbow ? "elbow" : "wrist";
+      const char* which = to.shoulder != branch->shoulder ? "shoulder"
+                          : to.elbow != branch->elbow     ? "elbow"
+                                                          : "wrist";
       record(true);
-      return std::string("the straight line passes a ") + which + " singularity: it needs a branch switch (" +
-             describe(*branch) + " to " + describe(to) + ") at palm " + millimetres(pose.translation()) + ", " +
-             describeArm();
+      return std::string("the straight line passes a ") + which +
+             " singularity: it needs a branch switch (" + describe(*branch) + " to " +
+             describe(to) + ") at palm " + millimetres(pose.translation()) + ", " + describeArm();
     }
     // Ending on a singular pose (a J target such as "ready") is allowed; passing one is not.
     if (ik.solution->singularity.any() && next < 1.0) {
       record(true);
       const auto& sing = ik.solution->singularity;
-      return std::string("the straight line passes a ") + (sing.wrist ? "wrist" : sing.elbow ? "elbow" : "shoulder") +
+      return std::string("the straight line passes a ") +
+             (sing.wrist   ? "wrist"
+              : sing.elbow ? "elbow"
+                           : "shoulder") +
              " singularity at palm " + millimetres(pose.translation()) + ", " + describeArm();
     }
     if (auto collision = collisionAt(q, hand_)) {
@@ -315,19 +341,22 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
 
 // One finger's bodies against the world: what it touches and what it collides with.
 struct Simulator::FingerProbe {
-  std::optional<std::string> collision;  // with an obstacle, the support or a body not allowed
+  std::optional<std::string> collision;   // with an obstacle, the support or a body not allowed
   std::optional<std::string> blocked_by;  // another finger or the palm in the finger's way
-  int phalanx_contact = 0;               // the most proximal phalanx overlapping an object (0: none)
+  int phalanx_contact = 0;  // the most proximal phalanx overlapping an object (0: none)
   std::size_t phalanx_object = 0;
   std::optional<FingertipForce> tip;
   std::size_t tip_object = 0;
 };
 
-std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::vector<std::string>& warnings) {
+std::optional<std::string> Simulator::grasp(const GraspRequest& request,
+                                            std::vector<std::string>& warnings) {
   released_.reset();  // the hand closes again: its contacts are what it touches now
   const modeling::HandModel& hand = robot_.hand();
   const std::size_t fingers = hand.fingerCount();
-  if (request.target.fingers.size() != fingers) return "the posture has " + std::to_string(request.target.fingers.size()) + " fingers, the hand " + std::to_string(fingers);
+  if (request.target.fingers.size() != fingers)
+    return "the posture has " + std::to_string(request.target.fingers.size()) +
+           " fingers, the hand " + std::to_string(fingers);
   const Eigen::Isometry3d world_T_palm_now = world_T_palm();
   // Contacts made earlier by fingers that do not move stay; the moving fingers start afresh.
   std::vector<ActiveContact> kept;
@@ -379,7 +408,8 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
     }
     const modeling::Sphere& tip = bodies.fingertips[f].sphere;
     for (std::size_t w = 0; w < world_.size(); ++w) {
-      const modeling::RobotBody body{segmentName(static_cast<int>(f), 3), tip, modeling::RobotModel::kHandLink};
+      const modeling::RobotBody body{segmentName(static_cast<int>(f), 3), tip,
+                                     modeling::RobotModel::kHandLink};
       if (!checker_->overlaps(body, w)) continue;
       const auto object = objectOfWorldBody(w);
       if (!object) {
@@ -417,8 +447,10 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
   const modeling::HandConfiguration start = hand_;
   modeling::HandConfiguration goal = hand_;
   for (std::size_t f = 0; f < fingers; ++f)
-    if (request.moving[f]) goal.fingers[f] = request.target.fingers[f];
-    else state[f].done = true;
+    if (request.moving[f])
+      goal.fingers[f] = request.target.fingers[f];
+    else
+      state[f].done = true;
   const double bound = robot_.fingerDisplacementBound(start, goal);
   const int steps = std::max(1, static_cast<int>(std::ceil(bound / options_.finger_step)));
   double largest = 0.0;
@@ -444,7 +476,8 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
         if (!s.active[static_cast<std::size_t>(j)]) continue;
         const double remaining = goal.fingers[f][j] - previous[j];
         const double step = std::abs(s.step[j]);
-        q[j] = std::abs(remaining) <= step ? goal.fingers[f][j] : previous[j] + std::copysign(step, remaining);
+        q[j] = std::abs(remaining) <= step ? goal.fingers[f][j]
+                                           : previous[j] + std::copysign(step, remaining);
         moved = moved || q[j] != previous[j];
       }
       if (!moved) {
@@ -482,10 +515,13 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
         const Eigen::Isometry3d object_T_world = object_poses_[c.object].inverse();
         std::optional<RigidTouch> nearest;
         for (std::size_t j = 0; j < per_finger; ++j) {
-          if (std::max(static_cast<int>(j) - static_cast<int>(per_finger) + 4, 1) != c.phalanx) continue;
+          if (std::max(static_cast<int>(j) - static_cast<int>(per_finger) + 4, 1) != c.phalanx)
+            continue;
           const modeling::Capsule& capsule = at.phalanges[per_finger * f + j].capsule;
-          const auto touch = touchOfSegment(*surfaces_[c.object], object_T_world * capsule.a, object_T_world * capsule.b);
-          if (touch && (!nearest || touch->surface.distance < nearest->surface.distance)) nearest = touch;
+          const auto touch = touchOfSegment(*surfaces_[c.object], object_T_world * capsule.a,
+                                            object_T_world * capsule.b);
+          if (touch && (!nearest || touch->surface.distance < nearest->surface.distance))
+            nearest = touch;
         }
         if (nearest) {
           c.contact.surface_point = nearest->surface.point;
@@ -525,9 +561,10 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
           c.fingertip = true;
           c.object = p.tip_object;
           c.contact = p.tip->contact;
-          c.force = contactForce(p.tip->contact.penetration, p.tip->contact.normal,
-                                 s.done ? 0.0 : (p.tip->contact.depth - prior) / std::max(dt, 1e-12),
-                                 {model.stiffness, model.damping});
+          c.force =
+              contactForce(p.tip->contact.penetration, p.tip->contact.normal,
+                           s.done ? 0.0 : (p.tip->contact.depth - prior) / std::max(dt, 1e-12),
+                           {model.stiffness, model.damping});
           tips[f] = c;
         }
       } else {
@@ -548,7 +585,8 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
   for (ActiveContact& c : contacts_)
     if (c.fingertip) {
       const modeling::SceneObject& model = scene_.objects[c.object];
-      c.force = contactForce(c.contact.penetration, c.contact.normal, 0.0, {model.stiffness, model.damping});
+      c.force = contactForce(c.contact.penetration, c.contact.normal, 0.0,
+                             {model.stiffness, model.damping});
     }
   // The palm, where the grasp lets it touch (GRIP), bears on an object it rests against: one
   // finger step away or nearer (the closing fingers stop as near).
@@ -574,7 +612,8 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request, std::ve
   if (request.expect_contact)
     for (std::size_t f = 0; f < fingers; ++f)
       if (request.moving[f] && !state[f].touched)
-        warnings.push_back("finger " + hand.finger(f).name + " closed to its posture without touching anything");
+        warnings.push_back("finger " + hand.finger(f).name +
+                           " closed to its posture without touching anything");
   updateHolding();
   record(true);
   return std::nullopt;
@@ -585,7 +624,8 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
   const modeling::HandConfiguration start = hand_;
   // A segment touching an object when OPEN starts may go on touching it while it withdraws.
   std::set<std::pair<std::string, std::size_t>> touching;
-  for (const ActiveContact& c : contacts_) touching.insert({segmentName(c.finger, c.phalanx), c.object});
+  for (const ActiveContact& c : contacts_)
+    touching.insert({segmentName(c.finger, c.phalanx), c.object});
   const Eigen::Isometry3d palm = world_T_palm();
   const auto stepsTo = [&](const modeling::HandConfiguration& goal) {
     const double bound = robot_.fingerDisplacementBound(start, goal);
@@ -594,14 +634,17 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
   const auto postureAt = [&](const modeling::HandConfiguration& goal, int k, int steps) {
     modeling::HandConfiguration configuration = start;
     for (std::size_t f = 0; f < hand.fingerCount(); ++f)
-      configuration.fingers[f] = start.fingers[f] + (goal.fingers[f] - start.fingers[f]) * (static_cast<double>(k) / steps);
+      configuration.fingers[f] = start.fingers[f] + (goal.fingers[f] - start.fingers[f]) *
+                                                        (static_cast<double>(k) / steps);
     return configuration;
   };
   // The first collision of the opening motion to `goal`, at step `at` of `steps`.
-  const auto collisionOnTheWay = [&](const modeling::HandConfiguration& goal, int& at) -> std::optional<std::string> {
+  const auto collisionOnTheWay = [&](const modeling::HandConfiguration& goal,
+                                     int& at) -> std::optional<std::string> {
     const int steps = stepsTo(goal);
     for (int k = 1; k <= steps; ++k) {
-      for (const modeling::RobotBody& body : handParts(hand, palm, postureAt(goal, k, steps), false))
+      for (const modeling::RobotBody& body :
+           handParts(hand, palm, postureAt(goal, k, steps), false))
         for (std::size_t w = 0; w < world_.size(); ++w) {
           if (!checker_->overlaps(body, w)) continue;
           const auto object = objectOfWorldBody(w);
@@ -644,7 +687,9 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
       break;
     }
   }
-  const modeling::HandConfiguration goal = free_end ? *free_end : free_motion ? *free_motion : straight;
+  const modeling::HandConfiguration goal = free_end      ? *free_end
+                                           : free_motion ? *free_motion
+                                                         : straight;
   const int steps = stepsTo(goal);
   int collided_at = steps + 1;
   const std::optional<std::string> collision = collisionOnTheWay(goal, collided_at);
@@ -684,7 +729,9 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
           pose.pretranslate(-drop * up);
           world_.setPose(body, pose);
           for (std::size_t w = 0; w < world_.size(); ++w)
-            if (w != body && (!bodies_.support || w != *bodies_.support) && world_.bodiesOverlap(body, w)) return w;
+            if (w != body && (!bodies_.support || w != *bodies_.support) &&
+                world_.bodiesOverlap(body, w))
+              return w;
           return std::nullopt;
         };
         double drop = lowest;
@@ -705,14 +752,15 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
           if (d >= lowest) break;
         }
         if (drop > modeling::RobotCollisionChecker::kRestTolerance)
-          warnings.push_back("'" + model.name + "' was released " + fixed(drop * 1e3, 1) + " mm above '" + onto +
-                             "' and dropped onto it");
+          warnings.push_back("'" + model.name + "' was released " + fixed(drop * 1e3, 1) +
+                             " mm above '" + onto + "' and dropped onto it");
         object_poses_[object] = released;
         object_poses_[object].pretranslate(-drop * up);
         world_.setPose(body, object_poses_[object]);
       }
     } else {
-      warnings.push_back("'" + model.name + "' was released with no support below it; it stays where it is");
+      warnings.push_back("'" + model.name +
+                         "' was released with no support below it; it stays where it is");
     }
     checker_->refreshBounds();
   }
@@ -764,15 +812,16 @@ ArmWorld Simulator::armWorld() {
     arm.carried = carried;
     arm.carried_mesh = &object.mesh;
     if (object.orientation_constraint)
-      arm.tilt = TiltLimit{(palm_T_held_.linear() * object.orientation_constraint->axis).normalized(), arm.support_up,
-                           object.orientation_constraint->max_angle};
+      arm.tilt =
+          TiltLimit{(palm_T_held_.linear() * object.orientation_constraint->axis).normalized(),
+                    arm.support_up, object.orientation_constraint->max_angle};
   }
   return arm;
 }
 
 Simulator::Snapshot Simulator::snapshot() const {
-  return Snapshot{q_,      hand_,    time_,   trace_.size(), object_poses_, held_,        palm_T_held_,
-                  holding_, command_, line_,  recorded_q_,   recorded_hand_, contacts_, released_};
+  return Snapshot{q_,       hand_,    time_, trace_.size(), object_poses_,  held_,     palm_T_held_,
+                  holding_, command_, line_, recorded_q_,   recorded_hand_, contacts_, released_};
 }
 
 void Simulator::restore(const Snapshot& s) {
@@ -781,7 +830,8 @@ void Simulator::restore(const Snapshot& s) {
   time_ = s.time;
   trace_.resize(std::min(trace_.size(), s.trace_size));
   object_poses_ = s.object_poses;
-  for (std::size_t i = 0; i < object_poses_.size(); ++i) world_.setPose(bodies_.objects[i], object_poses_[i]);
+  for (std::size_t i = 0; i < object_poses_.size(); ++i)
+    world_.setPose(bodies_.objects[i], object_poses_[i]);
   checker_->refreshBounds();
   held_ = s.held;
   palm_T_held_ = s.palm_T_held;

@@ -28,15 +28,17 @@ struct SimulationOptions {
   double max_step = 0.002;
   // The same for finger motion (m): the resolution at which a phalanx finds its first contact.
   double finger_step = 0.0005;
-  double joint_speed = 1.0;        // rad/s of the fastest joint in GO
-  double cartesian_speed = 0.1;    // m/s of the palm in GOS
-  double angular_speed = 1.0;      // rad/s of the palm's turn in GOS
-  double finger_speed = 1.0;       // rad/s of the fastest finger joint
-  double default_force = 10.0;     // N: the largest contact force when GRASP gives no FORCE
-  double trace_spacing = 0.01;     // m of robot motion between recorded trace steps
+  double joint_speed = 1.0;      // rad/s of the fastest joint in GO
+  double cartesian_speed = 0.1;  // m/s of the palm in GOS
+  double angular_speed = 1.0;    // rad/s of the palm's turn in GOS
+  double finger_speed = 1.0;     // rad/s of the fastest finger joint
+  double default_force = 10.0;   // N: the largest contact force when GRASP gives no FORCE
+  double trace_spacing = 0.01;   // m of robot motion between recorded trace steps
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   // Where the arm is when the program starts: Corke's "ready", straight up, hand open.
-  modeling::PumaJoints start = (modeling::PumaJoints() << 0.0, 1.5707963267948966, -1.5707963267948966, 0.0, 0.0, 0.0).finished();
+  modeling::PumaJoints start =
+      (modeling::PumaJoints() << 0.0, 1.5707963267948966, -1.5707963267948966, 0.0, 0.0, 0.0)
+          .finished();
 };
 
 // A contact of the hand with an object, in the world, with its force on the object (eq. 2;
@@ -69,7 +71,7 @@ using SegmentMask = std::array<bool, 10>;
 struct GraspRequest {
   modeling::HandConfiguration target;
   std::array<double, 3> max_force{10.0, 10.0, 10.0};  // N, per finger
-  SegmentMask allowed{};    // fingertips may always touch the object
+  SegmentMask allowed{};                              // fingertips may always touch the object
   std::array<bool, 3> moving{true, true, true};
   // Whether every moving finger is meant to end on the object (a grasp, not a preshape):
   // fingers that close to their posture touching nothing are then reported.
@@ -83,7 +85,8 @@ struct GraspRequest {
 // configuration. Deterministic: the same calls give the same trace.
 class Simulator {
  public:
-  Simulator(const modeling::Scene& scene, modeling::RobotModel robot, SimulationOptions options = {});
+  Simulator(const modeling::Scene& scene, modeling::RobotModel robot,
+            SimulationOptions options = {});
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -133,15 +136,17 @@ class Simulator {
 
   // A contact the hand makes with an object, in the object's frame.
   struct ActiveContact {
-    int finger = 0;          // −1: the palm
+    int finger = 0;  // −1: the palm
     int phalanx = 0;
     bool fingertip = false;
     std::size_t object = 0;  // scene object index
     // Object frame. A fingertip's is eq. (1)'s; a phalanx's or the palm's (rigid, touching) has
     // the surface point nearest the part, `normal` pointing from it to the part, depth 0.
     modeling::FingertipContact contact;
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();  // object frame; a rigid contact's is not simulated
-    double max_force = 0.0;  // what a rigid contact can push with (the finger's limit; +∞ for the palm)
+    Eigen::Vector3d force =
+        Eigen::Vector3d::Zero();  // object frame; a rigid contact's is not simulated
+    double max_force =
+        0.0;  // what a rigid contact can push with (the finger's limit; +∞ for the palm)
   };
 
   // Everything a motion changes, so that a planner can try moves and take them back.
@@ -172,7 +177,8 @@ class Simulator {
   struct FingerProbe;
 
   modeling::CollisionQuery armQuery() const;
-  std::optional<std::string> collisionAt(const modeling::PumaJoints& q, const modeling::HandConfiguration& hand);
+  std::optional<std::string> collisionAt(const modeling::PumaJoints& q,
+                                         const modeling::HandConfiguration& hand);
   std::optional<std::string> collisionMessage(const modeling::CollisionPair& pair) const;
   void record(bool always);
   void updateHolding();

@@ -31,14 +31,15 @@ namespace srps::grasping {
 // sets, and so does ε (a ball about the origin inside the smaller space is inside the larger).
 //
 // The circumscribed generators as they are often written, n + (μ / cos(π/m)) u(θ_j), leave the
-// factor c out. They still bound ε from above: with s = 1/c > 1 they are s times a polygon P holding D_i, and a hull that holds
-// s·P and 0 holds P (L∞ always has 0; L1 has it when it has force closure, and when it has none
-// the halfspace through 0 that holds s·P holds P and D_i too, so the true ε is 0). But they sit at
-// f·n = 1 instead of c: for a common μ the whole space is exactly √(1 + μ²) times the tight one
-// (11.8 % at μ = 0.5) at every m, so the gap never closes and no tolerance is ever certified.
-// Both bounds here carry c. (Under the other reading of "true cone", the hull of every unit force
-// inside the cone, the unscaled pyramid truncated at f·n = 1 would be the natural upper bound,
-// but the inscribed primitives, which never reach n, would not converge to that either.)
+// factor c out. They still bound ε from above: with s = 1/c > 1 they are s times a polygon P
+// holding D_i, and a hull that holds s·P and 0 holds P (L∞ always has 0; L1 has it when it has
+// force closure, and when it has none the halfspace through 0 that holds s·P holds P and D_i too,
+// so the true ε is 0). But they sit at f·n = 1 instead of c: for a common μ the whole space is
+// exactly √(1 + μ²) times the tight one (11.8 % at μ = 0.5) at every m, so the gap never closes and
+// no tolerance is ever certified. Both bounds here carry c. (Under the other reading of "true
+// cone", the hull of every unit force inside the cone, the unscaled pyramid truncated at f·n = 1
+// would be the natural upper bound, but the inscribed primitives, which never reach n, would not
+// converge to that either.)
 
 namespace {
 

@@ -32,12 +32,14 @@ struct ContactRegions {
 };
 
 // The regions of `found`, a star from `search` with no fixed first arm. No random choice is made.
-ContactRegions contactRegions(const StarSearch& search, const StarGrasp& found, const ContactRegionOptions& options = {});
+ContactRegions contactRegions(const StarSearch& search, const StarGrasp& found,
+                              const ContactRegionOptions& options = {});
 
 // Every choice of one place per region but the found star's own, whose fingertips are apart
 // (StarSearch::apart): each a star about the found star's centre with its arms at the places
 // chosen. Their force closure is left to the caller, as for the star's.
-std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions& regions, const StarSearch& search);
+std::vector<StarGrasp> regionGrasps(const StarGrasp& found, const ContactRegions& regions,
+                                    const StarSearch& search);
 
 // A choice that moves one fingertip alone: arm `arm` to regions.places[arm][place] (place ≥ 1).
 struct SingleMove {
@@ -47,7 +49,8 @@ struct SingleMove {
 
 // Every place of every region that its fingertip may move to alone, the other two staying at
 // `seats`, with the fingertips still apart (StarSearch::apart); in arm, then place, order.
-std::vector<SingleMove> singleMoves(const ContactRegions& regions, const std::array<FingertipSeat, 3>& seats,
+std::vector<SingleMove> singleMoves(const ContactRegions& regions,
+                                    const std::array<FingertipSeat, 3>& seats,
                                     const StarSearch& search);
 
 // Per fingertip of a force grasp about the star centre `centre` (seats in arm order), the places
@@ -55,9 +58,9 @@ std::vector<SingleMove> singleMoves(const ContactRegions& regions, const std::ar
 // grasp still force closure: proved by the star's certificate or, where that cannot, by the L1
 // evaluation with `friction_edges` (torques about `centre_of_mass`). A placement tolerance: a
 // finger that lands at one of them instead of its seat still holds the object with the others.
-std::array<std::vector<FingertipSeat>, 3> singleMoveRegions(const StarSearch& search, const Eigen::Vector3d& centre,
-                                                            const std::array<FingertipSeat, 3>& seats,
-                                                            const Eigen::Vector3d& centre_of_mass, int friction_edges,
-                                                            const ContactRegionOptions& options = {});
+std::array<std::vector<FingertipSeat>, 3> singleMoveRegions(
+    const StarSearch& search, const Eigen::Vector3d& centre,
+    const std::array<FingertipSeat, 3>& seats, const Eigen::Vector3d& centre_of_mass,
+    int friction_edges, const ContactRegionOptions& options = {});
 
 }  // namespace srps::grasping

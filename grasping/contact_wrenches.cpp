@@ -9,7 +9,8 @@ namespace srps::grasping {
 double torqueScale(const Grasp& grasp) {
   if (grasp.lambda) return *grasp.lambda;
   double reach = 0.0;
-  for (const Contact& contact : grasp.contacts) reach = std::max(reach, (contact.position - grasp.centre_of_mass).norm());
+  for (const Contact& contact : grasp.contacts)
+    reach = std::max(reach, (contact.position - grasp.centre_of_mass).norm());
   return reach > 0.0 ? 1.0 / reach : 1.0;
 }
 

@@ -59,8 +59,8 @@ ConvexHull6 convexHull6(const std::vector<Wrench>& points, bool compute_volume) 
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, errors.file);
-  const int code = qh_new_qhull(qh, 6, static_cast<int>(points.size()), coordinates.data(), False, options,
-                                nullptr, errors.file);
+  const int code = qh_new_qhull(qh, 6, static_cast<int>(points.size()), coordinates.data(), False,
+                                options, nullptr, errors.file);
   if (code == qh_ERRnone) {
     hull.status = ConvexHull6::Status::ok;
     facetT* facet;

@@ -5,7 +5,8 @@
 
 namespace srps::grasping {
 
-double tripletIrregularity(const Eigen::Vector3d& v1, const Eigen::Vector3d& v2, const Eigen::Vector3d& v3) {
+double tripletIrregularity(const Eigen::Vector3d& v1, const Eigen::Vector3d& v2,
+                           const Eigen::Vector3d& v3) {
   const auto term = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     const double d = -0.5 - a.dot(b);
     return d * d;
@@ -18,8 +19,8 @@ std::vector<CornerTriplet> cornerTriplets(const std::vector<FingertipSeat>& seat
   std::vector<CornerTriplet> triplets;
   const int n = static_cast<int>(seats.size());
   const auto apart = [&](int i, int j) {
-    return (seats[static_cast<std::size_t>(i)].centre - seats[static_cast<std::size_t>(j)].centre).norm() >=
-           min_separation;
+    return (seats[static_cast<std::size_t>(i)].centre - seats[static_cast<std::size_t>(j)].centre)
+               .norm() >= min_separation;
   };
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {

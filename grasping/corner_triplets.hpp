@@ -11,7 +11,8 @@ namespace srps::grasping {
 
 // Eq. (3): w = Σ (−0.5 − vi·vj)² over the three pairs of unit vertex normals; 0 for normals
 // 120° apart in a plane (a quasi-regular triangle), up to 6.75 for three equal normals.
-double tripletIrregularity(const Eigen::Vector3d& v1, const Eigen::Vector3d& v2, const Eigen::Vector3d& v3);
+double tripletIrregularity(const Eigen::Vector3d& v1, const Eigen::Vector3d& v2,
+                           const Eigen::Vector3d& v3);
 
 // Three fingertip seats in concave corners, form-closure candidates of Algorithm 1.
 struct CornerTriplet {

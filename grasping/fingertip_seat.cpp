@@ -12,15 +12,18 @@ namespace {
 // How far beyond one radius a seat's sphere starts, as a share of the radius.
 constexpr double kSeatLift = 0.05;
 
-double clearanceOf(const modeling::ContactSurface& surface, const Eigen::Vector3d& centre, double radius) {
+double clearanceOf(const modeling::ContactSurface& surface, const Eigen::Vector3d& centre,
+                   double radius) {
   const auto closest = surface.caster().closestPoint(centre, 2.0 * radius);
   return closest ? closest->distance - radius : radius;
 }
 
 // The foot of the perpendicular from `point` to the plane of `triangle`, when it lies inside the
 // triangle and `point` above its outer side: then it is the triangle's nearest point to `point`.
-std::optional<Eigen::Vector3d> footOnFace(const modeling::Mesh& mesh, int triangle, const Eigen::Vector3d& point) {
-  if (triangle < 0 || static_cast<std::size_t>(triangle) >= mesh.triangles.size()) return std::nullopt;
+std::optional<Eigen::Vector3d> footOnFace(const modeling::Mesh& mesh, int triangle,
+                                          const Eigen::Vector3d& point) {
+  if (triangle < 0 || static_cast<std::size_t>(triangle) >= mesh.triangles.size())
+    return std::nullopt;
   const auto t = static_cast<std::size_t>(triangle);
   const Eigen::Vector3d& a = mesh.corner(t, 0);
   const Eigen::Vector3d& b = mesh.corner(t, 1);
@@ -33,7 +36,8 @@ std::optional<Eigen::Vector3d> footOnFace(const modeling::Mesh& mesh, int triang
   if (!(height > 0.0)) return std::nullopt;
   const Eigen::Vector3d foot = point - height * normal;
   // Barycentric weights from the signed areas of the sub-triangles, all of the same sign inside.
-  const double wa = (b - foot).cross(c - foot).dot(normal), wb = (c - foot).cross(a - foot).dot(normal),
+  const double wa = (b - foot).cross(c - foot).dot(normal),
+               wb = (c - foot).cross(a - foot).dot(normal),
                wc = (a - foot).cross(b - foot).dot(normal);
   if (!(wa >= 0.0 && wb >= 0.0 && wc >= 0.0)) return std::nullopt;
   return foot;
@@ -54,24 +58,28 @@ double fingertipPlacesDistance(std::span<const FingertipSeat> a, std::span<const
   double farthest = 0.0;
   for (const FingertipSeat& seat : a) {
     double nearest = std::numeric_limits<double>::infinity();
-    for (const FingertipSeat& other : b) nearest = std::min(nearest, (other.centre - seat.centre).norm());
+    for (const FingertipSeat& other : b)
+      nearest = std::min(nearest, (other.centre - seat.centre).norm());
     farthest = std::max(farthest, nearest);
   }
   return farthest;
 }
 
-bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance) {
+bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b,
+                         double distance) {
   if (a.size() != b.size()) return fingertipPlacesDistance(a, b) <= distance;
   // fingertipPlacesDistance(a, b) <= distance, left at the first fingertip with none of b's near:
   // most pairs a family or the planner compares are far apart, and their first fingertip says so.
   return std::all_of(a.begin(), a.end(), [&](const FingertipSeat& seat) {
-    return std::any_of(b.begin(), b.end(),
-                       [&](const FingertipSeat& other) { return (other.centre - seat.centre).norm() <= distance; });
+    return std::any_of(b.begin(), b.end(), [&](const FingertipSeat& other) {
+      return (other.centre - seat.centre).norm() <= distance;
+    });
   });
 }
 
-std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
-                                           const SeatOptions& options, int contact_triangle) {
+std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface,
+                                           const Contact& contact, const SeatOptions& options,
+                                           int contact_triangle) {
   // Start a little more than one radius out along the contact's (smoothed) normal, then let the
   // sphere settle on the faceted surface: the nearest surface point is where it touches, and the
   // sphere sits one radius from it along the line between them.
@@ -123,7 +131,8 @@ std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surfa
 }
 
 std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surface,
-                                          const modeling::ConcaveCorner& corner, const SeatOptions& options) {
+                                          const modeling::ConcaveCorner& corner,
+                                          const SeatOptions& options) {
   const double r = options.tip_radius;
   const double normal_length = corner.normal.norm();
   if (!(normal_length > 0.0)) return std::nullopt;
@@ -158,12 +167,15 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
     const double gap = outside - inside;
     const Eigen::Vector3d centre = centreAt(outside);
     std::vector<Eigen::Vector3d> normals;
-    for (const modeling::ClosestPoint& point : surface.caster().pointsWithin(centre, r + options.touch_tolerance + gap))
+    for (const modeling::ClosestPoint& point :
+         surface.caster().pointsWithin(centre, r + options.touch_tolerance + gap))
       normals.push_back((point.point - centre).normalized());
     double spread = 0.0;
     for (std::size_t i = 0; i < normals.size(); ++i)
-      for (std::size_t j = i + 1; j < normals.size(); ++j) spread = std::max(spread, angleBetween(normals[i], normals[j]));
-    if (normals.size() < 2 || spread + 2.0 * std::asin(std::min(1.0, 2.0 * gap / r)) < options.min_corner_spread)
+      for (std::size_t j = i + 1; j < normals.size(); ++j)
+        spread = std::max(spread, angleBetween(normals[i], normals[j]));
+    if (normals.size() < 2 ||
+        spread + 2.0 * std::asin(std::min(1.0, 2.0 * gap / r)) < options.min_corner_spread)
       return std::nullopt;
   }
   bisect(0.25 * options.touch_tolerance);
@@ -174,19 +186,23 @@ std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surfac
 
   // Every face within the tolerance is touched; faces sharing the touching edge or vertex
   // report the same point once.
-  for (const modeling::ClosestPoint& point : surface.caster().pointsWithin(seat.centre, r + options.touch_tolerance)) {
+  for (const modeling::ClosestPoint& point :
+       surface.caster().pointsWithin(seat.centre, r + options.touch_tolerance)) {
     if (!options.touchable(point.triangle)) return std::nullopt;
     const Eigen::Vector3d normal = (point.point - seat.centre).normalized();
-    const bool seen = std::any_of(seat.contacts.begin(), seat.contacts.end(), [&](const Contact& c) {
-      return (c.position - point.point).norm() <= 10.0 * options.touch_tolerance;
-    });
+    const bool seen =
+        std::any_of(seat.contacts.begin(), seat.contacts.end(), [&](const Contact& c) {
+          return (c.position - point.point).norm() <= 10.0 * options.touch_tolerance;
+        });
     if (!seen) seat.contacts.push_back({point.point, normal, options.mu});
   }
-  if (seat.contacts.size() < 2 || contactSpread(seat) < options.min_corner_spread) return std::nullopt;
+  if (seat.contacts.size() < 2 || contactSpread(seat) < options.min_corner_spread)
+    return std::nullopt;
 
   // The finger comes in along the normal: the way out must be free.
   for (double s = r / 2.0; s <= options.withdrawal + 1e-12; s += r / 2.0)
-    if (clearanceOf(surface, seat.centre + s * out, r) < -options.touch_tolerance) return std::nullopt;
+    if (clearanceOf(surface, seat.centre + s * out, r) < -options.touch_tolerance)
+      return std::nullopt;
   return seat;
 }
 

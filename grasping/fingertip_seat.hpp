@@ -39,7 +39,8 @@ struct SeatOptions {
 
   bool touchable(int triangle) const {
     const auto t = static_cast<std::size_t>(triangle);
-    return triangle >= 0 && (excluded_triangles.empty() || (t < excluded_triangles.size() && !excluded_triangles[t]));
+    return triangle >= 0 && (excluded_triangles.empty() ||
+                             (t < excluded_triangles.size() && !excluded_triangles[t]));
   }
 };
 
@@ -53,21 +54,24 @@ double fingertipPlacesDistance(std::span<const FingertipSeat> a, std::span<const
 
 // Whether two grasps put their fingertips in the same places: fingertipPlacesDistance(a, b) is at
 // most `distance`. The planner keeps one grasp of such a pair.
-bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b, double distance);
+bool sameFingertipPlaces(std::span<const FingertipSeat> a, std::span<const FingertipSeat> b,
+                         double distance);
 
 // The fingertip resting on the surface at (or, on a faceted surface, next to) a contact: started
 // just over one radius out along the contact's normal and settled until the nearest surface point
 // is exactly one radius away. The seat's single contact is that point, its normal the line to the
 // centre. nullopt when the sphere cannot rest there (it keeps cutting into another part).
 // `contact_triangle`, the face the contact lies on when known, only makes the search faster.
-std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface, const Contact& contact,
-                                           const SeatOptions& options, int contact_triangle = -1);
+std::optional<FingertipSeat> seatOnContact(const modeling::ContactSurface& surface,
+                                           const Contact& contact, const SeatOptions& options,
+                                           int contact_triangle = -1);
 
 // The fingertip pushed into a concave corner along the corner's vertex normal until it rests on
 // the faces around it, with every face it touches as a contact. nullopt when the corner is not
 // accessible to the fingertip: the sphere does not reach into it, touches only one smooth patch,
 // or cannot be withdrawn along the normal.
 std::optional<FingertipSeat> seatInCorner(const modeling::ContactSurface& surface,
-                                          const modeling::ConcaveCorner& corner, const SeatOptions& options);
+                                          const modeling::ConcaveCorner& corner,
+                                          const SeatOptions& options);
 
 }  // namespace srps::grasping

@@ -35,7 +35,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 // edges j and j + 1; its normal, μ cos(π/m) n − (cos θ t1 + sin θ t2) at the middle azimuth
 // θ = 2π(j + ½)/m, is orthogonal to both. `middles` holds those (cos θ, sin θ). Empty when the
 // pyramid has no interior (μ = 0).
-std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m, const std::vector<Eigen::Vector2d>& middles) {
+std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m,
+                                          const std::vector<Eigen::Vector2d>& middles) {
   const double inradius = contact.mu * std::cos(std::numbers::pi / m);
   if (!(inradius > 0.0)) return {};
   const TangentBasis basis = tangentBasis(contact.normal);
@@ -43,7 +44,8 @@ std::vector<Eigen::Vector3d> pyramidFaces(const Contact& contact, int m, const s
   std::vector<Eigen::Vector3d> faces;
   faces.reserve(middles.size());
   for (const Eigen::Vector2d& middle : middles)
-    faces.push_back(scale * (inradius * contact.normal - middle.x() * basis.t1 - middle.y() * basis.t2));
+    faces.push_back(scale *
+                    (inradius * contact.normal - middle.x() * basis.t1 - middle.y() * basis.t2));
   return faces;
 }
 
@@ -86,8 +88,8 @@ Eigen::Vector3d intoCone(const Eigen::Vector3d& force, const Eigen::Vector3d& ax
 // Whether the six eigenvalues of G Gᵀ, M's three and `contacts_count`, meet kMinConditioning.
 // M is positive semi-definite, so its least eigenvalue is at least det M / (trace M)² and its
 // largest at most trace M: where those bounds pass the test the eigenvalues are not needed, and
-// elsewhere they decide, so the answer is the eigenvalues' own. The bounds' rounding, about 1e-15 of
-// the trace, is far inside the factor 2 they are held to.
+// elsewhere they decide, so the answer is the eigenvalues' own. The bounds' rounding, about 1e-15
+// of the trace, is far inside the factor 2 they are held to.
 bool wellConditioned(const Eigen::Matrix3d& levers, double contacts_count) {
   const double trace = levers.trace();
   const double largest_bound = std::max(trace, contacts_count);
@@ -95,19 +97,22 @@ bool wellConditioned(const Eigen::Matrix3d& levers, double contacts_count) {
       levers.determinant() / (trace * trace) > 2.0 * kMinConditioning * largest_bound)
     return true;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(levers, Eigen::EigenvaluesOnly);
-  return std::min(eigen.eigenvalues()[0], contacts_count) > kMinConditioning * std::max(eigen.eigenvalues()[2], contacts_count);
+  return std::min(eigen.eigenvalues()[0], contacts_count) >
+         kMinConditioning * std::max(eigen.eigenvalues()[2], contacts_count);
 }
 
 bool usable(const Contact& contact) {
-  return contact.position.allFinite() && contact.normal.allFinite() && std::abs(contact.normal.norm() - 1.0) <= 1e-9 &&
-         std::isfinite(contact.mu) && contact.mu > 0.0;
+  return contact.position.allFinite() && contact.normal.allFinite() &&
+         std::abs(contact.normal.norm() - 1.0) <= 1e-9 && std::isfinite(contact.mu) &&
+         contact.mu > 0.0;
 }
 
 // The certificate with the equilibrium's rows and the forces in matrices of at most `MaxForces`
 // columns (Eigen::Dynamic: any): a star's three contacts then need no heap for them.
 template <int MaxForces>
 std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& contacts,
-                                               const std::vector<Eigen::Vector3d>& trial_forces, int m) {
+                                               const std::vector<Eigen::Vector3d>& trial_forces,
+                                               int m) {
   using Rows = Eigen::Matrix<double, 7, Eigen::Dynamic, Eigen::ColMajor, 7, MaxForces>;
   using Forces = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxForces, 1>;
   const std::size_t k = contacts.size();
@@ -122,8 +127,8 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
   if (!(size > 0.0)) return std::nullopt;
 
   // A f = b: G f = 0, each contact's force to the net force and the net torque about the
-  // centroid (lever arms in units of the grasp's size, so that both weigh alike), and Σ n_i·f_i = 1,
-  // which keeps the forces from shrinking to nothing.
+  // centroid (lever arms in units of the grasp's size, so that both weigh alike), and Σ n_i·f_i =
+  // 1, which keeps the forces from shrinking to nothing.
   const auto n = static_cast<Eigen::Index>(3 * k);
   Rows a = Rows::Zero(7, n);
   Forces f(n);
@@ -149,7 +154,8 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
   const Eigen::LDLT<Eigen::Matrix<double, 7, 7>> solver(full_gram);
   // With the normals' row in G's row space every equilibrium has Σ n_i·f_i = 0: none pushes into
   // the object at every contact, so there is nothing to prove.
-  if (solver.info() != Eigen::Success || !(solver.vectorD().cwiseAbs().minCoeff() > kMinConditioning * full_gram.trace()))
+  if (solver.info() != Eigen::Success ||
+      !(solver.vectorD().cwiseAbs().minCoeff() > kMinConditioning * full_gram.trace()))
     return std::nullopt;
   Eigen::Matrix<double, 7, 1> b = Eigen::Matrix<double, 7, 1>::Zero();
   b[6] = 1.0;
@@ -169,7 +175,8 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
   ForceClosureCertificate certificate;
   const auto proves = [&](const Forces& x) {
     double total = 0.0;
-    for (std::size_t i = 0; i < k; ++i) total += x.template segment<3>(static_cast<Eigen::Index>(3 * i)).norm();
+    for (std::size_t i = 0; i < k; ++i)
+      total += x.template segment<3>(static_cast<Eigen::Index>(3 * i)).norm();
     if (!(total > 0.0) || !std::isfinite(total)) return false;
     certificate.margin = std::numeric_limits<double>::infinity();
     certificate.forces.clear();
@@ -191,7 +198,8 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
     for (std::size_t i = 0; i < k; ++i) {
       const auto col = static_cast<Eigen::Index>(3 * i);
       const double tan_half_angle = kConeShrink * contacts[i].mu * std::cos(std::numbers::pi / m);
-      f.template segment<3>(col) = intoCone(f.template segment<3>(col), contacts[i].normal, tan_half_angle);
+      f.template segment<3>(col) =
+          intoCone(f.template segment<3>(col), contacts[i].normal, tan_half_angle);
     }
     toEquilibrium(f);
   }
@@ -200,15 +208,16 @@ std::optional<ForceClosureCertificate> certify(const std::vector<Contact>& conta
 
 }  // namespace
 
-std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Contact>& contacts,
-                                                           const std::vector<Eigen::Vector3d>& trial_forces, int m) {
+std::optional<ForceClosureCertificate> certifyForceClosure(
+    const std::vector<Contact>& contacts, const std::vector<Eigen::Vector3d>& trial_forces, int m) {
   if (contacts.size() < 3 || trial_forces.size() != contacts.size() || m < 3) return std::nullopt;
   if (contacts.size() <= 4) return certify<12>(contacts, trial_forces, m);
   return certify<Eigen::Dynamic>(contacts, trial_forces, m);
 }
 
 std::optional<ForceClosureCertificate> certifyStarForceClosure(const std::vector<Contact>& contacts,
-                                                               const Eigen::Vector3d& star_centre, int m) {
+                                                               const Eigen::Vector3d& star_centre,
+                                                               int m) {
   std::vector<Eigen::Vector3d> pushes;
   for (const Contact& c : contacts) {
     const Eigen::Vector3d to_centre = star_centre - c.position;

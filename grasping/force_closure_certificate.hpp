@@ -25,13 +25,14 @@ struct ForceClosureCertificate {
 // Tries the forces of equilibrium nearest `trial_forces` (one per contact, pointing into the
 // object, their sizes the guess of how hard each contact pushes). nullopt when those forces
 // leave a pyramid, or when the contacts lie on one line.
-std::optional<ForceClosureCertificate> certifyForceClosure(const std::vector<Contact>& contacts,
-                                                           const std::vector<Eigen::Vector3d>& trial_forces, int m);
+std::optional<ForceClosureCertificate> certifyForceClosure(
+    const std::vector<Contact>& contacts, const std::vector<Eigen::Vector3d>& trial_forces, int m);
 
 // The trial of a force-directed grasp (§4, the grasp star): every fingertip pushes from its
 // contact towards the star centre C. Sizes balance the pushes, as three forces through one point
 // in a plane do when each is in proportion to the sine of the angle between the other two.
 std::optional<ForceClosureCertificate> certifyStarForceClosure(const std::vector<Contact>& contacts,
-                                                               const Eigen::Vector3d& star_centre, int m);
+                                                               const Eigen::Vector3d& star_centre,
+                                                               int m);
 
 }  // namespace srps::grasping

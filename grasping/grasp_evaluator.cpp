@@ -8,11 +8,13 @@
 
 namespace srps::grasping {
 
-GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
-                              bool hull_measures, EpsilonMethod method) {
-  if (method == EpsilonMethod::one_call || hull_measures) return evaluateWrenchesOneCall(primitive, space, hull_measures);
+GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive,
+                              WrenchSpaceKind space, bool hull_measures, EpsilonMethod method) {
+  if (method == EpsilonMethod::one_call || hull_measures)
+    return evaluateWrenchesOneCall(primitive, space, hull_measures);
   std::optional<EpsilonResult> fast;
-  if (space == WrenchSpaceKind::l1 && primitive.size() == 3) fast = l1ThreeContactEpsilon(primitive);
+  if (space == WrenchSpaceKind::l1 && primitive.size() == 3)
+    fast = l1ThreeContactEpsilon(primitive);
   if (space == WrenchSpaceKind::linf) fast = linfIncrementalEpsilon(primitive);
   if (!fast) return evaluateWrenchesOneCall(primitive, space, false);
   GraspQuality quality;
@@ -22,12 +24,14 @@ GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive,
   return quality;
 }
 
-GraspQuality evaluateGrasp(const Grasp& grasp, const EvaluationOptions& options, EpsilonMethod method) {
+GraspQuality evaluateGrasp(const Grasp& grasp, const EvaluationOptions& options,
+                           EpsilonMethod method) {
   GraspQuality quality;
   quality.degenerate = degeneracyOf(grasp);
   if (!quality.degenerate.empty()) return quality;
   const double lambda = torqueScale(grasp);
-  quality = evaluateWrenches(primitiveWrenches(grasp, options.edges, lambda), options.space, options.hull_measures, method);
+  quality = evaluateWrenches(primitiveWrenches(grasp, options.edges, lambda), options.space,
+                             options.hull_measures, method);
   quality.lambda = lambda;
   return quality;
 }

@@ -32,7 +32,8 @@ inline EvaluationOptions rankingEvaluation(int friction_edges) {
 GraspQuality evaluateFormClosure(const Grasp& grasp);
 
 // The same on given primitive wrenches (contact i's in primitive[i], in cone order).
-GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
-                              bool hull_measures, EpsilonMethod method = EpsilonMethod::automatic);
+GraspQuality evaluateWrenches(const std::vector<std::vector<Wrench>>& primitive,
+                              WrenchSpaceKind space, bool hull_measures,
+                              EpsilonMethod method = EpsilonMethod::automatic);
 
 }  // namespace srps::grasping

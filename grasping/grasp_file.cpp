@@ -12,11 +12,13 @@ namespace srps::grasping {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& why) {
+[[noreturn]] void fail(const std::string& source, const std::string& field,
+                       const std::string& why) {
   throw GraspFileError(source + ": " + field + ": " + why);
 }
 
-Eigen::Vector3d vector3(const nlohmann::json& json, const std::string& source, const std::string& field) {
+Eigen::Vector3d vector3(const nlohmann::json& json, const std::string& source,
+                        const std::string& field) {
   if (!json.is_array() || json.size() != 3) fail(source, field, "expected an array of 3 numbers");
   Eigen::Vector3d v;
   for (int k = 0; k < 3; ++k) {
@@ -39,8 +41,10 @@ double number(const nlohmann::json& json, const std::string& source, const std::
 std::string lineColumn(const std::string& text, std::size_t byte) {
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
+    if (text[i] == '\n')
+      ++line, column = 1;
+    else
+      ++column;
   }
   return std::to_string(line) + ":" + std::to_string(column);
 }
@@ -68,7 +72,8 @@ Grasp graspFromJson(const nlohmann::json& json, const std::string& source) {
     if (contact.mu < 0.0) fail(source, field + ".mu", "friction coefficient must not be negative");
     grasp.contacts.push_back(contact);
   }
-  if (!json.contains("com")) fail(source, "com", "missing (the centre of gravity, torque reference)");
+  if (!json.contains("com"))
+    fail(source, "com", "missing (the centre of gravity, torque reference)");
   grasp.centre_of_mass = vector3(json["com"], source, "com");
   if (json.contains("lambda") && !json["lambda"].is_null()) {
     grasp.lambda = number(json["lambda"], source, "lambda");
@@ -81,7 +86,8 @@ Grasp graspFromJson(const nlohmann::json& json, const std::string& source) {
 
 Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t> index) {
   const std::string source = path.string();
-  if (auto problem = modeling::inputFileProblem(path, "grasp file", 64u << 20)) throw GraspFileError(*problem);
+  if (auto problem = modeling::inputFileProblem(path, "grasp file", 64u << 20))
+    throw GraspFileError(*problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw GraspFileError(source + ": cannot open the file");
   std::ostringstream buffer;
@@ -92,11 +98,13 @@ Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t
     json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     std::string what = e.what();
-    // nlohmann's "[json.exception.parse_error.101] parse error at line 3, column 2: syntax error ..."
-    // loses its prefix and its position, which leads the message as file:line:column instead.
-    if (const auto bracket = what.find("] "); what.starts_with("[json.exception.") && bracket != std::string::npos)
+    // nlohmann's "[json.exception.parse_error.101] parse error at line 3, column 2: syntax error
+    // ..." loses its prefix and its position, which leads the message as file:line:column instead.
+    if (const auto bracket = what.find("] ");
+        what.starts_with("[json.exception.") && bracket != std::string::npos)
       what.erase(0, bracket + 2);
-    if (const auto colon = what.find(": "); what.starts_with("parse error at line ") && colon != std::string::npos)
+    if (const auto colon = what.find(": ");
+        what.starts_with("parse error at line ") && colon != std::string::npos)
       what.erase(0, colon + 2);
     // A syntax error knows its byte; a number beyond a double (out_of_range.406) only names
     // itself, in quotes, so it is looked up in the text.
@@ -108,7 +116,8 @@ Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t
       const std::size_t at = text.find(what.substr(open + 1, close - open - 1));
       if (at != std::string::npos) byte = at + 1;
     }
-    throw GraspFileError(source + (byte > 0 ? ":" + lineColumn(text, byte) : std::string()) + ": " + what);
+    throw GraspFileError(source + (byte > 0 ? ":" + lineColumn(text, byte) : std::string()) + ": " +
+                         what);
   }
   if (json.is_object() && json.contains("grasps")) {
     const nlohmann::json& grasps = json["grasps"];
@@ -121,12 +130,14 @@ Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t
     }
     const std::size_t k = index.value_or(0);
     if (k >= grasps.size())
-      throw GraspFileError(source + ": grasps[" + std::to_string(k) + "]: the plan holds " + std::to_string(grasps.size()) +
-                           " grasps (indices 0 to " + std::to_string(grasps.size() - 1) + ")");
+      throw GraspFileError(source + ": grasps[" + std::to_string(k) + "]: the plan holds " +
+                           std::to_string(grasps.size()) + " grasps (indices 0 to " +
+                           std::to_string(grasps.size() - 1) + ")");
     return graspFromJson(grasps[k], source + ": grasps[" + std::to_string(k) + "]");
   }
   if (index && *index != 0)
-    throw GraspFileError(source + ": a single grasp, not a plan: there is no grasp " + std::to_string(*index));
+    throw GraspFileError(source + ": a single grasp, not a plan: there is no grasp " +
+                         std::to_string(*index));
   return graspFromJson(json, source);
 }
 

@@ -26,7 +26,8 @@ class GraspFileError : public std::runtime_error {
 // A grasps file of the planner ({"grasps": [...]}, `srps plan`, `srps pipeline`) gives its grasp
 // `index` (the best, 0, when not given); an index beyond the plan, an empty plan (with its
 // reason) or an index into a single-grasp file is a GraspFileError.
-Grasp readGraspFile(const std::filesystem::path& path, std::optional<std::size_t> index = std::nullopt);
+Grasp readGraspFile(const std::filesystem::path& path,
+                    std::optional<std::size_t> index = std::nullopt);
 Grasp graspFromJson(const nlohmann::json& json, const std::string& source);
 nlohmann::json graspToJson(const Grasp& grasp);
 

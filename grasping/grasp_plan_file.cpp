@@ -43,10 +43,12 @@ nlohmann::json plannedGraspJson(const PlannedGrasp& planned, const modeling::Han
     nlohmann::json contacts = nlohmann::json::array();
     for (std::size_t c = 0; c < seat.contacts.size(); ++c) contacts.push_back(first_contact + c);
     first_contact += seat.contacts.size();
-    nlohmann::json fingertip{{"finger", hand.finger(k).name}, {"centre", vec(seat.centre)}, {"contacts", contacts}};
+    nlohmann::json fingertip{
+        {"finger", hand.finger(k).name}, {"centre", vec(seat.centre)}, {"contacts", contacts}};
     if (k < planned.regions.size()) {
       nlohmann::json region = nlohmann::json::array();
-      for (const FingertipSeat& place : planned.regions[k]) region.push_back(vec(place.contacts.front().position));
+      for (const FingertipSeat& place : planned.regions[k])
+        region.push_back(vec(place.contacts.front().position));
       fingertip["region"] = region;
     }
     fingertips.push_back(std::move(fingertip));
@@ -59,7 +61,8 @@ nlohmann::json plannedGraspJson(const PlannedGrasp& planned, const modeling::Han
 }
 
 nlohmann::json graspPlanJson(const GraspPlan& plan, const modeling::HandModel& hand,
-                             const Eigen::Vector3d& centre_of_gravity, const GraspPlanSource& source) {
+                             const Eigen::Vector3d& centre_of_gravity,
+                             const GraspPlanSource& source) {
   const GraspPlanStatistics& s = plan.statistics;
   nlohmann::json grasps = nlohmann::json::array();
   for (const PlannedGrasp& planned : plan.grasps) grasps.push_back(plannedGraspJson(planned, hand));

@@ -12,7 +12,7 @@ namespace srps::grasping {
 
 // What a grasps file says about where its plan came from.
 struct GraspPlanSource {
-  std::string mesh;                 // the mesh (or scene object) planned on
+  std::string mesh;  // the mesh (or scene object) planned on
   double mu = 0.5;
   std::uint64_t seed = 1;
   std::optional<double> support_z;  // as planned with
@@ -36,6 +36,7 @@ nlohmann::json plannedGraspJson(const PlannedGrasp& planned, const modeling::Han
 // determine (no timings), so that the same call writes the same bytes; readGraspFile reads a
 // grasp of it back.
 nlohmann::json graspPlanJson(const GraspPlan& plan, const modeling::HandModel& hand,
-                             const Eigen::Vector3d& centre_of_gravity, const GraspPlanSource& source);
+                             const Eigen::Vector3d& centre_of_gravity,
+                             const GraspPlanSource& source);
 
 }  // namespace srps::grasping

@@ -27,14 +27,15 @@ double secondsSince(Clock::time_point start) {
 // The planner's bookkeeping of accepted grasps.
 class Collector {
  public:
-  Collector(const GraspPlanningProblem& problem, const GraspPlanningOptions& options, GraspPlanStatistics& statistics)
+  Collector(const GraspPlanningProblem& problem, const GraspPlanningOptions& options,
+            GraspPlanStatistics& statistics)
       : problem_(problem), options_(options), statistics_(statistics) {}
 
   bool full() const { return grasps_.size() >= options_.count; }
 
   // Evaluates, deduplicates and places one candidate; true when it was accepted.
-  bool offer(GraspType type, const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre,
-             std::optional<double> irregularity) {
+  bool offer(GraspType type, const std::vector<FingertipSeat>& seats,
+             std::optional<Eigen::Vector3d> star_centre, std::optional<double> irregularity) {
     Evaluated e = evaluate(seats, star_centre);
     if (!e.quality.force_closure) return false;
     ++statistics_.force_closure;
@@ -43,9 +44,9 @@ class Collector {
 
   // The last grasp accepted, a star's, refined over the star's family: its moved stars and, from
   // its contact regions, every fingertip moved alone and the best of those moves together, each
-  // evaluated; the best that replaceLast takes (up to max_refinement_placements tried) in its place.
-  // The regions' other choices are not evaluated: hundreds of them would cost more than the rest
-  // of the plan, and the moves that each raise ε most are the likeliest to raise it together.
+  // evaluated; the best that replaceLast takes (up to max_refinement_placements tried) in its
+  // place. The regions' other choices are not evaluated: hundreds of them would cost more than the
+  // rest of the plan, and the moves that each raise ε most are the likeliest to raise it together.
   void refineLast(const StarSearch& search, const StarGrasp& found) {
     const auto refining = Clock::now();
     StarFamilyOptions family_options = options_.family;
@@ -56,7 +57,8 @@ class Collector {
       Evaluated evaluated;
     };
     std::vector<Member> members;
-    const auto consider = [&](std::vector<FingertipSeat> member_seats, const Eigen::Vector3d& star_centre) {
+    const auto consider = [&](std::vector<FingertipSeat> member_seats,
+                              const Eigen::Vector3d& star_centre) {
       Evaluated evaluated = evaluate(member_seats, star_centre);
       ++statistics_.family_members;
       if (!evaluated.quality.force_closure) return -1.0;
@@ -68,7 +70,8 @@ class Collector {
       consider({member.seats.begin(), member.seats.end()}, member.star.centre);
     if (options_.family.region_steps > 0) {
       const ContactRegions regions = contactRegions(
-          search, found, {options_.family.step, options_.family.region_steps, options_.duplicate_distance});
+          search, found,
+          {options_.family.step, options_.family.region_steps, options_.duplicate_distance});
       const double found_epsilon = grasps_.back().quality.epsilon;
       std::array<std::size_t, 3> best{};  // per arm, the place whose move alone gives the best ε
       std::array<double, 3> best_epsilon{found_epsilon, found_epsilon, found_epsilon};
@@ -76,7 +79,8 @@ class Collector {
         std::vector<FingertipSeat> moved{found.seats.begin(), found.seats.end()};
         moved[move.arm] = regions.places[move.arm][move.place];
         const double epsilon = consider(std::move(moved), found.star.centre);
-        if (epsilon > best_epsilon[move.arm]) best_epsilon[move.arm] = epsilon, best[move.arm] = move.place;
+        if (epsilon > best_epsilon[move.arm])
+          best_epsilon[move.arm] = epsilon, best[move.arm] = move.place;
       }
       if (std::count_if(best.begin(), best.end(), [](std::size_t p) { return p > 0; }) >= 2) {
         std::vector<FingertipSeat> together;
@@ -106,11 +110,13 @@ class Collector {
     Grasp grasp;
     GraspQuality quality;
   };
-  Evaluated evaluate(const std::vector<FingertipSeat>& seats, std::optional<Eigen::Vector3d> star_centre) {
+  Evaluated evaluate(const std::vector<FingertipSeat>& seats,
+                     std::optional<Eigen::Vector3d> star_centre) {
     Evaluated e;
     e.grasp.centre_of_mass = problem_.centre_of_gravity;
     e.grasp.star_centre = star_centre;
-    for (const FingertipSeat& seat : seats) e.grasp.contacts.insert(e.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    for (const FingertipSeat& seat : seats)
+      e.grasp.contacts.insert(e.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
     const auto evaluated = Clock::now();
     e.quality = evaluateGrasp(e.grasp, rankingEvaluation(options_.friction_edges));
     statistics_.evaluation_seconds += secondsSince(evaluated);
@@ -124,12 +130,16 @@ class Collector {
         !(candidate.quality.epsilon > grasps_.back().quality.epsilon))
       return false;
     const std::vector<FingertipSeat>& replaced = grasps_.back().seats;
-    const auto apart = [](const std::vector<FingertipSeat>& a, const std::vector<FingertipSeat>& b) {
+    const auto apart = [](const std::vector<FingertipSeat>& a,
+                          const std::vector<FingertipSeat>& b) {
       return std::max(fingertipPlacesDistance(a, b), fingertipPlacesDistance(b, a));
     };
     for (auto other = grasps_.begin(); other + 1 != grasps_.end(); ++other)
-      if (apart(seats, other->seats) < std::min(apart(replaced, other->seats), options_.refinement_separation)) return false;
-    return accept(grasps_.back().type, seats, std::move(candidate), grasps_.back().irregularity, true);
+      if (apart(seats, other->seats) <
+          std::min(apart(replaced, other->seats), options_.refinement_separation))
+        return false;
+    return accept(grasps_.back().type, seats, std::move(candidate), grasps_.back().irregularity,
+                  true);
   }
 
   // A duplicate of an accepted grasp (but the last one, when that is to be replaced).
@@ -149,7 +159,8 @@ class Collector {
       return false;
     }
     const auto placed = Clock::now();
-    const auto placement = placeHand(problem_.hand, problem_.world, problem_.object_body, seats, options_.palm);
+    const auto placement =
+        placeHand(problem_.hand, problem_.world, problem_.object_body, seats, options_.palm);
     statistics_.placement_seconds += secondsSince(placed);
     if (!placement) return false;
     if (!replace_last) ++statistics_.hand_placed;
@@ -165,11 +176,13 @@ class Collector {
     planned.hand = *placement;
     planned.irregularity = irregularity;
     // Contacts and seats in finger order, so that finger k's joints go with seats[k].
-    for (const int seat : placement->seat_of_finger) planned.seats.push_back(seats[static_cast<std::size_t>(seat)]);
+    for (const int seat : placement->seat_of_finger)
+      planned.seats.push_back(seats[static_cast<std::size_t>(seat)]);
     planned.grasp = std::move(candidate.grasp);
     planned.grasp.contacts.clear();
     for (const FingertipSeat& seat : planned.seats)
-      planned.grasp.contacts.insert(planned.grasp.contacts.end(), seat.contacts.begin(), seat.contacts.end());
+      planned.grasp.contacts.insert(planned.grasp.contacts.end(), seat.contacts.begin(),
+                                    seat.contacts.end());
     if (replace_last)
       grasps_.back() = std::move(planned);
     else
@@ -185,7 +198,8 @@ class Collector {
 
 }  // namespace
 
-StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const GraspPlanningOptions& options) {
+StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem,
+                                    const GraspPlanningOptions& options) {
   StarSearchOptions star_options = options.star;
   SeatOptions& seat_options = star_options.seat;
   seat_options.tip_radius = problem.hand.tipRadius();
@@ -194,23 +208,28 @@ StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const G
   seat_options.excluded_triangles.resize(problem.object.mesh().triangles.size(), false);
   star_options.support_z = options.support_z;
   star_options.support_exclusion = options.support_exclusion;
-  star_options.max_tip_separation = std::min(star_options.max_tip_separation, fingertipSpan(problem.hand));
+  star_options.max_tip_separation =
+      std::min(star_options.max_tip_separation, fingertipSpan(problem.hand));
   return star_options;
 }
 
-modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh, const modeling::MeshTopology& topology,
+modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh,
+                                   const modeling::MeshTopology& topology,
                                    const StarSearchOptions& star_options) {
   return modeling::SharpEdges(mesh, topology, modeling::ContactSurface::kDefaultCreaseAngle,
                               2.0 * std::max(star_options.min_edge_distance, 1e-6));
 }
 
-std::vector<double> starStartWeights(const modeling::Mesh& mesh, const StarSearchOptions& star_options) {
+std::vector<double> starStartWeights(const modeling::Mesh& mesh,
+                                     const StarSearchOptions& star_options) {
   std::vector<double> weights(mesh.triangles.size(), 0.0);
   const std::optional<double>& support_z = star_options.support_z;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const double highest = std::max({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
+    const double highest =
+        std::max({mesh.corner(t, 0).z(), mesh.corner(t, 1).z(), mesh.corner(t, 2).z()});
     const bool below = support_z && highest < *support_z + star_options.support_exclusion;
-    if (star_options.seat.touchable(static_cast<int>(t)) && !below) weights[t] = mesh.areaNormal(t).norm();
+    if (star_options.seat.touchable(static_cast<int>(t)) && !below)
+      weights[t] = mesh.areaNormal(t).norm();
   }
   return weights;
 }
@@ -242,7 +261,8 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     if (!options.support_z) return false;
     for (const Contact& c : seat.contacts)
       if (c.position.z() < *options.support_z + options.support_exclusion) return true;
-    return seat.centre.z() - seat_options.tip_radius < *options.support_z + star_options.support_clearance;
+    return seat.centre.z() - seat_options.tip_radius <
+           *options.support_z + star_options.support_clearance;
   };
 
   const auto cornered = Clock::now();
@@ -261,8 +281,9 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   std::vector<Eigen::Vector3d> tried;
   const double same_place = 0.25 * seat_options.tip_radius;
   for (const modeling::ConcaveCorner& corner : corners) {
-    if (std::any_of(tried.begin(), tried.end(),
-                    [&](const Eigen::Vector3d& p) { return (p - corner.position).norm() < same_place; }))
+    if (std::any_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& p) {
+          return (p - corner.position).norm() < same_place;
+        }))
       continue;
     tried.push_back(corner.position);
     auto seat = seatInCorner(problem.object, corner, seat_options);
@@ -274,18 +295,22 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     if (!repeated) seats.push_back(std::move(*seat));
   }
   statistics.accessible_corners = seats.size();
-  std::stable_sort(seats.begin(), seats.end(),
-                   [](const FingertipSeat& l, const FingertipSeat& r) { return contactSpread(l) > contactSpread(r); });
+  std::stable_sort(seats.begin(), seats.end(), [](const FingertipSeat& l, const FingertipSeat& r) {
+    return contactSpread(l) > contactSpread(r);
+  });
   if (seats.size() > options.max_corner_seats) seats.resize(options.max_corner_seats);
   statistics.corner_seconds = secondsSince(cornered);
 
   // Algorithm 1: triplets of corners by eq. (3).
-  const std::vector<CornerTriplet> triplets = cornerTriplets(seats, options.w_max, star_options.min_tip_separation);
+  const std::vector<CornerTriplet> triplets =
+      cornerTriplets(seats, options.w_max, star_options.min_tip_separation);
   statistics.triplets = triplets.size();
-  for (std::size_t i = 0; i < triplets.size() && i < options.max_triplets && !collector.full(); ++i) {
+  for (std::size_t i = 0; i < triplets.size() && i < options.max_triplets && !collector.full();
+       ++i) {
     const CornerTriplet& triplet = triplets[i];
     collector.offer(GraspType::form,
-                    {seats[static_cast<std::size_t>(triplet.seats[0])], seats[static_cast<std::size_t>(triplet.seats[1])],
+                    {seats[static_cast<std::size_t>(triplet.seats[0])],
+                     seats[static_cast<std::size_t>(triplet.seats[1])],
                      seats[static_cast<std::size_t>(triplet.seats[2])]},
                     std::nullopt, triplet.w);
   }
@@ -300,15 +325,18 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     statistics.star_seconds += secondsSince(annealed);
     if (!found) return;
     ++statistics.star_candidates;
-    if (!collector.offer(type, {found->seats[0], found->seats[1], found->seats[2]}, found->star.centre, std::nullopt))
+    if (!collector.offer(type, {found->seats[0], found->seats[1], found->seats[2]},
+                         found->star.centre, std::nullopt))
       return;
     // A force grasp the hand takes, refined over its star's family (a mixed grasp's first arm is
     // held in its corner, which the family's moves do not keep).
-    if (type == GraspType::force && options.refine_over_family) collector.refineLast(search, *found);
+    if (type == GraspType::force && options.refine_over_family)
+      collector.refineLast(search, *found);
   };
 
   // Mixed grasps: stars from the corners.
-  for (std::size_t i = 0; i < seats.size() && i < options.max_mixed_starts && !collector.full(); ++i) {
+  for (std::size_t i = 0; i < seats.size() && i < options.max_mixed_starts && !collector.full();
+       ++i) {
     const double turn = roll(random);
     tryStar(GraspType::mixed, search.startAtSeat(seats[i], turn), seats[i]);
   }
@@ -331,16 +359,19 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
   }
 
   plan.grasps = collector.take();
-  std::stable_sort(plan.grasps.begin(), plan.grasps.end(), [](const PlannedGrasp& l, const PlannedGrasp& r) {
-    return l.quality.epsilon > r.quality.epsilon;
-  });
+  std::stable_sort(plan.grasps.begin(), plan.grasps.end(),
+                   [](const PlannedGrasp& l, const PlannedGrasp& r) {
+                     return l.quality.epsilon > r.quality.epsilon;
+                   });
   const auto regions_started = Clock::now();
   for (PlannedGrasp& planned : plan.grasps) {
-    if (planned.type != GraspType::force || !planned.grasp.star_centre || planned.seats.size() != 3) continue;
+    if (planned.type != GraspType::force || !planned.grasp.star_centre || planned.seats.size() != 3)
+      continue;
     const std::array<FingertipSeat, 3> seats{planned.seats[0], planned.seats[1], planned.seats[2]};
-    const auto moves = singleMoveRegions(search, *planned.grasp.star_centre, seats, problem.centre_of_gravity,
-                                         options.friction_edges,
-                                         {options.family.step, options.family.region_steps, options.duplicate_distance});
+    const auto moves = singleMoveRegions(
+        search, *planned.grasp.star_centre, seats, problem.centre_of_gravity,
+        options.friction_edges,
+        {options.family.step, options.family.region_steps, options.duplicate_distance});
     planned.regions.assign(moves.begin(), moves.end());
   }
   statistics.region_seconds = secondsSince(regions_started);
@@ -355,8 +386,9 @@ GraspPlan planGrasps(const GraspPlanningProblem& problem, const GraspPlanningOpt
     if (contacts.size() == 3) {
       double mu = contacts[0].mu;
       for (const Contact& c : contacts) mu = std::min(mu, c.mu);
-      const auto centre = centreWithinCones({contacts[0].position, contacts[1].position, contacts[2].position},
-                                            {contacts[0].normal, contacts[1].normal, contacts[2].normal}, std::atan(mu));
+      const auto centre = centreWithinCones(
+          {contacts[0].position, contacts[1].position, contacts[2].position},
+          {contacts[0].normal, contacts[1].normal, contacts[2].normal}, std::atan(mu));
       if (centre) planned.grasp.star_centre = *centre;
     }
     planned.equilibrium = checkStarEquilibrium(planned.grasp);

@@ -73,10 +73,11 @@ struct GraspPlanningOptions {
   double refinement_separation = 0.02;
   std::vector<bool> untouchable_triangles;  // empty: every face may be touched
   std::optional<double> support_z;
-  std::size_t max_corner_seats = 40;   // best-spread accessible corners kept for Algorithm 1
-  std::size_t max_triplets = 200;      // Algorithm 1 candidates tried
-  std::size_t max_mixed_starts = 20;   // stars started from corners
-  std::size_t max_star_starts = 1600;  // stars started from faces (many are given up after two moves)
+  std::size_t max_corner_seats = 40;  // best-spread accessible corners kept for Algorithm 1
+  std::size_t max_triplets = 200;     // Algorithm 1 candidates tried
+  std::size_t max_mixed_starts = 20;  // stars started from corners
+  std::size_t max_star_starts =
+      1600;  // stars started from faces (many are given up after two moves)
   // Two-on-one stars started from faces (StarSearch::pinchStartAtFace) when the others left the
   // grasps short of `count`: a thin object (a banana lying flat) that no 120° star holds.
   std::size_t max_pinch_starts = 1600;
@@ -89,20 +90,22 @@ struct GraspPlanStatistics {
   std::size_t accessible_corners = 0;
   std::size_t triplets = 0;
   std::size_t star_starts = 0;
-  std::size_t pinch_starts = 0;  // of star_starts, two-on-one starts
+  std::size_t pinch_starts = 0;     // of star_starts, two-on-one starts
   std::size_t star_candidates = 0;  // stars whose arms all reached their cones
   std::size_t force_closure = 0;    // candidates with force closure
   std::size_t duplicates = 0;
   std::size_t hand_placed = 0;
-  std::size_t form_relabelled = 0;  // corner triplets typed `force`: no form closure without friction
-  std::size_t star_equilibria = 0;  // star grasps whose forces balance through their star centre (eq. 4)
-  std::size_t family_members = 0;  // family members of accepted force grasps, evaluated
-  std::size_t refined = 0;         // accepted grasps replaced by a better member of their family
-  double seconds = 0.0;            // wall time of the whole plan
-  double corner_seconds = 0.0;     // finding and seating the concave corners
-  double star_seconds = 0.0;       // annealing grasp stars
+  std::size_t form_relabelled =
+      0;  // corner triplets typed `force`: no form closure without friction
+  std::size_t star_equilibria =
+      0;  // star grasps whose forces balance through their star centre (eq. 4)
+  std::size_t family_members = 0;   // family members of accepted force grasps, evaluated
+  std::size_t refined = 0;          // accepted grasps replaced by a better member of their family
+  double seconds = 0.0;             // wall time of the whole plan
+  double corner_seconds = 0.0;      // finding and seating the concave corners
+  double star_seconds = 0.0;        // annealing grasp stars
   double evaluation_seconds = 0.0;  // ε of the candidates
-  double placement_seconds = 0.0;  // palm placement and finger IK
+  double placement_seconds = 0.0;   // palm placement and finger IK
   // Refining accepted grasps: their families, the members' ε and placement (the last two are in
   // evaluation_seconds and placement_seconds as well).
   double refinement_seconds = 0.0;
@@ -127,15 +130,18 @@ struct GraspPlanningProblem {
 
 // The star search's options as planGrasps sets them for `problem`: options.star with the hand's
 // tip radius, μ, the untouchable faces and the support filled in, the span capped by the hand's.
-StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem, const GraspPlanningOptions& options);
+StarSearchOptions starSearchOptions(const GraspPlanningProblem& problem,
+                                    const GraspPlanningOptions& options);
 
 // The sharp edges criterion c) keeps contacts away from, as planGrasps builds them.
-modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh, const modeling::MeshTopology& topology,
+modeling::SharpEdges sharpEdgesFor(const modeling::Mesh& mesh,
+                                   const modeling::MeshTopology& topology,
                                    const StarSearchOptions& star_options);
 
 // Per face, the weight planGrasps picks it with as a star's start: its area when it is touchable
 // and rises above the support's exclusion, 0 otherwise.
-std::vector<double> starStartWeights(const modeling::Mesh& mesh, const StarSearchOptions& star_options);
+std::vector<double> starStartWeights(const modeling::Mesh& mesh,
+                                     const StarSearchOptions& star_options);
 
 // §4: Algorithm 1 on the accessible concave corners first, then grasp stars from corners (mixed)
 // and from faces, each candidate with force closure placed by the hand; the first `count` that

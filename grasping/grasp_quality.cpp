@@ -13,14 +13,18 @@ namespace srps::grasping {
 std::string degeneracyOf(const Grasp& grasp) {
   if (grasp.contacts.empty()) return "the grasp has no contacts";
   if (!grasp.centre_of_mass.allFinite()) return "the centre of mass is not finite";
-  if (grasp.lambda && !(std::isfinite(*grasp.lambda) && *grasp.lambda > 0.0)) return "lambda must be positive and finite";
+  if (grasp.lambda && !(std::isfinite(*grasp.lambda) && *grasp.lambda > 0.0))
+    return "lambda must be positive and finite";
   for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
     const Contact& c = grasp.contacts[i];
     const std::string name = "contact " + std::to_string(i);
     if (!c.position.allFinite()) return name + " has a non-finite position";
-    if (!c.normal.allFinite() || c.normal.norm() < 1e-12) return name + " has a zero or non-finite normal";
-    if (std::abs(c.normal.norm() - 1.0) > 1e-9) return name + " has a normal that is not unit length";
-    if (!std::isfinite(c.mu) || c.mu < 0.0) return name + " has a negative or non-finite friction coefficient";
+    if (!c.normal.allFinite() || c.normal.norm() < 1e-12)
+      return name + " has a zero or non-finite normal";
+    if (std::abs(c.normal.norm() - 1.0) > 1e-9)
+      return name + " has a normal that is not unit length";
+    if (!std::isfinite(c.mu) || c.mu < 0.0)
+      return name + " has a negative or non-finite friction coefficient";
   }
   return {};
 }
@@ -34,8 +38,8 @@ Grasp normalizedGrasp(const Grasp& grasp) {
   return out;
 }
 
-GraspQuality evaluateWrenchesOneCall(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space_kind,
-                                     bool hull_measures) {
+GraspQuality evaluateWrenchesOneCall(const std::vector<std::vector<Wrench>>& primitive,
+                                     WrenchSpaceKind space_kind, bool hull_measures) {
   GraspQuality quality;
   const WrenchSpacePoints space = wrenchSpacePoints(primitive, space_kind);
   const ConvexHull6 hull = convexHull6(space.points, hull_measures);
@@ -70,8 +74,8 @@ GraspQuality evaluateGraspOneCall(const Grasp& grasp, const EvaluationOptions& o
     return quality;
   }
   const double lambda = torqueScale(grasp);
-  GraspQuality quality = evaluateWrenchesOneCall(primitiveWrenches(grasp, options.edges, lambda), options.space,
-                                                 options.hull_measures);
+  GraspQuality quality = evaluateWrenchesOneCall(primitiveWrenches(grasp, options.edges, lambda),
+                                                 options.space, options.hull_measures);
   quality.lambda = lambda;
   return quality;
 }

@@ -21,11 +21,11 @@ struct EvaluationOptions {
 struct GraspQuality {
   bool force_closure = false;
   double epsilon = 0.0;
-  double volume = 0.0;           // 6-D volume of the wrench space (hull_measures)
-  std::size_t facets = 0;        // its facet count (hull_measures)
+  double volume = 0.0;                // 6-D volume of the wrench space (hull_measures)
+  std::size_t facets = 0;             // its facet count (hull_measures)
   std::vector<int> weakest_contacts;  // contacts spanning the facet nearest the origin
-  double lambda = 0.0;           // the torque scale used
-  std::string degenerate;        // why the grasp could not have force closure, when it is degenerate
+  double lambda = 0.0;                // the torque scale used
+  std::string degenerate;  // why the grasp could not have force closure, when it is degenerate
 };
 
 // The origin counts as strictly inside when it is farther than this from every facet
@@ -38,8 +38,8 @@ GraspQuality evaluateGraspOneCall(const Grasp& grasp, const EvaluationOptions& o
 
 // The same on given primitive wrenches, any number per contact (cone refinement and bounds use
 // other force sets than the m inscribed ones). `lambda` is only reported back.
-GraspQuality evaluateWrenchesOneCall(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind space,
-                                     bool hull_measures);
+GraspQuality evaluateWrenchesOneCall(const std::vector<std::vector<Wrench>>& primitive,
+                                     WrenchSpaceKind space, bool hull_measures);
 
 // Why a grasp is degenerate before any hull is built (no contacts, a zero or non-finite normal,
 // negative or non-finite μ, non-finite positions), or empty when it is well-formed. Normals are

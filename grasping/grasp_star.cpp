@@ -8,11 +8,13 @@
 
 namespace srps::grasping {
 
-GraspStar regularStar(const Eigen::Vector3d& centre, const Eigen::Vector3d& plane_normal, const Eigen::Vector3d& first) {
+GraspStar regularStar(const Eigen::Vector3d& centre, const Eigen::Vector3d& plane_normal,
+                      const Eigen::Vector3d& first) {
   const Eigen::Vector3d n = plane_normal.normalized();
   const Eigen::Vector3d u = first - first.dot(n) * n;
   if (!(u.norm() > 1e-12) || !n.allFinite())
-    throw std::invalid_argument("grasp star: the first arm must not be parallel to the star's plane normal");
+    throw std::invalid_argument(
+        "grasp star: the first arm must not be parallel to the star's plane normal");
   GraspStar star{centre, {}};
   const Eigen::Vector3d x = u.normalized(), y = n.cross(x);
   for (int k = 0; k < 3; ++k) {
@@ -29,8 +31,8 @@ std::optional<Eigen::Vector3d> meanPlaneNormal(const GraspStar& star) {
   return normal.normalized();
 }
 
-std::optional<Grasp> castStar(const modeling::ContactSurface& surface, const GraspStar& star, double mu,
-                              const Eigen::Vector3d& centre_of_mass) {
+std::optional<Grasp> castStar(const modeling::ContactSurface& surface, const GraspStar& star,
+                              double mu, const Eigen::Vector3d& centre_of_mass) {
   Grasp grasp;
   grasp.centre_of_mass = centre_of_mass;
   grasp.star_centre = star.centre;
@@ -40,8 +42,8 @@ std::optional<Grasp> castStar(const modeling::ContactSurface& surface, const Gra
     // is where the arm leaves the object for good, the contact a fingertip can reach from outside.
     if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
     const modeling::RayHit& exit = hits.back();
-    const Eigen::Vector3d s =
-        modeling::interpolatedNormal(surface.mesh(), surface.cornerNormals(), exit.triangle, exit.barycentric);
+    const Eigen::Vector3d s = modeling::interpolatedNormal(surface.mesh(), surface.cornerNormals(),
+                                                           exit.triangle, exit.barycentric);
     grasp.contacts.push_back({exit.point, -s, mu});
   }
   return grasp;

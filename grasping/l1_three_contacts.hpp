@@ -12,6 +12,7 @@ namespace srps::grasping {
 // `primitive[i]` holds contact i's m primitive wrenches in cone order. Returns nullopt when the
 // structure it relies on does not hold (degenerate input), and the caller falls back to the
 // one-call hull.
-std::optional<EpsilonResult> l1ThreeContactEpsilon(const std::vector<std::vector<Wrench>>& primitive);
+std::optional<EpsilonResult> l1ThreeContactEpsilon(
+    const std::vector<std::vector<Wrench>>& primitive);
 
 }  // namespace srps::grasping

@@ -149,20 +149,23 @@ class GrowingHull {
     if (start.size() < 7) return qh_ERRsingular;
     coordinates_.resize(start.size() * 6);
     for (std::size_t i = 0; i < start.size(); ++i)
-      for (int k = 0; k < 6; ++k) coordinates_[i * 6 + static_cast<std::size_t>(k)] = start[i].point[k];
+      for (int k = 0; k < 6; ++k)
+        coordinates_[i * 6 + static_cast<std::size_t>(k)] = start[i].point[k];
     char options[] = "qhull Pp";
     started_ = true;
-    return qh_new_qhull(qh_.get(), 6, static_cast<int>(start.size()), coordinates_.data(), False, options, nullptr,
-                        errors_.file());
+    return qh_new_qhull(qh_.get(), 6, static_cast<int>(start.size()), coordinates_.data(), False,
+                        options, nullptr, errors_.file());
   }
 
   // The facet whose hyperplane is nearest the origin. Qhull's facets satisfy normal·x + offset ≤ 0
-  // inside, so the origin's distance to facet f is −f.offset and the nearest has the largest offset.
+  // inside, so the origin's distance to facet f is −f.offset and the nearest has the largest
+  // offset.
   const facetT* weakestFacet() const {
     const qhT* qh = qh_.get();
     const facetT* weakest = nullptr;
     for (const facetT* facet = qh->facet_list; facet && facet->next; facet = facet->next)
-      if (!facet->visible && facet->normal && (!weakest || facet->offset > weakest->offset)) weakest = facet;
+      if (!facet->visible && facet->normal && (!weakest || facet->offset > weakest->offset))
+        weakest = facet;
     return weakest;
   }
 
@@ -208,7 +211,8 @@ class SumSet {
 // nearly flat set refused here is still evaluated by the one-call hull.
 bool spansWrenchSpace(const Eigen::Matrix<double, 6, 6>& gram) {
   if (!gram.allFinite()) return false;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram,
+                                                                         Eigen::EigenvaluesOnly);
   const auto& lambda = eigen.eigenvalues();  // ascending
   return eigen.info() == Eigen::Success && lambda[5] > 0.0 && lambda[0] > 1e-14 * lambda[5];
 }
@@ -218,8 +222,8 @@ constexpr double kCoplanarSlack = 100.0;   // in units of Qhull's outside tolera
 
 }  // namespace
 
-std::optional<EpsilonResult> linfIncrementalEpsilon(const std::vector<std::vector<Wrench>>& primitive,
-                                                    LinfIncrementalStats* stats) {
+std::optional<EpsilonResult> linfIncrementalEpsilon(
+    const std::vector<std::vector<Wrench>>& primitive, LinfIncrementalStats* stats) {
   if (primitive.size() < 2) return std::nullopt;
   const MinkowskiSupport support(primitive);
   const Eigen::Matrix<double, 6, 6> gram = support.gram();
@@ -230,7 +234,8 @@ std::optional<EpsilonResult> linfIncrementalEpsilon(const std::vector<std::vecto
   SumSet sums;
   sums.insert(SupportSum{std::vector<int>(support.contacts(), 0), Wrench::Zero()});
   for (int k = 0; k < 6; ++k)
-    for (const double sign : {1.0, -1.0}) sums.insert(support.farthestAlong(sign * Wrench::Unit(k)));
+    for (const double sign : {1.0, -1.0})
+      sums.insert(support.farthestAlong(sign * Wrench::Unit(k)));
   auto hull = std::make_unique<GrowingHull>();
   int code = hull->build(sums.sums());
   if (code == qh_ERRsingular) {
@@ -269,7 +274,8 @@ std::optional<EpsilonResult> linfIncrementalEpsilon(const std::vector<std::vecto
       if (beyond > kCoplanarSlack * tolerance) return std::nullopt;
       break;
     }
-    if (sums.size() - started > kMaxAdded || !hull->add(farthest.point, weakest)) return std::nullopt;
+    if (sums.size() - started > kMaxAdded || !hull->add(farthest.point, weakest))
+      return std::nullopt;
   }
 
   Wrench u;
@@ -287,7 +293,8 @@ std::optional<EpsilonResult> linfIncrementalEpsilon(const std::vector<std::vecto
   return result;
 }
 
-std::optional<EpsilonResult> linfIncrementalEpsilon(const std::vector<std::vector<Wrench>>& primitive) {
+std::optional<EpsilonResult> linfIncrementalEpsilon(
+    const std::vector<std::vector<Wrench>>& primitive) {
   return linfIncrementalEpsilon(primitive, nullptr);
 }
 

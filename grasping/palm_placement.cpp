@@ -31,14 +31,16 @@ double selfClearance(const HandModel& hand, const HandBodies& bodies) {
   const std::size_t per_finger = bodies.phalanges.size() / hand.fingerCount();
   std::vector<modeling::Capsule> parts;  // per finger: its phalanges, then its tip as a capsule
   for (std::size_t f = 0; f < hand.fingerCount(); ++f) {
-    for (std::size_t k = 0; k < per_finger; ++k) parts.push_back(bodies.phalanges[f * per_finger + k].capsule);
+    for (std::size_t k = 0; k < per_finger; ++k)
+      parts.push_back(bodies.phalanges[f * per_finger + k].capsule);
     const modeling::Sphere& tip = bodies.fingertips[f].sphere;
     parts.push_back({tip.centre, tip.centre, tip.radius});
   }
   const std::size_t stride = per_finger + 1;
   for (std::size_t i = 0; i < parts.size(); ++i)
     for (std::size_t j = i + 1; j < parts.size(); ++j)
-      if (i / stride != j / stride) nearest = std::min(nearest, modeling::clearance(parts[i], parts[j]));
+      if (i / stride != j / stride)
+        nearest = std::min(nearest, modeling::clearance(parts[i], parts[j]));
   modeling::CollisionWorld palm;
   palm.addBox("palm", bodies.palm);
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -52,13 +54,14 @@ double selfClearance(const HandModel& hand, const HandBodies& bodies) {
 // Whether every part of the hand keeps the minimum clearance: each probe grown by it must not
 // overlap anything (a box grown along its axes contains the box's rounded offset, so the test
 // is conservative). Overlap tests prune far more of a mesh's hierarchy than distances do.
-bool keepsClear(const HandModel& hand, const modeling::CollisionWorld& world, std::size_t object_body,
-                const HandBodies& bodies, double clearance) {
+bool keepsClear(const HandModel& hand, const modeling::CollisionWorld& world,
+                std::size_t object_body, const HandBodies& bodies, double clearance) {
   if (selfClearance(hand, bodies) < 0.0) return false;
   const auto clear = [&](modeling::ProbeShape probe, bool skip_object) {
     if (auto* capsule = std::get_if<modeling::Capsule>(&probe)) capsule->radius += clearance;
     if (auto* sphere = std::get_if<modeling::Sphere>(&probe)) sphere->radius += clearance;
-    if (auto* box = std::get_if<modeling::OrientedBox>(&probe)) box->half_extents.array() += clearance;
+    if (auto* box = std::get_if<modeling::OrientedBox>(&probe))
+      box->half_extents.array() += clearance;
     for (std::size_t body = 0; body < world.size(); ++body)
       if (!(skip_object && body == object_body) && world.overlaps(probe, body)) return false;
     return true;
@@ -78,7 +81,8 @@ double estimatedClearance(const modeling::CollisionWorld& world, const HandBodie
                           const PalmPlacementOptions& options) {
   double score = 0.0;
   const auto add = [&](const modeling::ProbeShape& probe) {
-    for (std::size_t body = 0; body < world.size(); ++body) score += world.estimateClearance(probe, body, options.clearance_cap);
+    for (std::size_t body = 0; body < world.size(); ++body)
+      score += world.estimateClearance(probe, body, options.clearance_cap);
   };
   add(bodies.palm);
   for (const auto& phalanx : bodies.phalanges) add(phalanx.capsule);
@@ -86,8 +90,9 @@ double estimatedClearance(const modeling::CollisionWorld& world, const HandBodie
 }
 
 // Kinematically feasible palm poses with the approach axis `axis` towards the seats' plane.
-void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats, const Eigen::Vector3d& centre,
-                  const Eigen::Vector3d& axis, const PalmPlacementOptions& options, std::vector<PoseCandidate>& out) {
+void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats,
+                  const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                  const PalmPlacementOptions& options, std::vector<PoseCandidate>& out) {
   const std::size_t fingers = hand.fingerCount();
   modeling::FingerIkOptions ik = options.ik;
   ik.classify_failures = false;  // only "reached or not" matters here
@@ -111,8 +116,12 @@ void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats
   std::vector<int> seat_order(seats.size()), finger_order(fingers);
   std::iota(seat_order.begin(), seat_order.end(), 0);
   std::iota(finger_order.begin(), finger_order.end(), 0);
-  std::sort(seat_order.begin(), seat_order.end(), [&](int a, int b) { return seat_angle[static_cast<std::size_t>(a)] < seat_angle[static_cast<std::size_t>(b)]; });
-  std::sort(finger_order.begin(), finger_order.end(), [&](int a, int b) { return finger_angle[static_cast<std::size_t>(a)] < finger_angle[static_cast<std::size_t>(b)]; });
+  std::sort(seat_order.begin(), seat_order.end(), [&](int a, int b) {
+    return seat_angle[static_cast<std::size_t>(a)] < seat_angle[static_cast<std::size_t>(b)];
+  });
+  std::sort(finger_order.begin(), finger_order.end(), [&](int a, int b) {
+    return finger_angle[static_cast<std::size_t>(a)] < finger_angle[static_cast<std::size_t>(b)];
+  });
 
   for (std::size_t shift = 0; shift < fingers; ++shift) {
     std::vector<int> seat_of_finger(fingers);
@@ -121,7 +130,8 @@ void collectPoses(const HandModel& hand, const std::vector<FingertipSeat>& seats
       const int finger = finger_order[k];
       const int seat = seat_order[(k + shift) % fingers];
       seat_of_finger[static_cast<std::size_t>(finger)] = seat;
-      const double turn = seat_angle[static_cast<std::size_t>(seat)] - finger_angle[static_cast<std::size_t>(finger)];
+      const double turn = seat_angle[static_cast<std::size_t>(seat)] -
+                          finger_angle[static_cast<std::size_t>(finger)];
       sin_sum += std::sin(turn);
       cos_sum += std::cos(turn);
     }
@@ -186,11 +196,13 @@ MeasuredClearance measureClearance(const modeling::CollisionWorld& world, std::s
                                : world.distanceLowerBound(probe, body, kFar);
       pairs.push_back({bound, part, body});
     }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& l, const Pair& r) { return l.lower_bound < r.lower_bound; });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& l, const Pair& r) { return l.lower_bound < r.lower_bound; });
   for (const Pair& pair : pairs) {
     if (pair.lower_bound >= nearest.distance) break;
     const double distance = world.proximity(parts[pair.part].second, pair.body).distance;
-    if (distance < nearest.distance) nearest = {distance, parts[pair.part].first, world.name(pair.body)};
+    if (distance < nearest.distance)
+      nearest = {distance, parts[pair.part].first, world.name(pair.body)};
   }
   return nearest;
 }
@@ -203,7 +215,8 @@ double fingertipSpan(const HandModel& hand) {
       modeling::FingerJoints q;
       for (int k = 0, rest = code; k < 4; ++k, rest /= 3) {
         const auto j = static_cast<std::size_t>(k);
-        const double choices[3] = {finger.q_min[j], std::clamp(0.0, finger.q_min[j], finger.q_max[j]), finger.q_max[j]};
+        const double choices[3] = {
+            finger.q_min[j], std::clamp(0.0, finger.q_min[j], finger.q_max[j]), finger.q_max[j]};
         q[k] = choices[rest % 3];
       }
       tips[f].push_back(hand.tipCentre(f, q));
@@ -218,13 +231,15 @@ double fingertipSpan(const HandModel& hand) {
 }
 
 std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::CollisionWorld& world,
-                                       std::size_t object_body, const std::vector<FingertipSeat>& seats,
+                                       std::size_t object_body,
+                                       const std::vector<FingertipSeat>& seats,
                                        const PalmPlacementOptions& options) {
   if (seats.size() != hand.fingerCount() || seats.empty()) return std::nullopt;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const FingertipSeat& seat : seats) centre += seat.centre / static_cast<double>(seats.size());
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  if (seats.size() >= 3) normal = (seats[1].centre - seats[0].centre).cross(seats[2].centre - seats[0].centre);
+  if (seats.size() >= 3)
+    normal = (seats[1].centre - seats[0].centre).cross(seats[2].centre - seats[0].centre);
   if (!(normal.norm() > 1e-12)) {
     // Fingertips in a line: any plane through it; face it along the mean approach's normal part.
     const Eigen::Vector3d line = (seats.back().centre - seats.front().centre).normalized();
@@ -239,7 +254,9 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
   const auto evaluate = [&](std::vector<PoseCandidate>& poses) {
     if (options.arm_accepts)
       poses.erase(std::remove_if(poses.begin(), poses.end(),
-                                 [&](const PoseCandidate& pose) { return !options.arm_accepts(pose.world_T_palm); }),
+                                 [&](const PoseCandidate& pose) {
+                                   return !options.arm_accepts(pose.world_T_palm);
+                                 }),
                   poses.end());
     if (poses.empty()) return;
     const std::size_t count = std::min(poses.size(), options.max_collision_checks);
@@ -256,14 +273,17 @@ std::optional<HandPlacement> placeHand(const HandModel& hand, const modeling::Co
       const HandBodies bodies = hand.bodies(pose.world_T_palm, pose.configuration);
       if (!keepsClear(hand, world, object_body, bodies, options.min_clearance)) continue;
       const MeasuredClearance measured = measureClearance(world, object_body, bodies);
-      best = HandPlacement{pose.world_T_palm, pose.configuration, pose.seat_of_finger,
-                           estimatedClearance(world, bodies, options), measured.distance, measured.part, measured.body};
+      best = HandPlacement{pose.world_T_palm,   pose.configuration,
+                           pose.seat_of_finger, estimatedClearance(world, bodies, options),
+                           measured.distance,   measured.part,
+                           measured.body};
       return;
     }
   };
 
   std::vector<PoseCandidate> poses;
-  for (const double side : {1.0, -1.0}) collectPoses(hand, seats, centre, side * normal, options, poses);
+  for (const double side : {1.0, -1.0})
+    collectPoses(hand, seats, centre, side * normal, options, poses);
   evaluate(poses);
   if (best) return best;
   for (const double tilt : options.tilts) {

@@ -51,7 +51,7 @@ struct PalmPlacementOptions {
 struct HandPlacement {
   Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
   modeling::HandConfiguration configuration;
-  std::vector<int> seat_of_finger;     // finger k holds seats[seat_of_finger[k]]
+  std::vector<int> seat_of_finger;  // finger k holds seats[seat_of_finger[k]]
   // The score maximised: clearance of the palm and each phalanx to each body, capped and summed
   // (m), as CollisionWorld::estimateClearance gives them.
   double accumulated_clearance = 0.0;
@@ -70,8 +70,10 @@ struct HandPlacement {
 // within the joint limits, keep the palm, the phalanges and the fingertips clear of every body of
 // `world` (the fingertips may touch only `object_body`, where they rest) and the fingers clear of
 // each other. nullopt when no pose tried does.
-std::optional<HandPlacement> placeHand(const modeling::HandModel& hand, const modeling::CollisionWorld& world,
-                                       std::size_t object_body, const std::vector<FingertipSeat>& seats,
+std::optional<HandPlacement> placeHand(const modeling::HandModel& hand,
+                                       const modeling::CollisionWorld& world,
+                                       std::size_t object_body,
+                                       const std::vector<FingertipSeat>& seats,
                                        const PalmPlacementOptions& options = {});
 
 // The exact clearance of a placed hand as HandPlacement reports it (min_clearance, nearest_part,

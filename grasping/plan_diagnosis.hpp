@@ -17,6 +17,7 @@ double depthBelowSupport(const modeling::Mesh& mesh, const std::optional<double>
 
 // Why `plan` holds no grasp, for the user: the stage where the candidates ran out and what limited
 // them there. Empty when the plan has grasps.
-std::string emptyPlanReason(const GraspPlanningProblem& problem, const GraspPlanningOptions& options, const GraspPlan& plan);
+std::string emptyPlanReason(const GraspPlanningProblem& problem,
+                            const GraspPlanningOptions& options, const GraspPlan& plan);
 
 }  // namespace srps::grasping

@@ -23,16 +23,17 @@ namespace srps::grasping {
 // object `object`, or the mesh alone on an optional support plane z = support_z.
 struct GraspSurroundings {
   const modeling::Scene* scene = nullptr;
-  std::optional<std::size_t> object;                // in `scene`; absent: the mesh is an extra object
+  std::optional<std::size_t> object;  // in `scene`; absent: the mesh is an extra object
   const std::vector<Eigen::Isometry3d>* object_poses = nullptr;  // world_T_object per scene object
 };
 
 struct MeshGraspPlan {
-  std::unique_ptr<modeling::ContactSurface> surface;  // the object as planned on: world frame, outward
+  std::unique_ptr<modeling::ContactSurface>
+      surface;  // the object as planned on: world frame, outward
   Eigen::Vector3d centre_of_gravity = Eigen::Vector3d::Zero();  // world
   GraspPlan plan;
-  GraspPlanningOptions options;  // as planned with (support, untouchable faces filled in)
-  std::string no_grasps_reason;  // empty when the plan has grasps
+  GraspPlanningOptions options;      // as planned with (support, untouchable faces filled in)
+  std::string no_grasps_reason;      // empty when the plan has grasps
   double depth_below_support = 0.0;  // how far the mesh reaches below the support (m)
   std::vector<modeling::FilledHole> filled_holes;  // closed before planning, when asked to
 };
@@ -45,8 +46,9 @@ struct MeshGraspPlan {
 // closed first, and the patches' triangles are untouchable: they were never measured, so no
 // fingertip is planned onto them. A mesh that stays open is refused, naming why its holes could
 // not be filled.
-MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& source, const modeling::HandModel& hand,
-                                    GraspPlanningOptions options, const GraspSurroundings& surroundings = {},
-                                    const std::optional<modeling::HoleFillingOptions>& fill_holes = std::nullopt);
+MeshGraspPlan planGraspsOnWorldMesh(
+    modeling::Mesh mesh, const std::string& source, const modeling::HandModel& hand,
+    GraspPlanningOptions options, const GraspSurroundings& surroundings = {},
+    const std::optional<modeling::HoleFillingOptions>& fill_holes = std::nullopt);
 
 }  // namespace srps::grasping

@@ -17,7 +17,8 @@ using Point = Eigen::Vector2d;
 constexpr double kBorderShare = 0.7;
 
 // The part of the convex polygon `polygon` where (x − origin)·inward ≥ 0 (Sutherland–Hodgman).
-std::vector<Point> clip(const std::vector<Point>& polygon, const Point& origin, const Point& inward) {
+std::vector<Point> clip(const std::vector<Point>& polygon, const Point& origin,
+                        const Point& inward) {
   std::vector<Point> kept;
   const std::size_t n = polygon.size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -37,18 +38,21 @@ Point rotated(const Point& v, double angle) {
 
 }  // namespace
 
-std::optional<Eigen::Vector3d> centreWithinCones(const std::array<Eigen::Vector3d, 3>& points,
-                                                 const std::array<Eigen::Vector3d, 3>& inward_normals,
-                                                 double half_angle) {
+std::optional<Eigen::Vector3d> centreWithinCones(
+    const std::array<Eigen::Vector3d, 3>& points,
+    const std::array<Eigen::Vector3d, 3>& inward_normals, double half_angle) {
   const Eigen::Vector3d side = points[1] - points[0];
   const Eigen::Vector3d area = side.cross(points[2] - points[0]);
   const double scale = side.norm();
-  if (!(scale > 0.0) || !(area.norm() > 1e-9 * scale * scale) || !(half_angle > 0.0)) return std::nullopt;
+  if (!(scale > 0.0) || !(area.norm() > 1e-9 * scale * scale) || !(half_angle > 0.0))
+    return std::nullopt;
   const Eigen::Vector3d normal = area.normalized();
   const Eigen::Vector3d e1 = side / scale;
   const Eigen::Vector3d e2 = normal.cross(e1);
   const auto inPlane = [&](const Eigen::Vector3d& v) { return Point(v.dot(e1), v.dot(e2)); };
-  const auto lift = [&](const Point& x) -> Eigen::Vector3d { return points[0] + x.x() * e1 + x.y() * e2; };
+  const auto lift = [&](const Point& x) -> Eigen::Vector3d {
+    return points[0] + x.x() * e1 + x.y() * e2;
+  };
 
   // Counter-clockwise about `normal`, so that every inward side is on the left of its edge.
   std::vector<Point> polygon;

@@ -18,8 +18,8 @@ namespace srps::grasping {
 // towards it, 70 % of the way to the region's border (a margin for the seats). nullopt when the
 // wedges do not meet inside the triangle (or a normal leaves the plane by more than the
 // half-angle, or the contacts are on one line).
-std::optional<Eigen::Vector3d> centreWithinCones(const std::array<Eigen::Vector3d, 3>& points,
-                                                 const std::array<Eigen::Vector3d, 3>& inward_normals,
-                                                 double half_angle);
+std::optional<Eigen::Vector3d> centreWithinCones(
+    const std::array<Eigen::Vector3d, 3>& points,
+    const std::array<Eigen::Vector3d, 3>& inward_normals, double half_angle);
 
 }  // namespace srps::grasping

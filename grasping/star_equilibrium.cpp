@@ -17,7 +17,8 @@ std::optional<StarEquilibrium> checkStarEquilibrium(const Grasp& grasp) {
   bool directions = true;
   for (int i = 0; i < 3; ++i) {
     // The fingertip pushes from its contact towards C.
-    const Eigen::Vector3d d = *grasp.star_centre - grasp.contacts[static_cast<std::size_t>(i)].position;
+    const Eigen::Vector3d d =
+        *grasp.star_centre - grasp.contacts[static_cast<std::size_t>(i)].position;
     directions = directions && d.norm() > 1e-12 && d.allFinite();
     e[i] = directions ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
   }
@@ -31,7 +32,8 @@ std::optional<StarEquilibrium> checkStarEquilibrium(const Grasp& grasp) {
     const double angle = std::acos(std::clamp(e[i].dot(contact.normal.normalized()), -1.0, 1.0));
     check.cone_angles.push_back(angle);
     check.cone_limits.push_back(std::atan(contact.mu));
-    check.within_friction_cones = check.within_friction_cones && angle <= std::atan(contact.mu) + kSlack;
+    check.within_friction_cones =
+        check.within_friction_cones && angle <= std::atan(contact.mu) + kSlack;
   }
   check.coplanar = directions && std::abs(e[0].dot(e[1].cross(e[2]))) <= 1e-6;
   return check;

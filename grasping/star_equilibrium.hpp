@@ -12,12 +12,12 @@ namespace srps::grasping {
 // holds iff the unit force directions e_i satisfy eq. (4), c) each force lies in its friction
 // cone.
 struct StarEquilibrium {
-  bool balanced = false;             // eq. (4): e_iᵀ(e_j + e_k) ≤ 0 for every i
+  bool balanced = false;  // eq. (4): e_iᵀ(e_j + e_k) ≤ 0 for every i
   bool within_friction_cones = false;
-  bool coplanar = false;             // three forces through one point can only cancel in a plane
-  std::vector<double> balance_terms; // e_iᵀ(e_j + e_k), per contact
-  std::vector<double> cone_angles;   // angle between e_i and the contact normal, radians
-  std::vector<double> cone_limits;   // atan(μ_i)
+  bool coplanar = false;              // three forces through one point can only cancel in a plane
+  std::vector<double> balance_terms;  // e_iᵀ(e_j + e_k), per contact
+  std::vector<double> cone_angles;    // angle between e_i and the contact normal, radians
+  std::vector<double> cone_limits;    // atan(μ_i)
   bool holds() const { return balanced && within_friction_cones && coplanar; }
 };
 

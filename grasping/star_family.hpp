@@ -36,6 +36,7 @@ struct StarFamilyOptions {
 // own: none puts its fingertips in the places of `found` or of another member. Then, with
 // `region_steps`, the choices of the found star's contact regions. In a fixed order; no random
 // choice is made.
-std::vector<StarGrasp> starFamily(const StarSearch& search, const StarGrasp& found, const StarFamilyOptions& options = {});
+std::vector<StarGrasp> starFamily(const StarSearch& search, const StarGrasp& found,
+                                  const StarFamilyOptions& options = {});
 
 }  // namespace srps::grasping

@@ -26,7 +26,8 @@ Eigen::Vector3d randomUnit(std::mt19937_64& random) {
 
 // The unit normal of the plane that holds the fingertips' approach directions best (least squares:
 // the scatter's least eigenvector), on the side of `side`.
-Eigen::Vector3d planeOfApproaches(const std::array<FingertipSeat, 3>& seats, const Eigen::Vector3d& side) {
+Eigen::Vector3d planeOfApproaches(const std::array<FingertipSeat, 3>& seats,
+                                  const Eigen::Vector3d& side) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const FingertipSeat& seat : seats) scatter += seat.approach * seat.approach.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
@@ -66,7 +67,7 @@ struct StarSearch::Evaluation {
   std::array<FingertipSeat, 3> seats;
   std::array<double, 3> deviation{};  // angle of each arm's force from its seat's approach
   std::array<double, 3> limit{};      // the largest deviation the arm's cone allows
-  int violations = 0;                 // criteria a), b) (span) and c), the support, untouchable faces
+  int violations = 0;  // criteria a), b) (span) and c), the support, untouchable faces
   double cost = 0.0;
 
   bool inCones() const {
@@ -77,9 +78,13 @@ struct StarSearch::Evaluation {
   bool acceptable() const { return violations == 0 && inCones(); }
 };
 
-StarSearch::StarSearch(const modeling::ContactSurface& surface, const modeling::SharpEdges& sharp_edges,
+StarSearch::StarSearch(const modeling::ContactSurface& surface,
+                       const modeling::SharpEdges& sharp_edges,
                        const Eigen::Vector3d& centre_of_gravity, StarSearchOptions options)
-    : surface_(surface), sharp_edges_(sharp_edges), centre_of_gravity_(centre_of_gravity), options_(std::move(options)) {
+    : surface_(surface),
+      sharp_edges_(sharp_edges),
+      centre_of_gravity_(centre_of_gravity),
+      options_(std::move(options)) {
   const modeling::AlignedBox box = modeling::boundingBox(surface_.mesh());
   size_ = std::max((box.max - box.min).norm(), 1e-9);
 }
@@ -104,7 +109,8 @@ std::optional<StarSearch::FaceStart> StarSearch::faceStart(int triangle) const {
   if (sharp_edges_.anyNearerThan(p, options_.min_edge_distance)) return std::nullopt;
   // So is a P where the fingertip cannot rest (a crevice narrower than the tip, or one it slides
   // out of): on bunny00 such starts were 37% of those cast and gave 12% of the stars.
-  std::optional<FingertipSeat> seat = seatOnContact(surface_, Contact{p, -outward, options_.seat.mu}, options_.seat, triangle);
+  std::optional<FingertipSeat> seat =
+      seatOnContact(surface_, Contact{p, -outward, options_.seat.mu}, options_.seat, triangle);
   if (!seat) return std::nullopt;
   return FaceStart{p, outward, std::move(*seat)};
 }
@@ -117,7 +123,8 @@ std::optional<GraspStar> StarSearch::startAtFace(int triangle, double roll) cons
   // Fig. 2: C between P and the farthest penetration P′ with PC = 2 P′C.
   const Eigen::Vector3d centre = start->p + (2.0 / 3.0) * (hits.back().point - start->p);
   const Eigen::Vector3d first = start->p - centre;
-  return bestRoll([&](double r) { return starAround(centre, first, r); }, options_.start_rolls, roll, std::nullopt);
+  return bestRoll([&](double r) { return starAround(centre, first, r); }, options_.start_rolls,
+                  roll, std::nullopt);
 }
 
 std::optional<GraspStar> StarSearch::pinchStartAtFace(int triangle, double roll) const {
@@ -130,15 +137,16 @@ std::optional<GraspStar> StarSearch::pinchStartAtFace(int triangle, double roll)
     // level, from a P whose normal is within the cone of level (arm 0 then lies in its cone).
     // A pinch along a steeper normal would reach the far wall below the widest section, where
     // the fingertips come down onto the support.
-    if (std::abs(inward.z()) > std::sin(options_.cone_fraction * std::atan(options_.seat.mu))) return std::nullopt;
+    if (std::abs(inward.z()) > std::sin(options_.cone_fraction * std::atan(options_.seat.mu)))
+      return std::nullopt;
     // Arm 0 stays at P: a fingertip there too near the support is given up before a ray is cast.
     if (supportViolations(start->seat) > 0) return std::nullopt;
     inward.z() = 0.0;
     inward.normalize();
   }
   const auto hits = surface_.caster().allHits(start->p, inward);
-  const auto near_wall =
-      std::find_if(hits.begin(), hits.end(), [](const modeling::RayHit& hit) { return hit.distance > 1e-6; });
+  const auto near_wall = std::find_if(
+      hits.begin(), hits.end(), [](const modeling::RayHit& hit) { return hit.distance > 1e-6; });
   if (near_wall == hits.end()) return std::nullopt;
   const Eigen::Vector3d centre = start->p + 0.25 * (near_wall->point - start->p);
   const Eigen::Vector3d across = near_wall->point - centre;
@@ -156,8 +164,9 @@ std::optional<GraspStar> StarSearch::pinchStartAtFace(int triangle, double roll)
   // Only the planes across the object's length let both arms reach the wall: the cheapest of
   // several turns about CP is kept.
   const Eigen::Vector3d axis = across.normalized();
-  return bestRoll([&](double r) { return pinch(Eigen::AngleAxisd(r, axis) * anyPerpendicular(axis)); },
-                  options_.pinch_rolls, roll, std::nullopt);
+  return bestRoll(
+      [&](double r) { return pinch(Eigen::AngleAxisd(r, axis) * anyPerpendicular(axis)); },
+      options_.pinch_rolls, roll, std::nullopt);
 }
 
 std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, double roll) const {
@@ -166,11 +175,13 @@ std::optional<GraspStar> StarSearch::startAtSeat(const FingertipSeat& seat, doub
   if (hits.size() < 2) return std::nullopt;
   const Eigen::Vector3d centre = p + (2.0 / 3.0) * (hits.back().point - p);
   const Eigen::Vector3d first = seat.centre - centre;
-  return bestRoll([&](double r) { return starAround(centre, first, r); }, options_.start_rolls, roll, seat);
+  return bestRoll([&](double r) { return starAround(centre, first, r); }, options_.start_rolls,
+                  roll, seat);
 }
 
-std::optional<GraspStar> StarSearch::bestRoll(const std::function<GraspStar(double)>& star_at, int rolls, double roll,
-                                              const std::optional<FingertipSeat>& fixed_first) const {
+std::optional<GraspStar> StarSearch::bestRoll(
+    const std::function<GraspStar(double)>& star_at, int rolls, double roll,
+    const std::optional<FingertipSeat>& fixed_first) const {
   rolls = std::max(1, rolls);
   if (rolls == 1) return star_at(roll);
   // Turning the star by π swaps arms 1 and 2, so the rolls tried are spread over [roll, roll + π).
@@ -183,7 +194,8 @@ std::optional<GraspStar> StarSearch::bestRoll(const std::function<GraspStar(doub
     GraspStar star = star_at(roll + kPi * k / rolls);
     if (fixed_first) star.directions[0] = (fixed_first->centre - star.centre).normalized();
     const auto worse = [&](double bound) { return bound >= best_cost; };
-    const auto e = evaluate(star, fixed_first, false, worse, nullptr, first_arm ? &*first_arm : nullptr);
+    const auto e =
+        evaluate(star, fixed_first, false, worse, nullptr, first_arm ? &*first_arm : nullptr);
     if (!e) continue;
     if (!first_arm) {
       first_arm = *e;
@@ -200,7 +212,8 @@ std::optional<GraspStar> StarSearch::bestRoll(const std::function<GraspStar(doub
 int StarSearch::supportViolations(const FingertipSeat& seat) const {
   if (!options_.support_z) return 0;
   int violations = 0;
-  if (seat.centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance) ++violations;
+  if (seat.centre.z() - options_.seat.tip_radius < *options_.support_z + options_.support_clearance)
+    ++violations;
   for (const Contact& c : seat.contacts)
     if (c.position.z() < *options_.support_z + options_.support_exclusion) ++violations;
   return violations;
@@ -211,8 +224,10 @@ bool StarSearch::apart(const FingertipSeat& a, const FingertipSeat& b) const {
   return separation >= options_.min_tip_separation && separation <= options_.max_tip_separation;
 }
 
-std::optional<StarSearch::ArmPlacement> StarSearch::placeArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction,
-                                                             bool settle, const ArmExit* lent) const {
+std::optional<StarSearch::ArmPlacement> StarSearch::placeArm(const Eigen::Vector3d& centre,
+                                                             const Eigen::Vector3d& direction,
+                                                             bool settle,
+                                                             const ArmExit* lent) const {
   ArmPlacement arm;
   if (lent) {
     arm.exit = *lent;
@@ -222,13 +237,15 @@ std::optional<StarSearch::ArmPlacement> StarSearch::placeArm(const Eigen::Vector
     if (hits.empty() || hits.size() % 2 == 0) return std::nullopt;
     const modeling::RayHit& last = hits.back();
     arm.exit = {last.point,
-                modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(), last.triangle, last.barycentric),
+                modeling::interpolatedNormal(surface_.mesh(), surface_.cornerNormals(),
+                                             last.triangle, last.barycentric),
                 last.triangle};
   }
   const Eigen::Vector3d& s = arm.exit.normal;
   const Contact contact{arm.exit.point, -s, options_.seat.mu};
   if (settle) {
-    std::optional<FingertipSeat> seat = seatOnContact(surface_, contact, options_.seat, arm.exit.triangle);
+    std::optional<FingertipSeat> seat =
+        seatOnContact(surface_, contact, options_.seat, arm.exit.triangle);
     if (!seat) return std::nullopt;
     arm.seat = std::move(*seat);
   } else {
@@ -236,12 +253,14 @@ std::optional<StarSearch::ArmPlacement> StarSearch::placeArm(const Eigen::Vector
   }
   arm.deviation = angleBetween(-direction, arm.seat.approach);
   if (!options_.seat.touchable(arm.exit.triangle)) ++arm.violations;
-  if (sharp_edges_.anyNearerThan(arm.seat.contacts.front().position, options_.min_edge_distance)) ++arm.violations;
+  if (sharp_edges_.anyNearerThan(arm.seat.contacts.front().position, options_.min_edge_distance))
+    ++arm.violations;
   arm.violations += supportViolations(arm.seat);
   return arm;
 }
 
-std::optional<FingertipSeat> StarSearch::seatedArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction) const {
+std::optional<FingertipSeat> StarSearch::seatedArm(const Eigen::Vector3d& centre,
+                                                   const Eigen::Vector3d& direction) const {
   const double cone = options_.cone_fraction * std::atan(options_.seat.mu);
   // The cheap placement first, as seated() does: most arms that fail, fail on it.
   const std::optional<ArmPlacement> placed = placeArm(centre, direction, false, nullptr);
@@ -251,10 +270,9 @@ std::optional<FingertipSeat> StarSearch::seatedArm(const Eigen::Vector3d& centre
   return std::move(arm->seat);
 }
 
-std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star,
-                                                           const std::optional<FingertipSeat>& fixed_first,
-                                                           bool settle, const RejectedAt& rejected,
-                                                           const Evaluation* previous, const Evaluation* cast) const {
+std::optional<StarSearch::Evaluation> StarSearch::evaluate(
+    const GraspStar& star, const std::optional<FingertipSeat>& fixed_first, bool settle,
+    const RejectedAt& rejected, const Evaluation* previous, const Evaluation* cast) const {
   Evaluation e;
   const double cone = options_.cone_fraction * std::atan(options_.seat.mu);
   const double offset = (star.centre - centre_of_gravity_).norm() / size_;
@@ -279,9 +297,11 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
   std::array<std::size_t, 3> order{0, 1, 2};
   if (rejected && previous) {
     std::array<double, 3> guess{};
-    for (std::size_t i = 0; i < 3; ++i) guess[i] = angleBetween(-star.directions[i], previous->seats[i].approach);
+    for (std::size_t i = 0; i < 3; ++i)
+      guess[i] = angleBetween(-star.directions[i], previous->seats[i].approach);
     if (fixed_first) guess[0] = std::numeric_limits<double>::infinity();  // cast-free
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return guess[l] > guess[r]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t l, std::size_t r) { return guess[l] > guess[r]; });
   }
   for (const std::size_t i : order) {
     if (hopeless()) return std::nullopt;
@@ -290,13 +310,15 @@ std::optional<StarSearch::Evaluation> StarSearch::evaluate(const GraspStar& star
       // contact normal bounds how far from its approach that reaches.
       e.seats[0] = *fixed_first;
       double spread = 0.0;
-      for (const Contact& c : fixed_first->contacts) spread = std::max(spread, angleBetween(c.normal, fixed_first->approach));
+      for (const Contact& c : fixed_first->contacts)
+        spread = std::max(spread, angleBetween(c.normal, fixed_first->approach));
       e.deviation[0] = angleBetween(star.centre - fixed_first->centre, fixed_first->approach);
       e.limit[0] = spread + cone;
       e.violations += supportViolations(e.seats[0]);
     } else {
       const bool lent = cast && cast->exits[i].triangle >= 0;
-      std::optional<ArmPlacement> arm = placeArm(star.centre, star.directions[i], settle, lent ? &cast->exits[i] : nullptr);
+      std::optional<ArmPlacement> arm =
+          placeArm(star.centre, star.directions[i], settle, lent ? &cast->exits[i] : nullptr);
       if (!arm) return std::nullopt;
       e.exits[i] = arm->exit;
       e.seats[i] = std::move(arm->seat);
@@ -332,7 +354,8 @@ std::optional<GraspStar> StarSearch::recentred(const GraspStar& star, const Eval
     points[i] = e.seats[i].contacts.front().position;
     inward[i] = e.seats[i].approach;
   }
-  const auto centre = centreWithinCones(points, inward, options_.cone_fraction * std::atan(options_.seat.mu));
+  const auto centre =
+      centreWithinCones(points, inward, options_.cone_fraction * std::atan(options_.seat.mu));
   if (!centre) return std::nullopt;
   GraspStar moved = star;
   moved.centre = *centre;
@@ -375,7 +398,8 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
     if (current->acceptable()) {
       // Seat the fingertips for real; a star whose seats fail the criteria anneals on.
       std::optional<Evaluation> seated = evaluate(star, fixed_first, true, {}, nullptr, &*current);
-      if (seated && seated->acceptable()) return StarGrasp{star, std::move(seated->seats), seated->cost, iteration};
+      if (seated && seated->acceptable())
+        return StarGrasp{star, std::move(seated->seats), seated->cost, iteration};
       if (!seated) break;
       current = std::move(seated);
     }
@@ -397,7 +421,8 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
       Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
       Eigen::Vector3d b = Eigen::Vector3d::Zero();
       for (const FingertipSeat& seat : current->seats) {
-        const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - seat.approach * seat.approach.transpose();
+        const Eigen::Matrix3d projector =
+            Eigen::Matrix3d::Identity() - seat.approach * seat.approach.transpose();
         a += projector;
         b += projector * seat.centre;
       }
@@ -422,17 +447,21 @@ std::optional<StarGrasp> StarSearch::anneal(const GraspStar& start, std::mt19937
       if (!normal) continue;
       const Eigen::Quaterniond full =
           Eigen::Quaterniond::FromTwoVectors(*normal, planeOfApproaches(current->seats, *normal));
-      const Eigen::Quaterniond turn = Eigen::Quaterniond::Identity().slerp(0.5 + 0.5 * uniform(random), full);
+      const Eigen::Quaterniond turn =
+          Eigen::Quaterniond::Identity().slerp(0.5 + 0.5 * uniform(random), full);
       for (auto& d : proposal.directions) d = (turn * d).normalized();
     } else {
       // Random moves: shift C, turn the whole star, bend one arm.
       const double heat = temperature / options_.initial_temperature + 0.2;
-      proposal.centre += 0.03 * size_ * heat * Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
+      proposal.centre +=
+          0.03 * size_ * heat * Eigen::Vector3d(gauss(random), gauss(random), gauss(random));
       const Eigen::AngleAxisd turn(0.15 * heat * gauss(random), randomUnit(random));
       for (auto& d : proposal.directions) d = turn * d;
       const auto arm = static_cast<std::size_t>(std::min(2, static_cast<int>(3 * uniform(random))));
-      proposal.directions[arm] = (Eigen::AngleAxisd(0.1 * heat * gauss(random), randomUnit(random)) *
-                                  proposal.directions[arm]).normalized();
+      proposal.directions[arm] =
+          (Eigen::AngleAxisd(0.1 * heat * gauss(random), randomUnit(random)) *
+           proposal.directions[arm])
+              .normalized();
     }
     aimFirst(proposal);
     temperature *= options_.cooling;

@@ -66,7 +66,8 @@ struct StarSearchOptions {
 struct StarGrasp {
   GraspStar star;
   std::array<FingertipSeat, 3> seats;
-  double cost = 0.0;  // the search's cost of it; 0 for a contact region's choice, which no search ranked
+  double cost =
+      0.0;  // the search's cost of it; 0 for a contact region's choice, which no search ranked
   int iterations = 0;  // moves it took
 };
 
@@ -94,8 +95,9 @@ class StarSearch {
 
   // Anneals the star until all three arms are in their cones and the criteria hold, or the moves
   // run out. With `fixed_first`, arm 0 ends in that seat whatever C does (a mixed grasp).
-  std::optional<StarGrasp> anneal(const GraspStar& start, std::mt19937_64& random,
-                                  const std::optional<FingertipSeat>& fixed_first = std::nullopt) const;
+  std::optional<StarGrasp> anneal(
+      const GraspStar& start, std::mt19937_64& random,
+      const std::optional<FingertipSeat>& fixed_first = std::nullopt) const;
 
   // The star's fingertips seated for real, when its arms are in their cones and the criteria hold.
   // With `recentre`, a star whose arms leave their cones while the criteria hold is first moved
@@ -106,7 +108,8 @@ class StarSearch {
   // The fingertip at the end of an arm from `centre` along `direction`, seated, when the arm lies
   // within its cone there and the fingertip meets the criteria that concern it alone (a touchable
   // face, c) and the support); nullopt otherwise.
-  std::optional<FingertipSeat> seatedArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction) const;
+  std::optional<FingertipSeat> seatedArm(const Eigen::Vector3d& centre,
+                                         const Eigen::Vector3d& direction) const;
   // Whether two fingertips are as far apart as criteria a) and b) want.
   bool apart(const FingertipSeat& a, const FingertipSeat& b) const;
 
@@ -123,7 +126,8 @@ class StarSearch {
   std::optional<FaceStart> faceStart(int triangle) const;
   // The cheapest of `rolls` stars `star_at(roll + kπ / rolls)`, arm 0 aimed at the fixed seat if
   // any.
-  std::optional<GraspStar> bestRoll(const std::function<GraspStar(double)>& star_at, int rolls, double roll,
+  std::optional<GraspStar> bestRoll(const std::function<GraspStar(double)>& star_at, int rolls,
+                                    double roll,
                                     const std::optional<FingertipSeat>& fixed_first) const;
   // With `settle`, each fingertip is seated on the facets (seatOnContact); without, it is placed
   // one radius out along the eq. (1) normal at the arm's exit, which is what the annealing moves
@@ -133,13 +137,16 @@ class StarSearch {
   // this one was proposed from, only decides which arm is cast first. `cast`, an evaluation of the
   // same star, lends its arms' exits instead of casting them again.
   using RejectedAt = std::function<bool(double)>;
-  std::optional<Evaluation> evaluate(const GraspStar& star, const std::optional<FingertipSeat>& fixed_first,
-                                     bool settle, const RejectedAt& rejected = {},
-                                     const Evaluation* previous = nullptr, const Evaluation* cast = nullptr) const;
+  std::optional<Evaluation> evaluate(const GraspStar& star,
+                                     const std::optional<FingertipSeat>& fixed_first, bool settle,
+                                     const RejectedAt& rejected = {},
+                                     const Evaluation* previous = nullptr,
+                                     const Evaluation* cast = nullptr) const;
 
   // One arm's fingertip at its exit (cast, or `lent` by an evaluation of the same arm), settled
   // with `settle`; nullopt when the ray misses or the fingertip cannot rest there.
-  std::optional<ArmPlacement> placeArm(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction, bool settle,
+  std::optional<ArmPlacement> placeArm(const Eigen::Vector3d& centre,
+                                       const Eigen::Vector3d& direction, bool settle,
                                        const ArmExit* lent) const;
   // The support's criteria broken by one fingertip: too low, or touching too near the support.
   int supportViolations(const FingertipSeat& seat) const;

@@ -14,7 +14,8 @@ inline double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 // Some unit vector perpendicular to a unit `axis` (crossed with the world axis least along it).
 inline Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& axis) {
-  const Eigen::Vector3d other = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d other =
+      std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return axis.cross(other).normalized();
 }
 

@@ -6,8 +6,8 @@
 
 namespace srps::grasping {
 
-WrenchSpacePoints wrenchSpacePoints(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind kind,
-                                    std::size_t max_points) {
+WrenchSpacePoints wrenchSpacePoints(const std::vector<std::vector<Wrench>>& primitive,
+                                    WrenchSpaceKind kind, std::size_t max_points) {
   WrenchSpacePoints space;
   if (kind == WrenchSpaceKind::l1) {
     for (std::size_t i = 0; i < primitive.size(); ++i)
@@ -20,12 +20,11 @@ WrenchSpacePoints wrenchSpacePoints(const std::vector<std::vector<Wrench>>& prim
   // L∞: every choice of one element of {0} ∪ W_i per contact, counted like an odometer.
   double count = 1.0;
   for (const auto& w : primitive) count *= static_cast<double>(w.size() + 1);
-  if (count > static_cast<double>(max_points))
-  {
+  if (count > static_cast<double>(max_points)) {
     char sums[32];
     std::snprintf(sums, sizeof sums, "%.3g", count);
-    throw std::length_error(std::string("the L-infinity wrench space would have ") + sums + " Minkowski sums (limit " +
-                            std::to_string(max_points) + ")");
+    throw std::length_error(std::string("the L-infinity wrench space would have ") + sums +
+                            " Minkowski sums (limit " + std::to_string(max_points) + ")");
   }
   std::vector<std::size_t> choice(primitive.size(), 0);  // 0 = no force, j = primitive j − 1
   for (;;) {

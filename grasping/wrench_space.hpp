@@ -21,7 +21,7 @@ struct WrenchSpacePoints {
 
 // L∞ has (m + 1)^k points for k contacts; `max_points` guards against a request that would not
 // fit in memory (std::length_error names the count).
-WrenchSpacePoints wrenchSpacePoints(const std::vector<std::vector<Wrench>>& primitive, WrenchSpaceKind kind,
-                                    std::size_t max_points = 5'000'000);
+WrenchSpacePoints wrenchSpacePoints(const std::vector<std::vector<Wrench>>& primitive,
+                                    WrenchSpaceKind kind, std::size_t max_points = 5'000'000);
 
 }  // namespace srps::grasping

@@ -78,7 +78,9 @@ void moveIntoPlace(const fs::path& temp, const fs::path& path) {
 
 }  // namespace
 
-void writeFileAtomically(const fs::path& path, std::string_view content) { moveIntoPlace(stageFile(path, content), path); }
+void writeFileAtomically(const fs::path& path, std::string_view content) {
+  moveIntoPlace(stageFile(path, content), path);
+}
 
 void writeFilesAtomically(const std::vector<std::pair<fs::path, std::string>>& files) {
   std::vector<fs::path> staged;

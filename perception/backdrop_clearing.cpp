@@ -80,7 +80,8 @@ BackdropClearing clearBackdrop(const Mask& silhouette, const ColorImage& image,
   cv::erode(inside, far_in, disk(options.band_gap_px + options.band_width_px));
   const cv::Mat outer_band = far_out & ~near_out, inner_band = near_in & ~far_in;
 
-  const cv::Mat bgr(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data()));
+  const cv::Mat bgr(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.bgr.data()));
   cv::Mat lab;
   bgr(roi).convertTo(lab, CV_32F, 1.0 / 255.0);
   cv::cvtColor(lab, lab, cv::COLOR_BGR2Lab);
@@ -109,8 +110,8 @@ BackdropClearing clearBackdrop(const Mask& silhouette, const ColorImage& image,
 
   for (int y = 0; y < cleared.rows; ++y) {
     const std::uint8_t* c = cleared.ptr<std::uint8_t>(y);
-    std::uint8_t* target = result.mask.pixels.data() +
-                           static_cast<std::size_t>(y + roi.y) * silhouette.width + roi.x;
+    std::uint8_t* target =
+        result.mask.pixels.data() + static_cast<std::size_t>(y + roi.y) * silhouette.width + roi.x;
     for (int x = 0; x < cleared.cols; ++x)
       if (c[x] && target[x]) {
         target[x] = 0;

@@ -19,7 +19,7 @@ struct BackdropClearingOptions {
   int band_width_px = 15;  // and are this wide
   // Mahalanobis distance (in CIE Lab) of a pixel to the backdrop's colour model, at most.
   double max_backdrop_distance = 3.0;
-  int opening_radius_px = 2;  // cleared regions must hold a disc of this radius
+  int opening_radius_px = 2;          // cleared regions must hold a disc of this radius
   std::size_t min_band_pixels = 200;  // fewer samples in either band: nothing is cleared
 };
 

@@ -30,18 +30,27 @@ std::string upper(std::string s) {
 }
 
 const std::map<std::string, int>& dictionaries() {
-  static const std::map<std::string, int> names{
-      {"4X4_50", cv::aruco::DICT_4X4_50},       {"4X4_100", cv::aruco::DICT_4X4_100},
-      {"4X4_250", cv::aruco::DICT_4X4_250},     {"4X4_1000", cv::aruco::DICT_4X4_1000},
-      {"5X5_50", cv::aruco::DICT_5X5_50},       {"5X5_100", cv::aruco::DICT_5X5_100},
-      {"5X5_250", cv::aruco::DICT_5X5_250},     {"5X5_1000", cv::aruco::DICT_5X5_1000},
-      {"6X6_50", cv::aruco::DICT_6X6_50},       {"6X6_100", cv::aruco::DICT_6X6_100},
-      {"6X6_250", cv::aruco::DICT_6X6_250},     {"6X6_1000", cv::aruco::DICT_6X6_1000},
-      {"7X7_50", cv::aruco::DICT_7X7_50},       {"7X7_100", cv::aruco::DICT_7X7_100},
-      {"7X7_250", cv::aruco::DICT_7X7_250},     {"7X7_1000", cv::aruco::DICT_7X7_1000},
-      {"ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL}, {"APRILTAG_16H5", cv::aruco::DICT_APRILTAG_16h5},
-      {"APRILTAG_25H9", cv::aruco::DICT_APRILTAG_25h9},   {"APRILTAG_36H10", cv::aruco::DICT_APRILTAG_36h10},
-      {"APRILTAG_36H11", cv::aruco::DICT_APRILTAG_36h11}};
+  static const std::map<std::string, int> names{{"4X4_50", cv::aruco::DICT_4X4_50},
+                                                {"4X4_100", cv::aruco::DICT_4X4_100},
+                                                {"4X4_250", cv::aruco::DICT_4X4_250},
+                                                {"4X4_1000", cv::aruco::DICT_4X4_1000},
+                                                {"5X5_50", cv::aruco::DICT_5X5_50},
+                                                {"5X5_100", cv::aruco::DICT_5X5_100},
+                                                {"5X5_250", cv::aruco::DICT_5X5_250},
+                                                {"5X5_1000", cv::aruco::DICT_5X5_1000},
+                                                {"6X6_50", cv::aruco::DICT_6X6_50},
+                                                {"6X6_100", cv::aruco::DICT_6X6_100},
+                                                {"6X6_250", cv::aruco::DICT_6X6_250},
+                                                {"6X6_1000", cv::aruco::DICT_6X6_1000},
+                                                {"7X7_50", cv::aruco::DICT_7X7_50},
+                                                {"7X7_100", cv::aruco::DICT_7X7_100},
+                                                {"7X7_250", cv::aruco::DICT_7X7_250},
+                                                {"7X7_1000", cv::aruco::DICT_7X7_1000},
+                                                {"ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
+                                                {"APRILTAG_16H5", cv::aruco::DICT_APRILTAG_16h5},
+                                                {"APRILTAG_25H9", cv::aruco::DICT_APRILTAG_25h9},
+                                                {"APRILTAG_36H10", cv::aruco::DICT_APRILTAG_36h10},
+                                                {"APRILTAG_36H11", cv::aruco::DICT_APRILTAG_36h11}};
   return names;
 }
 
@@ -58,7 +67,8 @@ cv::Ptr<cv::aruco::Dictionary> dictionaryOf(const CalibrationBoard& board) {
 }
 
 cv::Ptr<cv::aruco::CharucoBoard> charucoOf(const CalibrationBoard& board) {
-  return cv::aruco::CharucoBoard::create(board.columns, board.rows, static_cast<float>(board.square),
+  return cv::aruco::CharucoBoard::create(board.columns, board.rows,
+                                         static_cast<float>(board.square),
                                          static_cast<float>(board.marker), dictionaryOf(board));
 }
 
@@ -101,9 +111,12 @@ bool collinear(const std::vector<Eigen::Vector3d>& points) {
   return !(eig.eigenvalues()[0] > 1e-12 * std::max(eig.eigenvalues()[1], 1e-300));
 }
 
-std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+std::string sizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
 
-void checkDetection(const BoardDetection& detection, const CalibrationBoard& board, const std::string& label) {
+void checkDetection(const BoardDetection& detection, const CalibrationBoard& board,
+                    const std::string& label) {
   if (detection.ids.size() != detection.image_points.size())
     fail(label + ": " + std::to_string(detection.ids.size()) + " corner ids for " +
          std::to_string(detection.image_points.size()) + " image points");
@@ -112,10 +125,12 @@ void checkDetection(const BoardDetection& detection, const CalibrationBoard& boa
   for (std::size_t i = 0; i < detection.ids.size(); ++i) {
     const int id = detection.ids[i];
     if (id < 0 || id >= count)
-      fail(label + ": corner id " + std::to_string(id) + " is outside the board's " + std::to_string(count) +
-           " corners (" + board.describe() + ")");
-    if (!seen.insert(id).second) fail(label + ": corner id " + std::to_string(id) + " appears twice");
-    if (!detection.image_points[i].allFinite()) fail(label + ": corner " + std::to_string(id) + " is not finite");
+      fail(label + ": corner id " + std::to_string(id) + " is outside the board's " +
+           std::to_string(count) + " corners (" + board.describe() + ")");
+    if (!seen.insert(id).second)
+      fail(label + ": corner id " + std::to_string(id) + " appears twice");
+    if (!detection.image_points[i].allFinite())
+      fail(label + ": corner " + std::to_string(id) + " is not finite");
   }
 }
 
@@ -126,9 +141,11 @@ void checkDetection(const BoardDetection& detection, const CalibrationBoard& boa
 // beyond its corner; when either lies off the image the order is left as found. OpenCV 4.6
 // already reports asymmetric boards in this order; the check pins the convention the board frame
 // is defined by, whatever the detector's version.
-bool firstCornerOnWhite(const cv::Mat& grey, const std::vector<cv::Point2f>& corners, const CalibrationBoard& board) {
+bool firstCornerOnWhite(const cv::Mat& grey, const std::vector<cv::Point2f>& corners,
+                        const CalibrationBoard& board) {
   const int nx = board.cornersX(), ny = board.cornersY();
-  if ((nx + ny) % 2 == 0 || nx < 2 || ny < 2) return false;  // (nx + 1) + (ny + 1) squares: odd sum ⇔ asymmetric
+  if ((nx + ny) % 2 == 0 || nx < 2 || ny < 2)
+    return false;  // (nx + 1) + (ny + 1) squares: odd sum ⇔ asymmetric
   const auto outside = [&](int corner, int inner) -> std::optional<double> {
     const cv::Point2f p = corners[static_cast<std::size_t>(corner)];
     const cv::Point2f q = corners[static_cast<std::size_t>(inner)];
@@ -145,7 +162,9 @@ bool firstCornerOnWhite(const cv::Mat& grey, const std::vector<cv::Point2f>& cor
 
 }  // namespace
 
-int CalibrationBoard::cornersX() const { return type == BoardType::chessboard ? columns : columns - 1; }
+int CalibrationBoard::cornersX() const {
+  return type == BoardType::chessboard ? columns : columns - 1;
+}
 int CalibrationBoard::cornersY() const { return type == BoardType::chessboard ? rows : rows - 1; }
 
 Eigen::Vector3d CalibrationBoard::corner(int id) const {
@@ -155,8 +174,8 @@ Eigen::Vector3d CalibrationBoard::corner(int id) const {
 
 std::string CalibrationBoard::describe() const {
   std::ostringstream s;
-  s << columns << 'x' << rows << (type == BoardType::chessboard ? " chessboard" : " ChArUco board") << ", "
-    << square * 1000 << " mm squares";
+  s << columns << 'x' << rows << (type == BoardType::chessboard ? " chessboard" : " ChArUco board")
+    << ", " << square * 1000 << " mm squares";
   if (type == BoardType::charuco) s << ", " << marker * 1000 << " mm " << dictionary << " markers";
   return s.str();
 }
@@ -164,21 +183,23 @@ std::string CalibrationBoard::describe() const {
 void validateBoard(const CalibrationBoard& board) {
   const bool chess = board.type == BoardType::chessboard;
   if (chess && (board.columns < 2 || board.rows < 2))
-    fail("a chessboard needs at least 2x2 inner corners, got " + sizeText(board.columns, board.rows));
+    fail("a chessboard needs at least 2x2 inner corners, got " +
+         sizeText(board.columns, board.rows));
   if (!chess && (board.columns < 2 || board.rows < 2))
     fail("a ChArUco board needs at least 2x2 squares, got " + sizeText(board.columns, board.rows));
   if (!(board.square > 0) || !std::isfinite(board.square))
-    fail("board square size must be a positive length in metres, got " + std::to_string(board.square));
+    fail("board square size must be a positive length in metres, got " +
+         std::to_string(board.square));
   if (!chess) {
     if (!(board.marker > 0) || !(board.marker < board.square))
-      fail("ChArUco marker size must be positive and smaller than the square (" + std::to_string(board.square) +
-           " m), got " + std::to_string(board.marker));
+      fail("ChArUco marker size must be positive and smaller than the square (" +
+           std::to_string(board.square) + " m), got " + std::to_string(board.marker));
     const auto dictionary = dictionaryOf(board);
     const int markers = board.columns * board.rows / 2;
     if (dictionary->bytesList.rows < markers)
-      fail("ArUco dictionary " + board.dictionary + " has " + std::to_string(dictionary->bytesList.rows) +
-           " markers but a " + sizeText(board.columns, board.rows) + " ChArUco board needs " +
-           std::to_string(markers));
+      fail("ArUco dictionary " + board.dictionary + " has " +
+           std::to_string(dictionary->bytesList.rows) + " markers but a " +
+           sizeText(board.columns, board.rows) + " ChArUco board needs " + std::to_string(markers));
   }
 }
 
@@ -191,8 +212,9 @@ std::optional<BoardDetection> detectBoard(const ColorImage& image, const Calibra
   BoardDetection detection;
   if (board.type == BoardType::chessboard) {
     std::vector<cv::Point2f> corners;
-    const bool found = cv::findChessboardCorners(grey, cv::Size(board.columns, board.rows), corners,
-                                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+    const bool found =
+        cv::findChessboardCorners(grey, cv::Size(board.columns, board.rows), corners,
+                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
     if (!found) return std::nullopt;
     cv::cornerSubPix(grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-4));
@@ -231,10 +253,12 @@ std::optional<BoardDetection> detectBoard(const ColorImage& image, const Calibra
   return detection;
 }
 
-CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views, const CalibrationBoard& board,
-                                          int width, int height, const CalibrationOptions& options) {
+CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views,
+                                          const CalibrationBoard& board, int width, int height,
+                                          const CalibrationOptions& options) {
   validateBoard(board);
-  if (width <= 0 || height <= 0) fail("calibration image size " + sizeText(width, height) + " is not positive");
+  if (width <= 0 || height <= 0)
+    fail("calibration image size " + sizeText(width, height) + " is not positive");
   CalibrationResult result;
   std::vector<std::vector<cv::Point3f>> object_points;
   std::vector<std::vector<cv::Point2f>> image_points;
@@ -244,7 +268,8 @@ CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views
     std::vector<Eigen::Vector3d> board_points;
     for (int id : view.detection.ids) board_points.push_back(board.corner(id));
     if (view.detection.ids.size() < 4) {
-      result.rejected.push_back({view.image, "too few corners (" + std::to_string(view.detection.ids.size()) + ")"});
+      result.rejected.push_back(
+          {view.image, "too few corners (" + std::to_string(view.detection.ids.size()) + ")"});
       continue;
     }
     if (collinear(board_points)) {
@@ -254,7 +279,8 @@ CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views
     std::vector<cv::Point3f> object;
     std::vector<cv::Point2f> pixels;
     for (std::size_t i = 0; i < board_points.size(); ++i) {
-      object.emplace_back(static_cast<float>(board_points[i].x()), static_cast<float>(board_points[i].y()), 0.0f);
+      object.emplace_back(static_cast<float>(board_points[i].x()),
+                          static_cast<float>(board_points[i].y()), 0.0f);
       pixels.emplace_back(static_cast<float>(view.detection.image_points[i].x()),
                           static_cast<float>(view.detection.image_points[i].y()));
     }
@@ -265,8 +291,9 @@ CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views
   const int min_views = std::max(1, options.min_views);
   if (static_cast<int>(used.size()) < min_views) {
     std::string message = used.empty() ? "no usable view of the " + board.describe()
-                                       : "only " + std::to_string(used.size()) + " usable views of the " +
-                                             board.describe() + ", at least " + std::to_string(min_views) + " needed";
+                                       : "only " + std::to_string(used.size()) +
+                                             " usable views of the " + board.describe() +
+                                             ", at least " + std::to_string(min_views) + " needed";
     for (const auto& r : result.rejected) message += "\n  " + r.image.string() + ": " + r.reason;
     fail(message);
   }
@@ -280,7 +307,8 @@ CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views
   std::vector<cv::Mat> rvecs, tvecs;
   double rms = 0;
   try {
-    rms = cv::calibrateCamera(object_points, image_points, cv::Size(width, height), K, dist, rvecs, tvecs, flags);
+    rms = cv::calibrateCamera(object_points, image_points, cv::Size(width, height), K, dist, rvecs,
+                              tvecs, flags);
   } catch (const cv::Exception& e) {
     fail("calibration of " + std::to_string(used.size()) + " views of the " + board.describe() +
          " failed: " + e.msg);
@@ -304,7 +332,8 @@ CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views
     cv::projectPoints(object_points[v], rvecs[v], tvecs[v], K, dist, projected);
     double sum = 0;
     for (std::size_t i = 0; i < projected.size(); ++i) {
-      const double dx = projected[i].x - image_points[v][i].x, dy = projected[i].y - image_points[v][i].y;
+      const double dx = projected[i].x - image_points[v][i].x,
+                   dy = projected[i].y - image_points[v][i].y;
       sum += dx * dx + dy * dy;
     }
     CalibrationView view;
@@ -317,7 +346,8 @@ CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views
   return result;
 }
 
-CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images, const CalibrationBoard& board,
+CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images,
+                                      const CalibrationBoard& board,
                                       const CalibrationOptions& options) {
   validateBoard(board);
   if (images.empty()) fail("no calibration images given");
@@ -346,8 +376,10 @@ CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images, const
       height = decoded.rows;
       first = file;
     } else if (decoded.cols != width || decoded.rows != height) {
-      rejected.push_back({i, {file, "image is " + sizeText(decoded.cols, decoded.rows) + " but " +
-                                        first.filename().string() + " is " + sizeText(width, height)}});
+      rejected.push_back(
+          {i,
+           {file, "image is " + sizeText(decoded.cols, decoded.rows) + " but " +
+                      first.filename().string() + " is " + sizeText(width, height)}});
       continue;
     }
     ColorImage image(decoded.cols, decoded.rows);
@@ -365,7 +397,8 @@ CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images, const
   for (std::size_t i = 0; i < images.size(); ++i) order.emplace(images[i], i);
   auto sortedRejections = [&](std::vector<RejectedView> later) {
     for (auto& r : later) rejected.push_back({order.at(r.image), std::move(r)});
-    std::stable_sort(rejected.begin(), rejected.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(rejected.begin(), rejected.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<RejectedView> out;
     for (auto& r : rejected) out.push_back(r.second);
     return out;
@@ -375,10 +408,11 @@ CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images, const
   if (static_cast<int>(detected.size()) < min_views) {
     const std::vector<RejectedView> all = sortedRejections({});
     std::string message = detected.empty()
-                              ? "no " + board.describe() + " found in any of the " + std::to_string(images.size()) +
-                                    " images"
-                              : "the " + board.describe() + " was found in only " + std::to_string(detected.size()) +
-                                    " of " + std::to_string(images.size()) + " images, at least " +
+                              ? "no " + board.describe() + " found in any of the " +
+                                    std::to_string(images.size()) + " images"
+                              : "the " + board.describe() + " was found in only " +
+                                    std::to_string(detected.size()) + " of " +
+                                    std::to_string(images.size()) + " images, at least " +
                                     std::to_string(min_views) + " needed";
     for (const auto& r : all) message += "\n  " + r.image.string() + ": " + r.reason;
     fail(message);
@@ -388,7 +422,8 @@ CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images, const
     result = calibrateFromDetections(detected, board, width, height, options);
   } catch (const CalibrationError& e) {
     std::string message = e.what();
-    for (const auto& r : sortedRejections({})) message += "\n  " + r.image.string() + ": " + r.reason;
+    for (const auto& r : sortedRejections({}))
+      message += "\n  " + r.image.string() + ": " + r.reason;
     fail(message);
   }
   result.rejected = sortedRejections(std::move(result.rejected));
@@ -396,12 +431,15 @@ CalibrationResult calibrateIntrinsics(const std::vector<fs::path>& images, const
 }
 
 ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const BoardDetection& detection,
-                                    const CalibrationBoard& board, const Eigen::Isometry3d& world_T_board) {
+                                    const CalibrationBoard& board,
+                                    const Eigen::Isometry3d& world_T_board) {
   validateBoard(board);
   checkDetection(detection, board, "extrinsic calibration");
   if (detection.ids.size() < 4)
-    fail("extrinsic calibration needs at least 4 board corners, got " + std::to_string(detection.ids.size()));
-  if (!world_T_board.matrix().allFinite()) fail("extrinsic calibration: the board pose is not finite");
+    fail("extrinsic calibration needs at least 4 board corners, got " +
+         std::to_string(detection.ids.size()));
+  if (!world_T_board.matrix().allFinite())
+    fail("extrinsic calibration: the board pose is not finite");
   validateCamera(intrinsics, {.allow_skew = true, .require_size = false});
 
   std::vector<cv::Point3d> object;
@@ -416,9 +454,11 @@ ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const BoardDetecti
   cv::Mat rvec, tvec;
   try {
     if (!cv::solvePnP(object, pixels, K, dist, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
-      fail("extrinsic calibration: PnP found no pose for " + std::to_string(object.size()) + " corners");
-    cv::solvePnPRefineLM(object, pixels, K, dist, rvec, tvec,
-                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-12));
+      fail("extrinsic calibration: PnP found no pose for " + std::to_string(object.size()) +
+           " corners");
+    cv::solvePnPRefineLM(
+        object, pixels, K, dist, rvec, tvec,
+        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-12));
   } catch (const cv::Exception& e) {
     fail("extrinsic calibration: PnP failed: " + e.msg);
   }
@@ -431,15 +471,17 @@ ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const BoardDetecti
   double sum = 0;
   for (std::size_t i = 0; i < detection.ids.size(); ++i) {
     const auto pixel = posed.project(world_T_board * board.corner(detection.ids[i]));
-    if (!pixel) fail("extrinsic calibration: board corner " + std::to_string(detection.ids[i]) +
-                     " lies behind the solved camera");
+    if (!pixel)
+      fail("extrinsic calibration: board corner " + std::to_string(detection.ids[i]) +
+           " lies behind the solved camera");
     sum += (*pixel - detection.image_points[i]).squaredNorm();
   }
   result.rms_px = std::sqrt(sum / static_cast<double>(detection.ids.size()));
   return result;
 }
 
-ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const fs::path& image, const CalibrationBoard& board,
+ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const fs::path& image,
+                                    const CalibrationBoard& board,
                                     const Eigen::Isometry3d& world_T_board) {
   std::error_code ec;
   if (!fs::is_regular_file(image, ec)) fail(image.string() + ": image not found");
@@ -450,9 +492,10 @@ ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const fs::path& im
     decoded.release();
   }
   if (decoded.empty()) fail(image.string() + ": cannot read image");
-  if (intrinsics.width > 0 && (decoded.cols != intrinsics.width || decoded.rows != intrinsics.height))
-    fail(image.string() + ": image is " + sizeText(decoded.cols, decoded.rows) + " but the camera was calibrated at " +
-         sizeText(intrinsics.width, intrinsics.height));
+  if (intrinsics.width > 0 &&
+      (decoded.cols != intrinsics.width || decoded.rows != intrinsics.height))
+    fail(image.string() + ": image is " + sizeText(decoded.cols, decoded.rows) +
+         " but the camera was calibrated at " + sizeText(intrinsics.width, intrinsics.height));
   ColorImage pixels(decoded.cols, decoded.rows);
   cv::Mat target = wrap(pixels);
   decoded.copyTo(target);
@@ -479,8 +522,8 @@ BoardImage renderBoardImage(const CalibrationBoard& board, int pixels_per_square
     for (int j = 0; j < squares_y; ++j)
       for (int i = 0; i < squares_x; ++i)
         if ((i + j) % 2 == 0)
-          grey(cv::Rect(margin_px + i * pixels_per_square, margin_px + j * pixels_per_square, pixels_per_square,
-                        pixels_per_square)) = 0;
+          grey(cv::Rect(margin_px + i * pixels_per_square, margin_px + j * pixels_per_square,
+                        pixels_per_square, pixels_per_square)) = 0;
   } else {
     charucoOf(board)->draw(cv::Size(width, height), grey, margin_px, 1);
   }
@@ -491,15 +534,16 @@ BoardImage renderBoardImage(const CalibrationBoard& board, int pixels_per_square
   // The board's outer corner, one square before the first inner corner, is the edge of pixel
   // (margin, margin), at coordinate margin − 0.5 with pixel centres at integers.
   const double scale = pixels_per_square / board.square;
-  out.pixel_T_board << scale, 0, margin_px + pixels_per_square - 0.5, 0, scale, margin_px + pixels_per_square - 0.5,
-      0, 0, 1;
+  out.pixel_T_board << scale, 0, margin_px + pixels_per_square - 0.5, 0, scale,
+      margin_px + pixels_per_square - 0.5, 0, 0, 1;
   return out;
 }
 
 std::pair<int, int> parseBoardSize(const std::string& text) {
   const auto x = text.find_first_of("xX");
   auto number = [&](const std::string& part) {
-    if (part.empty() || part.size() > 6 || !std::all_of(part.begin(), part.end(), [](unsigned char c) { return std::isdigit(c); }))
+    if (part.empty() || part.size() > 6 ||
+        !std::all_of(part.begin(), part.end(), [](unsigned char c) { return std::isdigit(c); }))
       fail("board size '" + text + "' is not COLUMNSxROWS (e.g. 9x6)");
     return std::stoi(part);
   };

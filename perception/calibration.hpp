@@ -77,8 +77,8 @@ struct CalibrationOptions {
 struct CalibrationView {
   std::filesystem::path image;
   int corners = 0;
-  double rms_px = 0;                  // RMS distance of this view's corners to their reprojection
-  Eigen::Isometry3d camera_T_board;   // the board's pose in this view
+  double rms_px = 0;                 // RMS distance of this view's corners to their reprojection
+  Eigen::Isometry3d camera_T_board;  // the board's pose in this view
 };
 
 struct RejectedView {
@@ -87,10 +87,10 @@ struct RejectedView {
 };
 
 struct CalibrationResult {
-  Camera camera;   // K, distortion and the image size; world_T_camera identity
+  Camera camera;      // K, distortion and the image size; world_T_camera identity
   double rms_px = 0;  // RMS over every corner of every used view (calibrateCamera's return value)
-  std::vector<CalibrationView> views;   // in the order given
-  std::vector<RejectedView> rejected;   // in the order given
+  std::vector<CalibrationView> views;  // in the order given
+  std::vector<RejectedView> rejected;  // in the order given
 };
 
 // Intrinsics from detections already made (or synthesised). Every view must have the same
@@ -100,14 +100,16 @@ struct DetectedView {
   std::filesystem::path image;  // only used to label results and messages
   BoardDetection detection;
 };
-CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views, const CalibrationBoard& board,
-                                          int width, int height, const CalibrationOptions& options = {});
+CalibrationResult calibrateFromDetections(const std::vector<DetectedView>& views,
+                                          const CalibrationBoard& board, int width, int height,
+                                          const CalibrationOptions& options = {});
 
 // Intrinsics from image files. A path that does not exist is an error (most likely a typo); an
 // image that exists but cannot be decoded, shows no board, or differs in size from the first
 // readable image is rejected with the reason and the rest go on. Throws CalibrationError when
 // too few views remain, listing every image and why it was rejected.
-CalibrationResult calibrateIntrinsics(const std::vector<std::filesystem::path>& images, const CalibrationBoard& board,
+CalibrationResult calibrateIntrinsics(const std::vector<std::filesystem::path>& images,
+                                      const CalibrationBoard& board,
                                       const CalibrationOptions& options = {});
 
 struct ExtrinsicResult {
@@ -121,12 +123,14 @@ struct ExtrinsicResult {
 // (PnP: iterative, then Levenberg–Marquardt refinement). Throws CalibrationError when fewer than
 // 4 corners are given, ids are out of the board's range, or the pose cannot be solved.
 ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const BoardDetection& detection,
-                                    const CalibrationBoard& board, const Eigen::Isometry3d& world_T_board);
+                                    const CalibrationBoard& board,
+                                    const Eigen::Isometry3d& world_T_board);
 
 // The same from an image file; throws CalibrationError naming the file when it cannot be read,
 // its size differs from the camera's, or the board is not found in it.
 ExtrinsicResult calibrateExtrinsics(const Camera& intrinsics, const std::filesystem::path& image,
-                                    const CalibrationBoard& board, const Eigen::Isometry3d& world_T_board);
+                                    const CalibrationBoard& board,
+                                    const Eigen::Isometry3d& world_T_board);
 
 // A printable image of the board: white margins of `margin_px`, `pixels_per_square` per square
 // (ChArUco markers drawn by OpenCV). pixel_T_board maps board-frame points (x, y, 1), metres, to

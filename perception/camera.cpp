@@ -39,7 +39,8 @@ std::string formatNumber(double value) {
 
 [[noreturn]] void fail(const std::string& message) { throw CameraError(message); }
 
-std::optional<Eigen::Vector3d> toCameraFrame(const Camera& camera, const Eigen::Vector3d& world_point) {
+std::optional<Eigen::Vector3d> toCameraFrame(const Camera& camera,
+                                             const Eigen::Vector3d& world_point) {
   const Eigen::Vector3d p = camera.cameraTWorld() * world_point;
   if (!p.allFinite() || !(p.z() > 0)) return std::nullopt;
   return p;
@@ -56,7 +57,8 @@ ProjectionMatrix Camera::projectionMatrix() const {
   return K * Rt;
 }
 
-std::optional<Eigen::Vector2d> Camera::projectUndistorted(const Eigen::Vector3d& world_point) const {
+std::optional<Eigen::Vector2d> Camera::projectUndistorted(
+    const Eigen::Vector3d& world_point) const {
   const auto p = toCameraFrame(*this, world_point);
   if (!p) return std::nullopt;
   const Eigen::Vector3d h = K * (*p / p->z());
@@ -79,7 +81,8 @@ std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& world_poin
 }
 
 bool Camera::inImage(const Eigen::Vector2d& pixel) const {
-  return pixel.x() >= -0.5 && pixel.x() < width - 0.5 && pixel.y() >= -0.5 && pixel.y() < height - 0.5;
+  return pixel.x() >= -0.5 && pixel.x() < width - 0.5 && pixel.y() >= -0.5 &&
+         pixel.y() < height - 0.5;
 }
 
 void validateCamera(const Camera& camera, const CameraCheck& check) {
@@ -88,33 +91,37 @@ void validateCamera(const Camera& camera, const CameraCheck& check) {
   if (!camera.distortion.allFinite())
     fail("distortion has a non-finite entry: " + formatMatrix(camera.distortion.transpose()));
   if (!camera.world_T_camera.matrix().allFinite())
-    fail("camera pose has a non-finite entry: world_T_camera = " + formatMatrix(camera.world_T_camera.matrix()));
+    fail("camera pose has a non-finite entry: world_T_camera = " +
+         formatMatrix(camera.world_T_camera.matrix()));
   if (K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0)
     fail("camera matrix K is not upper triangular: K = " + formatMatrix(K));
-  if (std::abs(K(2, 2) - 1) > 1e-12) fail("camera matrix K has K(2,2) = " + formatNumber(K(2, 2)) + ", expected 1");
+  if (std::abs(K(2, 2) - 1) > 1e-12)
+    fail("camera matrix K has K(2,2) = " + formatNumber(K(2, 2)) + ", expected 1");
   if (!(K(0, 0) > 0) || !(K(1, 1) > 0))
     fail("camera matrix K has a non-positive focal length: fx = " + formatNumber(K(0, 0)) +
          ", fy = " + formatNumber(K(1, 1)));
   if (!check.allow_skew && std::abs(K(0, 1)) > kSkewTolerance * K(0, 0))
-    fail("camera matrix K has skew K(0,1) = " + formatNumber(K(0, 1)) + " (fx = " + formatNumber(K(0, 0)) +
-         "); this format expects K = [fx 0 cx; 0 fy cy; 0 0 1]");
+    fail("camera matrix K has skew K(0,1) = " + formatNumber(K(0, 1)) + " (fx = " +
+         formatNumber(K(0, 0)) + "); this format expects K = [fx 0 cx; 0 fy cy; 0 0 1]");
 
   // world_T_camera's linear part is Rᵀ: orthogonality and determinant are the same tests.
   const Eigen::Matrix3d R = camera.world_T_camera.linear().transpose();
   const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
   const double det = R.determinant();
   if (!(orthogonality <= kRotationTolerance) || !(std::abs(det - 1) <= kRotationTolerance))
-    fail("R is not a rotation: |R^T R - I| = " + formatNumber(orthogonality) + ", det R = " + formatNumber(det) +
-         ", R = " + formatMatrix(R));
+    fail("R is not a rotation: |R^T R - I| = " + formatNumber(orthogonality) +
+         ", det R = " + formatNumber(det) + ", R = " + formatMatrix(R));
   const auto bottom = camera.world_T_camera.matrix().row(3);
   if (bottom(0) != 0 || bottom(1) != 0 || bottom(2) != 0 || bottom(3) != 1)
     fail("camera pose is not rigid: bottom row of world_T_camera = " + formatMatrix(bottom));
-  if (check.require_size ? (camera.width <= 0 || camera.height <= 0) : (camera.width < 0 || camera.height < 0))
-    fail("image size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) + " is not positive");
+  if (check.require_size ? (camera.width <= 0 || camera.height <= 0)
+                         : (camera.width < 0 || camera.height < 0))
+    fail("image size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+         " is not positive");
 }
 
-Camera cameraFromKRt(const Eigen::Matrix3d& K, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, int width,
-                     int height, const CameraCheck& check) {
+Camera cameraFromKRt(const Eigen::Matrix3d& K, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                     int width, int height, const CameraCheck& check) {
   Camera camera;
   camera.K = K;
   camera.width = width;
@@ -123,10 +130,11 @@ Camera cameraFromKRt(const Eigen::Matrix3d& K, const Eigen::Matrix3d& R, const E
   const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
   const double det = R.determinant();
   if (!R.allFinite() || !t.allFinite())
-    fail("R or t has a non-finite entry: R = " + formatMatrix(R) + ", t = " + formatMatrix(t.transpose()));
+    fail("R or t has a non-finite entry: R = " + formatMatrix(R) +
+         ", t = " + formatMatrix(t.transpose()));
   if (!(orthogonality <= kRotationTolerance) || !(std::abs(det - 1) <= kRotationTolerance))
-    fail("R is not a rotation: |R^T R - I| = " + formatNumber(orthogonality) + ", det R = " + formatNumber(det) +
-         ", R = " + formatMatrix(R));
+    fail("R is not a rotation: |R^T R - I| = " + formatNumber(orthogonality) +
+         ", det R = " + formatNumber(det) + ", R = " + formatMatrix(R));
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Isometry3d camera_T_world = Eigen::Isometry3d::Identity();
   camera_T_world.linear() = svd.matrixU() * svd.matrixV().transpose();
@@ -143,7 +151,8 @@ ProjectionDecomposition decomposeProjection(const ProjectionMatrix& P) {
   // A relative test: P is defined up to scale, so compare against the size of its entries.
   const double size = M.cwiseAbs().maxCoeff();
   if (!(std::abs(det) > 1e-12 * size * size * size))
-    fail("projection matrix has a singular left 3x3 block (camera at infinity): P = " + formatMatrix(P));
+    fail("projection matrix has a singular left 3x3 block (camera at infinity): P = " +
+         formatMatrix(P));
   // Choose the overall sign so that det(M) > 0: with a positive-diagonal K, det R is then +1.
   const double sign = det > 0 ? 1.0 : -1.0;
   M *= sign;

@@ -31,7 +31,8 @@ constexpr int kMaxMatrixEntries = 16;
 
 // An opencv-matrix node read entry by entry: OpenCV's own reader sizes its buffer from `rows` and
 // `cols` before it looks at `data`, so a corrupt size would allocate gigabytes.
-Eigen::MatrixXd readMatrix(const cv::FileStorage& fs, const fs::path& path, const char* key, bool required) {
+Eigen::MatrixXd readMatrix(const cv::FileStorage& fs, const fs::path& path, const char* key,
+                           bool required) {
   const cv::FileNode node = fs[key];
   const std::string name = std::string("'") + key + "'";
   if (node.empty() || node.isNone()) {
@@ -43,16 +44,18 @@ Eigen::MatrixXd readMatrix(const cv::FileStorage& fs, const fs::path& path, cons
   if (!rows.isInt() || !cols.isInt()) fail(path, name + ": 'rows' and 'cols' must be integers");
   const int r = static_cast<int>(rows), c = static_cast<int>(cols);
   if (r < 1 || c < 1 || r > kMaxMatrixEntries || c > kMaxMatrixEntries || r * c > kMaxMatrixEntries)
-    fail(path, name + " is " + std::to_string(r) + "x" + std::to_string(c) + ", not a camera's matrix (at most " +
-                   std::to_string(kMaxMatrixEntries) + " entries)");
+    fail(path, name + " is " + std::to_string(r) + "x" + std::to_string(c) +
+                   ", not a camera's matrix (at most " + std::to_string(kMaxMatrixEntries) +
+                   " entries)");
   if (!data.isSeq()) fail(path, name + ": 'data' must be a list of numbers");
   if (data.size() != static_cast<std::size_t>(r * c))
-    fail(path, name + " has " + std::to_string(data.size()) + " entries in 'data', but rows x cols = " +
-                   std::to_string(r * c));
+    fail(path, name + " has " + std::to_string(data.size()) +
+                   " entries in 'data', but rows x cols = " + std::to_string(r * c));
   Eigen::MatrixXd m(r, c);
   for (int k = 0; k < r * c; ++k) {
     const cv::FileNode entry = data[k];
-    if (!entry.isReal() && !entry.isInt()) fail(path, name + ": 'data' entry " + std::to_string(k) + " is not a number");
+    if (!entry.isReal() && !entry.isInt())
+      fail(path, name + ": 'data' entry " + std::to_string(k) + " is not a number");
     m(k / c, k % c) = static_cast<double>(entry);
   }
   return m;
@@ -75,7 +78,8 @@ void saveCameraYaml(const Camera& camera, const fs::path& path, SavedPose pose) 
     fs << "image_height" << camera.height;
     fs << "camera_matrix" << toMat(camera.K);
     fs << "distortion_coefficients" << toMat(camera.distortion.transpose());
-    if (pose == SavedPose::included) fs << "world_T_camera" << toMat(camera.world_T_camera.matrix());
+    if (pose == SavedPose::included)
+      fs << "world_T_camera" << toMat(camera.world_T_camera.matrix());
     text = fs.releaseAndGetString();
   } catch (const cv::Exception& e) {
     throw modeling::FileWriteError(path.string() + ": cannot write: " + e.msg);
@@ -86,8 +90,9 @@ void saveCameraYaml(const Camera& camera, const fs::path& path, SavedPose pose) 
 Camera loadCameraYaml(const fs::path& path, const CameraCheck& check) {
   CameraFile file = readCameraYaml(path, check);
   if (!file.has_pose)
-    fail(path, "no 'world_T_camera': the camera's pose in the world is needed (srps calibrate solves it "
-               "with --pose-image and --board-pose)");
+    fail(path,
+         "no 'world_T_camera': the camera's pose in the world is needed (srps calibrate solves it "
+         "with --pose-image and --board-pose)");
   return file.camera;
 }
 
@@ -102,21 +107,26 @@ CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
 
   Camera camera;
   try {
-    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage fs(
+        text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) fail(path, "not an OpenCV YAML file");
     camera.width = readSize(fs, path, "image_width");
     camera.height = readSize(fs, path, "image_height");
 
     const Eigen::MatrixXd K = readMatrix(fs, path, "camera_matrix", true);
     if (K.rows() != 3 || K.cols() != 3)
-      fail(path, "'camera_matrix' is " + std::to_string(K.rows()) + "x" + std::to_string(K.cols()) + ", expected 3x3");
+      fail(path, "'camera_matrix' is " + std::to_string(K.rows()) + "x" + std::to_string(K.cols()) +
+                     ", expected 3x3");
     camera.K = K;
 
     const Eigen::MatrixXd dist = readMatrix(fs, path, "distortion_coefficients", false);
     if (dist.size() > 0) {
-      if (dist.rows() != 1 && dist.cols() != 1) fail(path, "'distortion_coefficients' is not a vector");
+      if (dist.rows() != 1 && dist.cols() != 1)
+        fail(path, "'distortion_coefficients' is not a vector");
       const int n = static_cast<int>(dist.size());
-      if (n < 4) fail(path, "'distortion_coefficients' has " + std::to_string(n) + " entries, expected 4 or 5");
+      if (n < 4)
+        fail(path,
+             "'distortion_coefficients' has " + std::to_string(n) + " entries, expected 4 or 5");
       for (int i = 0; i < n; ++i) {
         const double value = dist.reshaped()(i);
         if (i < 5) {
@@ -131,8 +141,8 @@ CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
     const Eigen::MatrixXd pose = readMatrix(fs, path, "world_T_camera", false);
     if (pose.size() > 0) {
       if (pose.rows() != 4 || pose.cols() != 4)
-        fail(path, "'world_T_camera' is " + std::to_string(pose.rows()) + "x" + std::to_string(pose.cols()) +
-                       ", expected 4x4");
+        fail(path, "'world_T_camera' is " + std::to_string(pose.rows()) + "x" +
+                       std::to_string(pose.cols()) + ", expected 4x4");
       camera.world_T_camera.matrix() = pose;
       file.has_pose = true;
     }

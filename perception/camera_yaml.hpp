@@ -19,7 +19,8 @@ class CameraFileError : public std::runtime_error {
 // pose nobody measured (intrinsics calibrated without a board at a known pose) is written without
 // world_T_camera rather than with an identity that would read as a measured pose.
 enum class SavedPose { included, left_out };
-void saveCameraYaml(const Camera& camera, const std::filesystem::path& path, SavedPose pose = SavedPose::included);
+void saveCameraYaml(const Camera& camera, const std::filesystem::path& path,
+                    SavedPose pose = SavedPose::included);
 
 // What a camera file holds: the camera (world_T_camera identity when the file has none) and
 // whether it had a pose.

@@ -18,6 +18,7 @@ std::optional<std::filesystem::path> findColmapModel(const std::filesystem::path
 // by NAME. COLMAP puts the centre of the top-left pixel at (0.5, 0.5), OpenCV and srps at (0, 0):
 // the principal point is moved by half a pixel. Views in image id order. Throws DatasetError
 // naming the file and line.
-MultiViewDataset loadColmapDataset(const std::filesystem::path& folder, const std::filesystem::path& model);
+MultiViewDataset loadColmapDataset(const std::filesystem::path& folder,
+                                   const std::filesystem::path& model);
 
 }  // namespace srps::perception

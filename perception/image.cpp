@@ -18,9 +18,11 @@ namespace {
 
 void checkBuffer(const ColorImage& image, const std::string& what) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.bgr.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
-    throw ImageWriteError(what + ": image has inconsistent size " + std::to_string(image.width) + "x" +
-                          std::to_string(image.height) + " for " + std::to_string(image.bgr.size()) + " bytes");
+      image.bgr.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
+    throw ImageWriteError(what + ": image has inconsistent size " + std::to_string(image.width) +
+                          "x" + std::to_string(image.height) + " for " +
+                          std::to_string(image.bgr.size()) + " bytes");
 }
 
 cv::Mat wrap(const ColorImage& image) {
@@ -53,19 +55,21 @@ void saveImage(const ColorImage& image, const std::filesystem::path& path) {
 }
 
 bool hasImageExtension(const std::filesystem::path& file) {
-  static const std::set<std::string> known{".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm", ".pbm"};
+  static const std::set<std::string> known{".png",  ".jpg", ".jpeg", ".bmp", ".tif",
+                                           ".tiff", ".ppm", ".pgm",  ".pbm"};
   return known.count(modeling::asciiLower(file.extension().string())) > 0;
 }
 
 ColorImage resizeImage(const ColorImage& image, int width, int height) {
   checkBuffer(image, "resize");
   if (width <= 0 || height <= 0)
-    throw std::invalid_argument("resizeImage: target size " + std::to_string(width) + "x" + std::to_string(height) +
-                                " is not positive");
+    throw std::invalid_argument("resizeImage: target size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is not positive");
   ColorImage out(width, height);
   cv::Mat target = wrap(out);
   const bool shrinking = width < image.width && height < image.height;
-  cv::resize(wrap(image), target, cv::Size(width, height), 0, 0, shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::resize(wrap(image), target, cv::Size(width, height), 0, 0,
+             shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
   return out;
 }
 
@@ -76,14 +80,14 @@ constexpr double kCapPerScale = 22.0;
 
 }  // namespace
 
-void drawText(ColorImage& image, int x, int y, const std::string& text, double height, std::uint8_t red,
-              std::uint8_t green, std::uint8_t blue) {
+void drawText(ColorImage& image, int x, int y, const std::string& text, double height,
+              std::uint8_t red, std::uint8_t green, std::uint8_t blue) {
   if (image.empty() || text.empty() || !(height > 0.0)) return;
   cv::Mat target = wrap(image);
   const double scale = height / kCapPerScale;
   const int thickness = std::max(1, static_cast<int>(std::lround(height / 10.0)));
-  cv::putText(target, text, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(blue, green, red), thickness,
-              cv::LINE_AA);
+  cv::putText(target, text, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, scale,
+              cv::Scalar(blue, green, red), thickness, cv::LINE_AA);
 }
 
 int textWidth(const std::string& text, double height) {
@@ -93,8 +97,8 @@ int textWidth(const std::string& text, double height) {
   return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline).width;
 }
 
-void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t red, std::uint8_t green, std::uint8_t blue,
-              double alpha) {
+void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t red,
+              std::uint8_t green, std::uint8_t blue, double alpha) {
   x0 = std::max(x0, 0);
   y0 = std::max(y0, 0);
   x1 = std::min(x1, image.width - 1);
@@ -103,7 +107,8 @@ void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t re
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       std::uint8_t* p = image.pixel(x, y);
-      for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(std::lround((1.0 - alpha) * p[c] + alpha * colour[c]));
+      for (int c = 0; c < 3; ++c)
+        p[c] = static_cast<std::uint8_t>(std::lround((1.0 - alpha) * p[c] + alpha * colour[c]));
     }
 }
 

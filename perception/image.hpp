@@ -17,10 +17,16 @@ struct ColorImage {
 
   ColorImage() = default;
   ColorImage(int w, int h, std::uint8_t fill = 0)
-      : width(w), height(h), bgr(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3, fill) {}
+      : width(w),
+        height(h),
+        bgr(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3, fill) {}
   bool empty() const { return width <= 0 || height <= 0; }
-  std::uint8_t* pixel(int x, int y) { return bgr.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
-  const std::uint8_t* pixel(int x, int y) const { return bgr.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
+  std::uint8_t* pixel(int x, int y) {
+    return bgr.data() + (static_cast<std::size_t>(y) * width + x) * 3;
+  }
+  const std::uint8_t* pixel(int x, int y) const {
+    return bgr.data() + (static_cast<std::size_t>(y) * width + x) * 3;
+  }
 };
 
 // An image that cannot be encoded or written; the message starts with the path.
@@ -47,10 +53,10 @@ ColorImage resizeImage(const ColorImage& image, int width, int height);
 // baseline's left end at (x, y), `height` pixels from baseline to cap, in `red, green, blue`;
 // and a filled rectangle from (x0, y0) to (x1, y1) inclusive, blended with `alpha`. Both clip at
 // the image's edges. textWidth is how wide drawText would write `text`.
-void drawText(ColorImage& image, int x, int y, const std::string& text, double height, std::uint8_t red,
-              std::uint8_t green, std::uint8_t blue);
+void drawText(ColorImage& image, int x, int y, const std::string& text, double height,
+              std::uint8_t red, std::uint8_t green, std::uint8_t blue);
 int textWidth(const std::string& text, double height);
-void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t red, std::uint8_t green, std::uint8_t blue,
-              double alpha = 1.0);
+void fillRect(ColorImage& image, int x0, int y0, int x1, int y1, std::uint8_t red,
+              std::uint8_t green, std::uint8_t blue, double alpha = 1.0);
 
 }  // namespace srps::perception

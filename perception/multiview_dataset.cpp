@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -74,12 +74,14 @@ double parseNumber(const fs::path& file, const Line& line, std::size_t index, co
   const auto result = std::from_chars(begin, end, value);
   if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value))
     fail(file, line.number,
-         "field " + std::to_string(index + 1) + " (" + what + ") '" + token + "' is not a finite number");
+         "field " + std::to_string(index + 1) + " (" + what + ") '" + token +
+             "' is not a finite number");
   return value;
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::vector<fs::path> listFiles(const fs::path& folder) {
@@ -121,7 +123,8 @@ std::optional<std::pair<int, int>> pngSize(std::ifstream& in) {
   std::array<unsigned char, 24> head{};
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(head.data()), head.size())) return std::nullopt;
-  if (std::string(reinterpret_cast<const char*>(head.data()) + 12, 4) != "IHDR") return std::nullopt;
+  if (std::string(reinterpret_cast<const char*>(head.data()) + 12, 4) != "IHDR")
+    return std::nullopt;
   const auto w = bigEndian(head.data() + 16, 4), h = bigEndian(head.data() + 20, 4);
   if (w == 0 || h == 0 || w > 1u << 30 || h > 1u << 30) return std::nullopt;
   return std::pair<int, int>(static_cast<int>(w), static_cast<int>(h));
@@ -141,10 +144,12 @@ std::optional<std::pair<int, int>> jpegSize(std::ifstream& in) {
     if (!in.read(reinterpret_cast<char*>(length_bytes.data()), 2)) return std::nullopt;
     const auto length = bigEndian(length_bytes.data(), 2);
     if (length < 2) return std::nullopt;
-    const bool start_of_frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    const bool start_of_frame =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (start_of_frame) {
       std::array<unsigned char, 5> sof{};
-      if (length < 7 || !in.read(reinterpret_cast<char*>(sof.data()), sof.size())) return std::nullopt;
+      if (length < 7 || !in.read(reinterpret_cast<char*>(sof.data()), sof.size()))
+        return std::nullopt;
       const auto h = bigEndian(sof.data() + 1, 2), w = bigEndian(sof.data() + 3, 2);
       if (w == 0 || h == 0) return std::nullopt;
       return std::pair<int, int>(static_cast<int>(w), static_cast<int>(h));
@@ -166,7 +171,8 @@ std::optional<fs::path> findMask(const fs::path& folder, const fs::path& image) 
   const fs::path masks = folder / "masks";
   if (!isFolder(masks)) return std::nullopt;
   // COLMAP's convention first: the image's whole name with .png appended.
-  if (isFile(masks / (image.filename().string() + ".png"))) return masks / (image.filename().string() + ".png");
+  if (isFile(masks / (image.filename().string() + ".png")))
+    return masks / (image.filename().string() + ".png");
   const std::string stem = image.stem().string();
   for (const char* ext : {".png", ".pbm", ".pgm", ".bmp", ".tif", ".tiff", ".jpg"}) {
     const fs::path candidate = masks / (stem + ext);
@@ -182,9 +188,10 @@ void attachMasks(MultiViewDataset& dataset) {
     const auto size = readImageSize(*view.mask);
     if (!size) fail(*view.mask, "mask is not a readable image");
     if (size->first != view.camera.width || size->second != view.camera.height)
-      fail(*view.mask, "mask is " + std::to_string(size->first) + "x" + std::to_string(size->second) +
-                           " but image '" + view.image.filename().string() + "' is " +
-                           std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height));
+      fail(*view.mask,
+           "mask is " + std::to_string(size->first) + "x" + std::to_string(size->second) +
+               " but image '" + view.image.filename().string() + "' is " +
+               std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height));
   }
 }
 
@@ -202,11 +209,13 @@ MultiViewDataset loadMiddlebury(const fs::path& folder, const fs::path& par_file
   dataset.format = CameraFormat::middlebury;
   dataset.camera_file = par_file;
   const std::vector<Line> lines = readLines(par_file);
-  if (lines.empty()) fail(par_file, 1, "empty file; expected the number of views on the first line");
+  if (lines.empty())
+    fail(par_file, 1, "empty file; expected the number of views on the first line");
   const Line& header = lines.front();
   if (header.tokens.size() != 1)
-    fail(par_file, header.number, "expected the number of views alone on the first line, found " +
-                                      std::to_string(header.tokens.size()) + " fields");
+    fail(par_file, header.number,
+         "expected the number of views alone on the first line, found " +
+             std::to_string(header.tokens.size()) + " fields");
   long count = -1;
   {
     const std::string& token = header.tokens[0];
@@ -216,31 +225,36 @@ MultiViewDataset loadMiddlebury(const fs::path& folder, const fs::path& par_file
   }
   const long found = static_cast<long>(lines.size()) - 1;
   if (found != count)
-    fail(par_file, header.number, "header says " + std::to_string(count) + " views but " + std::to_string(found) +
-                                      " camera lines follow");
+    fail(par_file, header.number,
+         "header says " + std::to_string(count) + " views but " + std::to_string(found) +
+             " camera lines follow");
 
-  static const char* const kFields[] = {"image", "k11", "k12", "k13", "k21", "k22", "k23", "k31", "k32",
-                                        "k33",   "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32",
-                                        "r33",   "t1",  "t2",  "t3"};
+  static const char* const kFields[] = {"image", "k11", "k12", "k13", "k21", "k22", "k23", "k31",
+                                        "k32",   "k33", "r11", "r12", "r13", "r21", "r22", "r23",
+                                        "r31",   "r32", "r33", "t1",  "t2",  "t3"};
   std::set<std::string> names;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const Line& line = lines[i];
     if (line.tokens.size() != 22)
       fail(par_file, line.number,
-           "expected 22 fields (image k11..k33 r11..r33 t1 t2 t3), found " + std::to_string(line.tokens.size()));
+           "expected 22 fields (image k11..k33 r11..r33 t1 t2 t3), found " +
+               std::to_string(line.tokens.size()));
     const std::string& name = line.tokens[0];
-    if (!names.insert(name).second) fail(par_file, line.number, "image '" + name + "' is listed twice");
+    if (!names.insert(name).second)
+      fail(par_file, line.number, "image '" + name + "' is listed twice");
     Eigen::Matrix3d K, R;
     Eigen::Vector3d t;
-    for (int k = 0; k < 9; ++k) K(k / 3, k % 3) = parseNumber(par_file, line, 1 + k, kFields[1 + k]);
-    for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = parseNumber(par_file, line, 10 + k, kFields[10 + k]);
+    for (int k = 0; k < 9; ++k)
+      K(k / 3, k % 3) = parseNumber(par_file, line, 1 + k, kFields[1 + k]);
+    for (int k = 0; k < 9; ++k)
+      R(k / 3, k % 3) = parseNumber(par_file, line, 10 + k, kFields[10 + k]);
     for (int k = 0; k < 3; ++k) t(k) = parseNumber(par_file, line, 19 + k, kFields[19 + k]);
     const fs::path image = folder / name;
     const std::pair<int, int> size = imageSizeOrFail(image, par_file, line.number);
     View view;
     view.image = image;
-    view.camera =
-        checkedCamera(par_file, line.number, [&] { return cameraFromKRt(K, R, t, size.first, size.second); });
+    view.camera = checkedCamera(par_file, line.number,
+                                [&] { return cameraFromKRt(K, R, t, size.first, size.second); });
     dataset.views.push_back(std::move(view));
   }
   return dataset;
@@ -252,10 +266,12 @@ void applyGoodList(MultiViewDataset& dataset, const fs::path& list) {
   std::set<std::string> good;
   for (const Line& line : readLines(list)) {
     if (line.tokens.size() != 1)
-      fail(list, line.number, "expected one image name per line, found " + std::to_string(line.tokens.size()) +
-                                  " fields");
+      fail(list, line.number,
+           "expected one image name per line, found " + std::to_string(line.tokens.size()) +
+               " fields");
     if (!by_name.count(line.tokens[0]))
-      fail(list, line.number, "image '" + line.tokens[0] + "' is not in " + dataset.camera_file.filename().string());
+      fail(list, line.number,
+           "image '" + line.tokens[0] + "' is not in " + dataset.camera_file.filename().string());
     good.insert(line.tokens[0]);
   }
   for (auto& [name, view] : by_name) view->good_silhouette = good.count(name) > 0;
@@ -278,38 +294,45 @@ MultiViewDataset loadProjectionMatrices(const fs::path& folder, const fs::path& 
   for (std::size_t i = 0; i < lines.size(); i += 3) {
     const int first = lines[i].number;
     if (i + 3 > lines.size())
-      fail(camera_file, first, "projection matrix " + std::to_string(matrices.size() + 1) + " has only " +
-                                   std::to_string(lines.size() - i) + " of 3 rows");
+      fail(camera_file, first,
+           "projection matrix " + std::to_string(matrices.size() + 1) + " has only " +
+               std::to_string(lines.size() - i) + " of 3 rows");
     ProjectionMatrix P;
     for (int r = 0; r < 3; ++r) {
       const Line& line = lines[i + r];
       if (line.tokens.size() != 4)
         fail(camera_file, line.number,
              "expected 4 numbers in row " + std::to_string(r + 1) + " of projection matrix " +
-                 std::to_string(matrices.size() + 1) + ", found " + std::to_string(line.tokens.size()));
+                 std::to_string(matrices.size() + 1) + ", found " +
+                 std::to_string(line.tokens.size()));
       if (r > 0 && line.number != lines[i + r - 1].number + 1)
         fail(camera_file, line.number,
-             "row " + std::to_string(r + 1) + " of projection matrix " + std::to_string(matrices.size() + 1) +
-                 " is separated from its row " + std::to_string(r) + " by a blank line");
+             "row " + std::to_string(r + 1) + " of projection matrix " +
+                 std::to_string(matrices.size() + 1) + " is separated from its row " +
+                 std::to_string(r) + " by a blank line");
       static const char* const kNames[3][4] = {
           {"p11", "p12", "p13", "p14"}, {"p21", "p22", "p23", "p24"}, {"p31", "p32", "p33", "p34"}};
-      for (int c = 0; c < 4; ++c) P(r, c) = parseNumber(camera_file, line, static_cast<std::size_t>(c), kNames[r][c]);
+      for (int c = 0; c < 4; ++c)
+        P(r, c) = parseNumber(camera_file, line, static_cast<std::size_t>(c), kNames[r][c]);
     }
     matrices.emplace_back(first, P);
   }
   if (matrices.size() != images.size()) {
-    const int line = matrices.size() > images.size() ? matrices[images.size()].first : lines.back().number;
+    const int line =
+        matrices.size() > images.size() ? matrices[images.size()].first : lines.back().number;
     fail(camera_file, line,
-         std::to_string(matrices.size()) + " projection matrices but " + std::to_string(images.size()) +
-             " images in '" + image_folder.string() + "' (views are matched to images in name order)");
+         std::to_string(matrices.size()) + " projection matrices but " +
+             std::to_string(images.size()) + " images in '" + image_folder.string() +
+             "' (views are matched to images in name order)");
   }
   for (std::size_t v = 0; v < matrices.size(); ++v) {
     const auto& [line, P] = matrices[v];
     const std::pair<int, int> size = imageSizeOrFail(images[v], camera_file, line);
     View view;
     view.image = images[v];
-    view.camera =
-        checkedCamera(camera_file, line, [&, &P = P] { return cameraFromProjection(P, size.first, size.second); });
+    view.camera = checkedCamera(camera_file, line, [&, &P = P] {
+      return cameraFromProjection(P, size.first, size.second);
+    });
     dataset.views.push_back(std::move(view));
   }
   return dataset;
@@ -324,13 +347,15 @@ MultiViewDataset loadYamlCameras(const fs::path& folder, const std::vector<fs::p
   for (const auto& image : listImages(image_folder)) {
     const std::string stem = image.stem().string();
     if (images.count(stem))
-      fail(image, "two images share the stem '" + stem + "' ('" + images[stem].filename().string() + "')");
+      fail(image,
+           "two images share the stem '" + stem + "' ('" + images[stem].filename().string() + "')");
     images[stem] = image;
   }
   for (const auto& yaml : yaml_files) {
     const auto image = images.find(yaml.stem().string());
     if (image == images.end())
-      fail(yaml, "no image '" + yaml.stem().string() + ".<png|jpg|...>' in '" + image_folder.string() + "'");
+      fail(yaml, "no image '" + yaml.stem().string() + ".<png|jpg|...>' in '" +
+                     image_folder.string() + "'");
     View view;
     view.image = image->second;
     try {
@@ -342,14 +367,17 @@ MultiViewDataset loadYamlCameras(const fs::path& folder, const std::vector<fs::p
     if (!size) fail(view.image, "not a readable image");
     if (size->first != view.camera.width || size->second != view.camera.height)
       fail(yaml, "image_width x image_height = " + std::to_string(view.camera.width) + "x" +
-                     std::to_string(view.camera.height) + " but '" + view.image.filename().string() + "' is " +
-                     std::to_string(size->first) + "x" + std::to_string(size->second));
+                     std::to_string(view.camera.height) + " but '" +
+                     view.image.filename().string() + "' is " + std::to_string(size->first) + "x" +
+                     std::to_string(size->second));
     dataset.views.push_back(std::move(view));
   }
   return dataset;
 }
 
-bool isParFile(const fs::path& file) { return endsWith(modeling::asciiLower(file.filename().string()), "_par.txt"); }
+bool isParFile(const fs::path& file) {
+  return endsWith(modeling::asciiLower(file.filename().string()), "_par.txt");
+}
 
 bool isProjectionFile(const fs::path& file) {
   const std::string name = modeling::asciiLower(file.filename().string());
@@ -361,7 +389,8 @@ bool isYaml(const fs::path& file) {
   return ext == ".yaml" || ext == ".yml";
 }
 
-std::optional<fs::path> pickOne(const std::vector<fs::path>& files, const fs::path& folder, const char* what) {
+std::optional<fs::path> pickOne(const std::vector<fs::path>& files, const fs::path& folder,
+                                const char* what) {
   if (files.empty()) return std::nullopt;
   if (files.size() > 1) {
     std::string names;
@@ -406,7 +435,8 @@ std::optional<std::pair<int, int>> readImageSize(const fs::path& image) {
   if (!in) return std::nullopt;
   std::array<unsigned char, 8> magic{};
   in.read(reinterpret_cast<char*>(magic.data()), magic.size());
-  if (in.gcount() >= 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' && magic[3] == 'G') {
+  if (in.gcount() >= 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' &&
+      magic[3] == 'G') {
     if (auto size = pngSize(in)) return size;
     return std::nullopt;
   }
@@ -416,7 +446,8 @@ std::optional<std::pair<int, int>> readImageSize(const fs::path& image) {
     return std::nullopt;
   }
   try {
-    const cv::Mat decoded = cv::imread(image.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_IGNORE_ORIENTATION);
+    const cv::Mat decoded =
+        cv::imread(image.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_IGNORE_ORIENTATION);
     if (decoded.empty()) return std::nullopt;
     return std::pair<int, int>(decoded.cols, decoded.rows);
   } catch (const cv::Exception&) {
@@ -437,8 +468,9 @@ void checkImageSizesAgree(const MultiViewDataset& dataset, const fs::path& path)
       if (camera.K != other.K || camera.distortion != other.distortion) continue;
       if (camera.width == other.width && camera.height == other.height) break;
       fail(dataset.camera_file.empty() ? path : dataset.camera_file,
-           "'" + dataset.views[v].image.filename().string() + "' is " + std::to_string(camera.width) + "x" +
-               std::to_string(camera.height) + " but '" + dataset.views[u].image.filename().string() +
+           "'" + dataset.views[v].image.filename().string() + "' is " +
+               std::to_string(camera.width) + "x" + std::to_string(camera.height) + " but '" +
+               dataset.views[u].image.filename().string() +
                "', taken with the same intrinsics, is " + std::to_string(other.width) + "x" +
                std::to_string(other.height) + " (a resized or foreign image?)");
     }
@@ -478,13 +510,16 @@ MultiViewDataset loadDataset(const fs::path& path) {
     } else if (!yaml.empty()) {
       dataset = loadYamlCameras(path, yaml);
     } else {
-      fail(path, "no cameras found: expected a *_par.txt file, a *camera.txt file of 3x4 projection matrices, "
-                 "or one *.yaml camera per image");
+      fail(path,
+           "no cameras found: expected a *_par.txt file, a *camera.txt file of 3x4 projection "
+           "matrices, "
+           "or one *.yaml camera per image");
     }
   } else {
     fail(path, "no such file or folder");
   }
-  if (dataset.views.empty()) fail(dataset.camera_file.empty() ? path : dataset.camera_file, "the data set has no views");
+  if (dataset.views.empty())
+    fail(dataset.camera_file.empty() ? path : dataset.camera_file, "the data set has no views");
   checkImageSizesAgree(dataset, path);
   attachMasks(dataset);
   return dataset;

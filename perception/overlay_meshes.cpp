@@ -25,11 +25,12 @@ modeling::Mesh makeContactMarker(const Eigen::Vector3d& point, double radius) {
   return modeling::makeIcosphere(point, radius, 2);
 }
 
-modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vector3d& inward_normal, double mu,
-                                double height, int segments) {
+modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vector3d& inward_normal,
+                                double mu, double height, int segments) {
   if (!(inward_normal.norm() > 0) || !inward_normal.allFinite())
     throw std::invalid_argument("makeFrictionCone: the contact normal is zero or not finite");
-  if (!(mu >= 0) || !std::isfinite(mu)) throw std::invalid_argument("makeFrictionCone: mu must be >= 0");
+  if (!(mu >= 0) || !std::isfinite(mu))
+    throw std::invalid_argument("makeFrictionCone: mu must be >= 0");
   if (!(height > 0)) throw std::invalid_argument("makeFrictionCone: height must be positive");
   if (segments < 3) throw std::invalid_argument("makeFrictionCone: at least 3 segments");
   const Eigen::Vector3d axis = -inward_normal.normalized();
@@ -53,7 +54,8 @@ modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vecto
 }
 
 modeling::Mesh makeCylinder(double radius, double length, int segments) {
-  if (!(radius > 0) || !(length > 0)) throw std::invalid_argument("makeCylinder: radius and length must be positive");
+  if (!(radius > 0) || !(length > 0))
+    throw std::invalid_argument("makeCylinder: radius and length must be positive");
   if (segments < 3) throw std::invalid_argument("makeCylinder: at least 3 segments");
   modeling::Mesh mesh;
   for (int end = 0; end < 2; ++end) {
@@ -76,15 +78,18 @@ modeling::Mesh makeCylinder(double radius, double length, int segments) {
   return mesh;
 }
 
-modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments) {
+modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
+                           int segments) {
   if (!(radius > 0)) throw std::invalid_argument("makeCapsule: radius must be positive");
   if (segments < 4) throw std::invalid_argument("makeCapsule: at least 4 segments");
   const double length = (b - a).norm();
-  const Eigen::Vector3d axis = length > 0 ? Eigen::Vector3d((b - a) / length) : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis =
+      length > 0 ? Eigen::Vector3d((b - a) / length) : Eigen::Vector3d::UnitZ();
   const auto [u, v] = planeBasis(axis);
   const int rings = std::max(1, segments / 4);
   modeling::Mesh mesh;
-  // Latitude rings from the pole beyond a to the pole beyond b; the two equators bound the cylinder.
+  // Latitude rings from the pole beyond a to the pole beyond b; the two equators bound the
+  // cylinder.
   mesh.vertices.push_back(a - radius * axis);
   std::vector<std::pair<Eigen::Vector3d, double>> latitudes;  // (centre, angle from the axis)
   for (int r = 1; r <= rings; ++r) latitudes.push_back({a, M_PI - M_PI / 2 * r / rings});
@@ -92,8 +97,9 @@ modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
   for (const auto& [centre, theta] : latitudes)
     for (int i = 0; i < segments; ++i) {
       const double phi = 2 * M_PI * i / segments;
-      mesh.vertices.push_back(centre + radius * (std::cos(theta) * axis +
-                                                 std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v)));
+      mesh.vertices.push_back(centre +
+                              radius * (std::cos(theta) * axis +
+                                        std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v)));
     }
   mesh.vertices.push_back(b + radius * axis);
   const int top = static_cast<int>(mesh.vertices.size()) - 1;
@@ -105,7 +111,8 @@ modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, d
       mesh.triangles.emplace_back(at(r, i), at(r, i + 1), at(r + 1, i + 1));
       mesh.triangles.emplace_back(at(r, i), at(r + 1, i + 1), at(r + 1, i));
     }
-  for (int i = 0; i < segments; ++i) mesh.triangles.emplace_back(top, at(ring_count - 1, i), at(ring_count - 1, i + 1));
+  for (int i = 0; i < segments; ++i)
+    mesh.triangles.emplace_back(top, at(ring_count - 1, i), at(ring_count - 1, i + 1));
   return mesh;
 }
 

@@ -16,8 +16,8 @@ modeling::Mesh makeContactMarker(const Eigen::Vector3d& point, double radius);
 // angle atan(mu), `height` along the axis. Its lines through the apex are the lines of action of
 // the forces the contact can transmit (DESIGN.md: n points into the object). Throws
 // std::invalid_argument for a zero normal, mu < 0, a non-positive height or fewer than 3 segments.
-modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vector3d& inward_normal, double mu,
-                                double height, int segments = 24);
+modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vector3d& inward_normal,
+                                double mu, double height, int segments = 24);
 
 // A capsule (a cylinder of `radius` between a and b with half-sphere caps), for robot links and
 // fingers drawn as simple solids. `segments` around the axis, rings per cap = segments / 4.
@@ -25,6 +25,7 @@ modeling::Mesh makeFrictionCone(const Eigen::Vector3d& point, const Eigen::Vecto
 // (the frame of modeling::Cylinder).
 modeling::Mesh makeCylinder(double radius, double length, int segments = 24);
 
-modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments = 16);
+modeling::Mesh makeCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
+                           int segments = 16);
 
 }  // namespace srps::perception

@@ -29,8 +29,15 @@ constexpr double kItemDepthGap = 0.005;
 class Projector {
  public:
   explicit Projector(const Camera& camera)
-      : fx_(camera.K(0, 0)), fy_(camera.K(1, 1)), skew_(camera.K(0, 1)), cx_(camera.K(0, 2)), cy_(camera.K(1, 2)),
-        k1_(camera.distortion[0]), k2_(camera.distortion[1]), p1_(camera.distortion[2]), p2_(camera.distortion[3]),
+      : fx_(camera.K(0, 0)),
+        fy_(camera.K(1, 1)),
+        skew_(camera.K(0, 1)),
+        cx_(camera.K(0, 2)),
+        cy_(camera.K(1, 2)),
+        k1_(camera.distortion[0]),
+        k2_(camera.distortion[1]),
+        p1_(camera.distortion[2]),
+        p2_(camera.distortion[3]),
         k3_(camera.distortion[4]) {
     distorted_ = camera.distortion.cwiseAbs().maxCoeff() > 0;
     if (distorted_) {
@@ -81,11 +88,11 @@ struct Layer {
 };
 
 struct PreparedItem {
-  std::vector<Vec3> points;        // camera frame
+  std::vector<Vec3> points;  // camera frame
   std::vector<Vec2> pixels;
-  std::vector<std::uint8_t> ok;    // projectable
-  std::vector<Vec3> normals;       // unit face normals, camera frame (zero when degenerate)
-  std::vector<float> intensity;    // flat shading per face
+  std::vector<std::uint8_t> ok;  // projectable
+  std::vector<Vec3> normals;     // unit face normals, camera frame (zero when degenerate)
+  std::vector<float> intensity;  // flat shading per face
   std::vector<std::array<std::uint8_t, 3>> shaded;  // the item's colour so shaded, B G R
   double centre_z = 0;
 };
@@ -114,8 +121,8 @@ bool ownsEdge(const Vec2& a, const Vec2& b) {
 // Calls fragment(x, y, inv_z) for every pixel centre inside the triangle, inv_z interpolated
 // linearly in the image (exact for a pinhole; the subdivision keeps it close under distortion).
 template <typename Fragment>
-void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int width, int height, Box& touched,
-               Fragment&& fragment) {
+void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int width, int height,
+               Box& touched, Fragment&& fragment) {
   // Most triangles of a detailed mesh cover no pixel centre at all: test the box first.
   const double min_x = std::max(0.0, std::ceil(std::min({p0.x(), p1.x(), p2.x()})));
   const double max_x = std::min(width - 1.0, std::floor(std::max({p0.x(), p1.x(), p2.x()})));
@@ -136,7 +143,8 @@ void rasterise(Vec2 p0, Vec2 p1, Vec2 p2, double w0, double w1, double w2, int w
   const double dx0 = -(p2.y() - p1.y()), dx1 = -(p0.y() - p2.y()), dx2 = -(p1.y() - p0.y());
   const double inv_area = 1.0 / area;
   for (int y = y0; y <= y1; ++y) {
-    const double f0 = edgeFunction(p1, p2, x0, y), f1 = edgeFunction(p2, p0, x0, y), f2 = edgeFunction(p0, p1, x0, y);
+    const double f0 = edgeFunction(p1, p2, x0, y), f1 = edgeFunction(p2, p0, x0, y),
+                 f2 = edgeFunction(p0, p1, x0, y);
     // The row's span from the three half-planes, widened by a pixel each side; the exact test
     // below decides every pixel, so the span only saves work on large triangles.
     double lo = x0, hi = x1;
@@ -177,7 +185,8 @@ class Renderer {
   Renderer(const Camera& camera, const RenderOptions& options, int width, int height)
       : projector_(camera), options_(options), width_(width), height_(height) {}
 
-  void prepare(const OverlayItem& item, const Eigen::Isometry3d& camera_T_world, PreparedItem& out) const {
+  void prepare(const OverlayItem& item, const Eigen::Isometry3d& camera_T_world,
+               PreparedItem& out) const {
     const modeling::Mesh& mesh = *item.mesh;
     const Eigen::Isometry3d camera_T_mesh = camera_T_world * item.world_T_mesh;
     out.points.resize(mesh.vertices.size());
@@ -206,14 +215,16 @@ class Renderer {
       const double distance = centre.norm();
       const double facing = distance > 0 ? std::abs(out.normals[f].dot(centre) / distance) : 1.0;
       out.intensity[f] = static_cast<float>(options_.ambient + (1 - options_.ambient) * facing);
-      out.shaded[f] = {scaled(item.colour.b, out.intensity[f]), scaled(item.colour.g, out.intensity[f]),
+      out.shaded[f] = {scaled(item.colour.b, out.intensity[f]),
+                       scaled(item.colour.g, out.intensity[f]),
                        scaled(item.colour.r, out.intensity[f])};
     }
   }
 
   // Every face of the item through `fragment(x, y, inv_z, face)`.
   template <typename Fragment>
-  void drawItem(const modeling::Mesh& mesh, const PreparedItem& prepared, Box& touched, Fragment&& fragment) const {
+  void drawItem(const modeling::Mesh& mesh, const PreparedItem& prepared, Box& touched,
+                Fragment&& fragment) const {
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       const auto& t = mesh.triangles[f];
       const int face = static_cast<int>(f);
@@ -236,7 +247,8 @@ class Renderer {
           continue;
         }
       }
-      drawClipped(prepared.points[t[0]], prepared.points[t[1]], prepared.points[t[2]], touched, emit);
+      drawClipped(prepared.points[t[0]], prepared.points[t[1]], prepared.points[t[2]], touched,
+                  emit);
     }
   }
 
@@ -246,7 +258,8 @@ class Renderer {
   // to lines, so any bow is the lens's). A function of the edge alone, with its ends taken in a
   // fixed order, so that the two triangles sharing an edge split it alike and leave no crack.
   bool edgeNeedsSplit(Vec3 a, Vec3 b) const {
-    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3)) std::swap(a, b);
+    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3))
+      std::swap(a, b);
     const double near = options_.near * (1 - 1e-12);
     Vec2 pa, pb, mid;
     if (!projector_.project(a, near, pa) || !projector_.project(b, near, pb)) return true;
@@ -256,11 +269,13 @@ class Renderer {
     if (!(length > options_.min_curved_edge_px)) return false;
     if (!projector_.project((a + b) / 2, near, mid)) return true;
     const Vec2 offset = mid - pa;
-    return !(std::abs(chord.x() * offset.y() - chord.y() * offset.x()) / length <= options_.max_curve_error_px);
+    return !(std::abs(chord.x() * offset.y() - chord.y() * offset.x()) / length <=
+             options_.max_curve_error_px);
   }
 
   static double longestEdge(const Vec2& a, const Vec2& b, const Vec2& c) {
-    return std::sqrt(std::max({(a - b).squaredNorm(), (b - c).squaredNorm(), (c - a).squaredNorm()}));
+    return std::sqrt(
+        std::max({(a - b).squaredNorm(), (b - c).squaredNorm(), (c - a).squaredNorm()}));
   }
 
   // Sutherland–Hodgman against the near plane, then a fan of triangles.
@@ -286,7 +301,8 @@ class Renderer {
   }
 
   template <typename Emit>
-  void subdivide(const Vec3& a, const Vec3& b, const Vec3& c, int level, Box& touched, Emit& emit) const {
+  void subdivide(const Vec3& a, const Vec3& b, const Vec3& c, int level, Box& touched,
+                 Emit& emit) const {
     const std::array<Vec3, 3> v{a, b, c};
     std::array<bool, 3> split{false, false, false};  // edge k runs from v[k] to v[k + 1]
     int splits = 0;
@@ -295,7 +311,8 @@ class Renderer {
     if (splits == 0) {
       Vec2 pa, pb, pc;
       const double near = options_.near * (1 - 1e-12);
-      if (!projector_.project(a, near, pa) || !projector_.project(b, near, pb) || !projector_.project(c, near, pc))
+      if (!projector_.project(a, near, pa) || !projector_.project(b, near, pb) ||
+          !projector_.project(c, near, pc))
         return;
       if (std::max({pa.x(), pb.x(), pc.x()}) < -1 || std::min({pa.x(), pb.x(), pc.x()}) > width_ ||
           std::max({pa.y(), pb.y(), pc.y()}) < -1 || std::min({pa.y(), pb.y(), pc.y()}) > height_)
@@ -339,7 +356,6 @@ class Renderer {
   int width_, height_;
 };
 
-
 void writeShaded(std::uint8_t* bgr, const Rgb& colour, float intensity) {
   bgr[0] = scaled(colour.b, intensity);
   bgr[1] = scaled(colour.g, intensity);
@@ -350,8 +366,8 @@ void writeShaded(std::uint8_t* bgr, const Rgb& colour, float intensity) {
 // or self-occlusion edge of an item that asks for outlines. A pixel is marked only when it is the
 // nearer of the pair, so that the line lies on the object that makes the edge.
 void markOutlines(const Layer& layer, const std::vector<const PreparedItem*>& prepared,
-                  const std::vector<OverlayItem>& items, double cos_crease, const Box& box, int width, int height,
-                  std::vector<std::uint8_t>& marks) {
+                  const std::vector<OverlayItem>& items, double cos_crease, const Box& box,
+                  int width, int height, std::vector<std::uint8_t>& marks) {
   const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
   for (int y = box.y0; y <= box.y1; ++y) {
     for (int x = box.x0; x <= box.x1; ++x) {
@@ -371,7 +387,8 @@ void markOutlines(const Layer& layer, const std::vector<const PreparedItem*>& pr
         }
         if (layer.face[q] == layer.face[p]) continue;
         const auto& normals = prepared[static_cast<std::size_t>(item)]->normals;
-        const double cosine = normals[static_cast<std::size_t>(layer.face[p])].dot(normals[static_cast<std::size_t>(layer.face[q])]);
+        const double cosine = normals[static_cast<std::size_t>(layer.face[p])].dot(
+            normals[static_cast<std::size_t>(layer.face[q])]);
         const double zp = 1.0 / layer.inv_z[p], zq = 1.0 / layer.inv_z[q];
         edge = cosine < cos_crease || (zq - zp > kDepthJump * zp);
       }
@@ -403,44 +420,51 @@ Workspace& workspace() {
 
 }  // namespace
 
-RenderResult renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
-                           const RenderOptions& options) {
+RenderResult renderOverlay(const ColorImage& background, const Camera& camera,
+                           const std::vector<OverlayItem>& items, const RenderOptions& options) {
   RenderResult result;
   renderOverlay(background, camera, items, result, options);
   return result;
 }
 
-void renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
-                   RenderResult& result, const RenderOptions& options) {
+void renderOverlay(const ColorImage& background, const Camera& camera,
+                   const std::vector<OverlayItem>& items, RenderResult& result,
+                   const RenderOptions& options) {
   if (background.empty() ||
       background.bgr.size() != static_cast<std::size_t>(background.width) * background.height * 3)
     throw std::invalid_argument("renderOverlay: background image has inconsistent size " +
-                                std::to_string(background.width) + "x" + std::to_string(background.height));
+                                std::to_string(background.width) + "x" +
+                                std::to_string(background.height));
   for (std::size_t i = 0; i < items.size(); ++i) {
-    if (!items[i].mesh) throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has no mesh");
+    if (!items[i].mesh)
+      throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has no mesh");
     if (!(items[i].alpha >= 0 && items[i].alpha <= 1))
       throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has alpha " +
                                   std::to_string(items[i].alpha) + " outside [0, 1]");
     if (!items[i].world_T_mesh.matrix().allFinite())
-      throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " has a non-finite pose");
+      throw std::invalid_argument("renderOverlay: item " + std::to_string(i) +
+                                  " has a non-finite pose");
     const modeling::Mesh& mesh = *items[i].mesh;
     const int vertices = static_cast<int>(mesh.vertices.size());
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
       for (int k = 0; k < 3; ++k)
         if (mesh.triangles[f][k] < 0 || mesh.triangles[f][k] >= vertices)
-          throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " triangle " + std::to_string(f) +
-                                      " refers to vertex " + std::to_string(mesh.triangles[f][k]) + " of " +
+          throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " triangle " +
+                                      std::to_string(f) + " refers to vertex " +
+                                      std::to_string(mesh.triangles[f][k]) + " of " +
                                       std::to_string(vertices));
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
       if (!mesh.vertices[v].allFinite())
-        throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " vertex " + std::to_string(v) +
-                                    " is not finite");
+        throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " vertex " +
+                                    std::to_string(v) + " is not finite");
   }
   if (camera.width > 0 && (camera.width != background.width || camera.height != background.height))
-    throw std::invalid_argument("renderOverlay: the camera is calibrated for " + std::to_string(camera.width) + "x" +
-                                std::to_string(camera.height) + " but the image is " +
-                                std::to_string(background.width) + "x" + std::to_string(background.height));
-  if (!(options.near > 0)) throw std::invalid_argument("renderOverlay: the near plane must be in front of the camera");
+    throw std::invalid_argument("renderOverlay: the camera is calibrated for " +
+                                std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+                                " but the image is " + std::to_string(background.width) + "x" +
+                                std::to_string(background.height));
+  if (!(options.near > 0))
+    throw std::invalid_argument("renderOverlay: the near plane must be in front of the camera");
 
   const int width = background.width, height = background.height;
   const std::size_t n = static_cast<std::size_t>(width) * height;
@@ -465,20 +489,22 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (items[i].alpha < 1) continue;
     const int id = static_cast<int>(i);
-    renderer.drawItem(*items[i].mesh, prepared[i], opaque_box, [&](int x, int y, float w, int face) {
-      const std::size_t p = static_cast<std::size_t>(y) * width + x;
-      if (!(w > opaque.inv_z[p])) return;
-      opaque.inv_z[p] = w;
-      opaque.item[p] = id;
-      opaque.face[p] = face;
-    });
+    renderer.drawItem(*items[i].mesh, prepared[i], opaque_box,
+                      [&](int x, int y, float w, int face) {
+                        const std::size_t p = static_cast<std::size_t>(y) * width + x;
+                        if (!(w > opaque.inv_z[p])) return;
+                        opaque.inv_z[p] = w;
+                        opaque.item[p] = id;
+                        opaque.face[p] = face;
+                      });
   }
   // Colour once per pixel after the depth test has settled (overdraw costs no shading).
   for (int y = opaque_box.y0; y <= opaque_box.y1; ++y)
     for (int x = opaque_box.x0; x <= opaque_box.x1; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * width + x;
       if (opaque.item[p] < 0) continue;
-      const auto& bgr = prepared[static_cast<std::size_t>(opaque.item[p])].shaded[static_cast<std::size_t>(opaque.face[p])];
+      const auto& bgr = prepared[static_cast<std::size_t>(opaque.item[p])]
+                            .shaded[static_cast<std::size_t>(opaque.face[p])];
       std::copy(bgr.begin(), bgr.end(), result.image.pixel(x, y));
     }
   std::vector<std::uint8_t>& marks = ws.marks;  // all zero between uses
@@ -489,7 +515,8 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
         const std::size_t p = static_cast<std::size_t>(y) * width + x;
         if (!marks[p]) continue;
         marks[p] = 0;
-        writeShaded(result.image.pixel(x, y), items[static_cast<std::size_t>(opaque.item[p])].colour,
+        writeShaded(result.image.pixel(x, y),
+                    items[static_cast<std::size_t>(opaque.item[p])].colour,
                     static_cast<float>(options.outline_darkness));
       }
   }
@@ -501,8 +528,9 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < items.size(); ++i)
     if (items[i].alpha > 0 && items[i].alpha < 1) order.push_back(i);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return prepared[a].centre_z > prepared[b].centre_z; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return prepared[a].centre_z > prepared[b].centre_z;
+  });
   Layer& layer = ws.layer;  // empty between uses: each item clears what it drew
   for (std::size_t i : order) {
     const int id = static_cast<int>(i);
@@ -515,10 +543,12 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
       layer.face[p] = face;
     });
     if (box.x0 > box.x1) continue;
-    if (items[i].outline) markOutlines(layer, prepared_ptr, items, cos_crease, box, width, height, marks);
+    if (items[i].outline)
+      markOutlines(layer, prepared_ptr, items, cos_crease, box, width, height, marks);
     const double alpha = items[i].alpha;
     const Rgb colour = items[i].colour;
-    const Rgb dark{scaled(colour.r, options.outline_darkness), scaled(colour.g, options.outline_darkness),
+    const Rgb dark{scaled(colour.r, options.outline_darkness),
+                   scaled(colour.g, options.outline_darkness),
                    scaled(colour.b, options.outline_darkness)};
     for (int y = box.y0; y <= box.y1; ++y) {
       for (int x = box.x0; x <= box.x1; ++x) {
@@ -531,8 +561,8 @@ void renderOverlay(const ColorImage& background, const Camera& camera, const std
           const float s = prepared[i].intensity[static_cast<std::size_t>(layer.face[p])];
           const double shaded[3] = {colour.b * s, colour.g * s, colour.r * s};
           for (int c = 0; c < 3; ++c)
-            bgr[c] = static_cast<std::uint8_t>(
-                std::clamp((1 - alpha) * bgr[c] + alpha * std::min(shaded[c], 255.0) + 0.5, 0.0, 255.0));
+            bgr[c] = static_cast<std::uint8_t>(std::clamp(
+                (1 - alpha) * bgr[c] + alpha * std::min(shaded[c], 255.0) + 0.5, 0.0, 255.0));
         }
         if (layer.inv_z[p] > nearest[p]) {
           nearest[p] = layer.inv_z[p];

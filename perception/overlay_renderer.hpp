@@ -21,14 +21,14 @@ struct OverlayItem {
   const modeling::Mesh* mesh = nullptr;
   Eigen::Isometry3d world_T_mesh = Eigen::Isometry3d::Identity();
   Rgb colour{200, 200, 200};
-  double alpha = 1.0;    // 1 opaque; below 1 the photo shows through the item's nearest surface
-  bool outline = true;   // silhouette and crease edges drawn darker
+  double alpha = 1.0;   // 1 opaque; below 1 the photo shows through the item's nearest surface
+  bool outline = true;  // silhouette and crease edges drawn darker
 };
 
 struct RenderOptions {
-  double near = 1e-3;            // metres in front of the camera; geometry nearer is clipped away
-  double ambient = 0.3;          // share of the colour a face seen edge-on keeps
-  double crease_degrees = 35;    // faces meeting at more than this angle draw an edge between them
+  double near = 1e-3;          // metres in front of the camera; geometry nearer is clipped away
+  double ambient = 0.3;        // share of the colour a face seen edge-on keeps
+  double crease_degrees = 35;  // faces meeting at more than this angle draw an edge between them
   double outline_darkness = 0.35;  // outline colour = item colour × this
   // With lens distortion a straight edge images as a curve: a triangle is split (in the camera
   // frame) until the image of each edge's midpoint lies within this distance of the straight
@@ -53,11 +53,13 @@ struct RenderResult {
 // the opaque depth. Deterministic: the same input gives the same bytes. Throws
 // std::invalid_argument naming the item on a null mesh, a triangle index out of range, a
 // non-finite vertex or pose, an alpha outside [0, 1], or a background of another size.
-RenderResult renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
+RenderResult renderOverlay(const ColorImage& background, const Camera& camera,
+                           const std::vector<OverlayItem>& items,
                            const RenderOptions& options = {});
 
 // The same into `result`, reusing its buffers (for rendering many frames).
-void renderOverlay(const ColorImage& background, const Camera& camera, const std::vector<OverlayItem>& items,
-                   RenderResult& result, const RenderOptions& options = {});
+void renderOverlay(const ColorImage& background, const Camera& camera,
+                   const std::vector<OverlayItem>& items, RenderResult& result,
+                   const RenderOptions& options = {});
 
 }  // namespace srps::perception

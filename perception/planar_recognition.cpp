@@ -13,7 +13,8 @@ namespace {
 
 cv::Mat grey(const ColorImage& image) {
   if (image.empty()) throw std::invalid_argument("planar recognition needs non-empty images");
-  const cv::Mat bgr(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data()));
+  const cv::Mat bgr(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.bgr.data()));
   cv::Mat out;
   cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
   return out;
@@ -30,14 +31,16 @@ bool plausible(const std::array<Eigen::Vector2d, 4>& c) {
     if (sign == 0.0) sign = cross;
     if ((cross > 0) != (sign > 0)) return false;
   }
-  return sign > 0;  // image y points down: the reference's corners run clockwise on screen, cross > 0
+  return sign >
+         0;  // image y points down: the reference's corners run clockwise on screen, cross > 0
 }
 
 }  // namespace
 
-std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference, const ColorImage& scene,
-                                                const PlanarMatchOptions& options, const Camera* camera,
-                                                double width_m) {
+std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference,
+                                                const ColorImage& scene,
+                                                const PlanarMatchOptions& options,
+                                                const Camera* camera, double width_m) {
   const cv::Mat ref = grey(reference), img = grey(scene);
   const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
   std::vector<cv::KeyPoint> ref_points, img_points;
@@ -71,15 +74,18 @@ std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference, con
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) detection.scene_H_reference(r, c) = H.at<double>(r, c);
   const double w = reference.width, h = reference.height;
-  const std::array<Eigen::Vector2d, 4> reference_corners = {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
-                                                            Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)};
+  const std::array<Eigen::Vector2d, 4> reference_corners = {
+      Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(w, h), Eigen::Vector2d(0, h)};
   for (int k = 0; k < 4; ++k)
     detection.corners[static_cast<std::size_t>(k)] =
-        (detection.scene_H_reference * reference_corners[static_cast<std::size_t>(k)].homogeneous()).hnormalized();
+        (detection.scene_H_reference * reference_corners[static_cast<std::size_t>(k)].homogeneous())
+            .hnormalized();
   if (!plausible(detection.corners)) return std::nullopt;
   double sum = 0.0;
   for (std::size_t i = 0; i < in_from.size(); ++i) {
-    const Eigen::Vector2d p = (detection.scene_H_reference * Eigen::Vector3d(in_from[i].x, in_from[i].y, 1)).hnormalized();
+    const Eigen::Vector2d p =
+        (detection.scene_H_reference * Eigen::Vector3d(in_from[i].x, in_from[i].y, 1))
+            .hnormalized();
     sum += (p - Eigen::Vector2d(in_to[i].x, in_to[i].y)).squaredNorm();
   }
   detection.inlier_rms_px = std::sqrt(sum / static_cast<double>(in_from.size()));
@@ -88,7 +94,8 @@ std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference, con
     const double metres_per_px = width_m / w;
     std::vector<cv::Point3f> object;
     for (const cv::Point2f& p : in_from)
-      object.emplace_back(static_cast<float>(p.x * metres_per_px), static_cast<float>(p.y * metres_per_px), 0.0f);
+      object.emplace_back(static_cast<float>(p.x * metres_per_px),
+                          static_cast<float>(p.y * metres_per_px), 0.0f);
     cv::Mat K(3, 3, CV_64F), distortion(1, 5, CV_64F);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) K.at<double>(r, c) = camera->K(r, c);
@@ -105,7 +112,8 @@ std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference, con
       std::vector<cv::Point2f> projected;
       cv::projectPoints(object, rvec, tvec, K, distortion, projected);
       double squared = 0.0;
-      for (std::size_t i = 0; i < projected.size(); ++i) squared += cv::norm(projected[i] - in_to[i]) * cv::norm(projected[i] - in_to[i]);
+      for (std::size_t i = 0; i < projected.size(); ++i)
+        squared += cv::norm(projected[i] - in_to[i]) * cv::norm(projected[i] - in_to[i]);
       detection.pose_rms_px = std::sqrt(squared / static_cast<double>(projected.size()));
       detection.camera_T_target = pose;
     }

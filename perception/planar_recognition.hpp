@@ -15,13 +15,15 @@ namespace srps::perception {
 // with a calibrated camera and the target's physical size, its pose by PnP (IPPE, Collins &
 // Bartoli 2014).
 struct PlanarMatchOptions {
-  double ratio = 0.75;       // a match is kept when its nearest descriptor is this much nearer than the second
-  double ransac_px = 3.0;    // reprojection error of a homography inlier, pixels
-  int min_inliers = 12;      // fewer: not found
+  double ratio =
+      0.75;  // a match is kept when its nearest descriptor is this much nearer than the second
+  double ransac_px = 3.0;  // reprojection error of a homography inlier, pixels
+  int min_inliers = 12;    // fewer: not found
 };
 
 struct PlanarDetection {
-  Eigen::Matrix3d scene_H_reference = Eigen::Matrix3d::Identity();  // reference pixel to scene pixel
+  Eigen::Matrix3d scene_H_reference =
+      Eigen::Matrix3d::Identity();  // reference pixel to scene pixel
   // The reference image's corners (0, 0), (w, 0), (w, h), (0, h) in the scene, pixels.
   std::array<Eigen::Vector2d, 4> corners;
   std::size_t matches = 0;  // past the ratio test
@@ -38,8 +40,10 @@ struct PlanarDetection {
 // target inside out). `width_m` is the reference image's width on the target in metres; the
 // pose is computed when `camera` is given and the width is positive. Throws std::invalid_argument
 // for an empty image.
-std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference, const ColorImage& scene,
+std::optional<PlanarDetection> findPlanarTarget(const ColorImage& reference,
+                                                const ColorImage& scene,
                                                 const PlanarMatchOptions& options = {},
-                                                const Camera* camera = nullptr, double width_m = 0.0);
+                                                const Camera* camera = nullptr,
+                                                double width_m = 0.0);
 
 }  // namespace srps::perception

@@ -25,12 +25,14 @@ std::vector<fs::path> cameraFiles(const fs::path& folder) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file() && entry.path().extension() == ".txt") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".txt")
+      files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-std::optional<fs::path> withStem(const fs::path& folder, const std::string& stem, std::initializer_list<const char*> extensions) {
+std::optional<fs::path> withStem(const fs::path& folder, const std::string& stem,
+                                 std::initializer_list<const char*> extensions) {
   for (const char* ext : extensions) {
     const fs::path candidate = folder / (stem + ext);
     std::error_code ec;
@@ -51,13 +53,17 @@ ProjectionMatrix readContourFile(const fs::path& file) {
       const auto begin = text.find_first_not_of(" \t\r", start);
       if (begin == std::string::npos) break;
       const auto end = text.find_first_of(" \t\r", begin);
-      words.emplace_back(number, text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+      words.emplace_back(
+          number, text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
       start = end == std::string::npos ? text.size() : end;
     }
   }
-  if (words.empty() || words.front().second != "CONTOUR") fail(file, 1, "expected CONTOUR and a 3x4 projection matrix");
+  if (words.empty() || words.front().second != "CONTOUR")
+    fail(file, 1, "expected CONTOUR and a 3x4 projection matrix");
   if (words.size() != 13)
-    fail(file, words.back().first, "expected 12 numbers of a 3x4 projection matrix after CONTOUR, found " + std::to_string(words.size() - 1));
+    fail(file, words.back().first,
+         "expected 12 numbers of a 3x4 projection matrix after CONTOUR, found " +
+             std::to_string(words.size() - 1));
   ProjectionMatrix P;
   for (int k = 0; k < 12; ++k) {
     const auto& [line, word] = words[static_cast<std::size_t>(k + 1)];
@@ -69,7 +75,9 @@ ProjectionMatrix readContourFile(const fs::path& file) {
       used = 0;
     }
     if (used != word.size() || !std::isfinite(value))
-      fail(file, line, "p" + std::to_string(k / 4 + 1) + std::to_string(k % 4 + 1) + " is not a finite number: '" + word + "'");
+      fail(file, line,
+           "p" + std::to_string(k / 4 + 1) + std::to_string(k % 4 + 1) +
+               " is not a finite number: '" + word + "'");
     P(k / 4, k % 4) = value;
   }
   return P;
@@ -94,7 +102,8 @@ MultiViewDataset loadPmvsDataset(const fs::path& folder, const fs::path& cameras
   dataset.format = CameraFormat::pmvs;
   dataset.camera_file = cameras;
   std::error_code ec;
-  const fs::path images = fs::is_directory(folder / "visualize", ec) ? folder / "visualize" : folder / "images";
+  const fs::path images =
+      fs::is_directory(folder / "visualize", ec) ? folder / "visualize" : folder / "images";
   for (const fs::path& file : cameraFiles(cameras)) {
     const ProjectionMatrix P = readContourFile(file);
     const std::string stem = file.stem().string();

@@ -15,6 +15,7 @@ std::optional<std::filesystem::path> findPmvsCameras(const std::filesystem::path
 // view ("CONTOUR" and a 3×4 projection matrix), its image of the same stem in visualize/ or
 // images/, and, when present, silhouettes/<stem>.pgm (or .png) where black is the object. Views
 // in the camera files' name order. Throws DatasetError naming the file and line.
-MultiViewDataset loadPmvsDataset(const std::filesystem::path& folder, const std::filesystem::path& cameras);
+MultiViewDataset loadPmvsDataset(const std::filesystem::path& folder,
+                                 const std::filesystem::path& cameras);
 
 }  // namespace srps::perception

@@ -36,22 +36,27 @@ std::optional<std::string> pcdHeaderProblem(const std::filesystem::path& path) {
     std::istringstream words(line);
     std::string key;
     words >> key;
-    static const std::set<std::string> keys = {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH",
-                                               "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    static const std::set<std::string> keys = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                               "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
     if (!keys.contains(key))
-      return path.string() + ":" + std::to_string(number) + ": expected a PCD header keyword (VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA)";
+      return path.string() + ":" + std::to_string(number) +
+             ": expected a PCD header keyword (VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, "
+             "VIEWPOINT, POINTS or DATA)";
     seen.insert(key);
     if (key == "DATA") {
       std::string kind;
       words >> kind;
       if (kind != "ascii" && kind != "binary" && kind != "binary_compressed")
-        return path.string() + ":" + std::to_string(number) + ": DATA must be ascii, binary or binary_compressed";
+        return path.string() + ":" + std::to_string(number) +
+               ": DATA must be ascii, binary or binary_compressed";
       for (const char* needed : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS"})
-        if (!seen.contains(needed)) return path.string() + ": the PCD header has no " + needed + " line";
+        if (!seen.contains(needed))
+          return path.string() + ": the PCD header has no " + needed + " line";
       return std::nullopt;
     }
   }
-  return path.string() + ": no PCD header (its last line is DATA ascii, binary or binary_compressed)";
+  return path.string() +
+         ": no PCD header (its last line is DATA ascii, binary or binary_compressed)";
 }
 
 }  // namespace
@@ -60,7 +65,8 @@ PointCloud loadPointCloud(const std::filesystem::path& path, double scale) {
   if (const auto problem = modeling::inputFileProblem(path, "point cloud", kMaxCloudBytes))
     throw PointCloudError(*problem);
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw PointCloudError(path.string() + ": no such file");
+  if (!std::filesystem::exists(path, error))
+    throw PointCloudError(path.string() + ": no such file");
   if (!(scale > 0.0) || !std::isfinite(scale))
     throw PointCloudError(path.string() + ": the unit scale must be a positive number");
   // PCL reports on stderr what it skips (faces, missing fields); the outcome is judged here.
@@ -85,10 +91,14 @@ PointCloud loadPointCloud(const std::filesystem::path& path, double scale) {
   } catch (const std::exception& failure) {
     throw PointCloudError(path.string() + ": cannot read the point cloud: " + failure.what());
   }
-  if (status < 0) throw PointCloudError(path.string() + ": cannot read the point cloud (malformed or truncated " + extension + " file)");
-  if (pcl::getFieldIndex(blob, "x") < 0 || pcl::getFieldIndex(blob, "y") < 0 || pcl::getFieldIndex(blob, "z") < 0)
+  if (status < 0)
+    throw PointCloudError(path.string() + ": cannot read the point cloud (malformed or truncated " +
+                          extension + " file)");
+  if (pcl::getFieldIndex(blob, "x") < 0 || pcl::getFieldIndex(blob, "y") < 0 ||
+      pcl::getFieldIndex(blob, "z") < 0)
     throw PointCloudError(path.string() + ": the points have no x, y, z coordinates");
-  const bool has_normals = pcl::getFieldIndex(blob, "normal_x") >= 0 && pcl::getFieldIndex(blob, "normal_y") >= 0 &&
+  const bool has_normals = pcl::getFieldIndex(blob, "normal_x") >= 0 &&
+                           pcl::getFieldIndex(blob, "normal_y") >= 0 &&
                            pcl::getFieldIndex(blob, "normal_z") >= 0;
   // PCL's conversion indexes the first point of an empty cloud, so an empty file stops here.
   if (static_cast<std::size_t>(blob.width) * blob.height == 0)
@@ -119,7 +129,8 @@ PointCloud loadPointCloud(const std::filesystem::path& path, double scale) {
       }
     }
   }
-  if (cloud.points.empty()) throw PointCloudError(path.string() + ": the cloud has no points with finite coordinates");
+  if (cloud.points.empty())
+    throw PointCloudError(path.string() + ": the cloud has no points with finite coordinates");
   // Normals for only part of the points are no normals: recognition estimates them all anew.
   if (missing_normals > 0) cloud.normals.clear();
   return cloud;

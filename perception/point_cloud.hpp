@@ -15,7 +15,8 @@ namespace srps::perception {
 // Points measured on surfaces (a scan, a depth image, samples of a carved model), in metres.
 struct PointCloud {
   std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector3d> normals;      // empty, or one unit normal per point, pointing out of the surface
+  std::vector<Eigen::Vector3d>
+      normals;  // empty, or one unit normal per point, pointing out of the surface
   std::optional<Eigen::Vector3d> viewpoint;  // the sensor's position when the cloud is one scan
 };
 

@@ -62,7 +62,8 @@ Cloud::Ptr toCloud(const PointCloud& cloud) {
   Cloud::Ptr out(new Cloud);
   out->reserve(cloud.points.size());
   for (std::size_t i = 0; i < cloud.points.size(); ++i)
-    out->push_back(toPoint(cloud.points[i], cloud.normals.empty() ? Eigen::Vector3d::Zero() : cloud.normals[i]));
+    out->push_back(toPoint(cloud.points[i],
+                           cloud.normals.empty() ? Eigen::Vector3d::Zero() : cloud.normals[i]));
   return out;
 }
 
@@ -71,8 +72,10 @@ void checkLeaf(const Cloud& cloud, double leaf, const std::string& what) {
   pcl::getMinMax3D(cloud, low, high);
   const Eigen::Vector3d cells = ((high - low).head<3>().cast<double>() / leaf).array() + 1.0;
   if (!(cells.prod() <= kMaxVoxels))
-    throw RecognitionError(what + " spans " + std::to_string(cells.prod()) + " voxels of " + std::to_string(leaf) +
-                           " m, more than the grid's 2147483647: the leaf is too small for it (or the units are wrong)");
+    throw RecognitionError(what + " spans " + std::to_string(cells.prod()) + " voxels of " +
+                           std::to_string(leaf) +
+                           " m, more than the grid's 2147483647: the leaf is too small for it (or "
+                           "the units are wrong)");
 }
 
 // One point per occupied voxel at the voxel's centroid; averaged normals are made unit again.
@@ -84,7 +87,8 @@ Cloud::Ptr thin(const Cloud::Ptr& cloud, double leaf) {
   grid.filter(*out);
   for (Point& p : out->points) {
     const Eigen::Vector3f n = p.getNormalVector3fMap();
-    p.getNormalVector3fMap() = n.norm() > 1e-6f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::Zero();
+    p.getNormalVector3fMap() =
+        n.norm() > 1e-6f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::Zero();
   }
   return out;
 }
@@ -98,7 +102,9 @@ void estimateNormals(Cloud& cloud, double leaf, const std::optional<Eigen::Vecto
   estimation.setInputCloud(input);
   Eigen::Vector4f centre;
   pcl::compute3DCentroid(*input, centre);
-  if (viewpoint) estimation.setViewPoint(static_cast<float>(viewpoint->x()), static_cast<float>(viewpoint->y()), static_cast<float>(viewpoint->z()));
+  if (viewpoint)
+    estimation.setViewPoint(static_cast<float>(viewpoint->x()), static_cast<float>(viewpoint->y()),
+                            static_cast<float>(viewpoint->z()));
   estimation.compute(cloud);
   for (Point& p : cloud.points) {
     Eigen::Vector3f n = p.getNormalVector3fMap();
@@ -106,7 +112,8 @@ void estimateNormals(Cloud& cloud, double leaf, const std::optional<Eigen::Vecto
       p.getNormalVector3fMap() = Eigen::Vector3f::Zero();
       continue;
     }
-    if (!viewpoint && n.dot(p.getVector3fMap() - centre.head<3>()) < 0.0f) p.getNormalVector3fMap() = -n;
+    if (!viewpoint && n.dot(p.getVector3fMap() - centre.head<3>()) < 0.0f)
+      p.getNormalVector3fMap() = -n;
   }
 }
 
@@ -130,12 +137,14 @@ Features::Ptr describe(const Cloud::Ptr& cloud, double leaf, unsigned threads) {
 }
 
 // An object's surface as the recognizer sees it: samples three to a leaf, one kept per voxel.
-Cloud::Ptr surfaceCloud(const modeling::Mesh& mesh, double leaf, std::uint32_t seed, const std::string& name) {
+Cloud::Ptr surfaceCloud(const modeling::Mesh& mesh, double leaf, std::uint32_t seed,
+                        const std::string& name) {
   Cloud::Ptr dense;
   try {
     dense = toCloud(cloudFromMesh(mesh, leaf / 3.0, seed));
   } catch (const std::invalid_argument& error) {
-    throw RecognitionError(name + ": a leaf of " + std::to_string(leaf) + " m is too small for it: " + error.what());
+    throw RecognitionError(name + ": a leaf of " + std::to_string(leaf) +
+                           " m is too small for it: " + error.what());
   }
   checkLeaf(*dense, leaf, name);
   return withNormals(thin(dense, leaf));
@@ -143,7 +152,8 @@ Cloud::Ptr surfaceCloud(const modeling::Mesh& mesh, double leaf, std::uint32_t s
 
 // The input on a grid of `leaf`, with its own normals averaged per voxel or, when it has none,
 // normals estimated from the neighbourhood.
-Cloud::Ptr inputCloud(const Cloud::Ptr& raw, double leaf, bool has_normals, const std::optional<Eigen::Vector3d>& viewpoint) {
+Cloud::Ptr inputCloud(const Cloud::Ptr& raw, double leaf, bool has_normals,
+                      const std::optional<Eigen::Vector3d>& viewpoint) {
   Cloud::Ptr cloud = thin(raw, leaf);
   if (!has_normals) estimateNormals(*cloud, leaf, viewpoint);
   return withNormals(cloud);
@@ -174,7 +184,8 @@ struct Candidate {
 
 // Which object samples the input could show at this pose: all of them for a cloud around the
 // object, else those facing the viewpoint that the object itself does not hide.
-std::vector<int> visibleSamples(const PreparedObject& object, const Eigen::Isometry3d& input_T_object,
+std::vector<int> visibleSamples(const PreparedObject& object,
+                                const Eigen::Isometry3d& input_T_object,
                                 const std::optional<Eigen::Vector3d>& viewpoint, double leaf) {
   std::vector<int> visible;
   const Cloud& samples = *object.cloud;
@@ -201,9 +212,12 @@ std::vector<int> visibleSamples(const PreparedObject& object, const Eigen::Isome
 // (the grid's spacing, so a neighbour always exists on a matched surface), the sample is within
 // `surface_distance` of the point's tangent plane, and the two normals agree to within 45°.
 // Clutter near a wrong pose passes the first test easily and the other two rarely.
-std::optional<double> surfaceGap(const Point& sample, const Point& point, double leaf, double surface_distance) {
-  const Eigen::Vector3d q = sample.getVector3fMap().cast<double>(), s = point.getVector3fMap().cast<double>();
-  const Eigen::Vector3d nq = sample.getNormalVector3fMap().cast<double>(), ns = point.getNormalVector3fMap().cast<double>();
+std::optional<double> surfaceGap(const Point& sample, const Point& point, double leaf,
+                                 double surface_distance) {
+  const Eigen::Vector3d q = sample.getVector3fMap().cast<double>(),
+                        s = point.getVector3fMap().cast<double>();
+  const Eigen::Vector3d nq = sample.getNormalVector3fMap().cast<double>(),
+                        ns = point.getNormalVector3fMap().cast<double>();
   if ((q - s).norm() > leaf || nq.dot(ns) < std::cos(std::numbers::pi / 4)) return std::nullopt;
   const double gap = std::abs(ns.dot(q - s));
   if (gap > surface_distance) return std::nullopt;
@@ -225,8 +239,8 @@ Cloud::Ptr placedSamples(const PreparedObject& object, const Eigen::Isometry3d& 
 
 // Scores a pose: the share of visible object samples on the input's surface and their RMS
 // distance from it.
-Candidate verify(const PreparedObject& object, const PreparedInput& input, const Eigen::Isometry3d& input_T_object,
-                 double leaf, double surface_distance) {
+Candidate verify(const PreparedObject& object, const PreparedInput& input,
+                 const Eigen::Isometry3d& input_T_object, double leaf, double surface_distance) {
   Candidate candidate;
   Detection& d = candidate.detection;
   d.name = d.best_match = object.entry->object.name;
@@ -240,12 +254,15 @@ Candidate verify(const PreparedObject& object, const PreparedInput& input, const
   for (const int i : visible) {
     const Point& q = (*placed)[static_cast<std::size_t>(i)];
     if (input.tree.nearestKSearch(q, 1, index, squared) < 1) continue;
-    if (const auto gap = surfaceGap(q, (*input.cloud)[static_cast<std::size_t>(index[0])], leaf, surface_distance)) {
+    if (const auto gap = surfaceGap(q, (*input.cloud)[static_cast<std::size_t>(index[0])], leaf,
+                                    surface_distance)) {
       ++d.inlier_samples;
       sum += *gap * *gap;
     }
   }
-  d.surface_share = visible.empty() ? 0.0 : static_cast<double>(d.inlier_samples) / static_cast<double>(visible.size());
+  d.surface_share =
+      visible.empty() ? 0.0
+                      : static_cast<double>(d.inlier_samples) / static_cast<double>(visible.size());
   d.score = d.surface_share;
   d.rms = d.inlier_samples == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(d.inlier_samples));
   return candidate;
@@ -254,8 +271,8 @@ Candidate verify(const PreparedObject& object, const PreparedInput& input, const
 // Which input points lie on the placed object's surface, and their share of the clusters they
 // belong to (a cluster counts when the object explains at least a twentieth of it). For an input
 // seen all round this also completes the score (Detection::score).
-void explainInput(Candidate& candidate, const PreparedObject& object, const PreparedInput& input, double leaf,
-                  double surface_distance) {
+void explainInput(Candidate& candidate, const PreparedObject& object, const PreparedInput& input,
+                  double leaf, double surface_distance) {
   Cloud::Ptr placed = placedSamples(object, candidate.detection.input_T_object);
   pcl::KdTreeFLANN<Point> object_tree;
   object_tree.setInputCloud(placed);
@@ -265,7 +282,8 @@ void explainInput(Candidate& candidate, const PreparedObject& object, const Prep
   std::vector<std::size_t> explained_in(input.cluster_sizes.size(), 0);
   for (std::size_t i = 0; i < input.cloud->size(); ++i)
     if (object_tree.nearestKSearch((*input.cloud)[i], 1, index, squared) == 1 &&
-        surfaceGap((*placed)[static_cast<std::size_t>(index[0])], (*input.cloud)[i], leaf, surface_distance)) {
+        surfaceGap((*placed)[static_cast<std::size_t>(index[0])], (*input.cloud)[i], leaf,
+                   surface_distance)) {
       candidate.explained[i] = 1;
       ++explained_in[input.cluster_of[i]];
     }
@@ -276,7 +294,8 @@ void explainInput(Candidate& candidate, const PreparedObject& object, const Prep
       touched += input.cluster_sizes[c];
     }
   Detection& d = candidate.detection;
-  d.input_share = touched == 0 ? 0.0 : static_cast<double>(explained) / static_cast<double>(touched);
+  d.input_share =
+      touched == 0 ? 0.0 : static_cast<double>(explained) / static_cast<double>(touched);
   if (!input.viewpoint) d.score = std::sqrt(d.surface_share * d.input_share);
 }
 
@@ -296,7 +315,8 @@ void clusterInput(PreparedInput& input, double tolerance) {
   input.cluster_of.assign(input.cloud->size(), 0);
   input.cluster_sizes.clear();
   for (const pcl::PointIndices& cluster : clusters) {
-    for (const int i : cluster.indices) input.cluster_of[static_cast<std::size_t>(i)] = input.cluster_sizes.size();
+    for (const int i : cluster.indices)
+      input.cluster_of[static_cast<std::size_t>(i)] = input.cluster_sizes.size();
     input.cluster_sizes.push_back(cluster.indices.size());
   }
 }
@@ -314,8 +334,9 @@ Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& matrix) {
 // Point-to-plane ICP of the object's samples that the input can show (the far side of a scanned
 // object has no partner) onto `target`, reaching out `reaches` in turn.
 Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
-                         const std::optional<Eigen::Vector3d>& viewpoint, const Eigen::Isometry3d& guess,
-                         double leaf, std::initializer_list<double> reaches) {
+                         const std::optional<Eigen::Vector3d>& viewpoint,
+                         const Eigen::Isometry3d& guess, double leaf,
+                         std::initializer_list<double> reaches) {
   const std::vector<int> visible = visibleSamples(object, guess, viewpoint, leaf);
   if (visible.size() < 10) return guess;
   // Every step of ICP searches the input once per source point; an even subset of at most this
@@ -323,7 +344,8 @@ Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
   constexpr std::size_t kMaxSource = 1500;
   const std::size_t stride = (visible.size() + kMaxSource - 1) / kMaxSource;
   Cloud::Ptr source(new Cloud);
-  for (std::size_t k = 0; k < visible.size(); k += stride) source->push_back((*object.cloud)[static_cast<std::size_t>(visible[k])]);
+  for (std::size_t k = 0; k < visible.size(); k += stride)
+    source->push_back((*object.cloud)[static_cast<std::size_t>(visible[k])]);
   Eigen::Matrix4f pose = guess.matrix().cast<float>();
   for (const double reach : reaches) {
     pcl::IterativeClosestPointWithNormals<Point, Point> icp;
@@ -345,8 +367,8 @@ Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
 // a sample outside the surface is pushed in, one within half a leaf inside it is drawn to it, and
 // one deeper inside is left alone (the hull stands off the object there: a roof over a box, a
 // bridged concavity), so that the hull's excess does not pull the object off its true place.
-Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput& input, const Eigen::Isometry3d& guess,
-                               double leaf) {
+Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput& input,
+                               const Eigen::Isometry3d& guess, double leaf) {
   constexpr std::size_t kMaxSamples = 1500;
   const std::size_t stride = (object.cloud->size() + kMaxSamples - 1) / kMaxSamples;
   Eigen::Isometry3d pose = guess;
@@ -361,7 +383,8 @@ Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput
       const Eigen::Vector3d q = pose * sample.getVector3fMap().cast<double>();
       Point query;
       query.getVector3fMap() = q.cast<float>();
-      if (input.tree.nearestKSearch(query, 1, index, squared) < 1 || squared[0] > 4.0 * leaf * leaf) continue;
+      if (input.tree.nearestKSearch(query, 1, index, squared) < 1 || squared[0] > 4.0 * leaf * leaf)
+        continue;
       const Point& wall = (*input.cloud)[static_cast<std::size_t>(index[0])];
       const Eigen::Vector3d n = wall.getNormalVector3fMap().cast<double>();
       if ((pose.linear() * sample.getNormalVector3fMap().cast<double>()).dot(n) < 0.5) continue;
@@ -378,7 +401,8 @@ Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput
     if (!step.allFinite()) break;
     Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
     const double angle = step.head<3>().norm();
-    if (angle > 0.0) delta.linear() = Eigen::AngleAxisd(angle, step.head<3>() / angle).toRotationMatrix();
+    if (angle > 0.0)
+      delta.linear() = Eigen::AngleAxisd(angle, step.head<3>() / angle).toRotationMatrix();
     delta.translation() = step.tail<3>();
     pose = delta * pose;
     if (step.tail<3>().norm() < 1e-6 && angle < 1e-6) break;
@@ -397,7 +421,8 @@ OrientedPoints orientedPoints(const Cloud& cloud) {
 
 // Each object point matched to the input points of the `per_point` most similar features
 // (FPFH histograms compared by Euclidean distance, as PCL's own registration does).
-std::vector<PointMatch> featureMatches(const Features& object, const pcl::KdTreeFLANN<Feature>& input_features,
+std::vector<PointMatch> featureMatches(const Features& object,
+                                       const pcl::KdTreeFLANN<Feature>& input_features,
                                        int per_point) {
   std::vector<PointMatch> matches;
   std::vector<int> index(static_cast<std::size_t>(per_point));
@@ -405,15 +430,16 @@ std::vector<PointMatch> featureMatches(const Features& object, const pcl::KdTree
   for (std::size_t i = 0; i < object.size(); ++i) {
     if (!std::isfinite(object[i].histogram[0])) continue;  // too few neighbours to describe
     const int found = input_features.nearestKSearch(object[i], per_point, index, squared);
-    for (int k = 0; k < found; ++k) matches.push_back({static_cast<int>(i), index[static_cast<std::size_t>(k)]});
+    for (int k = 0; k < found; ++k)
+      matches.push_back({static_cast<int>(i), index[static_cast<std::size_t>(k)]});
   }
   return matches;
 }
 
 // An object's consensus and principal-axis poses, each verified as it stands, best first.
 std::vector<Candidate> poseCandidates(const PreparedObject& object, const PreparedInput& input,
-                                      const RecognitionOptions& options, double leaf, double inlier_distance,
-                                      std::size_t object_index) {
+                                      const RecognitionOptions& options, double leaf,
+                                      double inlier_distance, std::size_t object_index) {
   PoseConsensusOptions consensus;
   consensus.iterations = options.iterations;
   consensus.inlier_distance = 1.5 * leaf;
@@ -422,14 +448,17 @@ std::vector<Candidate> poseCandidates(const PreparedObject& object, const Prepar
   consensus.seed = options.seed + 104729u * static_cast<std::uint32_t>(object_index);
   const std::vector<PointMatch> matches = featureMatches(*object.features, input.feature_tree, 2);
   const OrientedPoints object_points = orientedPoints(*object.cloud);
-  std::vector<PoseHypothesis> hypotheses = consensusPoses(object_points, input.oriented, matches, consensus);
+  std::vector<PoseHypothesis> hypotheses =
+      consensusPoses(object_points, input.oriented, matches, consensus);
   if (!input.viewpoint)
-    for (const PoseHypothesis& pose : principalAxisPoses(object_points, input.oriented)) hypotheses.push_back(pose);
+    for (const PoseHypothesis& pose : principalAxisPoses(object_points, input.oriented))
+      hypotheses.push_back(pose);
   std::vector<Candidate> scored;
   for (const PoseHypothesis& hypothesis : hypotheses)
     scored.push_back(verify(object, input, hypothesis.input_T_object, leaf, inlier_distance));
-  std::stable_sort(scored.begin(), scored.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
+  std::stable_sort(scored.begin(), scored.end(), [](const Candidate& a, const Candidate& b) {
+    return a.detection.score > b.detection.score;
+  });
   if (scored.empty()) {
     Candidate none;
     none.detection.name = none.detection.best_match = object.entry->object.name;
@@ -440,12 +469,13 @@ std::vector<Candidate> poseCandidates(const PreparedObject& object, const Prepar
 
 // The object's best pose: with `refined`, the best verified poses after ICP (kept only where ICP
 // does not lower the score), else the best as it stands; then what it explains of the input.
-Candidate bestPose(const PreparedObject& object, const PreparedInput& input, std::vector<Candidate> scored,
-                   bool refined, double leaf, double inlier_distance) {
+Candidate bestPose(const PreparedObject& object, const PreparedInput& input,
+                   std::vector<Candidate> scored, bool refined, double leaf,
+                   double inlier_distance) {
   Candidate best = scored.front();
   for (std::size_t k = 0; refined && k < scored.size() && k < kRefinedHypotheses; ++k) {
-    Eigen::Isometry3d pose =
-        refine(object, input.cloud, input.viewpoint, scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
+    Eigen::Isometry3d pose = refine(object, input.cloud, input.viewpoint,
+                                    scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
     if (!input.viewpoint) pose = refineInside(object, input, pose, leaf);
     Candidate candidate = verify(object, input, pose, leaf, inlier_distance);
     if (candidate.detection.score < scored[k].detection.score) candidate = std::move(scored[k]);
@@ -484,7 +514,8 @@ void forEachParallel(std::size_t count, unsigned threads, const Job& job) {
 }
 
 unsigned threadCount(int requested) {
-  return requested > 0 ? static_cast<unsigned>(requested) : std::max(1u, std::thread::hardware_concurrency());
+  return requested > 0 ? static_cast<unsigned>(requested)
+                       : std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace
@@ -492,14 +523,17 @@ unsigned threadCount(int requested) {
 struct PreparedLibrary::Impl {
   const modeling::ObjectLibrary* library = nullptr;
   double leaf = 0.0;
-  std::vector<PreparedObject> objects;  // one per library object; an empty cloud: too small to tell apart
+  std::vector<PreparedObject>
+      objects;  // one per library object; an empty cloud: too small to tell apart
 };
 
-PreparedLibrary::PreparedLibrary(const modeling::ObjectLibrary& library, double leaf, std::uint32_t seed, int threads) {
+PreparedLibrary::PreparedLibrary(const modeling::ObjectLibrary& library, double leaf,
+                                 std::uint32_t seed, int threads) {
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   if (library.objects.empty()) throw RecognitionError("the library holds no objects");
   if (leaf <= 0.0) leaf = defaultRecognitionLeaf(library);
-  if (!(leaf > 0.0) || !std::isfinite(leaf)) throw RecognitionError("the voxel leaf must be a positive length");
+  if (!(leaf > 0.0) || !std::isfinite(leaf))
+    throw RecognitionError("the voxel leaf must be a positive length");
   auto impl = std::make_shared<Impl>();
   impl->library = &library;
   impl->leaf = leaf;
@@ -520,12 +554,13 @@ double PreparedLibrary::leaf() const { return impl_->leaf; }
 
 const modeling::ObjectLibrary& PreparedLibrary::library() const { return *impl_->library; }
 
-
 double defaultRecognitionLeaf(const modeling::ObjectLibrary& library) {
   std::vector<double> sizes;
-  for (const modeling::LibraryObject& entry : library.objects) sizes.push_back(diameter(entry.object.mesh));
+  for (const modeling::LibraryObject& entry : library.objects)
+    sizes.push_back(diameter(entry.object.mesh));
   if (sizes.empty()) return 0.0;
-  std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2), sizes.end());
+  std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2),
+                   sizes.end());
   return sizes[sizes.size() / 2] / 64.0;
 }
 
@@ -544,8 +579,8 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   if (input.points.empty()) throw RecognitionError("the input has no points");
   if (!input.normals.empty() && input.normals.size() != input.points.size())
-    throw RecognitionError("the input has " + std::to_string(input.normals.size()) + " normals for " +
-                           std::to_string(input.points.size()) + " points");
+    throw RecognitionError("the input has " + std::to_string(input.normals.size()) +
+                           " normals for " + std::to_string(input.points.size()) + " points");
   if (!(options.min_score >= 0.0 && options.min_score <= 1.0))
     throw RecognitionError("the minimum score must lie in [0, 1]");
   if (options.iterations < 1 || options.iterations > 10'000'000)
@@ -553,8 +588,9 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
   const double leaf = prepared_library.leaf();
   // A scan lies on the object's surface to within its noise; a carved visual hull is a superset
   // whose surface stands up to about a leaf off the object even where the views touch it.
-  const double inlier_distance =
-      options.inlier_distance > 0.0 ? options.inlier_distance : (input.viewpoint ? leaf / 3.0 : leaf);
+  const double inlier_distance = options.inlier_distance > 0.0
+                                     ? options.inlier_distance
+                                     : (input.viewpoint ? leaf / 3.0 : leaf);
 
   PreparedInput prepared;
   const Cloud::Ptr raw = toCloud(input);
@@ -562,8 +598,10 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
   prepared.viewpoint = input.viewpoint;
   prepared.cloud = inputCloud(raw, leaf, !input.normals.empty(), input.viewpoint);
   if (prepared.cloud->size() < 10)
-    throw RecognitionError("the input has " + std::to_string(prepared.cloud->size()) + " points on a " +
-                           std::to_string(leaf) + " m grid; recognition needs at least 10 (is the leaf or the unit right?)");
+    throw RecognitionError(
+        "the input has " + std::to_string(prepared.cloud->size()) + " points on a " +
+        std::to_string(leaf) +
+        " m grid; recognition needs at least 10 (is the leaf or the unit right?)");
   const unsigned threads = threadCount(options.threads);
   prepared.features = describe(prepared.cloud, leaf, threads);
   prepared.tree.setInputCloud(prepared.cloud);
@@ -582,24 +620,29 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
   const auto& objects = prepared_library.impl_->objects;
   std::vector<std::vector<Candidate>> poses(objects.size());
   forEachParallel(objects.size(), threads, [&](std::size_t k) {
-    if (objects[k].features) poses[k] = poseCandidates(objects[k], prepared, options, leaf, inlier_distance, k);
+    if (objects[k].features)
+      poses[k] = poseCandidates(objects[k], prepared, options, leaf, inlier_distance, k);
   });
   std::vector<std::pair<double, std::size_t>> ranking;
   for (std::size_t k = 0; k < objects.size(); ++k)
     if (!poses[k].empty()) ranking.emplace_back(poses[k].front().detection.score, k);
-  std::stable_sort(ranking.begin(), ranking.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(ranking.begin(), ranking.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<char> refined(objects.size(), 0);
   for (std::size_t r = 0; r < ranking.size(); ++r)
     refined[ranking[r].second] = r < 3 || ranking[r].first >= 0.6 * ranking.front().first;
   std::vector<std::optional<Candidate>> found(objects.size());
   forEachParallel(objects.size(), threads, [&](std::size_t k) {
-    if (!poses[k].empty()) found[k] = bestPose(objects[k], prepared, std::move(poses[k]), refined[k], leaf, inlier_distance);
+    if (!poses[k].empty())
+      found[k] =
+          bestPose(objects[k], prepared, std::move(poses[k]), refined[k], leaf, inlier_distance);
   });
   std::vector<Candidate> candidates;
   for (std::optional<Candidate>& candidate : found)
     if (candidate) candidates.push_back(std::move(*candidate));
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const Candidate& a, const Candidate& b) { return a.detection.score > b.detection.score; });
 
   RecognitionResult result;
   result.leaf = leaf;
@@ -609,11 +652,13 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
   std::vector<const Candidate*> accepted;
   for (const Candidate& candidate : candidates) {
     if (candidate.detection.score < options.min_score) break;
-    const std::size_t own = static_cast<std::size_t>(std::count(candidate.explained.begin(), candidate.explained.end(), 1));
+    const std::size_t own = static_cast<std::size_t>(
+        std::count(candidate.explained.begin(), candidate.explained.end(), 1));
     bool duplicate = false;
     for (const Candidate* better : accepted) {
       std::size_t shared = 0;
-      for (std::size_t i = 0; i < candidate.explained.size(); ++i) shared += candidate.explained[i] && better->explained[i];
+      for (std::size_t i = 0; i < candidate.explained.size(); ++i)
+        shared += candidate.explained[i] && better->explained[i];
       duplicate = duplicate || 2 * shared > own;
     }
     if (duplicate) continue;

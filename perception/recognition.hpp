@@ -17,13 +17,14 @@ namespace srps::perception {
 // consensus over feature matches (perception/pose_consensus.hpp), refined by point-to-plane ICP
 // and verified by how much of the object's surface that the input could show lies on the input.
 struct RecognitionOptions {
-  double leaf = 0.0;             // voxel edge, m; 0: 1/64 of the median object's diameter
-  double inlier_distance = 0.0;  // an object sample this near the input's surface is on it, m; 0: leaf / 3
-  double min_score = 0.35;       // a best score below this is unknown (Detection::score)
-  int iterations = 20000;        // consensus draws per object
-  int hypotheses = 5;            // poses per object refined and verified; the best is kept
+  double leaf = 0.0;  // voxel edge, m; 0: 1/64 of the median object's diameter
+  double inlier_distance =
+      0.0;  // an object sample this near the input's surface is on it, m; 0: leaf / 3
+  double min_score = 0.35;  // a best score below this is unknown (Detection::score)
+  int iterations = 20000;   // consensus draws per object
+  int hypotheses = 5;       // poses per object refined and verified; the best is kept
   std::uint32_t seed = 1;
-  int threads = 0;               // objects registered at once; 0: one per core
+  int threads = 0;  // objects registered at once; 0: one per core
 };
 
 struct Detection {
@@ -35,10 +36,13 @@ struct Detection {
   // input_share: a hull is a superset of its object, so the object must both lie on it and
   // account for it; a smaller object inside a larger hull does the first only.
   double score = 0.0;
-  double surface_share = 0.0;  // of the object's visible surface samples, those within inlier_distance of the input
-  double input_share = 0.0;    // of the input points in the clusters the object lies on, those it explains
-  double rms = 0.0;            // of the inlier samples' distances to the input, m
-  std::size_t visible_samples = 0;  // object samples facing the viewpoint and not hidden by the object
+  double surface_share =
+      0.0;  // of the object's visible surface samples, those within inlier_distance of the input
+  double input_share =
+      0.0;           // of the input points in the clusters the object lies on, those it explains
+  double rms = 0.0;  // of the inlier samples' distances to the input, m
+  std::size_t visible_samples =
+      0;  // object samples facing the viewpoint and not hidden by the object
   std::size_t inlier_samples = 0;
 };
 
@@ -66,15 +70,16 @@ class PreparedLibrary {
  public:
   // leaf 0: defaultRecognitionLeaf(library). Throws RecognitionError for an empty library or an
   // object too large for the leaf.
-  explicit PreparedLibrary(const modeling::ObjectLibrary& library, double leaf = 0.0, std::uint32_t seed = 1,
-                           int threads = 0);
+  explicit PreparedLibrary(const modeling::ObjectLibrary& library, double leaf = 0.0,
+                           std::uint32_t seed = 1, int threads = 0);
   double leaf() const;
   const modeling::ObjectLibrary& library() const;
 
  private:
   struct Impl;
   std::shared_ptr<const Impl> impl_;
-  friend RecognitionResult recognizeObjects(const PointCloud&, const PreparedLibrary&, const RecognitionOptions&);
+  friend RecognitionResult recognizeObjects(const PointCloud&, const PreparedLibrary&,
+                                            const RecognitionOptions&);
 };
 
 // Each library object registered to `input` on its own; an object is detected when its score

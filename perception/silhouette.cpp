@@ -35,7 +35,8 @@ Mask toMask(const cv::Mat& binary) {
   mask.pixels.resize(static_cast<std::size_t>(binary.cols) * binary.rows);
   for (int y = 0; y < binary.rows; ++y) {
     const std::uint8_t* row = binary.ptr<std::uint8_t>(y);
-    for (int x = 0; x < binary.cols; ++x) mask.pixels[static_cast<std::size_t>(y) * binary.cols + x] = row[x] ? 255 : 0;
+    for (int x = 0; x < binary.cols; ++x)
+      mask.pixels[static_cast<std::size_t>(y) * binary.cols + x] = row[x] ? 255 : 0;
   }
   return mask;
 }
@@ -72,7 +73,8 @@ cv::Mat thresholdBinary(const ColorImage& image, const SilhouetteOptions& option
 
 double Mask::fraction() const {
   if (pixels.empty()) return 0;
-  const auto on = std::count_if(pixels.begin(), pixels.end(), [](std::uint8_t p) { return p != 0; });
+  const auto on =
+      std::count_if(pixels.begin(), pixels.end(), [](std::uint8_t p) { return p != 0; });
   return static_cast<double>(on) / static_cast<double>(pixels.size());
 }
 
@@ -120,12 +122,14 @@ Mask thresholdSilhouette(const ColorImage& image, const SilhouetteOptions& optio
   return toMask(thresholdBinary(image, options));
 }
 
-Mask backgroundSilhouette(const ColorImage& image, const ColorImage& background, const SilhouetteOptions& options) {
+Mask backgroundSilhouette(const ColorImage& image, const ColorImage& background,
+                          const SilhouetteOptions& options) {
   checkImage(image, "image");
   checkImage(background, "background image");
   if (image.width != background.width || image.height != background.height)
-    fail("background image is " + std::to_string(background.width) + "x" + std::to_string(background.height) +
-         " but the image is " + std::to_string(image.width) + "x" + std::to_string(image.height));
+    fail("background image is " + std::to_string(background.width) + "x" +
+         std::to_string(background.height) + " but the image is " + std::to_string(image.width) +
+         "x" + std::to_string(image.height));
   cv::Mat diff;
   cv::absdiff(view(image), view(background), diff);
   // Largest channel difference: a colour change that keeps the brightness still counts.
@@ -150,11 +154,12 @@ Mask grabCutSilhouette(const ColorImage& image, const SilhouetteOptions& options
   labels.setTo(cv::GC_PR_BGD, maybe_object_area);
   labels.setTo(cv::GC_PR_FGD, seed);
   labels.setTo(cv::GC_FGD, sure_object);
-  if (cv::countNonZero(labels == cv::GC_BGD) + cv::countNonZero(labels == cv::GC_PR_BGD) == 0) return toMask(seed);
+  if (cv::countNonZero(labels == cv::GC_BGD) + cv::countNonZero(labels == cv::GC_PR_BGD) == 0)
+    return toMask(seed);
   cv::Mat bgd_model, fgd_model;
   try {
-    cv::grabCut(view(image), labels, cv::Rect(), bgd_model, fgd_model, std::max(1, options.grabcut_iterations),
-                cv::GC_INIT_WITH_MASK);
+    cv::grabCut(view(image), labels, cv::Rect(), bgd_model, fgd_model,
+                std::max(1, options.grabcut_iterations), cv::GC_INIT_WITH_MASK);
   } catch (const cv::Exception& e) {
     fail("grabCut failed: " + e.msg);
   }
@@ -178,8 +183,9 @@ Silhouette extractSilhouette(const View& view, const SilhouetteOptions& options)
   Silhouette result;
   switch (options.method) {
     case SilhouetteMethod::given:
-      if (!view.mask) fail(view.image.string() + ": no mask file for this view (expected masks/" +
-                           view.image.stem().string() + ".png)");
+      if (!view.mask)
+        fail(view.image.string() + ": no mask file for this view (expected masks/" +
+             view.image.stem().string() + ".png)");
       result.mask = loadMask(*view.mask);
       if (view.mask_object_dark)
         for (auto& pixel : result.mask.pixels) pixel = pixel ? 0 : 255;
@@ -189,16 +195,20 @@ Silhouette extractSilhouette(const View& view, const SilhouetteOptions& options)
       break;
     case SilhouetteMethod::background_subtraction:
       if (!options.background) fail("background subtraction needs a background image");
-      result.mask = backgroundSilhouette(loadColorImage(view.image), loadColorImage(*options.background), options);
+      result.mask = backgroundSilhouette(loadColorImage(view.image),
+                                         loadColorImage(*options.background), options);
       break;
     case SilhouetteMethod::grabcut:
       result.mask = grabCutSilhouette(loadColorImage(view.image), options);
       break;
   }
-  if (view.camera.width > 0 && (result.mask.width != view.camera.width || result.mask.height != view.camera.height))
-    fail((view.mask && options.method == SilhouetteMethod::given ? *view.mask : view.image).string() + ": is " +
-         std::to_string(result.mask.width) + "x" + std::to_string(result.mask.height) + " but the camera says " +
-         std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height));
+  if (view.camera.width > 0 &&
+      (result.mask.width != view.camera.width || result.mask.height != view.camera.height))
+    fail((view.mask && options.method == SilhouetteMethod::given ? *view.mask : view.image)
+             .string() +
+         ": is " + std::to_string(result.mask.width) + "x" + std::to_string(result.mask.height) +
+         " but the camera says " + std::to_string(view.camera.width) + "x" +
+         std::to_string(view.camera.height));
   result.silhouette_fraction = result.mask.fraction();
   result.quality = assessSilhouette(result.mask, options);
   result.quality.not_good = !view.good_silhouette;

@@ -21,7 +21,8 @@ struct Mask {
   bool empty() const { return width == 0 || height == 0; }
   // Whether pixel (x, y) is object; false outside the image.
   bool at(int x, int y) const {
-    return x >= 0 && y >= 0 && x < width && y < height && pixels[static_cast<std::size_t>(y) * width + x] != 0;
+    return x >= 0 && y >= 0 && x < width && y < height &&
+           pixels[static_cast<std::size_t>(y) * width + x] != 0;
   }
   double fraction() const;  // share of object pixels, 0 for an empty mask
 };
@@ -34,7 +35,8 @@ class SilhouetteError : public std::runtime_error {
 
 enum class SilhouetteMethod {
   threshold,               // grey value above a threshold, then morphology (Middlebury's recipe)
-  background_subtraction,  // colour distance to a background image above a threshold, then morphology
+  background_subtraction,  // colour distance to a background image above a threshold, then
+                           // morphology
   grabcut,                 // cv::grabCut started from the threshold mask
   given,                   // the view's mask file
 };
@@ -44,7 +46,8 @@ struct SilhouetteOptions {
   // Middlebury dino README: "thresholded at 0.19 (where color values range from 0 to 1), dilated by
   // 10 pixels, eroded by 7 pixels". The dilation first closes the dark shadows inside the object;
   // the net 3 px growth keeps the visual hull conservative.
-  double threshold = 0.19;  // grey value (0..1) for threshold, colour distance (0..1) for background
+  double threshold =
+      0.19;  // grey value (0..1) for threshold, colour distance (0..1) for background
   int dilate_px = 10;
   int erode_px = 7;
   std::optional<std::filesystem::path> background;  // required for background_subtraction
@@ -82,7 +85,8 @@ Silhouette extractSilhouette(const View& view, const SilhouetteOptions& options 
 ColorImage loadColorImage(const std::filesystem::path& file);
 Mask loadMask(const std::filesystem::path& file);  // any non-zero pixel is object
 Mask thresholdSilhouette(const ColorImage& image, const SilhouetteOptions& options = {});
-Mask backgroundSilhouette(const ColorImage& image, const ColorImage& background, const SilhouetteOptions& options = {});
+Mask backgroundSilhouette(const ColorImage& image, const ColorImage& background,
+                          const SilhouetteOptions& options = {});
 Mask grabCutSilhouette(const ColorImage& image, const SilhouetteOptions& options = {});
 SilhouetteQuality assessSilhouette(const Mask& mask, const SilhouetteOptions& options = {});
 

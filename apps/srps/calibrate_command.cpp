@@ -39,11 +39,13 @@ struct CalibrateOptions {
 Command addCalibrateCommand(CLI::App& app) {
   auto options = std::make_shared<CalibrateOptions>();
   CLI::App* sub = app.add_subcommand(
-      "calibrate", "Intrinsic camera calibration from chessboard or ChArUco images (OpenCV), and optionally the "
-                   "camera's pose from one image of the board at a known pose in the robot frame");
+      "calibrate",
+      "Intrinsic camera calibration from chessboard or ChArUco images (OpenCV), and optionally the "
+      "camera's pose from one image of the board at a known pose in the robot frame");
   sub->add_option("IMAGES", options->images, "calibration images")->required();
   sub->add_option("--board", options->board,
-                  "chessboard inner corners COLUMNSxROWS (9x6 for OpenCV's sample), or ChArUco squares with --charuco")
+                  "chessboard inner corners COLUMNSxROWS (9x6 for OpenCV's sample), or ChArUco "
+                  "squares with --charuco")
       ->capture_default_str()
       ->check(CLI::Validator(
           [](const std::string& text) -> std::string {
@@ -56,23 +58,29 @@ Command addCalibrateCommand(CLI::App& app) {
             return {};
           },
           "COLUMNSxROWS"));
-  sub->add_option("--square", options->square, "square side, metres")->capture_default_str()->check(finitePositive());
+  sub->add_option("--square", options->square, "square side, metres")
+      ->capture_default_str()
+      ->check(finitePositive());
   sub->add_flag("--charuco", options->charuco, "the board is a ChArUco board (needs --marker)");
   sub->add_option("--marker", options->marker, "ChArUco marker side, metres");
-  sub->add_option("--dictionary", options->dictionary, "ChArUco marker dictionary (OpenCV's DICT_ names: 4X4_50, 5X5_100, ...)")
+  sub->add_option("--dictionary", options->dictionary,
+                  "ChArUco marker dictionary (OpenCV's DICT_ names: 4X4_50, 5X5_100, ...)")
       ->capture_default_str();
   sub->add_flag("--fix-aspect", options->fix_aspect, "constrain fx = fy");
   sub->add_flag("--zero-tangent", options->zero_tangent, "constrain p1 = p2 = 0");
   sub->add_flag("--fix-k3", options->fix_k3, "constrain k3 = 0");
   sub->add_option("--out", options->out, "write the camera as OpenCV YAML (atomically)");
-  sub->add_option("--pose-image", options->pose_image, "image of the board at --board-pose: solve world_T_camera");
-  sub->add_option("--board-pose", options->board_pose, "world_T_board: X Y Z (metres) ROLL PITCH YAW (degrees)")
+  sub->add_option("--pose-image", options->pose_image,
+                  "image of the board at --board-pose: solve world_T_camera");
+  sub->add_option("--board-pose", options->board_pose,
+                  "world_T_board: X Y Z (metres) ROLL PITCH YAW (degrees)")
       ->expected(6);
 
   auto run = [options]() {
     if (!options->out.empty()) checkOutputFile(options->out);
     perception::CalibrationBoard board;
-    board.type = options->charuco ? perception::BoardType::charuco : perception::BoardType::chessboard;
+    board.type =
+        options->charuco ? perception::BoardType::charuco : perception::BoardType::chessboard;
     std::tie(board.columns, board.rows) = perception::parseBoardSize(options->board);
     board.square = options->square;
     board.marker = options->marker;
@@ -85,10 +93,13 @@ Command addCalibrateCommand(CLI::App& app) {
     calibration.zero_tangential = options->zero_tangent;
     calibration.fix_k3 = options->fix_k3;
     const std::vector<std::filesystem::path> images(options->images.begin(), options->images.end());
-    std::cerr << "calibrate: detecting the " << board.describe() << " in " << images.size() << " images\n";
-    perception::CalibrationResult result = perception::calibrateIntrinsics(images, board, calibration);
+    std::cerr << "calibrate: detecting the " << board.describe() << " in " << images.size()
+              << " images\n";
+    perception::CalibrationResult result =
+        perception::calibrateIntrinsics(images, board, calibration);
     for (const auto& rejected : result.rejected)
-      std::cerr << "calibrate: " << rejected.image.string() << ": " << rejected.reason << " (view not used)\n";
+      std::cerr << "calibrate: " << rejected.image.string() << ": " << rejected.reason
+                << " (view not used)\n";
 
     nlohmann::json json;
     const Eigen::Matrix3d& K = result.camera.K;
@@ -96,18 +107,21 @@ Command addCalibrateCommand(CLI::App& app) {
     json["fy"] = K(1, 1);
     json["cx"] = K(0, 2);
     json["cy"] = K(1, 2);
-    json["distortion"] = {result.camera.distortion[0], result.camera.distortion[1], result.camera.distortion[2],
-                          result.camera.distortion[3], result.camera.distortion[4]};
+    json["distortion"] = {result.camera.distortion[0], result.camera.distortion[1],
+                          result.camera.distortion[2], result.camera.distortion[3],
+                          result.camera.distortion[4]};
     json["image_size"] = {result.camera.width, result.camera.height};
     json["rms"] = result.rms_px;
     json["board"] = board.describe();
     nlohmann::json per_view = nlohmann::json::array(), used = nlohmann::json::array(),
                    rejected = nlohmann::json::array();
     for (const auto& view : result.views) {
-      per_view.push_back({{"image", view.image.string()}, {"rms", view.rms_px}, {"corners", view.corners}});
+      per_view.push_back(
+          {{"image", view.image.string()}, {"rms", view.rms_px}, {"corners", view.corners}});
       used.push_back(view.image.string());
     }
-    for (const auto& r : result.rejected) rejected.push_back({{"image", r.image.string()}, {"reason", r.reason}});
+    for (const auto& r : result.rejected)
+      rejected.push_back({{"image", r.image.string()}, {"reason", r.reason}});
     json["per_view"] = per_view;
     json["views_used"] = used;
     json["views_rejected"] = rejected;
@@ -130,7 +144,8 @@ Command addCalibrateCommand(CLI::App& app) {
       // Without a pose image nothing measured where the camera is: the file says so by leaving
       // world_T_camera out.
       perception::saveCameraYaml(result.camera, options->out,
-                                 options->pose_image.empty() ? perception::SavedPose::left_out : perception::SavedPose::included);
+                                 options->pose_image.empty() ? perception::SavedPose::left_out
+                                                             : perception::SavedPose::included);
       json["out"] = options->out;
     }
     emitJson(json);

@@ -49,11 +49,14 @@ Command addCarveCommand(CLI::App& app) {
   sub->add_option("--bbox", options->bbox,
                   "working volume X0 Y0 Z0 X1 Y1 Z1 in metres (default: from the views)")
       ->expected(6);
-  sub->add_option("--faces", options->carving.mesh.target_triangles, "triangles of the decimated mesh (0: no decimation)")
+  sub->add_option("--faces", options->carving.mesh.target_triangles,
+                  "triangles of the decimated mesh (0: no decimation)")
       ->capture_default_str();
-  sub->add_flag("--largest-component", options->carving.mesh.largest_component_only,
-                "mesh only the largest connected piece of the hull (one object: drops ghost pieces)");
-  sub->add_option("--smoothing", options->carving.mesh.smoothing_iterations, "Taubin smoothing iterations")
+  sub->add_flag(
+      "--largest-component", options->carving.mesh.largest_component_only,
+      "mesh only the largest connected piece of the hull (one object: drops ghost pieces)");
+  sub->add_option("--smoothing", options->carving.mesh.smoothing_iterations,
+                  "Taubin smoothing iterations")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   sub->add_flag("--all-views", options->carving.all_views,
@@ -74,10 +77,13 @@ Command addCarveCommand(CLI::App& app) {
     carving::CarveModelOptions carve = options->carving;
     if (!options->bbox.empty()) {
       const auto& b = options->bbox;
-      carve.volume = modeling::AlignedBox{Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])};
+      carve.volume = modeling::AlignedBox{Eigen::Vector3d(b[0], b[1], b[2]),
+                                          Eigen::Vector3d(b[3], b[4], b[5])};
     }
     auto progress = std::make_shared<StageProgress>("carve: ");
-    carve.progress = [progress](const std::string& stage, double fraction) { (*progress)(stage, fraction); };
+    carve.progress = [progress](const std::string& stage, double fraction) {
+      (*progress)(stage, fraction);
+    };
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
     // The carving names views by number; the data set is named here.
     const carving::CarvedModel model = [&] {
@@ -89,7 +95,8 @@ Command addCarveCommand(CLI::App& app) {
     }();
     progress.reset();
     std::cerr << "carve: " << model.views_used << " of " << model.views_total << " views\n";
-    for (const std::string& warning : model.warnings) std::cerr << "carve: warning: " << warning << "\n";
+    for (const std::string& warning : model.warnings)
+      std::cerr << "carve: warning: " << warning << "\n";
     writeCarveOutputs(model, out.path());
     emitJson(carveReportJson(model, dataset.folder.string(), carve), out.path() / "carve.json");
     out.commit();

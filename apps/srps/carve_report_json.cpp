@@ -12,7 +12,8 @@ nlohmann::json sectionsJson(const carving::CarvedModel& model) {
     for (const auto& polygon : section.polygons) {
       nlohmann::json points = nlohmann::json::array();
       for (const auto& p : polygon.points) points.push_back({p.x(), p.y()});
-      polygons.push_back({{"hole", polygon.hole}, {"area", carving::signedArea(polygon)}, {"points", points}});
+      polygons.push_back(
+          {{"hole", polygon.hole}, {"area", carving::signedArea(polygon)}, {"points", points}});
     }
     slices.push_back({{"z", section.z}, {"polygons", polygons}});
   }
@@ -53,8 +54,9 @@ nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::str
   result["views_total"] = model.views_total;
   result["resolution"] = options.resolution;
   result["leaf_size"] = model.lattice.leaf_size;
-  result["working_volume"] = {
-      {"min", vec(model.volume.min)}, {"max", vec(model.volume.max)}, {"from", model.volume_from_views ? "views" : "bbox"}};
+  result["working_volume"] = {{"min", vec(model.volume.min)},
+                              {"max", vec(model.volume.max)},
+                              {"from", model.volume_from_views ? "views" : "bbox"}};
   const carving::LeafLattice& lattice = model.lattice;
   result["lattice"] = {{"min", vec(lattice.box().min)},
                        {"max", vec(lattice.box().max)},

@@ -50,9 +50,10 @@ Command addCheckCommand(CLI::App& app) {
       "stack, joint limits, forces, hand segments, IK reachability; diagnostics on "
       "stderr, a JSON summary on stdout; exit 1 when there are errors");
   sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
-  sub->add_option("--scene", options->scene,
-                  "scene (YAML): object names and frames, and reachability with its robot, base pose and the "
-                  "hand's palm as the tool, from the simulator's start");
+  sub->add_option(
+      "--scene", options->scene,
+      "scene (YAML): object names and frames, and reachability with its robot, base pose and the "
+      "hand's palm as the tool, from the simulator's start");
   sub->add_option("--out", options->out, "also write the JSON summary to this file");
 
   auto run = [options]() {
@@ -67,7 +68,8 @@ Command addCheckCommand(CLI::App& app) {
         const modeling::Scene scene = modeling::loadScene(options->scene);
         context = checkContextFor(scene, robotForScene(scene));
       }
-      const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, context);
+      const std::vector<control::Diagnostic> checked =
+          control::checkProgram(parsed.program, context);
       diagnostics.insert(diagnostics.end(), checked.begin(), checked.end());
     } else {
       // The checks would see a program with lines missing and report their names as unknown.

@@ -27,11 +27,13 @@ struct CompileCommandOptions {
 
 Command addCompileCommand(CLI::App& app) {
   auto options = std::make_shared<CompileCommandOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "compile",
-      "Compile an SRPS program for a scene: GOIN and GRASPIN are replaced by the planners' low-level lines "
-      "(proven collision-free paths, the grasp with its approach and lift), simulated start to end; the "
-      "program on stdout, or with --out in that file and a JSON summary on stdout; exit 1 on any error");
+  CLI::App* sub = app.add_subcommand("compile",
+                                     "Compile an SRPS program for a scene: GOIN and GRASPIN are "
+                                     "replaced by the planners' low-level lines "
+                                     "(proven collision-free paths, the grasp with its approach "
+                                     "and lift), simulated start to end; the "
+                                     "program on stdout, or with --out in that file and a JSON "
+                                     "summary on stdout; exit 1 on any error");
   sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
   sub->add_option("--scene", options->scene, "scene description (YAML)")->required();
   sub->add_option("--out", options->out, "write the low-level program to this file");
@@ -40,7 +42,8 @@ Command addCompileCommand(CLI::App& app) {
   auto run = [options]() {
     if (!options->out.empty()) checkOutputFile(options->out);
     const modeling::Scene scene = modeling::loadScene(options->scene);
-    const std::optional<control::Program> program = parseAndCheck(options->program, scene, robotForScene(scene));
+    const std::optional<control::Program> program =
+        parseAndCheck(options->program, scene, robotForScene(scene));
     if (!program) return 1;
     const control::CompileResult compiled = compileInScene(*program, scene, options->planning);
     for (const auto& w : compiled.run.warnings) std::cerr << control::formatRunWarning(w) << '\n';
@@ -55,8 +58,9 @@ Command addCompileCommand(CLI::App& app) {
       direct += path.direct;
       fallback += path.fallback;
     }
-    std::cerr << "srps compile: " << compiled.run.expansions.size() << " high-level lines expanded, " << legs
-              << " path legs (" << direct << " straight, " << fallback << " planned again with proven motions) in "
+    std::cerr << "srps compile: " << compiled.run.expansions.size()
+              << " high-level lines expanded, " << legs << " path legs (" << direct << " straight, "
+              << fallback << " planned again with proven motions) in "
               << compiled.statistics.seconds << " s\n";
     if (options->out.empty()) {
       std::cout << text;

@@ -41,14 +41,17 @@ nlohmann::json rows(const Eigen::MatrixBase<Derived>& m) {
 Command addDatasetInfoCommand(CLI::App& app) {
   auto options = std::make_shared<DatasetInfoOptions>();
   CLI::App* sub = app.add_subcommand(
-      "dataset-info", "Load a multi-view data set (Middlebury *_par.txt, a file of 3x4 projection matrices, or "
-                      "OpenCV YAML cameras) and print each view's camera, silhouette fraction and quality flags");
+      "dataset-info",
+      "Load a multi-view data set (Middlebury *_par.txt, a file of 3x4 projection matrices, or "
+      "OpenCV YAML cameras) and print each view's camera, silhouette fraction and quality flags");
   sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
-  sub->add_option("--silhouette", options->method,
-                  "auto (the view's mask, else the data set's polygon contour, else threshold), threshold, "
-                  "background, grabcut, given")
+  sub->add_option(
+         "--silhouette", options->method,
+         "auto (the view's mask, else the data set's polygon contour, else threshold), threshold, "
+         "background, grabcut, given")
       ->check(CLI::IsMember({"auto", "threshold", "background", "grabcut", "given"}));
-  sub->add_option("--background", options->background, "background image for --silhouette background");
+  sub->add_option("--background", options->background,
+                  "background image for --silhouette background");
   sub->add_option("--threshold", options->threshold, "grey (or colour distance) threshold, 0..1")
       ->check(finiteIn(0.0, 1.0));
   sub->add_option("--out", options->out, "also write the JSON to this file");
@@ -107,7 +110,8 @@ Command addDatasetInfoCommand(CLI::App& app) {
     result["format"] = std::string(perception::formatName(dataset.format));
     if (!dataset.camera_file.empty()) result["camera_file"] = dataset.camera_file.string();
     result["views"] = views;
-    emitJson(result, options->out.empty() ? std::nullopt : std::optional<std::filesystem::path>(options->out));
+    emitJson(result, options->out.empty() ? std::nullopt
+                                          : std::optional<std::filesystem::path>(options->out));
     return 0;
   };
   return {sub, run};

@@ -26,7 +26,8 @@ struct DemoOptions {
 int runDemo(const DemoOptions& options) {
   const std::filesystem::path out = options.out;
   const DemoDataset truth = writeDemoDataset(out / "views");
-  std::cerr << "demo: rendered " << truth.views << " views into " << (out / "views").string() << '\n';
+  std::cerr << "demo: rendered " << truth.views << " views into " << (out / "views").string()
+            << '\n';
 
   PipelineOptions pipeline;
   pipeline.dataset = out / "views";
@@ -55,11 +56,15 @@ int runDemo(const DemoOptions& options) {
 Command addDemoCommand(CLI::App& app) {
   auto options = std::make_shared<DemoOptions>();
   CLI::App* sub = app.add_subcommand(
-      "demo", "Run the whole pipeline on the embedded default data: photograph a known object with calibrated "
-              "cameras, carve it, stand it in front of the PUMA 560, plan grasps, compile and simulate the "
-              "pick-and-place program and draw the robot over every photograph (the outputs of srps pipeline)");
+      "demo",
+      "Run the whole pipeline on the embedded default data: photograph a known object with "
+      "calibrated "
+      "cameras, carve it, stand it in front of the PUMA 560, plan grasps, compile and simulate the "
+      "pick-and-place program and draw the robot over every photograph (the outputs of srps "
+      "pipeline)");
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
-  sub->add_option("--resolution", options->resolution, "leaf voxels along the working volume's longest side")
+  sub->add_option("--resolution", options->resolution,
+                  "leaf voxels along the working volume's longest side")
       ->capture_default_str()
       ->check(CLI::Range(8, 512));
   return {sub, [options] { return runDemo(*options); }};

@@ -51,11 +51,13 @@ DemoDataset writeDemoDataset(const std::filesystem::path& folder) {
   const Eigen::Vector3d target(0.03, 0.03, 0.03);
   std::vector<perception::Camera> cameras;
   for (int k = 0; k < 10; ++k) {
-    const double azimuth = 2.0 * std::numbers::pi * k / 10.0, elevation = 35.0 * std::numbers::pi / 180.0;
-    cameras.push_back(lookingAt(target + 0.4 * Eigen::Vector3d(std::cos(azimuth) * std::cos(elevation),
-                                                               std::sin(azimuth) * std::cos(elevation),
-                                                               std::sin(elevation)),
-                                target));
+    const double azimuth = 2.0 * std::numbers::pi * k / 10.0,
+                 elevation = 35.0 * std::numbers::pi / 180.0;
+    cameras.push_back(
+        lookingAt(target + 0.4 * Eigen::Vector3d(std::cos(azimuth) * std::cos(elevation),
+                                                 std::sin(azimuth) * std::cos(elevation),
+                                                 std::sin(elevation)),
+                  target));
   }
   cameras.push_back(lookingAt(target + Eigen::Vector3d(0.08, 0.06, 0.38), target));
   cameras.push_back(lookingAt(target + Eigen::Vector3d(-0.05, 0.1, 0.37), target));
@@ -70,7 +72,8 @@ DemoDataset writeDemoDataset(const std::filesystem::path& folder) {
   for (std::size_t v = 0; v < cameras.size(); ++v) {
     char stem[32];
     std::snprintf(stem, sizeof stem, "view_%02zu", v);
-    const perception::RenderResult render = perception::renderOverlay(background, cameras[v], items);
+    const perception::RenderResult render =
+        perception::renderOverlay(background, cameras[v], items);
     perception::ColorImage mask(kWidth, kHeight, 0);
     for (std::size_t p = 0; p < render.item.size(); ++p)
       if (render.item[p] >= 0) std::fill_n(mask.bgr.data() + 3 * p, 3, 255);

@@ -4,8 +4,8 @@
 #include "grasping/cone_refinement.hpp"
 #include "grasping/grasp_evaluator.hpp"
 #include "grasping/grasp_file.hpp"
-#include "grasping/grasp_quality.hpp"
 #include "grasping/grasp_plan_file.hpp"
+#include "grasping/grasp_quality.hpp"
 #include "grasping/star_equilibrium.hpp"
 
 #include <algorithm>
@@ -38,11 +38,16 @@ struct EvalOptions {
 
 std::string statusName(grasping::ExactConeStatus status) {
   switch (status) {
-    case grasping::ExactConeStatus::converged: return "converged";
-    case grasping::ExactConeStatus::no_force_closure: return "no_force_closure";
-    case grasping::ExactConeStatus::undecided: return "undecided";
-    case grasping::ExactConeStatus::not_converged: return "not_converged";
-    case grasping::ExactConeStatus::degenerate: return "degenerate";
+    case grasping::ExactConeStatus::converged:
+      return "converged";
+    case grasping::ExactConeStatus::no_force_closure:
+      return "no_force_closure";
+    case grasping::ExactConeStatus::undecided:
+      return "undecided";
+    case grasping::ExactConeStatus::not_converged:
+      return "not_converged";
+    case grasping::ExactConeStatus::degenerate:
+      return "degenerate";
   }
   return "unknown";
 }
@@ -54,7 +59,8 @@ nlohmann::json equilibriumJson(const grasping::Grasp& grasp) {
 }
 
 // Median wall time of one ε evaluation (what a planner pays per candidate), microseconds.
-double medianMicroseconds(const grasping::Grasp& grasp, const grasping::EvaluationOptions& options, int repeat) {
+double medianMicroseconds(const grasping::Grasp& grasp, const grasping::EvaluationOptions& options,
+                          int repeat) {
   std::vector<double> times;
   times.reserve(static_cast<std::size_t>(repeat));
   for (int i = 0; i < repeat; ++i) {
@@ -73,30 +79,37 @@ double medianMicroseconds(const grasping::Grasp& grasp, const grasping::Evaluati
 Command addEvalCommand(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* sub = app.add_subcommand(
-      "eval", "Evaluate a grasp file (§5): force closure, epsilon (the largest origin-centred ball in the grasp "
-              "wrench space), its volume and facets, and the star-centre equilibrium of eq. (4)");
+      "eval",
+      "Evaluate a grasp file (§5): force closure, epsilon (the largest origin-centred ball in the "
+      "grasp "
+      "wrench space), its volume and facets, and the star-centre equilibrium of eq. (4)");
   sub->add_option("GRASP", options->grasp_file,
-                  "grasp file (JSON: contacts with p, n, mu; com; lambda), or a grasps file of srps plan / srps pipeline")
+                  "grasp file (JSON: contacts with p, n, mu; com; lambda), or a grasps file of "
+                  "srps plan / srps pipeline")
       ->required();
   sub->add_option("--index", options->index, "which grasp of a grasps file (0: the best)");
   sub->add_option("--edges", options->edges, "primitive forces per friction cone (m)")
       ->capture_default_str()
       ->check(CLI::Range(3, 256));
-  const std::map<std::string, grasping::WrenchSpaceKind> spaces{{"l1", grasping::WrenchSpaceKind::l1},
-                                                                 {"linf", grasping::WrenchSpaceKind::linf}};
+  const std::map<std::string, grasping::WrenchSpaceKind> spaces{
+      {"l1", grasping::WrenchSpaceKind::l1}, {"linf", grasping::WrenchSpaceKind::linf}};
   sub->add_option("--gws", options->space, "grasp wrench space: l1 (eq. 7) or linf (eq. 8)")
       ->transform(CLI::CheckedTransformer(spaces, CLI::ignore_case))
       ->default_str("l1");
   sub->add_option("--cone", options->cone,
-                  "friction cones: linear (the m-edge pyramid) or exact (the circular cones to --tolerance, certified)")
+                  "friction cones: linear (the m-edge pyramid) or exact (the circular cones to "
+                  "--tolerance, certified)")
       ->check(CLI::IsMember({"linear", "exact"}, CLI::ignore_case))
       ->capture_default_str();
-  sub->add_option("--tolerance", options->tolerance, "width of the certified interval for --cone exact")
+  sub->add_option("--tolerance", options->tolerance,
+                  "width of the certified interval for --cone exact")
       ->capture_default_str()
       ->check(CLI::Range(1e-12, 1.0));
   sub->add_flag("--bracket", options->bracket,
-                "also report the certified interval of the true-cone epsilon at this m (inscribed and circumscribed pyramids)");
-  sub->add_option("--repeat", options->repeat, "time N evaluations of epsilon and report the median as time_us")
+                "also report the certified interval of the true-cone epsilon at this m (inscribed "
+                "and circumscribed pyramids)");
+  sub->add_option("--repeat", options->repeat,
+                  "time N evaluations of epsilon and report the median as time_us")
       ->check(CLI::Range(1, 10'000'000));
 
   auto run = [options, spaces]() {
@@ -105,11 +118,13 @@ Command addEvalCommand(CLI::App& app) {
     // linearly: 50 contacts take 0.9 s at 8 edges, 10 s at 32 and 55 s and 1.4 GB at 64.
     const std::size_t primitives = grasp.contacts.size() * static_cast<std::size_t>(options->edges);
     if (options->space == grasping::WrenchSpaceKind::l1 && primitives > kMaxPrimitiveWrenches)
-      throw std::runtime_error(options->grasp_file + ": " + std::to_string(grasp.contacts.size()) + " contacts x " +
-                               std::to_string(options->edges) + " edges = " + std::to_string(primitives) +
+      throw std::runtime_error(options->grasp_file + ": " + std::to_string(grasp.contacts.size()) +
+                               " contacts x " + std::to_string(options->edges) +
+                               " edges = " + std::to_string(primitives) +
                                " primitive wrenches; srps eval takes at most " +
                                std::to_string(kMaxPrimitiveWrenches) + " (fewer --edges)");
-    if (const std::string why = grasping::degeneracyOf(grasping::normalizedGrasp(grasp)); !why.empty())
+    if (const std::string why = grasping::degeneracyOf(grasping::normalizedGrasp(grasp));
+        !why.empty())
       std::cerr << "srps eval: " << options->grasp_file << ": warning: degenerate grasp (" << why
                 << "): evaluated as without force closure\n";
     grasping::EvaluationOptions evaluation;
@@ -134,19 +149,25 @@ Command addEvalCommand(CLI::App& app) {
     if (!quality.degenerate.empty()) result["degenerate"] = quality.degenerate;
     result["options"]["cone"] = options->cone;
     if (options->cone == "exact") {
-      const grasping::ExactConeResult exact = grasping::exactConeEpsilon(grasp, options->space, options->tolerance);
+      const grasping::ExactConeResult exact =
+          grasping::exactConeEpsilon(grasp, options->space, options->tolerance);
       // The answer for the true cones replaces the pyramid's; the pyramid's stays for reference.
       result["pyramid_epsilon"] = quality.epsilon;
       result["force_closure"] = exact.force_closure;
       result["epsilon"] = exact.epsilon;
-      result["exact_cone"] = {{"status", statusName(exact.status)}, {"lower", exact.lower}, {"upper", exact.upper},
-                              {"primitives", exact.primitives}, {"iterations", exact.iterations},
+      result["exact_cone"] = {{"status", statusName(exact.status)},
+                              {"lower", exact.lower},
+                              {"upper", exact.upper},
+                              {"primitives", exact.primitives},
+                              {"iterations", exact.iterations},
                               {"tolerance", options->tolerance}};
       if (!exact.reason.empty()) result["exact_cone"]["reason"] = exact.reason;
     }
     if (options->bracket) {
-      const grasping::EpsilonBracket bracket = grasping::epsilonBracket(grasp, options->edges, options->space);
-      result["bracket"] = {{"lower", bracket.lower}, {"upper", bracket.upper},
+      const grasping::EpsilonBracket bracket =
+          grasping::epsilonBracket(grasp, options->edges, options->space);
+      result["bracket"] = {{"lower", bracket.lower},
+                           {"upper", bracket.upper},
                            {"lower_force_closure", bracket.lower_force_closure},
                            {"upper_force_closure", bracket.upper_force_closure}};
       if (!bracket.reason.empty()) result["bracket"]["reason"] = bracket.reason;

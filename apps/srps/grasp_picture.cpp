@@ -21,7 +21,8 @@ namespace {
 constexpr int kTileWidth = 480, kTileHeight = 360, kLegendHeight = 64;
 constexpr double kHalfFov = 0.42;  // rad, vertical
 
-const perception::Rgb kContactColour{200, 30, 30}, kConeColour{240, 200, 40}, kHandColour{60, 90, 200};
+const perception::Rgb kContactColour{200, 30, 30}, kConeColour{240, 200, 40},
+    kHandColour{60, 90, 200};
 
 std::string fixed(double v, int digits) {
   char text[32];
@@ -49,12 +50,12 @@ perception::Camera viewCamera(const Eigen::Vector3d& target, double radius) {
 }
 
 perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::HandModel& hand,
-                                 const grasping::PlannedGrasp& planned, double mu, const GraspPictureContext& context,
-                                 std::size_t rank) {
+                                 const grasping::PlannedGrasp& planned, double mu,
+                                 const GraspPictureContext& context, std::size_t rank) {
   std::deque<modeling::Mesh> meshes;  // stable addresses for the items
   std::vector<perception::OverlayItem> items;
-  const auto add = [&](modeling::Mesh mesh, const Eigen::Isometry3d& pose, perception::Rgb colour, double alpha,
-                       bool outline) {
+  const auto add = [&](modeling::Mesh mesh, const Eigen::Isometry3d& pose, perception::Rgb colour,
+                       double alpha, bool outline) {
     meshes.push_back(std::move(mesh));
     items.push_back({&meshes.back(), pose, colour, alpha, outline});
   };
@@ -64,20 +65,21 @@ perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::H
   const double size = (box.max - box.min).norm();
   for (const grasping::Contact& contact : planned.grasp.contacts) {
     // Large enough to see beside the hand: the view is framed on the hand and the object together.
-    add(perception::makeContactMarker(contact.position, 0.03 * size), Eigen::Isometry3d::Identity(), kContactColour,
-        1.0, false);
-    add(perception::makeFrictionCone(contact.position, contact.normal, mu, 0.3 * size), Eigen::Isometry3d::Identity(),
-        kConeColour, 0.55, true);
+    add(perception::makeContactMarker(contact.position, 0.03 * size), Eigen::Isometry3d::Identity(),
+        kContactColour, 1.0, false);
+    add(perception::makeFrictionCone(contact.position, contact.normal, mu, 0.3 * size),
+        Eigen::Isometry3d::Identity(), kConeColour, 0.55, true);
   }
-  const modeling::HandBodies bodies = hand.bodies(planned.hand.world_T_palm, planned.hand.configuration);
-  add(modeling::makeBox(-bodies.palm.half_extents, bodies.palm.half_extents), bodies.palm.world_T_box, kHandColour,
-      0.45, true);
+  const modeling::HandBodies bodies =
+      hand.bodies(planned.hand.world_T_palm, planned.hand.configuration);
+  add(modeling::makeBox(-bodies.palm.half_extents, bodies.palm.half_extents),
+      bodies.palm.world_T_box, kHandColour, 0.45, true);
   for (const auto& phalanx : bodies.phalanges)
     add(perception::makeCapsule(phalanx.capsule.a, phalanx.capsule.b, phalanx.capsule.radius),
         Eigen::Isometry3d::Identity(), kHandColour, 0.45, true);
   for (const auto& tip : bodies.fingertips)
-    add(perception::makeContactMarker(tip.sphere.centre, tip.sphere.radius), Eigen::Isometry3d::Identity(),
-        kHandColour, 0.45, true);
+    add(perception::makeContactMarker(tip.sphere.centre, tip.sphere.radius),
+        Eigen::Isometry3d::Identity(), kHandColour, 0.45, true);
   // What the plan was made against: the scene's support and obstacles, or a support plane.
   SceneDrawing surroundings;
   if (context.scene) {
@@ -86,9 +88,11 @@ perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::H
     drawScene(fixed_bodies, {}, 0.35, surroundings);
   } else if (context.support_z) {
     const Eigen::Vector3d middle = 0.5 * (box.min + box.max);
-    surroundings.meshes.push_back(modeling::makeBox(Eigen::Vector3d(middle.x() - size, middle.y() - size, *context.support_z - 0.004),
-                                                    Eigen::Vector3d(middle.x() + size, middle.y() + size, *context.support_z)));
-    surroundings.items.push_back({&surroundings.meshes.back(), Eigen::Isometry3d::Identity(), {150, 120, 90}, 0.35, true});
+    surroundings.meshes.push_back(modeling::makeBox(
+        Eigen::Vector3d(middle.x() - size, middle.y() - size, *context.support_z - 0.004),
+        Eigen::Vector3d(middle.x() + size, middle.y() + size, *context.support_z)));
+    surroundings.items.push_back(
+        {&surroundings.meshes.back(), Eigen::Isometry3d::Identity(), {150, 120, 90}, 0.35, true});
   }
   items.insert(items.end(), surroundings.items.begin(), surroundings.items.end());
 
@@ -106,14 +110,18 @@ perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::H
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const double radius = 0.45 * (hi - lo).norm();
   const perception::ColorImage background(kTileWidth, kTileHeight, 235);
-  perception::ColorImage tile = perception::renderOverlay(background, viewCamera(centre, radius), items).image;
+  perception::ColorImage tile =
+      perception::renderOverlay(background, viewCamera(centre, radius), items).image;
 
   // The caption, and a 2 cm scale bar at the depth of the framed centre.
   perception::fillRect(tile, 0, 0, kTileWidth - 1, 44, 255, 255, 255, 0.75);
-  perception::drawText(tile, 8, 19, "rank " + std::to_string(rank) + "   " + grasping::toString(planned.type) + "   epsilon " +
-                                         fixed(planned.quality.epsilon, 4),
+  perception::drawText(tile, 8, 19,
+                       "rank " + std::to_string(rank) + "   " + grasping::toString(planned.type) +
+                           "   epsilon " + fixed(planned.quality.epsilon, 4),
                        13, 20, 20, 20);
-  perception::drawText(tile, 8, 38, "clearance " + fixed(1000.0 * planned.hand.min_clearance, 1) + " mm", 11, 60, 60, 60);
+  perception::drawText(tile, 8, 38,
+                       "clearance " + fixed(1000.0 * planned.hand.min_clearance, 1) + " mm", 11, 60,
+                       60, 60);
   const double focal = 0.5 * kTileHeight / std::tan(kHalfFov);
   const double depth = radius / std::sin(kHalfFov);
   const int bar = static_cast<int>(std::lround(focal * 0.02 / depth));
@@ -124,7 +132,8 @@ perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::H
 }
 
 // The colours and what the grasps were planned against, in a band under the tiles.
-void drawLegend(perception::ColorImage& sheet, int top, double mu, const GraspPictureContext& context) {
+void drawLegend(perception::ColorImage& sheet, int top, double mu,
+                const GraspPictureContext& context) {
   perception::fillRect(sheet, 0, top, sheet.width - 1, sheet.height - 1, 255, 255, 255);
   int x = 10;
   const auto swatch = [&](const perception::Rgb& colour, const std::string& label) {
@@ -138,7 +147,9 @@ void drawLegend(perception::ColorImage& sheet, int top, double mu, const GraspPi
   std::string against = "planned in free space";
   if (context.scene) {
     against = "against: ";
-    against += context.scene->support ? "support z = " + fixed(context.scene->support->height, 3) + " m" : "no support";
+    against += context.scene->support
+                   ? "support z = " + fixed(context.scene->support->height, 3) + " m"
+                   : "no support";
     against += ", " + std::to_string(context.scene->obstacles.size()) + " obstacles (brown, grey)";
   } else if (context.support_z) {
     against = "against: support plane z = " + fixed(*context.support_z, 3) + " m (brown)";
@@ -148,16 +159,19 @@ void drawLegend(perception::ColorImage& sheet, int top, double mu, const GraspPi
 
 }  // namespace
 
-perception::ColorImage drawGraspPicture(const modeling::Mesh& object, const modeling::HandModel& hand,
-                                        const std::vector<grasping::PlannedGrasp>& grasps, double mu,
-                                        const GraspPictureContext& context) {
-  const int tiles = static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(grasps.size(), 1), 4));
+perception::ColorImage drawGraspPicture(const modeling::Mesh& object,
+                                        const modeling::HandModel& hand,
+                                        const std::vector<grasping::PlannedGrasp>& grasps,
+                                        double mu, const GraspPictureContext& context) {
+  const int tiles =
+      static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(grasps.size(), 1), 4));
   const int columns = tiles == 1 ? 1 : 2, rows = (tiles + 1) / 2;
   perception::ColorImage sheet(columns * kTileWidth, rows * kTileHeight + kLegendHeight, 235);
   drawLegend(sheet, rows * kTileHeight, mu, context);
   for (int t = 0; t < static_cast<int>(grasps.size()) && t < tiles; ++t) {
     const perception::ColorImage tile =
-        drawGrasp(object, hand, grasps[static_cast<std::size_t>(t)], mu, context, context.first_rank + static_cast<std::size_t>(t));
+        drawGrasp(object, hand, grasps[static_cast<std::size_t>(t)], mu, context,
+                  context.first_rank + static_cast<std::size_t>(t));
     const int x0 = (t % columns) * kTileWidth, y0 = (t / columns) * kTileHeight;
     for (int y = 0; y < kTileHeight; ++y)
       std::copy_n(tile.pixel(0, y), 3 * kTileWidth, sheet.pixel(x0, y0 + y));
@@ -165,8 +179,10 @@ perception::ColorImage drawGraspPicture(const modeling::Mesh& object, const mode
   return sheet;
 }
 
-void writeGraspPicture(const std::filesystem::path& path, const modeling::Mesh& object, const modeling::HandModel& hand,
-                       const std::vector<grasping::PlannedGrasp>& grasps, double mu, const GraspPictureContext& context) {
+void writeGraspPicture(const std::filesystem::path& path, const modeling::Mesh& object,
+                       const modeling::HandModel& hand,
+                       const std::vector<grasping::PlannedGrasp>& grasps, double mu,
+                       const GraspPictureContext& context) {
   perception::saveImage(drawGraspPicture(object, hand, grasps, mu, context), path);
 }
 

@@ -13,13 +13,15 @@ namespace srps::app {
 namespace {
 
 modeling::HandModel handOf(const GraspPlanRequest& request) {
-  return request.hand_file.empty() ? modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml")
-                                   : modeling::loadHandModel(request.hand_file);
+  return request.hand_file.empty()
+             ? modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml")
+             : modeling::loadHandModel(request.hand_file);
 }
 
 }  // namespace
 
-GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request) {
+GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source,
+                                  const GraspPlanRequest& request) {
   GraspPlanOutcome outcome{handOf(request), nullptr, {}, {}};
   grasping::GraspPlanningOptions planning;
   planning.mu = request.mu;
@@ -29,8 +31,9 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   grasping::GraspSurroundings surroundings;
   surroundings.scene = request.scene;
   surroundings.object = request.object;
-  grasping::MeshGraspPlan planned = grasping::planGraspsOnWorldMesh(std::move(mesh), source, outcome.hand, planning,
-                                                                    surroundings, modeling::HoleFillingOptions{});
+  grasping::MeshGraspPlan planned =
+      grasping::planGraspsOnWorldMesh(std::move(mesh), source, outcome.hand, planning, surroundings,
+                                      modeling::HoleFillingOptions{});
   planning = planned.options;
   if (!planned.filled_holes.empty()) {
     std::cerr << "srps: warning: " << source << ": closed " << planned.filled_holes.size()
@@ -38,8 +41,8 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
               << " before planning (no fingertip is placed on the patches):";
     for (std::size_t i = 0; i < planned.filled_holes.size(); ++i) {
       const modeling::FilledHole& hole = planned.filled_holes[i];
-      std::cerr << (i ? ";" : "") << " at vertex " << hole.first_vertex << ", " << hole.boundary_edges
-                << " edges, perimeter " << hole.perimeter << " m";
+      std::cerr << (i ? ";" : "") << " at vertex " << hole.first_vertex << ", "
+                << hole.boundary_edges << " edges, perimeter " << hole.perimeter << " m";
     }
     std::cerr << "\n";
   }
@@ -48,8 +51,9 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   // the support then sits elsewhere than meant. Warned once it moves the band by a tenth.
   const double sunk = planned.depth_below_support;
   if (sunk > 0.1 * planning.support_exclusion)
-    std::cerr << "srps: warning: " << source << " reaches " << 1000.0 * sunk << " mm below the support plane z = "
-              << *planning.support_z << " (its lowest point is at z = " << *planning.support_z - sunk << ")\n";
+    std::cerr << "srps: warning: " << source << " reaches " << 1000.0 * sunk
+              << " mm below the support plane z = " << *planning.support_z
+              << " (its lowest point is at z = " << *planning.support_z - sunk << ")\n";
   const std::string& no_grasps = planned.no_grasps_reason;
   if (!no_grasps.empty()) std::cerr << "srps: no grasps: " << no_grasps << "\n";
   outcome.surface = std::move(planned.surface);
@@ -57,13 +61,15 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   const Eigen::Vector3d centre_of_gravity = planned.centre_of_gravity;
 
   const grasping::GraspPlanStatistics& s = outcome.plan.statistics;
-  std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s (" << s.concave_corners
-            << " concave corners, " << s.accessible_corners << " accessible, " << s.triplets << " triplets, "
-            << s.star_starts << " star starts, " << s.star_candidates << " stars in their cones, " << s.force_closure
-            << " force closure, " << s.hand_placed << " placed, " << s.refined << " refined over "
-            << s.family_members << " family members; seconds: corners " << s.corner_seconds << ", stars "
-            << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement " << s.placement_seconds
-            << ", refinement " << s.refinement_seconds << ", regions " << s.region_seconds << ")\n";
+  std::cerr << "srps: " << outcome.plan.grasps.size() << " grasps in " << s.seconds << " s ("
+            << s.concave_corners << " concave corners, " << s.accessible_corners << " accessible, "
+            << s.triplets << " triplets, " << s.star_starts << " star starts, " << s.star_candidates
+            << " stars in their cones, " << s.force_closure << " force closure, " << s.hand_placed
+            << " placed, " << s.refined << " refined over " << s.family_members
+            << " family members; seconds: corners " << s.corner_seconds << ", stars "
+            << s.star_seconds << ", evaluation " << s.evaluation_seconds << ", placement "
+            << s.placement_seconds << ", refinement " << s.refinement_seconds << ", regions "
+            << s.region_seconds << ")\n";
   grasping::GraspPlanSource source_info;
   source_info.mesh = source;
   source_info.mu = request.mu;
@@ -71,7 +77,8 @@ GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source
   source_info.support_z = planning.support_z;
   source_info.no_grasps_reason = no_grasps;
   if (request.scene) source_info.scene = request.scene->source;
-  outcome.json = grasping::graspPlanJson(outcome.plan, outcome.hand, centre_of_gravity, source_info);
+  outcome.json =
+      grasping::graspPlanJson(outcome.plan, outcome.hand, centre_of_gravity, source_info);
   return outcome;
 }
 

@@ -43,6 +43,7 @@ struct GraspPlanOutcome {
 // orients it outward, puts it with its surroundings (the support
 // plane, or the request's scene) into a collision world and runs the planner. Progress and
 // timings go to stderr.
-GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source, const GraspPlanRequest& request);
+GraspPlanOutcome planGraspsOnMesh(modeling::Mesh mesh, const std::string& source,
+                                  const GraspPlanRequest& request);
 
 }  // namespace srps::app

@@ -20,6 +20,7 @@ inline nlohmann::json poseRows(const Eigen::Isometry3d& pose) {
   return rows;
 }
 
-void emitJson(const nlohmann::json& result, const std::optional<std::filesystem::path>& file = std::nullopt);
+void emitJson(const nlohmann::json& result,
+              const std::optional<std::filesystem::path>& file = std::nullopt);
 
 }  // namespace srps::app

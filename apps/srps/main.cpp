@@ -15,14 +15,15 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("srps ") + SRPS_VERSION);
   app.require_subcommand(1);
 
-  std::vector<srps::app::Command> commands{srps::app::addMeshInfoCommand(app), srps::app::addEvalCommand(app),
-                                          srps::app::addRobotCommand(app), srps::app::addCheckCommand(app),
-                                          srps::app::addDatasetInfoCommand(app), srps::app::addPlanCommand(app),
-                                          srps::app::addCalibrateCommand(app), srps::app::addOverlayCommand(app),
-                                          srps::app::addCarveCommand(app),
-                                          srps::app::addCompileCommand(app), srps::app::addRunCommand(app),
-                                          srps::app::addPipelineCommand(app), srps::app::addRegressCommand(app), srps::app::addRecognizeCommand(app),
-                                          srps::app::addDemoCommand(app)};
+  std::vector<srps::app::Command> commands{
+      srps::app::addMeshInfoCommand(app),    srps::app::addEvalCommand(app),
+      srps::app::addRobotCommand(app),       srps::app::addCheckCommand(app),
+      srps::app::addDatasetInfoCommand(app), srps::app::addPlanCommand(app),
+      srps::app::addCalibrateCommand(app),   srps::app::addOverlayCommand(app),
+      srps::app::addCarveCommand(app),       srps::app::addCompileCommand(app),
+      srps::app::addRunCommand(app),         srps::app::addPipelineCommand(app),
+      srps::app::addRegressCommand(app),     srps::app::addRecognizeCommand(app),
+      srps::app::addDemoCommand(app)};
 
   // A first word that is neither an option nor a subcommand is a mistyped command: say which
   // exist and the nearest (CLI11 alone says only that a subcommand is required).
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const auto& command : commands) names.push_back(command.parser->get_name());
     if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-      std::cerr << "srps: " << srps::app::unknownCommandMessage(argv[1], names) << "\nRun with --help for more information.\n";
+      std::cerr << "srps: " << srps::app::unknownCommandMessage(argv[1], names)
+                << "\nRun with --help for more information.\n";
       return 2;
     }
   }

@@ -26,9 +26,10 @@ struct MeshInfoOptions {
 Command addMeshInfoCommand(CLI::App& app) {
   auto options = std::make_shared<MeshInfoOptions>();
   CLI::App* sub = app.add_subcommand(
-      "mesh-info", "Load a mesh (OFF, PLY, OBJ, STL), orient it outward and print counts, closedness, "
-                   "pieces, self-intersections, volume, area, bounding box, defects and concave corners as one "
-                   "JSON object");
+      "mesh-info",
+      "Load a mesh (OFF, PLY, OBJ, STL), orient it outward and print counts, closedness, "
+      "pieces, self-intersections, volume, area, bounding box, defects and concave corners as one "
+      "JSON object");
   sub->add_option("MESH", options->mesh, "mesh file")->required();
   sub->add_option("--out", options->out, "also write the JSON to this file");
   sub->add_option("--min-edge-elevation", options->min_edge_elevation,
@@ -43,10 +44,12 @@ Command addMeshInfoCommand(CLI::App& app) {
               << (report.manifold ? "manifold" : "non-manifold") << ", " << report.components
               << (report.components == 1 ? " piece, " : " pieces, ") << report.self_intersections
               << " pairs of self-intersecting triangles\n";
-    for (const auto& defect : report.defects) std::cerr << options->mesh << ": warning: " << defect << '\n';
+    for (const auto& defect : report.defects)
+      std::cerr << options->mesh << ": warning: " << defect << '\n';
     nlohmann::json result = toJson(report);
     result["file"] = options->mesh;
-    emitJson(result, options->out.empty() ? std::nullopt : std::optional<std::filesystem::path>(options->out));
+    emitJson(result, options->out.empty() ? std::nullopt
+                                          : std::optional<std::filesystem::path>(options->out));
     return 0;
   };
   return {sub, run};

@@ -35,7 +35,8 @@ CLI::Validator finiteIn(double low, double high) {
 }
 
 CLI::Validator finiteAtLeast(double low) {
-  return numberRule("a finite number of at least " + number(low), [low](double value) { return value >= low; });
+  return numberRule("a finite number of at least " + number(low),
+                    [low](double value) { return value >= low; });
 }
 
 CLI::Validator finitePositive() {

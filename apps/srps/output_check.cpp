@@ -15,32 +15,38 @@ void checkOutputFile(const std::filesystem::path& file) {
   std::error_code error;
   const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   if (!fs::exists(folder, error))
-    throw std::runtime_error(file.string() + ": cannot write it: the folder " + folder.string() + " does not exist");
+    throw std::runtime_error(file.string() + ": cannot write it: the folder " + folder.string() +
+                             " does not exist");
   if (!fs::is_directory(folder, error))
-    throw std::runtime_error(file.string() + ": cannot write it: " + folder.string() + " is not a folder");
+    throw std::runtime_error(file.string() + ": cannot write it: " + folder.string() +
+                             " is not a folder");
   if (::access(folder.c_str(), W_OK) != 0)
-    throw std::runtime_error(file.string() + ": cannot write it: the folder " + folder.string() + " is not writable");
-  if (fs::is_directory(file, error)) throw std::runtime_error(file.string() + ": cannot write it: it is a folder");
+    throw std::runtime_error(file.string() + ": cannot write it: the folder " + folder.string() +
+                             " is not writable");
+  if (fs::is_directory(file, error))
+    throw std::runtime_error(file.string() + ": cannot write it: it is a folder");
 }
 
 StagedOutputFolder::StagedOutputFolder(std::filesystem::path target) : target_(std::move(target)) {
   namespace fs = std::filesystem;
   std::error_code error;
   if (fs::exists(target_, error) && !fs::is_directory(target_, error))
-    throw std::runtime_error(target_.string() + ": cannot write the outputs there: it is a file, not a folder");
+    throw std::runtime_error(target_.string() +
+                             ": cannot write the outputs there: it is a file, not a folder");
   fs::path existing = fs::absolute(target_, error).parent_path();
   while (!existing.empty() && !fs::exists(existing, error) && existing != existing.parent_path())
     existing = existing.parent_path();
   if (!fs::is_directory(existing, error))
-    throw std::runtime_error(target_.string() + ": cannot write the outputs there: " + existing.string() +
-                             " is not a folder");
+    throw std::runtime_error(target_.string() + ": cannot write the outputs there: " +
+                             existing.string() + " is not a folder");
   if (::access(existing.c_str(), W_OK) != 0)
-    throw std::runtime_error(target_.string() + ": cannot write the outputs there: the folder " + existing.string() +
-                             " is not writable");
-  std::string pattern = (existing / ("." + target_.filename().string() + ".partial-XXXXXX")).string();
+    throw std::runtime_error(target_.string() + ": cannot write the outputs there: the folder " +
+                             existing.string() + " is not writable");
+  std::string pattern =
+      (existing / ("." + target_.filename().string() + ".partial-XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr)
-    throw std::runtime_error(target_.string() + ": cannot make a staging folder in " + existing.string() + ": " +
-                             std::generic_category().message(errno));
+    throw std::runtime_error(target_.string() + ": cannot make a staging folder in " +
+                             existing.string() + ": " + std::generic_category().message(errno));
   staging_ = pattern;
 }
 

@@ -1,10 +1,10 @@
 #include "apps/srps/command.hpp"
-#include "apps/srps/number_checks.hpp"
-#include "apps/srps/robot_overlays.hpp"
-#include "apps/srps/trace_json.hpp"
-#include "apps/srps/scene_robot.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_checks.hpp"
 #include "apps/srps/output_check.hpp"
+#include "apps/srps/robot_overlays.hpp"
+#include "apps/srps/scene_robot.hpp"
+#include "apps/srps/trace_json.hpp"
 
 #include "control/simulator.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -65,26 +65,35 @@ struct OverlayOptions {
 Command addOverlayCommand(CLI::App& app) {
   auto options = std::make_shared<OverlayOptions>();
   CLI::App* sub = app.add_subcommand(
-      "overlay", "Draw meshes over every image of a multi-view data set through its calibrated cameras (lens "
-                 "distortion, z-buffer, transparency, outlines); one PNG per view and a contact sheet");
+      "overlay",
+      "Draw meshes over every image of a multi-view data set through its calibrated cameras (lens "
+      "distortion, z-buffer, transparency, outlines); one PNG per view and a contact sheet");
   sub->add_option("DATASET", options->dataset, "data set folder or its camera file")->required();
   sub->add_option("--object", options->object, "object mesh (OFF, PLY, OBJ, STL; metres)");
-  sub->add_option("--object-pose", options->object_pose, "world_T_object: X Y Z (metres) ROLL PITCH YAW (degrees)")
+  sub->add_option("--object-pose", options->object_pose,
+                  "world_T_object: X Y Z (metres) ROLL PITCH YAW (degrees)")
       ->expected(6);
-  sub->add_option("--bbox", options->bbox, "also draw a box: XMIN YMIN ZMIN XMAX YMAX ZMAX (metres, world frame)")
+  sub->add_option("--bbox", options->bbox,
+                  "also draw a box: XMIN YMIN ZMIN XMAX YMAX ZMAX (metres, world frame)")
       ->expected(6);
   sub->add_option("--scene", options->scene,
-                   "scene YAML (docs/simulation.md) in the cameras' world frame: its support, obstacles, objects and robot");
-  sub->add_option("--config", options->config, "the arm's joints Q1..Q6 (degrees; default: the simulator's start)")
+                  "scene YAML (docs/simulation.md) in the cameras' world frame: its support, "
+                  "obstacles, objects and robot");
+  sub->add_option("--config", options->config,
+                  "the arm's joints Q1..Q6 (degrees; default: the simulator's start)")
       ->expected(6)
       ->needs("--scene");
-  sub->add_option("--hand-config", options->hand_config, "the hand's 12 joints (degrees; default: open)")
+  sub->add_option("--hand-config", options->hand_config,
+                  "the hand's 12 joints (degrees; default: open)")
       ->expected(12)
       ->needs("--scene");
-  sub->add_option("--trace", options->trace, "a trace of `srps run`: one picture per view and key frame")
+  sub->add_option("--trace", options->trace,
+                  "a trace of `srps run`: one picture per view and key frame")
       ->needs("--scene")
       ->excludes("--config");
-  sub->add_option("--alpha", options->alpha, "opacity of the drawn meshes")->check(finiteIn(0.0, 1.0))->capture_default_str();
+  sub->add_option("--alpha", options->alpha, "opacity of the drawn meshes")
+      ->check(finiteIn(0.0, 1.0))
+      ->capture_default_str();
   sub->add_option("--thumbnail", options->thumbnail_width, "contact sheet cell width, pixels")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
@@ -96,7 +105,8 @@ Command addOverlayCommand(CLI::App& app) {
     if (!options->object_pose.empty() && options->object.empty())
       throw std::invalid_argument("--object-pose needs --object");
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
-    if (dataset.views.empty()) throw std::invalid_argument(options->dataset + ": the data set has no views");
+    if (dataset.views.empty())
+      throw std::invalid_argument(options->dataset + ": the data set has no views");
 
     std::vector<modeling::Mesh> meshes;
     std::vector<perception::OverlayItem> items;
@@ -156,10 +166,11 @@ Command addOverlayCommand(CLI::App& app) {
             const double value = options->config[static_cast<std::size_t>(k)];
             const modeling::DhJoint& joint = joints[static_cast<std::size_t>(k)];
             if (value * kDegree < joint.q_min - 1e-9 || value * kDegree > joint.q_max + 1e-9)
-              throw CLI::ValidationError("--config", "joint " + std::to_string(k + 1) + " (" + joint.name + ") is " +
-                                                         formatDegrees(value) + " deg, outside its limits " +
-                                                         formatDegrees(joint.q_min / kDegree) + " to " +
-                                                         formatDegrees(joint.q_max / kDegree) + " deg");
+              throw CLI::ValidationError(
+                  "--config", "joint " + std::to_string(k + 1) + " (" + joint.name + ") is " +
+                                  formatDegrees(value) + " deg, outside its limits " +
+                                  formatDegrees(joint.q_min / kDegree) + " to " +
+                                  formatDegrees(joint.q_max / kDegree) + " deg");
             frame.arm[k] = value * kDegree;
           }
         }
@@ -186,12 +197,15 @@ Command addOverlayCommand(CLI::App& app) {
     content.alpha = options->alpha;
     const OverlayPictures pictures = drawOverlays(dataset.views, content, out);
     const std::vector<perception::ColorImage>& rendered = pictures.images;
-    perception::saveImage(contactSheet(rendered, options->thumbnail_width), out / "contact_sheet.png");
+    perception::saveImage(contactSheet(rendered, options->thumbnail_width),
+                          out / "contact_sheet.png");
     staged.commit();
     // Reported where they now are, in the output folder.
     const fs::path sheet = fs::path(options->out) / "contact_sheet.png";
     nlohmann::json views = pictures.views;
-    for (auto& view : views) view["out"] = (fs::path(options->out) / fs::path(view["out"].get<std::string>()).filename()).string();
+    for (auto& view : views)
+      view["out"] =
+          (fs::path(options->out) / fs::path(view["out"].get<std::string>()).filename()).string();
 
     nlohmann::json result;
     result["dataset"] = dataset.folder.string();

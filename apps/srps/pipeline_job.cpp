@@ -70,11 +70,14 @@ struct PlacedObject {
 PlacedObject placeOnSupport(const modeling::Mesh& carved, const Eigen::Isometry3d& world_T_dataset,
                             const modeling::Support& support, const PipelineOptions& options) {
   if ((support.up - Eigen::Vector3d::UnitZ()).norm() > 1e-9)
-    throw std::runtime_error("the cell's support is not level (its up is not the world's z): the object cannot be stood on it");
+    throw std::runtime_error(
+        "the cell's support is not level (its up is not the world's z): the object cannot be stood "
+        "on it");
   modeling::Mesh world_mesh = carved;
   for (auto& v : world_mesh.vertices) v = world_T_dataset * v;
   const modeling::AlignedBox box = modeling::boundingBox(world_mesh);
-  const Eigen::Vector3d origin(0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()), box.min.z());
+  const Eigen::Vector3d origin(0.5 * (box.min.x() + box.max.x()), 0.5 * (box.min.y() + box.max.y()),
+                               box.min.z());
   PlacedObject placed;
   modeling::SceneObject& object = placed.object;
   object.name = kObjectName;
@@ -89,7 +92,8 @@ PlacedObject placeOnSupport(const modeling::Mesh& carved, const Eigen::Isometry3
   object.centre_of_gravity = *modeling::volumeCentroid(object.mesh);
   object.damping = 50.0;
   object.touchable.assign(object.mesh.triangleCount(), true);
-  placed.world_T_dataset = Eigen::Translation3d(0.0, 0.0, support.height - origin.z()) * world_T_dataset;
+  placed.world_T_dataset =
+      Eigen::Translation3d(0.0, 0.0, support.height - origin.z()) * world_T_dataset;
   return placed;
 }
 
@@ -103,7 +107,8 @@ std::string describedObject(const modeling::SceneObject& object) {
 std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::SceneObject& object,
                                 const modeling::PumaJoints& home) {
   const Eigen::Vector3d place =
-      object.world_T_object.translation() + Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
+      object.world_T_object.translation() +
+      Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
   // The object is set down turned as it stood (a carved model's frame is the world's; a
   // recognised object's is its own).
   std::string turn = "0 0 0";
@@ -112,14 +117,15 @@ std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::
     turn = fixed(rpy.x(), 6) + " " + fixed(rpy.y(), 6) + " " + fixed(rpy.z(), 6);
   }
   std::ostringstream text;
-  text << "; Written by srps pipeline for " << options.dataset.filename().string()
-       << ": pick " << describedObject(object) << " up and set it down " << fixed(1000.0 * options.place_shift.norm(), 0)
-       << " mm away on the support.\n"
-       << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' is the\n"
+  text << "; Written by srps pipeline for " << options.dataset.filename().string() << ": pick "
+       << describedObject(object) << " up and set it down "
+       << fixed(1000.0 * options.place_shift.norm(), 0) << " mm away on the support.\n"
+       << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' "
+          "is the\n"
        << "; spot on the support (world, mm, deg) where the object's frame goes.\n\n"
        << "GRASPIN " << object.name << "\n"
-       << "FRAME place = " << fixed(1000.0 * place.x(), 3) << " " << fixed(1000.0 * place.y(), 3) << " "
-       << fixed(1000.0 * place.z(), 3) << " " << turn << "\n"
+       << "FRAME place = " << fixed(1000.0 * place.x(), 3) << " " << fixed(1000.0 * place.y(), 3)
+       << " " << fixed(1000.0 * place.z(), 3) << " " << turn << "\n"
        << "GOIN HELD 0 0 " << fixed(kApproachHeightMm, 0) << " 0 0 0\n"
        << "GOS HELD 0 0 " << fixed(kReleaseHeightMm, 0) << " 0 0 0\n"
        << "OPEN\n"
@@ -144,8 +150,10 @@ std::vector<ReportView> reportViews(const carving::CarvedModel& model) {
         for (int x = 0; x < mask.width; ++x)
           if (mask.at(x, y)) {
             std::uint8_t* bgr = view.picture.pixel(x, y);
-            const std::uint8_t tint[3] = {255, 200, 0};  // BGR: a light blue that shows on any object
-            for (int c = 0; c < 3; ++c) bgr[c] = static_cast<std::uint8_t>(0.55 * bgr[c] + 0.45 * tint[c]);
+            const std::uint8_t tint[3] = {255, 200,
+                                          0};  // BGR: a light blue that shows on any object
+            for (int c = 0; c < 3; ++c)
+              bgr[c] = static_cast<std::uint8_t>(0.55 * bgr[c] + 0.45 * tint[c]);
           }
     views.push_back(std::move(view));
   }
@@ -184,7 +192,8 @@ class StageRunner {
       summary_["reason"] = error.what();
       std::cerr << "pipeline: " << name << " failed: " << error.what() << "\n";
     }
-    record["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    record["seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     summary_["stages"].push_back(record);
   }
 
@@ -198,14 +207,18 @@ class StageRunner {
 }  // namespace
 
 void PipelineOptions::setObjectPose(const std::vector<double>& p) {
-  if (p.size() != 6) throw std::invalid_argument("an object pose is X Y Z ROLL PITCH YAW, 6 numbers");
+  if (p.size() != 6)
+    throw std::invalid_argument("an object pose is X Y Z ROLL PITCH YAW, 6 numbers");
   world_T_dataset = modeling::poseFromXyzRpyDegrees(p[0], p[1], p[2], p[3], p[4], p[5]);
 }
 
 void PipelineOptions::setWorkingVolume(const std::vector<double>& b) {
-  if (b.size() != 6) throw std::invalid_argument("a working volume is X0 Y0 Z0 X1 Y1 Z1, 6 numbers");
+  if (b.size() != 6)
+    throw std::invalid_argument("a working volume is X0 Y0 Z0 X1 Y1 Z1, 6 numbers");
   const Eigen::Vector3d lo(b[0], b[1], b[2]), hi(b[3], b[4], b[5]);
-  if (!(lo.array() < hi.array()).all()) throw std::invalid_argument("the working volume's minimum must be below its maximum on every axis");
+  if (!(lo.array() < hi.array()).all())
+    throw std::invalid_argument(
+        "the working volume's minimum must be below its maximum on every axis");
   carving.volume = modeling::AlignedBox{lo, hi};
 }
 
@@ -235,7 +248,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
   const fs::path& out = options.out;
   fs::create_directories(out);
   const auto started = std::chrono::steady_clock::now();
-  nlohmann::json summary{{"dataset", options.dataset.string()}, {"cell", options.cell_source}, {"seed", options.seed}};
+  nlohmann::json summary{
+      {"dataset", options.dataset.string()}, {"cell", options.cell_source}, {"seed", options.seed}};
   StageRunner stages(summary, options.library.empty() ? 9 : 10);
 
   std::optional<perception::MultiViewDataset> dataset;
@@ -252,22 +266,28 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
 
   stages.run("cameras", [&] {
     dataset = perception::loadDataset(options.dataset);
-    if (dataset->views.empty()) throw StageFailed(options.dataset.string() + ": the data set has no views");
-    return nlohmann::json{{"format", std::string(perception::formatName(dataset->format))}, {"views", dataset->views.size()}};
+    if (dataset->views.empty())
+      throw StageFailed(options.dataset.string() + ": the data set has no views");
+    return nlohmann::json{{"format", std::string(perception::formatName(dataset->format))},
+                          {"views", dataset->views.size()}};
   });
 
   stages.run("carving", [&] {
     carving::CarveModelOptions carve = options.carving;
     auto progress = std::make_shared<StageProgress>("pipeline:   carving: ");
-    carve.progress = [progress](const std::string& stage, double fraction) { (*progress)(stage, fraction); };
+    carve.progress = [progress](const std::string& stage, double fraction) {
+      (*progress)(stage, fraction);
+    };
     model = carving::carveModel(*dataset, carve);
     progress.reset();
-    for (const std::string& warning : model->warnings) std::cerr << "pipeline: warning: " << warning << "\n";
+    for (const std::string& warning : model->warnings)
+      std::cerr << "pipeline: warning: " << warning << "\n";
     writeCarveOutputs(*model, out);
     const nlohmann::json report = carveReportJson(*model, dataset->folder.string(), carve);
     modeling::writeFileAtomically(out / "carve.json", report.dump(2) + "\n");
     if (!model->mesh_report.closed)
-      throw StageFailed("the carved mesh is not closed, so it has no inside to grasp (see carve.json)");
+      throw StageFailed(
+          "the carved mesh is not closed, so it has no inside to grasp (see carve.json)");
     return nlohmann::json{{"views_used", model->views_used},
                           {"leaves", model->occupiedLeaves()},
                           {"volume_m3", model->volumeM3()},
@@ -286,7 +306,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
       recognition.seed = static_cast<std::uint32_t>(options.seed);
       const perception::PreparedLibrary prepared(*library, 0.0, recognition.seed);
       const perception::RecognitionResult found = perception::recognizeObjects(
-          perception::cloudFromMesh(model->mesh, prepared.leaf() / 3.0, recognition.seed), prepared, recognition);
+          perception::cloudFromMesh(model->mesh, prepared.leaf() / 3.0, recognition.seed), prepared,
+          recognition);
       const perception::Detection& best = found.detections.front();
       nlohmann::json candidates = nlohmann::json::array();
       for (const perception::Detection& candidate : found.candidates)
@@ -302,13 +323,15 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     });
 
   stages.run("scene", [&] {
-    if (!scene.support) throw StageFailed(options.cell_source + " has no support to stand the object on");
+    if (!scene.support)
+      throw StageFailed(options.cell_source + " has no support to stand the object on");
     const std::string name = recognised ? recognised->name : std::string(kObjectName);
     if (scene.findObject(name))
       throw StageFailed(options.cell_source + " already has an object named '" + name + "'");
     // The carved model decides where the object stands on the support; a recognised object
     // takes its place at the recognised pose, carried along by the same placement.
-    PlacedObject placed = placeOnSupport(model->mesh, options.world_T_dataset, *scene.support, options);
+    PlacedObject placed =
+        placeOnSupport(model->mesh, options.world_T_dataset, *scene.support, options);
     world_T_dataset = placed.world_T_dataset;
     if (recognised) {
       for (const modeling::LibraryObject& entry : library->objects)
@@ -342,32 +365,40 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     modeling::writeFileAtomically(out / "grasps.json", planned.json.dump(2) + "\n");
     GraspPictureContext context;
     context.scene = &scene;
-    writeGraspPicture(out / "grasps.png", planned.surface->mesh(), planned.hand, planned.plan.grasps, request.mu, context);
+    writeGraspPicture(out / "grasps.png", planned.surface->mesh(), planned.hand,
+                      planned.plan.grasps, request.mu, context);
     // One picture per ranked grasp, for the report.
     fs::create_directories(out / "grasps");
     for (std::size_t k = 0; k < planned.plan.grasps.size(); ++k) {
       context.first_rank = k + 1;
-      writeGraspPicture(out / "grasps" / ("rank_" + std::to_string(k + 1) + ".png"), planned.surface->mesh(), planned.hand,
-                        {planned.plan.grasps[k]}, request.mu, context);
+      writeGraspPicture(out / "grasps" / ("rank_" + std::to_string(k + 1) + ".png"),
+                        planned.surface->mesh(), planned.hand, {planned.plan.grasps[k]}, request.mu,
+                        context);
     }
     if (planned.plan.grasps.empty())
-      throw StageFailed("no grasp of " + what + ": " + planned.json.value("no_grasps_reason", std::string("see grasps.json")));
+      throw StageFailed("no grasp of " + what + ": " +
+                        planned.json.value("no_grasps_reason", std::string("see grasps.json")));
     for (const auto& grasp : planned.plan.grasps) {
       grasp_contacts.emplace_back();
-      for (const auto& contact : grasp.grasp.contacts) grasp_contacts.back().push_back(contact.position);
+      for (const auto& contact : grasp.grasp.contacts)
+        grasp_contacts.back().push_back(contact.position);
     }
     nlohmann::json ranked = nlohmann::json::array();
     for (const auto& grasp : planned.plan.grasps)
-      ranked.push_back({{"type", grasping::toString(grasp.type)}, {"epsilon", grasp.quality.epsilon}});
-    return nlohmann::json{{"count", planned.plan.grasps.size()}, {"grasps", ranked}, {"file", "grasps.json"}};
+      ranked.push_back(
+          {{"type", grasping::toString(grasp.type)}, {"epsilon", grasp.quality.epsilon}});
+    return nlohmann::json{
+        {"count", planned.plan.grasps.size()}, {"grasps", ranked}, {"file", "grasps.json"}};
   });
 
   stages.run("program", [&] {
-    const std::string text = pickAndPlaceProgram(options, scene.objects.back(), control::SimulationOptions().start);
+    const std::string text =
+        pickAndPlaceProgram(options, scene.objects.back(), control::SimulationOptions().start);
     modeling::writeFileAtomically(out / "program.srps", text);
     // Named as in the folder, so that the compiled program's comments depend on the inputs alone.
     program = parseAndCheck((out / "program.srps").string(), scene, *robot, "program.srps");
-    if (!program) throw StageFailed("program.srps does not pass the checker (the errors are on stderr)");
+    if (!program)
+      throw StageFailed("program.srps does not pass the checker (the errors are on stderr)");
     return nlohmann::json{{"file", "program.srps"}, {"statements", program->statements.size()}};
   });
 
@@ -380,9 +411,12 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     const std::string text = control::printCompiledProgram(*program, compiled);
     modeling::writeFileAtomically(out / "program.low.srps", text);
     control::ParseResult reparsed = control::parseProgram(text, "program.low.srps");
-    if (!reparsed.ok()) throw std::logic_error("the compiled program does not parse: " + control::formatDiagnostic(reparsed.diagnostics.front()));
+    if (!reparsed.ok())
+      throw std::logic_error("the compiled program does not parse: " +
+                             control::formatDiagnostic(reparsed.diagnostics.front()));
     compiled_program = std::move(reparsed.program);
-    return nlohmann::json{{"file", "program.low.srps"}, {"statements", compiled_program->statements.size()}};
+    return nlohmann::json{{"file", "program.low.srps"},
+                          {"statements", compiled_program->statements.size()}};
   });
 
   stages.run("simulate", [&] {
@@ -391,10 +425,12 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     trace = simulator.trace();
     modeling::writeFileAtomically(
         out / "trace.json",
-        nlohmann::json{{"program", "program.low.srps"}, {"scene", "scene.yaml"}, {"steps", traceJson(trace)}}
+        nlohmann::json{
+            {"program", "program.low.srps"}, {"scene", "scene.yaml"}, {"steps", traceJson(trace)}}
                 .dump(1) +
             "\n");
-    for (const auto& w : run.warnings) std::cerr << "pipeline:   " << control::formatRunWarning(w) << "\n";
+    for (const auto& w : run.warnings)
+      std::cerr << "pipeline:   " << control::formatRunWarning(w) << "\n";
     if (!run.ok()) throw StageFailed(control::formatRunError(*run.error));
     const std::size_t index = scene.objects.size() - 1;
     double highest = -std::numeric_limits<double>::infinity();
@@ -407,7 +443,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     if (!held) throw StageFailed("the hand never held the object");
     const Eigen::Vector3d start = scene.objects[index].world_T_object.translation();
     const Eigen::Vector3d end = simulator.objectPose(index).translation();
-    const Eigen::Vector3d wanted = start + Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
+    const Eigen::Vector3d wanted =
+        start + Eigen::Vector3d(options.place_shift.x(), options.place_shift.y(), 0.0);
     return nlohmann::json{{"file", "trace.json"},
                           {"steps", trace.size()},
                           {"time_s", simulator.time()},
@@ -419,7 +456,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
 
   stages.run("overlays", [&] {
     std::vector<perception::View> views = dataset->views;
-    for (perception::View& view : views) view.camera.world_T_camera = world_T_dataset * view.camera.world_T_camera;
+    for (perception::View& view : views)
+      view.camera.world_T_camera = world_T_dataset * view.camera.world_T_camera;
     OverlayContent content;
     content.scene = &scene;
     content.robot = &*robot;
@@ -447,15 +485,20 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     objects.obstacles.clear();
     drawScene(objects, {}, 1.0, groups.emplace_back(GltfGroup{"carved object", {}}).drawing);
     for (std::size_t k = 0; k < grasp_contacts.size(); ++k) {
-      SceneDrawing& grasp = groups.emplace_back(GltfGroup{"grasp " + std::to_string(k + 1), {}}).drawing;
+      SceneDrawing& grasp =
+          groups.emplace_back(GltfGroup{"grasp " + std::to_string(k + 1), {}}).drawing;
       for (const Eigen::Vector3d& p : grasp_contacts[k]) {
         grasp.meshes.push_back(perception::makeContactMarker(p, 0.003));
-        grasp.items.push_back({&grasp.meshes.back(), Eigen::Isometry3d::Identity(), {230, 40, 40}, 1.0, false});
+        grasp.items.push_back(
+            {&grasp.meshes.back(), Eigen::Isometry3d::Identity(), {230, 40, 40}, 1.0, false});
       }
     }
     for (const RobotFrame& frame : frames) {
       SceneDrawing& drawing =
-          groups.emplace_back(GltfGroup{"robot at key frame " + frame.label.substr(2) + " (" + frame.describe.value("command", "") + ")", {}})
+          groups
+              .emplace_back(GltfGroup{"robot at key frame " + frame.label.substr(2) + " (" +
+                                          frame.describe.value("command", "") + ")",
+                                      {}})
               .drawing;
       drawRobot(*robot, frame.arm, frame.hand, 0.6, drawing);
       drawScene(objects, frame.objects, 0.6, drawing);
@@ -463,16 +506,24 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     modeling::writeFileAtomically(out / "scene.glb", gltfBinary(groups));
     // The report's 3-D view reads it with three.js, copied beside the report.
     const bool viewer = copyViewer(out / "viewer");
-    if (!viewer) std::cerr << "pipeline: warning: three.js (Debian libjs-three) is not installed: report.html has no 3-D view\n";
-    return nlohmann::json{{"file", "scene.glb"}, {"groups", groups.size()}, {"key_frames", frames.size()}, {"viewer", viewer}};
+    if (!viewer)
+      std::cerr << "pipeline: warning: three.js (Debian libjs-three) is not installed: report.html "
+                   "has no 3-D view\n";
+    return nlohmann::json{{"file", "scene.glb"},
+                          {"groups", groups.size()},
+                          {"key_frames", frames.size()},
+                          {"viewer", viewer}};
   });
 
   summary["ok"] = stages.ok();
-  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  summary["seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   modeling::writeFileAtomically(out / "summary.json", summary.dump(2) + "\n");
   // The report, whatever happened: it says which stage failed and shows what the others made.
   std::cerr << "pipeline: report.html...\n";
-  modeling::writeFileAtomically(out / "report.html", pipelineReportHtml(summary, out, model ? reportViews(*model) : std::vector<ReportView>{}));
+  modeling::writeFileAtomically(
+      out / "report.html",
+      pipelineReportHtml(summary, out, model ? reportViews(*model) : std::vector<ReportView>{}));
   return summary;
 }
 

@@ -28,8 +28,8 @@ struct PipelineOptions {
   std::uint64_t seed = 1;
   double plan_time = 5.0;  // s per GOIN leg
   carving::CarveModelOptions carving = defaultCarving();
-  double mu = 0.5;          // of the object's surface
-  double density = 700.0;   // kg/m³: the object's mass is its model's volume times this
+  double mu = 0.5;         // of the object's surface
+  double density = 700.0;  // kg/m³: the object's mass is its model's volume times this
   // Where the program sets the object down: this far from where it stood, along the support (m).
   Eigen::Vector2d place_shift = Eigen::Vector2d(0.0, 0.2);
   std::size_t grasp_count = 10;  // ranked in grasps.json
@@ -55,9 +55,9 @@ struct PipelineOptions {
 modeling::Scene defaultCell();
 
 // Runs the stages in the order of the data flow: cameras, carving, recognition (with a library),
-// scene, grasps, program, compile, simulate, overlays. Each writes its files into options.out as it finishes and reports
-// on stderr; the first that fails stops the pipeline, its reason in the summary. summary.json is
-// written in every case and returned.
+// scene, grasps, program, compile, simulate, overlays. Each writes its files into options.out as it
+// finishes and reports on stderr; the first that fails stops the pipeline, its reason in the
+// summary. summary.json is written in every case and returned.
 nlohmann::json runPipeline(const PipelineOptions& options);
 
 }  // namespace srps::app

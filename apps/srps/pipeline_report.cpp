@@ -18,18 +18,28 @@ std::string escaped(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
 std::string base64(const std::string& bytes) {
-  static const char* const kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static const char* const kAlphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
@@ -37,7 +47,8 @@ std::string base64(const std::string& bytes) {
     std::uint32_t chunk = 0;
     for (std::size_t k = 0; k < 3; ++k)
       chunk = (chunk << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(chunk >> (18 - 6 * k)) & 63] : '=';
+    for (std::size_t k = 0; k < 4; ++k)
+      out += k <= n ? kAlphabet[(chunk >> (18 - 6 * k)) & 63] : '=';
   }
   return out;
 }
@@ -57,10 +68,13 @@ std::string fixed(double v, int digits) {
 
 // An <img> of the picture scaled to `width` pixels, as a data URI.
 std::string image(const perception::ColorImage& picture, int width, const std::string& alt) {
-  const int height = std::max(1, static_cast<int>(std::lround(static_cast<double>(picture.height) * width / picture.width)));
-  const perception::ColorImage thumb = picture.width > width ? perception::resizeImage(picture, width, height) : picture;
-  return "<img alt=\"" + escaped(alt) + "\" width=\"" + std::to_string(thumb.width) + "\" height=\"" +
-         std::to_string(thumb.height) + "\" src=\"data:image/png;base64," + base64(perception::encodeImage(thumb, ".png")) + "\">";
+  const int height = std::max(1, static_cast<int>(std::lround(static_cast<double>(picture.height) *
+                                                              width / picture.width)));
+  const perception::ColorImage thumb =
+      picture.width > width ? perception::resizeImage(picture, width, height) : picture;
+  return "<img alt=\"" + escaped(alt) + "\" width=\"" + std::to_string(thumb.width) +
+         "\" height=\"" + std::to_string(thumb.height) + "\" src=\"data:image/png;base64," +
+         base64(perception::encodeImage(thumb, ".png")) + "\">";
 }
 
 std::string imageFile(const fs::path& file, int width, const std::string& alt) {
@@ -68,7 +82,8 @@ std::string imageFile(const fs::path& file, int width, const std::string& alt) {
 }
 
 // A horizontal bar chart as inline SVG: one bar per label, the value written at its end.
-std::string barChart(const std::string& title, const std::vector<std::pair<std::string, double>>& bars, int digits,
+std::string barChart(const std::string& title,
+                     const std::vector<std::pair<std::string, double>>& bars, int digits,
                      const std::string& unit) {
   constexpr int kBar = 18, kLabel = 170, kWidth = 560, kTop = 28;
   double largest = 0.0;
@@ -77,14 +92,15 @@ std::string barChart(const std::string& title, const std::vector<std::pair<std::
   const int height = kTop + static_cast<int>(bars.size()) * (kBar + 6) + 8;
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height
-      << "\" role=\"img\" aria-label=\"" << escaped(title) << "\"><text x=\"0\" y=\"18\" class=\"plot-title\">"
-      << escaped(title) << "</text>";
+      << "\" role=\"img\" aria-label=\"" << escaped(title)
+      << "\"><text x=\"0\" y=\"18\" class=\"plot-title\">" << escaped(title) << "</text>";
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const int y = kTop + static_cast<int>(i) * (kBar + 6);
     const double length = (kWidth - kLabel - 90) * bars[i].second / largest;
-    svg << "<text x=\"" << kLabel - 6 << "\" y=\"" << y + 13 << "\" text-anchor=\"end\">" << escaped(bars[i].first)
-        << "</text><rect x=\"" << kLabel << "\" y=\"" << y << "\" width=\"" << fixed(std::max(length, 1.0), 1)
-        << "\" height=\"" << kBar << "\" class=\"bar\"/><text x=\"" << kLabel + length + 6 << "\" y=\"" << y + 13 << "\">"
+    svg << "<text x=\"" << kLabel - 6 << "\" y=\"" << y + 13 << "\" text-anchor=\"end\">"
+        << escaped(bars[i].first) << "</text><rect x=\"" << kLabel << "\" y=\"" << y
+        << "\" width=\"" << fixed(std::max(length, 1.0), 1) << "\" height=\"" << kBar
+        << "\" class=\"bar\"/><text x=\"" << kLabel + length + 6 << "\" y=\"" << y + 13 << "\">"
         << fixed(bars[i].second, digits) << unit << "</text>";
   }
   svg << "</svg>";
@@ -104,20 +120,28 @@ std::string resultLine(const nlohmann::json& stage) {
   if (!stage.contains("result")) return "";
   const nlohmann::json& r = stage["result"];
   const std::string name = stage.value("name", "");
-  if (name == "cameras") return r.value("format", "") + ", " + std::to_string(r.value("views", 0)) + " views";
+  if (name == "cameras")
+    return r.value("format", "") + ", " + std::to_string(r.value("views", 0)) + " views";
   if (name == "carving")
-    return std::to_string(r.value("views_used", 0)) + " views, " + std::to_string(r.value("leaves", 0)) + " leaves, " +
-           fixed(1e6 * r.value("volume_m3", 0.0), 1) + " cm³, least IoU " + fixed(r.value("min_iou", 0.0), 3) + ", " +
-           std::to_string(r.value("triangles", 0)) + " triangles";
-  if (name == "scene") return "mass " + fixed(1000.0 * r.value("mass_kg", 0.0), 1) + " g, μ " + fixed(r.value("mu", 0.0), 2);
+    return std::to_string(r.value("views_used", 0)) + " views, " +
+           std::to_string(r.value("leaves", 0)) + " leaves, " +
+           fixed(1e6 * r.value("volume_m3", 0.0), 1) + " cm³, least IoU " +
+           fixed(r.value("min_iou", 0.0), 3) + ", " + std::to_string(r.value("triangles", 0)) +
+           " triangles";
+  if (name == "scene")
+    return "mass " + fixed(1000.0 * r.value("mass_kg", 0.0), 1) + " g, μ " +
+           fixed(r.value("mu", 0.0), 2);
   if (name == "grasps") return std::to_string(r.value("count", 0)) + " force-closure grasps";
-  if (name == "program" || name == "compile") return std::to_string(r.value("statements", 0)) + " statements";
+  if (name == "program" || name == "compile")
+    return std::to_string(r.value("statements", 0)) + " statements";
   if (name == "simulate")
-    return std::string(r.value("held", false) ? "held" : "not held") + ", lifted " + fixed(1000.0 * r.value("lifted_m", 0.0), 0) +
-           " mm, set down " + fixed(1000.0 * r.value("place_error_m", 0.0), 1) + " mm from the place spot, " +
+    return std::string(r.value("held", false) ? "held" : "not held") + ", lifted " +
+           fixed(1000.0 * r.value("lifted_m", 0.0), 0) + " mm, set down " +
+           fixed(1000.0 * r.value("place_error_m", 0.0), 1) + " mm from the place spot, " +
            fixed(r.value("time_s", 0.0), 1) + " s of robot time";
   if (name == "overlays")
-    return std::to_string(r.value("pictures", 0)) + " pictures, " + std::to_string(r.value("key_frames", 0)) + " key frames";
+    return std::to_string(r.value("pictures", 0)) + " pictures, " +
+           std::to_string(r.value("key_frames", 0)) + " key frames";
   return "";
 }
 
@@ -197,43 +221,57 @@ bool copyViewer(const fs::path& folder) {
   for (const fs::path& file : files)
     if (!fs::exists(file)) return false;
   fs::create_directories(folder);
-  for (const fs::path& file : files) fs::copy_file(file, folder / file.filename(), fs::copy_options::overwrite_existing);
+  for (const fs::path& file : files)
+    fs::copy_file(file, folder / file.filename(), fs::copy_options::overwrite_existing);
   return true;
 }
 
-std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& folder, const std::vector<ReportView>& views) {
+std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& folder,
+                               const std::vector<ReportView>& views) {
   std::ostringstream html;
   const std::string dataset = summary.value("dataset", std::string());
   const bool ok = summary.value("ok", false);
-  html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>srps pipeline: " << escaped(dataset)
-       << "</title><style>" << kStyle << "</style></head>\n<body data-report=\"srps-pipeline\">\n";
+  html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>srps pipeline: "
+       << escaped(dataset) << "</title><style>" << kStyle
+       << "</style></head>\n<body data-report=\"srps-pipeline\">\n";
   html << "<h1>srps pipeline: " << escaped(fs::path(dataset).filename().string()) << "</h1>\n";
-  html << "<p>Data set <code>" << escaped(dataset) << "</code>, cell " << escaped(summary.value("cell", std::string()))
-       << ", seed " << summary.value("seed", 0) << ", " << fixed(summary.value("seconds", 0.0), 1) << " s. <span id=\"images\"></span></p>\n";
+  html << "<p>Data set <code>" << escaped(dataset) << "</code>, cell "
+       << escaped(summary.value("cell", std::string())) << ", seed " << summary.value("seed", 0)
+       << ", " << fixed(summary.value("seconds", 0.0), 1)
+       << " s. <span id=\"images\"></span></p>\n";
   if (ok)
-    html << "<p class=\"status ok\">Every stage passed: the compiled program picks the object up and sets it down.</p>\n";
+    html << "<p class=\"status ok\">Every stage passed: the compiled program picks the object up "
+            "and sets it down.</p>\n";
   else
-    html << "<p class=\"status failed\">Stage " << escaped(summary.value("failed_stage", std::string("?")))
+    html << "<p class=\"status failed\">Stage "
+         << escaped(summary.value("failed_stage", std::string("?")))
          << " failed: " << escaped(summary.value("reason", std::string())) << "</p>\n";
 
-  html << "<h2>Stages</h2>\n<table><tr><th>stage</th><th>status</th><th>seconds</th><th>result</th></tr>\n";
+  html << "<h2>Stages</h2>\n<table><tr><th>stage</th><th>status</th><th>seconds</th><th>result</"
+          "th></tr>\n";
   std::vector<std::pair<std::string, double>> timings;
   for (const auto& stage : summary.value("stages", nlohmann::json::array())) {
     const std::string status = stage.value("status", "");
-    html << "<tr class=\"" << (status == "ok" ? "" : status == "failed" ? "failed" : "notrun") << "\"><td>"
-         << escaped(stage.value("name", "")) << "</td><td>" << escaped(status) << "</td><td>"
-         << (stage.contains("seconds") ? fixed(stage["seconds"].get<double>(), 2) : "") << "</td><td>"
-         << escaped(resultLine(stage)) << "</td></tr>\n";
-    if (stage.contains("seconds")) timings.emplace_back(stage.value("name", ""), stage["seconds"].get<double>());
+    html << "<tr class=\""
+         << (status == "ok"       ? ""
+             : status == "failed" ? "failed"
+                                  : "notrun")
+         << "\"><td>" << escaped(stage.value("name", "")) << "</td><td>" << escaped(status)
+         << "</td><td>"
+         << (stage.contains("seconds") ? fixed(stage["seconds"].get<double>(), 2) : "")
+         << "</td><td>" << escaped(resultLine(stage)) << "</td></tr>\n";
+    if (stage.contains("seconds"))
+      timings.emplace_back(stage.value("name", ""), stage["seconds"].get<double>());
   }
   html << "</table>\n";
 
   if (!views.empty()) {
-    html << "<h2>Input views and silhouettes</h2>\n<p>Each photograph with the silhouette the carving used tinted, and the "
+    html << "<h2>Input views and silhouettes</h2>\n<p>Each photograph with the silhouette the "
+            "carving used tinted, and the "
             "IoU of the model's projection with it.</p>\n<div class=\"grid\">\n";
     for (const ReportView& view : views)
-      html << "<figure>" << image(view.picture, 200, view.name) << "<figcaption>" << escaped(view.name) << ", IoU "
-           << fixed(view.iou, 3) << "</figcaption></figure>\n";
+      html << "<figure>" << image(view.picture, 200, view.name) << "<figcaption>"
+           << escaped(view.name) << ", IoU " << fixed(view.iou, 3) << "</figcaption></figure>\n";
     html << "</div>\n";
   }
 
@@ -243,38 +281,51 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
     const nlohmann::json& grasps = plan["grasps"];
     html << "<h2>Model and grasps</h2>\n";
     if (fs::exists(folder / "grasps.png"))
-      html << "<figure>" << imageFile(folder / "grasps.png", 720, "the carved model with its best grasps")
-           << "<figcaption>The carved model (model.ply) with the best grasps: contacts, friction cones and the hand.</figcaption></figure>\n";
-    html << "<table><tr><th>rank</th><th>type</th><th>ε</th><th>least clearance</th><th>picture</th></tr>\n";
+      html << "<figure>"
+           << imageFile(folder / "grasps.png", 720, "the carved model with its best grasps")
+           << "<figcaption>The carved model (model.ply) with the best grasps: contacts, friction "
+              "cones and the hand.</figcaption></figure>\n";
+    html << "<table><tr><th>rank</th><th>type</th><th>ε</th><th>least "
+            "clearance</th><th>picture</th></tr>\n";
     std::vector<std::pair<std::string, double>> epsilons;
     for (std::size_t k = 0; k < grasps.size(); ++k) {
       const fs::path picture = folder / "grasps" / ("rank_" + std::to_string(k + 1) + ".png");
-      html << "<tr><td>" << k + 1 << "</td><td>" << escaped(grasps[k].value("type", "")) << "</td><td>"
-           << fixed(grasps[k].value("epsilon", 0.0), 4) << "</td><td>" << fixed(1000.0 * grasps[k].value("min_clearance", 0.0), 1)
-           << " mm</td><td>" << (fs::exists(picture) ? imageFile(picture, 240, "grasp " + std::to_string(k + 1)) : "") << "</td></tr>\n";
+      html << "<tr><td>" << k + 1 << "</td><td>" << escaped(grasps[k].value("type", ""))
+           << "</td><td>" << fixed(grasps[k].value("epsilon", 0.0), 4) << "</td><td>"
+           << fixed(1000.0 * grasps[k].value("min_clearance", 0.0), 1) << " mm</td><td>"
+           << (fs::exists(picture) ? imageFile(picture, 240, "grasp " + std::to_string(k + 1)) : "")
+           << "</td></tr>\n";
       epsilons.emplace_back("grasp " + std::to_string(k + 1), grasps[k].value("epsilon", 0.0));
     }
     html << "</table>\n";
-    if (!epsilons.empty()) html << barChart("ε of the ranked grasps (L1, m = 8)", epsilons, 4, "") << "\n";
+    if (!epsilons.empty())
+      html << barChart("ε of the ranked grasps (L1, m = 8)", epsilons, 4, "") << "\n";
   }
 
-  const bool viewer = fs::exists(folder / "scene.glb") && fs::exists(folder / "viewer" / "three.min.js") &&
-                      fs::exists(folder / "viewer" / "GLTFLoader.js") && fs::exists(folder / "viewer" / "OrbitControls.js");
+  const bool viewer = fs::exists(folder / "scene.glb") &&
+                      fs::exists(folder / "viewer" / "three.min.js") &&
+                      fs::exists(folder / "viewer" / "GLTFLoader.js") &&
+                      fs::exists(folder / "viewer" / "OrbitControls.js");
   if (viewer)
-    html << "<h2>The cell in 3-D (scene.glb)</h2>\n<p>Drag to turn, scroll to zoom: the cell, the carved object, each "
-            "grasp's contacts (red) and the robot at every key frame (translucent). <span id=\"viewer-status\"></span></p>\n"
-            "<canvas id=\"viewer\" width=\"960\" height=\"540\" style=\"border:1px solid #ccc\"></canvas>\n"
+    html << "<h2>The cell in 3-D (scene.glb)</h2>\n<p>Drag to turn, scroll to zoom: the cell, the "
+            "carved object, each "
+            "grasp's contacts (red) and the robot at every key frame (translucent). <span "
+            "id=\"viewer-status\"></span></p>\n"
+            "<canvas id=\"viewer\" width=\"960\" height=\"540\" style=\"border:1px solid "
+            "#ccc\"></canvas>\n"
             "<script type=\"application/octet-stream\" id=\"scene-glb\">"
          << base64(readText(folder / "scene.glb")) << "</script>\n";
 
   for (const char* file : {"program.srps", "program.low.srps"})
     if (fs::exists(folder / file))
-      html << "<h2>" << (std::string(file) == "program.srps" ? "The program" : "The compiled program") << " (" << file
-           << ")</h2>\n<pre>" << escaped(readText(folder / file)) << "</pre>\n";
+      html << "<h2>"
+           << (std::string(file) == "program.srps" ? "The program" : "The compiled program") << " ("
+           << file << ")</h2>\n<pre>" << escaped(readText(folder / file)) << "</pre>\n";
 
   const nlohmann::json* overlays = stageResult(summary, "overlays");
   if (overlays && fs::exists(folder / "overlays")) {
-    html << "<h2>The robot over the photographs</h2>\n<p>Each camera's photograph with the cell and the robot at the key "
+    html << "<h2>The robot over the photographs</h2>\n<p>Each camera's photograph with the cell "
+            "and the robot at the key "
             "frames of the run (the end of each program line), left to right.</p>\n";
     std::map<std::string, std::vector<fs::path>> by_view;
     for (const auto& entry : fs::directory_iterator(folder / "overlays")) {

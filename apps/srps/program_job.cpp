@@ -16,7 +16,8 @@ namespace srps::app {
 
 std::string readProgramText(const std::string& path) {
   // 100,000 lines are about 3 MB.
-  if (auto problem = modeling::inputFileProblem(path, "program file", 64u << 20)) throw std::runtime_error(*problem);
+  if (auto problem = modeling::inputFileProblem(path, "program file", 64u << 20))
+    throw std::runtime_error(*problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the program");
   std::ostringstream text;
@@ -30,12 +31,14 @@ std::string readProgramText(const std::string& path) {
   const auto lines = static_cast<std::size_t>(std::count(program.begin(), program.end(), '\n')) +
                      (program.empty() || program.back() == '\n' ? 0 : 1);
   if (lines > kMaxLines)
-    throw std::runtime_error(path + ": " + std::to_string(lines) + " lines; a program may have at most " +
-                             std::to_string(kMaxLines) + " (about 1 GB to check)");
+    throw std::runtime_error(path + ": " + std::to_string(lines) +
+                             " lines; a program may have at most " + std::to_string(kMaxLines) +
+                             " (about 1 GB to check)");
   return program;
 }
 
-control::CheckContext checkContextFor(const modeling::Scene& scene, const modeling::RobotModel& robot) {
+control::CheckContext checkContextFor(const modeling::Scene& scene,
+                                      const modeling::RobotModel& robot) {
   control::CheckContext context;
   context.robot = robot.arm();
   context.hand = robot.hand();
@@ -47,13 +50,16 @@ control::CheckContext checkContextFor(const modeling::Scene& scene, const modeli
 }
 
 std::optional<control::Program> parseAndCheck(const std::string& path, const modeling::Scene& scene,
-                                              const modeling::RobotModel& robot, const std::string& shown_as) {
-  control::ParseResult parsed = control::parseProgram(readProgramText(path), shown_as.empty() ? path : shown_as);
+                                              const modeling::RobotModel& robot,
+                                              const std::string& shown_as) {
+  control::ParseResult parsed =
+      control::parseProgram(readProgramText(path), shown_as.empty() ? path : shown_as);
   if (!parsed.ok()) {
     for (const auto& d : parsed.diagnostics) std::cerr << control::formatDiagnostic(d) << '\n';
     return std::nullopt;
   }
-  const std::vector<control::Diagnostic> checked = control::checkProgram(parsed.program, checkContextFor(scene, robot));
+  const std::vector<control::Diagnostic> checked =
+      control::checkProgram(parsed.program, checkContextFor(scene, robot));
   for (const auto& d : checked)
     if (d.severity != control::Severity::Note) std::cerr << control::formatDiagnostic(d) << '\n';
   if (control::hasErrors(checked)) return std::nullopt;
@@ -61,9 +67,13 @@ std::optional<control::Program> parseAndCheck(const std::string& path, const mod
 }
 
 void addPlanningOptions(CLI::App& command, ProgramPlanning& planning) {
-  command.add_option("--seed", planning.seed, "seed of the planners: the same program, scene and seed give the same lines")
+  command
+      .add_option("--seed", planning.seed,
+                  "seed of the planners: the same program, scene and seed give the same lines")
       ->capture_default_str();
-  command.add_option("--plan-time", planning.plan_time, "seconds the path planner may take per GOIN leg")
+  command
+      .add_option("--plan-time", planning.plan_time,
+                  "seconds the path planner may take per GOIN leg")
       ->check(finitePositive())
       ->capture_default_str();
 }

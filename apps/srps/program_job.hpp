@@ -1,8 +1,8 @@
 #pragma once
 
 #include "control/checker.hpp"
-#include "control/program_compiler.hpp"
 #include "control/program.hpp"
+#include "control/program_compiler.hpp"
 #include "modeling/robots/robot_model.hpp"
 #include "modeling/world/scene.hpp"
 
@@ -19,12 +19,14 @@ std::string readProgramText(const std::string& path);
 
 // What the checker knows in a scene: its robot (base and palm tool), hand, objects and the
 // simulator's start configuration, so that it judges reachability as a run will meet it.
-control::CheckContext checkContextFor(const modeling::Scene& scene, const modeling::RobotModel& robot);
+control::CheckContext checkContextFor(const modeling::Scene& scene,
+                                      const modeling::RobotModel& robot);
 
 // Parses and checks the program for the scene, printing errors and warnings on stderr as
 // file:line:col (the file named `shown_as` when given); nullopt when there are errors.
 std::optional<control::Program> parseAndCheck(const std::string& path, const modeling::Scene& scene,
-                                              const modeling::RobotModel& robot, const std::string& shown_as = "");
+                                              const modeling::RobotModel& robot,
+                                              const std::string& shown_as = "");
 
 // The planners' options of `srps compile` and `srps run`.
 struct ProgramPlanning {

@@ -60,8 +60,8 @@ RecognitionInput meshInput(modeling::Mesh mesh, double leaf, std::uint32_t seed)
   return input;
 }
 
-RecognitionInput readInput(const std::filesystem::path& path, double scale, double leaf, int resolution,
-                           std::uint32_t seed) {
+RecognitionInput readInput(const std::filesystem::path& path, double scale, double leaf,
+                           int resolution, std::uint32_t seed) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     // A multi-view data set: its carved visual hull, in the data set's frame (metres).
@@ -78,13 +78,15 @@ RecognitionInput readInput(const std::filesystem::path& path, double scale, doub
     modeling::Mesh mesh = modeling::loadMesh(path);
     if (mesh.empty()) {
       if (extension == ".ply") return {"point cloud", perception::loadPointCloud(path, scale)};
-      throw std::runtime_error(path.string() + ": the mesh has no triangles and no points to recognise");
+      throw std::runtime_error(path.string() +
+                               ": the mesh has no triangles and no points to recognise");
     }
     for (Eigen::Vector3d& v : mesh.vertices) v *= scale;
     return meshInput(std::move(mesh), leaf, seed);
   }
   throw std::runtime_error(path.string() +
-                           ": expected a point cloud (.ply, .pcd), a mesh (.ply, .off, .obj, .stl) or a data set folder");
+                           ": expected a point cloud (.ply, .pcd), a mesh (.ply, .off, .obj, .stl) "
+                           "or a data set folder");
 }
 
 // 2-D recognition of one photograph against every library object with a reference image; the
@@ -92,41 +94,54 @@ RecognitionInput readInput(const std::filesystem::path& path, double scale, doub
 // to `place`.
 template <typename Place>
 nlohmann::json recognizeInImage(const std::string& file, const modeling::ObjectLibrary& library,
-                                const std::optional<perception::Camera>& camera, nlohmann::json& all, const Place& place) {
+                                const std::optional<perception::Camera>& camera,
+                                nlohmann::json& all, const Place& place) {
   const perception::ColorImage photo = perception::loadColorImage(file);
-  nlohmann::json summary = {{"input", file}, {"kind", "image"}, {"candidates", nlohmann::json::array()}};
+  nlohmann::json summary = {
+      {"input", file}, {"kind", "image"}, {"candidates", nlohmann::json::array()}};
   bool any = false;
   for (const modeling::LibraryObject& entry : library.objects) {
     if (!entry.image) continue;
     any = true;
-    const auto found = perception::findPlanarTarget(perception::loadColorImage(entry.image->file), photo, {},
-                                                    camera ? &*camera : nullptr, entry.image->width);
-    const double score = found ? static_cast<double>(found->inliers) / static_cast<double>(found->matches) : 0.0;
+    const auto found =
+        perception::findPlanarTarget(perception::loadColorImage(entry.image->file), photo, {},
+                                     camera ? &*camera : nullptr, entry.image->width);
+    const double score =
+        found ? static_cast<double>(found->inliers) / static_cast<double>(found->matches) : 0.0;
     summary["candidates"].push_back({{"name", entry.object.name}, {"score", score}});
     if (!found) continue;
-    nlohmann::json j = {{"name", entry.object.name}, {"input", file}, {"score", score},
-                        {"matches", found->matches}, {"inliers", found->inliers},
-                        {"inlier_rms_px", found->inlier_rms_px}, {"corners_px", nlohmann::json::array()}};
-    for (const Eigen::Vector2d& corner : found->corners) j["corners_px"].push_back({corner.x(), corner.y()});
-    std::cerr << file << ": " << entry.object.name << " (" << found->inliers << " of " << found->matches
-              << " matches agree)\n";
+    nlohmann::json j = {{"name", entry.object.name},
+                        {"input", file},
+                        {"score", score},
+                        {"matches", found->matches},
+                        {"inliers", found->inliers},
+                        {"inlier_rms_px", found->inlier_rms_px},
+                        {"corners_px", nlohmann::json::array()}};
+    for (const Eigen::Vector2d& corner : found->corners)
+      j["corners_px"].push_back({corner.x(), corner.y()});
+    std::cerr << file << ": " << entry.object.name << " (" << found->inliers << " of "
+              << found->matches << " matches agree)\n";
     if (found->camera_T_target) {
-      const Eigen::Isometry3d camera_T_object = *found->camera_T_target * entry.image->object_T_image.inverse();
+      const Eigen::Isometry3d camera_T_object =
+          *found->camera_T_target * entry.image->object_T_image.inverse();
       j["pose"] = poseRows(camera_T_object);
       j["pose_rms_px"] = found->pose_rms_px;
       place(entry.object.name, camera_T_object);
     } else {
-      std::cerr << file << ": no --camera, so " << entry.object.name << " has corners but no pose\n";
+      std::cerr << file << ": no --camera, so " << entry.object.name
+                << " has corners but no pose\n";
     }
     all.push_back(j);
   }
   if (!any)
     throw std::runtime_error(library.folder.string() +
-                             ": no library object has a reference image for 2-D recognition (library.yaml: image: {file, width})");
+                             ": no library object has a reference image for 2-D recognition "
+                             "(library.yaml: image: {file, width})");
   return summary;
 }
 
-nlohmann::json detectionJson(const perception::Detection& d, const modeling::ObjectLibrary& library) {
+nlohmann::json detectionJson(const perception::Detection& d,
+                             const modeling::ObjectLibrary& library) {
   nlohmann::json j = {{"name", d.name},
                       {"pose", poseRows(d.input_T_object)},
                       {"score", d.score},
@@ -144,7 +159,8 @@ nlohmann::json detectionJson(const perception::Detection& d, const modeling::Obj
   return j;
 }
 
-const modeling::LibraryObject& libraryObject(const modeling::ObjectLibrary& library, const std::string& name) {
+const modeling::LibraryObject& libraryObject(const modeling::ObjectLibrary& library,
+                                             const std::string& name) {
   for (const modeling::LibraryObject& entry : library.objects)
     if (entry.object.name == name) return entry;
   throw std::logic_error("a detection names an object the library does not hold: " + name);
@@ -160,11 +176,13 @@ Command addRecognizeCommand(CLI::App& app) {
       "data sets (FPFH features, consensus, ICP and a visibility-aware verification) and in "
       "photographs (SIFT, homography, PnP); writes the detections as JSON (best first) and, with "
       "--scene-out, a scene of them");
-  sub->add_option("--library", options->library, "model library folder (meshes, optional library.yaml)")
+  sub->add_option("--library", options->library,
+                  "model library folder (meshes, optional library.yaml)")
       ->required();
-  sub->add_option("INPUT", options->inputs,
-                  "point cloud (.ply, .pcd), mesh (.ply, .off, .obj, .stl), multi-view data set folder, or "
-                  "photograph (.png, .jpg, ...) for the library objects with a reference image")
+  sub->add_option(
+         "INPUT", options->inputs,
+         "point cloud (.ply, .pcd), mesh (.ply, .off, .obj, .stl), multi-view data set folder, or "
+         "photograph (.png, .jpg, ...) for the library objects with a reference image")
       ->required();
   sub->add_option("--units", options->units, "length unit of the point clouds and meshes given")
       ->capture_default_str()
@@ -173,23 +191,28 @@ Command addRecognizeCommand(CLI::App& app) {
                   "voxel edge in metres (default: 1/64 of the median library object's diameter)")
       ->check(finitePositive());
   sub->add_option("--min-score", options->recognition.min_score,
-                  "score a detection needs: for a scan the share of the object's visible surface on it; for a "
+                  "score a detection needs: for a scan the share of the object's visible surface "
+                  "on it; for a "
                   "carved hull that share combined with the share of the hull the object explains")
       ->capture_default_str()
       ->check(finiteIn(0.0, 1.0));
   sub->add_option("--iterations", options->recognition.iterations, "consensus draws per object")
       ->capture_default_str()
       ->check(CLI::Range(1, 10'000'000));
-  sub->add_option("--seed", options->recognition.seed, "seed of every random choice")->capture_default_str();
-  sub->add_option("--resolution", options->resolution, "leaves along a data set's working volume when carving it")
+  sub->add_option("--seed", options->recognition.seed, "seed of every random choice")
+      ->capture_default_str();
+  sub->add_option("--resolution", options->resolution,
+                  "leaves along a data set's working volume when carving it")
       ->capture_default_str()
       ->check(CLI::Range(16, 512));
   sub->add_option("--camera", options->camera,
-                  "calibration (OpenCV YAML) of the camera that took the image inputs: their detections get a pose");
+                  "calibration (OpenCV YAML) of the camera that took the image inputs: their "
+                  "detections get a pose");
   sub->add_option("--out", options->out, "also write the detections to this JSON file");
   sub->add_option("--scene-out", options->scene_out,
                   "write a scene whose objects are the detections, with their library properties");
-  sub->add_option("--scene", options->scene, "cell the --scene-out objects are added to (robot, support, obstacles)");
+  sub->add_option("--scene", options->scene,
+                  "cell the --scene-out objects are added to (robot, support, obstacles)");
   sub->add_option("--input-pose", options->input_pose,
                   "world_T_input for --scene-out: X Y Z (m) ROLL PITCH YAW (deg); default identity")
       ->expected(6);
@@ -201,7 +224,9 @@ Command addRecognizeCommand(CLI::App& app) {
     // Prepared once, when the first 3-D input needs it.
     std::optional<perception::PreparedLibrary> prepared;
     const auto preparedLibrary = [&]() -> const perception::PreparedLibrary& {
-      if (!prepared) prepared.emplace(library, options->recognition.leaf, options->recognition.seed, options->recognition.threads);
+      if (!prepared)
+        prepared.emplace(library, options->recognition.leaf, options->recognition.seed,
+                         options->recognition.threads);
       return *prepared;
     };
     // The scene is read first so that a bad cell is reported before any recognition work.
@@ -235,8 +260,8 @@ Command addRecognizeCommand(CLI::App& app) {
       }
       const double leaf = preparedLibrary().leaf();
       result["leaf"] = leaf;
-      const RecognitionInput input =
-          readInput(file, *modeling::metresPerUnit(options->units), leaf, options->resolution, options->recognition.seed);
+      const RecognitionInput input = readInput(file, *modeling::metresPerUnit(options->units), leaf,
+                                               options->resolution, options->recognition.seed);
       const perception::RecognitionResult found =
           perception::recognizeObjects(input.cloud, preparedLibrary(), options->recognition);
       nlohmann::json summary = {{"input", file},
@@ -264,7 +289,8 @@ Command addRecognizeCommand(CLI::App& app) {
       modeling::saveScene(*scene, options->scene_out);
       result["scene"] = options->scene_out;
     }
-    emitJson(result, options->out.empty() ? std::nullopt : std::optional<std::filesystem::path>(options->out));
+    emitJson(result, options->out.empty() ? std::nullopt
+                                          : std::optional<std::filesystem::path>(options->out));
     return 0;
   };
   return {sub, run};

@@ -45,10 +45,13 @@ Command addRegressCommand(CLI::App& app) {
   auto options = std::make_shared<RegressOptions>();
   CLI::App* sub = app.add_subcommand(
       "regress",
-      "Run the data sets of regression manifests through the pipeline and check each against the metrics and "
+      "Run the data sets of regression manifests through the pipeline and check each against the "
+      "metrics and "
       "tolerances it must meet; a table on stdout, exit 1 on any regression (docs/pipeline.md)");
-  sub->add_option("MANIFEST", options->manifests, "regression manifests (YAML, data/regression/)")->required();
-  sub->add_option("--out", options->out, "output folder: one sub-folder per run")->capture_default_str();
+  sub->add_option("MANIFEST", options->manifests, "regression manifests (YAML, data/regression/)")
+      ->required();
+  sub->add_option("--out", options->out, "output folder: one sub-folder per run")
+      ->capture_default_str();
   auto run = [options]() {
     std::vector<std::vector<std::string>> rows{{"run", "metric", "value", "expected", "verdict"}};
     int failed = 0, skipped = 0, passed = 0;
@@ -56,7 +59,8 @@ Command addRegressCommand(CLI::App& app) {
       for (const RegressionRun& entry : loadManifest(manifest)) {
         std::cerr << "regress: " << entry.name << " (" << entry.source << ")\n";
         std::string why;
-        const auto pipeline = pipelineOptionsFor(entry, std::filesystem::path(options->out) / entry.name, why);
+        const auto pipeline =
+            pipelineOptionsFor(entry, std::filesystem::path(options->out) / entry.name, why);
         if (!pipeline) {
           rows.push_back({entry.name, "-", "-", "-", "skipped: " + why});
           ++skipped;
@@ -65,12 +69,14 @@ Command addRegressCommand(CLI::App& app) {
         const nlohmann::json summary = runPipeline(*pipeline);
         bool ok = true;
         for (const MetricCheck& check : checkRun(entry, summary)) {
-          rows.push_back({entry.name, check.metric, check.value, check.expected, check.ok ? "ok" : "REGRESSION"});
+          rows.push_back({entry.name, check.metric, check.value, check.expected,
+                          check.ok ? "ok" : "REGRESSION"});
           ok = ok && check.ok;
         }
         // A stage that fails is a regression whether or not a metric looks at it.
         if (!summary.value("ok", false)) {
-          rows.push_back({entry.name, "stage " + summary.value("failed_stage", std::string("?")), "failed", "ok", "REGRESSION"});
+          rows.push_back({entry.name, "stage " + summary.value("failed_stage", std::string("?")),
+                          "failed", "ok", "REGRESSION"});
           ok = false;
         }
         ok ? ++passed : ++failed;

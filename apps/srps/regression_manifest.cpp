@@ -21,14 +21,16 @@ namespace fs = std::filesystem;
 enum class Comparison { at_least, at_most, yes, within };
 const std::map<std::string, Comparison>& metrics() {
   static const std::map<std::string, Comparison> table{
-      {"min_iou", Comparison::at_least},       {"volume_m3", Comparison::within}, {"min_grasps", Comparison::at_least},
-      {"min_best_epsilon", Comparison::at_least}, {"compiles", Comparison::yes},    {"holds", Comparison::yes},
-      {"min_lift_m", Comparison::at_least},    {"max_place_error_m", Comparison::at_most}};
+      {"min_iou", Comparison::at_least},    {"volume_m3", Comparison::within},
+      {"min_grasps", Comparison::at_least}, {"min_best_epsilon", Comparison::at_least},
+      {"compiles", Comparison::yes},        {"holds", Comparison::yes},
+      {"min_lift_m", Comparison::at_least}, {"max_place_error_m", Comparison::at_most}};
   return table;
 }
 
 [[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& message) {
-  throw std::invalid_argument(file.string() + ":" + std::to_string(node.Mark().line + 1) + ": " + message);
+  throw std::invalid_argument(file.string() + ":" + std::to_string(node.Mark().line + 1) + ": " +
+                              message);
 }
 
 std::string shown(double v) {
@@ -49,26 +51,29 @@ double number(const fs::path& file, const YAML::Node& node, const std::string& f
   return value;
 }
 
-std::vector<double> numbers(const fs::path& file, const YAML::Node& node, std::size_t count, const std::string& field) {
-  if (!node.IsSequence() || node.size() != count) fail(file, node, field + ": expected " + std::to_string(count) + " numbers");
+std::vector<double> numbers(const fs::path& file, const YAML::Node& node, std::size_t count,
+                            const std::string& field) {
+  if (!node.IsSequence() || node.size() != count)
+    fail(file, node, field + ": expected " + std::to_string(count) + " numbers");
   std::vector<double> out;
   for (const auto& item : node) out.push_back(number(file, item, field));
   return out;
 }
 
-double wholeNumber(const fs::path& file, const YAML::Node& node, const std::string& field, double least) {
+double wholeNumber(const fs::path& file, const YAML::Node& node, const std::string& field,
+                   double least) {
   const double value = number(file, node, field);
   if (value != std::floor(value) || value < least || value > 1e15)
     fail(file, node, field + ": expected a whole number ≥ " + shown(least));
   return value;
 }
 
-
 // The stage's result in the summary, or null when it did not run or failed.
 const nlohmann::json* resultOf(const nlohmann::json& summary, const std::string& stage) {
   if (!summary.contains("stages")) return nullptr;
   for (const auto& s : summary["stages"])
-    if (s.value("name", "") == stage && s.value("status", "") == "ok" && s.contains("result")) return &s["result"];
+    if (s.value("name", "") == stage && s.value("status", "") == "ok" && s.contains("result"))
+      return &s["result"];
   return nullptr;
 }
 
@@ -81,7 +86,8 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
   } catch (const YAML::BadFile&) {
     throw std::invalid_argument(file.string() + ": cannot open the manifest");
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw std::invalid_argument(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " +
+                                e.msg);
   }
   if (!root.IsMap() || !root["runs"] || !root["runs"].IsSequence())
     throw std::invalid_argument(file.string() + ": expected a mapping with 'runs', a list of runs");
@@ -91,8 +97,10 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
   for (const YAML::Node& node : root["runs"]) {
     if (!node.IsMap()) fail(file, node, "a run is a mapping (name, dataset, ..., expect)");
     for (const auto& field : node) {
-      static const std::set<std::string> known{"name", "dataset", "scene", "object_pose", "bbox", "seed", "resolution", "expect"};
-      if (!known.count(field.first.Scalar())) fail(file, field.first, "unknown field '" + field.first.Scalar() + "'");
+      static const std::set<std::string> known{"name", "dataset", "scene",      "object_pose",
+                                               "bbox", "seed",    "resolution", "expect"};
+      if (!known.count(field.first.Scalar()))
+        fail(file, field.first, "unknown field '" + field.first.Scalar() + "'");
     }
     RegressionRun run;
     run.source = file.string() + ":" + std::to_string(node.Mark().line + 1);
@@ -100,15 +108,18 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
     run.name = node["name"].Scalar();
     if (run.name.empty() || run.name.find_first_of("/\\") != std::string::npos)
       fail(file, node["name"], "a run's name names its output folder: no slashes, not empty");
-    if (!names.insert(run.name).second) fail(file, node["name"], "two runs are named '" + run.name + "'");
+    if (!names.insert(run.name).second)
+      fail(file, node["name"], "two runs are named '" + run.name + "'");
     const std::string dataset = node["dataset"].Scalar();
     run.demo = dataset == "demo";
     if (!run.demo) run.dataset = (folder / dataset).lexically_normal();
     if (node["scene"]) run.scene = (folder / node["scene"].Scalar()).lexically_normal();
     if (node["object_pose"]) run.object_pose = numbers(file, node["object_pose"], 6, "object_pose");
     if (node["bbox"]) run.bbox = numbers(file, node["bbox"], 6, "bbox");
-    if (node["seed"]) run.seed = static_cast<std::uint64_t>(wholeNumber(file, node["seed"], "seed", 0.0));
-    if (node["resolution"]) run.resolution = static_cast<int>(wholeNumber(file, node["resolution"], "resolution", 8.0));
+    if (node["seed"])
+      run.seed = static_cast<std::uint64_t>(wholeNumber(file, node["seed"], "seed", 0.0));
+    if (node["resolution"])
+      run.resolution = static_cast<int>(wholeNumber(file, node["resolution"], "resolution", 8.0));
     if (node["expect"]) {
       if (!node["expect"].IsMap()) fail(file, node["expect"], "expect: a mapping of metric: value");
       for (const auto& item : node["expect"]) {
@@ -122,11 +133,13 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
         Expectation e;
         e.metric = metric;
         if (kind->second == Comparison::within) {
-          const std::vector<double> pair = numbers(file, item.second, 2, metric + " (value and relative tolerance)");
+          const std::vector<double> pair =
+              numbers(file, item.second, 2, metric + " (value and relative tolerance)");
           e.value = pair[0];
           e.tolerance = pair[1];
         } else if (kind->second == Comparison::yes) {
-          if (item.second.Scalar() != "true") fail(file, item.second, metric + ": only 'true' can be expected");
+          if (item.second.Scalar() != "true")
+            fail(file, item.second, metric + ": only 'true' can be expected");
           e.value = 1.0;
         } else {
           e.value = number(file, item.second, metric);
@@ -139,7 +152,8 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
   return runs;
 }
 
-std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run, const fs::path& out, std::string& why) {
+std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run, const fs::path& out,
+                                                  std::string& why) {
   PipelineOptions options;
   options.out = out;
   options.seed = run.seed;
@@ -182,7 +196,8 @@ std::vector<MetricCheck> checkRun(const RegressionRun& run, const nlohmann::json
     if (e.metric == "compiles") measured = compiled ? 1.0 : 0.0;
     if (e.metric == "holds") measured = simulated && (*simulated)["held"].get<bool>() ? 1.0 : 0.0;
     if (e.metric == "min_lift_m" && simulated) measured = (*simulated)["lifted_m"].get<double>();
-    if (e.metric == "max_place_error_m" && simulated) measured = (*simulated)["place_error_m"].get<double>();
+    if (e.metric == "max_place_error_m" && simulated)
+      measured = (*simulated)["place_error_m"].get<double>();
     switch (metrics().at(e.metric)) {
       case Comparison::at_least:
         check.expected = "≥ " + shown(e.value);

@@ -15,7 +15,8 @@ namespace srps::app {
 // One metric a run must meet: at least, at most, equal to, or within a relative tolerance of a
 // value (docs/pipeline.md, "Regression manifests").
 struct Expectation {
-  std::string metric;  // min_iou, volume_m3, min_grasps, min_best_epsilon, compiles, holds, min_lift_m, max_place_error_m
+  std::string metric;  // min_iou, volume_m3, min_grasps, min_best_epsilon, compiles, holds,
+                       // min_lift_m, max_place_error_m
   double value = 0.0;
   double tolerance = 0.0;  // relative, for volume_m3
 };
@@ -42,7 +43,9 @@ std::vector<RegressionRun> loadManifest(const std::filesystem::path& file);
 
 // The pipeline's options for a run whose outputs go to `out` (its data set rendered there
 // first when it is the demo's). nullopt, with `why`, when the data set is not on this machine.
-std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run, const std::filesystem::path& out, std::string& why);
+std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run,
+                                                  const std::filesystem::path& out,
+                                                  std::string& why);
 
 struct MetricCheck {
   std::string metric;

@@ -7,11 +7,11 @@
 #include "modeling/robots/robot_description.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,7 +31,8 @@ struct RobotOptions {
 };
 
 modeling::Puma560 robotOf(const RobotOptions& options) {
-  return options.robot.empty() ? modeling::Puma560() : modeling::Puma560(modeling::loadDhChain(options.robot));
+  return options.robot.empty() ? modeling::Puma560()
+                               : modeling::Puma560(modeling::loadDhChain(options.robot));
 }
 
 nlohmann::json jointsJson(const modeling::PumaJoints& q) {
@@ -39,16 +40,20 @@ nlohmann::json jointsJson(const modeling::PumaJoints& q) {
 }
 
 nlohmann::json singularityJson(const modeling::SingularityReport& s) {
-  return {{"shoulder", s.shoulder}, {"elbow", s.elbow}, {"wrist", s.wrist},
-          {"shoulder_distance", s.shoulder_distance}, {"elbow_distance", s.elbow_distance},
+  return {{"shoulder", s.shoulder},
+          {"elbow", s.elbow},
+          {"wrist", s.wrist},
+          {"shoulder_distance", s.shoulder_distance},
+          {"elbow_distance", s.elbow_distance},
           {"wrist_measure", s.wrist_measure}};
 }
 
 nlohmann::json solutionJson(const modeling::IkSolution& s) {
   using modeling::ElbowConfig, modeling::ShoulderConfig, modeling::WristConfig;
-  const std::string labels = std::string(s.configuration.shoulder == ShoulderConfig::Left ? "left" : "right") +
-                             (s.configuration.elbow == ElbowConfig::Up ? " elbow-up" : " elbow-down") +
-                             (s.configuration.wrist == WristConfig::NoFlip ? " no-flip" : " flip");
+  const std::string labels =
+      std::string(s.configuration.shoulder == ShoulderConfig::Left ? "left" : "right") +
+      (s.configuration.elbow == ElbowConfig::Up ? " elbow-up" : " elbow-down") +
+      (s.configuration.wrist == WristConfig::NoFlip ? " no-flip" : " flip");
   return {{"q", jointsJson(s.q)},
           {"labels", labels},
           {"within_limits", s.within_limits},
@@ -57,7 +62,8 @@ nlohmann::json solutionJson(const modeling::IkSolution& s) {
 
 modeling::PumaJoints jointsFrom(const std::vector<double>& values, bool degrees) {
   modeling::PumaJoints q;
-  for (int i = 0; i < 6; ++i) q[i] = values[static_cast<std::size_t>(i)] * (degrees ? kDegree : 1.0);
+  for (int i = 0; i < 6; ++i)
+    q[i] = values[static_cast<std::size_t>(i)] * (degrees ? kDegree : 1.0);
   return q;
 }
 
@@ -71,8 +77,9 @@ Eigen::Isometry3d poseFrom(const std::vector<double>& p, bool degrees) {
     return pose;
   }
   if (p.size() != 6)
-    throw std::invalid_argument("robot ik: " + std::to_string(p.size()) +
-                                " numbers: give 16 numbers (a 4×4 matrix, row by row) or X Y Z RX RY RZ");
+    throw std::invalid_argument(
+        "robot ik: " + std::to_string(p.size()) +
+        " numbers: give 16 numbers (a 4×4 matrix, row by row) or X Y Z RX RY RZ");
   const double unit = degrees ? kDegree : 1.0;
   pose.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   pose.linear() = modeling::rotationFromRpy(p[3] * unit, p[4] * unit, p[5] * unit);
@@ -83,18 +90,23 @@ Eigen::Isometry3d poseFrom(const std::vector<double>& p, bool degrees) {
 
 Command addRobotCommand(CLI::App& app) {
   auto options = std::make_shared<RobotOptions>();
-  CLI::App* sub = app.add_subcommand("robot", "PUMA 560 kinematics (standard DH, Corke's parameters)");
+  CLI::App* sub =
+      app.add_subcommand("robot", "PUMA 560 kinematics (standard DH, Corke's parameters)");
   sub->require_subcommand(1);
-  sub->add_option("--robot", options->robot, "robot description YAML (default: the built-in PUMA 560)");
-  CLI::App* fk = sub->add_subcommand("fk", "forward kinematics: the flange pose (4×4, metres) and the link frames");
+  sub->add_option("--robot", options->robot,
+                  "robot description YAML (default: the built-in PUMA 560)");
+  CLI::App* fk = sub->add_subcommand(
+      "fk", "forward kinematics: the flange pose (4×4, metres) and the link frames");
   fk->add_option("Q", options->joints, "six joint values (rad, or deg with --degrees)")
       ->required()
       ->expected(6)
       ->check(finite());
   CLI::App* ik = sub->add_subcommand(
-      "ik", "inverse kinematics of a flange pose: every solution within the joint limits, of the eight");
-  ik->add_option("POSE", options->pose,
-                 "16 numbers (4×4, row by row) or X Y Z (m) RX RY RZ (rad, fixed axes X then Y then Z)")
+      "ik",
+      "inverse kinematics of a flange pose: every solution within the joint limits, of the eight");
+  ik->add_option(
+        "POSE", options->pose,
+        "16 numbers (4×4, row by row) or X Y Z (m) RX RY RZ (rad, fixed axes X then Y then Z)")
       ->required()
       ->expected(6, 16)
       ->check(finite());
@@ -133,7 +145,8 @@ Command addRobotCommand(CLI::App& app) {
                        {"solutions", solutions},
                        {"all_solutions", all}};
     if (!options->near.empty()) {
-      const auto nearest = robot.nearestSolution(target, jointsFrom(options->near, options->degrees));
+      const auto nearest =
+          robot.nearestSolution(target, jointsFrom(options->near, options->degrees));
       out["nearest"] = nearest.solution ? solutionJson(*nearest.solution) : nlohmann::json(nullptr);
       out["nearest_status"] = std::string(modeling::describe(nearest.status));
     }

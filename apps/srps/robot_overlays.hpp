@@ -26,7 +26,7 @@ struct OverlayContent {
 };
 
 struct OverlayPictures {
-  std::vector<perception::ColorImage> images;  // view by view, frame by frame
+  std::vector<perception::ColorImage> images;      // view by view, frame by frame
   nlohmann::json views = nlohmann::json::array();  // per picture: image, out, pixels drawn, frame
 };
 
@@ -34,10 +34,11 @@ struct OverlayPictures {
 // photograph under the content drawn through its camera (lens distortion, z-buffer,
 // transparency, outlines), captioned with the view's name and the frame's command and line.
 // Progress goes to stderr.
-OverlayPictures drawOverlays(const std::vector<perception::View>& views, const OverlayContent& content,
-                             const std::filesystem::path& folder);
+OverlayPictures drawOverlays(const std::vector<perception::View>& views,
+                             const OverlayContent& content, const std::filesystem::path& folder);
 
 // The pictures as thumbnails `cell_width` wide on a grid.
-perception::ColorImage contactSheet(const std::vector<perception::ColorImage>& pictures, int cell_width);
+perception::ColorImage contactSheet(const std::vector<perception::ColorImage>& pictures,
+                                    int cell_width);
 
 }  // namespace srps::app

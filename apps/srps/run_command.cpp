@@ -36,18 +36,21 @@ Command addRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand(
       "run",
-      "Run an SRPS program on the simulated PUMA 560 and hand in a scene: parse, check, then move with "
+      "Run an SRPS program on the simulated PUMA 560 and hand in a scene: parse, check, then move "
+      "with "
       "collision checks, contact forces (eq. 2) and holding; a JSON summary on stdout, errors as "
       "file:line:col on stderr; exit 1 on any error");
   sub->add_option("PROGRAM", options->program, "SRPS program (.srps)")->required();
   sub->add_option("--scene", options->scene, "scene description (YAML)")->required();
-  sub->add_option("--trace", options->trace, "write the trace (JSON: one entry per step) to this file");
+  sub->add_option("--trace", options->trace,
+                  "write the trace (JSON: one entry per step) to this file");
   addPlanningOptions(*sub, options->planning);
 
   auto run = [options]() {
     if (!options->trace.empty()) checkOutputFile(options->trace);
     const modeling::Scene scene = modeling::loadScene(options->scene);
-    std::optional<control::Program> program = parseAndCheck(options->program, scene, robotForScene(scene));
+    std::optional<control::Program> program =
+        parseAndCheck(options->program, scene, robotForScene(scene));
     if (!program) return 1;
     std::size_t high_level = 0;
     for (const auto& statement : program->statements) high_level += control::isHighLevel(statement);
@@ -57,12 +60,16 @@ Command addRunCommand(CLI::App& app) {
                 << " high-level lines (GOIN, GRASPIN): compiling it first\n";
       const control::CompileResult compiled = compileInScene(*program, scene, options->planning);
       if (!compiled.ok()) {
-        for (const auto& w : compiled.run.warnings) std::cerr << control::formatRunWarning(w) << '\n';
+        for (const auto& w : compiled.run.warnings)
+          std::cerr << control::formatRunWarning(w) << '\n';
         std::cerr << control::formatRunError(*compiled.run.error) << '\n';
         return 1;
       }
-      control::ParseResult reparsed = control::parseProgram(control::printCompiledProgram(*program, compiled), options->program + " (compiled)");
-      if (!reparsed.ok()) throw std::logic_error("the compiled program does not parse: " + control::formatDiagnostic(reparsed.diagnostics.front()));
+      control::ParseResult reparsed = control::parseProgram(
+          control::printCompiledProgram(*program, compiled), options->program + " (compiled)");
+      if (!reparsed.ok())
+        throw std::logic_error("the compiled program does not parse: " +
+                               control::formatDiagnostic(reparsed.diagnostics.front()));
       program = std::move(reparsed.program);
     }
     control::SimulationOptions simulation;
@@ -74,17 +81,22 @@ Command addRunCommand(CLI::App& app) {
 
     const nlohmann::json steps = traceJson(simulator.trace());
     if (!options->trace.empty())
-      modeling::writeFileAtomically(options->trace,
-                                    nlohmann::json{{"program", options->program}, {"scene", options->scene}, {"steps", steps}}.dump(1) + "\n");
+      modeling::writeFileAtomically(
+          options->trace,
+          nlohmann::json{{"program", options->program}, {"scene", options->scene}, {"steps", steps}}
+                  .dump(1) +
+              "\n");
     nlohmann::json warnings = nlohmann::json::array();
     for (const auto& w : result.warnings) warnings.push_back(control::formatRunWarning(w));
     nlohmann::json objects_out = nlohmann::json::array();
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
-      objects_out.push_back({{"name", scene.objects[i].name}, {"position", vec(simulator.objectPose(i).translation())}});
+      objects_out.push_back({{"name", scene.objects[i].name},
+                             {"position", vec(simulator.objectPose(i).translation())}});
     emitJson({{"program", options->program},
               {"scene", options->scene},
               {"ok", result.ok()},
-              {"error", result.error ? nlohmann::json(control::formatRunError(*result.error)) : nlohmann::json(nullptr)},
+              {"error", result.error ? nlohmann::json(control::formatRunError(*result.error))
+                                     : nlohmann::json(nullptr)},
               {"warnings", warnings},
               {"statements_run", result.statements_run},
               {"steps", simulator.trace().size()},

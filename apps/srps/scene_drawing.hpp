@@ -21,8 +21,8 @@ struct SceneDrawing {
 
 // The support box (a half-space table is not drawn), the obstacles and the objects, each object
 // at `object_poses[i]` (its scene pose when the list is shorter).
-void drawScene(const modeling::Scene& scene, const std::vector<Eigen::Isometry3d>& object_poses, double alpha,
-               SceneDrawing& drawing);
+void drawScene(const modeling::Scene& scene, const std::vector<Eigen::Isometry3d>& object_poses,
+               double alpha, SceneDrawing& drawing);
 
 // The arm's link capsules, the palm, phalanges and fingertips at a configuration.
 void drawRobot(const modeling::RobotModel& robot, const modeling::PumaJoints& arm,

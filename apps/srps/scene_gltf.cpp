@@ -14,7 +14,8 @@
 namespace srps::app {
 namespace {
 
-// Appends `count` values of `size` bytes to the buffer, 4-byte aligned, as a buffer view; its index.
+// Appends `count` values of `size` bytes to the buffer, 4-byte aligned, as a buffer view; its
+// index.
 int addView(tinygltf::Model& model, const void* data, std::size_t bytes, int target) {
   std::vector<unsigned char>& buffer = model.buffers.front().data;
   while (buffer.size() % 4 != 0) buffer.push_back(0);
@@ -31,20 +32,24 @@ int addView(tinygltf::Model& model, const void* data, std::size_t bytes, int tar
 
 int addMesh(tinygltf::Model& model, const modeling::Mesh& mesh, int material) {
   std::vector<float> positions;
-  std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
+  std::vector<double> lo(3, std::numeric_limits<double>::infinity()),
+      hi(3, -std::numeric_limits<double>::infinity());
   for (const Eigen::Vector3d& v : mesh.vertices)
     for (int a = 0; a < 3; ++a) {
       const float value = static_cast<float>(v[a]);
       positions.push_back(value);
-      lo[static_cast<std::size_t>(a)] = std::min(lo[static_cast<std::size_t>(a)], static_cast<double>(value));
-      hi[static_cast<std::size_t>(a)] = std::max(hi[static_cast<std::size_t>(a)], static_cast<double>(value));
+      lo[static_cast<std::size_t>(a)] =
+          std::min(lo[static_cast<std::size_t>(a)], static_cast<double>(value));
+      hi[static_cast<std::size_t>(a)] =
+          std::max(hi[static_cast<std::size_t>(a)], static_cast<double>(value));
     }
   std::vector<std::uint32_t> indices;
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) indices.push_back(static_cast<std::uint32_t>(t[k]));
 
   tinygltf::Accessor position;
-  position.bufferView = addView(model, positions.data(), positions.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+  position.bufferView = addView(model, positions.data(), positions.size() * sizeof(float),
+                                TINYGLTF_TARGET_ARRAY_BUFFER);
   position.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
   position.count = mesh.vertices.size();
   position.type = TINYGLTF_TYPE_VEC3;
@@ -54,7 +59,8 @@ int addMesh(tinygltf::Model& model, const modeling::Mesh& mesh, int material) {
   const int position_index = static_cast<int>(model.accessors.size()) - 1;
 
   tinygltf::Accessor index;
-  index.bufferView = addView(model, indices.data(), indices.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  index.bufferView = addView(model, indices.data(), indices.size() * sizeof(std::uint32_t),
+                             TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   index.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   index.count = indices.size();
   index.type = TINYGLTF_TYPE_SCALAR;
@@ -80,14 +86,17 @@ std::string gltfBinary(const std::vector<GltfGroup>& groups) {
   model.buffers.emplace_back();
   std::map<std::tuple<int, int, int, int>, int> materials;
   const auto materialFor = [&](const perception::Rgb& colour, double alpha) {
-    const auto key = std::make_tuple(int(colour.r), int(colour.g), int(colour.b), static_cast<int>(std::lround(alpha * 255)));
+    const auto key = std::make_tuple(int(colour.r), int(colour.g), int(colour.b),
+                                     static_cast<int>(std::lround(alpha * 255)));
     const auto found = materials.find(key);
     if (found != materials.end()) return found->second;
     tinygltf::Material material;
-    material.name = "rgb " + std::to_string(colour.r) + " " + std::to_string(colour.g) + " " + std::to_string(colour.b);
+    material.name = "rgb " + std::to_string(colour.r) + " " + std::to_string(colour.g) + " " +
+                    std::to_string(colour.b);
     // glTF's base colour is linear; the drawing's colours are sRGB.
     const auto linear = [](std::uint8_t c) { return std::pow(c / 255.0, 2.2); };
-    material.pbrMetallicRoughness.baseColorFactor = {linear(colour.r), linear(colour.g), linear(colour.b), alpha};
+    material.pbrMetallicRoughness.baseColorFactor = {linear(colour.r), linear(colour.g),
+                                                     linear(colour.b), alpha};
     material.pbrMetallicRoughness.metallicFactor = 0.0;
     material.pbrMetallicRoughness.roughnessFactor = 0.8;
     material.doubleSided = true;
@@ -125,7 +134,8 @@ std::string gltfBinary(const std::vector<GltfGroup>& groups) {
 
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw std::runtime_error("scene.glb: TinyGLTF could not write the scene");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw std::runtime_error("scene.glb: TinyGLTF could not write the scene");
   return out.str();
 }
 

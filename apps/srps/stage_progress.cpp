@@ -24,8 +24,10 @@ void StageProgress::operator()(const std::string& stage, double fraction) {
   if (percent == percent_) return;
   percent_ = percent;
   const int width = 30, filled = static_cast<int>(fraction * width + 0.5);
-  std::cerr << "\r" << prefix_ << stage << " [" << std::string(static_cast<std::size_t>(filled), '#')
-            << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << percent << "%" << std::flush;
+  std::cerr << "\r" << prefix_ << stage << " ["
+            << std::string(static_cast<std::size_t>(filled), '#')
+            << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << percent << "%"
+            << std::flush;
   drawn_ = true;
 }
 

@@ -30,6 +30,7 @@ struct RobotFrame {
 std::vector<RobotFrame> traceKeyFrames(const nlohmann::json& steps, const std::string& where);
 
 // 12 hand joint values (finger by finger) as a configuration; `where` names them in errors.
-modeling::HandConfiguration handFromValues(const std::vector<double>& values, const std::string& where);
+modeling::HandConfiguration handFromValues(const std::vector<double>& values,
+                                           const std::string& where);
 
 }  // namespace srps::app

@@ -25,7 +25,8 @@ std::optional<Cap> capOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return Cap{c, a.dot(c)};
 }
 
-std::optional<Cap> capOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+std::optional<Cap> capOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c) {
   Eigen::Vector3d n = (b - a).cross(c - a);
   if (n.norm() < 1e-15) return std::nullopt;
   n.normalize();
@@ -59,7 +60,8 @@ std::optional<Cap> smallestCap(const std::vector<Eigen::Vector3d>& u) {
 
 // Signed solid angle of the spherical triangle (m, a, b) of unit vectors (Van Oosterom and
 // Strackee): positive when a→b turns counter-clockwise seen from outside along m.
-double signedSolidAngle(const Eigen::Vector3d& m, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double signedSolidAngle(const Eigen::Vector3d& m, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b) {
   return 2.0 * std::atan2(m.dot(a.cross(b)), 1.0 + m.dot(a) + m.dot(b) + a.dot(b));
 }
 
@@ -86,7 +88,8 @@ std::vector<ConcaveCorner> findConcaveCorners(const Mesh& mesh, const MeshTopolo
   std::vector<int> fan(start[n]);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) fan[fill[static_cast<std::size_t>(mesh.triangles[t][k])]++] = static_cast<int>(t);
+    for (int k = 0; k < 3; ++k)
+      fan[fill[static_cast<std::size_t>(mesh.triangles[t][k])]++] = static_cast<int>(t);
 
   const double min_sine = std::sin(options.min_edge_elevation);
   std::vector<ConcaveCorner> corners;
@@ -127,7 +130,8 @@ std::vector<ConcaveCorner> findConcaveCorners(const Mesh& mesh, const MeshTopolo
       if (a && b) solid_angle += signedSolidAngle(cap->centre, *a, *b);
     }
     if (!(solid_angle > 0.0)) continue;
-    corners.push_back({static_cast<int>(v), p, vertex_normals[v], cap->centre, std::asin(std::min(1.0, lowest))});
+    corners.push_back(
+        {static_cast<int>(v), p, vertex_normals[v], cap->centre, std::asin(std::min(1.0, lowest))});
   }
   return corners;
 }

@@ -27,7 +27,8 @@ struct Mesh {
   }
   // Un-normalised face normal: its length is twice the triangle's area.
   Eigen::Vector3d areaNormal(std::size_t triangle) const {
-    return (corner(triangle, 1) - corner(triangle, 0)).cross(corner(triangle, 2) - corner(triangle, 0));
+    return (corner(triangle, 1) - corner(triangle, 0))
+        .cross(corner(triangle, 2) - corner(triangle, 0));
   }
 };
 

@@ -32,7 +32,8 @@ Mesh readStl(const std::string& path, std::string_view bytes);
 inline std::string nonFiniteDefect(const Eigen::Vector3d& v) {
   for (int k = 0; k < 3; ++k) {
     if (std::isnan(v[k])) return "a non-finite coordinate (nan)";
-    if (std::isinf(v[k])) return v[k] > 0 ? "a non-finite coordinate (inf)" : "a non-finite coordinate (-inf)";
+    if (std::isinf(v[k]))
+      return v[k] > 0 ? "a non-finite coordinate (inf)" : "a non-finite coordinate (-inf)";
   }
   return {};
 }
@@ -44,7 +45,8 @@ inline std::string coordinateDefect(const Eigen::Vector3d& v) {
   for (int k = 0; k < 3; ++k) {
     if (std::abs(v[k]) > kMaxMeshCoordinate) {
       char text[64];
-      std::snprintf(text, sizeof text, "a coordinate beyond %.0e in magnitude (%.3g)", kMaxMeshCoordinate, v[k]);
+      std::snprintf(text, sizeof text, "a coordinate beyond %.0e in magnitude (%.3g)",
+                    kMaxMeshCoordinate, v[k]);
       return text;
     }
   }

@@ -88,7 +88,8 @@ std::size_t makeWellComposed(VoxelGrid& grid) {
   const auto index = [&](int i, int j, int k) {
     return static_cast<std::size_t>(i) +
            static_cast<std::size_t>(grid.nx) *
-               (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * static_cast<std::size_t>(k));
+               (static_cast<std::size_t>(j) +
+                static_cast<std::size_t>(grid.ny) * static_cast<std::size_t>(k));
   };
   using Cells = std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>>;
   std::vector<std::size_t> next;
@@ -128,8 +129,10 @@ std::size_t makeWellComposed(VoxelGrid& grid) {
         ++filled;
         cellsAround(x, y, z, [&](int ci, int cj, int ck) {
           const std::size_t changed = index(ci, cj, ck);
-          if (changed > cell) pass.push(changed);
-          else next.push_back(changed);
+          if (changed > cell)
+            pass.push(changed);
+          else
+            next.push_back(changed);
         });
       });
     }
@@ -223,8 +226,9 @@ Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
 
 std::size_t keepLargestComponent(VoxelGrid& grid) {
   const auto index = [&](int i, int j, int k) {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(grid.nx) *
-                                             (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * k);
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(grid.nx) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * k);
   };
   std::vector<int> label(grid.occupied.size(), -1);
   std::vector<std::size_t> sizes;
@@ -245,14 +249,16 @@ std::size_t keepLargestComponent(VoxelGrid& grid) {
             for (int dy = -1; dy <= 1; ++dy)
               for (int dx = -1; dx <= 1; ++dx) {
                 const Eigen::Vector3i n = v + Eigen::Vector3i(dx, dy, dz);
-                if (!grid.at(n.x(), n.y(), n.z()) || label[index(n.x(), n.y(), n.z())] >= 0) continue;
+                if (!grid.at(n.x(), n.y(), n.z()) || label[index(n.x(), n.y(), n.z())] >= 0)
+                  continue;
                 label[index(n.x(), n.y(), n.z())] = component;
                 stack.push_back(n);
               }
         }
       }
   if (sizes.size() <= 1) return 0;
-  const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  const int largest =
+      static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   std::size_t removed = 0;
   for (std::size_t v = 0; v < label.size(); ++v)
     if (label[v] >= 0 && label[v] != largest) {

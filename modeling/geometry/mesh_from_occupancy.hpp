@@ -39,7 +39,7 @@ struct OccupancyMeshOptions {
   int smoothing_iterations = 10;  // Taubin iterations; 0 keeps the voxel staircase
   double taubin_lambda = 0.5;
   double taubin_mu = -0.53;
-  std::size_t target_triangles = 0;  // 0: no decimation
+  std::size_t target_triangles = 0;     // 0: no decimation
   bool largest_component_only = false;  // keepLargestComponent first
 };
 
@@ -57,7 +57,8 @@ struct OccupancyMeshReport {
 
 // Well-composed fill, voxel surface, Taubin smoothing, decimation, orientOutward, and a check by
 // analyzeTopology and findSelfIntersections reported in `report` (smoothing and decimation move
-// vertices, so a closed manifold result can still cross itself where the model is thin). An empty grid gives an empty mesh.
+// vertices, so a closed manifold result can still cross itself where the model is thin). An empty
+// grid gives an empty mesh.
 Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options = {},
                        OccupancyMeshReport* report = nullptr);
 

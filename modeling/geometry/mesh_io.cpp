@@ -217,7 +217,8 @@ Mesh loadMesh(const std::filesystem::path& path) {
   const std::string shown = path.string();
   // A folder or a device is no mesh, and /dev/zero would be read without end; 512 MiB holds a
   // binary mesh of some 20 million triangles.
-  if (auto problem = inputFileProblem(path, "mesh file", std::uintmax_t{512} << 20)) throw MeshFileError(*problem);
+  if (auto problem = inputFileProblem(path, "mesh file", std::uintmax_t{512} << 20))
+    throw MeshFileError(*problem);
   const std::string ext = lowerExtension(path);
   Mesh (*reader)(const std::string&, std::string_view) = nullptr;
   if (ext == ".off") {

@@ -17,7 +17,8 @@ template <typename Describe>
 std::string listed(const std::string& what, const std::vector<int>& items, Describe describe) {
   std::ostringstream out;
   out << items.size() << ' ' << what << ": ";
-  for (std::size_t i = 0; i < items.size() && i < kExamples; ++i) out << (i ? ", " : "") << describe(items[i]);
+  for (std::size_t i = 0; i < items.size() && i < kExamples; ++i)
+    out << (i ? ", " : "") << describe(items[i]);
   if (items.size() > kExamples) out << " and " << items.size() - kExamples << " more";
   return out.str();
 }
@@ -55,25 +56,33 @@ MeshReport inspectMesh(Mesh& mesh, const ConcaveCornerOptions& corner_options) {
   auto edge = [&](int e) { return edgeName(topo, e); };
   if (mesh.empty()) report.defects.push_back("the mesh has no triangles");
   if (!topo.boundary_edges.empty())
-    report.defects.push_back(listed("boundary edges (the surface is open)", topo.boundary_edges, edge));
+    report.defects.push_back(
+        listed("boundary edges (the surface is open)", topo.boundary_edges, edge));
   if (!topo.nonmanifold_edges.empty())
-    report.defects.push_back(listed("non-manifold edges (shared by three or more triangles)", topo.nonmanifold_edges, edge));
+    report.defects.push_back(listed("non-manifold edges (shared by three or more triangles)",
+                                    topo.nonmanifold_edges, edge));
   if (!report.orientable)
-    report.defects.push_back(listed("edges whose triangles cannot be wound consistently (non-orientable)",
-                                    topo.misoriented_edges, edge));
+    report.defects.push_back(
+        listed("edges whose triangles cannot be wound consistently (non-orientable)",
+               topo.misoriented_edges, edge));
   if (!topo.degenerate_triangles.empty())
-    report.defects.push_back(listed("degenerate triangles (repeated vertex or zero area)", topo.degenerate_triangles,
+    report.defects.push_back(listed("degenerate triangles (repeated vertex or zero area)",
+                                    topo.degenerate_triangles,
                                     [](int t) { return "triangle " + std::to_string(t); }));
   if (crossings.count > 0) {
     std::ostringstream out;
-    out << crossings.count << " pairs of self-intersecting triangles (the surface crosses itself): ";
+    out << crossings.count
+        << " pairs of self-intersecting triangles (the surface crosses itself): ";
     for (std::size_t i = 0; i < crossings.first_pairs.size(); ++i)
-      out << (i ? ", " : "") << "triangles " << crossings.first_pairs[i].first << " and " << crossings.first_pairs[i].second;
-    if (crossings.count > crossings.first_pairs.size()) out << " and " << crossings.count - crossings.first_pairs.size() << " more";
+      out << (i ? ", " : "") << "triangles " << crossings.first_pairs[i].first << " and "
+          << crossings.first_pairs[i].second;
+    if (crossings.count > crossings.first_pairs.size())
+      out << " and " << crossings.count - crossings.first_pairs.size() << " more";
     report.defects.push_back(out.str());
   }
 
-  report.concave_corners = findConcaveCorners(mesh, topo, areaWeightedVertexNormals(mesh), corner_options);
+  report.concave_corners =
+      findConcaveCorners(mesh, topo, areaWeightedVertexNormals(mesh), corner_options);
   return report;
 }
 

@@ -18,17 +18,18 @@ struct MeshReport {
   bool closed = false;
   bool manifold = false;
   bool orientable = true;
-  std::size_t components = 0;  // pieces of surface connected through shared edges (a cavity's is one)
+  std::size_t components =
+      0;  // pieces of surface connected through shared edges (a cavity's is one)
   std::size_t boundary_edges = 0;
   std::size_t nonmanifold_edges = 0;
   std::size_t flipped_triangles = 0;  // re-wound to make the orientation consistent and outward
   std::vector<int> degenerate_triangles;
   std::size_t self_intersections = 0;  // pairs of triangles that cross (findSelfIntersections)
-  std::optional<double> volume;       // only for a closed, orientable mesh
+  std::optional<double> volume;        // only for a closed, orientable mesh
   double area = 0.0;
   AlignedBox bbox;
   std::vector<ConcaveCorner> concave_corners;
-  std::vector<std::string> defects;   // one line per kind of defect, with the first elements
+  std::vector<std::string> defects;  // one line per kind of defect, with the first elements
 };
 
 // Orients `mesh` outward (in place) and reports on it.

@@ -33,9 +33,10 @@ std::optional<SurfaceMesh> surfaceMesh(const Mesh& mesh, const std::vector<Point
   SurfaceMesh surface;
   for (const Point& p : points) surface.add_vertex(p);
   for (const Eigen::Vector3i& t : mesh.triangles) {
-    const auto face = surface.add_face(SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[0])),
-                                       SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[1])),
-                                       SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[2])));
+    const auto face =
+        surface.add_face(SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[0])),
+                         SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[1])),
+                         SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[2])));
     if (face == SurfaceMesh::null_face()) return std::nullopt;
   }
   return surface;
@@ -55,8 +56,8 @@ std::vector<TrianglePair> onSurfaceMesh(const SurfaceMesh& surface) {
 // PMP's test of a face pair (self_intersections.h, do_faces_intersect) with adjacency read from
 // shared vertex indices instead of halfedges, so that it holds on meshes no halfedge structure
 // can represent.
-bool trianglesIntersect(const std::array<Point, 3>& p, const Eigen::Vector3i& s, const std::array<Point, 3>& q,
-                        const Eigen::Vector3i& t) {
+bool trianglesIntersect(const std::array<Point, 3>& p, const Eigen::Vector3i& s,
+                        const std::array<Point, 3>& q, const Eigen::Vector3i& t) {
   std::array<int, 3> shared_in_s{}, shared_in_t{};
   int shared = 0;
   for (int i = 0; i < 3; ++i)
@@ -78,7 +79,8 @@ bool trianglesIntersect(const std::array<Point, 3>& p, const Eigen::Vector3i& s,
     const int i = shared_in_s[0], j = shared_in_t[0];
     const Kernel::Segment_3 opposite_in_first(p[(i + 1) % 3], p[(i + 2) % 3]);
     const Kernel::Segment_3 opposite_in_second(q[(j + 1) % 3], q[(j + 2) % 3]);
-    return CGAL::do_intersect(first, opposite_in_second) || CGAL::do_intersect(second, opposite_in_first);
+    return CGAL::do_intersect(first, opposite_in_second) ||
+           CGAL::do_intersect(second, opposite_in_first);
   }
   return CGAL::do_intersect(first, second);
 }
@@ -86,10 +88,13 @@ bool trianglesIntersect(const std::array<Point, 3>& p, const Eigen::Vector3i& s,
 // The same search as PMP's on the triangles as a soup: boxes of the non-degenerate triangles
 // (CGAL's box intersection), then the exact test of each pair of overlapping boxes.
 std::vector<TrianglePair> onSoup(const Mesh& mesh, const std::vector<Point>& points) {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+  using Box =
+      CGAL::Box_intersection_d::Box_with_info_d<double, 3, int,
+                                                CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
   auto corners = [&](int t) {
     const Eigen::Vector3i& tri = mesh.triangles[static_cast<std::size_t>(t)];
-    return std::array<Point, 3>{points[static_cast<std::size_t>(tri[0])], points[static_cast<std::size_t>(tri[1])],
+    return std::array<Point, 3>{points[static_cast<std::size_t>(tri[0])],
+                                points[static_cast<std::size_t>(tri[1])],
                                 points[static_cast<std::size_t>(tri[2])]};
   };
   std::vector<Box> boxes;
@@ -110,7 +115,8 @@ std::vector<TrianglePair> onSoup(const Mesh& mesh, const std::vector<Point>& poi
       pairs.emplace_back(s, t);
   };
   constexpr std::ptrdiff_t kCutoff = 2000;  // PMP's: below it, boxes are compared all against all
-  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(box_pointers.begin(), box_pointers.end(), test, kCutoff);
+  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(box_pointers.begin(), box_pointers.end(),
+                                                      test, kCutoff);
   return pairs;
 }
 

@@ -12,8 +12,9 @@ namespace srps::modeling {
 // solid: its signed volume, its inside/outside tests and the planner's grasp stars all assume
 // that the triangles meet only along shared edges and at shared vertices.
 struct SelfIntersections {
-  std::size_t count = 0;                        // pairs of triangles that intersect
-  std::vector<std::pair<int, int>> first_pairs;  // the smallest pairs (a < b), ascending, at most the limit asked
+  std::size_t count = 0;  // pairs of triangles that intersect
+  std::vector<std::pair<int, int>>
+      first_pairs;  // the smallest pairs (a < b), ascending, at most the limit asked
 };
 
 // Two triangles intersect when they share a point other than through a common edge or vertex:

@@ -116,7 +116,8 @@ OrientationReport orientOutward(Mesh& mesh) {
       for (const auto& [n, e] : neighbours[t]) {
         const auto& edge = topo.edges[e];
         // Consistent winding: the two triangles run their shared edge in opposite directions.
-        const bool want_flip = forward(t, edge.a, edge.b) == runsForward(mesh.triangles[n], edge.a, edge.b);
+        const bool want_flip =
+            forward(t, edge.a, edge.b) == runsForward(mesh.triangles[n], edge.a, edge.b);
         if (!seen[n]) {
           seen[n] = 1;
           flip[n] = want_flip;
@@ -149,7 +150,8 @@ OrientationReport orientOutward(Mesh& mesh) {
   }
   std::vector<char> reverse(topo.components, 0);
   const bool nested_possible = topo.components > 1;
-  const bool any_open = std::find(component_closed.begin(), component_closed.end(), 0) != component_closed.end();
+  const bool any_open =
+      std::find(component_closed.begin(), component_closed.end(), 0) != component_closed.end();
   std::unique_ptr<RayCaster> caster;
   if (nested_possible || any_open) caster = std::make_unique<RayCaster>(mesh);
   // Open components (a scan with holes, a model missing a face): each triangle's normal votes by
@@ -158,7 +160,8 @@ OrientationReport orientOutward(Mesh& mesh) {
   if (any_open) {
     std::vector<std::vector<int>> members(topo.components);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      if (!component_closed[topo.component_of_triangle[t]]) members[topo.component_of_triangle[t]].push_back(static_cast<int>(t));
+      if (!component_closed[topo.component_of_triangle[t]])
+        members[topo.component_of_triangle[t]].push_back(static_cast<int>(t));
     const double offset = 1e-7 * (box.max - box.min).norm();
     for (int c = 0; c < topo.components; ++c) {
       if (component_closed[c] || members[c].empty()) continue;
@@ -169,7 +172,8 @@ OrientationReport orientOutward(Mesh& mesh) {
         const Eigen::Vector3d area_normal = mesh.areaNormal(static_cast<std::size_t>(t));
         if (!(area_normal.norm() > 0.0)) continue;
         const Eigen::Vector3d n = area_normal.normalized();
-        const Eigen::Vector3d from = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0 + offset * n;
+        const Eigen::Vector3d from =
+            (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0 + offset * n;
         const Eigen::Vector3d dir = n + 0.01 * Eigen::Vector3d(0.5773, 0.5774, 0.5775);
         const std::size_t crossings = caster->allHits(from, dir).size();
         (crossings % 2 == 1 ? inward : outward) += 1;
@@ -182,9 +186,11 @@ OrientationReport orientOutward(Mesh& mesh) {
     int depth = 0;  // how many other closed components enclose this one
     if (nested_possible) {
       const int t = probe[c];
-      const Eigen::Vector3d from = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+      const Eigen::Vector3d from =
+          (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
       // An irrational-looking direction avoids grazing edges of axis-aligned models.
-      const Eigen::Vector3d dir = Eigen::Vector3d(0.5773, 0.5774, 0.5775) + 0.01 * mesh.areaNormal(t).normalized();
+      const Eigen::Vector3d dir =
+          Eigen::Vector3d(0.5773, 0.5774, 0.5775) + 0.01 * mesh.areaNormal(t).normalized();
       std::vector<int> crossings(topo.components, 0);
       for (const RayHit& hit : caster->allHits(from, dir))
         ++crossings[topo.component_of_triangle[hit.triangle]];
@@ -195,8 +201,10 @@ OrientationReport orientOutward(Mesh& mesh) {
     reverse[c] = (volume[c] < 0.0) != cavity;
   }
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (reverse[topo.component_of_triangle[t]]) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
-    if (reverse[topo.component_of_triangle[t]] != static_cast<bool>(flip[t])) ++report.flipped_triangles;
+    if (reverse[topo.component_of_triangle[t]])
+      std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+    if (reverse[topo.component_of_triangle[t]] != static_cast<bool>(flip[t]))
+      ++report.flipped_triangles;
   }
   return report;
 }

@@ -18,11 +18,11 @@ struct MeshTopology {
   };
   std::vector<Edge> edges;
 
-  std::vector<int> degenerate_triangles;  // a repeated vertex or (near) zero area
-  std::vector<int> boundary_edges;        // indices into `edges` with one triangle
-  std::vector<int> nonmanifold_edges;     // indices into `edges` with three or more triangles
-  std::vector<int> misoriented_edges;     // two triangles that run the edge the same way
-  std::vector<int> component_of_triangle; // connected through shared edges
+  std::vector<int> degenerate_triangles;   // a repeated vertex or (near) zero area
+  std::vector<int> boundary_edges;         // indices into `edges` with one triangle
+  std::vector<int> nonmanifold_edges;      // indices into `edges` with three or more triangles
+  std::vector<int> misoriented_edges;      // two triangles that run the edge the same way
+  std::vector<int> component_of_triangle;  // connected through shared edges
   int components = 0;
 
   bool closed() const { return boundary_edges.empty() && nonmanifold_edges.empty(); }

@@ -165,8 +165,8 @@ Header readHeader(const std::string& path, std::string_view bytes, TextCursor& i
   // skipping 2e13 of them would never end.
   for (const Element& element : header.elements) {
     if (element.properties.empty() && element.count > 0)
-      throwMeshError(cat(path, ":", element.line, ": element '", element.name, "' has ", element.count,
-                         " entries but no properties"));
+      throwMeshError(cat(path, ":", element.line, ": element '", element.name, "' has ",
+                         element.count, " entries but no properties"));
   }
   return header;
 }

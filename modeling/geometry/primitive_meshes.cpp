@@ -23,8 +23,8 @@ Mesh makeIcosphere(const Eigen::Vector3d& centre, double radius, int subdivision
     throw std::invalid_argument("makeIcosphere: radius must be positive and subdivisions in 0..9");
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   Mesh mesh;
-  mesh.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  mesh.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (auto& v : mesh.vertices) v.normalize();
   mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
@@ -41,7 +41,8 @@ Mesh makeIcosphere(const Eigen::Vector3d& centre, double radius, int subdivision
     std::vector<Eigen::Vector3i> finer;
     finer.reserve(mesh.triangles.size() * 4);
     for (const auto& tri : mesh.triangles) {
-      const int ab = middle(tri[0], tri[1]), bc = middle(tri[1], tri[2]), ca = middle(tri[2], tri[0]);
+      const int ab = middle(tri[0], tri[1]), bc = middle(tri[1], tri[2]),
+                ca = middle(tri[2], tri[0]);
       finer.emplace_back(tri[0], ab, ca);
       finer.emplace_back(tri[1], bc, ab);
       finer.emplace_back(tri[2], ca, bc);

@@ -34,7 +34,8 @@ struct VoxelGrid {
     if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return false;
     return occupied[static_cast<std::size_t>(i) +
                     static_cast<std::size_t>(nx) *
-                        (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * static_cast<std::size_t>(k))];
+                        (static_cast<std::size_t>(j) +
+                         static_cast<std::size_t>(ny) * static_cast<std::size_t>(k))];
   }
   void set(int i, int j, int k, bool value);
 };

@@ -260,7 +260,8 @@ std::vector<unsigned> mortonOrder(const Mesh& mesh, const Vector3d& lower, const
     const Vector3d centroid = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
     const Vector3d unit = ((centroid - lower).cwiseQuotient(extent)).cwiseMax(0.0).cwiseMin(1.0);
     std::uint64_t code = 0;
-    for (int k = 0; k < 3; ++k) code |= spreadBits(static_cast<std::uint64_t>(unit[k] * kCells)) << k;
+    for (int k = 0; k < 3; ++k)
+      code |= spreadBits(static_cast<std::uint64_t>(unit[k] * kCells)) << k;
     keyed[t] = {code, static_cast<unsigned>(t)};
   }
   std::sort(keyed.begin(), keyed.end());
@@ -400,9 +401,11 @@ struct RayCaster::Impl {
   // each other in space are near each other in corners_: a closest-point query reads a hundred or
   // so faces around the query, which then share cache lines (in mesh order they are scattered
   // over megabytes). Everything leaving the caster speaks mesh numbers.
-  std::vector<unsigned> meshTriangle_;  // caster number -> mesh number
+  std::vector<unsigned> meshTriangle_;    // caster number -> mesh number
   std::vector<unsigned> casterTriangle_;  // mesh number -> caster number
-  int meshNumber(int triangle) const { return static_cast<int>(meshTriangle_[static_cast<std::size_t>(triangle)]); }
+  int meshNumber(int triangle) const {
+    return static_cast<int>(meshTriangle_[static_cast<std::size_t>(triangle)]);
+  }
   // Float copies handed to Embree as shared buffers; they must outlive the scene.
   std::vector<float> vertexBuffer_;
   std::vector<unsigned> indexBuffer_;
@@ -452,10 +455,12 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
     const Vector3d area = (f.b - f.a).cross(f.c - f.a);
     const double longestSquared =
         std::max({(f.b - f.a).squaredNorm(), (f.c - f.a).squaredNorm(), (f.c - f.b).squaredNorm()});
-    const Vector3d normal =
-        area.norm() > kDegenerateRatio * longestSquared ? Vector3d(area.normalized()) : Vector3d::Zero();
+    const Vector3d normal = area.norm() > kDegenerateRatio * longestSquared
+                                ? Vector3d(area.normalized())
+                                : Vector3d::Zero();
     const double radius =
-        std::sqrt(std::max({(f.a - centre).squaredNorm(), (f.b - centre).squaredNorm(), (f.c - centre).squaredNorm()}));
+        std::sqrt(std::max({(f.a - centre).squaredNorm(), (f.b - centre).squaredNorm(),
+                            (f.c - centre).squaredNorm()}));
     disks_.push_back({centre, normal, radius});
   }
   const double extent = (upper - lower).norm();
@@ -742,7 +747,8 @@ bool RayCaster::Impl::visitTriangle(RTCPointQueryFunctionArguments* args) {
   const Disk& disk = impl.disks_[args->primID];
   const Vector3d offset = x - disk.centre;
   const double height = disk.normal.dot(offset);
-  const double along = std::max(0.0, (offset - height * disk.normal).norm() - disk.radius - impl.diskMargin_);
+  const double along =
+      std::max(0.0, (offset - height * disk.normal).norm() - disk.radius - impl.diskMargin_);
   const double above = std::max(0.0, std::abs(height) - impl.diskMargin_);
   if (above * above + along * along >= state->bestDistance * state->bestDistance) return false;
   const auto& [a, b, c] = impl.corners_[args->primID];
@@ -762,8 +768,7 @@ bool RayCaster::Impl::visitTriangle(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
-std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
-                                                          double maxDistance,
+std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query, double maxDistance,
                                                           int nearTriangle) const {
   if (!scene_ || !(maxDistance >= 0.0) || !query.allFinite() ||
       query.cwiseAbs().maxCoeff() > kFloatRange) {
@@ -772,8 +777,12 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
   // The bound is the best distance from the start, so the per-triangle box test already drops the
   // faces beyond it (Embree only culls whole nodes); the next double above keeps a face exactly
   // at max_distance, which the final test accepts.
-  PointQuery state{this, query, slackFor(query), std::nextafter(maxDistance, std::numeric_limits<double>::infinity()),
-                   -1, Vector3d::Zero()};
+  PointQuery state{this,
+                   query,
+                   slackFor(query),
+                   std::nextafter(maxDistance, std::numeric_limits<double>::infinity()),
+                   -1,
+                   Vector3d::Zero()};
   // Embree does not visit the faces nearest first, so the best distance shrinks face by face; a
   // face known to be near makes it small from the start and the search a local one.
   if (nearTriangle >= 0 && static_cast<std::size_t>(nearTriangle) < corners_.size()) {
@@ -825,7 +834,8 @@ bool RayCaster::Impl::collectTriangle(RTCPointQueryFunctionArguments* args) {
   return false;  // the search sphere never shrinks: every triangle within the radius counts
 }
 
-std::vector<ClosestPoint> RayCaster::Impl::pointsWithin(const Vector3d& query, double radius) const {
+std::vector<ClosestPoint> RayCaster::Impl::pointsWithin(const Vector3d& query,
+                                                        double radius) const {
   std::vector<ClosestPoint> found;
   if (!scene_ || !(radius >= 0.0) || !std::isfinite(radius) || !query.allFinite() ||
       query.cwiseAbs().maxCoeff() > kFloatRange) {
@@ -877,7 +887,8 @@ std::optional<ClosestPoint> RayCaster::closestPoint(const Eigen::Vector3d& query
   return impl_->closestPoint(query, max_distance, near_triangle);
 }
 
-std::vector<ClosestPoint> RayCaster::pointsWithin(const Eigen::Vector3d& query, double radius) const {
+std::vector<ClosestPoint> RayCaster::pointsWithin(const Eigen::Vector3d& query,
+                                                  double radius) const {
   if (!impl_) return {};
   return impl_->pointsWithin(query, radius);
 }

@@ -10,13 +10,15 @@ namespace srps::modeling {
 // The one orientation convention of srps text formats (robot YAML, SRPS poses, the command
 // line): fixed-axis roll–pitch–yaw as in URDF, R = Rz(yaw) Ry(pitch) Rx(roll), radians.
 inline Eigen::Matrix3d rotationFromRpy(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 
 // The pose a command line gives as X Y Z (m) ROLL PITCH YAW (degrees).
-inline Eigen::Isometry3d poseFromXyzRpyDegrees(double x, double y, double z, double roll, double pitch, double yaw) {
+inline Eigen::Isometry3d poseFromXyzRpyDegrees(double x, double y, double z, double roll,
+                                               double pitch, double yaw) {
   constexpr double degree = 0.017453292519943295;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = rotationFromRpy(roll * degree, pitch * degree, yaw * degree);

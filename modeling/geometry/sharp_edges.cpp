@@ -8,7 +8,8 @@
 namespace srps::modeling {
 namespace {
 
-double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double length2 = ab.squaredNorm();
   const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
@@ -17,9 +18,11 @@ double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const
 
 }  // namespace
 
-SharpEdges::SharpEdges(const Mesh& mesh, const MeshTopology& topology, double crease_angle, double cell)
+SharpEdges::SharpEdges(const Mesh& mesh, const MeshTopology& topology, double crease_angle,
+                       double cell)
     : cell_(cell) {
-  if (!(cell > 0.0) || !std::isfinite(cell)) throw std::invalid_argument("sharp edges: the grid cell must be positive");
+  if (!(cell > 0.0) || !std::isfinite(cell))
+    throw std::invalid_argument("sharp edges: the grid cell must be positive");
   const double cos_crease = std::cos(crease_angle);
   for (const MeshTopology::Edge& edge : topology.edges) {
     bool sharp = edge.triangles.size() != 2;
@@ -58,8 +61,10 @@ SharpEdges::SharpEdges(const Mesh& mesh, const MeshTopology& topology, double cr
     for (int x = lo.x(); x <= hi.x(); ++x)
       for (int y = lo.y(); y <= hi.y(); ++y)
         for (int z = lo.z(); z <= hi.z(); ++z)
-          occupied_[(static_cast<std::size_t>(x) * static_cast<std::size_t>(occupied_size_.y()) + static_cast<std::size_t>(y)) *
-                        static_cast<std::size_t>(occupied_size_.z()) + static_cast<std::size_t>(z)] = 1;
+          occupied_[(static_cast<std::size_t>(x) * static_cast<std::size_t>(occupied_size_.y()) +
+                     static_cast<std::size_t>(y)) *
+                        static_cast<std::size_t>(occupied_size_.z()) +
+                    static_cast<std::size_t>(z)] = 1;
   }
 }
 
@@ -67,14 +72,18 @@ inline bool SharpEdges::mayHold(const Eigen::Vector3i& cell) const {
   if (occupied_.empty()) return !grid_.empty();
   const Eigen::Vector3i offset = cell - occupied_low_;
   if ((offset.array() < 0).any() || (offset.array() >= occupied_size_.array()).any()) return false;
-  return occupied_[(static_cast<std::size_t>(offset.x()) * static_cast<std::size_t>(occupied_size_.y()) +
-                    static_cast<std::size_t>(offset.y())) * static_cast<std::size_t>(occupied_size_.z()) +
+  return occupied_[(static_cast<std::size_t>(offset.x()) *
+                        static_cast<std::size_t>(occupied_size_.y()) +
+                    static_cast<std::size_t>(offset.y())) *
+                       static_cast<std::size_t>(occupied_size_.z()) +
                    static_cast<std::size_t>(offset.z())] != 0;
 }
 
 SharpEdges::CellKey SharpEdges::key(const Eigen::Vector3i& cell) const {
   constexpr std::int64_t kSpan = 1 << 20;
-  return ((static_cast<std::int64_t>(cell.x()) + kSpan) * 2 * kSpan + (cell.y() + kSpan)) * 2 * kSpan + (cell.z() + kSpan);
+  return ((static_cast<std::int64_t>(cell.x()) + kSpan) * 2 * kSpan + (cell.y() + kSpan)) * 2 *
+             kSpan +
+         (cell.z() + kSpan);
 }
 
 Eigen::Vector3i SharpEdges::cellOf(const Eigen::Vector3d& point) const {
@@ -109,8 +118,9 @@ double SharpEdges::distanceToNearest(const Eigen::Vector3d& point, double limit)
 }
 
 bool SharpEdges::anyNearerThan(const Eigen::Vector3d& point, double distance) const {
-  return visitNear(point, distance,
-                   [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return segmentDistance(point, a, b) < distance; });
+  return visitNear(point, distance, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return segmentDistance(point, a, b) < distance;
+  });
 }
 
 }  // namespace srps::modeling

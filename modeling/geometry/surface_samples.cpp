@@ -44,7 +44,8 @@ std::vector<SurfaceSample> sampleSurface(const Mesh& mesh, double spacing, std::
         v = 1.0 - v;
       }
       const Eigen::Vector3d& a = mesh.corner(t, 0);
-      samples.push_back({a + u * (mesh.corner(t, 1) - a) + v * (mesh.corner(t, 2) - a), normal, static_cast<int>(t)});
+      samples.push_back({a + u * (mesh.corner(t, 1) - a) + v * (mesh.corner(t, 2) - a), normal,
+                         static_cast<int>(t)});
     }
   }
   return samples;

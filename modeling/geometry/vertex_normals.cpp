@@ -21,11 +21,13 @@ namespace {
 void checkTriangle(const Mesh& mesh, int triangle) {
   if (triangle < 0 || static_cast<std::size_t>(triangle) >= mesh.triangles.size())
     throw std::out_of_range("interpolatedNormal: triangle index " + std::to_string(triangle) +
-                            " outside the mesh of " + std::to_string(mesh.triangles.size()) + " triangles");
+                            " outside the mesh of " + std::to_string(mesh.triangles.size()) +
+                            " triangles");
 }
 
-Eigen::Vector3d blend(const Mesh& mesh, int triangle, const Eigen::Vector3d& barycentric, const Eigen::Vector3d& n0,
-                      const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
+Eigen::Vector3d blend(const Mesh& mesh, int triangle, const Eigen::Vector3d& barycentric,
+                      const Eigen::Vector3d& n0, const Eigen::Vector3d& n1,
+                      const Eigen::Vector3d& n2) {
   const Eigen::Vector3d s = barycentric[0] * n0 + barycentric[1] * n1 + barycentric[2] * n2;
   const double length = s.norm();
   if (length > 0.0 && std::isfinite(length)) return s / length;
@@ -34,18 +36,20 @@ Eigen::Vector3d blend(const Mesh& mesh, int triangle, const Eigen::Vector3d& bar
 
 }  // namespace
 
-Eigen::Vector3d interpolatedNormal(const Mesh& mesh, const std::vector<Eigen::Vector3d>& vertex_normals,
-                                   int triangle, const Eigen::Vector3d& barycentric) {
+Eigen::Vector3d interpolatedNormal(const Mesh& mesh,
+                                   const std::vector<Eigen::Vector3d>& vertex_normals, int triangle,
+                                   const Eigen::Vector3d& barycentric) {
   checkTriangle(mesh, triangle);
   if (vertex_normals.size() != mesh.vertices.size())
     throw std::invalid_argument("interpolatedNormal: vertex normals do not belong to this mesh");
   const auto& tri = mesh.triangles[static_cast<std::size_t>(triangle)];
   return blend(mesh, triangle, barycentric, vertex_normals[static_cast<std::size_t>(tri[0])],
-               vertex_normals[static_cast<std::size_t>(tri[1])], vertex_normals[static_cast<std::size_t>(tri[2])]);
+               vertex_normals[static_cast<std::size_t>(tri[1])],
+               vertex_normals[static_cast<std::size_t>(tri[2])]);
 }
 
-Eigen::Vector3d interpolatedNormal(const Mesh& mesh, const CornerNormals& corner_normals, int triangle,
-                                   const Eigen::Vector3d& barycentric) {
+Eigen::Vector3d interpolatedNormal(const Mesh& mesh, const CornerNormals& corner_normals,
+                                   int triangle, const Eigen::Vector3d& barycentric) {
   checkTriangle(mesh, triangle);
   if (corner_normals.size() != mesh.triangles.size())
     throw std::invalid_argument("interpolatedNormal: corner normals do not belong to this mesh");

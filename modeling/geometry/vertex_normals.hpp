@@ -19,8 +19,9 @@ std::vector<Eigen::Vector3d> areaWeightedVertexNormals(const Mesh& mesh);
 // vertex through the point to the opposite edge) are exactly the point's barycentric
 // coordinates, so the interpolation is linear in them. Falls back to the face normal when the
 // interpolated vector vanishes (vertex normals that cancel on a knife edge).
-Eigen::Vector3d interpolatedNormal(const Mesh& mesh, const std::vector<Eigen::Vector3d>& vertex_normals,
-                                   int triangle, const Eigen::Vector3d& barycentric);
+Eigen::Vector3d interpolatedNormal(const Mesh& mesh,
+                                   const std::vector<Eigen::Vector3d>& vertex_normals, int triangle,
+                                   const Eigen::Vector3d& barycentric);
 
 // The three corner normals of every triangle, for eq. (1) on objects that are curved in places
 // and flat-faced in others. The paper smooths normals "for curved objects"; across a sharp edge
@@ -31,7 +32,7 @@ using CornerNormals = std::vector<std::array<Eigen::Vector3d, 3>>;
 CornerNormals creasedCornerNormals(const Mesh& mesh, double crease_angle);
 
 // Eq. (1) with per-corner normals of `triangle`.
-Eigen::Vector3d interpolatedNormal(const Mesh& mesh, const CornerNormals& corner_normals, int triangle,
-                                   const Eigen::Vector3d& barycentric);
+Eigen::Vector3d interpolatedNormal(const Mesh& mesh, const CornerNormals& corner_normals,
+                                   int triangle, const Eigen::Vector3d& barycentric);
 
 }  // namespace srps::modeling

@@ -7,8 +7,8 @@
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/robots/robot_description.hpp"
 
-#include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <filesystem>

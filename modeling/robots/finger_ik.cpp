@@ -27,7 +27,8 @@ struct PlanarSolution {
 
 // The flexions reaching the target with the distal phalanx at absolute angle phi; both elbow
 // branches, the better one (within limits if possible).
-std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi, const FingerDescription& finger) {
+std::optional<PlanarSolution> solvePlanar(const PlanarTask& task, double phi,
+                                          const FingerDescription& finger) {
   const double wu = task.u - task.lengths[2] * std::sin(phi);
   const double wv = task.v - task.lengths[2] * std::cos(phi);
   const double l1 = task.lengths[0], l2 = task.lengths[1];
@@ -132,7 +133,9 @@ class DistalAngleScreen {
       arc.cos_outside = std::cos(half + kMargin);
       return arc;
     }
-    bool outside(const Eigen::Vector2d& unit) const { return usable && unit.dot(middle) < cos_outside; }
+    bool outside(const Eigen::Vector2d& unit) const {
+      return usable && unit.dot(middle) < cos_outside;
+    }
   };
 
   // Whether both elbow branches at distal angle φ have a joint outside its limits (by the margin).
@@ -158,7 +161,8 @@ class DistalAngleScreen {
       if (proximal_.outside(elbow / l1)) continue;
       const Eigen::Vector2d middle = (wrist - elbow) / l2;
       // q3 is the turn from the middle link's direction to the distal one's.
-      const Eigen::Vector2d turn(distal.x() * middle.y() - distal.y() * middle.x(), distal.dot(middle));
+      const Eigen::Vector2d turn(distal.x() * middle.y() - distal.y() * middle.x(),
+                                 distal.dot(middle));
       if (distal_.outside(turn)) continue;
       return false;  // this branch may be within its limits: solve it
     }
@@ -176,12 +180,15 @@ class DistalAngleScreen {
 // The best flexions for one abduction root: the distal angle φ is the redundancy; the best is
 // the approach projected into the flexion plane, else the feasible φ nearest it (the approach
 // angle grows with |φ − φ*|).
-std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger, double q0, const Eigen::Vector3d& c,
-                                                 const Eigen::Vector3d& d, double window, bool& reachable) {
-  const Eigen::Matrix3d abducted = Eigen::AngleAxisd(q0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+std::optional<FingerIkResult> solveWithAbduction(const FingerDescription& finger, double q0,
+                                                 const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                                                 double window, bool& reachable) {
+  const Eigen::Matrix3d abducted =
+      Eigen::AngleAxisd(q0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Vector3d planar_target = abducted.transpose() * c;
   const Eigen::Vector3d planar_approach = abducted.transpose() * d;
-  const PlanarTask task{planar_target.x(), planar_target.z() - finger.lengths[0],
+  const PlanarTask task{planar_target.x(),
+                        planar_target.z() - finger.lengths[0],
                         {finger.lengths[1], finger.lengths[2], finger.lengths[3]}};
   const double preferred = std::atan2(planar_approach.x(), planar_approach.z());
   // 2.5° steps: a feasible range of distal angles narrower than that between two samples is
@@ -244,7 +251,8 @@ const char* describe(FingerIkStatus status) {
   return "unknown";
 }
 
-FingerIkResult solveFingerIk(const HandModel& hand, std::size_t index, const Eigen::Vector3d& palm_tip_centre,
+FingerIkResult solveFingerIk(const HandModel& hand, std::size_t index,
+                             const Eigen::Vector3d& palm_tip_centre,
                              const Eigen::Vector3d& palm_approach, const FingerIkOptions& options) {
   const FingerDescription& finger = hand.finger(index);
   FingerIkResult result;
@@ -262,7 +270,8 @@ FingerIkResult solveFingerIk(const HandModel& hand, std::size_t index, const Eig
   for (const double q0 : {first_root, wrapAngle(first_root + kPi)}) {
     if (q0 < finger.q_min[0] || q0 > finger.q_max[0]) continue;
     bool reachable = false;
-    const auto candidate = solveWithAbduction(finger, q0, c, d, options.max_approach_angle, reachable);
+    const auto candidate =
+        solveWithAbduction(finger, q0, c, d, options.max_approach_angle, reachable);
     any_reachable = any_reachable || reachable;
     if (candidate && (!best || candidate->approach_angle < best->approach_angle)) best = candidate;
   }
@@ -277,15 +286,18 @@ FingerIkResult solveFingerIk(const HandModel& hand, std::size_t index, const Eig
       for (const double q0 : {first_root, wrapAngle(first_root + kPi)}) {
         if (!allowed(q0)) continue;
         bool reachable = false;
-        if (solveWithAbduction(finger, q0, c, d, kPi, reachable)) result.status = FingerIkStatus::approach_angle;
-        if (reachable && result.status == FingerIkStatus::out_of_reach) result.status = FingerIkStatus::joint_limits;
+        if (solveWithAbduction(finger, q0, c, d, kPi, reachable))
+          result.status = FingerIkStatus::approach_angle;
+        if (reachable && result.status == FingerIkStatus::out_of_reach)
+          result.status = FingerIkStatus::joint_limits;
       }
     }
     return result;
   }
   result = *best;
-  result.status =
-      result.approach_angle <= options.max_approach_angle ? FingerIkStatus::reached : FingerIkStatus::approach_angle;
+  result.status = result.approach_angle <= options.max_approach_angle
+                      ? FingerIkStatus::reached
+                      : FingerIkStatus::approach_angle;
   return result;
 }
 

@@ -38,7 +38,9 @@ struct FingerIkResult {
 // out along the surface normal from the contact point keeps the sphere tangent to the surface
 // there. The task is redundant (4 joints for a point): the abduction is fixed by the point, the
 // three flexions by the point and the distal direction, which is chosen nearest the approach.
-FingerIkResult solveFingerIk(const HandModel& hand, std::size_t finger, const Eigen::Vector3d& palm_tip_centre,
-                             const Eigen::Vector3d& palm_approach, const FingerIkOptions& options = {});
+FingerIkResult solveFingerIk(const HandModel& hand, std::size_t finger,
+                             const Eigen::Vector3d& palm_tip_centre,
+                             const Eigen::Vector3d& palm_approach,
+                             const FingerIkOptions& options = {});
 
 }  // namespace srps::modeling

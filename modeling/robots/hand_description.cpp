@@ -20,11 +20,14 @@ class HandReader : public DescriptionReader {
     FingerDescription finger;
     finger.name = text(required(node, "name", field + ".name"), field + ".name");
     finger.palm_T_base = pose(required(node, "base", field + ".base"), field + ".base");
-    const std::vector<double> lengths = numbers(required(node, "lengths", field + ".lengths"), field + ".lengths", 4);
+    const std::vector<double> lengths =
+        numbers(required(node, "lengths", field + ".lengths"), field + ".lengths", 4);
     const YAML::Node limits = required(node, "limits", field + ".limits");
     if (!limits.IsSequence() || limits.size() != 4)
-      fail(field + ".limits", "expected four [min, max] pairs (abduction, three flexions), got " + describeNode(limits),
-           limits);
+      fail(
+          field + ".limits",
+          "expected four [min, max] pairs (abduction, three flexions), got " + describeNode(limits),
+          limits);
     for (std::size_t k = 0; k < 4; ++k) {
       const std::string where = field + ".limits[" + std::to_string(k) + "]";
       const std::vector<double> pair = numbers(limits[k], where, 2);
@@ -46,14 +49,17 @@ class HandReader : public DescriptionReader {
     if (root["name"]) description.name = text(root["name"], "name");
     const YAML::Node palm = required(root, "palm", "palm");
     requireMapping(palm, "palm", {"half_extents"});
-    const std::vector<double> half = numbers(required(palm, "half_extents", "palm.half_extents"), "palm.half_extents", 3);
+    const std::vector<double> half =
+        numbers(required(palm, "half_extents", "palm.half_extents"), "palm.half_extents", 3);
     description.palm_half_extents = Eigen::Vector3d(half[0], half[1], half[2]);
     description.tip_radius = number(required(root, "tip_radius", "tip_radius"), "tip_radius");
-    description.phalanx_radius = number(required(root, "phalanx_radius", "phalanx_radius"), "phalanx_radius");
+    description.phalanx_radius =
+        number(required(root, "phalanx_radius", "phalanx_radius"), "phalanx_radius");
     if (root["mount"]) description.flange_T_palm = pose(root["mount"], "mount");
     const YAML::Node fingers = required(root, "fingers", "fingers");
     if (!fingers.IsSequence() || fingers.size() == 0)
-      fail("fingers", "expected a non-empty sequence of fingers, got " + describeNode(fingers), fingers);
+      fail("fingers", "expected a non-empty sequence of fingers, got " + describeNode(fingers),
+           fingers);
     for (std::size_t i = 0; i < fingers.size(); ++i)
       description.fingers.push_back(finger(fingers[i], "fingers[" + std::to_string(i) + "]"));
     try {

@@ -23,7 +23,8 @@ Eigen::Isometry3d alongZ(double length) {
 
 void requirePositive(double value, const std::string& what) {
   if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument("hand: " + what + " must be a positive length, got " + std::to_string(value));
+    throw std::invalid_argument("hand: " + what + " must be a positive length, got " +
+                                std::to_string(value));
 }
 
 }  // namespace
@@ -31,20 +32,24 @@ void requirePositive(double value, const std::string& what) {
 HandModel::HandModel(HandDescription description) : description_(std::move(description)) {
   if (description_.fingers.empty()) throw std::invalid_argument("hand: it has no fingers");
   for (int axis = 0; axis < 3; ++axis)
-    requirePositive(description_.palm_half_extents[axis], "palm half extent " + std::to_string(axis));
+    requirePositive(description_.palm_half_extents[axis],
+                    "palm half extent " + std::to_string(axis));
   requirePositive(description_.tip_radius, "tip radius");
   requirePositive(description_.phalanx_radius, "phalanx radius");
   if (description_.phalanx_radius > description_.tip_radius)
-    throw std::invalid_argument("hand: the phalanx radius exceeds the tip radius, so the fingertip would not be the "
-                                "first thing to touch");
+    throw std::invalid_argument(
+        "hand: the phalanx radius exceeds the tip radius, so the fingertip would not be the "
+        "first thing to touch");
   requireRigidTransform(description_.flange_T_palm, "hand flange_T_palm");
   for (const FingerDescription& finger : description_.fingers) {
     requireRigidTransform(finger.palm_T_base, "hand finger " + finger.name + " palm_T_base");
     if (finger.lengths[3] <= description_.tip_radius)
-      throw std::invalid_argument("hand: finger " + finger.name + " distal phalanx is not longer than the tip radius");
+      throw std::invalid_argument("hand: finger " + finger.name +
+                                  " distal phalanx is not longer than the tip radius");
     for (std::size_t k = 0; k < 4; ++k) {
       requirePositive(finger.lengths[k], "finger " + finger.name + " link " + std::to_string(k));
-      if (!(std::isfinite(finger.q_min[k]) && std::isfinite(finger.q_max[k]) && finger.q_min[k] <= finger.q_max[k]))
+      if (!(std::isfinite(finger.q_min[k]) && std::isfinite(finger.q_max[k]) &&
+            finger.q_min[k] <= finger.q_max[k]))
         throw std::invalid_argument("hand: finger " + finger.name + " joint " + std::to_string(k) +
                                     " has limits [" + std::to_string(finger.q_min[k]) + ", " +
                                     std::to_string(finger.q_max[k]) + "]");
@@ -54,20 +59,24 @@ HandModel::HandModel(HandDescription description) : description_(std::move(descr
 
 const FingerDescription& HandModel::finger(std::size_t index) const {
   if (index >= description_.fingers.size())
-    throw std::invalid_argument("hand: finger index " + std::to_string(index) + " out of range (the hand has " +
+    throw std::invalid_argument("hand: finger index " + std::to_string(index) +
+                                " out of range (the hand has " +
                                 std::to_string(description_.fingers.size()) + ")");
   return description_.fingers[index];
 }
 
 FingerFrames HandModel::fingerFrames(std::size_t index, const FingerJoints& q) const {
   const FingerDescription& f = finger(index);
-  if (!q.allFinite()) throw std::invalid_argument("hand: finger " + f.name + " joint values must be finite");
+  if (!q.allFinite())
+    throw std::invalid_argument("hand: finger " + f.name + " joint values must be finite");
   FingerFrames frames;
   frames.base = f.palm_T_base;
-  Eigen::Isometry3d pose = f.palm_T_base * rotationAbout(Eigen::Vector3d::UnitX(), q[0]) * alongZ(f.lengths[0]);
+  Eigen::Isometry3d pose =
+      f.palm_T_base * rotationAbout(Eigen::Vector3d::UnitX(), q[0]) * alongZ(f.lengths[0]);
   frames.link_end[0] = pose;
   for (int k = 1; k < 4; ++k) {
-    pose = pose * rotationAbout(Eigen::Vector3d::UnitY(), q[k]) * alongZ(f.lengths[static_cast<std::size_t>(k)]);
+    pose = pose * rotationAbout(Eigen::Vector3d::UnitY(), q[k]) *
+           alongZ(f.lengths[static_cast<std::size_t>(k)]);
     frames.link_end[static_cast<std::size_t>(k)] = pose;
   }
   return frames;
@@ -102,14 +111,17 @@ HandConfiguration HandModel::openConfiguration() const {
 HandConfiguration HandModel::releaseConfiguration() const {
   HandConfiguration configuration = openConfiguration();
   for (std::size_t f = 0; f < description_.fingers.size(); ++f)
-    if (description_.fingers[f].q_min[1] < 0.0) configuration.fingers[f][1] = description_.fingers[f].q_min[1];
+    if (description_.fingers[f].q_min[1] < 0.0)
+      configuration.fingers[f][1] = description_.fingers[f].q_min[1];
   return configuration;
 }
 
-HandBodies HandModel::bodies(const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) const {
+HandBodies HandModel::bodies(const Eigen::Isometry3d& world_T_palm,
+                             const HandConfiguration& configuration) const {
   if (configuration.fingers.size() != description_.fingers.size())
-    throw std::invalid_argument("hand: a configuration of " + std::to_string(configuration.fingers.size()) +
-                                " fingers for a hand with " + std::to_string(description_.fingers.size()));
+    throw std::invalid_argument(
+        "hand: a configuration of " + std::to_string(configuration.fingers.size()) +
+        " fingers for a hand with " + std::to_string(description_.fingers.size()));
   HandBodies bodies;
   bodies.palm.half_extents = description_.palm_half_extents;
   bodies.palm.world_T_box = world_T_palm * alongZ(-description_.palm_half_extents.z());
@@ -117,16 +129,21 @@ HandBodies HandModel::bodies(const Eigen::Isometry3d& world_T_palm, const HandCo
   for (std::size_t i = 0; i < description_.fingers.size(); ++i) {
     const FingerFrames frames = fingerFrames(i, configuration.fingers[i]);
     const std::string& name = description_.fingers[i].name;
-    const auto world = [&](const Eigen::Vector3d& palm_point) -> Eigen::Vector3d { return world_T_palm * palm_point; };
+    const auto world = [&](const Eigen::Vector3d& palm_point) -> Eigen::Vector3d {
+      return world_T_palm * palm_point;
+    };
     // The knuckle link moves with the proximal phalanx's abduction, so it is part of segment 1.
-    bodies.phalanges.push_back({name + ".1", {world(frames.base.translation()), world(frames.link_end[0].translation()), r}});
+    bodies.phalanges.push_back(
+        {name + ".1",
+         {world(frames.base.translation()), world(frames.link_end[0].translation()), r}});
     for (std::size_t k = 1; k < 4; ++k) {
       Eigen::Vector3d end = frames.link_end[k].translation();
       if (k == 3) end -= description_.tip_radius * frames.link_end[3].linear().col(2);
-      bodies.phalanges.push_back(
-          {name + "." + std::to_string(k), {world(frames.link_end[k - 1].translation()), world(end), r}});
+      bodies.phalanges.push_back({name + "." + std::to_string(k),
+                                  {world(frames.link_end[k - 1].translation()), world(end), r}});
     }
-    bodies.fingertips.push_back({name + ".3", {world(frames.link_end[3].translation()), description_.tip_radius}});
+    bodies.fingertips.push_back(
+        {name + ".3", {world(frames.link_end[3].translation()), description_.tip_radius}});
   }
   return bodies;
 }

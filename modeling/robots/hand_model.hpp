@@ -101,7 +101,8 @@ class HandModel {
   // Abduction and the other flexions 0, clamped into the limits.
   HandConfiguration releaseConfiguration() const;
 
-  HandBodies bodies(const Eigen::Isometry3d& world_T_palm, const HandConfiguration& configuration) const;
+  HandBodies bodies(const Eigen::Isometry3d& world_T_palm,
+                    const HandConfiguration& configuration) const;
 
  private:
   HandDescription description_;

@@ -36,7 +36,8 @@ std::string full(double value) {
 std::optional<double> fitIntoLimits(double value, double q_min, double q_max, double target) {
   // The common case, answered without divisions: the value itself is within the limits and no
   // whole turn brings it nearer the target.
-  if (value >= q_min - kLimitSlack && value <= q_max + kLimitSlack && std::abs(target - value) < kPi)
+  if (value >= q_min - kLimitSlack && value <= q_max + kLimitSlack &&
+      std::abs(target - value) < kPi)
     return std::clamp(value, q_min, q_max);
   const double k_low = std::ceil((q_min - kLimitSlack - value) / kTwoPi);
   const double k_high = std::floor((q_max + kLimitSlack - value) / kTwoPi);

@@ -38,11 +38,12 @@ double handReach(const HandModel& hand) {
 RobotModel::RobotModel(const DhChain& chain, std::vector<double> link_radii, HandModel hand)
     : arm_(withPalmTool(chain, hand)), link_radii_(std::move(link_radii)), hand_(std::move(hand)) {
   if (link_radii_.size() != arm_.chain().dof())
-    throw std::invalid_argument("robot model: " + std::to_string(link_radii_.size()) + " link radii for " +
-                                std::to_string(arm_.chain().dof()) + " links");
+    throw std::invalid_argument("robot model: " + std::to_string(link_radii_.size()) +
+                                " link radii for " + std::to_string(arm_.chain().dof()) + " links");
   for (double r : link_radii_)
     if (!(std::isfinite(r) && r > 0.0))
-      throw std::invalid_argument("robot model: a link radius must be positive, got " + std::to_string(r));
+      throw std::invalid_argument("robot model: a link radius must be positive, got " +
+                                  std::to_string(r));
   for (std::size_t i = 0; i < arm_.chain().dof(); ++i) {
     const DhJoint& j = arm_.chain().joint(i);
     const int link = static_cast<int>(i) + 1;
@@ -63,11 +64,13 @@ RobotModel::RobotModel(const DhChain& chain, std::vector<double> link_radii, Han
   // body, but for joint i's own offset d_i, which runs along that axis, and the body's extent.
   const auto along = [&](std::size_t i, std::size_t last) {
     double reach = std::abs(arm_.chain().joint(i).a);
-    for (std::size_t j = i + 1; j <= last; ++j) reach += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
+    for (std::size_t j = i + 1; j <= last; ++j)
+      reach += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
     return reach;
   };
   for (std::size_t link = 1; link <= 6; ++link)
-    for (std::size_t i = 0; i < link; ++i) link_reach_[link - 1][i] = along(i, link - 1) + link_radii_[link - 1];
+    for (std::size_t i = 0; i < link; ++i)
+      link_reach_[link - 1][i] = along(i, link - 1) + link_radii_[link - 1];
   for (std::size_t i = 0; i < 6; ++i) link_reach_[6][i] = along(i, 5) + hand_reach + max_radius;
   for (const FingerDescription& f : hand_.description().fingers) {
     double beyond_finger = hand_.tipRadius();
@@ -81,7 +84,8 @@ RobotModel::RobotModel(const DhChain& chain, std::vector<double> link_radii, Han
   }
 }
 
-void RobotModel::bodies(const PumaJoints& q, const HandConfiguration& hand, std::vector<RobotBody>& out) const {
+void RobotModel::bodies(const PumaJoints& q, const HandConfiguration& hand,
+                        std::vector<RobotBody>& out) const {
   out.clear();
   const ChainFrames frames = arm_.chain().forwardKinematics(q);
   const Eigen::Isometry3d& world_T_base = arm_.chain().world_T_base();
@@ -93,16 +97,20 @@ void RobotModel::bodies(const PumaJoints& q, const HandConfiguration& hand, std:
     const Eigen::Vector3d start = world_T_previous.translation();
     const Eigen::Vector3d knee = start + j.d * world_T_previous.linear().col(2);
     const double r = link_radii_[i];
-    if (j.d != 0.0) out.push_back({segments_[segment++].name, Capsule{start, knee, r}, static_cast<int>(i) + 1});
+    if (j.d != 0.0)
+      out.push_back({segments_[segment++].name, Capsule{start, knee, r}, static_cast<int>(i) + 1});
     if (j.a != 0.0)
-      out.push_back({segments_[segment++].name, Capsule{knee, world_T_link.translation(), r}, static_cast<int>(i) + 1});
+      out.push_back({segments_[segment++].name, Capsule{knee, world_T_link.translation(), r},
+                     static_cast<int>(i) + 1});
     world_T_previous = world_T_link;
   }
-  const Eigen::Isometry3d world_T_palm = world_T_base * frames.base_T_flange * hand_.description().flange_T_palm;
+  const Eigen::Isometry3d world_T_palm =
+      world_T_base * frames.base_T_flange * hand_.description().flange_T_palm;
   const HandBodies hand_bodies = hand_.bodies(world_T_palm, hand);
   out.push_back({"PALM", hand_bodies.palm, kHandLink});
   // Four capsules per finger: the knuckle link and the proximal phalanx (segment 1), then 2, 3.
-  const std::size_t per_finger = hand_bodies.phalanges.size() / std::max<std::size_t>(hand_.fingerCount(), 1);
+  const std::size_t per_finger =
+      hand_bodies.phalanges.size() / std::max<std::size_t>(hand_.fingerCount(), 1);
   for (std::size_t k = 0; k < hand_bodies.phalanges.size(); ++k) {
     const int j = static_cast<int>(k % per_finger) - static_cast<int>(per_finger) + 4;
     out.push_back({hand_bodies.phalanges[k].segment, hand_bodies.phalanges[k].capsule, kHandLink,
@@ -113,7 +121,8 @@ void RobotModel::bodies(const PumaJoints& q, const HandConfiguration& hand, std:
                    static_cast<int>(f), 3, true});
 }
 
-std::vector<RobotBody> RobotModel::bodies(const PumaJoints& q, const HandConfiguration& hand) const {
+std::vector<RobotBody> RobotModel::bodies(const PumaJoints& q,
+                                          const HandConfiguration& hand) const {
   std::vector<RobotBody> out;
   bodies(q, hand, out);
   return out;
@@ -121,12 +130,14 @@ std::vector<RobotBody> RobotModel::bodies(const PumaJoints& q, const HandConfigu
 
 double RobotModel::displacementBound(const PumaJoints& from, const PumaJoints& to) const {
   double bound = 0.0;
-  for (int i = 0; i < 6; ++i) bound += reach_from_joint_[static_cast<std::size_t>(i)] * std::abs(to[i] - from[i]);
+  for (int i = 0; i < 6; ++i)
+    bound += reach_from_joint_[static_cast<std::size_t>(i)] * std::abs(to[i] - from[i]);
   return bound;
 }
 
 const std::array<double, 6>& RobotModel::linkReach(int link) const {
-  if (link < 1 || link > kHandLink) throw std::invalid_argument("robot model: no link " + std::to_string(link));
+  if (link < 1 || link > kHandLink)
+    throw std::invalid_argument("robot model: no link " + std::to_string(link));
   return link_reach_[static_cast<std::size_t>(link - 1)];
 }
 
@@ -134,17 +145,20 @@ std::array<double, 6> RobotModel::attachedReach(double extent) const {
   std::array<double, 6> reach{};
   for (std::size_t i = 0; i < 6; ++i) {
     reach[i] = std::abs(arm_.chain().joint(i).a) + extent;
-    for (std::size_t j = i + 1; j < 6; ++j) reach[i] += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
+    for (std::size_t j = i + 1; j < 6; ++j)
+      reach[i] += std::abs(arm_.chain().joint(j).a) + std::abs(arm_.chain().joint(j).d);
   }
   return reach;
 }
 
-double RobotModel::fingerDisplacementBound(const HandConfiguration& from, const HandConfiguration& to) const {
+double RobotModel::fingerDisplacementBound(const HandConfiguration& from,
+                                           const HandConfiguration& to) const {
   double bound = 0.0;
   for (std::size_t f = 0; f < from.fingers.size() && f < to.fingers.size(); ++f) {
     double finger = 0.0;
     for (int k = 0; k < 4; ++k)
-      finger += finger_reach_[4 * f + static_cast<std::size_t>(k)] * std::abs(to.fingers[f][k] - from.fingers[f][k]);
+      finger += finger_reach_[4 * f + static_cast<std::size_t>(k)] *
+                std::abs(to.fingers[f][k] - from.fingers[f][k]);
     bound = std::max(bound, finger);
   }
   return bound;

@@ -23,9 +23,9 @@ inline std::vector<double> puma560LinkRadii() { return {0.08, 0.075, 0.06, 0.045
 struct RobotBody {
   std::string name;
   ProbeShape shape;
-  int link = 0;        // 1..6 arm link; kHandLink for every hand body
-  int finger = -1;     // 0-based finger of a phalanx or fingertip, −1 for the palm and the arm
-  int phalanx = 0;     // 1..3 for a phalanx or fingertip, 0 otherwise
+  int link = 0;     // 1..6 arm link; kHandLink for every hand body
+  int finger = -1;  // 0-based finger of a phalanx or fingertip, −1 for the palm and the arm
+  int phalanx = 0;  // 1..3 for a phalanx or fingertip, 0 otherwise
   bool fingertip = false;
 };
 
@@ -49,7 +49,8 @@ class RobotModel {
   // Every body at one configuration: the arm capsules, then the palm, the phalanges and the
   // fingertips (in HandModel::bodies order). `out` is cleared and refilled, so that a loop
   // reuses its storage.
-  void bodies(const PumaJoints& q, const HandConfiguration& hand, std::vector<RobotBody>& out) const;
+  void bodies(const PumaJoints& q, const HandConfiguration& hand,
+              std::vector<RobotBody>& out) const;
   std::vector<RobotBody> bodies(const PumaJoints& q, const HandConfiguration& hand) const;
 
   // A bound on how far any point of the robot (arm links and the hand in any finger posture)

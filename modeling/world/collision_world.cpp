@@ -23,7 +23,8 @@ using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
 void requirePositive(double value, const std::string& what) {
   if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument(what + " must be positive and finite, got " + std::to_string(value));
+    throw std::invalid_argument(what + " must be positive and finite, got " +
+                                std::to_string(value));
 }
 
 void requireFinite(const Eigen::Isometry3d& pose, const std::string& what) {
@@ -37,19 +38,22 @@ fcl::CollisionObjectd capsuleObject(const Capsule& capsule) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = 0.5 * (capsule.a + capsule.b);
   if (length > 0.0)
-    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
+    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length)
+                        .toRotationMatrix();
   return fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(capsule.radius, length), pose);
 }
 
 fcl::CollisionObjectd probeObject(const ProbeShape& probe) {
   if (const auto* capsule = std::get_if<Capsule>(&probe)) {
     if (!capsule->a.allFinite() || !capsule->b.allFinite() || !(capsule->radius > 0.0))
-      throw std::invalid_argument("collision probe: a capsule needs finite ends and a positive radius");
+      throw std::invalid_argument(
+          "collision probe: a capsule needs finite ends and a positive radius");
     return capsuleObject(*capsule);
   }
   if (const auto* sphere = std::get_if<Sphere>(&probe)) {
     if (!sphere->centre.allFinite() || !(sphere->radius > 0.0))
-      throw std::invalid_argument("collision probe: a sphere needs a finite centre and a positive radius");
+      throw std::invalid_argument(
+          "collision probe: a sphere needs a finite centre and a positive radius");
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = sphere->centre;
     return fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(sphere->radius), pose);
@@ -57,7 +61,8 @@ fcl::CollisionObjectd probeObject(const ProbeShape& probe) {
   const auto& box = std::get<OrientedBox>(probe);
   if (!box.world_T_box.matrix().allFinite() || !(box.half_extents.minCoeff() > 0.0))
     throw std::invalid_argument("collision probe: a box needs a finite pose and positive extents");
-  return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(2.0 * box.half_extents), box.world_T_box);
+  return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(2.0 * box.half_extents),
+                               box.world_T_box);
 }
 
 }  // namespace
@@ -76,9 +81,11 @@ struct CollisionWorld::Impl {
   };
   std::vector<Body> bodies;
 
-  std::size_t add(const std::string& name, Geometry geometry, const Eigen::Isometry3d& pose, bool half_space = false) {
+  std::size_t add(const std::string& name, Geometry geometry, const Eigen::Isometry3d& pose,
+                  bool half_space = false) {
     auto object = std::make_unique<fcl::CollisionObjectd>(geometry, pose);
-    bodies.push_back({name, std::move(geometry), std::move(object), half_space, nullptr, Eigen::Isometry3d::Identity()});
+    bodies.push_back({name, std::move(geometry), std::move(object), half_space, nullptr,
+                      Eigen::Isometry3d::Identity()});
     return bodies.size() - 1;
   }
 };
@@ -88,11 +95,14 @@ CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
-std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh, const Eigen::Isometry3d& world_T_mesh) {
-  if (mesh.triangles.empty()) throw std::invalid_argument("collision body '" + name + "': the mesh has no triangles");
+std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh,
+                                    const Eigen::Isometry3d& world_T_mesh) {
+  if (mesh.triangles.empty())
+    throw std::invalid_argument("collision body '" + name + "': the mesh has no triangles");
   requireFinite(world_T_mesh, "collision body '" + name + "'");
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  model->beginModel(static_cast<int>(mesh.triangles.size()), static_cast<int>(mesh.vertices.size()));
+  model->beginModel(static_cast<int>(mesh.triangles.size()),
+                    static_cast<int>(mesh.vertices.size()));
   std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(mesh.triangles.size());
@@ -105,7 +115,8 @@ std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh, c
     triangles.emplace_back(tri[0], tri[1], tri[2]);
   }
   for (const auto& p : points)
-    if (!p.allFinite()) throw std::invalid_argument("collision body '" + name + "': a vertex is not finite");
+    if (!p.allFinite())
+      throw std::invalid_argument("collision body '" + name + "': a vertex is not finite");
   model->addSubModel(points, triangles);
   model->endModel();
   const std::size_t index = impl_->add(name, model, world_T_mesh);
@@ -115,7 +126,8 @@ std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh, c
 }
 
 std::size_t CollisionWorld::addBox(const std::string& name, const OrientedBox& box) {
-  for (int k = 0; k < 3; ++k) requirePositive(box.half_extents[k], "collision body '" + name + "': box half extent");
+  for (int k = 0; k < 3; ++k)
+    requirePositive(box.half_extents[k], "collision body '" + name + "': box half extent");
   requireFinite(box.world_T_box, "collision body '" + name + "'");
   return impl_->add(name, std::make_shared<fcl::Boxd>(2.0 * box.half_extents), box.world_T_box);
 }
@@ -131,16 +143,23 @@ std::size_t CollisionWorld::addCylinder(const std::string& name, const Cylinder&
 std::size_t CollisionWorld::addHalfSpace(const std::string& name, const HalfSpace& half_space) {
   const double length = half_space.normal.norm();
   if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(half_space.offset))
-    throw std::invalid_argument("collision body '" + name + "': a half-space needs a non-zero finite normal");
-  return impl_->add(name, std::make_shared<fcl::Halfspaced>(half_space.normal / length, half_space.offset / length),
-                    Eigen::Isometry3d::Identity(), true);
+    throw std::invalid_argument("collision body '" + name +
+                                "': a half-space needs a non-zero finite normal");
+  return impl_->add(
+      name,
+      std::make_shared<fcl::Halfspaced>(half_space.normal / length, half_space.offset / length),
+      Eigen::Isometry3d::Identity(), true);
 }
 
 std::size_t CollisionWorld::size() const { return impl_->bodies.size(); }
 
-const std::string& CollisionWorld::name(std::size_t body) const { return impl_->bodies.at(body).name; }
+const std::string& CollisionWorld::name(std::size_t body) const {
+  return impl_->bodies.at(body).name;
+}
 
-bool CollisionWorld::isHalfSpace(std::size_t body) const { return impl_->bodies.at(body).is_half_space; }
+bool CollisionWorld::isHalfSpace(std::size_t body) const {
+  return impl_->bodies.at(body).is_half_space;
+}
 
 AlignedBox CollisionWorld::bounds(std::size_t body) const {
   const Impl::Body& b = impl_->bodies.at(body);
@@ -154,7 +173,8 @@ AlignedBox CollisionWorld::bounds(std::size_t body) const {
 
 void CollisionWorld::setPose(std::size_t body, const Eigen::Isometry3d& world_T_body) {
   Impl::Body& b = impl_->bodies.at(body);
-  if (b.is_half_space) throw std::invalid_argument("collision body '" + b.name + "': a half-space cannot move");
+  if (b.is_half_space)
+    throw std::invalid_argument("collision body '" + b.name + "': a half-space cannot move");
   requireFinite(world_T_body, "collision body '" + b.name + "'");
   b.object->setTransform(world_T_body);
   b.object->computeAABB();
@@ -226,7 +246,8 @@ Proximity CollisionWorld::proximity(const ProbeShape& probe, std::size_t body) c
   return proximity;
 }
 
-double CollisionWorld::estimateClearance(const ProbeShape& probe, std::size_t body, double cap) const {
+double CollisionWorld::estimateClearance(const ProbeShape& probe, std::size_t body,
+                                         double cap) const {
   const Impl::Body& b = impl_->bodies.at(body);
   if (!b.caster) {
     const Proximity exact = proximity(probe, body);
@@ -253,7 +274,8 @@ double CollisionWorld::estimateClearance(const ProbeShape& probe, std::size_t bo
   return nearest;
 }
 
-double CollisionWorld::distanceLowerBound(const ProbeShape& probe, std::size_t body, double cap, double spacing) const {
+double CollisionWorld::distanceLowerBound(const ProbeShape& probe, std::size_t body, double cap,
+                                          double spacing) const {
   const Impl::Body& b = impl_->bodies.at(body);
   const auto* capsule = std::get_if<Capsule>(&probe);
   const auto* sphere = std::get_if<Sphere>(&probe);
@@ -266,7 +288,8 @@ double CollisionWorld::distanceLowerBound(const ProbeShape& probe, std::size_t b
   } else {
     const double length = (capsule->b - capsule->a).norm();
     const int gaps = std::max(1, static_cast<int>(std::ceil(length / spacing)));
-    for (int k = 0; k <= gaps; ++k) points.push_back(capsule->a + (capsule->b - capsule->a) * (static_cast<double>(k) / gaps));
+    for (int k = 0; k <= gaps; ++k)
+      points.push_back(capsule->a + (capsule->b - capsule->a) * (static_cast<double>(k) / gaps));
     margin = capsule->radius + 0.5 * length / gaps;
   }
   double nearest = cap;
@@ -288,7 +311,8 @@ Proximity CollisionWorld::nearest(const ProbeShape& probe) const {
   best.distance = std::numeric_limits<double>::infinity();
   for (std::size_t body = 0; body < impl_->bodies.size(); ++body) {
     const Proximity candidate = proximity(probe, body);
-    if (candidate.distance < best.distance || (candidate.overlapping && !best.overlapping)) best = candidate;
+    if (candidate.distance < best.distance || (candidate.overlapping && !best.overlapping))
+      best = candidate;
     if (best.overlapping) break;
   }
   return best;

@@ -68,7 +68,8 @@ class CollisionWorld {
   // through the ray-casting hierarchy's closest points, several times cheaper than FCL's distance
   // (a capsule that comes out nearer than `spacing` gets FCL's exact distance instead); everything
   // else is FCL's distance. Distances are to the surface, as FCL's are.
-  double distanceLowerBound(const ProbeShape& probe, std::size_t body, double cap, double spacing = 0.004) const;
+  double distanceLowerBound(const ProbeShape& probe, std::size_t body, double cap,
+                            double spacing = 0.004) const;
   // The nearest body; distance +∞ in an empty world.
   Proximity nearest(const ProbeShape& probe) const;
   bool overlaps(const ProbeShape& probe, std::size_t body) const;

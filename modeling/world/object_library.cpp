@@ -56,9 +56,11 @@ class LibraryIndexReader : public SceneEntryReader {
   ObjectSymmetry symmetry(const YAML::Node& node, const std::string& field) const {
     requireMapping(node, field, {"axis", "point", "order"});
     ObjectSymmetry symmetry;
-    const std::vector<double> a = numbers(required(node, "axis", field + ".axis"), field + ".axis", 3);
+    const std::vector<double> a =
+        numbers(required(node, "axis", field + ".axis"), field + ".axis", 3);
     symmetry.axis = Eigen::Vector3d(a[0], a[1], a[2]);
-    if (!(symmetry.axis.norm() > 1e-9)) fail(field + ".axis", "expected a non-zero direction", node["axis"]);
+    if (!(symmetry.axis.norm() > 1e-9))
+      fail(field + ".axis", "expected a non-zero direction", node["axis"]);
     symmetry.axis.normalize();
     if (node["point"]) {
       const std::vector<double> p = numbers(node["point"], field + ".point", 3);
@@ -67,7 +69,8 @@ class LibraryIndexReader : public SceneEntryReader {
     if (node["order"]) {
       const double order = number(node["order"], field + ".order");
       if (order != std::floor(order) || order < 0 || order == 1 || order > 360)
-        fail(field + ".order", "expected 0 (continuous) or a whole number of turns from 2 to 360", node["order"]);
+        fail(field + ".order", "expected 0 (continuous) or a whole number of turns from 2 to 360",
+             node["order"]);
       symmetry.order = static_cast<int>(order);
     }
     return symmetry;
@@ -76,7 +79,9 @@ class LibraryIndexReader : public SceneEntryReader {
 
 double unitScale(const DescriptionReader& reader, const YAML::Node& node) {
   const auto scale = metresPerUnit(reader.text(node, "units"));
-  if (!scale) reader.fail("units", "expected m, cm or mm, got " + DescriptionReader::describeNode(node), node);
+  if (!scale)
+    reader.fail("units", "expected m, cm or mm, got " + DescriptionReader::describeNode(node),
+                node);
   return *scale;
 }
 
@@ -92,9 +97,10 @@ std::optional<double> metresPerUnit(const std::string& unit) {
 ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
   std::error_code error;
   if (!std::filesystem::is_directory(folder, error))
-    throw ObjectLibraryError(folder.string() + ": " +
-                             (std::filesystem::exists(folder, error) ? "is not a folder" : "no such folder") +
-                             " (a model library is a folder of meshes)");
+    throw ObjectLibraryError(
+        folder.string() + ": " +
+        (std::filesystem::exists(folder, error) ? "is not a folder" : "no such folder") +
+        " (a model library is a folder of meshes)");
   ObjectLibrary library;
   library.folder = folder;
   std::set<std::string> names;
@@ -113,14 +119,18 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
         const YAML::Node list = reader.sequence(root["objects"], "objects");
         for (std::size_t i = 0; i < list.size(); ++i) {
           const std::string field = "objects[" + std::to_string(i) + "]";
-          if (!list[i]["mesh"]) reader.fail(field, "a library object needs its mesh file ('mesh')", list[i]);
+          if (!list[i]["mesh"])
+            reader.fail(field, "a library object needs its mesh file ('mesh')", list[i]);
           LibraryObject entry;
-          entry.object = reader.object(list[i], field, names, ObjectEntryKeys{false, {"symmetry", "image"}});
+          entry.object =
+              reader.object(list[i], field, names, ObjectEntryKeys{false, {"symmetry", "image"}});
           entry.file = reader.path(list[i]["mesh"], field + ".mesh");
-          if (list[i]["symmetry"]) entry.symmetry = reader.symmetry(list[i]["symmetry"], field + ".symmetry");
+          if (list[i]["symmetry"])
+            entry.symmetry = reader.symmetry(list[i]["symmetry"], field + ".symmetry");
           if (list[i]["image"]) entry.image = reader.image(list[i]["image"], field + ".image");
           if (!(surfaceArea(entry.object.mesh) > 0.0))
-            reader.fail(field + ".mesh", "the mesh " + entry.file.string() + " has no area", list[i]["mesh"]);
+            reader.fail(field + ".mesh", "the mesh " + entry.file.string() + " has no area",
+                        list[i]["mesh"]);
           indexed.insert(normalised(entry.file));
           library.objects.push_back(std::move(entry));
         }
@@ -132,9 +142,11 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
 
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder, error))
-    if (entry.is_regular_file(error) && isMeshFile(entry.path()) && !indexed.contains(normalised(entry.path())))
+    if (entry.is_regular_file(error) && isMeshFile(entry.path()) &&
+        !indexed.contains(normalised(entry.path())))
       files.push_back(entry.path());
-  if (error) throw ObjectLibraryError(folder.string() + ": cannot list the folder: " + error.message());
+  if (error)
+    throw ObjectLibraryError(folder.string() + ": cannot list the folder: " + error.message());
   std::sort(files.begin(), files.end());
   std::map<std::string, std::filesystem::path> by_name;
   for (const std::filesystem::path& file : files) {
@@ -143,9 +155,10 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
     entry.object.name = file.stem().string();
     if (!names.insert(asciiLower(entry.object.name)).second) {
       const auto other = by_name.find(asciiLower(entry.object.name));
-      throw ObjectLibraryError(file.string() + ": the name '" + entry.object.name + "' is already taken" +
-                               (other != by_name.end() ? " by " + other->second.string() : " by an index entry") +
-                               " (objects are named by their file stems)");
+      throw ObjectLibraryError(
+          file.string() + ": the name '" + entry.object.name + "' is already taken" +
+          (other != by_name.end() ? " by " + other->second.string() : " by an index entry") +
+          " (objects are named by their file stems)");
     }
     by_name[asciiLower(entry.object.name)] = file;
     try {
@@ -153,7 +166,8 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
     } catch (const MeshFileError& failure) {
       throw ObjectLibraryError(failure.what());
     }
-    if (!(surfaceArea(entry.object.mesh) > 0.0)) throw ObjectLibraryError(file.string() + ": the mesh has no area");
+    if (!(surfaceArea(entry.object.mesh) > 0.0))
+      throw ObjectLibraryError(file.string() + ": the mesh has no area");
     for (Eigen::Vector3d& v : entry.object.mesh.vertices) v *= scale;
     entry.object.mesh_source = file.string();
     const auto centroid = volumeCentroid(entry.object.mesh);
@@ -162,7 +176,8 @@ ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder) {
     library.objects.push_back(std::move(entry));
   }
   if (library.objects.empty())
-    throw ObjectLibraryError(folder.string() + ": holds no mesh (.off, .ply, .obj or .stl) and no index objects");
+    throw ObjectLibraryError(folder.string() +
+                             ": holds no mesh (.off, .ply, .obj or .stl) and no index objects");
   return library;
 }
 

@@ -43,7 +43,7 @@ struct LibraryObject {
 
 struct ObjectLibrary {
   std::filesystem::path folder;
-  std::filesystem::path index;  // library.yaml, empty when the folder has none
+  std::filesystem::path index;         // library.yaml, empty when the folder has none
   std::vector<LibraryObject> objects;  // index entries first, then the other meshes by name
 };
 

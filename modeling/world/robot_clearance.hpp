@@ -42,16 +42,17 @@ struct ClearanceReport {
 // clearance takes the distance between axis-aligned bounds where that is already large
 // (`exact_below` or more) and CollisionWorld::distanceLowerBound otherwise; a carried object is
 // represented by its oriented bounding box, which contains it. Distances are to surfaces: a proof
-// holds for motions that start outside every body, as the collision checker sees to. Self pairs are the ones the collision
-// checker tests while the fingers stand still: arm links two or more apart, and the hand
-// against links 1–3.
+// holds for motions that start outside every body, as the collision checker sees to. Self pairs are
+// the ones the collision checker tests while the fingers stand still: arm links two or more apart,
+// and the hand against links 1–3.
 class RobotClearance {
  public:
   // Keeps references to `robot` and `world`. `hand_may_touch`: world bodies the hand is allowed
   // to touch, left out of the hand's clearance. `support`: the world body a carried object may
   // rest on (see CarriedObject::ignore_support).
   RobotClearance(const RobotModel& robot, const CollisionWorld& world, HandConfiguration hand,
-                 std::optional<CarriedObject> carried = std::nullopt, std::vector<std::size_t> hand_may_touch = {},
+                 std::optional<CarriedObject> carried = std::nullopt,
+                 std::vector<std::size_t> hand_may_touch = {},
                  std::optional<std::size_t> support = std::nullopt, double exact_below = 0.05);
 
   const RobotModel& robot() const { return robot_; }
@@ -67,7 +68,8 @@ class RobotClearance {
   // Per self pair, an upper bound on how much their distance can change along the segment: the
   // joints up to the nearer part's link move both rigidly and leave it as it is, so only the
   // joints between the two links count, each with the farther part's reach.
-  void selfPairDisplacements(const PumaJoints& from, const PumaJoints& to, std::vector<double>& out) const;
+  void selfPairDisplacements(const PumaJoints& from, const PumaJoints& to,
+                             std::vector<double>& out) const;
 
   void clearance(const PumaJoints& q, ClearanceReport& out) const;
 
@@ -78,7 +80,7 @@ class RobotClearance {
   struct Part {
     std::string name;
     std::array<double, 6> reach{};
-    int link = 0;          // arm link, RobotModel::kHandLink, or 0 for the carried object
+    int link = 0;  // arm link, RobotModel::kHandLink, or 0 for the carried object
   };
 
   const RobotModel& robot_;

@@ -13,7 +13,8 @@ bool boundsOverlap(const AlignedBox& a, const AlignedBox& b) {
   return (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
 }
 
-double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double length2 = ab.squaredNorm();
   const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
@@ -26,7 +27,8 @@ double pointBoxDistance(const Eigen::Vector3d& box_point, const Eigen::Vector3d&
 
 // The distance from a segment to a box is convex along the segment: a golden-section search
 // finds its minimum to well under a micrometre on robot-sized segments.
-double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const OrientedBox& box) {
+double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                          const OrientedBox& box) {
   const Eigen::Isometry3d box_T_world = box.world_T_box.inverse();
   const Eigen::Vector3d pa = box_T_world * a, pb = box_T_world * b;
   const auto at = [&](double t) { return pointBoxDistance(pa + t * (pb - pa), box.half_extents); };
@@ -92,12 +94,14 @@ AlignedBox boundsOf(const ProbeShape& shape) {
 
 bool handPartsMustStayApart(const RobotBody& u, const RobotBody& v) {
   const bool fingers = u.finger >= 0 && v.finger >= 0 && u.finger != v.finger;
-  const bool palm = (u.finger < 0 && v.finger >= 0 && v.phalanx >= 2) || (v.finger < 0 && u.finger >= 0 && u.phalanx >= 2);
+  const bool palm = (u.finger < 0 && v.finger >= 0 && v.phalanx >= 2) ||
+                    (v.finger < 0 && u.finger >= 0 && u.phalanx >= 2);
   return fingers || palm;
 }
 
 bool shapesOverlap(const ProbeShape& first, const ProbeShape& second) {
-  if (first.index() > second.index()) return shapesOverlap(second, first);  // Capsule < Sphere < Box
+  if (first.index() > second.index())
+    return shapesOverlap(second, first);  // Capsule < Sphere < Box
   if (const auto* a = std::get_if<Capsule>(&first)) {
     if (const auto* b = std::get_if<Capsule>(&second)) return clearance(*a, *b) <= 0.0;
     if (const auto* b = std::get_if<Sphere>(&second))
@@ -105,7 +109,8 @@ bool shapesOverlap(const ProbeShape& first, const ProbeShape& second) {
     return segmentBoxDistance(a->a, a->b, std::get<OrientedBox>(second)) <= a->radius;
   }
   if (const auto* a = std::get_if<Sphere>(&first)) {
-    if (const auto* b = std::get_if<Sphere>(&second)) return (a->centre - b->centre).norm() <= a->radius + b->radius;
+    if (const auto* b = std::get_if<Sphere>(&second))
+      return (a->centre - b->centre).norm() <= a->radius + b->radius;
     const auto& box = std::get<OrientedBox>(second);
     return pointBoxDistance(box.world_T_box.inverse() * a->centre, box.half_extents) <= a->radius;
   }
@@ -113,9 +118,13 @@ bool shapesOverlap(const ProbeShape& first, const ProbeShape& second) {
 }
 
 RobotCollisionChecker::RobotCollisionChecker(const RobotModel& robot, CollisionWorld& world,
-                                             std::optional<std::size_t> support, const Eigen::Vector3d& support_up,
+                                             std::optional<std::size_t> support,
+                                             const Eigen::Vector3d& support_up,
                                              double support_height)
-    : robot_(robot), world_(world), support_(support), support_up_(support_up.normalized()),
+    : robot_(robot),
+      world_(world),
+      support_(support),
+      support_up_(support_up.normalized()),
       support_height_(support_height) {
   refreshBounds();
 }
@@ -130,7 +139,8 @@ bool RobotCollisionChecker::overlaps(const RobotBody& body, std::size_t world_bo
   return world_.overlaps(body.shape, world_body);
 }
 
-std::optional<CollisionPair> RobotCollisionChecker::check(const PumaJoints& q, const HandConfiguration& hand,
+std::optional<CollisionPair> RobotCollisionChecker::check(const PumaJoints& q,
+                                                          const HandConfiguration& hand,
                                                           const CollisionQuery& query) {
   robot_.bodies(q, hand, bodies_);
   body_bounds_.resize(bodies_.size());
@@ -168,9 +178,11 @@ std::optional<CollisionPair> RobotCollisionChecker::check(const PumaJoints& q, c
         continue;
       }
       if (std::abs(a - b) < 2) continue;
-      if ((a == RobotModel::kHandLink && b >= 4) || (b == RobotModel::kHandLink && a >= 4)) continue;
+      if ((a == RobotModel::kHandLink && b >= 4) || (b == RobotModel::kHandLink && a >= 4))
+        continue;
       if (!boundsOverlap(body_bounds_[i], body_bounds_[j])) continue;
-      if (shapesOverlap(bodies_[i].shape, bodies_[j].shape)) return CollisionPair{bodies_[i].name, bodies_[j].name};
+      if (shapesOverlap(bodies_[i].shape, bodies_[j].shape))
+        return CollisionPair{bodies_[i].name, bodies_[j].name};
     }
   }
   return checkHeld(query);
@@ -188,7 +200,8 @@ std::optional<CollisionPair> RobotCollisionChecker::checkHeld(const CollisionQue
         lowest = std::min(lowest, support_up_.dot(query.world_T_held * v) - support_height_);
       if (lowest < -kRestTolerance) {
         if (world_.isHalfSpace(w) || boundsOverlap(world_bounds_[held], world_bounds_[w]))
-          if (world_.bodiesOverlap(held, w) || world_.isHalfSpace(w)) return CollisionPair{world_.name(held), world_.name(w)};
+          if (world_.bodiesOverlap(held, w) || world_.isHalfSpace(w))
+            return CollisionPair{world_.name(held), world_.name(w)};
       }
       continue;
     }

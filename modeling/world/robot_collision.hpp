@@ -43,11 +43,14 @@ class RobotCollisionChecker {
 
   // Keeps references: both must outlive the checker. `support` is the world index of the
   // support, whose top plane is up·x = height.
-  RobotCollisionChecker(const RobotModel& robot, CollisionWorld& world, std::optional<std::size_t> support = std::nullopt,
-                        const Eigen::Vector3d& support_up = Eigen::Vector3d::UnitZ(), double support_height = 0.0);
+  RobotCollisionChecker(const RobotModel& robot, CollisionWorld& world,
+                        std::optional<std::size_t> support = std::nullopt,
+                        const Eigen::Vector3d& support_up = Eigen::Vector3d::UnitZ(),
+                        double support_height = 0.0);
 
   // The first collision at (q, hand), or nullopt; bodies() holds the robot bodies afterwards.
-  std::optional<CollisionPair> check(const PumaJoints& q, const HandConfiguration& hand, const CollisionQuery& query);
+  std::optional<CollisionPair> check(const PumaJoints& q, const HandConfiguration& hand,
+                                     const CollisionQuery& query);
 
   const std::vector<RobotBody>& bodies() const { return bodies_; }
 

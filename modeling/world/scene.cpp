@@ -8,7 +8,9 @@ namespace {
 bool sameName(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
   return true;
 }
 
@@ -26,7 +28,8 @@ SceneBodies addToCollisionWorld(const Scene& scene, CollisionWorld& world) {
     if (const auto* plane = std::get_if<HalfSpace>(&scene.support->shape))
       bodies.support = world.addHalfSpace(scene.support->name, *plane);
     else
-      bodies.support = world.addBox(scene.support->name, std::get<OrientedBox>(scene.support->shape));
+      bodies.support =
+          world.addBox(scene.support->name, std::get<OrientedBox>(scene.support->shape));
   }
   for (const Obstacle& obstacle : scene.obstacles) {
     if (const auto* box = std::get_if<OrientedBox>(&obstacle.shape))

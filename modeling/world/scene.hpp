@@ -26,7 +26,7 @@ struct Support {
   std::string name = "table";
   std::variant<HalfSpace, OrientedBox> shape;
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // unit, the plane's outward normal
-  double height = 0.0;                           // m, the plane's offset along `up`
+  double height = 0.0;                            // m, the plane's offset along `up`
 };
 
 // A fixed body the robot must not touch.
@@ -53,10 +53,10 @@ struct SceneObject {
   std::string mesh_source;  // the file it came from, or "box" for a generated one
   Eigen::Isometry3d world_T_object = Eigen::Isometry3d::Identity();
   double mu = 0.5;
-  double mass = 0.1;                                        // kg
+  double mass = 0.1;                                            // kg
   Eigen::Vector3d centre_of_gravity = Eigen::Vector3d::Zero();  // object frame, m
-  double stiffness = 2000.0;  // Kc of eq. (2), N/m^0.5
-  double damping = 0.0;       // Bc of eq. (2), N·s/m^1.5
+  double stiffness = 2000.0;                                    // Kc of eq. (2), N/m^0.5
+  double damping = 0.0;                                         // Bc of eq. (2), N·s/m^1.5
   std::vector<bool> touchable;  // per triangle; all true when the file says `all`
   std::optional<OrientationConstraint> orientation_constraint;
 };

@@ -14,7 +14,8 @@ namespace {
 
 class SceneReader : public SceneEntryReader {
  public:
-  SceneReader(std::string file, std::filesystem::path base) : SceneEntryReader(std::move(file), std::move(base)) {}
+  SceneReader(std::string file, std::filesystem::path base)
+      : SceneEntryReader(std::move(file), std::move(base)) {}
 
   Scene scene(const YAML::Node& root) {
     requireMapping(root, "", {"robot", "support", "obstacles", "objects", "cameras"});
@@ -64,14 +65,16 @@ class SceneReader : public SceneEntryReader {
     if (node["plane"]) {
       const YAML::Node plane = node["plane"];
       requireMapping(plane, "support.plane", {"height"});
-      support.height = number(required(plane, "height", "support.plane.height"), "support.plane.height");
+      support.height =
+          number(required(plane, "height", "support.plane.height"), "support.plane.height");
       support.shape = HalfSpace{Eigen::Vector3d::UnitZ(), support.height};
     } else {
       const YAML::Node box_node = node["box"];
       requireMapping(box_node, "support.box", {"pose", "size"});
       OrientedBox box;
       box.world_T_box = optionalPose(box_node, "support.box");
-      box.half_extents = 0.5 * size(required(box_node, "size", "support.box.size"), "support.box.size");
+      box.half_extents =
+          0.5 * size(required(box_node, "size", "support.box.size"), "support.box.size");
       support.up = box.world_T_box.linear().col(2);
       support.height = support.up.dot(box.world_T_box.translation()) + box.half_extents.z();
       support.shape = box;
@@ -83,18 +86,23 @@ class SceneReader : public SceneEntryReader {
     requireMapping(node, field, {"name", "box", "cylinder", "mesh", "pose"});
     Obstacle obstacle;
     obstacle.name = name(node, field, names_);
-    const int kinds = node["box"].IsDefined() + node["cylinder"].IsDefined() + node["mesh"].IsDefined();
+    const int kinds =
+        node["box"].IsDefined() + node["cylinder"].IsDefined() + node["mesh"].IsDefined();
     if (kinds != 1) fail(field, "expected exactly one of 'box', 'cylinder' or 'mesh'", node);
     const Eigen::Isometry3d world_T_obstacle = optionalPose(node, field);
     if (node["box"]) {
       const YAML::Node box = node["box"];
       requireMapping(box, field + ".box", {"size"});
-      obstacle.shape = OrientedBox{world_T_obstacle, 0.5 * size(required(box, "size", field + ".box.size"), field + ".box.size")};
+      obstacle.shape =
+          OrientedBox{world_T_obstacle,
+                      0.5 * size(required(box, "size", field + ".box.size"), field + ".box.size")};
     } else if (node["cylinder"]) {
       const YAML::Node c = node["cylinder"];
       requireMapping(c, field + ".cylinder", {"radius", "length"});
-      obstacle.shape = Cylinder{world_T_obstacle, positive(required(c, "radius", field + ".cylinder.radius"), field + ".cylinder.radius"),
-                                positive(required(c, "length", field + ".cylinder.length"), field + ".cylinder.length")};
+      obstacle.shape = Cylinder{
+          world_T_obstacle,
+          positive(required(c, "radius", field + ".cylinder.radius"), field + ".cylinder.radius"),
+          positive(required(c, "length", field + ".cylinder.length"), field + ".cylinder.length")};
     } else {
       obstacle.shape = PlacedMesh{mesh(node["mesh"], field + ".mesh"), world_T_obstacle};
     }
@@ -119,7 +127,8 @@ Scene loadScene(const std::filesystem::path& path) {
   return read(loadDescriptionDocument(path), path.string(), path.parent_path());
 }
 
-Scene parseScene(const std::string& text, const std::string& source, const std::filesystem::path& base) {
+Scene parseScene(const std::string& text, const std::string& source,
+                 const std::filesystem::path& base) {
   return read(parseDescriptionDocument(text, source), source, base);
 }
 

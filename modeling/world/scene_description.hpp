@@ -13,6 +13,7 @@ namespace srps::modeling {
 // names and unreadable meshes are RobotDescriptionError with the file, the field and the line.
 Scene loadScene(const std::filesystem::path& path);
 // The same for text held in memory; `source` names it, relative paths resolve against `base`.
-Scene parseScene(const std::string& text, const std::string& source, const std::filesystem::path& base);
+Scene parseScene(const std::string& text, const std::string& source,
+                 const std::filesystem::path& base);
 
 }  // namespace srps::modeling

@@ -13,18 +13,21 @@ YAML::Node SceneEntryReader::sequence(const YAML::Node& node, const std::string&
   return node;
 }
 
-std::filesystem::path SceneEntryReader::path(const YAML::Node& node, const std::string& field) const {
+std::filesystem::path SceneEntryReader::path(const YAML::Node& node,
+                                             const std::string& field) const {
   const std::string text = this->text(node, field);
   if (text.empty()) fail(field, "expected a file name, got an empty string", node);
   const std::filesystem::path p(text);
   return p.is_absolute() ? p : base_ / p;
 }
 
-std::string SceneEntryReader::name(const YAML::Node& node, const std::string& field, std::set<std::string>& seen) const {
+std::string SceneEntryReader::name(const YAML::Node& node, const std::string& field,
+                                   std::set<std::string>& seen) const {
   const YAML::Node n = required(node, "name", field + ".name");
   const std::string value = text(n, field + ".name");
   if (value.empty()) fail(field + ".name", "expected a name, got an empty string", n);
-  if (!seen.insert(asciiLower(value)).second) fail(field + ".name", "the name '" + value + "' is used twice", n);
+  if (!seen.insert(asciiLower(value)).second)
+    fail(field + ".name", "the name '" + value + "' is used twice", n);
   return value;
 }
 
@@ -37,11 +40,13 @@ double SceneEntryReader::positive(const YAML::Node& node, const std::string& fie
 Eigen::Vector3d SceneEntryReader::size(const YAML::Node& node, const std::string& field) const {
   const std::vector<double> v = numbers(node, field, 3);
   for (std::size_t k = 0; k < 3; ++k)
-    if (!(v[k] > 0.0)) fail(field + "[" + std::to_string(k) + "]", "expected a positive size in metres", node[k]);
+    if (!(v[k] > 0.0))
+      fail(field + "[" + std::to_string(k) + "]", "expected a positive size in metres", node[k]);
   return {v[0], v[1], v[2]};
 }
 
-Eigen::Isometry3d SceneEntryReader::optionalPose(const YAML::Node& parent, const std::string& field) const {
+Eigen::Isometry3d SceneEntryReader::optionalPose(const YAML::Node& parent,
+                                                 const std::string& field) const {
   return parent["pose"] ? pose(parent["pose"], field + ".pose") : Eigen::Isometry3d::Identity();
 }
 
@@ -56,10 +61,20 @@ Mesh SceneEntryReader::mesh(const YAML::Node& node, const std::string& field) co
   }
 }
 
-SceneObject SceneEntryReader::object(const YAML::Node& node, const std::string& field, std::set<std::string>& names,
+SceneObject SceneEntryReader::object(const YAML::Node& node, const std::string& field,
+                                     std::set<std::string>& names,
                                      const ObjectEntryKeys& keys) const {
-  std::vector<std::string> allowed = {"name", "mesh", "scale", "box", "mu", "mass", "centre_of_gravity", "stiffness",
-                                      "damping", "touchable", "orientation_constraint"};
+  std::vector<std::string> allowed = {"name",
+                                      "mesh",
+                                      "scale",
+                                      "box",
+                                      "mu",
+                                      "mass",
+                                      "centre_of_gravity",
+                                      "stiffness",
+                                      "damping",
+                                      "touchable",
+                                      "orientation_constraint"};
   if (keys.pose) allowed.push_back("pose");
   allowed.insert(allowed.end(), keys.extra.begin(), keys.extra.end());
   requireMapping(node, field, allowed);
@@ -76,12 +91,15 @@ SceneObject SceneEntryReader::object(const YAML::Node& node, const std::string& 
     if (scale != 1.0)
       for (Eigen::Vector3d& v : object.mesh.vertices) v *= scale;
   } else {
-    if (node["scale"]) fail(field + ".scale", "applies to a mesh file only; a box's size is in metres", node["scale"]);
+    if (node["scale"])
+      fail(field + ".scale", "applies to a mesh file only; a box's size is in metres",
+           node["scale"]);
     const YAML::Node box = node["box"];
     requireMapping(box, field + ".box", {"size"});
     const Eigen::Vector3d s = size(required(box, "size", field + ".box.size"), field + ".box.size");
     // A block standing on its frame's origin: the footprint centred, the bottom at z = 0.
-    object.mesh = makeBox(Eigen::Vector3d(-0.5 * s.x(), -0.5 * s.y(), 0.0), Eigen::Vector3d(0.5 * s.x(), 0.5 * s.y(), s.z()));
+    object.mesh = makeBox(Eigen::Vector3d(-0.5 * s.x(), -0.5 * s.y(), 0.0),
+                          Eigen::Vector3d(0.5 * s.x(), 0.5 * s.y(), s.z()));
     object.mesh_source = "box";
   }
   object.world_T_object = optionalPose(node, field);
@@ -96,12 +114,15 @@ SceneObject SceneEntryReader::object(const YAML::Node& node, const std::string& 
     if (object.damping < 0.0) fail(field + ".damping", "expected a damping ≥ 0", node["damping"]);
   }
   if (node["centre_of_gravity"]) {
-    const std::vector<double> c = numbers(node["centre_of_gravity"], field + ".centre_of_gravity", 3);
+    const std::vector<double> c =
+        numbers(node["centre_of_gravity"], field + ".centre_of_gravity", 3);
     object.centre_of_gravity = Eigen::Vector3d(c[0], c[1], c[2]);
   } else {
     const auto centroid = volumeCentroid(object.mesh);
     if (!centroid)
-      fail(field, "the mesh encloses no positive volume, so its centre of gravity must be given (centre_of_gravity)",
+      fail(field,
+           "the mesh encloses no positive volume, so its centre of gravity must be given "
+           "(centre_of_gravity)",
            node);
     object.centre_of_gravity = *centroid;
   }
@@ -121,25 +142,34 @@ SceneObject SceneEntryReader::object(const YAML::Node& node, const std::string& 
                "expected a range [first, last] of triangle indices with 0 ≤ first ≤ last < " +
                    std::to_string(triangles),
                t[i]);
-        for (auto k = static_cast<std::size_t>(range[0]); k <= static_cast<std::size_t>(range[1]); ++k)
+        for (auto k = static_cast<std::size_t>(range[0]); k <= static_cast<std::size_t>(range[1]);
+             ++k)
           object.touchable[k] = true;
       }
     } else {
-      fail(field + ".touchable", "expected 'all' or a sequence of [first, last] triangle ranges, got " + describeNode(t), t);
+      fail(field + ".touchable",
+           "expected 'all' or a sequence of [first, last] triangle ranges, got " + describeNode(t),
+           t);
     }
   }
-  if (node["orientation_constraint"]) object.orientation_constraint = orientationConstraint(node["orientation_constraint"], field + ".orientation_constraint");
+  if (node["orientation_constraint"])
+    object.orientation_constraint =
+        orientationConstraint(node["orientation_constraint"], field + ".orientation_constraint");
   return object;
 }
 
-OrientationConstraint SceneEntryReader::orientationConstraint(const YAML::Node& node, const std::string& field) const {
+OrientationConstraint SceneEntryReader::orientationConstraint(const YAML::Node& node,
+                                                              const std::string& field) const {
   requireMapping(node, field, {"axis", "max_angle"});
-  const std::vector<double> a = numbers(required(node, "axis", field + ".axis"), field + ".axis", 3);
+  const std::vector<double> a =
+      numbers(required(node, "axis", field + ".axis"), field + ".axis", 3);
   const Eigen::Vector3d axis(a[0], a[1], a[2]);
   if (!(axis.norm() > 1e-9)) fail(field + ".axis", "expected a non-zero direction", node["axis"]);
-  const double degrees = number(required(node, "max_angle", field + ".max_angle"), field + ".max_angle");
+  const double degrees =
+      number(required(node, "max_angle", field + ".max_angle"), field + ".max_angle");
   if (!(degrees > 0.0 && degrees < 180.0))
-    fail(field + ".max_angle", "expected an angle in degrees between 0 and 180 (exclusive)", node["max_angle"]);
+    fail(field + ".max_angle", "expected an angle in degrees between 0 and 180 (exclusive)",
+         node["max_angle"]);
   return OrientationConstraint{axis.normalized(), degrees * 3.14159265358979323846 / 180.0};
 }
 

@@ -38,14 +38,16 @@ class SceneEntryReader : public DescriptionReader {
 
   YAML::Node sequence(const YAML::Node& node, const std::string& field) const;
   std::filesystem::path path(const YAML::Node& node, const std::string& field) const;
-  std::string name(const YAML::Node& node, const std::string& field, std::set<std::string>& seen) const;
+  std::string name(const YAML::Node& node, const std::string& field,
+                   std::set<std::string>& seen) const;
   double positive(const YAML::Node& node, const std::string& field) const;
   Eigen::Vector3d size(const YAML::Node& node, const std::string& field) const;
   Eigen::Isometry3d optionalPose(const YAML::Node& parent, const std::string& field) const;
 
  private:
   // {axis: [x, y, z], max_angle: deg}: the object's axis (its frame) kept within max_angle of up.
-  OrientationConstraint orientationConstraint(const YAML::Node& node, const std::string& field) const;
+  OrientationConstraint orientationConstraint(const YAML::Node& node,
+                                              const std::string& field) const;
 
   std::filesystem::path base_;
   double mesh_scale_ = 1.0;

@@ -21,10 +21,13 @@ std::string number(double v) {
   return out.str();
 }
 
-std::string triple(const Eigen::Vector3d& v) { return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]"; }
+std::string triple(const Eigen::Vector3d& v) {
+  return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+}
 
 std::string pose(const Eigen::Isometry3d& pose) {
-  return "{translation: " + triple(pose.translation()) + ", rpy: " + triple(rpyFromRotation(pose.linear()) / kDegree) + "}";
+  return "{translation: " + triple(pose.translation()) +
+         ", rpy: " + triple(rpyFromRotation(pose.linear()) / kDegree) + "}";
 }
 
 // Names are written as YAML double-quoted strings, so that any name reads back as itself.
@@ -40,14 +43,16 @@ std::string quoted(const std::string& text) {
 std::string relativeTo(const std::filesystem::path& path, const std::filesystem::path& folder) {
   if (path.empty()) return "";
   const std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
-  const std::filesystem::path relative = absolute.lexically_relative(std::filesystem::absolute(folder).lexically_normal());
+  const std::filesystem::path relative =
+      absolute.lexically_relative(std::filesystem::absolute(folder).lexically_normal());
   return quoted((relative.empty() ? absolute : relative).generic_string());
 }
 
 }  // namespace
 
 void saveScene(const Scene& scene, const std::filesystem::path& file) {
-  const std::filesystem::path folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  const std::filesystem::path folder =
+      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
   const std::string stem = file.stem().string();
   const auto meshFile = [&](const std::string& name, const Mesh& mesh) {
     const std::string leaf = stem + "_" + name + ".ply";
@@ -56,10 +61,13 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
   };
 
   std::ostringstream out;
-  out << "# Written by srps (modeling::saveScene); the format is in docs/simulation.md. Lengths in metres,\n"
-         "# angles in degrees (rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), paths relative to this file.\n\n";
+  out << "# Written by srps (modeling::saveScene); the format is in docs/simulation.md. Lengths in "
+         "metres,\n"
+         "# angles in degrees (rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), paths relative to this "
+         "file.\n\n";
   out << "robot:\n";
-  if (!scene.robot_file.empty()) out << "  description: " << relativeTo(scene.robot_file, folder) << "\n";
+  if (!scene.robot_file.empty())
+    out << "  description: " << relativeTo(scene.robot_file, folder) << "\n";
   if (!scene.hand_file.empty()) out << "  hand: " << relativeTo(scene.hand_file, folder) << "\n";
   out << "  base: " << pose(scene.world_T_base) << "\n";
 
@@ -67,7 +75,8 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
     const Support& support = *scene.support;
     out << "\nsupport:\n  name: " << quoted(support.name) << "\n";
     if (const auto* box = std::get_if<OrientedBox>(&support.shape))
-      out << "  box:\n    pose: " << pose(box->world_T_box) << "\n    size: " << triple(2.0 * box->half_extents) << "\n";
+      out << "  box:\n    pose: " << pose(box->world_T_box)
+          << "\n    size: " << triple(2.0 * box->half_extents) << "\n";
     else
       out << "  plane: {height: " << number(support.height) << "}\n";
   }
@@ -76,21 +85,27 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
   for (const Obstacle& obstacle : scene.obstacles) {
     out << "  - name: " << quoted(obstacle.name) << "\n";
     if (const auto* box = std::get_if<OrientedBox>(&obstacle.shape)) {
-      out << "    pose: " << pose(box->world_T_box) << "\n    box: {size: " << triple(2.0 * box->half_extents) << "}\n";
+      out << "    pose: " << pose(box->world_T_box)
+          << "\n    box: {size: " << triple(2.0 * box->half_extents) << "}\n";
     } else if (const auto* cylinder = std::get_if<Cylinder>(&obstacle.shape)) {
-      out << "    pose: " << pose(cylinder->world_T_cylinder) << "\n    cylinder: {radius: " << number(cylinder->radius)
+      out << "    pose: " << pose(cylinder->world_T_cylinder)
+          << "\n    cylinder: {radius: " << number(cylinder->radius)
           << ", length: " << number(cylinder->length) << "}\n";
     } else {
       const auto& placed = std::get<PlacedMesh>(obstacle.shape);
-      out << "    pose: " << pose(placed.world_T_mesh) << "\n    mesh: " << meshFile(obstacle.name, placed.mesh) << "\n";
+      out << "    pose: " << pose(placed.world_T_mesh)
+          << "\n    mesh: " << meshFile(obstacle.name, placed.mesh) << "\n";
     }
   }
 
   out << "\nobjects:" << (scene.objects.empty() ? " []\n" : "\n");
   for (const SceneObject& object : scene.objects) {
-    out << "  - name: " << quoted(object.name) << "\n    mesh: " << meshFile(object.name, object.mesh) << "\n    pose: "
-        << pose(object.world_T_object) << "\n    mu: " << number(object.mu) << "\n    mass: " << number(object.mass)
-        << "\n    centre_of_gravity: " << triple(object.centre_of_gravity) << "\n    stiffness: " << number(object.stiffness)
+    out << "  - name: " << quoted(object.name)
+        << "\n    mesh: " << meshFile(object.name, object.mesh)
+        << "\n    pose: " << pose(object.world_T_object) << "\n    mu: " << number(object.mu)
+        << "\n    mass: " << number(object.mass)
+        << "\n    centre_of_gravity: " << triple(object.centre_of_gravity)
+        << "\n    stiffness: " << number(object.stiffness)
         << "\n    damping: " << number(object.damping) << "\n    touchable: ";
     bool all = true;
     for (const bool t : object.touchable) all = all && t;
@@ -120,7 +135,8 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
 
   out << "\ncameras:" << (scene.cameras.empty() ? " []\n" : "\n");
   for (const SceneCamera& camera : scene.cameras)
-    out << "  - name: " << quoted(camera.name) << "\n    file: " << relativeTo(camera.file, folder) << "\n";
+    out << "  - name: " << quoted(camera.name) << "\n    file: " << relativeTo(camera.file, folder)
+        << "\n";
   writeFileAtomically(file, out.str());
 }
 

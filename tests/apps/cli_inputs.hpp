@@ -28,7 +28,8 @@ inline void write(const fs::path& file, const std::string& text) {
 // A ring of `count` cameras 1 m from a ball of 0.1 m radius at the origin, 64×48 pixels, each
 // image the ball's white disc on black (or `fill` everywhere when fill >= 0), as OpenCV YAML
 // views (or, with `par`, as a Middlebury *_par.txt). `away` turns every camera to look away.
-inline void writeViews(const fs::path& folder, int count, int fill = -1, bool away = false, bool par = false) {
+inline void writeViews(const fs::path& folder, int count, int fill = -1, bool away = false,
+                       bool par = false) {
   fs::create_directories(folder);
   std::ofstream par_file;
   if (par) par_file.open(folder / "ring_par.txt"), par_file << count << "\n";
@@ -65,7 +66,8 @@ inline void writeCliInputs(const fs::path& dir) {
   fs::create_directories(dir);
   fs::copy(fs::path(SRPS_SOURCE_DIR) / "data", dir / "data", fs::copy_options::recursive);
   const std::string cube =
-      "OFF\n8 6 0\n0 0 0\n0.06 0 0\n0.06 0.04 0\n0 0.04 0\n0 0 0.05\n0.06 0 0.05\n0.06 0.04 0.05\n0 0.04 0.05\n"
+      "OFF\n8 6 0\n0 0 0\n0.06 0 0\n0.06 0.04 0\n0 0.04 0\n0 0 0.05\n0.06 0 0.05\n0.06 0.04 "
+      "0.05\n0 0.04 0.05\n"
       "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
   write(dir / "cube.off", cube);
   std::string far = cube;
@@ -76,10 +78,11 @@ inline void writeCliInputs(const fs::path& dir) {
   write(dir / "nan.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n");
   write(dir / "huge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e30 0\n3 0 1 2\n");
   write(dir / "bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
-  write(dir / "truncated.ply",
-        "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-        "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n" +
-            std::string(20, '\0'));
+  write(
+      dir / "truncated.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n" +
+          std::string(20, '\0'));
   write(dir / "words.stl", "hello\n");
   write(dir / "open.off", "OFF\n4 2 0\n0 0 0\n0.05 0 0\n0 0.05 0\n0 0 0.05\n3 0 2 1\n3 0 1 3\n");
   write(dir / "flat.off", "OFF\n4 2 0\n0 0 0\n0.05 0 0\n0.05 0.05 0\n0 0.05 0\n3 0 1 2\n3 0 2 1\n");
@@ -92,14 +95,16 @@ inline void writeCliInputs(const fs::path& dir) {
   write(dir / "syntax.json", "{\"contacts\": [,]}");
   write(dir / "no_com.json", "{\"contacts\": []}");
   write(dir / "overflow.json", "{\"contacts\": [], \"com\": [0, 0, 1e999]}");
-  write(dir / "zero_normal.json", R"({"contacts": [{"p": [0, 0, 0], "n": [0, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  write(dir / "zero_normal.json",
+        R"({"contacts": [{"p": [0, 0, 0], "n": [0, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
   write(dir / "empty_plan.json", R"({"grasps": [], "no_grasps_reason": "no surface to touch"})");
   std::string many = "{\"com\": [0, 0, 0], \"contacts\": [";
   for (int k = 0; k < 50; ++k) {
     const double a = 0.4 * k;
     many += (k ? ", " : "") + std::string("{\"p\": [") + std::to_string(0.05 * std::cos(a)) + ", " +
             std::to_string(0.05 * std::sin(a)) + ", " + std::to_string(0.001 * k) + "], \"n\": [" +
-            std::to_string(-std::cos(a)) + ", " + std::to_string(-std::sin(a)) + ", 0], \"mu\": 0.5}";
+            std::to_string(-std::cos(a)) + ", " + std::to_string(-std::sin(a)) +
+            ", 0], \"mu\": 0.5}";
   }
   write(dir / "many_contacts.json", many + "]}");
 
@@ -126,14 +131,17 @@ inline void writeCliInputs(const fs::path& dir) {
   writeViews(dir / "bright", 6, 255);
   writeViews(dir / "blind", 6, -1, true);
   writeViews(dir / "mismatched", 6);
-  cv::imwrite((dir / "mismatched" / "view2.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
+  cv::imwrite((dir / "mismatched" / "view2.png").string(),
+              cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
   writeViews(dir / "unposed", 6);
-  perception::saveCameraYaml(perception::readCameraYaml(dir / "unposed" / "view3.yaml").camera, dir / "unposed" / "view3.yaml",
-                             perception::SavedPose::left_out);
+  perception::saveCameraYaml(perception::readCameraYaml(dir / "unposed" / "view3.yaml").camera,
+                             dir / "unposed" / "view3.yaml", perception::SavedPose::left_out);
   writeViews(dir / "mismatched_par", 6, -1, false, true);
-  cv::imwrite((dir / "mismatched_par" / "view2.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
+  cv::imwrite((dir / "mismatched_par" / "view2.png").string(),
+              cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(0)));
   fs::create_directories(dir / "no_cameras");
-  cv::imwrite((dir / "no_cameras" / "view0.png").string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(0)));
+  cv::imwrite((dir / "no_cameras" / "view0.png").string(),
+              cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(0)));
 }
 
 }  // namespace srps::test

@@ -31,10 +31,11 @@ inline std::string slurp(const std::filesystem::path& file) {
 inline ProcessResult srps(const std::string& args, const std::filesystem::path& scratch,
                           const std::filesystem::path& folder = {}, int timeout_s = 0) {
   const std::filesystem::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = (folder.empty() ? std::string() : "cd '" + folder.string() + "' && ") +
-                              (timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : std::string()) +
-                              std::string(SRPS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() +
-                              " </dev/null";
+  const std::string command =
+      (folder.empty() ? std::string() : "cd '" + folder.string() + "' && ") +
+      (timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : std::string()) +
+      std::string(SRPS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() +
+      " </dev/null";
   const int status = std::system(command.c_str());
   ProcessResult run;
   // The shell reports a child killed by a signal as 128 + signal.

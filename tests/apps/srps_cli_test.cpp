@@ -23,7 +23,9 @@ using test::ProcessResult;
 using test::slurp;
 using test::srps;
 
-void write(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+void write(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
+}
 
 const char* kCubeOff =
     "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
@@ -56,19 +58,25 @@ TEST_F(SrpsCli, UsageErrorsExitWithTwo) {
   // A mistyped command names the nearest and lists them all; a far-off word only lists them.
   const auto typo = srps("recognise lib in.ply", scratch_);
   EXPECT_EQ(typo.exit_code, 2);
-  EXPECT_THAT(typo.err, ::testing::HasSubstr("unknown command 'recognise'; did you mean 'recognize'? The commands are: mesh-info"));
+  EXPECT_THAT(
+      typo.err,
+      ::testing::HasSubstr(
+          "unknown command 'recognise'; did you mean 'recognize'? The commands are: mesh-info"));
   EXPECT_THAT(srps("plna", scratch_).err, ::testing::HasSubstr("did you mean 'plan'?"));
   // Numbers out of their bounds, NaN and infinity among them, are usage errors that state the rule.
   const std::string cube = (scratch_ / "cube.off").string();
-  write(scratch_ / "cube.off", "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                               "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  write(scratch_ / "cube.off",
+        "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+        "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {"plan " + cube + " --mu -1", "--mu: expected a finite number of at least 0, got -1"},
            {"plan " + cube + " --mu inf", "--mu: expected a finite number of at least 0, got inf"},
            {"plan " + cube + " --support-z nan", "--support-z: expected a finite number, got nan"},
-           {"mesh-info " + cube + " --min-edge-elevation nan", "--min-edge-elevation: expected a number from 0 to 1.5, got nan"},
+           {"mesh-info " + cube + " --min-edge-elevation nan",
+            "--min-edge-elevation: expected a number from 0 to 1.5, got nan"},
            {"carve " + cube + " --threads -1", "--threads: Value -1 not in range 0 to 1024"},
-           {"recognize --library x " + cube + " --min-score nan", "--min-score: expected a number from 0 to 1, got nan"}}) {
+           {"recognize --library x " + cube + " --min-score nan",
+            "--min-score: expected a number from 0 to 1, got nan"}}) {
     const auto run = srps(args, scratch_);
     EXPECT_EQ(run.exit_code, 2) << args;
     EXPECT_THAT(run.err, ::testing::HasSubstr(message)) << args;
@@ -81,7 +89,9 @@ TEST_F(SrpsCli, UsageErrorsExitWithTwo) {
 
 TEST_F(SrpsCli, MeshInfoOfAUnitCube) {
   write(scratch_ / "cube.off", kCubeOff);
-  ProcessResult run = srps("mesh-info " + (scratch_ / "cube.off").string() + " --out " + (scratch_ / "info.json").string(), scratch_);
+  ProcessResult run = srps("mesh-info " + (scratch_ / "cube.off").string() + " --out " +
+                               (scratch_ / "info.json").string(),
+                           scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto info = nlohmann::json::parse(run.out);
   EXPECT_EQ(info["vertices"], 8);
@@ -89,7 +99,9 @@ TEST_F(SrpsCli, MeshInfoOfAUnitCube) {
   EXPECT_EQ(info["closed"], true);
   EXPECT_EQ(info["pieces"], 1);
   EXPECT_EQ(info["self_intersections"], 0);
-  EXPECT_THAT(run.err, ::testing::HasSubstr("cube.off: closed, manifold, 1 piece, 0 pairs of self-intersecting triangles\n"));
+  EXPECT_THAT(run.err,
+              ::testing::HasSubstr(
+                  "cube.off: closed, manifold, 1 piece, 0 pairs of self-intersecting triangles\n"));
   EXPECT_NEAR(info["volume"].get<double>(), 1.0, 1e-15);
   EXPECT_NEAR(info["area"].get<double>(), 6.0, 1e-15);
   EXPECT_EQ(info["bbox"]["min"], nlohmann::json({0.0, 0.0, 0.0}));
@@ -97,7 +109,8 @@ TEST_F(SrpsCli, MeshInfoOfAUnitCube) {
   EXPECT_TRUE(info["concave_corners"].empty());
   EXPECT_EQ(nlohmann::json::parse(slurp(scratch_ / "info.json")), info);
   for (const auto& entry : fs::directory_iterator(scratch_))
-    EXPECT_EQ(entry.path().extension() == ".tmp", false) << "temporary file left behind: " << entry.path();
+    EXPECT_EQ(entry.path().extension() == ".tmp", false)
+        << "temporary file left behind: " << entry.path();
 }
 
 TEST_F(SrpsCli, OpenMeshIsReportedNotRejected) {
@@ -118,18 +131,18 @@ TEST_F(SrpsCli, ConcaveCornerOfACubeWithAnOctantRemoved) {
   // Written independently of the library: a 2×2×2 cube without the octant at (1..2)³, as
   // polygons (L-shaped hexagons and squares).
   write(scratch_ / "notch.obj",
-        "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\n"                          // 1-4 bottom corners
-        "v 0 0 2\nv 2 0 2\nv 2 1 2\nv 1 1 2\nv 1 2 2\nv 0 2 2\n"      // 5-10 top L
-        "v 2 1 1\nv 2 2 1\nv 1 2 1\nv 1 1 1\n"                          // 11-14, 14 the inner corner
-        "f 1 4 3 2\n"                // z = 0, facing -z
-        "f 5 6 7 8 9 10\n"           // z = 2, L-shaped, +z
-        "f 1 2 6 5\n"                // y = 0, -y
-        "f 4 1 5 10\n"               // x = 0, -x
-        "f 2 3 12 11 7 6\n"          // x = 2, L-shaped, +x
-        "f 3 4 10 9 13 12\n"         // y = 2, L-shaped, +y
-        "f 14 11 12 13\n"            // inner z = 1, +z
-        "f 14 8 7 11\n"              // inner y = 1, +y
-        "f 14 13 9 8\n");            // inner x = 1, +x
+        "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\n"                    // 1-4 bottom corners
+        "v 0 0 2\nv 2 0 2\nv 2 1 2\nv 1 1 2\nv 1 2 2\nv 0 2 2\n"  // 5-10 top L
+        "v 2 1 1\nv 2 2 1\nv 1 2 1\nv 1 1 1\n"                    // 11-14, 14 the inner corner
+        "f 1 4 3 2\n"                                             // z = 0, facing -z
+        "f 5 6 7 8 9 10\n"                                        // z = 2, L-shaped, +z
+        "f 1 2 6 5\n"                                             // y = 0, -y
+        "f 4 1 5 10\n"                                            // x = 0, -x
+        "f 2 3 12 11 7 6\n"                                       // x = 2, L-shaped, +x
+        "f 3 4 10 9 13 12\n"                                      // y = 2, L-shaped, +y
+        "f 14 11 12 13\n"                                         // inner z = 1, +z
+        "f 14 8 7 11\n"                                           // inner y = 1, +y
+        "f 14 13 9 8\n");                                         // inner x = 1, +x
   ProcessResult run = srps("mesh-info " + (scratch_ / "notch.obj").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto info = nlohmann::json::parse(run.out);
@@ -187,9 +200,11 @@ TEST_F(SrpsCli, EvalReproducesTheEquatorReference) {
   EXPECT_EQ(result["options"]["edges"], 8);
   EXPECT_EQ(result["options"]["gws"], "l1");
   EXPECT_GT(result["time_us"].get<double>(), 0.0);
-  ProcessResult linf = srps("eval " + (scratch_ / "grasp.json").string() + " --gws linf --edges 4", scratch_);
+  ProcessResult linf =
+      srps("eval " + (scratch_ / "grasp.json").string() + " --gws linf --edges 4", scratch_);
   ASSERT_EQ(linf.exit_code, 0) << linf.err;
-  EXPECT_GE(nlohmann::json::parse(linf.out)["epsilon"].get<double>(), result["epsilon"].get<double>());
+  EXPECT_GE(nlohmann::json::parse(linf.out)["epsilon"].get<double>(),
+            result["epsilon"].get<double>());
 }
 
 TEST_F(SrpsCli, EvalLocatesErrorsInTheGraspFile) {
@@ -197,12 +212,14 @@ TEST_F(SrpsCli, EvalLocatesErrorsInTheGraspFile) {
   ProcessResult syntax = srps("eval " + (scratch_ / "broken.json").string(), scratch_);
   EXPECT_EQ(syntax.exit_code, 1);
   EXPECT_NE(syntax.err.find("broken.json:3:"), std::string::npos) << syntax.err;
-  write(scratch_ / "field.json", R"({"contacts": [{"p": [1, 0], "n": [1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  write(scratch_ / "field.json",
+        R"({"contacts": [{"p": [1, 0], "n": [1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
   ProcessResult field = srps("eval " + (scratch_ / "field.json").string(), scratch_);
   EXPECT_EQ(field.exit_code, 1);
   EXPECT_NE(field.err.find("field.json: contacts[0].p"), std::string::npos) << field.err;
   // A well-formed but degenerate grasp is a result, not an error.
-  write(scratch_ / "one.json", R"({"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  write(scratch_ / "one.json",
+        R"({"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
   ProcessResult one = srps("eval " + (scratch_ / "one.json").string(), scratch_);
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(nlohmann::json::parse(one.out)["force_closure"], false);
@@ -214,9 +231,11 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
   ASSERT_EQ(fk.exit_code, 0) << fk.err;
   const auto pose = nlohmann::json::parse(fk.out)["pose"];
   ASSERT_EQ(pose.size(), 4u);
-  const double expected[4][4] = {{1, 0, 0, 0.4521}, {0, 1, 0, -0.15005}, {0, 0, 1, 0.4318}, {0, 0, 0, 1}};
+  const double expected[4][4] = {
+      {1, 0, 0, 0.4521}, {0, 1, 0, -0.15005}, {0, 0, 1, 0.4318}, {0, 0, 0, 1}};
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) EXPECT_NEAR(pose[r][c].get<double>(), expected[r][c], 1e-12) << r << "," << c;
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(pose[r][c].get<double>(), expected[r][c], 1e-12) << r << "," << c;
   // qr = (0, π/2, −π/2, 0, 0, 0) in radians, and the same in degrees.
   ProcessResult qr = srps("robot fk 0 1.5707963267948966 -1.5707963267948966 0 0 0", scratch_);
   ProcessResult qr_deg = srps("robot fk --degrees 0 90 -90 0 0 0", scratch_);
@@ -225,7 +244,8 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
   const auto qr_pose = nlohmann::json::parse(qr.out)["pose"];
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c)
-      EXPECT_NEAR(qr_pose[r][c].get<double>(), nlohmann::json::parse(qr_deg.out)["pose"][r][c].get<double>(), 1e-12);
+      EXPECT_NEAR(qr_pose[r][c].get<double>(),
+                  nlohmann::json::parse(qr_deg.out)["pose"][r][c].get<double>(), 1e-12);
   // Straight up: the flange at (a3, −d3, a2 + d4), axes those of the base.
   EXPECT_NEAR(qr_pose[0][3].get<double>(), 0.0203, 1e-12);
   EXPECT_NEAR(qr_pose[1][3].get<double>(), -0.15005, 1e-12);
@@ -246,7 +266,8 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
     for (const auto& v : solution["q"]) q += " " + v.dump();
     const auto back = nlohmann::json::parse(srps("robot fk" + q, scratch_).out)["pose"];
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) EXPECT_NEAR(back[r][c].get<double>(), qr_pose[r][c].get<double>(), 1e-9);
+      for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(back[r][c].get<double>(), qr_pose[r][c].get<double>(), 1e-9);
   }
   EXPECT_EQ(solved["nearest"]["within_limits"], true);
   // X Y Z RX RY RZ, metres and radians.
@@ -263,7 +284,8 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
 }
 
 TEST_F(SrpsCli, CheckAcceptsTheExampleProgramAndLocatesErrors) {
-  ProcessResult good = srps(std::string("check ") + SRPS_SOURCE_DIR + "/data/programs/pick.srps", scratch_);
+  ProcessResult good =
+      srps(std::string("check ") + SRPS_SOURCE_DIR + "/data/programs/pick.srps", scratch_);
   ASSERT_EQ(good.exit_code, 0) << good.err;
   const auto summary = nlohmann::json::parse(good.out);
   EXPECT_GT(summary["statements"].get<int>(), 10);
@@ -278,8 +300,10 @@ TEST_F(SrpsCli, CheckAcceptsTheExampleProgramAndLocatesErrors) {
 TEST_F(SrpsCli, DatasetInfoReadsTheMiddleburyRing) {
   const auto data = test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
-  if (!fs::exists(*data / "middlebury_dinoSparseRing")) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
-  ProcessResult run = srps("dataset-info " + (*data / "middlebury_dinoSparseRing").string(), scratch_);
+  if (!fs::exists(*data / "middlebury_dinoSparseRing"))
+    GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  ProcessResult run =
+      srps("dataset-info " + (*data / "middlebury_dinoSparseRing").string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto info = nlohmann::json::parse(run.out);
   ASSERT_EQ(info["views"].size(), 16u);
@@ -309,19 +333,24 @@ TEST_F(SrpsCli, DatasetInfoUsesTheContoursOfAContourDataSet) {
     EXPECT_GT(view["silhouette_fraction"].get<double>(), 0.02);
     EXPECT_LT(view["silhouette_fraction"].get<double>(), 0.3);
   }
-  ProcessResult thresholded = srps("dataset-info --silhouette threshold " + (*data / "epvh_alien").string(), scratch_);
+  ProcessResult thresholded =
+      srps("dataset-info --silhouette threshold " + (*data / "epvh_alien").string(), scratch_);
   ASSERT_EQ(thresholded.exit_code, 0) << thresholded.err;
   EXPECT_EQ(nlohmann::json::parse(thresholded.out)["views"][0]["silhouette_source"], "threshold");
 }
 
 TEST_F(SrpsCli, CalibrateOpenCvsChessboardSample) {
   const fs::path data = "/usr/share/doc/opencv-doc/examples/data";
-  if (!fs::exists(data / "left01.jpg")) GTEST_SKIP() << "opencv-doc chessboard images not found; install them with scripts/install-deps.sh";
+  if (!fs::exists(data / "left01.jpg"))
+    GTEST_SKIP()
+        << "opencv-doc chessboard images not found; install them with scripts/install-deps.sh";
   std::string images;
-  for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
+  for (const char* n :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
     images += " " + (data / ("left" + std::string(n) + ".jpg")).string();
   const fs::path yaml = scratch_ / "camera.yaml";
-  ProcessResult run = srps("calibrate --board 9x6 --square 0.025" + images + " --out " + yaml.string(), scratch_);
+  ProcessResult run =
+      srps("calibrate --board 9x6 --square 0.025" + images + " --out " + yaml.string(), scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
   EXPECT_NEAR(summary["fx"].get<double>(), 535.9157, 0.005 * 535.9157);  // left_intrinsics.yml
@@ -356,14 +385,16 @@ TEST_F(SrpsCli, OverlayDrawsTheDinoBoxInEveryView) {
   if (!fs::exists(dino)) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
   // The README's tight bounding box, drawn as a box and, shifted back by --object-pose, as a mesh.
   write(scratch_ / "cube.off",
-        "OFF\n8 6 0\n0 0 0\n0.05 0 0\n0.05 0.05 0\n0 0.05 0\n0 0 0.05\n0.05 0 0.05\n0.05 0.05 0.05\n0 0.05 0.05\n"
+        "OFF\n8 6 0\n0 0 0\n0.05 0 0\n0.05 0.05 0\n0 0.05 0\n0 0 0.05\n0.05 0 0.05\n0.05 0.05 "
+        "0.05\n0 0.05 0.05\n"
         "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
   const fs::path out = scratch_ / "overlay";
-  ProcessResult run = srps("overlay " + dino.string() +
-                               " --bbox -0.061897 -0.018874 -0.057845 0.010897 0.068227 0.015495 --object " +
-                               (scratch_ / "cube.off").string() + " --object-pose -0.04 0.01 -0.03 0 0 0 --out " +
-                               out.string(),
-                           scratch_);
+  ProcessResult run =
+      srps("overlay " + dino.string() +
+               " --bbox -0.061897 -0.018874 -0.057845 0.010897 0.068227 0.015495 --object " +
+               (scratch_ / "cube.off").string() + " --object-pose -0.04 0.01 -0.03 0 0 0 --out " +
+               out.string(),
+           scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto summary = nlohmann::json::parse(run.out);
   ASSERT_EQ(summary["views"].size(), 16u);
@@ -380,8 +411,8 @@ TEST_F(SrpsCli, OverlayDrawsTheDinoBoxInEveryView) {
   ProcessResult nothing = srps("overlay " + dino.string() + " --out " + out.string(), scratch_);
   EXPECT_EQ(nothing.exit_code, 1);
   EXPECT_NE(nothing.err.find("nothing to draw"), std::string::npos) << nothing.err;
-  ProcessResult missing = srps("overlay " + dino.string() + " --object " + (scratch_ / "none.off").string() +
-                                   " --out " + out.string(),
+  ProcessResult missing = srps("overlay " + dino.string() + " --object " +
+                                   (scratch_ / "none.off").string() + " --out " + out.string(),
                                scratch_);
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("none.off"), std::string::npos) << missing.err;
@@ -389,7 +420,8 @@ TEST_F(SrpsCli, OverlayDrawsTheDinoBoxInEveryView) {
 
 TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
   write(scratch_ / "cube.off", kCubeOff);
-  const std::string args = "plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --count 3 --seed 5 --mu 0.6";
+  const std::string args =
+      "plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --count 3 --seed 5 --mu 0.6";
   ProcessResult run = srps(args + " --out " + (scratch_ / "a.json").string() + " --picture " +
                                (scratch_ / "grasps.png").string(),
                            scratch_);
@@ -410,7 +442,8 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
       for (const auto& point : fingertip["region"]) {
         ASSERT_EQ(point.size(), 3u);
         double outside = 0.0;
-        for (const auto& x : point) outside = std::max(outside, std::abs(x.get<double>() - 0.03) - 0.03);
+        for (const auto& x : point)
+          outside = std::max(outside, std::abs(x.get<double>() - 0.03) - 0.03);
         EXPECT_NEAR(outside, 0.0, 1e-9) << point.dump();
         ++region_points;
       }
@@ -425,7 +458,8 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
     const nlohmann::json quality = nlohmann::json::parse(eval.out);
     EXPECT_TRUE(quality["force_closure"].get<bool>());
     EXPECT_NEAR(quality["epsilon"].get<double>(), grasp["epsilon"].get<double>(), 1e-9);
-    for (const auto& contact : grasp["contacts"]) EXPECT_DOUBLE_EQ(contact["mu"].get<double>(), 0.6);
+    for (const auto& contact : grasp["contacts"])
+      EXPECT_DOUBLE_EQ(contact["mu"].get<double>(), 0.6);
   }
   EXPECT_GT(region_points, 0u);
   // The same inputs and seed write the same bytes.
@@ -437,7 +471,8 @@ TEST_F(SrpsCli, PlanWritesRankedGraspsThatEvalConfirms) {
   ASSERT_GT(png.size(), 24u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   const auto be32 = [&](std::size_t at) {
-    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
            (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
   };
   EXPECT_EQ(be32(16), 960);
@@ -451,9 +486,10 @@ TEST_F(SrpsCli, PlanClosesTheSmallHolesOfAnOpenMeshAndSaysSo) {
   SRPS_REQUIRE_DATA(pig, "libcgal-demo mesh pig.off (set SRPS_CGAL_MESHES)");
   ProcessResult run = srps("plan " + pig->string() + " --scale 0.1 --count 4 --seed 1", scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_THAT(run.err, ::testing::HasSubstr("pig.off: closed 7 holes before planning (no fingertip is placed on the "
-                                            "patches): at vertex 0, 3 edges, perimeter 0.0157262 m; at vertex 14, "
-                                            "11 edges, perimeter 0.0413361 m;"));
+  EXPECT_THAT(run.err, ::testing::HasSubstr(
+                           "pig.off: closed 7 holes before planning (no fingertip is placed on the "
+                           "patches): at vertex 0, 3 edges, perimeter 0.0157262 m; at vertex 14, "
+                           "11 edges, perimeter 0.0413361 m;"));
   const nlohmann::json plan = nlohmann::json::parse(run.out);
   ASSERT_FALSE(plan["grasps"].empty()) << run.err;
   for (std::size_t i = 0; i < plan["grasps"].size(); ++i) {
@@ -488,18 +524,24 @@ TEST_F(SrpsCli, PlanSaysWhyItFoundNoGrasps) {
   // A 60 mm cube with the table put at 50 mm: it sinks 50 mm into it, and nothing of it lies
   // 15 mm above the table to be touched.
   write(scratch_ / "cube.off", kCubeOff);
-  ProcessResult run = srps("plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --support-z 0.05", scratch_);
+  ProcessResult run =
+      srps("plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --support-z 0.05", scratch_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("cube.off reaches 50 mm below the support plane z = 0.05 (its lowest point is at z = 0)"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          "cube.off reaches 50 mm below the support plane z = 0.05 (its lowest point is at z = 0)"),
+      std::string::npos)
       << run.err;
-  const std::string reason = "no part of the surface may be touched: contacts keep 15 mm above the support z = 0.05";
+  const std::string reason =
+      "no part of the surface may be touched: contacts keep 15 mm above the support z = 0.05";
   EXPECT_NE(run.err.find("srps: no grasps: " + reason), std::string::npos) << run.err;
   const nlohmann::json plan = nlohmann::json::parse(run.out);
   EXPECT_TRUE(plan["grasps"].empty());
   EXPECT_EQ(plan["no_grasps_reason"], reason);
   // On the table, the same cube has grasps and neither message.
-  ProcessResult resting = srps("plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --support-z 0 --count 1", scratch_);
+  ProcessResult resting =
+      srps("plan " + (scratch_ / "cube.off").string() + " --scale 0.06 --support-z 0 --count 1",
+           scratch_);
   ASSERT_EQ(resting.exit_code, 0) << resting.err;
   EXPECT_EQ(resting.err.find("warning"), std::string::npos) << resting.err;
   EXPECT_FALSE(nlohmann::json::parse(resting.out).contains("no_grasps_reason"));
@@ -515,14 +557,19 @@ TEST_F(SrpsCli, PlanNamesMeshesItCannotUse) {
         "4 0 3 2 1\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n");
   ProcessResult open = srps("plan " + (scratch_ / "open.off").string() + " --scale 0.05", scratch_);
   EXPECT_EQ(open.exit_code, 1);
-  EXPECT_NE(open.err.find("open.off: the mesh is not closed (4 boundary"), std::string::npos) << open.err;
+  EXPECT_NE(open.err.find("open.off: the mesh is not closed (4 boundary"), std::string::npos)
+      << open.err;
   // Usage errors name the option and the value.
-  ProcessResult negative = srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_);
+  ProcessResult negative =
+      srps("plan " + (scratch_ / "open.off").string() + " --scale -1", scratch_);
   EXPECT_EQ(negative.exit_code, 2);
-  EXPECT_NE(negative.err.find("--scale: expected a finite positive number, got -1"), std::string::npos) << negative.err;
+  EXPECT_NE(negative.err.find("--scale: expected a finite positive number, got -1"),
+            std::string::npos)
+      << negative.err;
   ProcessResult none = srps("plan " + (scratch_ / "open.off").string() + " --count 0", scratch_);
   EXPECT_EQ(none.exit_code, 2);
-  EXPECT_NE(none.err.find("--count: Value 0 not in range 1 to 100000"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("--count: Value 0 not in range 1 to 100000"), std::string::npos)
+      << none.err;
 }
 
 TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
@@ -568,14 +615,18 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
     ProcessResult eval = srps("eval " + file.string(), scratch_);
     ASSERT_EQ(eval.exit_code, 0) << eval.err;
     EXPECT_TRUE(nlohmann::json::parse(eval.out)["force_closure"].get<bool>());
-    for (const auto& contact : grasps[i]["contacts"]) EXPECT_GT(contact["p"][2].get<double>(), -0.3);
+    for (const auto& contact : grasps[i]["contacts"])
+      EXPECT_GT(contact["p"][2].get<double>(), -0.3);
   }
   EXPECT_TRUE(fs::exists(out / "grasps.png"));
   // The rest of the chain: the program, compiled, run (srps run again, on the files alone), and
   // the robot drawn over every photograph at every key frame.
-  for (const char* file : {"scene.yaml", "program.srps", "program.low.srps", "trace.json", "overlays/contact_sheet.png"})
+  for (const char* file : {"scene.yaml", "program.srps", "program.low.srps", "trace.json",
+                           "overlays/contact_sheet.png"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
-  ProcessResult rerun = srps("run " + (out / "program.low.srps").string() + " --scene " + (out / "scene.yaml").string(), scratch_);
+  ProcessResult rerun = srps(
+      "run " + (out / "program.low.srps").string() + " --scene " + (out / "scene.yaml").string(),
+      scratch_);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
   EXPECT_TRUE(nlohmann::json::parse(rerun.out)["ok"].get<bool>());
 
@@ -584,7 +635,8 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   tinygltf::Model glb;
   std::string error, warning;
   tinygltf::TinyGLTF loader;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&glb, &error, &warning, (out / "scene.glb").string())) << error;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&glb, &error, &warning, (out / "scene.glb").string()))
+      << error;
   EXPECT_EQ(glb.asset.version, "2.0");
   ASSERT_EQ(glb.scenes.size(), 1u);
   std::size_t grasp_groups = 0, frame_groups = 0;
@@ -603,8 +655,10 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   ASSERT_EQ(carved->children.size(), 1u);
   const tinygltf::Node& object = glb.nodes[static_cast<std::size_t>(carved->children[0])];
   const nlohmann::json object_pose = stages[2]["result"]["object_pose"];
-  for (int r = 0; r < 3; ++r) EXPECT_NEAR(object.matrix[12 + r], object_pose[r][3].get<double>(), 1e-12);  // column-major
-  const tinygltf::Accessor& positions = glb.accessors[static_cast<std::size_t>(glb.meshes[static_cast<std::size_t>(object.mesh)].primitives[0].attributes.at("POSITION"))];
+  for (int r = 0; r < 3; ++r)
+    EXPECT_NEAR(object.matrix[12 + r], object_pose[r][3].get<double>(), 1e-12);  // column-major
+  const tinygltf::Accessor& positions = glb.accessors[static_cast<std::size_t>(
+      glb.meshes[static_cast<std::size_t>(object.mesh)].primitives[0].attributes.at("POSITION"))];
   ProcessResult placed = srps("mesh-info " + (out / "scene_carved.ply").string(), scratch_);
   ASSERT_EQ(placed.exit_code, 0) << placed.err;
   const nlohmann::json placed_info = nlohmann::json::parse(placed.out);
@@ -654,7 +708,8 @@ TEST_F(SrpsCli, CarveClearsTheBackdropAndRefinesTheAliensCameras) {
 TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   const auto data = test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
-  if (!fs::exists(*data / "middlebury_dinoSparseRing")) GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  if (!fs::exists(*data / "middlebury_dinoSparseRing"))
+    GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
   const fs::path out = scratch_ / "carved";
   ProcessResult run = srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
                                " --resolution 48 --faces 1500 --photo --out " + out.string(),
@@ -670,7 +725,8 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   EXPECT_TRUE(report["mesh"]["closed"].get<bool>());
   EXPECT_LE(report["mesh"]["triangles"].get<int>(), 1500);
   EXPECT_LE(report["voxels"]["model"].get<int>(), report["voxels"]["visual_hull"].get<int>());
-  EXPECT_EQ(report["voxels"]["unseen"].get<int>(), 0) << "the volume found from the views is all seen";
+  EXPECT_EQ(report["voxels"]["unseen"].get<int>(), 0)
+      << "the volume found from the views is all seen";
   EXPECT_EQ(report["views"].size(), 15u);
   // The dino's views agree: even the coarse photo hull leaves only a band a few pixels wide of
   // each silhouette uncovered (measured at most 4.0 px), never a region.
@@ -678,17 +734,20 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
     EXPECT_GE(view["uncovered_band_px"].get<double>(), 0) << view["image"];
     EXPECT_LT(view["uncovered_band_px"].get<double>(), 8) << view["image"];
   }
-  for (const char* stage : {"visual_hull", "photo_hull", "mesh", "sections"}) EXPECT_TRUE(report["timings_s"].contains(stage)) << stage;
-  for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  for (const char* stage : {"visual_hull", "photo_hull", "mesh", "sections"})
+    EXPECT_TRUE(report["timings_s"].contains(stage)) << stage;
+  for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
   EXPECT_EQ(slurp(out / "model.bt").rfind("# Octomap OcTree binary file", 0), 0u);
   EXPECT_FALSE(nlohmann::json::parse(slurp(out / "sections.json"))["slices"].empty());
 
-  ProcessResult bad_box = srps("carve " + (*data / "middlebury_dinoSparseRing").string() + " --bbox 0 0 0 0 1 1 --out " +
-                                   (scratch_ / "bad").string(),
+  ProcessResult bad_box = srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
+                                   " --bbox 0 0 0 0 1 1 --out " + (scratch_ / "bad").string(),
                                scratch_);
   EXPECT_EQ(bad_box.exit_code, 1);
   EXPECT_NE(bad_box.err.find("working volume"), std::string::npos) << bad_box.err;
-  ProcessResult missing = srps("carve " + (scratch_ / "nowhere").string() + " --out " + (scratch_ / "x").string(), scratch_);
+  ProcessResult missing = srps(
+      "carve " + (scratch_ / "nowhere").string() + " --out " + (scratch_ / "x").string(), scratch_);
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
 }

@@ -32,7 +32,9 @@ TEST(SrpsCompileCli, WritesALowLevelProgramThatChecksAndRunsAndRepeats) {
   std::ofstream(scratch / "pick.srps") << kPickAndPlace;
   const std::string program = (scratch / "pick.srps").string();
   const test::ProcessResult compiled =
-      test::srps("compile " + program + " --scene " + kScene + " --seed 3 --out " + (scratch / "low.srps").string(), scratch);
+      test::srps("compile " + program + " --scene " + kScene + " --seed 3 --out " +
+                     (scratch / "low.srps").string(),
+                 scratch);
   ASSERT_EQ(compiled.exit_code, 0) << compiled.err;
   const nlohmann::json summary = nlohmann::json::parse(compiled.out);
   EXPECT_EQ(summary["expanded"].get<int>(), 2);
@@ -45,12 +47,15 @@ TEST(SrpsCompileCli, WritesALowLevelProgramThatChecksAndRunsAndRepeats) {
     EXPECT_NE(line.rfind("GRASPIN", 0), 0u) << line;
   }
   EXPECT_NE(low.find("; " + program + ":1: GRASPIN block FORCE 10\n"), std::string::npos) << low;
-  EXPECT_NE(low.find("; " + program + ":3: GOIN HELD 100 200 30 0 0 90\n"), std::string::npos) << low;
+  EXPECT_NE(low.find("; " + program + ":3: GOIN HELD 100 200 30 0 0 90\n"), std::string::npos)
+      << low;
   EXPECT_NE(low.find("TOUCH F1.3 F2.3 F3.3"), std::string::npos) << low;
 
-  const test::ProcessResult checked = test::srps("check " + (scratch / "low.srps").string() + " --scene " + kScene, scratch);
+  const test::ProcessResult checked =
+      test::srps("check " + (scratch / "low.srps").string() + " --scene " + kScene, scratch);
   EXPECT_EQ(checked.exit_code, 0) << checked.err;
-  const test::ProcessResult ran = test::srps("run " + (scratch / "low.srps").string() + " --scene " + kScene, scratch);
+  const test::ProcessResult ran =
+      test::srps("run " + (scratch / "low.srps").string() + " --scene " + kScene, scratch);
   ASSERT_EQ(ran.exit_code, 0) << ran.err;
   const nlohmann::json result = nlohmann::json::parse(ran.out);
   // The block's frame ends where HELD put it, 200 mm to the left, back on the table.
@@ -59,11 +64,13 @@ TEST(SrpsCompileCli, WritesALowLevelProgramThatChecksAndRunsAndRepeats) {
   EXPECT_NEAR(result["objects"][0]["position"][2].get<double>(), -0.3, 1e-3);
 
   // srps run on the high-level program compiles it first and says so.
-  const test::ProcessResult direct = test::srps("run " + program + " --scene " + kScene + " --seed 3", scratch);
+  const test::ProcessResult direct =
+      test::srps("run " + program + " --scene " + kScene + " --seed 3", scratch);
   EXPECT_EQ(direct.exit_code, 0) << direct.err;
   EXPECT_NE(direct.err.find("compiling it first"), std::string::npos) << direct.err;
 
-  const test::ProcessResult again = test::srps("compile " + program + " --scene " + kScene + " --seed 3", scratch);
+  const test::ProcessResult again =
+      test::srps("compile " + program + " --scene " + kScene + " --seed 3", scratch);
   ASSERT_EQ(again.exit_code, 0);
   EXPECT_EQ(again.out, low);
   fs::remove_all(scratch);
@@ -76,7 +83,9 @@ TEST(SrpsCompileCli, AnUnplannableGoinIsAnErrorAtItsTarget) {
   const test::ProcessResult r =
       test::srps("compile " + (scratch / "into.srps").string() + " --scene " + kScene, scratch);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("into.srps:2:6: GOIN: target in frame 'block' is in collision"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("into.srps:2:6: GOIN: target in frame 'block' is in collision"),
+            std::string::npos)
+      << r.err;
   EXPECT_TRUE(r.out.empty());
   fs::remove_all(scratch);
 }

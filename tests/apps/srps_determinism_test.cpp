@@ -18,8 +18,8 @@ namespace {
 
 // Keys that hold a measured time: "time", "seconds", "*_time*", "*_s", "*_ms", "*_us".
 bool isTiming(const std::string& key) {
-  return key.find("time") != std::string::npos || key.find("seconds") != std::string::npos || key.ends_with("_s") ||
-         key.ends_with("_ms") || key.ends_with("_us");
+  return key.find("time") != std::string::npos || key.find("seconds") != std::string::npos ||
+         key.ends_with("_s") || key.ends_with("_ms") || key.ends_with("_us");
 }
 
 void dropTimings(nlohmann::json& json) {
@@ -71,12 +71,14 @@ TEST(Determinism, EveryCommandThatWritesFilesRepeatsItsBytes) {
       "plan cube.off --seed 3 --count 4 --out OUT/grasps.json --picture OUT/grasps.png",
       "eval grasp.json",
       "check data/programs/pick.srps --out OUT/check.json",
-      "run data/programs/pick.srps --scene data/scenes/table_block.yaml --seed 2 --trace OUT/trace.json",
+      "run data/programs/pick.srps --scene data/scenes/table_block.yaml --seed 2 --trace "
+      "OUT/trace.json",
       "compile goin.srps --scene data/scenes/table_block.yaml --seed 2 --out OUT/low.srps",
       "dataset-info views --out OUT/info.json",
       "carve views --resolution 32 --out OUT/carved",
       "overlay views --bbox -0.1 -0.1 -0.1 0.1 0.1 0.1 --out OUT/drawn",
-      "recognize --library library cube.off --seed 1 --out OUT/detections.json --scene-out OUT/scene.yaml",
+      "recognize --library library cube.off --seed 1 --out OUT/detections.json --scene-out "
+      "OUT/scene.yaml",
   };
   for (const std::string& command : commands) {
     std::vector<std::map<std::string, std::string>> runs;
@@ -92,10 +94,12 @@ TEST(Determinism, EveryCommandThatWritesFilesRepeatsItsBytes) {
       stdouts.push_back(comparable(run.out, true, out_name));
     }
     EXPECT_EQ(stdouts[0], stdouts[1]) << "srps " << command << ": stdout differs";
-    EXPECT_FALSE(runs[0].empty() && command.find("OUT") != std::string::npos) << "srps " << command << " wrote nothing";
+    EXPECT_FALSE(runs[0].empty() && command.find("OUT") != std::string::npos)
+        << "srps " << command << " wrote nothing";
     ASSERT_EQ(runs[0].size(), runs[1].size()) << "srps " << command;
     for (const auto& [name, content] : runs[0]) {
-      ASSERT_TRUE(runs[1].contains(name)) << "srps " << command << ": " << name << " only in the first run";
+      ASSERT_TRUE(runs[1].contains(name))
+          << "srps " << command << ": " << name << " only in the first run";
       EXPECT_TRUE(content == runs[1].at(name)) << "srps " << command << ": " << name << " differs";
     }
   }

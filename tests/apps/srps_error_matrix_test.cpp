@@ -17,10 +17,10 @@ using namespace srps;
 namespace {
 
 struct Row {
-  int line = 0;          // in docs/errors.md
-  std::string command;   // after "srps "
+  int line = 0;         // in docs/errors.md
+  std::string command;  // after "srps "
   int exit_code = 0;
-  std::string message;   // a whole line of stderr
+  std::string message;  // a whole line of stderr
 };
 
 std::vector<std::string> cells(const std::string& line) {
@@ -95,17 +95,20 @@ TEST(ErrorMatrix, EveryRowGivesItsExitCodeAndMessageAndLeavesNoFile) {
   for (const Row& row : rows) {
     // Every row ends in seconds; a minute means a bound is missing.
     const test::ProcessResult run = test::srps(row.command, dir, inputs, 60);
-    const std::string where = "docs/errors.md:" + std::to_string(row.line) + ": srps " + row.command;
+    const std::string where =
+        "docs/errors.md:" + std::to_string(row.line) + ": srps " + row.command;
     EXPECT_FALSE(run.signalled) << where << "\n" << run.err;
     EXPECT_EQ(run.exit_code, row.exit_code) << where << "\n" << run.err;
-    EXPECT_TRUE(hasLine(run.err, row.message)) << where << "\nexpected the line: " << row.message << "\nstderr:\n"
-                                               << run.err;
+    EXPECT_TRUE(hasLine(run.err, row.message))
+        << where << "\nexpected the line: " << row.message << "\nstderr:\n"
+        << run.err;
     // srps pipeline reports a failed stage in its summary and report: its output by design.
     std::set<std::string> written;
     for (const std::string& name : listing(inputs))
       if (!before.contains(name)) written.insert(name);
     if (row.command.starts_with("pipeline ")) {
-      for (const char* name : {"piped", "piped/summary.json", "piped/report.html"}) written.erase(name);
+      for (const char* name : {"piped", "piped/summary.json", "piped/report.html"})
+        written.erase(name);
     }
     std::string left;
     for (const std::string& name : written) left += " " + name;

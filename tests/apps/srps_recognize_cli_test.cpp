@@ -24,9 +24,10 @@ const fs::path kSurfaceMatching = "/usr/share/doc/opencv-doc/examples/surface_ma
 
 fs::path writeLibrary(const fs::path& folder) {
   fs::create_directories(folder);
-  std::ofstream(folder / "library.yaml") << "units: mm\nobjects:\n  - name: parasaurolophus\n    mesh: "
-                                         << (kSurfaceMatching / "parasaurolophus_6700.ply").string()
-                                         << "\n    mu: 0.6\n    mass: 0.25\n";
+  std::ofstream(folder / "library.yaml")
+      << "units: mm\nobjects:\n  - name: parasaurolophus\n    mesh: "
+      << (kSurfaceMatching / "parasaurolophus_6700.ply").string()
+      << "\n    mu: 0.6\n    mass: 0.25\n";
   return folder;
 }
 
@@ -34,15 +35,17 @@ fs::path writeLibrary(const fs::path& folder) {
 
 TEST(RecognizeCli, FindsTheParasaurolophusAndWritesASceneOfIt) {
   if (!fs::exists(kSurfaceMatching / "rs22_proc2.ply"))
-    GTEST_SKIP() << "OpenCV's surface-matching data (opencv-doc) not found; install it with scripts/install-deps.sh";
+    GTEST_SKIP() << "OpenCV's surface-matching data (opencv-doc) not found; install it with "
+                    "scripts/install-deps.sh";
   const fs::path dir = test::scratchDir("recognize_cli");
   const fs::path library = writeLibrary(dir / "library");
   const std::string cell = std::string(SRPS_SOURCE_DIR) + "/data/scenes/pipeline_cell.yaml";
-  const test::ProcessResult run =
-      test::srps("recognize --library " + library.string() + " " + (kSurfaceMatching / "rs22_proc2.ply").string() +
-                     " --units mm --out " + (dir / "detections.json").string() + " --scene-out " +
-                     (dir / "scene.yaml").string() + " --scene " + cell + " --input-pose 0.6 0 0.2 0 0 90",
-                 dir);
+  const test::ProcessResult run = test::srps(
+      "recognize --library " + library.string() + " " +
+          (kSurfaceMatching / "rs22_proc2.ply").string() + " --units mm --out " +
+          (dir / "detections.json").string() + " --scene-out " + (dir / "scene.yaml").string() +
+          " --scene " + cell + " --input-pose 0.6 0 0.2 0 0 90",
+      dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json result = nlohmann::json::parse(test::slurp(dir / "detections.json"));
   ASSERT_EQ(result["detections"].size(), 1u);
@@ -69,7 +72,10 @@ TEST(RecognizeCli, FindsTheParasaurolophusAndWritesASceneOfIt) {
   Eigen::Isometry3d world_T_input = Eigen::Isometry3d::Identity();
   world_T_input.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   world_T_input.translation() = Eigen::Vector3d(0.6, 0, 0.2);
-  EXPECT_LT((scene.objects[0].world_T_object.matrix() - (world_T_input * Eigen::Isometry3d(pose)).matrix()).norm(), 1e-9);
+  EXPECT_LT((scene.objects[0].world_T_object.matrix() -
+             (world_T_input * Eigen::Isometry3d(pose)).matrix())
+                .norm(),
+            1e-9);
 }
 
 TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
@@ -77,30 +83,39 @@ TEST(RecognizeCli, BadInputIsAClearErrorAndNothingIsWritten) {
   const fs::path library = dir / "library";
   fs::create_directories(library);
   modeling::saveMesh(modeling::makeBox({0, 0, 0}, {1, 1, 1}), library / "cube.ply");
-  std::ofstream(dir / "empty.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
-                                      "HEIGHT 1\nPOINTS 0\nDATA ascii\n";
+  std::ofstream(dir / "empty.pcd")
+      << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
+         "HEIGHT 1\nPOINTS 0\nDATA ascii\n";
 
-  test::ProcessResult run = test::srps("recognize --library " + (dir / "none").string() + " " + (dir / "empty.pcd").string(), dir);
+  test::ProcessResult run = test::srps(
+      "recognize --library " + (dir / "none").string() + " " + (dir / "empty.pcd").string(), dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("none: no such folder (a model library is a folder of meshes)"));
 
-  run = test::srps("recognize --library " + library.string() + " " + (dir / "empty.pcd").string(), dir);
+  run = test::srps("recognize --library " + library.string() + " " + (dir / "empty.pcd").string(),
+                   dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("empty.pcd: the cloud has no points"));
 
-  run = test::srps("recognize --library " + library.string() + " " + (dir / "missing.ply").string(), dir);
+  run = test::srps("recognize --library " + library.string() + " " + (dir / "missing.ply").string(),
+                   dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("missing.ply"));
 
-  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() + " --out " +
-                       (dir / "no" / "such" / "folder.json").string(),
-                   dir);
+  run =
+      test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() +
+                     " --out " + (dir / "no" / "such" / "folder.json").string(),
+                 dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_THAT(run.err, HasSubstr("folder.json: cannot write it: the folder"));
 
-  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() + " --min-score 2", dir);
+  run = test::srps("recognize --library " + library.string() + " " +
+                       (library / "cube.ply").string() + " --min-score 2",
+                   dir);
   EXPECT_EQ(run.exit_code, 2);
-  run = test::srps("recognize --library " + library.string() + " " + (library / "cube.ply").string() + " --units inch", dir);
+  run = test::srps("recognize --library " + library.string() + " " +
+                       (library / "cube.ply").string() + " --units inch",
+                   dir);
   EXPECT_EQ(run.exit_code, 2);
 }
 
@@ -113,10 +128,12 @@ TEST(RecognizeCli, FindsAPlanarTargetInAPhotograph) {
   const fs::path library = dir / "library";
   fs::create_directories(library);
   modeling::saveMesh(modeling::makeBox({0, 0, 0}, {1, 1, 1}), library / "biscuits.ply");
-  std::ofstream(library / "library.yaml") << "objects:\n  - name: biscuits\n    mesh: biscuits.ply\n    scale: 0.1\n"
-                                             "    image: {file: " << (data / "box.png").string() << ", width: 0.1}\n";
-  const test::ProcessResult run =
-      test::srps("recognize --library " + library.string() + " " + (data / "box_in_scene.png").string(), dir);
+  std::ofstream(library / "library.yaml")
+      << "objects:\n  - name: biscuits\n    mesh: biscuits.ply\n    scale: 0.1\n"
+         "    image: {file: "
+      << (data / "box.png").string() << ", width: 0.1}\n";
+  const test::ProcessResult run = test::srps(
+      "recognize --library " + library.string() + " " + (data / "box_in_scene.png").string(), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json result = nlohmann::json::parse(run.out);
   ASSERT_EQ(result["detections"].size(), 1u);
@@ -142,8 +159,8 @@ TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
   fs::create_directories(library);
   modeling::saveMesh(modeling::makeBox({0, 0, 0}, {0.06, 0.06, 0.06}), library / "cube.ply");
   modeling::saveMesh(modeling::makeBox({0, 0, 0}, {0.01, 0.01, 0.2}), library / "rod.ply");
-  const test::ProcessResult run =
-      test::srps("recognize --library " + library.string() + " " + (dir / "demo" / "views").string(), dir);
+  const test::ProcessResult run = test::srps(
+      "recognize --library " + library.string() + " " + (dir / "demo" / "views").string(), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json result = nlohmann::json::parse(run.out);
   ASSERT_EQ(result["inputs"].size(), 1u);
@@ -155,11 +172,12 @@ TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
 
   // The pipeline with the library: the recognised object takes the carved model's place in the
   // scene and the program, and the program still compiles, runs and holds.
-  const test::ProcessResult pipeline = test::srps("pipeline " + (dir / "demo" / "views").string() + " --library " +
-                                                      library.string() + " --object-pose 0.57 -0.13 0 0 0 0 --out " +
-                                                      (dir / "pipeline").string(),
-                                                  dir);
-  const nlohmann::json summary = nlohmann::json::parse(test::slurp(dir / "pipeline" / "summary.json"));
+  const test::ProcessResult pipeline = test::srps(
+      "pipeline " + (dir / "demo" / "views").string() + " --library " + library.string() +
+          " --object-pose 0.57 -0.13 0 0 0 0 --out " + (dir / "pipeline").string(),
+      dir);
+  const nlohmann::json summary =
+      nlohmann::json::parse(test::slurp(dir / "pipeline" / "summary.json"));
   ASSERT_EQ(pipeline.exit_code, 0) << summary.dump(2);
   const std::string recognised = result["detections"][0]["name"];
   ASSERT_NE(recognised, "unknown");
@@ -173,5 +191,6 @@ TEST(RecognizeCli, CarvesADataSetFolderAndScoresEveryObject) {
   const modeling::Scene scene = modeling::loadScene(dir / "pipeline" / "scene.yaml");
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_EQ(scene.objects[0].name, recognised);
-  EXPECT_THAT(test::slurp(dir / "pipeline" / "program.srps"), HasSubstr("GRASPIN " + recognised + "\n"));
+  EXPECT_THAT(test::slurp(dir / "pipeline" / "program.srps"),
+              HasSubstr("GRASPIN " + recognised + "\n"));
 }

@@ -22,7 +22,8 @@ std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh(const Mesh& mesh) {
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Triangle> triangles;
   for (const auto& t : mesh.triangles)
-    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                           static_cast<std::size_t>(t[2]));
   model->beginModel();
   model->addSubModel(mesh.vertices, triangles);
   model->endModel();
@@ -36,20 +37,25 @@ std::vector<Eigen::Isometry3d> capsulePoses(double reach) {
   std::uniform_real_distribution<double> gap(0.001, 0.03);
   std::vector<Eigen::Isometry3d> poses;
   for (int i = 0; i < 256; ++i) {
-    const Eigen::Vector3d direction = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
-    const Eigen::Vector3d axis = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+    const Eigen::Vector3d direction =
+        Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+    pose.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
     pose.translation() = direction * (reach + 0.008 + 0.02 + gap(random));
     poses.push_back(pose);
   }
   return poses;
 }
 
-double distance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, fcl::GJKSolverType solver) {
+double distance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b,
+                fcl::GJKSolverType solver) {
   fcl::DistanceRequestd request;
   request.gjk_solver_type = solver;
-  if (solver == fcl::GST_LIBCCD) request.distance_tolerance = srps::modeling::kDistanceTolerance;  // as CollisionWorld asks
+  if (solver == fcl::GST_LIBCCD)
+    request.distance_tolerance = srps::modeling::kDistanceTolerance;  // as CollisionWorld asks
   fcl::DistanceResultd result;
   fcl::distance(&a, &b, request, result);
   return result.min_distance;
@@ -62,8 +68,9 @@ void run(benchmark::State& state, const Mesh& mesh, double reach, fcl::GJKSolver
   double largest_difference = 0.0;
   for (const Eigen::Isometry3d& pose : poses) {
     const fcl::CollisionObjectd probe(capsule, pose);
-    largest_difference = std::max(largest_difference, std::abs(distance(probe, body, fcl::GST_LIBCCD) -
-                                                               distance(probe, body, fcl::GST_INDEP)));
+    largest_difference = std::max(
+        largest_difference,
+        std::abs(distance(probe, body, fcl::GST_LIBCCD) - distance(probe, body, fcl::GST_INDEP)));
   }
   std::size_t i = 0;
   for (auto _ : state) {
@@ -78,7 +85,8 @@ const Mesh& ball() {
   return mesh;
 }
 const Mesh& box() {
-  static const Mesh mesh = srps::modeling::makeBox(Eigen::Vector3d(-0.03, -0.03, -0.03), Eigen::Vector3d(0.03, 0.03, 0.03));
+  static const Mesh mesh = srps::modeling::makeBox(Eigen::Vector3d(-0.03, -0.03, -0.03),
+                                                   Eigen::Vector3d(0.03, 0.03, 0.03));
   return mesh;
 }
 

@@ -2,7 +2,8 @@
 // and the YCB meshes of ../shared/data:
 //   BM_PlanTenGrasps      time to the first 10 ranked force-closure grasps the hand can take
 //                         (goal ≤ 0.3 s on one core); counters per second: `grasps` returned,
-//                         `force_closure` candidates evaluated (before deduplication and placement).
+//                         `force_closure` candidates evaluated (before deduplication and
+//                         placement).
 //   BM_RandomTriples      the baseline: three random surface points (area-weighted), eq. (1)
 //                         normals, evaluated (L1, m = 8), nothing else in the loop; counter per
 //                         second: `force_closure`.
@@ -36,7 +37,8 @@
 //   BM_PrepareObject      the per-object set-up `srps plan` does before planning (surface BVH and
 //                         normals, collision BVH), not part of the planner's time.
 // Run by hand (the host's speed drifts: compare within one run of interleaved repetitions):
-//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Star|Prepare' --benchmark_min_time=0.5
+//   <build>/bin/grasping_bench --benchmark_filter='Plan|Random|Star|Prepare'
+//   --benchmark_min_time=0.5
 //       --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //       --benchmark_report_aggregates_only=true
 #include "grasping/fingertip_seat.hpp"
@@ -45,9 +47,9 @@
 #include "grasping/grasp_planner.hpp"
 #include "grasping/star_family.hpp"
 #include "grasping/star_search.hpp"
+#include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/sharp_edges.hpp"
-#include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 #include "tests/grasping/planning_scene.hpp"
 #include "tests/support/test_data.hpp"
@@ -77,7 +79,8 @@ std::vector<BenchMesh> benchMeshes() {
   if (const auto bunny = srps::test::cgalMesh("bunny00.off"))
     meshes.push_back({"bunny00", test::scaledTo(modeling::loadMesh(*bunny), 0.1)});
   if (const auto data = srps::test::sharedDataDir())
-    for (const char* name : {"YcbBanana", "YcbCrackerBox", "YcbMustardBottle", "YcbPowerDrill", "YcbTomatoSoupCan"}) {
+    for (const char* name :
+         {"YcbBanana", "YcbCrackerBox", "YcbMustardBottle", "YcbPowerDrill", "YcbTomatoSoupCan"}) {
       const auto path = *data / "ycb_meshes" / (std::string(name) + ".obj");
       if (std::filesystem::exists(path)) meshes.push_back({name, modeling::loadMesh(path)});
     }
@@ -98,8 +101,8 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
   options.refine_over_family = state.range(0) != 0;
   std::uint64_t seed = 1;
   std::size_t grasps = 0, force_closure = 0;
-  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0, epsilon = 0.0, refinement = 0.0,
-         regions = 0.0;
+  double corners = 0.0, stars = 0.0, evaluation = 0.0, placement = 0.0, total = 0.0, epsilon = 0.0,
+         refinement = 0.0, regions = 0.0;
   std::size_t refined = 0;
   for (auto _ : state) {
     options.seed = seed++;
@@ -117,7 +120,8 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
     for (const PlannedGrasp& g : plan.grasps) epsilon += g.quality.epsilon;
     benchmark::DoNotOptimize(plan);
   }
-  state.counters["grasps"] = benchmark::Counter(static_cast<double>(grasps), benchmark::Counter::kIsRate);
+  state.counters["grasps"] =
+      benchmark::Counter(static_cast<double>(grasps), benchmark::Counter::kIsRate);
   // Where a plan's time goes, as shares of it.
   if (total > 0.0) {
     state.counters["corner_share"] = corners / total;
@@ -128,8 +132,10 @@ void planTenGrasps(benchmark::State& state, const BenchMesh& entry) {
     state.counters["region_share"] = regions / total;
   }
   if (grasps > 0) state.counters["mean_epsilon"] = epsilon / static_cast<double>(grasps);
-  state.counters["refined"] = benchmark::Counter(static_cast<double>(refined), benchmark::Counter::kAvgIterations);
-  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+  state.counters["refined"] =
+      benchmark::Counter(static_cast<double>(refined), benchmark::Counter::kAvgIterations);
+  state.counters["force_closure"] =
+      benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
 // Three random surface points, area-weighted, with their eq. (1) normals.
@@ -137,7 +143,8 @@ class RandomTriples {
  public:
   explicit RandomTriples(const PlanningScene& scene) : scene_(scene), mesh_(scene.surface->mesh()) {
     std::vector<double> areas;
-    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) areas.push_back(mesh_.areaNormal(t).norm());
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
+      areas.push_back(mesh_.areaNormal(t).norm());
     face_ = std::discrete_distribution<int>(areas.begin(), areas.end());
   }
 
@@ -149,8 +156,10 @@ class RandomTriples {
       double a = unit_(random_), b = unit_(random_);
       if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
       const Eigen::Vector3d weights(1.0 - a - b, a, b);
-      const Eigen::Vector3d p = weights[0] * mesh_.corner(t, 0) + weights[1] * mesh_.corner(t, 1) + weights[2] * mesh_.corner(t, 2);
-      const Eigen::Vector3d s = modeling::interpolatedNormal(mesh_, scene_.surface->cornerNormals(), static_cast<int>(t), weights);
+      const Eigen::Vector3d p = weights[0] * mesh_.corner(t, 0) + weights[1] * mesh_.corner(t, 1) +
+                                weights[2] * mesh_.corner(t, 2);
+      const Eigen::Vector3d s = modeling::interpolatedNormal(mesh_, scene_.surface->cornerNormals(),
+                                                             static_cast<int>(t), weights);
       grasp.contacts.push_back({p, -s, 0.5});
     }
     return grasp;
@@ -164,7 +173,9 @@ class RandomTriples {
   std::mt19937_64 random_{1};
 };
 
-EvaluationOptions rankingEvaluation() { return grasping::rankingEvaluation(GraspPlanningOptions{}.friction_edges); }
+EvaluationOptions rankingEvaluation() {
+  return grasping::rankingEvaluation(GraspPlanningOptions{}.friction_edges);
+}
 
 // The baseline as it stands: sample, evaluate, nothing else in the loop.
 class BaselineSampler {
@@ -187,7 +198,8 @@ void randomTriples(benchmark::State& state, const BenchMesh& entry) {
   BaselineSampler baseline(sceneOf(entry));
   std::size_t force_closure = 0;
   for (auto _ : state) force_closure += baseline.next();
-  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+  state.counters["force_closure"] =
+      benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
 }
 
 // The baseline carried as far as the star search's stars go: the force-closure triples also
@@ -200,7 +212,8 @@ void randomTriplesSeated(benchmark::State& state, const BenchMesh& entry) {
   SeatOptions seat_options;
   seat_options.tip_radius = scene.hand.tipRadius();
   const StarSearchOptions criteria;
-  const modeling::SharpEdges sharp_edges(mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
+  const modeling::SharpEdges sharp_edges(mesh, modeling::analyzeTopology(mesh),
+                                         modeling::ContactSurface::kDefaultCreaseAngle,
                                          criteria.min_edge_distance);
   std::size_t force_closure = 0, meeting_criteria = 0;
   for (auto _ : state) {
@@ -211,18 +224,23 @@ void randomTriplesSeated(benchmark::State& state, const BenchMesh& entry) {
     ++force_closure;
     std::vector<FingertipSeat> seats;
     for (const Contact& contact : grasp.contacts)
-      if (auto seat = seatOnContact(*scene.surface, contact, seat_options)) seats.push_back(std::move(*seat));
+      if (auto seat = seatOnContact(*scene.surface, contact, seat_options))
+        seats.push_back(std::move(*seat));
     if (seats.size() != 3) continue;
     bool meets = true;
     for (std::size_t i = 0; i < 3; ++i) {
-      meets = meets && (seats[i].centre - seats[(i + 1) % 3].centre).norm() >= criteria.min_tip_separation;
-      meets = meets && sharp_edges.distanceToNearest(seats[i].contacts.front().position, criteria.min_edge_distance) >=
+      meets = meets &&
+              (seats[i].centre - seats[(i + 1) % 3].centre).norm() >= criteria.min_tip_separation;
+      meets = meets && sharp_edges.distanceToNearest(seats[i].contacts.front().position,
+                                                     criteria.min_edge_distance) >=
                            criteria.min_edge_distance;
     }
     meeting_criteria += meets;
   }
-  state.counters["force_closure"] = benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
-  state.counters["criteria"] = benchmark::Counter(static_cast<double>(meeting_criteria), benchmark::Counter::kIsRate);
+  state.counters["force_closure"] =
+      benchmark::Counter(static_cast<double>(force_closure), benchmark::Counter::kIsRate);
+  state.counters["criteria"] =
+      benchmark::Counter(static_cast<double>(meeting_criteria), benchmark::Counter::kIsRate);
 }
 
 // The baseline with the certificate in place of the evaluation: random triples proved force
@@ -239,18 +257,22 @@ void randomTriplesCertified(benchmark::State& state, const BenchMesh& entry) {
     benchmark::DoNotOptimize(certificate);
     certified += certificate.has_value();
   }
-  state.counters["certified"] = benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
+  state.counters["certified"] =
+      benchmark::Counter(static_cast<double>(certified), benchmark::Counter::kIsRate);
 }
 
 // Stars (and with `families`, their families) whose seated contacts close: proved by the star's own
 // forces where the certificate can, evaluated where not.
 class StarSampler {
  public:
-  StarSampler(const PlanningScene& scene, bool families, bool recentre, int region_steps = GraspPlanningOptions{}.family.region_steps)
+  StarSampler(const PlanningScene& scene, bool families, bool recentre,
+              int region_steps = GraspPlanningOptions{}.family.region_steps)
       : scene_(scene),
         problem_(scene.problem()),
         star_options_(starSearchOptions(problem_, planningOptions(scene))),
-        sharp_edges_(sharpEdgesFor(scene.surface->mesh(), modeling::analyzeTopology(scene.surface->mesh()), star_options_)),
+        sharp_edges_(sharpEdgesFor(scene.surface->mesh(),
+                                   modeling::analyzeTopology(scene.surface->mesh()),
+                                   star_options_)),
         search_(*scene.surface, sharp_edges_, scene.centre_of_gravity, star_options_),
         families_(families) {
     const std::vector<double> weights = starStartWeights(scene.surface->mesh(), star_options_);
@@ -316,10 +338,13 @@ class StarSampler {
 };
 
 void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) {
-  StarSampler stars(sceneOf(entry), families, families ? state.range(0) != 0 : GraspPlanningOptions{}.family.recentre);
+  StarSampler stars(sceneOf(entry), families,
+                    families ? state.range(0) != 0 : GraspPlanningOptions{}.family.recentre);
   std::size_t force_closure = 0;
   for (auto _ : state) force_closure += stars.next();
-  const auto rate = [](std::size_t count) { return benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsRate); };
+  const auto rate = [](std::size_t count) {
+    return benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsRate);
+  };
   state.counters["starts"] = rate(stars.starts);
   state.counters["candidates"] = rate(stars.candidates);
   state.counters["certified"] = rate(stars.certified);
@@ -332,7 +357,8 @@ void starSearch(benchmark::State& state, const BenchMesh& entry, bool families) 
 // one slice of CPU time each, in turn, and their rates come from their own slices.
 void pairedRate(benchmark::State& state, const BenchMesh& entry) {
   BaselineSampler baseline(sceneOf(entry));
-  StarSampler families(sceneOf(entry), true, GraspPlanningOptions{}.family.recentre, static_cast<int>(state.range(0)));
+  StarSampler families(sceneOf(entry), true, GraspPlanningOptions{}.family.recentre,
+                       static_cast<int>(state.range(0)));
   constexpr double kSlice = 0.02;  // s of CPU time per side and iteration
   const auto cpuSeconds = [] {
     timespec now{};
@@ -373,19 +399,30 @@ const bool registered = [] {
   static const std::vector<BenchMesh> meshes = benchMeshes();
   for (const BenchMesh& entry : meshes) {
     benchmark::RegisterBenchmark(("BM_PlanTenGrasps/" + entry.name).c_str(), planTenGrasps, entry)
-        ->ArgName("refine")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+        ->ArgName("refine")
+        ->Arg(0)
+        ->Arg(1)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_RandomTriples/" + entry.name).c_str(), randomTriples, entry)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_RandomTriplesSeated/" + entry.name).c_str(), randomTriplesSeated, entry)
+    benchmark::RegisterBenchmark(("BM_RandomTriplesSeated/" + entry.name).c_str(),
+                                 randomTriplesSeated, entry)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_RandomTriplesCertified/" + entry.name).c_str(), randomTriplesCertified, entry)
+    benchmark::RegisterBenchmark(("BM_RandomTriplesCertified/" + entry.name).c_str(),
+                                 randomTriplesCertified, entry)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_StarSearch/" + entry.name).c_str(), starSearch, entry, false)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_StarFamilies/" + entry.name).c_str(), starSearch, entry, true)
-        ->ArgName("recentre")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+        ->ArgName("recentre")
+        ->Arg(0)
+        ->Arg(1)
+        ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PairedRate/" + entry.name).c_str(), pairedRate, entry)
-        ->ArgName("regions")->Arg(0)->Arg(GraspPlanningOptions{}.family.region_steps)->Unit(benchmark::kMillisecond);
+        ->ArgName("regions")
+        ->Arg(0)
+        ->Arg(GraspPlanningOptions{}.family.region_steps)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_PrepareObject/" + entry.name).c_str(), prepareObject, entry)
         ->Unit(benchmark::kMillisecond);
   }

@@ -22,8 +22,10 @@ void BM_Graspin(benchmark::State& state, control::test::YcbObject object) {
     state.SkipWithError("the shared data set's ycb_meshes are not there");
     return;
   }
-  const modeling::Scene scene = control::test::ycbOnTable(*data / "ycb_meshes" / object.file, object.mass);
-  const control::ParseResult program = control::parseProgram("GRASPIN ycb FORCE 20\n", "graspin.srps");
+  const modeling::Scene scene =
+      control::test::ycbOnTable(*data / "ycb_meshes" / object.file, object.mass);
+  const control::ParseResult program =
+      control::parseProgram("GRASPIN ycb FORCE 20\n", "graspin.srps");
   bool held = false;
   for (auto _ : state) {
     control::Simulator simulator(scene, control::test::shippedRobot());
@@ -34,10 +36,20 @@ void BM_Graspin(benchmark::State& state, control::test::YcbObject object) {
   state.counters["held"] = held ? 1.0 : 0.0;
 }
 
-BENCHMARK_CAPTURE(BM_Graspin, YcbBanana, control::test::kYcbObjects[0])->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_Graspin, YcbCrackerBox, control::test::kYcbObjects[1])->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_Graspin, YcbMustardBottle, control::test::kYcbObjects[2])->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_Graspin, YcbPowerDrill, control::test::kYcbObjects[3])->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_Graspin, YcbTomatoSoupCan, control::test::kYcbObjects[4])->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_CAPTURE(BM_Graspin, YcbBanana, control::test::kYcbObjects[0])
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(BM_Graspin, YcbCrackerBox, control::test::kYcbObjects[1])
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(BM_Graspin, YcbMustardBottle, control::test::kYcbObjects[2])
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(BM_Graspin, YcbPowerDrill, control::test::kYcbObjects[3])
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(BM_Graspin, YcbTomatoSoupCan, control::test::kYcbObjects[4])
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 }  // namespace

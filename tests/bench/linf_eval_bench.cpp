@@ -32,20 +32,25 @@ Grasp randomForceClosureGrasp(int contacts, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto direction = [&] { return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized(); };
+  auto direction = [&] {
+    return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+  };
   for (;;) {
     Grasp grasp;
     grasp.centre_of_mass = Eigen::Vector3d(0.05, -0.02, 0.03);
     for (int i = 0; i < contacts; ++i) {
       const Eigen::Vector3d p = direction();
-      grasp.contacts.push_back({0.7 * p, (-p + 0.2 * direction()).normalized(), 0.3 + 0.7 * unit(rng)});
+      grasp.contacts.push_back(
+          {0.7 * p, (-p + 0.2 * direction()).normalized(), 0.3 + 0.7 * unit(rng)});
     }
     const auto result = linfIncrementalEpsilon(primitiveWrenches(grasp, 3, torqueScale(grasp)));
     if (result && result->force_closure) return grasp;
   }
 }
 
-Primitive primitiveOf(const Grasp& grasp, int m) { return primitiveWrenches(grasp, m, torqueScale(grasp)); }
+Primitive primitiveOf(const Grasp& grasp, int m) {
+  return primitiveWrenches(grasp, m, torqueScale(grasp));
+}
 
 double sumCount(const Primitive& primitive) {
   double count = 1.0;
@@ -124,9 +129,13 @@ void BM_LinfRefusalTwoContacts(benchmark::State& state) {
   if (last) state.SkipWithError("two point contacts should be refused");
 }
 void BM_LinfOneCallFiveContacts(benchmark::State& state) { runOneCall(state, fiveContacts()); }
-void BM_LinfIncrementalFiveContacts(benchmark::State& state) { runIncremental(state, fiveContacts()); }
+void BM_LinfIncrementalFiveContacts(benchmark::State& state) {
+  runIncremental(state, fiveContacts());
+}
 void BM_LinfOneCallFourContacts(benchmark::State& state) { runOneCall(state, fourContacts()); }
-void BM_LinfIncrementalFourContacts(benchmark::State& state) { runIncremental(state, fourContacts()); }
+void BM_LinfIncrementalFourContacts(benchmark::State& state) {
+  runIncremental(state, fourContacts());
+}
 
 BENCHMARK(BM_LinfOneCall)->Arg(3)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LinfIncremental)->Arg(3)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);

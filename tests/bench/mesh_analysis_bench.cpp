@@ -48,7 +48,8 @@ const Mesh* carvedBall() {
     VoxelGrid grid(44, 44, 44, 0.001, Eigen::Vector3d::Zero());
     for (int k = 0; k < 44; ++k)
       for (int j = 0; j < 44; ++j)
-        for (int i = 0; i < 44; ++i) grid.set(i, j, k, Eigen::Vector3d(i - 21.5, j - 21.5, k - 21.5).norm() < 20.0);
+        for (int i = 0; i < 44; ++i)
+          grid.set(i, j, k, Eigen::Vector3d(i - 21.5, j - 21.5, k - 21.5).norm() < 20.0);
     OccupancyMeshOptions options;
     options.target_triangles = 4000;
     return meshFromOccupancy(grid, options);

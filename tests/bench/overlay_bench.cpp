@@ -35,21 +35,26 @@ modeling::Mesh loadObject() {
 // 20 capsules and boxes.
 std::vector<modeling::Mesh> armAndHand() {
   std::vector<modeling::Mesh> parts;
-  const std::vector<Eigen::Vector3d> joints{{0.45, -0.3, -0.2}, {0.45, -0.3, 0.15}, {0.3, -0.2, 0.3},
-                                            {0.15, -0.1, 0.32}, {0.06, -0.04, 0.25}, {0.02, -0.01, 0.18}};
-  for (std::size_t i = 0; i + 1 < joints.size(); ++i) parts.push_back(makeCapsule(joints[i], joints[i + 1], 0.035, 24));
-  parts.push_back(modeling::makeBox({-0.05, -0.05, -0.25}, {0.5, 0.5, -0.22}));  // table
+  const std::vector<Eigen::Vector3d> joints{{0.45, -0.3, -0.2},  {0.45, -0.3, 0.15},
+                                            {0.3, -0.2, 0.3},    {0.15, -0.1, 0.32},
+                                            {0.06, -0.04, 0.25}, {0.02, -0.01, 0.18}};
+  for (std::size_t i = 0; i + 1 < joints.size(); ++i)
+    parts.push_back(makeCapsule(joints[i], joints[i + 1], 0.035, 24));
+  parts.push_back(modeling::makeBox({-0.05, -0.05, -0.25}, {0.5, 0.5, -0.22}));    // table
   parts.push_back(modeling::makeBox({0.38, -0.37, -0.22}, {0.52, -0.23, -0.15}));  // base
-  parts.push_back(modeling::makeBox({-0.03, -0.04, 0.14}, {0.05, 0.03, 0.17}));  // palm
+  parts.push_back(modeling::makeBox({-0.03, -0.04, 0.14}, {0.05, 0.03, 0.17}));    // palm
   for (int f = 0; f < 3; ++f) {
     const double a = 2 * M_PI * f / 3;
     const Eigen::Vector3d root(0.01 + 0.035 * std::cos(a), -0.005 + 0.035 * std::sin(a), 0.14);
-    const Eigen::Vector3d mid = root + Eigen::Vector3d(0.02 * std::cos(a), 0.02 * std::sin(a), -0.04);
-    const Eigen::Vector3d tip = mid + Eigen::Vector3d(-0.01 * std::cos(a), -0.01 * std::sin(a), -0.035);
+    const Eigen::Vector3d mid =
+        root + Eigen::Vector3d(0.02 * std::cos(a), 0.02 * std::sin(a), -0.04);
+    const Eigen::Vector3d tip =
+        mid + Eigen::Vector3d(-0.01 * std::cos(a), -0.01 * std::sin(a), -0.035);
     parts.push_back(makeCapsule(root, mid, 0.009, 16));
     parts.push_back(makeCapsule(mid, tip, 0.008, 16));
     parts.push_back(makeContactMarker(tip, 0.006));
-    parts.push_back(makeFrictionCone(tip, (Eigen::Vector3d(0, 0, 0.05) - tip).normalized(), 0.5, 0.03, 16));
+    parts.push_back(
+        makeFrictionCone(tip, (Eigen::Vector3d(0, 0, 0.05) - tip).normalized(), 0.5, 0.03, 16));
   }
   return parts;
 }
@@ -61,7 +66,8 @@ Camera benchCamera() {
   camera.width = 640;
   camera.height = 480;
   const Eigen::Vector3d eye(0.55, -0.6, 0.45), target(0.1, 0, 0);
-  const Eigen::Vector3d z = (target - eye).normalized(), x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d z = (target - eye).normalized(),
+                        x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
   camera.world_T_camera.linear() << x, z.cross(x), z;
   camera.world_T_camera.translation() = eye;
   return camera;
@@ -117,8 +123,10 @@ BENCHMARK(BM_OverlayArmHandObject)->Unit(benchmark::kMillisecond);
 void BM_Silhouettes16Views(benchmark::State& state) {
   // Middlebury's dino when present (real photographs), else synthetic 640x480 images.
   std::vector<ColorImage> images;
-  if (const auto data = test::sharedDataDir(); data && std::filesystem::exists(*data / "middlebury_dinoSparseRing")) {
-    for (const auto& view : loadDataset(*data / "middlebury_dinoSparseRing").views) images.push_back(loadColorImage(view.image));
+  if (const auto data = test::sharedDataDir();
+      data && std::filesystem::exists(*data / "middlebury_dinoSparseRing")) {
+    for (const auto& view : loadDataset(*data / "middlebury_dinoSparseRing").views)
+      images.push_back(loadColorImage(view.image));
   }
   while (images.size() < 16) images.push_back(photo(640, 480));
   images.resize(16);

@@ -527,8 +527,9 @@ class Report {
       }
       if (planning + simplification + certification > 0.0 && !r.outcomes.empty()) {
         const double n = static_cast<double>(r.outcomes.size());
-        std::printf("%s: mean ms per query: OMPL planning %.2f, simplification %.2f, proofs %.2f\n", r.name.c_str(),
-                    1e3 * planning / n, 1e3 * simplification / n, 1e3 * certification / n);
+        std::printf("%s: mean ms per query: OMPL planning %.2f, simplification %.2f, proofs %.2f\n",
+                    r.name.c_str(), 1e3 * planning / n, 1e3 * simplification / n,
+                    1e3 * certification / n);
       }
       if (!r.outcomes.empty())
         std::printf("%s: slowest %s, %.2f s, %s\n", r.name.c_str(),

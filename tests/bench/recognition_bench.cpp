@@ -58,12 +58,14 @@ const SurfaceMatching* surfaceMatching() {
     if (!fs::exists(kSurfaceMatching / "parasaurolophus_6700.ply")) return nullptr;
     auto data = std::make_unique<SurfaceMatching>();
     const fs::path folder = test::scratchDir("recognition_bench_library");
-    std::ofstream(folder / "library.yaml") << "units: mm\nobjects:\n  - name: parasaurolophus\n    mesh: "
-                                           << (kSurfaceMatching / "parasaurolophus_6700.ply").string() << "\n";
+    std::ofstream(folder / "library.yaml")
+        << "units: mm\nobjects:\n  - name: parasaurolophus\n    mesh: "
+        << (kSurfaceMatching / "parasaurolophus_6700.ply").string() << "\n";
     data->library = modeling::loadObjectLibrary(folder);
     data->model = perception::loadPointCloud(kSurfaceMatching / "parasaurolophus_6700.ply", 0.001);
     data->model_mesh = data->library.objects.front().object.mesh;
-    data->ppf_model = cv::ppf_match_3d::loadPLYSimple((kSurfaceMatching / "parasaurolophus_6700.ply").c_str(), 1);
+    data->ppf_model =
+        cv::ppf_match_3d::loadPLYSimple((kSurfaceMatching / "parasaurolophus_6700.ply").c_str(), 1);
     for (const char* scene : kScenes) {
       Scan scan;
       scan.cloud = perception::loadPointCloud(kSurfaceMatching / scene, 0.001);
@@ -78,8 +80,11 @@ const SurfaceMatching* surfaceMatching() {
 }
 
 double seenWithin3mm(const SurfaceMatching& data, const Scan& scan, const Eigen::Isometry3d& pose) {
-  const test::ScanAgreement agreement = test::agreementWithScan(data.model, data.model_mesh, pose, scan.mesh, 0.003);
-  return agreement.seen == 0 ? 0.0 : static_cast<double>(agreement.near) / static_cast<double>(agreement.seen);
+  const test::ScanAgreement agreement =
+      test::agreementWithScan(data.model, data.model_mesh, pose, scan.mesh, 0.003);
+  return agreement.seen == 0
+             ? 0.0
+             : static_cast<double>(agreement.near) / static_cast<double>(agreement.seen);
 }
 
 void Parasaurolophus_Srps(benchmark::State& state) {
@@ -89,7 +94,8 @@ void Parasaurolophus_Srps(benchmark::State& state) {
   perception::RecognitionResult result;
   for (auto _ : state) result = perception::recognizeObjects(scan.cloud, data->library);
   state.counters["score"] = result.detections.front().score;
-  state.counters["seen_within_3mm"] = seenWithin3mm(*data, scan, result.detections.front().input_T_object);
+  state.counters["seen_within_3mm"] =
+      seenWithin3mm(*data, scan, result.detections.front().input_T_object);
   state.SetLabel(kScenes[state.range(0)]);
 }
 BENCHMARK(Parasaurolophus_Srps)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -110,12 +116,16 @@ void Parasaurolophus_OpenCvPpf(benchmark::State& state) {
     // The sample takes the first pose after ICP; the pose maps model millimetres to scene ones.
     if (!poses.empty())
       for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) best.matrix()(r, c) = poses.front()->pose(r, c) * (c == 3 && r < 3 ? 0.001 : 1.0);
+        for (int c = 0; c < 4; ++c)
+          best.matrix()(r, c) = poses.front()->pose(r, c) * (c == 3 && r < 3 ? 0.001 : 1.0);
   }
   state.counters["seen_within_3mm"] = seenWithin3mm(*data, scan, best);
   state.SetLabel(kScenes[state.range(0)]);
 }
-BENCHMARK(Parasaurolophus_OpenCvPpf)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(Parasaurolophus_OpenCvPpf)
+    ->DenseRange(0, 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 std::optional<modeling::ObjectLibrary> ycbLibrary() {
   const auto data = test::sharedDataDir();
@@ -134,7 +144,8 @@ void CarvedYcb(benchmark::State& state) {
     for (const modeling::LibraryObject& entry : library->objects)
       for (int k = 0; k < 20; ++k) {
         state.PauseTiming();
-        const Eigen::Isometry3d truth = carving::test::restingPose(entry.object.mesh, random, k % 2 == 1);
+        const Eigen::Isometry3d truth =
+            carving::test::restingPose(entry.object.mesh, random, k % 2 == 1);
         modeling::Mesh placed = entry.object.mesh;
         for (Eigen::Vector3d& v : placed.vertices) v = truth * v;
         const perception::PointCloud input =
@@ -143,18 +154,22 @@ void CarvedYcb(benchmark::State& state) {
         const perception::RecognitionResult result = perception::recognizeObjects(input, *library);
         state.PauseTiming();
         right += result.detections.front().name == entry.object.name;
-        errors.push_back(test::addS(entry.object.mesh, result.detections.front().input_T_object, truth));
+        errors.push_back(
+            test::addS(entry.object.mesh, result.detections.front().input_T_object, truth));
         seconds.push_back(result.seconds);
         state.ResumeTiming();
       }
   }
   std::sort(errors.begin(), errors.end());
   std::sort(seconds.begin(), seconds.end());
-  const auto at = [&](double q) { return errors[static_cast<std::size_t>(q * static_cast<double>(errors.size() - 1))]; };
+  const auto at = [&](double q) {
+    return errors[static_cast<std::size_t>(q * static_cast<double>(errors.size() - 1))];
+  };
   state.counters["cases"] = static_cast<double>(errors.size());
   state.counters["type_right"] = static_cast<double>(right) / static_cast<double>(errors.size());
   state.counters["adds_within_3mm"] =
-      static_cast<double>(std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 0.003; })) /
+      static_cast<double>(
+          std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 0.003; })) /
       static_cast<double>(errors.size());
   state.counters["adds_median_mm"] = 1000 * at(0.5);
   state.counters["adds_p95_mm"] = 1000 * at(0.95);
@@ -169,7 +184,8 @@ std::optional<modeling::ObjectLibrary> tenObjectLibrary() {
   const auto cgal = test::cgalMeshDir();
   if (!ycb || !cgal) return std::nullopt;
   const fs::path folder = test::scratchDir("recognition_bench_ten");
-  for (const modeling::LibraryObject& entry : ycb->objects) modeling::saveMesh(entry.object.mesh, folder / (entry.object.name + ".ply"));
+  for (const modeling::LibraryObject& entry : ycb->objects)
+    modeling::saveMesh(entry.object.mesh, folder / (entry.object.name + ".ply"));
   const char* const others[] = {"elephant.off", "cow.off", "fandisk.off", "joint.off", "camel.off"};
   for (std::size_t k = 0; k < 5; ++k) {
     modeling::Mesh mesh = modeling::loadMesh(*cgal / others[k]);
@@ -185,7 +201,8 @@ std::optional<modeling::ObjectLibrary> tenObjectLibrary() {
 void CarvedTenObjects(benchmark::State& state) {
   const auto ycb = ycbLibrary();
   const auto ten = tenObjectLibrary();
-  if (!ycb || !ten) return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
+  if (!ycb || !ten)
+    return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
   const modeling::ObjectLibrary& library = *ten;
   const modeling::LibraryObject& drill = ycb->objects[3];
   std::mt19937 random(5);
@@ -193,7 +210,8 @@ void CarvedTenObjects(benchmark::State& state) {
   modeling::Mesh placed = drill.object.mesh;
   for (Eigen::Vector3d& v : placed.vertices) v = truth * v;
   const double leaf = perception::defaultRecognitionLeaf(library);
-  const perception::PointCloud input = perception::cloudFromMesh(carving::test::carvedOnTable(placed, 192), leaf / 3.0, 1);
+  const perception::PointCloud input =
+      perception::cloudFromMesh(carving::test::carvedOnTable(placed, 192), leaf / 3.0, 1);
   perception::RecognitionResult result;
   if (state.range(0) == 0) {
     for (auto _ : state) result = perception::recognizeObjects(input, library);
@@ -201,17 +219,23 @@ void CarvedTenObjects(benchmark::State& state) {
     const perception::PreparedLibrary prepared(library);
     for (auto _ : state) result = perception::recognizeObjects(input, prepared);
   }
-  state.SetLabel(result.detections.front().name + (state.range(0) == 0 ? ", library prepared in the call" : ", library prepared before"));
+  state.SetLabel(result.detections.front().name + (state.range(0) == 0
+                                                       ? ", library prepared in the call"
+                                                       : ", library prepared before"));
   state.counters["objects"] = static_cast<double>(library.objects.size());
-  state.counters["adds_mm"] = 1000 * test::addS(drill.object.mesh, result.detections.front().input_T_object, truth);
+  state.counters["adds_mm"] =
+      1000 * test::addS(drill.object.mesh, result.detections.front().input_T_object, truth);
 }
 BENCHMARK(CarvedTenObjects)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Preparing the ten-object library alone (the difference between the two cases above).
 void PrepareTenObjects(benchmark::State& state) {
   const auto ten = tenObjectLibrary();
-  if (!ten) return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
-  for (auto _ : state) benchmark::DoNotOptimize(perception::PreparedLibrary(*ten, 0.0, 1, static_cast<int>(state.range(0))));
+  if (!ten)
+    return state.SkipWithError("../shared/data/ycb_meshes or libcgal-demo meshes not found");
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        perception::PreparedLibrary(*ten, 0.0, 1, static_cast<int>(state.range(0))));
   state.SetLabel(std::to_string(state.range(0)) + " thread(s)");
 }
 BENCHMARK(PrepareTenObjects)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -30,10 +30,16 @@ Fixture& fixture() {
   static Fixture* f = [] {
     const std::filesystem::path root = SRPS_SOURCE_DIR;
     const RobotDescription d = loadRobotDescription(root / "data/robots/puma560.yaml");
-    auto* fx = new Fixture{RobotModel(d.chain, d.link_radii, loadHandModel(root / "data/robots/hand.yaml")), {}, {}, {}, {}};
+    auto* fx = new Fixture{
+        RobotModel(d.chain, d.link_radii, loadHandModel(root / "data/robots/hand.yaml")),
+        {},
+        {},
+        {},
+        {}};
     fx->world.addHalfSpace("floor", HalfSpace{Eigen::Vector3d::UnitZ(), -0.7});
     std::mt19937 random(20);
-    std::uniform_real_distribution<double> angle(0.0, 2.0 * 3.14159265358979323846), radius(0.5, 1.0), height(-0.6, 0.6);
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * 3.14159265358979323846),
+        radius(0.5, 1.0), height(-0.6, 0.6);
     for (int i = 0; i < 19; ++i) {
       const double a = angle(random), r = radius(random);
       const Eigen::Vector3d at(r * std::cos(a), r * std::sin(a), height(random));
@@ -49,7 +55,8 @@ Fixture& fixture() {
         c.length = 0.3;
         fx->world.addCylinder("post" + std::to_string(i), c);
       } else if (i < 14) {
-        fx->world.addMesh("block" + std::to_string(i), makeBox(at, at + Eigen::Vector3d(0.05, 0.05, 0.1)));
+        fx->world.addMesh("block" + std::to_string(i),
+                          makeBox(at, at + Eigen::Vector3d(0.05, 0.05, 0.1)));
       } else {
         fx->world.addMesh("ball" + std::to_string(i), makeIcosphere(at, 0.04, 3));
       }
@@ -81,7 +88,8 @@ void BM_FkAndFullCollisionCheck(benchmark::State& state) {
     collisions += result.has_value();
     benchmark::DoNotOptimize(result);
   }
-  state.counters["colliding_fraction"] = static_cast<double>(collisions) / static_cast<double>(state.iterations());
+  state.counters["colliding_fraction"] =
+      static_cast<double>(collisions) / static_cast<double>(state.iterations());
   state.counters["world_bodies"] = static_cast<double>(f.world.size());
 }
 BENCHMARK(BM_FkAndFullCollisionCheck)->Unit(benchmark::kMicrosecond);
@@ -92,7 +100,8 @@ void BM_FkAndFullCollisionCheckFree(benchmark::State& state) {
   RobotCollisionChecker checker(f.robot, f.world);
   std::size_t k = 0;
   for (auto _ : state) {
-    auto result = checker.check(f.free_configurations[k++ % f.free_configurations.size()], f.hand, {});
+    auto result =
+        checker.check(f.free_configurations[k++ % f.free_configurations.size()], f.hand, {});
     benchmark::DoNotOptimize(result);
   }
   state.counters["configurations"] = static_cast<double>(f.free_configurations.size());

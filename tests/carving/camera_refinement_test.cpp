@@ -47,7 +47,8 @@ TEST(CameraRefinement, RecoversCamerasAFewPixelsOff) {
   for (std::size_t n = 0; n < off.size(); ++n)
     views[off[n]].camera = miscalibrated(truth[off[n]], shifts[n], n % 2 ? 0.004 : -0.003);
 
-  const modeling::AlignedBox volume{Eigen::Vector3d::Constant(-0.6), Eigen::Vector3d::Constant(0.6)};
+  const modeling::AlignedBox volume{Eigen::Vector3d::Constant(-0.6),
+                                    Eigen::Vector3d::Constant(0.6)};
   CameraRefinementOptions options;
   options.resolution = 96;
   const CameraRefinement refined = refineCameras(views, volume, options);

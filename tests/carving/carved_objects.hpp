@@ -17,12 +17,16 @@ namespace srps::carving::test {
 
 // A pose that stands `mesh` (object frame) on the table z = 0 near the origin: a random turn
 // about the vertical, upright or (every other draw) lying on a side, moved up to 4 cm sideways.
-inline Eigen::Isometry3d restingPose(const modeling::Mesh& mesh, std::mt19937& random, bool on_side) {
+inline Eigen::Isometry3d restingPose(const modeling::Mesh& mesh, std::mt19937& random,
+                                     bool on_side) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Matrix3d tilt = Eigen::Matrix3d::Identity();
-  if (on_side) tilt = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  pose.linear() = Eigen::AngleAxisd(2 * std::numbers::pi * unit(random), Eigen::Vector3d::UnitZ()).toRotationMatrix() * tilt;
+  if (on_side)
+    tilt = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  pose.linear() = Eigen::AngleAxisd(2 * std::numbers::pi * unit(random), Eigen::Vector3d::UnitZ())
+                      .toRotationMatrix() *
+                  tilt;
   double lowest = std::numeric_limits<double>::infinity();
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& v : mesh.vertices) {
@@ -30,7 +34,8 @@ inline Eigen::Isometry3d restingPose(const modeling::Mesh& mesh, std::mt19937& r
     centre += pose.linear() * v;
   }
   centre /= static_cast<double>(mesh.vertices.size());
-  pose.translation() = Eigen::Vector3d(-centre.x() + 0.08 * (unit(random) - 0.5), -centre.y() + 0.08 * (unit(random) - 0.5), -lowest);
+  pose.translation() = Eigen::Vector3d(-centre.x() + 0.08 * (unit(random) - 0.5),
+                                       -centre.y() + 0.08 * (unit(random) - 0.5), -lowest);
   return pose;
 }
 
@@ -41,11 +46,14 @@ inline std::vector<perception::Camera> tableRing() {
   const Eigen::Vector3d target(0, 0, 0.08);
   for (int i = 0; i < 12; ++i) {
     const double a = 2 * std::numbers::pi * i / 12, e = 35.0 * std::numbers::pi / 180;
-    cameras.push_back(lookAt(target + 0.7 * Eigen::Vector3d(std::cos(a) * std::cos(e), std::sin(a) * std::cos(e), std::sin(e)),
+    cameras.push_back(lookAt(target + 0.7 * Eigen::Vector3d(std::cos(a) * std::cos(e),
+                                                            std::sin(a) * std::cos(e), std::sin(e)),
                              target, 700, 640, 480));
   }
   for (const double a : {0.3, 3.4})
-    cameras.push_back(lookAt(target + 0.7 * Eigen::Vector3d(0.3 * std::cos(a), 0.3 * std::sin(a), 0.95), target, 700, 640, 480));
+    cameras.push_back(
+        lookAt(target + 0.7 * Eigen::Vector3d(0.3 * std::cos(a), 0.3 * std::sin(a), 0.95), target,
+               700, 640, 480));
   return cameras;
 }
 
@@ -53,8 +61,9 @@ inline std::vector<perception::Camera> tableRing() {
 // (z ≥ 0: the table closes the hull's bottom), as a closed mesh.
 inline modeling::Mesh carvedOnTable(const modeling::Mesh& placed, int resolution) {
   const std::vector<CarvingView> views = renderViews(placed, tableRing());
-  const LeafLattice lattice =
-      makeLattice(modeling::AlignedBox{Eigen::Vector3d(-0.2, -0.2, 0.0), Eigen::Vector3d(0.2, 0.2, 0.3)}, resolution);
+  const LeafLattice lattice = makeLattice(
+      modeling::AlignedBox{Eigen::Vector3d(-0.2, -0.2, 0.0), Eigen::Vector3d(0.2, 0.2, 0.3)},
+      resolution);
   const VisualHull hull = carveVisualHull(views, lattice);
   modeling::OccupancyMeshOptions options;
   options.target_triangles = 8000;

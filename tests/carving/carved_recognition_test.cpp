@@ -37,8 +37,9 @@ TEST(CarvedRecognition, YcbObjectsOnATableAreToldApartAndPlaced) {
       const perception::Detection& best = result.detections.front();
       const double error = test::addS(entry.object.mesh, best.input_T_object, truth);
       errors.push_back(error);
-      std::cout << entry.object.name << (k == 1 ? " on its side" : " upright") << ": " << best.name << " score "
-                << best.score << ", ADD-S " << 1000 * error << " mm, " << result.seconds << " s\n";
+      std::cout << entry.object.name << (k == 1 ? " on its side" : " upright") << ": " << best.name
+                << " score " << best.score << ", ADD-S " << 1000 * error << " mm, "
+                << result.seconds << " s\n";
       EXPECT_EQ(best.name, entry.object.name);
       // Every other object scores well below it.
       for (const perception::Detection& other : result.candidates)
@@ -49,6 +50,7 @@ TEST(CarvedRecognition, YcbObjectsOnATableAreToldApartAndPlaced) {
     }
   }
   // The goal: ADD-S within 3 mm in 95 % of cases (the 100-case study is the benchmark's).
-  const auto within = std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 0.003; });
+  const auto within =
+      std::count_if(errors.begin(), errors.end(), [](double e) { return e <= 0.003; });
   EXPECT_GE(within, 9) << "of " << errors.size();
 }

@@ -5,8 +5,8 @@
 
 #include "carving/camera_refinement.hpp"
 #include "carving/carving_input.hpp"
-#include "carving/silhouette_coverage.hpp"
 #include "carving/model_silhouette.hpp"
+#include "carving/silhouette_coverage.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
@@ -87,8 +87,10 @@ ViewConsistency checkGoodViews(const perception::MultiViewDataset& dataset,
   }
   // The criterion sets aside the odd inconsistent view, never a data set's bulk.
   EXPECT_GE(10 * result.ious.size(), 9 * views.size());
-  if (result.ious.empty()) ADD_FAILURE() << "no good view";
-  else EXPECT_GE(medianOf(result.ious), entry.at("median_iou").get<double>());
+  if (result.ious.empty())
+    ADD_FAILURE() << "no good view";
+  else
+    EXPECT_GE(medianOf(result.ious), entry.at("median_iou").get<double>());
   return result;
 }
 
@@ -124,8 +126,8 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
   const double max_band_px = about.at("good_view_max_uncovered_band_px").get<double>();
   ASSERT_GE(cases.size(), 3u);
   std::printf("%-16s %5s %5s %5s %9s %8s %8s %9s %9s %10s %7s %6s\n", "data set", "views", "good",
-              "res", "leaves", "min IoU", "med IoU", "leaf min", "leaf med", "box excess",
-              "closed", "time");
+              "res", "leaves", "min IoU", "med IoU", "leaf min", "leaf med", "box excess", "closed",
+              "time");
   for (const auto& entry : cases) {
     const std::string name = entry.at("name");
     const auto folder = *data / entry.at("folder").get<std::string>();
@@ -195,12 +197,10 @@ TEST(CarvingRegression, RealDataSetsMeetTheManifestTolerances) {
     std::printf("%-16s %5zu %5zu %5d %9zu %8.4f %8.4f %9.4f %9.4f %9.4fm %7s %5.1fs\n",
                 name.c_str(), views.size(), consistency.ious.size(),
                 entry.at("resolution").get<int>(), hull.stats.occupied_leaves,
-                minOf(consistency.ious), medianOf(consistency.ious),
-                minOf(consistency.leaf_ious), medianOf(consistency.leaf_ious), excess,
-                topology.closed() ? "yes" : "no", seconds);
+                minOf(consistency.ious), medianOf(consistency.ious), minOf(consistency.leaf_ious),
+                medianOf(consistency.leaf_ious), excess, topology.closed() ? "yes" : "no", seconds);
   }
 }
-
 
 // Carved in the data set's own tight box (the `--bbox` a user gives from its README): the model,
 // its leaves and its mesh, stays inside the box plus one leaf on every side, and the box cuts away
@@ -223,10 +223,11 @@ TEST(CarvingRegression, InTheDataSetsOwnBoxTheModelStaysInsideIt) {
     const VisualHull hull = carveVisualHull(views, lattice, {.threads = 2, .progress = {}});
     const ViewConsistency consistency =
         checkGoodViews(dataset, views, input, hull, entry, max_band_px);
-    std::printf("%-16s in its own box: %zu leaves, min / median IoU %.4f / %.4f, leaves' %.4f / %.4f\n",
-                entry.at("name").get<std::string>().c_str(), hull.stats.occupied_leaves,
-                minOf(consistency.ious), medianOf(consistency.ious),
-                minOf(consistency.leaf_ious), medianOf(consistency.leaf_ious));
+    std::printf(
+        "%-16s in its own box: %zu leaves, min / median IoU %.4f / %.4f, leaves' %.4f / %.4f\n",
+        entry.at("name").get<std::string>().c_str(), hull.stats.occupied_leaves,
+        minOf(consistency.ious), medianOf(consistency.ious), minOf(consistency.leaf_ious),
+        medianOf(consistency.leaf_ious));
     const modeling::AlignedBox leaves = occupiedBox(hull.occupancy);
     const double leaf = lattice.leaf_size + 1e-9;
     EXPECT_TRUE((leaves.min.array() >= tight.min.array() - leaf).all()) << leaves.min.transpose();
@@ -235,8 +236,8 @@ TEST(CarvingRegression, InTheDataSetsOwnBoxTheModelStaysInsideIt) {
     const LeafLattice coarse = makeLattice(tight, entry.at("mesh_resolution").get<int>());
     modeling::OccupancyMeshOptions mesh_options;
     mesh_options.target_triangles = entry.at("mesh_faces").get<std::size_t>();
-    const modeling::Mesh mesh = modeling::meshFromOccupancy(
-        carveVisualHull(views, coarse).occupancy, mesh_options);
+    const modeling::Mesh mesh =
+        modeling::meshFromOccupancy(carveVisualHull(views, coarse).occupancy, mesh_options);
     const modeling::AlignedBox surface = modeling::boundingBox(mesh);
     const double coarse_leaf = coarse.leaf_size + 1e-9;
     EXPECT_TRUE((surface.min.array() >= tight.min.array() - coarse_leaf).all())

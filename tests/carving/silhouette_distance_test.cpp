@@ -70,7 +70,8 @@ Frame frameOf(const perception::Mask& mask) {
   Frame f{mask.width, mask.height, -1, -1};
   for (int y = 0; y < mask.height; ++y)
     for (int x = 0; x < mask.width; ++x)
-      if (mask.at(x, y)) f = {std::min(f.x0, x), std::min(f.y0, y), std::max(f.x1, x), std::max(f.y1, y)};
+      if (mask.at(x, y))
+        f = {std::min(f.x0, x), std::min(f.y0, y), std::max(f.x1, x), std::max(f.y1, y)};
   return {f.x0 - 1, f.y0 - 1, f.x1 + 1, f.y1 + 1};
 }
 
@@ -84,7 +85,8 @@ TEST(SilhouetteDistanceMap, ClassifiesRectanglesLikeAPixelCount) {
     const perception::Mask mask = randomMask(random, 120, 90);
     const SilhouetteDistanceMap map(mask);
     const Frame frame = frameOf(mask);
-    std::uniform_int_distribution<int> x(-15, mask.width + 5), y(-15, mask.height + 5), extent(0, 30);
+    std::uniform_int_distribution<int> x(-15, mask.width + 5), y(-15, mask.height + 5),
+        extent(0, 30);
     for (int r = 0; r < 2000; ++r) {
       const int x0 = x(random), y0 = y(random);
       const int x1 = x0 + extent(random), y1 = y0 + extent(random);

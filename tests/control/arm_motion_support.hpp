@@ -14,15 +14,19 @@
 namespace srps::control::test {
 
 // The first collision along the polyline, checked every `step` of robot motion (m).
-inline std::optional<std::string> fineCollision(const ArmWorld& arm, const std::vector<modeling::PumaJoints>& path,
+inline std::optional<std::string> fineCollision(const ArmWorld& arm,
+                                                const std::vector<modeling::PumaJoints>& path,
                                                 double step = 0.0005) {
-  modeling::RobotCollisionChecker checker(*arm.robot, *arm.world, arm.support, arm.support_up, arm.support_height);
+  modeling::RobotCollisionChecker checker(*arm.robot, *arm.world, arm.support, arm.support_up,
+                                          arm.support_height);
   modeling::CollisionQuery query;
   query.hand_may_touch = arm.hand_may_touch;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const int n = std::max(1, static_cast<int>(std::ceil(arm.robot->displacementBound(path[i], path[i + 1]) / step)));
+    const int n = std::max(
+        1, static_cast<int>(std::ceil(arm.robot->displacementBound(path[i], path[i + 1]) / step)));
     for (int k = 0; k <= n; ++k) {
-      const modeling::PumaJoints q = path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n);
+      const modeling::PumaJoints q =
+          path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n);
       if (arm.carried) {
         query.held = arm.carried->world_body;
         query.world_T_held = arm.robot->world_T_palm(q) * arm.carried->palm_T_object;

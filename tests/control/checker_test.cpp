@@ -188,10 +188,13 @@ TEST(Checker, HandPosturesWithinTheHandsLimits) {
   // Abduction ±32.7°, flexion −17.2°…97.4°.
   EXPECT_THAT(errors("LOAD grip1 = H 0 20 20 20  0 20 20 20  0 20 20 20\n", context), IsEmpty());
   EXPECT_THAT(errors("LOAD grip1 = H 40 20 20 20  0 20 20 20  0 20 20 100\n", context),
-              ElementsAre("c.srps:1:16: error: hand joint 1 (F1 abduction) is 40 deg, above its upper limit 32.7 deg",
-                          "c.srps:1:49: error: hand joint 12 (F3 flexion 3) is 100 deg, above its upper limit 97.4 deg"));
+              ElementsAre("c.srps:1:16: error: hand joint 1 (F1 abduction) is 40 deg, above its "
+                          "upper limit 32.7 deg",
+                          "c.srps:1:49: error: hand joint 12 (F3 flexion 3) is 100 deg, above its "
+                          "upper limit 97.4 deg"));
   EXPECT_THAT(errors("GRASP H 0 -20 0 0  0 0 0 0  0 0 0 0\n", context),
-              ElementsAre("c.srps:1:11: error: hand joint 2 (F1 flexion 1) is -20 deg, below its lower limit -17.2 deg"));
+              ElementsAre("c.srps:1:11: error: hand joint 2 (F1 flexion 1) is -20 deg, below its "
+                          "lower limit -17.2 deg"));
   // Without a hand the values are not judged.
   EXPECT_THAT(errors("LOAD grip1 = H 40 20 20 20  0 20 20 20  0 20 20 100\n"), IsEmpty());
 }

@@ -17,7 +17,8 @@ namespace {
 TEST(ContactForce, EquationTwoAtRestIsStiffnessTimesRootDepthIntoTheSurface) {
   // |p| = 0.1 mm: √|p| = 0.01; Kc = 2000 → 20 N along −s.
   const Eigen::Vector3d s(0.0, 0.0, 1.0);
-  const Eigen::Vector3d force = contactForce(Eigen::Vector3d(0.0, 0.0, -1e-4), s, 0.0, {2000.0, 50.0});
+  const Eigen::Vector3d force =
+      contactForce(Eigen::Vector3d(0.0, 0.0, -1e-4), s, 0.0, {2000.0, 50.0});
   EXPECT_NEAR(force.x(), 0.0, 1e-12);
   EXPECT_NEAR(force.y(), 0.0, 1e-12);
   EXPECT_NEAR(force.z(), -20.0, 1e-9);
@@ -34,9 +35,11 @@ TEST(ContactForce, DampingAddsBcTimesTheRateAndNeverPulls) {
 }
 
 TEST(ContactForce, FingertipOnABoxFaceUsesItsPenetration) {
-  const modeling::ContactSurface surface(modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, 0.0), Eigen::Vector3d(0.05, 0.05, 0.1)));
+  const modeling::ContactSurface surface(
+      modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, 0.0), Eigen::Vector3d(0.05, 0.05, 0.1)));
   // A 12 mm tip whose centre is 11.9 mm above the top face: 0.1 mm deep.
-  const auto touched = fingertipForce(surface, {Eigen::Vector3d(0.01, 0.02, 0.1119), 0.012}, {2000.0, 0.0});
+  const auto touched =
+      fingertipForce(surface, {Eigen::Vector3d(0.01, 0.02, 0.1119), 0.012}, {2000.0, 0.0});
   ASSERT_TRUE(touched);
   EXPECT_NEAR(touched->contact.depth, 1e-4, 1e-12);
   EXPECT_NEAR(touched->force.z(), -20.0, 1e-6);
@@ -44,7 +47,8 @@ TEST(ContactForce, FingertipOnABoxFaceUsesItsPenetration) {
   // 0.1 mm above the face: no contact.
   EXPECT_FALSE(fingertipForce(surface, {Eigen::Vector3d(0.0, 0.0, 0.1121), 0.012}, {2000.0, 0.0}));
   // With a rate from the previous depth: (2000 + 100 · (1e-4 − 0) / 0.01) · 0.01 = 20.01 N.
-  const auto moving = fingertipForce(surface, {Eigen::Vector3d(0.0, 0.0, 0.1119), 0.012}, {2000.0, 100.0}, 0.0, 0.01);
+  const auto moving = fingertipForce(surface, {Eigen::Vector3d(0.0, 0.0, 0.1119), 0.012},
+                                     {2000.0, 100.0}, 0.0, 0.01);
   ASSERT_TRUE(moving);
   EXPECT_NEAR(moving->force.z(), -(2000.0 + 1.0) * 0.01, 1e-6);
 }
@@ -65,7 +69,9 @@ TEST(Holding, TwoOpposedFingersHoldWhileFrictionSuffices) {
 
 TEST(Holding, UnbalancedPushOrATorqueTwoPointsCannotResistIsNotHolding) {
   // One finger alone pushes the object away.
-  EXPECT_FALSE(checkHolding({{{0.025, 0.0, 0.0}, {-10.0, 0.0, 0.0}, 0.5}}, Eigen::Vector3d::Zero(), 0.1).holds);
+  EXPECT_FALSE(
+      checkHolding({{{0.025, 0.0, 0.0}, {-10.0, 0.0, 0.0}, 0.5}}, Eigen::Vector3d::Zero(), 0.1)
+          .holds);
   // Two opposed fingers with the weight 30 mm off their line: the torque about the line
   // cannot come from point contacts.
   const std::vector<HoldingContact> contacts{{{0.025, 0.0, 0.0}, {-10.0, 0.0, 0.0}, 0.5},
@@ -87,7 +93,8 @@ namespace {
 // from below at 60° either side of the bottom, pushing along their normals (0.866 up).
 std::vector<HoldingContact> barInAPowerGrasp(double phalanx_limit) {
   constexpr double r = 0.03;
-  std::vector<HoldingContact> contacts{{{r, 0.0, 0.0}, {-3.0, 0.0, 0.0}, 0.5}, {{-r, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5}};
+  std::vector<HoldingContact> contacts{{{r, 0.0, 0.0}, {-3.0, 0.0, 0.0}, 0.5},
+                                       {{-r, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5}};
   for (const double angle : {-std::numbers::pi / 3.0, -2.0 * std::numbers::pi / 3.0}) {
     HoldingContact phalanx;
     phalanx.point = r * Eigen::Vector3d(std::cos(angle), 0.0, std::sin(angle));

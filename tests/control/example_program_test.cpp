@@ -31,10 +31,12 @@ TEST(ExampleProgram, PicksTheBottleAmongTheClutterAndStandsItUprightOnTheShelf) 
   const std::filesystem::path scene_file = test::sourceDir() / "data/scenes/cluttered_table.yaml";
   const modeling::Scene scene = modeling::loadScene(scene_file);
   ASSERT_GE(scene.obstacles.size(), 10u);
-  const ParseResult source = parseProgram(fileText(test::sourceDir() / "data/programs/pick_place_ycb.srps"), "pick_place_ycb.srps");
+  const ParseResult source = parseProgram(
+      fileText(test::sourceDir() / "data/programs/pick_place_ycb.srps"), "pick_place_ycb.srps");
   ASSERT_TRUE(source.ok());
-  EXPECT_TRUE(std::any_of(source.program.statements.begin(), source.program.statements.end(),
-                          [](const Statement& s) { return std::holds_alternative<GraspinCommand>(s); }));
+  EXPECT_TRUE(
+      std::any_of(source.program.statements.begin(), source.program.statements.end(),
+                  [](const Statement& s) { return std::holds_alternative<GraspinCommand>(s); }));
 
   Simulator planning(scene, test::shippedRobot());
   const CompileResult compiled = compileProgram(source.program, planning);
@@ -76,14 +78,17 @@ TEST(ExampleProgram, PicksTheBottleAmongTheClutterAndStandsItUprightOnTheShelf) 
   EXPECT_NEAR(bottle.translation().z(), -0.16 + 0.083973, 1.5e-3);
   EXPECT_FALSE(sim.heldObject());
   // Home again, the arm straight up, with nothing left in the hand.
-  const modeling::PumaJoints home = (modeling::PumaJoints() << 0.0, 90.0, -90.0, 0.0, 0.0, 0.0).finished() * std::numbers::pi / 180.0;
+  const modeling::PumaJoints home =
+      (modeling::PumaJoints() << 0.0, 90.0, -90.0, 0.0, 0.0, 0.0).finished() * std::numbers::pi /
+      180.0;
   EXPECT_LT((sim.arm() - home).cwiseAbs().maxCoeff(), 1e-9);
   bool held = false;
   for (const TraceStep& step : sim.trace()) {
     if (!step.held) continue;
     held = true;
     const Eigen::Vector3d axis = step.objects[0].linear() * Eigen::Vector3d::UnitZ();
-    EXPECT_LE(std::acos(std::clamp(axis.z(), -1.0, 1.0)), 15.0 * std::numbers::pi / 180.0) << "at t = " << step.time;
+    EXPECT_LE(std::acos(std::clamp(axis.z(), -1.0, 1.0)), 15.0 * std::numbers::pi / 180.0)
+        << "at t = " << step.time;
   }
   EXPECT_TRUE(held);
 }

@@ -3,8 +3,8 @@
 // satisfies the Kuhn-Tucker conditions.
 #include "control/nonnegative_least_squares.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <limits>
 #include <random>
@@ -20,7 +20,8 @@ double bruteForceResidual(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
     for (int j = 0; j < n; ++j)
       if (mask & (1 << j)) columns.push_back(j);
     Eigen::MatrixXd sub(a.rows(), static_cast<Eigen::Index>(columns.size()));
-    for (std::size_t k = 0; k < columns.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = a.col(columns[k]);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      sub.col(static_cast<Eigen::Index>(k)) = a.col(columns[k]);
     const Eigen::VectorXd z = sub.completeOrthogonalDecomposition().solve(b);
     if (z.minCoeff() < 0.0) continue;
     best = std::min(best, (sub * z - b).norm());
@@ -29,7 +30,8 @@ double bruteForceResidual(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
 }
 
 TEST(NonnegativeLeastSquares, ClipsWhatTheIdentityCannotReach) {
-  const NonnegativeLeastSquares s = solveNonnegativeLeastSquares(Eigen::MatrixXd::Identity(3, 3), Eigen::Vector3d(1.0, -2.0, 3.0));
+  const NonnegativeLeastSquares s = solveNonnegativeLeastSquares(Eigen::MatrixXd::Identity(3, 3),
+                                                                 Eigen::Vector3d(1.0, -2.0, 3.0));
   EXPECT_TRUE(s.converged);
   EXPECT_NEAR(s.x[0], 1.0, 1e-12);
   EXPECT_EQ(s.x[1], 0.0);

@@ -62,7 +62,8 @@ TEST(PathPlanner, GoesRoundAnObstacleTheDirectMotionHits) {
   ASSERT_GE(planned.waypoints.size(), 3u);
   EXPECT_EQ(planned.waypoints.front(), ready());
   EXPECT_EQ(planned.waypoints.back(), goal);
-  for (const auto& q : planned.waypoints) EXPECT_TRUE(simulator.robot().arm().chain().withinLimits(q, 1e-9));
+  for (const auto& q : planned.waypoints)
+    EXPECT_TRUE(simulator.robot().arm().chain().withinLimits(q, 1e-9));
   EXPECT_EQ(test::fineCollision(arm, planned.waypoints), std::nullopt);
   EXPECT_GE(planned.statistics.least_clearance, PathPlanningOptions{}.certificate.min_clearance);
 }
@@ -81,7 +82,8 @@ TEST(PathPlanner, TheSameSeedGivesTheSamePath) {
   const PathPlanResult second = planArmPath(simulator.armWorld(), ready(), {goal}, options);
   ASSERT_EQ(first.status, PathStatus::found);
   ASSERT_EQ(first.waypoints.size(), second.waypoints.size());
-  for (std::size_t i = 0; i < first.waypoints.size(); ++i) EXPECT_EQ(first.waypoints[i], second.waypoints[i]);
+  for (std::size_t i = 0; i < first.waypoints.size(); ++i)
+    EXPECT_EQ(first.waypoints[i], second.waypoints[i]);
 }
 
 TEST(PathPlanner, NamesTheBodiesOfAStartOrGoalInCollision) {
@@ -95,7 +97,8 @@ TEST(PathPlanner, NamesTheBodiesOfAStartOrGoalInCollision) {
   post.shape = box;
   scene.obstacles.push_back(post);
   Simulator simulator(scene, robot);
-  const PathPlanResult from_inside = planArmPath(simulator.armWorld(), ready(), {aboveJoints(simulator.robot())});
+  const PathPlanResult from_inside =
+      planArmPath(simulator.armWorld(), ready(), {aboveJoints(simulator.robot())});
   EXPECT_EQ(from_inside.status, PathStatus::start_in_collision);
   EXPECT_NE(from_inside.message.find("post"), std::string::npos) << from_inside.message;
 
@@ -108,7 +111,8 @@ TEST(PathPlanner, NamesTheBodiesOfAStartOrGoalInCollision) {
 TEST(PathPlanner, ProvesAnOpenMotionWithoutPlanning) {
   const modeling::RobotModel robot = test::shippedRobot();
   Simulator simulator(test::tableAndBlock(), robot);
-  const PathPlanResult planned = planArmPath(simulator.armWorld(), ready(), {aboveJoints(simulator.robot())});
+  const PathPlanResult planned =
+      planArmPath(simulator.armWorld(), ready(), {aboveJoints(simulator.robot())});
   ASSERT_EQ(planned.status, PathStatus::found);
   EXPECT_TRUE(planned.statistics.direct);
   EXPECT_EQ(planned.waypoints.size(), 2u);
@@ -126,17 +130,22 @@ TEST(MotionCertifier, AWaistSwingIsProvenOnlyWhenThePlateIsOutOfReach) {
   // circle about it: the plate stands radially across that circle halfway, thin along it, at the
   // forearm's height.
   const modeling::ChainFrames frames = robot.arm().chain().forwardKinematics(from);
-  const Eigen::Vector3d elbow = frames.base_T_link[2].translation(), wrist = frames.base_T_link[3].translation();
-  const Eigen::Vector3d wrist_to = robot.arm().chain().forwardKinematics(to).base_T_link[3].translation();
-  const Eigen::Vector3d bisector = Eigen::Vector3d(wrist.x() + wrist_to.x(), wrist.y() + wrist_to.y(), 0.0).normalized();
+  const Eigen::Vector3d elbow = frames.base_T_link[2].translation(),
+                        wrist = frames.base_T_link[3].translation();
+  const Eigen::Vector3d wrist_to =
+      robot.arm().chain().forwardKinematics(to).base_T_link[3].translation();
+  const Eigen::Vector3d bisector =
+      Eigen::Vector3d(wrist.x() + wrist_to.x(), wrist.y() + wrist_to.y(), 0.0).normalized();
   const double radius = std::hypot(wrist.x(), wrist.y());
   for (const double lift : {0.0, 2.0}) {  // the plate in the swept volume, then far above it
     modeling::Scene scene;
     modeling::Obstacle plate;
     plate.name = "plate";
     modeling::OrientedBox box;
-    box.world_T_box.translation() = radius * bisector + Eigen::Vector3d(0.0, 0.0, 0.5 * (elbow.z() + wrist.z()) + 0.05 + lift);
-    box.world_T_box.linear().col(0) = Eigen::Vector3d::UnitZ().cross(bisector);  // thin along the swing
+    box.world_T_box.translation() =
+        radius * bisector + Eigen::Vector3d(0.0, 0.0, 0.5 * (elbow.z() + wrist.z()) + 0.05 + lift);
+    box.world_T_box.linear().col(0) =
+        Eigen::Vector3d::UnitZ().cross(bisector);  // thin along the swing
     box.world_T_box.linear().col(1) = bisector;
     box.world_T_box.linear().col(2) = Eigen::Vector3d::UnitZ();
     box.half_extents = Eigen::Vector3d(0.005, 0.07, 0.12);

@@ -250,7 +250,8 @@ class RandomProgram {
         // No FORCE, one for every finger, or one per finger.
         std::vector<Arg<double>> forces;
         const int force_count = uniform(0, 2);
-        for (int i = 0; i < (force_count == 2 ? kFingers : force_count); ++i) forces.push_back({number(), column()});
+        for (int i = 0; i < (force_count == 2 ? kFingers : force_count); ++i)
+          forces.push_back({number(), column()});
         GraspCommand c{location(), {}, forces, segments()};
         c.posture.column = column();
         if (uniform(0, 1))

@@ -21,7 +21,9 @@ modeling::PumaJoints ready() { return SimulationOptions{}.start; }
 
 Program parsed(const std::string& text) {
   ParseResult result = parseProgram(text, "goin.srps");
-  EXPECT_TRUE(result.ok()) << (result.diagnostics.empty() ? "" : formatDiagnostic(result.diagnostics.front()));
+  EXPECT_TRUE(result.ok()) << (result.diagnostics.empty()
+                                   ? ""
+                                   : formatDiagnostic(result.diagnostics.front()));
   return result.program;
 }
 
@@ -48,7 +50,8 @@ modeling::Obstacle cubeAt(const std::string& name, const Eigen::Vector3d& centre
 modeling::Scene blockedScene(const modeling::RobotModel& robot) {
   modeling::Scene scene = test::tableAndBlock();
   const modeling::PumaJoints goal = aboveBlock(robot);
-  scene.obstacles.push_back(cubeAt("cube", robot.arm().chain().world_T_tool(0.5 * (ready() + goal)).translation(), 0.06));
+  scene.obstacles.push_back(
+      cubeAt("cube", robot.arm().chain().world_T_tool(0.5 * (ready() + goal)).translation(), 0.06));
   return scene;
 }
 
@@ -90,7 +93,8 @@ TEST(ProgramCompiler, ReplacesGoinWithProvenGoLinesThatRunAsTheyAre) {
   std::vector<modeling::PumaJoints> path{ready()};
   for (const Statement& statement : low.statements) {
     EXPECT_FALSE(isHighLevel(statement));
-    if (const auto* go = std::get_if<GoCommand>(&statement)) path.push_back(std::get<JointPosition>(go->target.value).radians());
+    if (const auto* go = std::get_if<GoCommand>(&statement))
+      path.push_back(std::get<JointPosition>(go->target.value).radians());
   }
   EXPECT_GE(path.size(), 4u) << "the way round the cube takes more than one GO";
   EXPECT_FALSE(hasErrors(checkProgram(low, contextFor(scene, robot))));
@@ -113,7 +117,8 @@ RunMessage compileError(const std::string& text, const modeling::Scene& scene) {
 
 TEST(ProgramCompiler, AGoalInCollisionIsAnErrorAtTheTarget) {
   modeling::Scene scene = test::tableAndBlock();
-  scene.obstacles.push_back(cubeAt("cube", Eigen::Vector3d(0.6, -0.15, 0.05), 0.04));  // round the palm at every IK solution
+  scene.obstacles.push_back(cubeAt("cube", Eigen::Vector3d(0.6, -0.15, 0.05),
+                                   0.04));  // round the palm at every IK solution
   const RunMessage error = compileError("GO J 0 90 -90 0 0 0\nGOIN P 600 -150 50 180 0 0\n", scene);
   EXPECT_EQ(error.location.line, 2);
   EXPECT_EQ(error.location.column, 6);
@@ -122,7 +127,8 @@ TEST(ProgramCompiler, AGoalInCollisionIsAnErrorAtTheTarget) {
 }
 
 TEST(ProgramCompiler, AnUnreachableGoalIsAnErrorAtTheTarget) {
-  const RunMessage error = compileError("\nGOIN J 0 90 -90 0 0 0 VIA P 2000 0 0 0 0 0\n", test::tableAndBlock());
+  const RunMessage error =
+      compileError("\nGOIN J 0 90 -90 0 0 0 VIA P 2000 0 0 0 0 0\n", test::tableAndBlock());
   EXPECT_EQ(error.location.line, 2);
   EXPECT_EQ(error.location.column, 27);
   EXPECT_NE(error.message.find("unreachable"), std::string::npos) << error.message;
@@ -135,7 +141,9 @@ TEST(ProgramCompiler, AStartInCollisionNamesTheBodies) {
   modeling::Scene scene = test::tableAndBlock();
   scene.objects.front().mu = 0.01;
   const RunMessage error =
-      compileError(std::string(test::kApproach) + "GRASP tripod FORCE 8 TOUCH F1.3 F2.3 F3.3\nGOIN J 0 90 -90 0 0 0\n", scene);
+      compileError(std::string(test::kApproach) +
+                       "GRASP tripod FORCE 8 TOUCH F1.3 F2.3 F3.3\nGOIN J 0 90 -90 0 0 0\n",
+                   scene);
   EXPECT_EQ(error.location.line, 9);
   EXPECT_EQ(error.location.column, 1);
   EXPECT_NE(error.message.find("cannot start"), std::string::npos) << error.message;

@@ -19,8 +19,10 @@ namespace srps::control::test {
 inline std::filesystem::path sourceDir() { return SRPS_SOURCE_DIR; }
 
 inline modeling::RobotModel shippedRobot() {
-  const modeling::RobotDescription d = modeling::loadRobotDescription(sourceDir() / "data/robots/puma560.yaml");
-  return modeling::RobotModel(d.chain, d.link_radii, modeling::loadHandModel(sourceDir() / "data/robots/hand.yaml"));
+  const modeling::RobotDescription d =
+      modeling::loadRobotDescription(sourceDir() / "data/robots/puma560.yaml");
+  return modeling::RobotModel(d.chain, d.link_radii,
+                              modeling::loadHandModel(sourceDir() / "data/robots/hand.yaml"));
 }
 
 // A table top at z = −0.3 m (a box 0.5 × 0.8 × 0.04 m) and a 50 × 50 × 100 mm block standing on
@@ -37,9 +39,11 @@ inline modeling::Scene tableAndBlock() {
   scene.support = support;
   modeling::SceneObject block;
   block.name = "block";
-  block.mesh = modeling::makeBox(Eigen::Vector3d(-0.025, -0.025, 0.0), Eigen::Vector3d(0.025, 0.025, 0.1));
+  block.mesh =
+      modeling::makeBox(Eigen::Vector3d(-0.025, -0.025, 0.0), Eigen::Vector3d(0.025, 0.025, 0.1));
   block.world_T_object.translation() = Eigen::Vector3d(0.6, -0.15, -0.3);
-  block.world_T_object.linear() = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  block.world_T_object.linear() =
+      Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   block.mu = 0.8;
   block.mass = 0.2;
   block.centre_of_gravity = Eigen::Vector3d(0.0, 0.0, 0.05);

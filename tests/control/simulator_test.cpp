@@ -18,9 +18,9 @@
 namespace srps::control {
 namespace {
 
-using ::testing::HasSubstr;
 using test::kApproach;
 using test::runText;
+using ::testing::HasSubstr;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -34,7 +34,8 @@ Eigen::Isometry3d palmDown() {
 
 TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
-  const RunResult approach = runText(std::string(kApproach) + "GRASP tripod FORCE 8 TOUCH F1.3 F2.3 F3.3\n", sim);
+  const RunResult approach =
+      runText(std::string(kApproach) + "GRASP tripod FORCE 8 TOUCH F1.3 F2.3 F3.3\n", sim);
   ASSERT_TRUE(approach.ok()) << formatRunError(*approach.error);
   EXPECT_TRUE(approach.warnings.empty());
   const std::vector<TraceContact> contacts = sim.contacts();
@@ -66,17 +67,23 @@ TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
 
   // Lifted, set down 2 mm above the table and opened: no longer held, and it lies on the table.
   Simulator sim2(test::tableAndBlock(), test::shippedRobot());
-  ASSERT_TRUE(runText(std::string(kApproach) + "GRASP tripod FORCE 8\nGOS P 0 0 247 180 0 0\nGOS P 0 0 199 180 0 0\nOPEN\n", sim2).ok());
+  ASSERT_TRUE(
+      runText(std::string(kApproach) +
+                  "GRASP tripod FORCE 8\nGOS P 0 0 247 180 0 0\nGOS P 0 0 199 180 0 0\nOPEN\n",
+              sim2)
+          .ok());
   EXPECT_FALSE(sim2.holding().holds);
   EXPECT_FALSE(sim2.heldObject());
   EXPECT_TRUE(sim2.contacts().empty());
   // Open above the table with nothing beside the fingers: turned out all the way, clear of the
   // block, so the arm's next motion needs no leave to touch it.
   const modeling::HandConfiguration wide = sim2.robot().hand().releaseConfiguration();
-  for (std::size_t f = 0; f < 3; ++f) EXPECT_EQ(sim2.hand().fingers[f], wide.fingers[f]) << "finger " << f;
+  for (std::size_t f = 0; f < 3; ++f)
+    EXPECT_EQ(sim2.hand().fingers[f], wide.fingers[f]) << "finger " << f;
   EXPECT_FALSE(sim2.releasedObject());
   double lowest = 1e9;
-  for (const auto& v : sim2.scene().objects[0].mesh.vertices) lowest = std::min(lowest, (sim2.objectPose(0) * v).z());
+  for (const auto& v : sim2.scene().objects[0].mesh.vertices)
+    lowest = std::min(lowest, (sim2.objectPose(0) * v).z());
   EXPECT_NEAR(lowest, -0.3, 1e-9);  // dropped the 2 mm back onto the table
 }
 
@@ -93,10 +100,13 @@ TEST(Simulator, ACarriedObjectThatHitsAnObstacleStopsTheProgram) {
   scene.obstacles.push_back(kerb);
   Simulator sim(scene, test::shippedRobot());
   const RunResult result =
-      runText(std::string(kApproach) + "GRASP tripod FORCE 8\nGOS P 0 0 207 180 0 0\nGOS P 100 0 207 180 0 0\n", sim);
+      runText(std::string(kApproach) +
+                  "GRASP tripod FORCE 8\nGOS P 0 0 207 180 0 0\nGOS P 100 0 207 180 0 0\n",
+              sim);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error->location.line, 10);
-  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:10:1: GOS: collision between block and kerb at J "));
+  EXPECT_THAT(formatRunError(*result.error),
+              HasSubstr("test.srps:10:1: GOS: collision between block and kerb at J "));
   // Stopped short: the block's +y face (−y in the block frame) is still before the kerb.
   EXPECT_LT(sim.objectPose(0).translation().y() + 0.025, -0.065 + 1e-9);
   EXPECT_TRUE(sim.heldObject());
@@ -122,12 +132,14 @@ TEST(Simulator, AGraspWhoseFingersCannotReachIsReportedAndDoesNotHold) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   // The palm 300 mm above the block's base: the fingertips end 40 mm above its top.
   const RunResult result = runText(
-      "FRAME block = OBJECT block\nLOAD high = P 0 0 300 180 0 0\nGO high\nGRASP tripod FORCE 8\n", sim);
+      "FRAME block = OBJECT block\nLOAD high = P 0 0 300 180 0 0\nGO high\nGRASP tripod FORCE 8\n",
+      sim);
   ASSERT_TRUE(result.ok()) << formatRunError(*result.error);
   ASSERT_EQ(result.warnings.size(), 3u);
   EXPECT_EQ(result.warnings[0].location.line, 4);
   EXPECT_THAT(formatRunWarning(result.warnings[0]),
-              HasSubstr("test.srps:4:1: warning: GRASP: finger F1 closed to its posture without touching anything"));
+              HasSubstr("test.srps:4:1: warning: GRASP: finger F1 closed to its posture without "
+                        "touching anything"));
   EXPECT_TRUE(sim.contacts().empty());
   EXPECT_FALSE(sim.holding().holds);
 }
@@ -149,7 +161,9 @@ TEST(Simulator, ASegmentOutsideTouchIsAnError) {
   const RunResult result = runText("GO P 600 -150 0 180 0 0\nGRASP tripod TOUCH F2.3\n", sim);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error->location.line, 2);
-  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:2:1: GRASP: F1.1 touches 'cube' (TOUCH does not allow it) at J "));
+  EXPECT_THAT(
+      formatRunError(*result.error),
+      HasSubstr("test.srps:2:1: GRASP: F1.1 touches 'cube' (TOUCH does not allow it) at J "));
   // Allowed, the same phalanx stops there while the joints beyond it go on.
   Simulator allowed(scene, test::shippedRobot());
   const RunResult ok = runText("GO P 600 -150 0 180 0 0\nGRASP tripod TOUCH F1.1 F2.3\n", allowed);
@@ -177,7 +191,8 @@ TEST(Simulator, MovingThroughAnObstacleStopsAtItsLineWithTheCollision) {
   Simulator sim(scene, test::shippedRobot());
   // Turning the waist from 0 to 90 deg swings the straight-up arm's hand (offset by d3 along
   // −y) round into the wall.
-  const RunResult result = runText("LOAD a = J 0 30 -90 0 0 0\nGO a\n\n  GO J 90 30 -90 0 0 0\n", sim);
+  const RunResult result =
+      runText("LOAD a = J 0 30 -90 0 0 0\nGO a\n\n  GO J 90 30 -90 0 0 0\n", sim);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error->location.line, 4);
   EXPECT_EQ(result.error->location.column, 3);
@@ -200,7 +215,8 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
   world_T_palm.translation() = Eigen::Vector3d(0.7, -0.15, -0.05);
   world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
-  const auto start = arm.nearestSolution(arm.flangePoseFor(world_T_palm), SimulationOptions{}.start);
+  const auto start =
+      arm.nearestSolution(arm.flangePoseFor(world_T_palm), SimulationOptions{}.start);
   ASSERT_TRUE(start.solution);
   const modeling::PumaJoints qa = start.solution->q;
   modeling::PumaJoints qb = qa;
@@ -213,7 +229,9 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   for (const auto& b : bodies)
     if (b.fingertip) {
       const Eigen::Vector3d c = std::get<modeling::Sphere>(b.shape).centre;
-      if (c.z() < tip.z() - 1e-9 || (std::abs(c.z() - tip.z()) < 1e-9 && c.head<2>().norm() > tip.head<2>().norm())) tip = c;
+      if (c.z() < tip.z() - 1e-9 ||
+          (std::abs(c.z() - tip.z()) < 1e-9 && c.head<2>().norm() > tip.head<2>().norm()))
+        tip = c;
     }
   const double radius = tip.head<2>().norm();
   const double tip_angle = std::atan2(tip.y(), tip.x());
@@ -222,7 +240,9 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   int coarse_steps = 1;
   for (int i = 0; i < 6; ++i) {
     const auto& j = arm.chain().joint(static_cast<std::size_t>(i));
-    coarse_steps = std::max(coarse_steps, static_cast<int>(std::ceil(std::abs(qb[i] - qa[i]) / (0.01 * (j.q_max - j.q_min)))));
+    coarse_steps = std::max(
+        coarse_steps,
+        static_cast<int>(std::ceil(std::abs(qb[i] - qa[i]) / (0.01 * (j.q_max - j.q_min)))));
   }
   const double coarse = (qb[0] - qa[0]) / coarse_steps;
   ASSERT_GT(coarse * radius, 0.035);  // the fingertip moves more than its 24 mm + 5 mm per step
@@ -231,9 +251,12 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   plate.name = "plate";
   modeling::OrientedBox box;
   const double plate_angle = tip_angle + 4.5 * coarse;  // halfway between samples 4 and 5
-  box.world_T_box.linear() = Eigen::AngleAxisd(plate_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  box.world_T_box.translation() = Eigen::Vector3d(radius * std::cos(plate_angle), radius * std::sin(plate_angle), tip.z() - 0.045);
-  box.half_extents = Eigen::Vector3d(0.02, 0.0025, 0.05);  // radial ±20 mm, 5 mm thick, top 5 mm above the tip centre
+  box.world_T_box.linear() =
+      Eigen::AngleAxisd(plate_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  box.world_T_box.translation() = Eigen::Vector3d(radius * std::cos(plate_angle),
+                                                  radius * std::sin(plate_angle), tip.z() - 0.045);
+  box.half_extents = Eigen::Vector3d(
+      0.02, 0.0025, 0.05);  // radial ±20 mm, 5 mm thick, top 5 mm above the tip centre
   plate.shape = box;
   scene.obstacles.push_back(plate);
 
@@ -248,16 +271,18 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   }
   // ... but the plate is in the way: the fingertip passes through it in between.
   bool hit = false;
-  for (int k = 0; k <= 1000 && !hit; ++k) hit = checker.check(qa + (qb - qa) * (k / 1000.0), open, {}).has_value();
+  for (int k = 0; k <= 1000 && !hit; ++k)
+    hit = checker.check(qa + (qb - qa) * (k / 1000.0), open, {}).has_value();
   ASSERT_TRUE(hit);
 
   // The simulator's steps (≤ 2 mm of any point) catch it, at the GO's line.
   Simulator sim(scene, std::move(robot));
   char program[512];
-  std::snprintf(program, sizeof program, "GO J %.9f %.9f %.9f %.9f %.9f %.9f\nGO J %.9f %.9f %.9f %.9f %.9f %.9f\n",
-                qa[0] * 180 / kPi, qa[1] * 180 / kPi, qa[2] * 180 / kPi, qa[3] * 180 / kPi, qa[4] * 180 / kPi,
-                qa[5] * 180 / kPi, qb[0] * 180 / kPi, qb[1] * 180 / kPi, qb[2] * 180 / kPi, qb[3] * 180 / kPi,
-                qb[4] * 180 / kPi, qb[5] * 180 / kPi);
+  std::snprintf(program, sizeof program,
+                "GO J %.9f %.9f %.9f %.9f %.9f %.9f\nGO J %.9f %.9f %.9f %.9f %.9f %.9f\n",
+                qa[0] * 180 / kPi, qa[1] * 180 / kPi, qa[2] * 180 / kPi, qa[3] * 180 / kPi,
+                qa[4] * 180 / kPi, qa[5] * 180 / kPi, qb[0] * 180 / kPi, qb[1] * 180 / kPi,
+                qb[2] * 180 / kPi, qb[3] * 180 / kPi, qb[4] * 180 / kPi, qb[5] * 180 / kPi);
   const RunResult result = runText(program, sim);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error->location.line, 2);
@@ -281,7 +306,8 @@ TEST(Simulator, GosFollowsAStraightLine) {
 
 TEST(Simulator, TheExampleProgramRunsOnTheExampleSceneAndTheTraceIsDeterministic) {
   const auto once = [] {
-    const modeling::Scene scene = modeling::loadScene(test::sourceDir() / "data/scenes/table_block.yaml");
+    const modeling::Scene scene =
+        modeling::loadScene(test::sourceDir() / "data/scenes/table_block.yaml");
     auto sim = std::make_unique<Simulator>(scene, test::shippedRobot());
     std::ifstream in(test::sourceDir() / "data/programs/pick.srps");
     std::stringstream text;
@@ -309,7 +335,8 @@ TEST(Simulator, TheExampleProgramRunsOnTheExampleSceneAndTheTraceIsDeterministic
     ASSERT_EQ(a.arm, b.arm);
     ASSERT_EQ(a.hand, b.hand);
     ASSERT_EQ(a.contacts.size(), b.contacts.size());
-    for (std::size_t c = 0; c < a.contacts.size(); ++c) ASSERT_EQ(a.contacts[c].force, b.contacts[c].force);
+    for (std::size_t c = 0; c < a.contacts.size(); ++c)
+      ASSERT_EQ(a.contacts[c].force, b.contacts[c].force);
     ASSERT_EQ(a.held, b.held);
     ASSERT_EQ(a.line, b.line);
   }
@@ -323,13 +350,16 @@ TEST(Simulator, GosStopsWhereTheLineLeavesTheWorkspaceOrPassesASingularity) {
   EXPECT_THAT(out.error->message, HasSubstr("the straight line leaves the reachable workspace"));
   // From θ5 = +20 deg to the pose of θ5 = −20 deg (the rest alike): the line's wrist passes θ5 = 0.
   Simulator wrist(test::tableAndBlock(), test::shippedRobot());
-  const modeling::PumaJoints q = (modeling::PumaJoints() << 0.3, 0.6, -2.6, 0.4, -20.0 * kPi / 180.0, 0.2).finished();
+  const modeling::PumaJoints q =
+      (modeling::PumaJoints() << 0.3, 0.6, -2.6, 0.4, -20.0 * kPi / 180.0, 0.2).finished();
   const Eigen::Isometry3d goal = wrist.robot().world_T_palm(q);
   const Eigen::Vector3d rpy = modeling::rpyFromRotation(goal.linear()) * 180.0 / kPi;
   char program[256];
-  std::snprintf(program, sizeof program, "GO J %.6f 34.3774677 -148.9690267 22.9183118 20 11.4591559\nGOS P %.6f %.6f %.6f %.9f %.9f %.9f\n",
-                0.3 * 180 / kPi, goal.translation().x() * 1e3, goal.translation().y() * 1e3, goal.translation().z() * 1e3,
-                rpy.x(), rpy.y(), rpy.z());
+  std::snprintf(program, sizeof program,
+                "GO J %.6f 34.3774677 -148.9690267 22.9183118 20 11.4591559\nGOS P %.6f %.6f %.6f "
+                "%.9f %.9f %.9f\n",
+                0.3 * 180 / kPi, goal.translation().x() * 1e3, goal.translation().y() * 1e3,
+                goal.translation().z() * 1e3, rpy.x(), rpy.y(), rpy.z());
   const RunResult through = runText(program, wrist);
   ASSERT_FALSE(through.ok());
   EXPECT_EQ(through.error->location.line, 2);
@@ -340,7 +370,8 @@ TEST(Simulator, HighLevelCommandsAreNotRun) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   const RunResult result = runText("GRASPIN block\n", sim);
   ASSERT_FALSE(result.ok());
-  EXPECT_THAT(formatRunError(*result.error), HasSubstr("test.srps:1:1: GRASPIN: GRASPIN is a high-level command"));
+  EXPECT_THAT(formatRunError(*result.error),
+              HasSubstr("test.srps:1:1: GRASPIN: GRASPIN is a high-level command"));
 }
 
 }  // namespace
@@ -381,8 +412,8 @@ TEST(Simulator, APowerGraspIsHeldByWhatTouchesNotByTheFingertipsAlone) {
   modeling::SceneObject can;
   can.name = "can";
   can.mesh = cylinderAlongY(0.035, 0.2);
-  can.world_T_object =
-      world_T_palm * Eigen::Translation3d(0.0, 0.0, 0.12) * Eigen::AngleAxisd(0.5 * kPi, Eigen::Vector3d::UnitX());
+  can.world_T_object = world_T_palm * Eigen::Translation3d(0.0, 0.0, 0.12) *
+                       Eigen::AngleAxisd(0.5 * kPi, Eigen::Vector3d::UnitX());
   can.touchable.assign(can.mesh.triangleCount(), true);
   can.mass = 2.0;
   can.mu = 0.5;
@@ -437,7 +468,8 @@ TEST(Simulator, ClosingFingersStopAtEachOther) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   const RunResult result = runText("GO P 600 -150 200 180 0 0\nGRIP\n", sim);
   ASSERT_TRUE(result.ok()) << formatRunError(*result.error);
-  for (std::size_t f = 0; f < 3; ++f) EXPECT_LT(sim.hand().fingers[f][3], 0.5 * kPi - 0.1) << "finger " << f;
+  for (std::size_t f = 0; f < 3; ++f)
+    EXPECT_LT(sim.hand().fingers[f][3], 0.5 * kPi - 0.1) << "finger " << f;
   // The hand as it stands passes the arm's own collision check.
   const RunResult next = runText("GO P 600 -150 250 180 0 0\n", sim);
   EXPECT_TRUE(next.ok()) << formatRunError(*next.error);

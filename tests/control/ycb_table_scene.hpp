@@ -37,12 +37,14 @@ inline modeling::Scene ycbOnTable(const std::filesystem::path& mesh_file, double
   object.mesh = modeling::loadMesh(mesh_file);
   const modeling::AlignedBox bounds = modeling::boundingBox(object.mesh);
   const Eigen::Vector3d footprint = 0.5 * (bounds.min + bounds.max);
-  object.world_T_object.translation() = Eigen::Vector3d(0.6 - footprint.x(), -0.1 - footprint.y(), -0.3 - bounds.min.z());
+  object.world_T_object.translation() =
+      Eigen::Vector3d(0.6 - footprint.x(), -0.1 - footprint.y(), -0.3 - bounds.min.z());
   object.mass = mass;
   object.mu = 0.5;
   object.centre_of_gravity = *modeling::volumeCentroid(object.mesh);
   object.touchable.assign(object.mesh.triangleCount(), true);
-  object.orientation_constraint = modeling::OrientationConstraint{Eigen::Vector3d::UnitZ(), 15.0 * std::numbers::pi / 180.0};
+  object.orientation_constraint =
+      modeling::OrientationConstraint{Eigen::Vector3d::UnitZ(), 15.0 * std::numbers::pi / 180.0};
   scene.objects.push_back(object);
   return scene;
 }

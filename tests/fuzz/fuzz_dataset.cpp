@@ -18,10 +18,24 @@ struct Layout {
   std::array<const char*, 2> images;        // 8×6 PNGs written once
 };
 
-#define SRPS_LAYOUT_middlebury {{"set_par.txt", nullptr}, {"view0.png", "view1.png"}}
-#define SRPS_LAYOUT_projection_matrices {{"setcamera.txt", nullptr}, {"images/view0.png", "images/view1.png"}}
-#define SRPS_LAYOUT_colmap {{"cameras.txt", "images.txt"}, {"images/view0.png", "images/view1.png"}}
-#define SRPS_LAYOUT_pmvs {{"txt/00000000.txt", "txt/00000001.txt"}, {"visualize/00000000.png", "visualize/00000001.png"}}
+#define SRPS_LAYOUT_middlebury                             \
+  {                                                        \
+    {"set_par.txt", nullptr}, { "view0.png", "view1.png" } \
+  }
+#define SRPS_LAYOUT_projection_matrices                                    \
+  {                                                                        \
+    {"setcamera.txt", nullptr}, { "images/view0.png", "images/view1.png" } \
+  }
+#define SRPS_LAYOUT_colmap                                                    \
+  {                                                                           \
+    {"cameras.txt", "images.txt"}, { "images/view0.png", "images/view1.png" } \
+  }
+#define SRPS_LAYOUT_pmvs                                 \
+  {                                                      \
+    {"txt/00000000.txt", "txt/00000001.txt"}, {          \
+      "visualize/00000000.png", "visualize/00000001.png" \
+    }                                                    \
+  }
 #define SRPS_LAYOUT_OF(name) SRPS_LAYOUT_##name
 #define SRPS_LAYOUT(name) SRPS_LAYOUT_OF(name)
 
@@ -45,7 +59,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::size_t files = kLayout.camera_files[1] == nullptr ? 1 : 2;
   const auto parts = srps::fuzz::splitParts(srps::fuzz::asText(data, size), files);
-  for (std::size_t k = 0; k < files; ++k) srps::fuzz::writeScratchFile(kLayout.camera_files[k], parts[k]);
+  for (std::size_t k = 0; k < files; ++k)
+    srps::fuzz::writeScratchFile(kLayout.camera_files[k], parts[k]);
   try {
     (void)srps::perception::loadDataset(srps::fuzz::scratchFolder());
   } catch (const srps::perception::DatasetError&) {

@@ -7,7 +7,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto path = srps::fuzz::writeScratchFile("grasp.json", srps::fuzz::asText(data, size));
   for (const std::size_t index : {0, 1}) {
     try {
-      (void)srps::grasping::readGraspFile(path, index == 0 ? std::nullopt : std::optional<std::size_t>(index));
+      (void)srps::grasping::readGraspFile(
+          path, index == 0 ? std::nullopt : std::optional<std::size_t>(index));
     } catch (const srps::grasping::GraspFileError&) {
     }
   }

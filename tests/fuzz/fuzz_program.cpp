@@ -16,8 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string printed = printProgram(parsed.program);
   const ParseResult reparsed = parseProgram(printed, "printed.srps");
   if (!reparsed.ok() || printProgram(reparsed.program) != printed) {
-    std::fprintf(stderr, "the printed program does not read back to itself:\n%s\n", printed.c_str());
-    for (const Diagnostic& d : reparsed.diagnostics) std::fprintf(stderr, "%s\n", formatDiagnostic(d).c_str());
+    std::fprintf(stderr, "the printed program does not read back to itself:\n%s\n",
+                 printed.c_str());
+    for (const Diagnostic& d : reparsed.diagnostics)
+      std::fprintf(stderr, "%s\n", formatDiagnostic(d).c_str());
     std::abort();
   }
   return 0;

@@ -22,7 +22,8 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
 const std::filesystem::path& scratchFolder();
 
 // Writes `bytes` to scratchFolder()/relative (making its folders), replacing what was there.
-std::filesystem::path writeScratchFile(const std::filesystem::path& relative, std::string_view bytes);
+std::filesystem::path writeScratchFile(const std::filesystem::path& relative,
+                                       std::string_view bytes);
 
 // The parts of an input that holds several files, separated by lines of "%%" (a seed is the
 // files joined that way); always `count` parts, the missing ones empty.

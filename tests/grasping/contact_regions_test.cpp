@@ -6,8 +6,8 @@
 #include "tests/grasping/pitted_prism.hpp"
 #include "tests/grasping/star_ball.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <vector>
@@ -37,7 +37,8 @@ TEST(ContactRegions, AStarThroughTheBallsCentreHasTheWholeGridAroundEveryContact
       const Eigen::Vector3d q = regions.places[i][p].contacts.front().position;
       EXPECT_NEAR(q.norm(), kRadius, 1e-4) << "arm " << i << " place " << p;
       EXPECT_LE(angleBetween(regions.arms[i][p], q), 0.02) << "arm " << i << " place " << p;
-      const double apart = std::acos(std::clamp(q.normalized().dot(contact.normalized()), -1.0, 1.0));
+      const double apart =
+          std::acos(std::clamp(q.normalized().dot(contact.normalized()), -1.0, 1.0));
       // Within the fingertips' settling on the facets (0.3 mm here).
       along += std::abs(apart - angle) < 0.012;
       diagonal += std::abs(apart - std::acos(std::cos(angle) * std::cos(angle))) < 0.012;
@@ -60,12 +61,14 @@ TEST(ContactRegions, PlacesLeaveTheRegionWhereTheCentresPushLeavesTheirCone) {
   const modeling::Mesh mesh = test::makePittedPrism(inradius, 0.0);
   const modeling::ContactSurface surface{mesh};
   const StarSearchOptions options{};
-  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
+  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh),
+                                         modeling::ContactSurface::kDefaultCreaseAngle,
                                          2.0 * options.min_edge_distance};
   const double height = 2.0 * std::sqrt(3.0) * inradius;
   const Eigen::Vector3d middle(0.0, 0.0, 0.5 * height);
   const StarSearch search{surface, sharp_edges, middle, options};
-  const auto found = search.seated(regularStar(middle, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()));
+  const auto found =
+      search.seated(regularStar(middle, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()));
   ASSERT_TRUE(found);
   const ContactRegionOptions region_options;
   const ContactRegions regions = contactRegions(search, *found, region_options);
@@ -80,10 +83,12 @@ TEST(ContactRegions, PlacesLeaveTheRegionWhereTheCentresPushLeavesTheirCone) {
       // Resting flat on the face, one radius out, where the turned arm meets it.
       const FingertipSeat& place = regions.places[i][p];
       EXPECT_NEAR(angleBetween(place.approach, normal), 0.0, 1e-9) << "arm " << i << " place " << p;
-      EXPECT_NEAR(angleBetween(regions.arms[i][p], -normal), theta, 1e-9) << "arm " << i << " place " << p;
+      EXPECT_NEAR(angleBetween(regions.arms[i][p], -normal), theta, 1e-9)
+          << "arm " << i << " place " << p;
       const Eigen::Vector3d q = place.contacts.front().position;
       EXPECT_NEAR((q - middle).dot(-normal), inradius, 1e-9) << "arm " << i << " place " << p;
-      EXPECT_NEAR((q - found->seats[i].contacts.front().position).norm(), inradius * std::tan(theta), 1e-9)
+      EXPECT_NEAR((q - found->seats[i].contacts.front().position).norm(),
+                  inradius * std::tan(theta), 1e-9)
           << "arm " << i << " place " << p;
     }
   }
@@ -106,9 +111,11 @@ TEST(ContactRegions, PlacesNearerThanTheDuplicateDistanceToAnotherAreDropped) {
     for (const FingertipSeat& place : regions.places[i]) centres.push_back(place.centre);
   }
   for (std::size_t a = 0; a < centres.size(); ++a)
-    for (std::size_t b = 0; b < a; ++b) EXPECT_GT((centres[a] - centres[b]).norm(), options.duplicate_distance);
+    for (std::size_t b = 0; b < a; ++b)
+      EXPECT_GT((centres[a] - centres[b]).norm(), options.duplicate_distance);
   options.steps = 0;
-  for (const std::vector<FingertipSeat>& places : contactRegions(ball.search, found, options).places)
+  for (const std::vector<FingertipSeat>& places :
+       contactRegions(ball.search, found, options).places)
     EXPECT_EQ(places.size(), 1u);
 }
 
@@ -118,14 +125,16 @@ TEST(ContactRegions, ChoicesOnTheBallCloseUnderTheEvaluator) {
   // each force closure.
   const Ball ball;
   const StarGrasp found = ball.centred();
-  const std::vector<StarGrasp> grasps = regionGrasps(found, contactRegions(ball.search, found), ball.search);
+  const std::vector<StarGrasp> grasps =
+      regionGrasps(found, contactRegions(ball.search, found), ball.search);
   ASSERT_EQ(grasps.size(), 728u);
   EvaluationOptions evaluation;
   evaluation.space = WrenchSpaceKind::l1;
   evaluation.hull_measures = false;
   for (std::size_t g = 0; g < grasps.size(); g += 7) {
     Grasp grasp;
-    for (const FingertipSeat& seat : grasps[g].seats) grasp.contacts.push_back(seat.contacts.front());
+    for (const FingertipSeat& seat : grasps[g].seats)
+      grasp.contacts.push_back(seat.contacts.front());
     EXPECT_EQ(grasps[g].star.centre, found.star.centre);
     EXPECT_TRUE(evaluateGrasp(grasp, evaluation).force_closure) << "choice " << g;
   }

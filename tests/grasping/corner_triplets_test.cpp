@@ -26,7 +26,8 @@ TEST(CornerTriplets, Eq3ValuesWorkedByHand) {
   // Three equal normals: (−0.5 − 1)² three times.
   EXPECT_DOUBLE_EQ(tripletIrregularity(inPlane(0), inPlane(0), inPlane(0)), 6.75);
   // Mutually orthogonal normals: (−0.5)² three times.
-  EXPECT_DOUBLE_EQ(tripletIrregularity(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()),
+  EXPECT_DOUBLE_EQ(tripletIrregularity(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                       Eigen::Vector3d::UnitZ()),
                    0.75);
   // 0°, 90°, 180°: dots 0, −1, 0 → 0.25 + 0.25 + 0.25.
   EXPECT_NEAR(tripletIrregularity(inPlane(0), inPlane(90), inPlane(180)), 0.75, 1e-15);
@@ -58,7 +59,8 @@ TEST(CornerTriplets, FiltersByWmaxAndSeparationAndSortsAscending) {
 }
 
 TEST(FingertipSeat, OnAFlatFaceTheCentreIsOneRadiusOut) {
-  const modeling::ContactSurface box(modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, -0.05), Eigen::Vector3d(0.05, 0.05, 0.05)));
+  const modeling::ContactSurface box(
+      modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, -0.05), Eigen::Vector3d(0.05, 0.05, 0.05)));
   SeatOptions options;
   const auto seat = seatOnContact(box, Contact{{0.01, 0.02, 0.05}, {0, 0, -1}, 0.5}, options);
   ASSERT_TRUE(seat);
@@ -78,7 +80,8 @@ TEST(FingertipSeat, InAPyramidalPitTheTipTouchesAllFourFaces) {
   const modeling::Mesh prism = test::makePittedPrism(0.025, 0.012);
   const modeling::MeshTopology topology = modeling::analyzeTopology(prism);
   ASSERT_TRUE(topology.closed());
-  const auto corners = findConcaveCorners(prism, topology, modeling::areaWeightedVertexNormals(prism));
+  const auto corners =
+      findConcaveCorners(prism, topology, modeling::areaWeightedVertexNormals(prism));
   ASSERT_EQ(corners.size(), 3u);
   const modeling::ContactSurface surface(prism);
   SeatOptions options;
@@ -87,10 +90,14 @@ TEST(FingertipSeat, InAPyramidalPitTheTipTouchesAllFourFaces) {
     ASSERT_TRUE(seat);
     EXPECT_EQ(seat->contacts.size(), 4u);
     // Resting: exactly one radius from each face it touches, and no nearer to any.
-    for (const Contact& c : seat->contacts) EXPECT_NEAR((c.position - seat->centre).norm(), options.tip_radius, 1e-6);
+    for (const Contact& c : seat->contacts)
+      EXPECT_NEAR((c.position - seat->centre).norm(), options.tip_radius, 1e-6);
     EXPECT_NEAR(surface.caster().closestPoint(seat->centre)->distance, options.tip_radius, 1e-6);
     // It pushes along the inward normal of the face the pit is in.
-    EXPECT_LT((seat->approach + Eigen::Vector3d(corner.position.x(), corner.position.y(), 0).normalized()).norm(), 1e-6);
+    EXPECT_LT(
+        (seat->approach + Eigen::Vector3d(corner.position.x(), corner.position.y(), 0).normalized())
+            .norm(),
+        1e-6);
   }
 }
 

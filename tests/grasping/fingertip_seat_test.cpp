@@ -20,7 +20,8 @@ namespace {
 
 std::vector<FingertipSeat> seatsAt(const std::vector<Eigen::Vector3d>& centres) {
   std::vector<FingertipSeat> seats;
-  for (const Eigen::Vector3d& c : centres) seats.push_back(FingertipSeat{c, Eigen::Vector3d::UnitZ(), {}, -1});
+  for (const Eigen::Vector3d& c : centres)
+    seats.push_back(FingertipSeat{c, Eigen::Vector3d::UnitZ(), {}, -1});
   return seats;
 }
 
@@ -53,7 +54,8 @@ TEST(FingertipPlaces, DifferentFingertipCountsAreNeverTheSamePlaces) {
 TEST(FingertipSeat, StartedAlongATiltedNormalItRestsOneRadiusAboveTheFace) {
   // The start, along a normal 10° off the face's, is more than one radius above the face: the
   // sphere moves straight down onto the foot of its centre.
-  const modeling::ContactSurface box(modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, -0.05), Eigen::Vector3d(0.05, 0.05, 0.05)));
+  const modeling::ContactSurface box(
+      modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, -0.05), Eigen::Vector3d(0.05, 0.05, 0.05)));
   const SeatOptions options;
   const double tilt = 10.0 * std::numbers::pi / 180.0;
   const Eigen::Vector3d inward(-std::sin(tilt), 0.0, -std::cos(tilt));
@@ -61,11 +63,14 @@ TEST(FingertipSeat, StartedAlongATiltedNormalItRestsOneRadiusAboveTheFace) {
   ASSERT_TRUE(seat);
   EXPECT_NEAR(seat->centre.z(), 0.05 + options.tip_radius, 1e-12);
   ASSERT_EQ(seat->contacts.size(), 1u);
-  EXPECT_LT((seat->contacts[0].position - Eigen::Vector3d(seat->centre.x(), seat->centre.y(), 0.05)).norm(), 1e-12);
+  EXPECT_LT((seat->contacts[0].position - Eigen::Vector3d(seat->centre.x(), seat->centre.y(), 0.05))
+                .norm(),
+            1e-12);
   EXPECT_LT((seat->approach - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
   // It moved along the tilt, by less than the settling allowed.
   EXPECT_GT(seat->centre.x(), 0.01 + 1e-3);
-  EXPECT_LT((seat->contacts[0].position - Eigen::Vector3d(0.01, 0.02, 0.05)).norm(), options.max_settling);
+  EXPECT_LT((seat->contacts[0].position - Eigen::Vector3d(0.01, 0.02, 0.05)).norm(),
+            options.max_settling);
 }
 
 TEST(FingertipSeat, SeatsOnBunnyTouchWithoutCuttingIn) {
@@ -86,10 +91,13 @@ TEST(FingertipSeat, SeatsOnBunnyTouchWithoutCuttingIn) {
     double a = unit(random), b = unit(random);
     if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
     const Eigen::Vector3d weights(1.0 - a - b, a, b);
-    const Eigen::Vector3d point = weights[0] * mesh.corner(t, 0) + weights[1] * mesh.corner(t, 1) + weights[2] * mesh.corner(t, 2);
-    const Eigen::Vector3d outward = modeling::interpolatedNormal(mesh, surface.cornerNormals(), static_cast<int>(t), weights);
+    const Eigen::Vector3d point = weights[0] * mesh.corner(t, 0) + weights[1] * mesh.corner(t, 1) +
+                                  weights[2] * mesh.corner(t, 2);
+    const Eigen::Vector3d outward =
+        modeling::interpolatedNormal(mesh, surface.cornerNormals(), static_cast<int>(t), weights);
     // Half the trials say which face the contact is on, half leave the search to find it.
-    const auto seat = seatOnContact(surface, Contact{point, -outward, 0.5}, options, trial % 2 ? static_cast<int>(t) : -1);
+    const auto seat = seatOnContact(surface, Contact{point, -outward, 0.5}, options,
+                                    trial % 2 ? static_cast<int>(t) : -1);
     if (!seat) continue;
     ++seats;
     ASSERT_EQ(seat->contacts.size(), 1u);
@@ -97,7 +105,8 @@ TEST(FingertipSeat, SeatsOnBunnyTouchWithoutCuttingIn) {
     EXPECT_NEAR((seat->centre - touch).norm(), r, 1e-9) << "trial " << trial;
     EXPECT_GE(test::meshDistance(mesh, seat->centre), r - 1e-8) << "trial " << trial;
     EXPECT_LT(test::meshDistance(mesh, touch), 1e-9) << "trial " << trial;
-    EXPECT_LT((seat->approach - (touch - seat->centre).normalized()).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT((seat->approach - (touch - seat->centre).normalized()).norm(), 1e-9)
+        << "trial " << trial;
     EXPECT_LE((touch - point).norm(), options.max_settling) << "trial " << trial;
   }
   // More than half the places on the bunny take a fingertip (173 of these 300); in the others it

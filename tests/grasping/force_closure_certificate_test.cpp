@@ -28,7 +28,8 @@ std::vector<Contact> ringContacts(double r, double tilt, double mu) {
   for (int i = 0; i < 3; ++i) {
     const double a = 2.0 * kPi * i / 3.0;
     const Eigen::Vector3d p(r * std::cos(a), r * std::sin(a), 0.0);
-    const Eigen::Vector3d n = (std::cos(tilt) * -p.normalized() + std::sin(tilt) * Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d n =
+        (std::cos(tilt) * -p.normalized() + std::sin(tilt) * Eigen::Vector3d::UnitZ()).normalized();
     contacts.push_back({p, n, mu});
   }
   return contacts;
@@ -43,7 +44,8 @@ bool evaluatedForceClosure(const std::vector<Contact>& contacts, const Eigen::Ve
 
 TEST(ForceClosureCertificate, ThreePushesToTheCentreOfARingHaveTheInscribedPyramidsMargin) {
   const double mu = 0.5;
-  const auto certificate = certifyStarForceClosure(ringContacts(0.04, 0.0, mu), Eigen::Vector3d::Zero(), 8);
+  const auto certificate =
+      certifyStarForceClosure(ringContacts(0.04, 0.0, mu), Eigen::Vector3d::Zero(), 8);
   ASSERT_TRUE(certificate);
   // Each force is a third of the total along its normal; the inscribed pyramid's faces lie at
   // atan(μ cos(π/m)) from its axis.
@@ -57,15 +59,19 @@ TEST(ForceClosureCertificate, NormalsTiltedBeyondTheConesCannotBalanceAndAreNotC
   // Every cone points 25° upwards with a half-angle of atan 0.3 = 16.7°: all forces push up.
   const std::vector<Contact> contacts = ringContacts(0.04, 25.0 * kPi / 180.0, 0.3);
   EXPECT_FALSE(certifyStarForceClosure(contacts, Eigen::Vector3d::Zero(), 8));
-  EXPECT_FALSE(certifyForceClosure(contacts, {contacts[0].normal, contacts[1].normal, contacts[2].normal}, 8));
+  EXPECT_FALSE(certifyForceClosure(
+      contacts, {contacts[0].normal, contacts[1].normal, contacts[2].normal}, 8));
   EXPECT_FALSE(evaluatedForceClosure(contacts, Eigen::Vector3d::Zero()));
   // At 15° the cones still hold the forces of the plane.
-  EXPECT_TRUE(certifyStarForceClosure(ringContacts(0.04, 15.0 * kPi / 180.0, 0.3), Eigen::Vector3d::Zero(), 8));
+  EXPECT_TRUE(certifyStarForceClosure(ringContacts(0.04, 15.0 * kPi / 180.0, 0.3),
+                                      Eigen::Vector3d::Zero(), 8));
 }
 
 TEST(ForceClosureCertificate, ContactsOnOneLineAndBadInputAreNotCertified) {
   // Two opposite contacts and one between them: every torque about their line is free.
-  std::vector<Contact> line = {{{-0.04, 0, 0}, {1, 0, 0}, 0.8}, {{0.04, 0, 0}, {-1, 0, 0}, 0.8}, {{0, 0, 0}, {0, 1, 0}, 0.8}};
+  std::vector<Contact> line = {{{-0.04, 0, 0}, {1, 0, 0}, 0.8},
+                               {{0.04, 0, 0}, {-1, 0, 0}, 0.8},
+                               {{0, 0, 0}, {0, 1, 0}, 0.8}};
   line[2].position = {0.01, 0.0, 0.0};
   EXPECT_FALSE(certifyForceClosure(line, {line[0].normal, line[1].normal, line[2].normal}, 8));
   std::vector<Contact> ring = ringContacts(0.04, 0.0, 0.5);
@@ -85,7 +91,9 @@ TEST(ForceClosureCertificate, EveryCertifiedRandomTripleIsForceClosureUnderTheHu
   std::mt19937_64 random(7);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto randomUnit = [&] { return Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized(); };
+  const auto randomUnit = [&] {
+    return Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized();
+  };
   int certified = 0, closed = 0, closed_and_certified = 0;
   for (int trial = 0; trial < 1500; ++trial) {
     std::vector<Contact> contacts;
@@ -117,22 +125,26 @@ void checkStarsOf(const modeling::Mesh& mesh, const std::string& name) {
   const GraspPlanningProblem problem = scene.problem();
   const GraspPlanningOptions options;
   const StarSearchOptions star_options = starSearchOptions(problem, options);
-  const modeling::SharpEdges sharp_edges = sharpEdgesFor(mesh, modeling::analyzeTopology(mesh), star_options);
+  const modeling::SharpEdges sharp_edges =
+      sharpEdgesFor(mesh, modeling::analyzeTopology(mesh), star_options);
   const StarSearch search(*scene.surface, sharp_edges, scene.centre_of_gravity, star_options);
   const std::vector<double> weights = starStartWeights(mesh, star_options);
   std::discrete_distribution<int> face(weights.begin(), weights.end());
   std::mt19937_64 random(3);
   int stars = 0, closed = 0, certified = 0;
   for (int start = 0; start < 400 && stars < 60; ++start) {
-    const auto begun = search.startAtFace(face(random), 2.0 * kPi * std::uniform_real_distribution<double>(0, 1)(random));
+    const auto begun = search.startAtFace(
+        face(random), 2.0 * kPi * std::uniform_real_distribution<double>(0, 1)(random));
     if (!begun) continue;
     const auto found = search.anneal(*begun, random);
     if (!found) continue;
     ++stars;
     std::vector<Contact> contacts;
-    for (const FingertipSeat& seat : found->seats) contacts.insert(contacts.end(), seat.contacts.begin(), seat.contacts.end());
+    for (const FingertipSeat& seat : found->seats)
+      contacts.insert(contacts.end(), seat.contacts.begin(), seat.contacts.end());
     const bool evaluated = evaluatedForceClosure(contacts, scene.centre_of_gravity);
-    const bool certificate = certifyStarForceClosure(contacts, found->star.centre, options.friction_edges).has_value();
+    const bool certificate =
+        certifyStarForceClosure(contacts, found->star.centre, options.friction_edges).has_value();
     if (certificate) {
       EXPECT_TRUE(evaluated) << name << ": star " << stars << " certified but not force closure";
     }
@@ -140,7 +152,8 @@ void checkStarsOf(const modeling::Mesh& mesh, const std::string& name) {
     certified += certificate && evaluated;
   }
   ASSERT_GT(stars, 10) << name;
-  EXPECT_GE(certified, 0.9 * closed) << name << ": " << certified << " of " << closed << " force-closure stars certified";
+  EXPECT_GE(certified, 0.9 * closed)
+      << name << ": " << certified << " of " << closed << " force-closure stars certified";
 }
 
 TEST(ForceClosureCertificate, CertifiedStarsOnBunnyAreForceClosure) {
@@ -152,7 +165,8 @@ TEST(ForceClosureCertificate, CertifiedStarsOnBunnyAreForceClosure) {
 TEST(ForceClosureCertificate, CertifiedStarsOnTheYcbMeshesAreForceClosure) {
   const auto data = srps::test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "the shared data folder (ycb_meshes)");
-  for (const char* name : {"YcbBanana", "YcbCrackerBox", "YcbMustardBottle", "YcbPowerDrill", "YcbTomatoSoupCan"}) {
+  for (const char* name :
+       {"YcbBanana", "YcbCrackerBox", "YcbMustardBottle", "YcbPowerDrill", "YcbTomatoSoupCan"}) {
     const auto path = *data / "ycb_meshes" / (std::string(name) + ".obj");
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
     checkStarsOf(modeling::loadMesh(path), name);

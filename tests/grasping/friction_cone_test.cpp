@@ -12,9 +12,10 @@ namespace {
 TEST(TangentBasis, FollowsTheDesignConvention) {
   // n = z: the smallest component is x (tie between x and y goes to the lower index).
   const TangentBasis b = tangentBasis(Eigen::Vector3d::UnitZ());
-  EXPECT_TRUE(b.t1.isApprox(Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d::UnitX())));  // (0, 1, 0)
-  EXPECT_TRUE(b.t2.isApprox(Eigen::Vector3d::UnitZ().cross(b.t1)));                       // (−1, 0, 0)
-  const Eigen::Vector3d n = Eigen::Vector3d(0.6, 0.1, -0.79).normalized();  // smallest: y
+  EXPECT_TRUE(
+      b.t1.isApprox(Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d::UnitX())));  // (0, 1, 0)
+  EXPECT_TRUE(b.t2.isApprox(Eigen::Vector3d::UnitZ().cross(b.t1)));              // (−1, 0, 0)
+  const Eigen::Vector3d n = Eigen::Vector3d(0.6, 0.1, -0.79).normalized();       // smallest: y
   const TangentBasis c = tangentBasis(n);
   EXPECT_TRUE(c.t1.isApprox(n.cross(Eigen::Vector3d::UnitY()).normalized()));
 }
@@ -43,7 +44,8 @@ TEST(FrictionCone, InscribedForcesAreUnitAndOnTheConeBoundary) {
     EXPECT_NEAR(std::hypot(f.x(), f.y()) / f.z(), mu, 1e-14);
   }
   // θ0 = 0 lies along t1.
-  EXPECT_TRUE(forces[0].isApprox((Eigen::Vector3d(0, 0, 1) + mu * cone.basis().t1) / std::sqrt(1 + mu * mu)));
+  EXPECT_TRUE(forces[0].isApprox((Eigen::Vector3d(0, 0, 1) + mu * cone.basis().t1) /
+                                 std::sqrt(1 + mu * mu)));
 }
 
 TEST(FrictionCone, CircumscribedPyramidContainsTheCircularCone) {

@@ -27,13 +27,26 @@ Grasp randomGrasp(std::mt19937& rng, int kind) {
     grasp.contacts.push_back({p, kind == 1 ? unit() : Eigen::Vector3d(-p), mu(rng)});
   }
   switch (kind) {
-    case 2: grasp.contacts[1] = grasp.contacts[0]; break;                          // coincident
-    case 3: grasp.contacts[2].normal = Eigen::Vector3d::Zero(); break;              // zero normal
-    case 4: for (auto& c : grasp.contacts) c.mu = 0.0; break;                       // frictionless
-    case 5: grasp.contacts[0].position.x() = std::numeric_limits<double>::quiet_NaN(); break;
-    case 6: for (auto& c : grasp.contacts) c.position.z() = 0.0, c.normal.z() = 0.0, c.normal.normalize(); break;  // coplanar
-    case 7: grasp.contacts.resize(1); break;                                        // one contact
-    default: break;
+    case 2:
+      grasp.contacts[1] = grasp.contacts[0];
+      break;  // coincident
+    case 3:
+      grasp.contacts[2].normal = Eigen::Vector3d::Zero();
+      break;  // zero normal
+    case 4:
+      for (auto& c : grasp.contacts) c.mu = 0.0;
+      break;  // frictionless
+    case 5:
+      grasp.contacts[0].position.x() = std::numeric_limits<double>::quiet_NaN();
+      break;
+    case 6:
+      for (auto& c : grasp.contacts) c.position.z() = 0.0, c.normal.z() = 0.0, c.normal.normalize();
+      break;  // coplanar
+    case 7:
+      grasp.contacts.resize(1);
+      break;  // one contact
+    default:
+      break;
   }
   grasp.centre_of_mass = 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng));
   return grasp;
@@ -42,7 +55,8 @@ Grasp randomGrasp(std::mt19937& rng, int kind) {
 void expectSame(const GraspQuality& fast, const GraspQuality& reference, const std::string& what) {
   EXPECT_EQ(fast.force_closure, reference.force_closure) << what;
   EXPECT_NEAR(fast.epsilon, reference.epsilon, std::max(1e-12, 1e-9 * reference.epsilon)) << what;
-  EXPECT_EQ(fast.degenerate.empty(), reference.degenerate.empty()) << what << ": " << fast.degenerate << " / " << reference.degenerate;
+  EXPECT_EQ(fast.degenerate.empty(), reference.degenerate.empty())
+      << what << ": " << fast.degenerate << " / " << reference.degenerate;
 }
 
 TEST(GraspEvaluator, AutomaticEqualsOneCallOnTenThousandGraspsOfEveryKind) {
@@ -53,8 +67,8 @@ TEST(GraspEvaluator, AutomaticEqualsOneCallOnTenThousandGraspsOfEveryKind) {
     // The one-call reference costs 0.1 ms at m = 4, 1.2 ms at m = 8 and, for L∞ ((m+1)^k sums),
     // 5 ms at m = 3: a mix that keeps the battery to seconds.
     const bool linf = i % 20 == 0;
-    const EvaluationOptions options{linf ? 3 : (i % 10 == 1 ? 8 : 4), linf ? WrenchSpaceKind::linf : WrenchSpaceKind::l1,
-                                    false};
+    const EvaluationOptions options{linf ? 3 : (i % 10 == 1 ? 8 : 4),
+                                    linf ? WrenchSpaceKind::linf : WrenchSpaceKind::l1, false};
     if (linf && grasp.contacts.size() > 3) grasp.contacts.resize(3);  // 4^5 sums would cost 0.3 s
     const GraspQuality fast = evaluateGrasp(grasp, options);
     const GraspQuality reference = evaluateGrasp(grasp, options, EpsilonMethod::one_call);
@@ -105,7 +119,9 @@ namespace {
 // of both signs is resisted without friction.
 Grasp cubeHeldByTwelve(double mu) {
   Grasp grasp;
-  const auto add = [&](Eigen::Vector3d p, Eigen::Vector3d inward) { grasp.contacts.push_back({p, inward, mu}); };
+  const auto add = [&](Eigen::Vector3d p, Eigen::Vector3d inward) {
+    grasp.contacts.push_back({p, inward, mu});
+  };
   for (const double s : {-0.25, 0.25}) {
     add({0.5, s, 0.0}, -Eigen::Vector3d::UnitX());
     add({-0.5, 0.0, s}, Eigen::Vector3d::UnitX());
@@ -122,7 +138,8 @@ Grasp cubeHeldByTwelve(double mu) {
 // direction when it does not.
 double leastSupport(const Grasp& grasp, int samples) {
   double reach = 0.0;
-  for (const Contact& c : grasp.contacts) reach = std::max(reach, (c.position - grasp.centre_of_mass).norm());
+  for (const Contact& c : grasp.contacts)
+    reach = std::max(reach, (c.position - grasp.centre_of_mass).norm());
   std::vector<Eigen::Matrix<double, 6, 1>> wrenches;
   for (const Contact& c : grasp.contacts) {
     Eigen::Matrix<double, 6, 1> w;

@@ -32,7 +32,8 @@ class GraspFile : public ::testing::Test {
 };
 
 TEST_F(GraspFile, ReadsTheDesignFormat) {
-  const Grasp g = readGraspFile(write("g.json", R"({"contacts": [{"p": [1, 0, 0], "n": [-2, 0, 0], "mu": 0.5},
+  const Grasp g =
+      readGraspFile(write("g.json", R"({"contacts": [{"p": [1, 0, 0], "n": [-2, 0, 0], "mu": 0.5},
       {"p": [-1, 0, 0], "n": [1, 0, 0], "mu": 0.25}], "com": [0.1, 0.2, 0.3], "lambda": 10.0})"));
   ASSERT_EQ(g.contacts.size(), 2u);
   EXPECT_EQ(g.contacts[0].position, Eigen::Vector3d(1, 0, 0));
@@ -62,11 +63,15 @@ TEST_F(GraspFile, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(errorOf(R"({"contacts": [{"p": [1, 0], "n": [1, 0, 0], "mu": 0.5}], "com": [0,0,0]})")
                 .find("contacts[0].p: expected an array of 3 numbers"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"contacts": [{"p": [1, 0, 0], "n": [1, 0, 0]}], "com": [0,0,0]})").find("contacts[0].mu: missing"),
+  EXPECT_NE(errorOf(R"({"contacts": [{"p": [1, 0, 0], "n": [1, 0, 0]}], "com": [0,0,0]})")
+                .find("contacts[0].mu: missing"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"contacts": [{"p": [1, 0, 0], "n": [1, 0, 0], "mu": -1}], "com": [0,0,0]})").find("contacts[0].mu"),
+  EXPECT_NE(errorOf(R"({"contacts": [{"p": [1, 0, 0], "n": [1, 0, 0], "mu": -1}], "com": [0,0,0]})")
+                .find("contacts[0].mu"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"contacts": [], "com": [0,0,0], "lambda": 0})").find("lambda: must be positive"), std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"contacts": [], "com": [0,0,0], "lambda": 0})").find("lambda: must be positive"),
+      std::string::npos);
   EXPECT_NE(errorOf(R"({"contacts": []})").find("com: missing"), std::string::npos);
   // A syntax error is located by line and column.
   const std::string syntax = errorOf("{\n  \"contacts\": [\n    {\"p\": [1, 0, 0],, }\n");
@@ -75,7 +80,8 @@ TEST_F(GraspFile, ErrorsNameTheFileAndTheField) {
   // A number beyond a double is located too, in words of our own (found by the grasp fuzzer: it
   // left as nlohmann's raw out_of_range exception).
   const std::string overflow = errorOf("{\"com\": [0, 0,\n 1e999]}");
-  EXPECT_NE(overflow.find("g.json:2:2: number overflow parsing '1e999'"), std::string::npos) << overflow;
+  EXPECT_NE(overflow.find("g.json:2:2: number overflow parsing '1e999'"), std::string::npos)
+      << overflow;
   EXPECT_EQ(overflow.find("json.exception"), std::string::npos) << overflow;
   try {
     readGraspFile(dir_ / "absent.json");
@@ -104,14 +110,22 @@ TEST_F(GraspFile, APlanFileGivesTheGraspAtItsIndex) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message([&] { readGraspFile(plan, 2); }), plan.string() + ": grasps[2]: the plan holds 2 grasps (indices 0 to 1)");
-  const fs::path empty = write("empty.json", R"({"grasps": [], "no_grasps_reason": "no candidate was force closure"})");
-  EXPECT_EQ(message([&] { readGraspFile(empty); }), empty.string() + ": the plan holds no grasps (no candidate was force closure)");
-  const fs::path single = write("single.json", R"({"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
+  EXPECT_EQ(message([&] { readGraspFile(plan, 2); }),
+            plan.string() + ": grasps[2]: the plan holds 2 grasps (indices 0 to 1)");
+  const fs::path empty = write(
+      "empty.json", R"({"grasps": [], "no_grasps_reason": "no candidate was force closure"})");
+  EXPECT_EQ(message([&] { readGraspFile(empty); }),
+            empty.string() + ": the plan holds no grasps (no candidate was force closure)");
+  const fs::path single =
+      write("single.json",
+            R"({"contacts": [{"p": [1, 0, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]})");
   EXPECT_NO_THROW(readGraspFile(single, 0));
-  EXPECT_EQ(message([&] { readGraspFile(single, 1); }), single.string() + ": a single grasp, not a plan: there is no grasp 1");
+  EXPECT_EQ(message([&] { readGraspFile(single, 1); }),
+            single.string() + ": a single grasp, not a plan: there is no grasp 1");
   // A broken grasp inside a plan is named by its index.
-  const fs::path broken = write("broken.json", R"({"grasps": [{"contacts": [{"p": [1, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]}]})");
+  const fs::path broken = write(
+      "broken.json",
+      R"({"grasps": [{"contacts": [{"p": [1, 0], "n": [-1, 0, 0], "mu": 0.5}], "com": [0, 0, 0]}]})");
   EXPECT_NE(message([&] { readGraspFile(broken); }).find("grasps[0]"), std::string::npos);
 }
 

@@ -1,8 +1,8 @@
 // The grasp planner on analytic objects and on a corpus of real meshes: every grasp it returns
 // passes independent checks (tests/grasping/planning_fixture.cpp), a pitted prism gives form
 // grasps by eq. (3), a sphere none, and the same seed gives the same grasps.
-#include "grasping/grasp_file.hpp"
 #include "grasping/grasp_planner.hpp"
+#include "grasping/grasp_file.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
@@ -52,7 +52,8 @@ TEST(GraspPlanner, PittedPrismGivesFormGraspsAtItsThreeCorners) {
   EXPECT_FALSE(form.equilibrium);     // no star
   EXPECT_EQ(plan.statistics.form_relabelled, 0u);
   EXPECT_TRUE(form.regions.empty());  // regions are a star's: a corner holds its fingertip
-  for (const PlannedGrasp& planned : plan.grasps) test::expectValidGrasp(scene, planned, options, "pitted prism");
+  for (const PlannedGrasp& planned : plan.grasps)
+    test::expectValidGrasp(scene, planned, options, "pitted prism");
 }
 
 TEST(GraspPlanner, CornersThatHoldOnlyByFrictionAreNotCalledForm) {
@@ -65,8 +66,9 @@ TEST(GraspPlanner, CornersThatHoldOnlyByFrictionAreNotCalledForm) {
   EXPECT_EQ(plan.statistics.accessible_corners, 3u);
   EXPECT_EQ(plan.statistics.triplets, 1u);
   EXPECT_EQ(plan.statistics.form_relabelled, 1u);
-  const auto corner_triplet = std::find_if(plan.grasps.begin(), plan.grasps.end(),
-                                           [](const PlannedGrasp& g) { return g.irregularity.has_value(); });
+  const auto corner_triplet =
+      std::find_if(plan.grasps.begin(), plan.grasps.end(),
+                   [](const PlannedGrasp& g) { return g.irregularity.has_value(); });
   ASSERT_NE(corner_triplet, plan.grasps.end());
   EXPECT_EQ(corner_triplet->type, GraspType::force);
   EXPECT_EQ(corner_triplet->form_epsilon, 0.0);
@@ -74,7 +76,8 @@ TEST(GraspPlanner, CornersThatHoldOnlyByFrictionAreNotCalledForm) {
   for (const FingertipSeat& seat : corner_triplet->seats)
     for (const Contact& c : seat.contacts) {
       const Eigen::Vector3d face_normal(seat.centre.x(), seat.centre.y(), 0.0);
-      EXPECT_NEAR(c.normal.dot(face_normal.normalized().cross(Eigen::Vector3d::UnitZ())), 0.0, 1e-6);
+      EXPECT_NEAR(c.normal.dot(face_normal.normalized().cross(Eigen::Vector3d::UnitZ())), 0.0,
+                  1e-6);
     }
   for (const PlannedGrasp& planned : plan.grasps) {
     EXPECT_NE(planned.type, GraspType::form);
@@ -110,15 +113,18 @@ TEST(GraspPlanner, SphereHasNoCornersAndGetsForceGrasps) {
 }
 
 TEST(GraspPlanner, SameSeedSameGraspsOtherSeedOtherGrasps) {
-  const PlanningScene scene(test::scaledTo(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 2), 0.05));
+  const PlanningScene scene(
+      test::scaledTo(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 2), 0.05));
   const auto serialised = [&](std::uint64_t seed) {
     GraspPlanningOptions options = fewGrasps(4);
     options.seed = seed;
     nlohmann::json all = nlohmann::json::array();
     for (const PlannedGrasp& planned : scene.plan(options).grasps) {
       nlohmann::json json = graspToJson(planned.grasp);
-      for (const auto& q : planned.hand.configuration.fingers) json["q"].push_back({q[0], q[1], q[2], q[3]});
-      json["palm"] = std::vector<double>(planned.hand.world_T_palm.data(), planned.hand.world_T_palm.data() + 16);
+      for (const auto& q : planned.hand.configuration.fingers)
+        json["q"].push_back({q[0], q[1], q[2], q[3]});
+      json["palm"] = std::vector<double>(planned.hand.world_T_palm.data(),
+                                         planned.hand.world_T_palm.data() + 16);
       all.push_back(json);
     }
     return all.dump();
@@ -129,7 +135,8 @@ TEST(GraspPlanner, SameSeedSameGraspsOtherSeedOtherGrasps) {
 
 TEST(GraspPlanner, SupportPlaneKeepsFingertipsOffTheTable) {
   // A can standing on the table: faces near the table are excluded, nothing touches it.
-  modeling::Mesh can = test::scaledTo(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 3), 0.06);
+  modeling::Mesh can =
+      test::scaledTo(modeling::makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 3), 0.06);
   const double bottom = modeling::boundingBox(can).min.z();
   const PlanningScene scene(can, bottom);
   const GraspPlanningOptions options = fewGrasps(5);
@@ -146,7 +153,8 @@ TEST(GraspPlanner, ABarLyingOnTheTableIsPinchedTwoOnOneFromAbove) {
   // pinch can: with C near the single finger's side, the pair 30 mm apart on the other side are
   // reached by arms down to atan(15 / 50) = 16.7° from their normal. Its end faces may not be
   // touched (near an end a side, the other side and the end face hold it too).
-  const modeling::Mesh bar = modeling::makeBox(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.2, 0.05, 0.04));
+  const modeling::Mesh bar =
+      modeling::makeBox(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.2, 0.05, 0.04));
   const PlanningScene scene(bar, 0.0);
   GraspPlanningOptions options = fewGrasps(4);
   for (std::size_t t = 0; t < bar.triangleCount(); ++t)
@@ -168,8 +176,8 @@ TEST(GraspPlanner, ABarLyingOnTheTableIsPinchedTwoOnOneFromAbove) {
     int on_front = 0, on_back = 0;
     for (const Contact& c : planned.grasp.contacts) {
       EXPECT_GE(c.position.z(), options.support_exclusion) << label;
-      if (c.normal.y() > 0.99) ++on_front;   // inward normal of the face y = 0
-      if (c.normal.y() < -0.99) ++on_back;   // of the face y = 0.05
+      if (c.normal.y() > 0.99) ++on_front;  // inward normal of the face y = 0
+      if (c.normal.y() < -0.99) ++on_back;  // of the face y = 0.05
     }
     EXPECT_EQ(on_front + on_back, 3) << label;
     EXPECT_EQ(std::min(on_front, on_back), 1) << label;
@@ -178,7 +186,8 @@ TEST(GraspPlanner, ABarLyingOnTheTableIsPinchedTwoOnOneFromAbove) {
   }
 }
 
-// ---- Real meshes ---------------------------------------------------------------------------------
+// ---- Real meshes
+// ---------------------------------------------------------------------------------
 
 struct CorpusMesh {
   std::string name;
@@ -204,7 +213,8 @@ TEST_P(GraspPlannerCorpus, EveryGraspPassesTheIndependentChecks) {
     const auto data = srps::test::sharedDataDir();
     SRPS_REQUIRE_DATA(data, "the shared data folder");
     const auto path = *data / "ycb_meshes" / entry.name;
-    SRPS_REQUIRE_DATA(std::filesystem::exists(path) ? std::optional(path) : std::nullopt, path.string());
+    SRPS_REQUIRE_DATA(std::filesystem::exists(path) ? std::optional(path) : std::nullopt,
+                      path.string());
     mesh = modeling::loadMesh(path);
   } else {
     const auto path = srps::test::cgalMesh(entry.name);
@@ -216,7 +226,8 @@ TEST_P(GraspPlannerCorpus, EveryGraspPassesTheIndependentChecks) {
   const GraspPlan plan = scene.plan(options);
   EXPECT_EQ(plan.grasps.size(), options.count) << entry.name;
   for (std::size_t i = 0; i < plan.grasps.size(); ++i)
-    test::expectValidGrasp(scene, plan.grasps[i], options, entry.name + " grasp " + std::to_string(i));
+    test::expectValidGrasp(scene, plan.grasps[i], options,
+                           entry.name + " grasp " + std::to_string(i));
   // Refined over their stars' families, the grasps hold better than the stars the search found:
   // the same plan without refinement, its mean ε (measured 5-96 % higher with it on this corpus).
   GraspPlanningOptions unrefined = options;
@@ -228,20 +239,24 @@ TEST_P(GraspPlannerCorpus, EveryGraspPassesTheIndependentChecks) {
   EXPECT_GT(meanEpsilon(plan), meanEpsilon(plain)) << entry.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Cgal, GraspPlannerCorpus,
-                         // Sizes a three-fingered hand with 15 cm fingers takes in one hand; the
-                         // elephant's legs and trunk need 10 cm to be fingertip-sized.
-                         ::testing::Values(CorpusMesh{"cube.off", false, 0.07}, CorpusMesh{"sphere.off", false, 0.06},
-                                           CorpusMesh{"joint.off", false, 0.08}, CorpusMesh{"fandisk.off", false, 0.1},
-                                           CorpusMesh{"elephant.off", false, 0.1},
-                                           CorpusMesh{"bunny00.off", false, 0.1}),
-                         [](const auto& info) { return info.param.name.substr(0, info.param.name.find('.')); });
+INSTANTIATE_TEST_SUITE_P(
+    Cgal, GraspPlannerCorpus,
+    // Sizes a three-fingered hand with 15 cm fingers takes in one hand; the
+    // elephant's legs and trunk need 10 cm to be fingertip-sized.
+    ::testing::Values(CorpusMesh{"cube.off", false, 0.07}, CorpusMesh{"sphere.off", false, 0.06},
+                      CorpusMesh{"joint.off", false, 0.08}, CorpusMesh{"fandisk.off", false, 0.1},
+                      CorpusMesh{"elephant.off", false, 0.1},
+                      CorpusMesh{"bunny00.off", false, 0.1}),
+    [](const auto& info) { return info.param.name.substr(0, info.param.name.find('.')); });
 INSTANTIATE_TEST_SUITE_P(Ycb, GraspPlannerCorpus,
-                         ::testing::Values(CorpusMesh{"YcbBanana.obj", true}, CorpusMesh{"YcbCrackerBox.obj", true},
+                         ::testing::Values(CorpusMesh{"YcbBanana.obj", true},
+                                           CorpusMesh{"YcbCrackerBox.obj", true},
                                            CorpusMesh{"YcbMustardBottle.obj", true},
                                            CorpusMesh{"YcbPowerDrill.obj", true},
                                            CorpusMesh{"YcbTomatoSoupCan.obj", true}),
-                         [](const auto& info) { return info.param.name.substr(0, info.param.name.find('.')); });
+                         [](const auto& info) {
+                           return info.param.name.substr(0, info.param.name.find('.'));
+                         });
 
 }  // namespace
 }  // namespace srps::grasping

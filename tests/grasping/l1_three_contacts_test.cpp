@@ -1,6 +1,7 @@
 // The exact L1 ε of three contacts (grasping/l1_three_contacts.*) against the equator grasp's
-// regression value (this project's own, tests/grasping/reference_grasps.hpp), the one-call Qhull method on a random battery, and a brute force over every
-// 6-subset of the wrenches written here without any of the method's structure.
+// regression value (this project's own, tests/grasping/reference_grasps.hpp), the one-call Qhull
+// method on a random battery, and a brute force over every 6-subset of the wrenches written here
+// without any of the method's structure.
 #include "grasping/l1_three_contacts.hpp"
 
 #include "grasping/contact_wrenches.hpp"

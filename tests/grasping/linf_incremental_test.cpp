@@ -26,7 +26,9 @@ using Primitive = std::vector<std::vector<Wrench>>;
 
 using test::equatorGrasp;
 
-Primitive primitiveOf(const Grasp& grasp, int m) { return primitiveWrenches(grasp, m, torqueScale(grasp)); }
+Primitive primitiveOf(const Grasp& grasp, int m) {
+  return primitiveWrenches(grasp, m, torqueScale(grasp));
+}
 
 // The grasps the comparison runs over, all from one fixed seed.
 class GraspSource {
@@ -39,7 +41,9 @@ class GraspSource {
     while (v.norm() < 1e-6);
     return v.normalized();
   }
-  double uniform(double low, double high) { return std::uniform_real_distribution<double>(low, high)(rng_); }
+  double uniform(double low, double high) {
+    return std::uniform_real_distribution<double>(low, high)(rng_);
+  }
   // μ in [0, 1.2], exactly 0 now and then (all of a contact's wrenches then coincide).
   double mu() { return uniform(0.0, 1.0) < 0.08 ? 0.0 : uniform(0.0, 1.2); }
 
@@ -62,7 +66,8 @@ class GraspSource {
     const double radius = uniform(0.2, 2.0);
     for (int i = 0; i < contacts; ++i) {
       const double a = 2.0 * std::numbers::pi * i / contacts + uniform(-0.4, 0.4);
-      const Eigen::Vector3d p = turn * Eigen::Vector3d(std::cos(a), std::sin(a), uniform(-0.4, 0.4)).normalized();
+      const Eigen::Vector3d p =
+          turn * Eigen::Vector3d(std::cos(a), std::sin(a), uniform(-0.4, 0.4)).normalized();
       const Eigen::Vector3d n = (-p + 0.3 * uniform(0, 1) * unitVector()).normalized();
       grasp.contacts.push_back({radius * p, n, uniform(0.2, 1.2)});
     }
@@ -73,8 +78,10 @@ class GraspSource {
   Grasp anywhere(int contacts) {
     Grasp grasp;
     for (int i = 0; i < contacts; ++i)
-      grasp.contacts.push_back({Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)), unitVector(), mu()});
-    if (uniform(0, 1) < 0.3) grasp.centre_of_mass = Eigen::Vector3d(uniform(-0.3, 0.3), uniform(-0.3, 0.3), 0.0);
+      grasp.contacts.push_back(
+          {Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)), unitVector(), mu()});
+    if (uniform(0, 1) < 0.3)
+      grasp.centre_of_mass = Eigen::Vector3d(uniform(-0.3, 0.3), uniform(-0.3, 0.3), 0.0);
     if (uniform(0, 1) < 0.3) grasp.lambda = uniform(0.2, 5.0);
     return grasp;
   }
@@ -120,7 +127,8 @@ void expectMatchesOneCall(const Primitive& primitive, const std::string& label, 
   ASSERT_TRUE(fast.has_value()) << label << ": a full-dimensional wrench space was refused";
   EXPECT_EQ(fast->force_closure, reference.force_closure) << label << " ε " << reference.epsilon;
   EXPECT_NEAR(fast->epsilon, reference.epsilon, std::max(1e-9 * reference.epsilon, 1e-12)) << label;
-  EXPECT_TRUE(std::is_sorted(fast->weakest_contacts.begin(), fast->weakest_contacts.end())) << label;
+  EXPECT_TRUE(std::is_sorted(fast->weakest_contacts.begin(), fast->weakest_contacts.end()))
+      << label;
   if (reference.force_closure) ++tally.force_closure;
   // With no force closure many facets pass through the origin and tie for weakest; which one
   // Qhull reports is round-off, so only a force-closure grasp's weakest contacts are compared.
@@ -159,7 +167,8 @@ TEST(LinfIncremental, MatchesTheOneCallHullOnTwoThousandRandomGrasps) {
   for (const Batch& batch : batches)
     for (int i = 0; i < batch.count; ++i) {
       const Grasp grasp = source.any(batch.contacts);
-      expectMatchesOneCall(primitiveOf(grasp, batch.m), describe("random", batch.contacts, batch.m, i), tally);
+      expectMatchesOneCall(primitiveOf(grasp, batch.m),
+                           describe("random", batch.contacts, batch.m, i), tally);
       if (HasFatalFailure()) return;
     }
   EXPECT_GE(tally.compared, 2000);
@@ -184,8 +193,8 @@ TEST(LinfIncremental, MatchesTheOneCallHullOnTheEquatorGrasp) {
   for (const int m : {3, 4, 6, 8})
     for (const double mu : {0.0, 0.3, 0.5, 1.2}) {
       if (m == 8 && (mu == 0.3 || mu == 1.2)) continue;  // the one-call hull of 729 sums is slow
-      expectMatchesOneCall(primitiveOf(equatorGrasp(mu), m), describe("equator", 3, m, static_cast<int>(mu * 10)),
-                           tally);
+      expectMatchesOneCall(primitiveOf(equatorGrasp(mu), m),
+                           describe("equator", 3, m, static_cast<int>(mu * 10)), tally);
     }
   EXPECT_EQ(tally.flat, 4);  // μ = 0: every wrench in a 3-D subspace
 }
@@ -201,7 +210,8 @@ TEST(LinfIncremental, MatchesTheOneCallHullOnArbitraryWrenchSets) {
     Primitive primitive(static_cast<std::size_t>(contacts));
     const Wrench shift = i % 4 == 0 ? Wrench::Constant(1.5) : Wrench::Zero();
     for (auto& own : primitive) {
-      const int count = contacts == 4 ? 1 + static_cast<int>(rng() % 3) : 2 + static_cast<int>(rng() % 4);
+      const int count =
+          contacts == 4 ? 1 + static_cast<int>(rng() % 3) : 2 + static_cast<int>(rng() % 4);
       for (int j = 0; j < count; ++j) {
         Wrench w;
         for (int k = 0; k < 6; ++k) w[k] = gaussian(rng);
@@ -260,7 +270,8 @@ TEST(LinfIncremental, LinfEpsilonIsAtLeastTheL1Epsilon) {
   for (int i = 0; i < 300; ++i) {
     const int contacts = i % 4 == 0 ? 4 : 3;
     const int m = std::array{3, 4, 6, 8}[static_cast<std::size_t>(i) % 4];
-    const Primitive primitive = primitiveOf(i % 2 ? source.onSphere(contacts) : source.any(contacts), m);
+    const Primitive primitive =
+        primitiveOf(i % 2 ? source.onSphere(contacts) : source.any(contacts), m);
     const GraspQuality l1 = evaluateWrenchesOneCall(primitive, WrenchSpaceKind::l1, false);
     const std::optional<EpsilonResult> linf = linfIncrementalEpsilon(primitive);
     if (!linf) {
@@ -316,7 +327,8 @@ TEST(LinfIncremental, HandlesMoreContactsThanTheOneCallHullCan) {
   const auto result = linfIncrementalEpsilon(primitive, &stats);
   ASSERT_TRUE(result.has_value());
   EXPECT_TRUE(result->force_closure);
-  EXPECT_GE(result->epsilon, evaluateWrenchesOneCall(primitive, WrenchSpaceKind::l1, false).epsilon);
+  EXPECT_GE(result->epsilon,
+            evaluateWrenchesOneCall(primitive, WrenchSpaceKind::l1, false).epsilon);
   for (int k = 0; k < 6; ++k)
     for (const double sign : {1.0, -1.0})
       EXPECT_LE(result->epsilon, supportBound(primitive, sign * Wrench::Unit(k)) + 1e-12);
@@ -361,7 +373,8 @@ TEST(LinfIncremental, IsThreadSafe) {
   std::vector<std::thread> workers;
   for (std::size_t t = 0; t < 4; ++t)
     workers.emplace_back([&, t] {
-      for (std::size_t i = t; i < grasps.size(); i += 4) parallel[i] = linfIncrementalEpsilon(grasps[i]);
+      for (std::size_t i = t; i < grasps.size(); i += 4)
+        parallel[i] = linfIncrementalEpsilon(grasps[i]);
     });
   for (std::thread& w : workers) w.join();
   for (std::size_t i = 0; i < grasps.size(); ++i) {

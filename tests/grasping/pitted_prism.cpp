@@ -18,7 +18,8 @@ double addPrismEnds(modeling::Mesh& mesh, double inradius) {
   for (int level = 0; level < 2; ++level)
     for (int k = 0; k < 3; ++k) {
       const double angle = 2.0 * pi * k / 3.0 + pi / 3.0;
-      mesh.vertices.emplace_back(2.0 * inradius * std::cos(angle), 2.0 * inradius * std::sin(angle), level * height);
+      mesh.vertices.emplace_back(2.0 * inradius * std::cos(angle), 2.0 * inradius * std::sin(angle),
+                                 level * height);
     }
   mesh.triangles.emplace_back(0, 2, 1);  // bottom
   mesh.triangles.emplace_back(3, 4, 5);  // top
@@ -56,7 +57,9 @@ modeling::Mesh makeSlottedPrism(double inradius, double slot_depth, double slot_
     const Eigen::Vector3d normal(std::cos(angle), std::sin(angle), 0.0);
     const Eigen::Vector3d origin = mesh.vertices[static_cast<std::size_t>(a)];
     const Eigen::Vector3d along = mesh.vertices[static_cast<std::size_t>(b)] - origin;
-    const auto onFace = [&](double s, double z) { return Eigen::Vector3d(origin + s * along + Eigen::Vector3d(0, 0, z)); };
+    const auto onFace = [&](double s, double z) {
+      return Eigen::Vector3d(origin + s * along + Eigen::Vector3d(0, 0, z));
+    };
     // The slot's rim, counter-clockwise seen from outside, then the apex at its middle.
     const int rim = static_cast<int>(mesh.vertices.size());
     const double low = 0.5 * height - slot_half_height, high = 0.5 * height + slot_half_height;

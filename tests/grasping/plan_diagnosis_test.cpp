@@ -11,7 +11,9 @@ namespace srps::grasping {
 namespace {
 
 // A slab 100 × 100 × 20 mm standing on z = 0: 28 000 mm² of surface, 10 000 of them its top.
-modeling::Mesh slab() { return modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, 0.0), Eigen::Vector3d(0.05, 0.05, 0.02)); }
+modeling::Mesh slab() {
+  return modeling::makeBox(Eigen::Vector3d(-0.05, -0.05, 0.0), Eigen::Vector3d(0.05, 0.05, 0.02));
+}
 
 TEST(PlanDiagnosis, TheTouchableShareIsTheSurfaceAboveTheSupportsExclusion) {
   const modeling::Mesh mesh = slab();
@@ -51,25 +53,33 @@ TEST(PlanDiagnosis, AnEmptyPlanSaysWhereItsCandidatesRanOut) {
     const GraspPlan plan = scene.plan(options);
     ASSERT_TRUE(plan.grasps.empty());
     const std::string reason = emptyPlanReason(scene.problem(), options, plan);
-    EXPECT_EQ(reason, "no part of the surface may be touched: contacts keep 15 mm above the support z = 0.01");
+    EXPECT_EQ(
+        reason,
+        "no part of the surface may be touched: contacts keep 15 mm above the support z = 0.01");
     options.untouchable_triangles.clear();
   }
   // Without friction three fingertips never close.
-  const test::PlanningScene cube(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.06)));
+  const test::PlanningScene cube(
+      modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.06)));
   options.support_z.reset();
   options.mu = 0.0;
   const GraspPlan frictionless = cube.plan(options);
   ASSERT_TRUE(frictionless.grasps.empty());
   const std::string reason = emptyPlanReason(cube.problem(), options, frictionless);
-  EXPECT_EQ(reason.find("no candidate was force closure with mu = 0: of 3200 grasp stars started (1600 of them two-on-one)"), 0u) << reason;
+  EXPECT_EQ(reason.find("no candidate was force closure with mu = 0: of 3200 grasp stars started "
+                        "(1600 of them two-on-one)"),
+            0u)
+      << reason;
   EXPECT_EQ(reason.find("surface"), std::string::npos) << reason;  // nothing limited where to touch
   // A 5 mm cube (a mesh in millimetres read as metres, say) is far smaller than the hand.
-  const test::PlanningScene tiny(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.005)));
+  const test::PlanningScene tiny(
+      modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.005)));
   options.mu = 0.6;
   const GraspPlan none = tiny.plan(options);
   ASSERT_TRUE(none.grasps.empty());
   EXPECT_NE(emptyPlanReason(tiny.problem(), options, none)
-                .find("; the object is only 8.66 mm across (its bounding box's diagonal), less than the 30 mm the "
+                .find("; the object is only 8.66 mm across (its bounding box's diagonal), less "
+                      "than the 30 mm the "
                       "fingertips keep apart: is the mesh in metres?"),
             std::string::npos)
       << emptyPlanReason(tiny.problem(), options, none);

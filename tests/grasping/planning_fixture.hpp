@@ -21,7 +21,7 @@ double independentClearance(const PlanningScene& scene, const modeling::HandBodi
 
 // Every property a returned grasp must have, checked without the planner's own code paths
 // where an independent one exists; failures are reported as test failures naming `label`.
-void expectValidGrasp(const PlanningScene& scene, const PlannedGrasp& planned, const GraspPlanningOptions& options,
-                      const std::string& label);
+void expectValidGrasp(const PlanningScene& scene, const PlannedGrasp& planned,
+                      const GraspPlanningOptions& options, const std::string& label);
 
 }  // namespace srps::grasping::test

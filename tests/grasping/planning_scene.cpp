@@ -8,7 +8,9 @@
 
 namespace srps::grasping::test {
 
-modeling::HandModel shippedHand() { return modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml"); }
+modeling::HandModel shippedHand() {
+  return modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
+}
 
 modeling::Mesh scaledTo(modeling::Mesh mesh, double size) {
   const modeling::AlignedBox box = modeling::boundingBox(mesh);
@@ -18,11 +20,13 @@ modeling::Mesh scaledTo(modeling::Mesh mesh, double size) {
   return mesh;
 }
 
-PlanningScene::PlanningScene(modeling::Mesh mesh, std::optional<double> support) : hand(shippedHand()), support_z(support) {
+PlanningScene::PlanningScene(modeling::Mesh mesh, std::optional<double> support)
+    : hand(shippedHand()), support_z(support) {
   modeling::orientOutward(mesh);
   centre_of_gravity = modeling::volumeCentroid(mesh).value();
   object_body = world.addMesh("object", mesh);
-  if (support_z) world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *support_z});
+  if (support_z)
+    world.addHalfSpace("support", modeling::HalfSpace{Eigen::Vector3d::UnitZ(), *support_z});
   surface = std::make_unique<modeling::ContactSurface>(std::move(mesh));
 }
 

@@ -14,7 +14,8 @@ namespace srps::grasping {
 namespace {
 
 std::string refusal(const modeling::Mesh& mesh) {
-  const modeling::HandModel hand = modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
+  const modeling::HandModel hand =
+      modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
   try {
     planGraspsOnWorldMesh(mesh, "m.ply", hand, GraspPlanningOptions{}, GraspSurroundings{});
   } catch (const std::runtime_error& e) {
@@ -35,26 +36,33 @@ TEST(SceneGraspPlanning, CoordinatesOutsideTheCellAreAnInputErrorNamingTheVertex
   spike.vertices.back().z() = 1e6;
   EXPECT_NE(refusal(spike).find("lies outside the 100 m"), std::string::npos);
   // Not a number at all.
-  modeling::Mesh broken = modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1));
+  modeling::Mesh broken =
+      modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1));
   broken.vertices.front().x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(refusal(broken).rfind("m.ply: vertex 0 at (nan", 0), 0u) << refusal(broken);
   // Within the bound, the same cube plans.
-  EXPECT_EQ(refusal(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.06))), "planned");
+  EXPECT_EQ(refusal(modeling::makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.06))),
+            "planned");
 }
 
 TEST(SceneGraspPlanning, SmallHolesAreFilledOnlyWhenAskedAndTheirPatchesAreNotTouched) {
   modeling::Mesh ball = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.04, 2);
   ball.triangles.pop_back();
-  EXPECT_EQ(refusal(ball), "m.ply: the mesh is not closed (3 boundary and 0 non-manifold edges): grasp stars need a solid");
-  const modeling::HandModel hand = modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
+  EXPECT_EQ(refusal(ball),
+            "m.ply: the mesh is not closed (3 boundary and 0 non-manifold edges): grasp stars need "
+            "a solid");
+  const modeling::HandModel hand =
+      modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
   const MeshGraspPlan plan =
-      planGraspsOnWorldMesh(ball, "m.ply", hand, GraspPlanningOptions{}, GraspSurroundings{}, modeling::HoleFillingOptions{});
+      planGraspsOnWorldMesh(ball, "m.ply", hand, GraspPlanningOptions{}, GraspSurroundings{},
+                            modeling::HoleFillingOptions{});
   ASSERT_EQ(plan.filled_holes.size(), 1u);
   EXPECT_EQ(plan.filled_holes[0].boundary_edges, 3u);
   const std::size_t triangles = plan.surface->mesh().triangleCount();
   ASSERT_GT(triangles, ball.triangleCount());
   ASSERT_EQ(plan.options.untouchable_triangles.size(), triangles);
-  for (std::size_t t = 0; t < triangles; ++t) EXPECT_EQ(plan.options.untouchable_triangles[t], t >= ball.triangleCount()) << t;
+  for (std::size_t t = 0; t < triangles; ++t)
+    EXPECT_EQ(plan.options.untouchable_triangles[t], t >= ball.triangleCount()) << t;
   EXPECT_FALSE(plan.plan.grasps.empty()) << plan.no_grasps_reason;
 }
 

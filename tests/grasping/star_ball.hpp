@@ -16,7 +16,8 @@ struct StarBall {
   const modeling::Mesh mesh = modeling::makeIcosphere(Eigen::Vector3d::Zero(), kRadius, 4);
   const modeling::ContactSurface surface{mesh};
   const StarSearchOptions options{};
-  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
+  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh),
+                                         modeling::ContactSurface::kDefaultCreaseAngle,
                                          2.0 * options.min_edge_distance};
   const StarSearch search{surface, sharp_edges, Eigen::Vector3d::Zero(), options};
   const Eigen::Vector3d plane_normal = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();

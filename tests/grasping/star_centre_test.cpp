@@ -17,7 +17,8 @@ std::array<Eigen::Vector3d, 3> circleContacts() {
   std::array<Eigen::Vector3d, 3> points;
   for (int i = 0; i < 3; ++i) {
     const double angle = 2.0 * kPi * i / 3.0 + 0.3;
-    points[static_cast<std::size_t>(i)] = Eigen::Vector3d(0.05 * std::cos(angle), 0.05 * std::sin(angle), 0.01);
+    points[static_cast<std::size_t>(i)] =
+        Eigen::Vector3d(0.05 * std::cos(angle), 0.05 * std::sin(angle), 0.01);
   }
   return points;
 }
@@ -72,7 +73,8 @@ TEST(CentreWithinCones, WhenTheNormalsMissEachOtherCIsNearestTheirLines) {
   const auto centre = centreWithinCones(points, inward, half_angle);
   ASSERT_TRUE(centre);
   EXPECT_NEAR(centre->z(), 0.01, 1e-12);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_LT(angleBetween(*centre - points[i], inward[i]), half_angle) << "contact " << i;
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_LT(angleBetween(*centre - points[i], inward[i]), half_angle) << "contact " << i;
   const auto squaredDistances = [&](const Eigen::Vector3d& x) {
     double sum = 0.0;
     for (std::size_t i = 0; i < 3; ++i) sum += (x - points[i]).cross(inward[i]).squaredNorm();
@@ -82,7 +84,8 @@ TEST(CentreWithinCones, WhenTheNormalsMissEachOtherCIsNearestTheirLines) {
   EXPECT_LT(at_centre, squaredDistances(Eigen::Vector3d(0.0, 0.0, 0.01)));
   for (int k = 0; k < 8; ++k) {
     const double angle = kPi * k / 4.0;
-    const Eigen::Vector3d nearby = *centre + 1e-3 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    const Eigen::Vector3d nearby =
+        *centre + 1e-3 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
     EXPECT_GT(squaredDistances(nearby), at_centre) << "direction " << k;
   }
 }
@@ -92,7 +95,8 @@ TEST(CentreWithinCones, TurningEveryNormalAlikeKeepsCAtTheCentre) {
   // symmetry C stays there, every force 0.25 rad off its normal.
   const auto points = circleContacts();
   std::array<Eigen::Vector3d, 3> inward;
-  for (std::size_t i = 0; i < 3; ++i) inward[i] = turned((Eigen::Vector3d(0.0, 0.0, 0.01) - points[i]).normalized(), 0.25);
+  for (std::size_t i = 0; i < 3; ++i)
+    inward[i] = turned((Eigen::Vector3d(0.0, 0.0, 0.01) - points[i]).normalized(), 0.25);
   const auto centre = centreWithinCones(points, inward, 0.3);
   ASSERT_TRUE(centre);
   EXPECT_NEAR((*centre - Eigen::Vector3d(0.0, 0.0, 0.01)).norm(), 0.0, 1e-12);
@@ -116,7 +120,8 @@ TEST(CentreWithinCones, WhereTheNormalsMeetOutsideTheTriangleCStaysInsideIt) {
   // outside the contacts' triangle, where the forces could not balance. C goes towards that point
   // but stays inside the triangle, every force in its cone.
   const auto points = circleContacts();
-  const Eigen::Vector3d edge_middle = 0.5 * (points[2] + points[0]) - Eigen::Vector3d(0.0, 0.0, 0.01);
+  const Eigen::Vector3d edge_middle =
+      0.5 * (points[2] + points[0]) - Eigen::Vector3d(0.0, 0.0, 0.01);
   const Eigen::Vector3d way = edge_middle.normalized();
   const Eigen::Vector3d meeting = Eigen::Vector3d(0.0, 0.0, 0.01) + 0.035 * way;
   std::array<Eigen::Vector3d, 3> inward;
@@ -132,13 +137,16 @@ TEST(CentreWithinCones, WhereTheNormalsMeetOutsideTheTriangleCStaysInsideIt) {
     const Eigen::Vector3d& c = points[(i + 2) % 3];
     EXPECT_GT((b - a).cross(*centre - a).dot((b - a).cross(c - a)), 0.0) << "edge " << i;
   }
-  EXPECT_GT((*centre - Eigen::Vector3d(0.0, 0.0, 0.01)).dot(way), 0.0);  // moved towards the meeting point
+  EXPECT_GT((*centre - Eigen::Vector3d(0.0, 0.0, 0.01)).dot(way),
+            0.0);  // moved towards the meeting point
 }
 
 TEST(CentreWithinCones, ContactsOnOneLineGiveNone) {
-  const std::array<Eigen::Vector3d, 3> points{Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.01, 0.0, 0.0),
+  const std::array<Eigen::Vector3d, 3> points{Eigen::Vector3d(0.0, 0.0, 0.0),
+                                              Eigen::Vector3d(0.01, 0.0, 0.0),
                                               Eigen::Vector3d(0.03, 0.0, 0.0)};
-  const std::array<Eigen::Vector3d, 3> inward{Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY()};
+  const std::array<Eigen::Vector3d, 3> inward{Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),
+                                              Eigen::Vector3d::UnitY()};
   EXPECT_FALSE(centreWithinCones(points, inward, 0.5));
 }
 

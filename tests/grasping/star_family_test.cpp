@@ -25,10 +25,12 @@ struct Ball : test::StarBall {
 
 // Whether every fingertip of `a` is within `distance` of one of `b`'s, written out here apart from
 // the code under test.
-bool allNear(const std::array<FingertipSeat, 3>& a, const std::array<FingertipSeat, 3>& b, double distance) {
+bool allNear(const std::array<FingertipSeat, 3>& a, const std::array<FingertipSeat, 3>& b,
+             double distance) {
   for (const FingertipSeat& seat : a) {
     bool near = false;
-    for (const FingertipSeat& other : b) near = near || (seat.centre - other.centre).norm() <= distance;
+    for (const FingertipSeat& other : b)
+      near = near || (seat.centre - other.centre).norm() <= distance;
     if (!near) return false;
   }
   return true;
@@ -49,13 +51,15 @@ TEST(StarFamily, ShiftsAlongThePlaneNormalEndWhereTheArmsLeaveTheirCones) {
   const std::vector<StarGrasp> family = ball.familyOfCentred(5);
   // C at height h over the star's plane: every arm meets the sphere at asin(h / R) from its
   // normal, inside the cone while h ≤ R sin(0.85 atan μ) = 15.3 mm. Steps of 6 mm: ±6 and ±12.
-  const double limit = kRadius * std::sin(ball.options.cone_fraction * std::atan(ball.options.seat.mu));
+  const double limit =
+      kRadius * std::sin(ball.options.cone_fraction * std::atan(ball.options.seat.mu));
   ASSERT_GT(limit, 0.012);
   ASSERT_LT(limit, 0.018);
   std::vector<double> heights;
   for (const StarGrasp& member : family) {
     const double h = member.star.centre.dot(ball.plane_normal);
-    if ((member.star.centre - h * ball.plane_normal).norm() < 1e-12 && std::abs(h) > 1e-12) heights.push_back(h);
+    if ((member.star.centre - h * ball.plane_normal).norm() < 1e-12 && std::abs(h) > 1e-12)
+      heights.push_back(h);
   }
   std::sort(heights.begin(), heights.end());
   ASSERT_EQ(heights.size(), 4u);
@@ -79,18 +83,23 @@ TEST(StarFamily, AStarShiftedOutOfItsConesIsRecentredOnTheContactsItMakes) {
   const auto recentred = ball.search.seated(shifted, true);
   ASSERT_TRUE(recentred);
   EXPECT_LT(recentred->star.centre.norm(), 1e-3);
-  const auto contacts = castStar(ball.surface, shifted, ball.options.seat.mu, Eigen::Vector3d::Zero());
+  const auto contacts =
+      castStar(ball.surface, shifted, ball.options.seat.mu, Eigen::Vector3d::Zero());
   ASSERT_TRUE(contacts);
   const double cone = ball.options.cone_fraction * std::atan(ball.options.seat.mu);
   for (std::size_t i = 0; i < 3; ++i) {
     // The fingertip settles on the facets near the arm's exit (within the seat's settling limit).
-    EXPECT_LT((recentred->seats[i].contacts.front().position - contacts->contacts[i].position).norm(),
-              ball.options.seat.max_settling) << "arm " << i;
-    EXPECT_LE(angleBetween(-recentred->star.directions[i], recentred->seats[i].approach), cone) << "arm " << i;
+    EXPECT_LT(
+        (recentred->seats[i].contacts.front().position - contacts->contacts[i].position).norm(),
+        ball.options.seat.max_settling)
+        << "arm " << i;
+    EXPECT_LE(angleBetween(-recentred->star.directions[i], recentred->seats[i].approach), cone)
+        << "arm " << i;
   }
   // Shifted along the plane's normal by 20 mm, every arm is asin(20 / 40) off: no centre in the
   // plane helps.
-  EXPECT_FALSE(ball.search.seated(regularStar(0.02 * ball.plane_normal, ball.plane_normal, first), true));
+  EXPECT_FALSE(
+      ball.search.seated(regularStar(0.02 * ball.plane_normal, ball.plane_normal, first), true));
 }
 
 TEST(StarFamily, RecentringLetsTheShiftsAcrossTheFirstArmGoOn) {
@@ -106,7 +115,8 @@ TEST(StarFamily, RecentringLetsTheShiftsAcrossTheFirstArmGoOn) {
   const std::vector<StarGrasp> recentred = starFamily(ball.search, found, options);
   const auto nearCentreNotTurned = [](const std::vector<StarGrasp>& family) {
     int count = 0;
-    for (const StarGrasp& member : family) count += member.star.centre.norm() > 1e-12 && member.star.centre.norm() < 1e-3;
+    for (const StarGrasp& member : family)
+      count += member.star.centre.norm() > 1e-12 && member.star.centre.norm() < 1e-3;
     return count;
   };
   EXPECT_EQ(nearCentreNotTurned(plain), 0);
@@ -126,14 +136,17 @@ TEST(StarFamily, MembersAreDistinctGraspsWithArmsInTheirCones) {
     const StarGrasp& member = family[m];
     EXPECT_FALSE(allNear(member.seats, found.seats, options.duplicate_distance)) << "member " << m;
     for (std::size_t n = 0; n < m; ++n)
-      EXPECT_FALSE(allNear(member.seats, family[n].seats, options.duplicate_distance)) << "members " << n << ", " << m;
+      EXPECT_FALSE(allNear(member.seats, family[n].seats, options.duplicate_distance))
+          << "members " << n << ", " << m;
     for (std::size_t i = 0; i < 3; ++i) {
       // On the sphere, pushed towards its centre (to the facets' sag), within the cone of the
       // sphere's own normal there, the fingertip resting outside.
       const Eigen::Vector3d& p = member.seats[i].contacts.front().position;
       EXPECT_NEAR(p.norm(), kRadius, 2e-4) << "member " << m << " arm " << i;
-      EXPECT_LE(angleBetween(member.star.directions[i], p), cone + 0.01) << "member " << m << " arm " << i;
-      EXPECT_NEAR(member.seats[i].centre.norm(), kRadius + r, 2e-4) << "member " << m << " arm " << i;
+      EXPECT_LE(angleBetween(member.star.directions[i], p), cone + 0.01)
+          << "member " << m << " arm " << i;
+      EXPECT_NEAR(member.seats[i].centre.norm(), kRadius + r, 2e-4)
+          << "member " << m << " arm " << i;
     }
   }
 }

@@ -15,7 +15,8 @@ namespace srps::grasping {
 namespace {
 
 // Distance from p to the nearest of the twelve edges of the box [lo, hi], by brute force.
-double distanceToBoxEdges(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+double distanceToBoxEdges(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
+                          const Eigen::Vector3d& hi) {
   double nearest = std::numeric_limits<double>::infinity();
   for (int axis = 0; axis < 3; ++axis) {
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -39,7 +40,8 @@ struct Plate {
   const modeling::Mesh mesh = modeling::makeBox(lo, hi);
   const modeling::ContactSurface surface{mesh};
   const StarSearchOptions options{};
-  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh), modeling::ContactSurface::kDefaultCreaseAngle,
+  const modeling::SharpEdges sharp_edges{mesh, modeling::analyzeTopology(mesh),
+                                         modeling::ContactSurface::kDefaultCreaseAngle,
                                          2.0 * options.min_edge_distance};
   const StarSearch search{surface, sharp_edges, 0.5 * (lo + hi), options};
 };
@@ -48,8 +50,10 @@ TEST(StarSearch, StartsOnlyFromFacesWhoseCentreIsClearOfTheCreases) {
   const Plate plate;
   int started = 0;
   for (std::size_t t = 0; t < plate.mesh.triangles.size(); ++t) {
-    const Eigen::Vector3d centre = (plate.mesh.corner(t, 0) + plate.mesh.corner(t, 1) + plate.mesh.corner(t, 2)) / 3.0;
-    const bool clear = distanceToBoxEdges(centre, plate.lo, plate.hi) >= plate.options.min_edge_distance;
+    const Eigen::Vector3d centre =
+        (plate.mesh.corner(t, 0) + plate.mesh.corner(t, 1) + plate.mesh.corner(t, 2)) / 3.0;
+    const bool clear =
+        distanceToBoxEdges(centre, plate.lo, plate.hi) >= plate.options.min_edge_distance;
     const auto start = plate.search.startAtFace(static_cast<int>(t), 0.3);
     EXPECT_EQ(start.has_value(), clear) << "triangle " << t;
     if (start) {
@@ -66,7 +70,8 @@ TEST(StarSearch, SameRandomStateSameStar) {
   const modeling::Mesh ball = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.04, 4);
   const modeling::ContactSurface surface(ball);
   StarSearchOptions options;
-  const modeling::SharpEdges sharp_edges(ball, modeling::analyzeTopology(ball), modeling::ContactSurface::kDefaultCreaseAngle,
+  const modeling::SharpEdges sharp_edges(ball, modeling::analyzeTopology(ball),
+                                         modeling::ContactSurface::kDefaultCreaseAngle,
                                          2.0 * options.min_edge_distance);
   const StarSearch search(surface, sharp_edges, Eigen::Vector3d::Zero(), options);
   int found = 0;
@@ -84,7 +89,8 @@ TEST(StarSearch, SameRandomStateSameStar) {
     for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(a->seats[i].centre, b->seats[i].centre);
     // What the search reports meets the criteria: seated fingertips far enough apart.
     for (std::size_t i = 0; i < 3; ++i)
-      EXPECT_GE((a->seats[i].centre - a->seats[(i + 1) % 3].centre).norm(), options.min_tip_separation);
+      EXPECT_GE((a->seats[i].centre - a->seats[(i + 1) % 3].centre).norm(),
+                options.min_tip_separation);
   }
   EXPECT_GT(found, 0);
 }
@@ -102,13 +108,17 @@ TEST(StarSearch, StartRollsTurnABadStartTowardsTheCrossSectionOfASpheroid) {
   };
   const StarSearchOptions one = searchWith(1), three = searchWith(3);
   const modeling::SharpEdges sharp_edges(spheroid, modeling::analyzeTopology(spheroid),
-                                         modeling::ContactSurface::kDefaultCreaseAngle, 2.0 * one.min_edge_distance);
+                                         modeling::ContactSurface::kDefaultCreaseAngle,
+                                         2.0 * one.min_edge_distance);
   const StarSearch single(surface, sharp_edges, Eigen::Vector3d::Zero(), one);
   const StarSearch rolled(surface, sharp_edges, Eigen::Vector3d::Zero(), three);
   int equator = 0;
   for (std::size_t t = 0; t < spheroid.triangles.size(); ++t) {
-    const auto centre = [&](std::size_t f) { return (spheroid.corner(f, 0) + spheroid.corner(f, 1) + spheroid.corner(f, 2)) / 3.0; };
-    if (centre(t).x() > centre(static_cast<std::size_t>(equator)).x()) equator = static_cast<int>(t);
+    const auto centre = [&](std::size_t f) {
+      return (spheroid.corner(f, 0) + spheroid.corner(f, 1) + spheroid.corner(f, 2)) / 3.0;
+    };
+    if (centre(t).x() > centre(static_cast<std::size_t>(equator)).x())
+      equator = static_cast<int>(t);
   }
   const auto tiltFromAxis = [](const GraspStar& star) {  // angle of the star's plane normal from z
     const Eigen::Vector3d normal = star.directions[0].cross(star.directions[1]).normalized();

@@ -39,7 +39,8 @@ TEST(AtomicFile, AMissingFolderIsNamedAndTheOldFileSurvives) {
     writeFileAtomically(nowhere, "data");
     FAIL() << "expected FileWriteError";
   } catch (const FileWriteError& e) {
-    EXPECT_NE(std::string(e.what()).find(nowhere.string() + ": cannot write:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(nowhere.string() + ": cannot write:"), std::string::npos)
+        << e.what();
   }
   // A folder in the way of the target: the rename fails, the temporary file is cleaned up.
   fs::create_directories(dir / "taken" / "inner");
@@ -60,7 +61,9 @@ TEST(AtomicFile, ASetOfFilesAppearsWholeOrNotAtAll) {
     writeFilesAtomically({{dir / "grasps.json", "new"}, {dir / "missing" / "grasps.png", "png"}});
     FAIL() << "expected FileWriteError";
   } catch (const FileWriteError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir / "missing" / "grasps.png").string() + ": cannot write:"), std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find((dir / "missing" / "grasps.png").string() + ": cannot write:"),
+        std::string::npos)
         << e.what();
   }
   EXPECT_EQ(slurp(dir / "grasps.json"), "{}");

@@ -11,7 +11,9 @@
 namespace srps::modeling {
 namespace {
 
-HandModel shippedHand() { return loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml"); }
+HandModel shippedHand() {
+  return loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
+}
 
 TEST(FingerIk, RecoversRandomConfigurationsWithinTheLimits) {
   const HandModel hand = shippedHand();
@@ -52,15 +54,19 @@ TEST(FingerIk, RecoversConfigurationsOnTheirJointLimits) {
       FingerJoints q;
       for (int k = 0, rest = code; k < 4; ++k, rest /= 3) {
         const auto j = static_cast<std::size_t>(k);
-        const double choices[3] = {f.q_min[j] + 1e-9, 0.5 * (f.q_min[j] + f.q_max[j]), f.q_max[j] - 1e-9};
+        const double choices[3] = {f.q_min[j] + 1e-9, 0.5 * (f.q_min[j] + f.q_max[j]),
+                                   f.q_max[j] - 1e-9};
         q[k] = choices[rest % 3];
       }
       const FingerFrames frames = hand.fingerFrames(finger, q);
       const Eigen::Vector3d tip = frames.link_end[3].translation();
-      const FingerIkResult result = solveFingerIk(hand, finger, tip, frames.link_end[3].linear().col(2));
-      ASSERT_EQ(result.status, FingerIkStatus::reached) << "finger " << finger << " joints " << q.transpose();
+      const FingerIkResult result =
+          solveFingerIk(hand, finger, tip, frames.link_end[3].linear().col(2));
+      ASSERT_EQ(result.status, FingerIkStatus::reached)
+          << "finger " << finger << " joints " << q.transpose();
       EXPECT_TRUE(hand.withinLimits(finger, result.q, 1e-12));
-      EXPECT_LT((hand.tipCentre(finger, result.q) - tip).norm(), 1e-9) << "finger " << finger << " joints " << q.transpose();
+      EXPECT_LT((hand.tipCentre(finger, result.q) - tip).norm(), 1e-9)
+          << "finger " << finger << " joints " << q.transpose();
     }
   }
 }
@@ -72,8 +78,8 @@ TEST(FingerIk, ApproachOutOfTheFlexionPlaneIsMatchedAsCloselyAsPossible) {
   const Eigen::Vector3d axis = frames.link_end[3].linear().col(2);
   const Eigen::Vector3d side = frames.link_end[3].linear().col(1);  // normal of the flexion plane
   const double tilt = 0.3;
-  const FingerIkResult result =
-      solveFingerIk(hand, 0, frames.link_end[3].translation(), std::cos(tilt) * axis + std::sin(tilt) * side);
+  const FingerIkResult result = solveFingerIk(hand, 0, frames.link_end[3].translation(),
+                                              std::cos(tilt) * axis + std::sin(tilt) * side);
   ASSERT_EQ(result.status, FingerIkStatus::reached);
   EXPECT_NEAR(result.approach_angle, tilt, 1e-9);
   EXPECT_LT((result.q - q).norm(), 1e-9);
@@ -88,8 +94,9 @@ TEST(FingerIk, ReportsPointsItCannotReach) {
   // Beyond the straight finger's length.
   EXPECT_EQ(solveFingerIk(hand, 0, base + 0.2 * z, z).status, FingerIkStatus::out_of_reach);
   // Sideways at 60°: the abduction would pass its 32.7° limit.
-  EXPECT_EQ(solveFingerIk(hand, 0, base + 0.1 * (std::cos(1.05) * z - std::sin(1.05) * y), z).status,
-            FingerIkStatus::joint_limits);
+  EXPECT_EQ(
+      solveFingerIk(hand, 0, base + 0.1 * (std::cos(1.05) * z - std::sin(1.05) * y), z).status,
+      FingerIkStatus::joint_limits);
   // 1 cm past the knuckle: the wrist can be 2.9-4.9 cm from it, within the two links' reach
   // (1.6-9.2 cm) but nearer than the 6.2 cm the elbow's 1.7 rad limit allows, at every distal
   // angle. The scan's bands rule those out unsolved; the answer must still be "limits".
@@ -97,8 +104,10 @@ TEST(FingerIk, ReportsPointsItCannotReach) {
   for (const bool classify : {true, false}) {
     FingerIkOptions options;
     options.classify_failures = classify;
-    EXPECT_EQ(solveFingerIk(hand, 0, knuckle + 0.01 * z, z, options).status, FingerIkStatus::joint_limits);
-    EXPECT_EQ(solveFingerIk(hand, 0, knuckle + 0.01 * z, -z, options).status, FingerIkStatus::joint_limits);
+    EXPECT_EQ(solveFingerIk(hand, 0, knuckle + 0.01 * z, z, options).status,
+              FingerIkStatus::joint_limits);
+    EXPECT_EQ(solveFingerIk(hand, 0, knuckle + 0.01 * z, -z, options).status,
+              FingerIkStatus::joint_limits);
   }
   // A reachable point with an approach from behind the fingertip.
   const Eigen::Vector3d tip = hand.tipCentre(0, FingerJoints(0, 0.2, 0.2, 0.2));

@@ -54,7 +54,8 @@ TEST(FingertipContact, OnACurvedSurfaceTheNormalIsInterpolated) {
     EXPECT_NEAR(contact->depth, press, 1.5e-5);
     const Eigen::Vector3d radial = contact->surface_point.normalized();
     interpolated_error += std::acos(std::min(1.0, contact->normal.dot(radial)));
-    face_error += std::acos(std::min(1.0, ball.mesh().areaNormal(contact->triangle).normalized().dot(radial)));
+    face_error += std::acos(
+        std::min(1.0, ball.mesh().areaNormal(contact->triangle).normalized().dot(radial)));
     EXPECT_NEAR(contact->penetration.norm(), contact->depth, 1e-15);
     EXPECT_LT(contact->penetration.dot(dir), 0.0);  // into the object
   }

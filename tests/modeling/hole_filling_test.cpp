@@ -45,7 +45,8 @@ std::function<bool(const Vector3d&)> topSquares(std::vector<std::pair<int, int>>
   return [squares](const Vector3d& c) {
     if (c.z() < 0.0799) return false;
     for (const auto& [x, y] : squares)
-      if (c.x() > 0.01 * x && c.x() < 0.01 * (x + 1) && c.y() > 0.01 * y && c.y() < 0.01 * (y + 1)) return true;
+      if (c.x() > 0.01 * x && c.x() < 0.01 * (x + 1) && c.y() > 0.01 * y && c.y() < 0.01 * (y + 1))
+        return true;
     return false;
   };
 }
@@ -66,11 +67,14 @@ void expectClosedExtension(const Mesh& open, const HoleFilling& filled) {
   EXPECT_TRUE(topo.consistentlyOriented());
   EXPECT_EQ(filled.original_triangles, open.triangleCount());
   ASSERT_GE(filled.mesh.vertexCount(), open.vertexCount());
-  for (std::size_t v = 0; v < open.vertexCount(); ++v) ASSERT_EQ(filled.mesh.vertices[v], open.vertices[v]) << v;
-  for (std::size_t t = 0; t < open.triangleCount(); ++t) ASSERT_EQ(filled.mesh.triangles[t], open.triangles[t]) << t;
+  for (std::size_t v = 0; v < open.vertexCount(); ++v)
+    ASSERT_EQ(filled.mesh.vertices[v], open.vertices[v]) << v;
+  for (std::size_t t = 0; t < open.triangleCount(); ++t)
+    ASSERT_EQ(filled.mesh.triangles[t], open.triangles[t]) << t;
   // No patch cuts through the surface: the crossings are the open mesh's own.
   const std::size_t all = filled.mesh.triangleCount() * filled.mesh.triangleCount();
-  EXPECT_EQ(findSelfIntersections(filled.mesh, all).first_pairs, findSelfIntersections(open, all).first_pairs);
+  EXPECT_EQ(findSelfIntersections(filled.mesh, all).first_pairs,
+            findSelfIntersections(open, all).first_pairs);
 }
 
 TEST(HoleFilling, AClosedMeshComesBackAsItIs) {
@@ -97,22 +101,28 @@ TEST(HoleFillingRefuses, AHoleAboveHalfTheDiagonalNamingItsSizeAndTheLimit) {
   // Four squares of the voxel cube: perimeter 0.08 m, above half of the 0.1386 m diagonal.
   Mesh cube = voxelCube();
   removeTriangles(cube, topSquares({{3, 4}, {4, 4}, {3, 5}, {4, 5}}));
-  EXPECT_THAT(refusal(cube), HasSubstr("(8 boundary edges, perimeter 0.08 m) is larger than the holes that are "
-                                       "filled: a perimeter of at most 0.069282 m, 0.5 of the bounding box's "
-                                       "0.138564 m diagonal"));
+  EXPECT_THAT(refusal(cube),
+              HasSubstr("(8 boundary edges, perimeter 0.08 m) is larger than the holes that are "
+                        "filled: a perimeter of at most 0.069282 m, 0.5 of the bounding box's "
+                        "0.138564 m diagonal"));
   // A box without its lid: 0.4 m around, the diagonal 0.173 m.
   Mesh lidless = makeBox(Vector3d::Zero(), Vector3d::Constant(0.1));
   removeTriangles(lidless, [](const Vector3d& c) { return c.z() > 0.0999; });
-  EXPECT_THAT(refusal(lidless), HasSubstr("(4 boundary edges, perimeter 0.4 m) is larger than the holes that are "
-                                          "filled: a perimeter of at most 0.0866025 m"));
+  EXPECT_THAT(refusal(lidless),
+              HasSubstr("(4 boundary edges, perimeter 0.4 m) is larger than the holes that are "
+                        "filled: a perimeter of at most 0.0866025 m"));
   EXPECT_THAT(refusal(lidless), ::testing::StartsWith("the hole at vertex "));
   // The same box missing one triangle of its lid: 0.34 m around, still large against the box.
   Mesh chipped = makeBox(Vector3d::Zero(), Vector3d::Constant(0.1));
-  const auto lid = std::find_if(chipped.triangles.begin(), chipped.triangles.end(), [&](const Eigen::Vector3i& t) {
-    return chipped.vertices[t[0]].z() + chipped.vertices[t[1]].z() + chipped.vertices[t[2]].z() > 0.2999;
-  });
+  const auto lid = std::find_if(chipped.triangles.begin(), chipped.triangles.end(),
+                                [&](const Eigen::Vector3i& t) {
+                                  return chipped.vertices[t[0]].z() + chipped.vertices[t[1]].z() +
+                                             chipped.vertices[t[2]].z() >
+                                         0.2999;
+                                });
   chipped.triangles.erase(lid);
-  EXPECT_THAT(refusal(chipped), HasSubstr("(3 boundary edges, perimeter 0.341421 m) is larger than"));
+  EXPECT_THAT(refusal(chipped),
+              HasSubstr("(3 boundary edges, perimeter 0.341421 m) is larger than"));
 }
 
 TEST(HoleFillingRefuses, ABorderThroughAVertexTwice) {
@@ -120,7 +130,8 @@ TEST(HoleFillingRefuses, ABorderThroughAVertexTwice) {
   Mesh cube = voxelCube();
   removeTriangles(cube, topSquares({{3, 3}, {4, 4}}));
   EXPECT_THAT(refusal(cube), HasSubstr("passes twice through vertex"));
-  EXPECT_THAT(refusal(cube), HasSubstr("at (0.040000000000000001, 0.040000000000000001, 0.080000000000000002)"));
+  EXPECT_THAT(refusal(cube),
+              HasSubstr("at (0.040000000000000001, 0.040000000000000001, 0.080000000000000002)"));
 }
 
 TEST(HoleFillingRefuses, ANonManifoldEdge) {
@@ -129,7 +140,8 @@ TEST(HoleFillingRefuses, ANonManifoldEdge) {
   const int a = fin.triangles[0][0], b = fin.triangles[0][1];
   fin.triangles.emplace_back(a, b, static_cast<int>(fin.vertexCount()) - 1);
   EXPECT_THAT(refusal(fin), HasSubstr("1 non-manifold edges, the first"));
-  EXPECT_THAT(refusal(fin), HasSubstr("in 3 triangles: hole filling needs edges of one or two triangles"));
+  EXPECT_THAT(refusal(fin),
+              HasSubstr("in 3 triangles: hole filling needs edges of one or two triangles"));
 }
 
 TEST(HoleFilling, CurvedHolesOfABallAreFairedCloseToTheBall) {
@@ -140,11 +152,13 @@ TEST(HoleFilling, CurvedHolesOfABallAreFairedCloseToTheBall) {
   std::size_t farthest = 0;
   for (std::size_t t = 0; t < ball.triangleCount(); ++t)
     if ((ball.corner(t, 0) + ball.corner(t, 1) + ball.corner(t, 2)).dot(elsewhere) >
-        (ball.corner(farthest, 0) + ball.corner(farthest, 1) + ball.corner(farthest, 2)).dot(elsewhere))
+        (ball.corner(farthest, 0) + ball.corner(farthest, 1) + ball.corner(farthest, 2))
+            .dot(elsewhere))
       farthest = t;
   open.triangles.erase(open.triangles.begin() + static_cast<std::ptrdiff_t>(farthest));
   std::erase_if(open.triangles, [](const Eigen::Vector3i& t) { return (t.array() == 0).any(); });
-  ASSERT_EQ(ball.triangleCount() - open.triangleCount(), 6u);  // vertex 0 of an icosahedron has valence 5
+  ASSERT_EQ(ball.triangleCount() - open.triangleCount(),
+            6u);  // vertex 0 of an icosahedron has valence 5
   const HoleFilling filled = fillHoles(open);
   expectClosedExtension(open, filled);
   ASSERT_EQ(filled.holes.size(), 2u);
@@ -160,15 +174,19 @@ TEST(HoleFilling, CurvedHolesOfABallAreFairedCloseToTheBall) {
 // holes the two volumes agree to a small share.
 struct FanReference {
   double volume = 0.0;
-  std::vector<std::pair<std::size_t, double>> holes;  // boundary edges and perimeter, by smallest vertex
+  std::vector<std::pair<std::size_t, double>>
+      holes;  // boundary edges and perimeter, by smallest vertex
 };
 
 FanReference fanReference(const Mesh& mesh) {
-  auto tetra = [](const Vector3d& a, const Vector3d& b, const Vector3d& c) { return a.dot(b.cross(c)) / 6.0; };
+  auto tetra = [](const Vector3d& a, const Vector3d& b, const Vector3d& c) {
+    return a.dot(b.cross(c)) / 6.0;
+  };
   FanReference ref;
   std::set<std::pair<int, int>> directed;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    for (int k = 0; k < 3; ++k) directed.insert({mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]});
+    for (int k = 0; k < 3; ++k)
+      directed.insert({mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]});
     ref.volume += tetra(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
   }
   std::map<int, int> border;  // the hole's side runs b → a beside a triangle's a → b
@@ -211,13 +229,15 @@ TEST(HoleFilling, CgalDemoPigBecomesAClosedManifoldSolid) {
   for (std::size_t i = 0; i < filled.holes.size(); ++i) {
     EXPECT_EQ(filled.holes[i].boundary_edges, reference.holes[i].first) << i;
     EXPECT_NEAR(filled.holes[i].perimeter, reference.holes[i].second, 1e-12) << i;
-    EXPECT_LE(filled.holes[i].perimeter, 0.5 * (boundingBox(pig).max - boundingBox(pig).min).norm());
+    EXPECT_LE(filled.holes[i].perimeter,
+              0.5 * (boundingBox(pig).max - boundingBox(pig).min).norm());
     edges += filled.holes[i].boundary_edges;
   }
   EXPECT_EQ(edges, 55u);
   const double volume = signedVolume(filled.mesh);
   EXPECT_GT(volume, 0.0);
-  EXPECT_NEAR(volume, reference.volume, 0.01 * reference.volume) << "fan reference " << reference.volume;
+  EXPECT_NEAR(volume, reference.volume, 0.01 * reference.volume)
+      << "fan reference " << reference.volume;
 }
 
 }  // namespace

@@ -77,7 +77,8 @@ double fluxVolume(const Mesh& mesh) {
   double volume = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Eigen::Vector3d area_normal = 0.5 * mesh.areaNormal(t);
-    const double mean_x = (mesh.corner(t, 0).x() + mesh.corner(t, 1).x() + mesh.corner(t, 2).x()) / 3.0 - x0;
+    const double mean_x =
+        (mesh.corner(t, 0).x() + mesh.corner(t, 1).x() + mesh.corner(t, 2).x()) / 3.0 - x0;
     volume += area_normal.x() * mean_x;
   }
   return volume;
@@ -87,9 +88,11 @@ double fluxVolume(const Mesh& mesh) {
 double windingNumber(const Mesh& mesh, const Eigen::Vector3d& x) {
   double total = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Eigen::Vector3d a = mesh.corner(t, 0) - x, b = mesh.corner(t, 1) - x, c = mesh.corner(t, 2) - x;
+    const Eigen::Vector3d a = mesh.corner(t, 0) - x, b = mesh.corner(t, 1) - x,
+                          c = mesh.corner(t, 2) - x;
     const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    total += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+    total += 2.0 * std::atan2(a.dot(b.cross(c)),
+                              la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
   }
   return total / (4.0 * std::numbers::pi);
 }
@@ -111,7 +114,8 @@ TEST(MeshCorpus, EveryCgalMeshAgreesWithIndependentReadings) {
       mesh = loadMesh(file);
     } catch (const MeshFileError& e) {
       // A rejection must say which file it is about.
-      EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos)
+          << e.what();
       rejected.push_back(file.filename().string() + ": " + e.what());
       continue;
     }
@@ -145,7 +149,8 @@ TEST(MeshCorpus, EveryCgalMeshAgreesWithIndependentReadings) {
       const std::size_t t = (i * 7919 + 13) % mesh.triangleCount();
       const Eigen::Vector3d n = mesh.areaNormal(t);
       if (n.norm() < 1e-12 * diagonal * diagonal) continue;
-      const Eigen::Vector3d centroid = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
+      const Eigen::Vector3d centroid =
+          (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
       const double offset = 1e-6 * diagonal;
       const double outside = windingNumber(mesh, centroid + offset * n.normalized());
       const double inside = windingNumber(mesh, centroid - offset * n.normalized());

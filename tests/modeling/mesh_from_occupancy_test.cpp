@@ -140,10 +140,10 @@ TEST(KeepLargestComponent, RemovesSmallerPiecesAndKeepsDiagonalContacts) {
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i) grid.set(i, j, k, true);  // 27 voxels
-  grid.set(3, 3, 3, true);   // touches the block at a corner only: the same piece
-  grid.set(7, 7, 7, true);   // a ghost of two voxels
+  grid.set(3, 3, 3, true);  // touches the block at a corner only: the same piece
+  grid.set(7, 7, 7, true);  // a ghost of two voxels
   grid.set(7, 7, 8, true);
-  grid.set(9, 0, 0, true);   // and one of one
+  grid.set(9, 0, 0, true);  // and one of one
   EXPECT_EQ(keepLargestComponent(grid), 3u);
   EXPECT_TRUE(grid.at(3, 3, 3));
   EXPECT_TRUE(grid.at(1, 1, 1));

@@ -607,9 +607,11 @@ TEST_F(MeshIoTest, PlyErrorsNameFileLineOrByteAndElement) {
 
   // An element of no properties takes no bytes: its count cannot be checked against the file, and
   // the reader skipped 2e13 of them (found by the PLY fuzzer as a timeout).
-  msg = loadError(write("empty_element.ply", "ply\nformat ascii 1.0\nelement ex 20016004989434\nelement vertex 0\n"
-                                             "property float x\nend_header\n"));
-  EXPECT_CONTAINS(msg, "empty_element.ply:3: element 'ex' has 20016004989434 entries but no properties");
+  msg = loadError(write("empty_element.ply",
+                        "ply\nformat ascii 1.0\nelement ex 20016004989434\nelement vertex 0\n"
+                        "property float x\nend_header\n"));
+  EXPECT_CONTAINS(msg,
+                  "empty_element.ply:3: element 'ex' has 20016004989434 entries but no properties");
 
   msg = loadError(write("inf.ply", simpleAsciiPly("0 0 0\ninf 0 0\n1 1 0\n0 1 0\n", "3 0 1 2\n")));
   EXPECT_CONTAINS(msg, "inf.ply:11: vertex 1 has a non-finite coordinate (inf)");
@@ -901,12 +903,12 @@ TEST_F(MeshIoTest, ValidEmptyMeshesLoad) {
 // Numbers whose every digit matters, up to the largest coordinate a reader accepts.
 Mesh awkwardMesh() {
   Mesh mesh;
-  mesh.vertices = {
-      {1.0 / 3.0, -2.0 / 7.0, 1e-300},
-      {12345.678901234567, -0.0, std::numbers::pi},
-      {srps::modeling::kMaxMeshCoordinate, std::numeric_limits<double>::denorm_min(), -srps::modeling::kMaxMeshCoordinate},
-      {0.1, 0.2, 0.30000000000000004},
-      {-7.0, 8.5, std::nextafter(srps::modeling::kMaxMeshCoordinate, 0.0)}};
+  mesh.vertices = {{1.0 / 3.0, -2.0 / 7.0, 1e-300},
+                   {12345.678901234567, -0.0, std::numbers::pi},
+                   {srps::modeling::kMaxMeshCoordinate, std::numeric_limits<double>::denorm_min(),
+                    -srps::modeling::kMaxMeshCoordinate},
+                   {0.1, 0.2, 0.30000000000000004},
+                   {-7.0, 8.5, std::nextafter(srps::modeling::kMaxMeshCoordinate, 0.0)}};
   mesh.triangles = {{0, 1, 2}, {2, 3, 4}, {4, 0, 1}};
   return mesh;
 }

@@ -28,7 +28,8 @@ TEST(MeshMeasures, VolumeStaysAccurateFarFromTheOrigin) {
   const Eigen::Vector3d size = box.vertices[6] - box.vertices[0];
   ASSERT_TRUE(size.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3), 1e-8));
   EXPECT_NEAR(signedVolume(box), size.prod(), 1e-15 * size.prod() * 10);
-  EXPECT_NEAR(surfaceArea(box), 2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x()), 1e-14);
+  EXPECT_NEAR(surfaceArea(box),
+              2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x()), 1e-14);
 }
 
 TEST(MeshMeasures, CubeWithAnOctantRemoved) {
@@ -58,7 +59,8 @@ TEST(MeshMeasures, CentroidOfTheLShapedCube) {
 
 TEST(MeshMeasures, TessellatedSphereConvergesToTheAnalyticMeasures) {
   const double r = 0.7;
-  const double area = 4 * std::numbers::pi * r * r, volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double area = 4 * std::numbers::pi * r * r,
+               volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
   double last_area_error = 1.0, last_volume_error = 1.0;
   for (int level = 1; level <= 6; ++level) {
     const Mesh sphere = makeIcosphere(Eigen::Vector3d(1, 2, 3), r, level);

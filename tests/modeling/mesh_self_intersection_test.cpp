@@ -24,7 +24,8 @@ using Pairs = std::vector<std::pair<int, int>>;
 void addBox(Mesh& mesh, const Vector3d& min, const Vector3d& max) {
   const int first = static_cast<int>(mesh.vertexCount());
   for (int i = 0; i < 8; ++i)
-    mesh.vertices.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(), i & 4 ? max.z() : min.z());
+    mesh.vertices.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(),
+                               i & 4 ? max.z() : min.z());
   // Each square counter-clockwise seen from outside, split along its first corner's diagonal.
   const std::array<std::array<int, 4>, 6> squares = {{{0, 2, 3, 1},    // z = min
                                                       {4, 5, 7, 6},    // z = max
@@ -68,21 +69,27 @@ Pairs bruteForcePairs(const Mesh& mesh) {
   auto edgesMeet = [&](std::size_t s, std::size_t t) {
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.triangles[s][k], b = mesh.triangles[s][(k + 1) % 3];
-      const bool shared = (mesh.triangles[t].array() == a).any() || (mesh.triangles[t].array() == b).any();
-      if (!shared && segmentMeetsTriangle(mesh.vertices[a], mesh.vertices[b], corners(t))) return true;
+      const bool shared =
+          (mesh.triangles[t].array() == a).any() || (mesh.triangles[t].array() == b).any();
+      if (!shared && segmentMeetsTriangle(mesh.vertices[a], mesh.vertices[b], corners(t)))
+        return true;
     }
     return false;
   };
   for (std::size_t s = 0; s < mesh.triangleCount(); ++s)
     for (std::size_t t = s + 1; t < mesh.triangleCount(); ++t) {
       int shared = 0;
-      for (int i = 0; i < 3; ++i) shared += (mesh.triangles[t].array() == mesh.triangles[s][i]).any();
-      if (shared < 2 && (edgesMeet(s, t) || edgesMeet(t, s))) pairs.emplace_back(static_cast<int>(s), static_cast<int>(t));
+      for (int i = 0; i < 3; ++i)
+        shared += (mesh.triangles[t].array() == mesh.triangles[s][i]).any();
+      if (shared < 2 && (edgesMeet(s, t) || edgesMeet(t, s)))
+        pairs.emplace_back(static_cast<int>(s), static_cast<int>(t));
     }
   return pairs;
 }
 
-Pairs allPairs(const Mesh& mesh) { return findSelfIntersections(mesh, mesh.triangleCount() * mesh.triangleCount()).first_pairs; }
+Pairs allPairs(const Mesh& mesh) {
+  return findSelfIntersections(mesh, mesh.triangleCount() * mesh.triangleCount()).first_pairs;
+}
 
 TEST(MeshSelfIntersection, TwoDisjointCubesDoNotIntersectAndAreTwoPieces) {
   Mesh mesh = box(Vector3d::Zero(), Vector3d::Ones());
@@ -117,7 +124,8 @@ TEST(MeshSelfIntersection, InterpenetratingCubesListTheirCrossingTriangles) {
   EXPECT_EQ(found.first_pairs, reference);
   // A's face y = 1 (triangles 6, 7) is crossed by B's face x = 0.5 (triangles 20, 21) along
   // x = 0.5, z from 0.2 to 1: A's triangle 6 holds (0.5, 1, 0.45), B's 20 holds it as well.
-  EXPECT_NE(std::find(found.first_pairs.begin(), found.first_pairs.end(), std::pair{6, 20}), found.first_pairs.end());
+  EXPECT_NE(std::find(found.first_pairs.begin(), found.first_pairs.end(), std::pair{6, 20}),
+            found.first_pairs.end());
 
   const SelfIntersections few = findSelfIntersections(mesh, 3);
   EXPECT_EQ(few.count, 12u);
@@ -128,10 +136,12 @@ TEST(MeshSelfIntersection, InterpenetratingCubesListTheirCrossingTriangles) {
   EXPECT_EQ(report.components, 2u);
   ASSERT_FALSE(report.defects.empty());
   const std::string& defect = report.defects.back();
-  EXPECT_EQ(defect.rfind("12 pairs of self-intersecting triangles (the surface crosses itself): triangles " +
-                             std::to_string(reference[0].first) + " and " + std::to_string(reference[0].second),
-                         0),
-            0u)
+  EXPECT_EQ(
+      defect.rfind(
+          "12 pairs of self-intersecting triangles (the surface crosses itself): triangles " +
+              std::to_string(reference[0].first) + " and " + std::to_string(reference[0].second),
+          0),
+      0u)
       << defect;
   EXPECT_NE(defect.find("and 7 more"), std::string::npos) << defect;
 }
@@ -147,7 +157,8 @@ TEST(MeshSelfIntersection, AVertexPushedThroughTheOppositeFace) {
   EXPECT_EQ(found.count, reference.size());
   EXPECT_EQ(found.first_pairs, reference);
   for (const auto& [a, b] : found.first_pairs)  // one of each pair has the pushed corner
-    EXPECT_TRUE((mesh.triangles[a].array() == 7).any() || (mesh.triangles[b].array() == 7).any()) << a << ", " << b;
+    EXPECT_TRUE((mesh.triangles[a].array() == 7).any() || (mesh.triangles[b].array() == 7).any())
+        << a << ", " << b;
   EXPECT_TRUE(analyzeTopology(mesh).closed());
 }
 
@@ -201,13 +212,15 @@ TEST(MeshSelfIntersection, CgalDemoMeshes) {
     bool crosses;
     std::size_t pieces;
   };
-  for (const Case& c : {Case{"sphere.off", false, 1}, Case{"elephant.off", false, 1}, Case{"blobby_3cc.off", false, 3},
-                        Case{"tetra_intersected_by_triangle.off", true, 2}}) {
+  for (const Case& c :
+       {Case{"sphere.off", false, 1}, Case{"elephant.off", false, 1},
+        Case{"blobby_3cc.off", false, 3}, Case{"tetra_intersected_by_triangle.off", true, 2}}) {
     const auto file = srps::test::cgalMesh(c.name);
     SRPS_REQUIRE_DATA(file, std::string("libcgal-demo mesh ") + c.name + " (set SRPS_CGAL_MESHES)");
     Mesh mesh = loadMesh(*file);
     const MeshReport report = inspectMesh(mesh);
-    EXPECT_EQ(report.self_intersections > 0, c.crosses) << c.name << ": " << report.self_intersections;
+    EXPECT_EQ(report.self_intersections > 0, c.crosses)
+        << c.name << ": " << report.self_intersections;
     EXPECT_EQ(report.components, c.pieces) << c.name;
     EXPECT_EQ(allPairs(mesh), bruteForcePairs(mesh)) << c.name;
   }

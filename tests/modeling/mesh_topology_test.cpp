@@ -85,7 +85,8 @@ TEST(OrientOutward, ACavityFacesInward) {
   const Mesh inner = makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 2);
   const int offset = static_cast<int>(outer.vertices.size());
   outer.vertices.insert(outer.vertices.end(), inner.vertices.begin(), inner.vertices.end());
-  for (const auto& tri : inner.triangles) outer.triangles.push_back(tri + Eigen::Vector3i::Constant(offset));
+  for (const auto& tri : inner.triangles)
+    outer.triangles.push_back(tri + Eigen::Vector3i::Constant(offset));
   const double expected = signedVolume(makeIcosphere(Eigen::Vector3d::Zero(), 2.0, 2)) -
                           signedVolume(makeIcosphere(Eigen::Vector3d::Zero(), 1.0, 2));
   orientOutward(outer);
@@ -99,7 +100,8 @@ TEST(OrientOutward, MobiusBandIsNotOrientable) {
   Mesh band;
   const int n = 12;
   for (int i = 0; i < n; ++i) {
-    const double t = 2.0 * std::numbers::pi * i / n, w = 0.3 * std::cos(t / 2), h = 0.3 * std::sin(t / 2);
+    const double t = 2.0 * std::numbers::pi * i / n, w = 0.3 * std::cos(t / 2),
+                 h = 0.3 * std::sin(t / 2);
     band.vertices.emplace_back((1 + w) * std::cos(t), (1 + w) * std::sin(t), h);
     band.vertices.emplace_back((1 - w) * std::cos(t), (1 - w) * std::sin(t), -h);
   }

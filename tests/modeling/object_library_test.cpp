@@ -1,7 +1,7 @@
+#include "modeling/world/object_library.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
-#include "modeling/world/object_library.hpp"
 #include "modeling/robots/robot_description.hpp"
 #include "modeling/world/scene_description.hpp"
 #include "tests/support/test_data.hpp"
@@ -42,7 +42,9 @@ TEST(ObjectLibrary, AFolderOfMeshesIsALibraryNamedByFileStems) {
   EXPECT_TRUE(library.index.empty());
   // Defaults of a scene object, and the centre of gravity at the volume centroid.
   EXPECT_DOUBLE_EQ(library.objects[0].object.mu, 0.5);
-  EXPECT_NEAR((library.objects[0].object.centre_of_gravity - Eigen::Vector3d(0.05, 0.1, 0.15)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(
+      (library.objects[0].object.centre_of_gravity - Eigen::Vector3d(0.05, 0.1, 0.15)).norm(), 0.0,
+      1e-12);
 }
 
 TEST(ObjectLibrary, TheIndexSetsUnitsPropertiesAndSymmetry) {
@@ -74,7 +76,8 @@ TEST(ObjectLibrary, TheIndexSetsUnitsPropertiesAndSymmetry) {
 }
 
 TEST(ObjectLibrary, BadLibrariesAreNamedErrors) {
-  EXPECT_THAT(libraryError(test::scratchDir("library_none") / "missing"), HasSubstr("no such folder"));
+  EXPECT_THAT(libraryError(test::scratchDir("library_none") / "missing"),
+              HasSubstr("no such folder"));
   const fs::path empty = test::scratchDir("library_empty");
   write(empty / "readme.txt", "nothing");
   EXPECT_THAT(libraryError(empty), HasSubstr("holds no mesh"));
@@ -91,19 +94,28 @@ TEST(ObjectLibrary, BadLibrariesAreNamedErrors) {
   const fs::path units = test::scratchDir("library_units");
   modeling::saveMesh(modeling::makeBox({0, 0, 0}, {1, 1, 1}), units / "part.ply");
   write(units / "library.yaml", "units: inch\n");
-  EXPECT_THAT(libraryError(units), HasSubstr("library.yaml: units: expected m, cm or mm, got 'inch' (line 1, column 8)"));
-  write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    pose: {translation: [0, 0, 0], rpy: [0, 0, 0]}\n");
+  EXPECT_THAT(
+      libraryError(units),
+      HasSubstr("library.yaml: units: expected m, cm or mm, got 'inch' (line 1, column 8)"));
+  write(units / "library.yaml",
+        "objects:\n  - name: part\n    mesh: part.ply\n    pose: {translation: [0, 0, 0], rpy: [0, "
+        "0, 0]}\n");
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].pose: unknown field"));
-  write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    symmetry: {axis: [0, 0, 0]}\n");
-  EXPECT_THAT(libraryError(units), HasSubstr("objects[0].symmetry.axis: expected a non-zero direction"));
-  write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    image: {file: face.png, width: 0.1}\n");
+  write(units / "library.yaml",
+        "objects:\n  - name: part\n    mesh: part.ply\n    symmetry: {axis: [0, 0, 0]}\n");
+  EXPECT_THAT(libraryError(units),
+              HasSubstr("objects[0].symmetry.axis: expected a non-zero direction"));
+  write(units / "library.yaml",
+        "objects:\n  - name: part\n    mesh: part.ply\n    image: {file: face.png, width: 0.1}\n");
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].image.file: no such image"));
   write(units / "face.png", "not decoded here");
-  write(units / "library.yaml", "objects:\n  - name: part\n    mesh: part.ply\n    image: {file: face.png, width: -1}\n");
+  write(units / "library.yaml",
+        "objects:\n  - name: part\n    mesh: part.ply\n    image: {file: face.png, width: -1}\n");
   EXPECT_THAT(libraryError(units), HasSubstr("objects[0].image.width: expected a positive number"));
   write(units / "library.yaml",
         "objects:\n  - name: part\n    mesh: part.ply\n"
-        "    image: {file: face.png, width: 0.1, pose: {translation: [0, 0, 1], rpy: [180, 0, 0]}}\n");
+        "    image: {file: face.png, width: 0.1, pose: {translation: [0, 0, 1], rpy: [180, 0, "
+        "0]}}\n");
   const modeling::ObjectLibrary with_image = modeling::loadObjectLibrary(units);
   ASSERT_TRUE(with_image.objects[0].image.has_value());
   EXPECT_DOUBLE_EQ(with_image.objects[0].image->width, 0.1);
@@ -115,16 +127,20 @@ TEST(ObjectLibrary, BadLibrariesAreNamedErrors) {
 TEST(SceneObjects, AMeshObjectIsScaledIntoMetres) {
   const fs::path folder = test::scratchDir("scene_scale");
   modeling::saveMesh(modeling::makeBox({0, 0, 0}, {40, 20, 10}), folder / "brick_mm.ply");
-  write(folder / "scene.yaml", "objects:\n  - name: brick\n    mesh: brick_mm.ply\n    scale: 0.001\n");
+  write(folder / "scene.yaml",
+        "objects:\n  - name: brick\n    mesh: brick_mm.ply\n    scale: 0.001\n");
   const modeling::Scene scene = modeling::loadScene(folder / "scene.yaml");
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_NEAR(modeling::boundingBox(scene.objects[0].mesh).max.x(), 0.04, 1e-12);
-  EXPECT_NEAR((scene.objects[0].centre_of_gravity - Eigen::Vector3d(0.02, 0.01, 0.005)).norm(), 0.0, 1e-12);
-  write(folder / "scene.yaml", "objects:\n  - name: brick\n    box: {size: [1, 1, 1]}\n    scale: 0.001\n");
+  EXPECT_NEAR((scene.objects[0].centre_of_gravity - Eigen::Vector3d(0.02, 0.01, 0.005)).norm(), 0.0,
+              1e-12);
+  write(folder / "scene.yaml",
+        "objects:\n  - name: brick\n    box: {size: [1, 1, 1]}\n    scale: 0.001\n");
   try {
     modeling::loadScene(folder / "scene.yaml");
     ADD_FAILURE() << "a scaled box was accepted";
   } catch (const modeling::RobotDescriptionError& error) {
-    EXPECT_THAT(std::string(error.what()), HasSubstr("objects[0].scale: applies to a mesh file only"));
+    EXPECT_THAT(std::string(error.what()),
+                HasSubstr("objects[0].scale: applies to a mesh file only"));
   }
 }

@@ -512,10 +512,12 @@ TEST_F(RayCasterSphere, ClosestPointWithAFaceHintMatchesBruteForce) {
   std::normal_distribution<double> gaussian;
   std::uniform_int_distribution<int> anyFace(0, static_cast<int>(sphere_.triangles.size()) - 1);
   for (int i = 0; i < 1000; ++i) {
-    const Vector3d away = Vector3d(gaussian(random), gaussian(random), gaussian(random)).normalized();
+    const Vector3d away =
+        Vector3d(gaussian(random), gaussian(random), gaussian(random)).normalized();
     // A fingertip centre a little off the surface, as a seat's settling asks.
     const Vector3d query = centre_ + (radius_ + 0.1 + 0.05 * gaussian(random)) * away;
-    const Vector3d nudged = query + 0.05 * Vector3d(gaussian(random), gaussian(random), gaussian(random));
+    const Vector3d nudged =
+        query + 0.05 * Vector3d(gaussian(random), gaussian(random), gaussian(random));
     const auto near = caster_.closestPoint(nudged);
     ASSERT_TRUE(near);
     const double expected = bruteForceDistance(sphere_, query);
@@ -524,7 +526,8 @@ TEST_F(RayCasterSphere, ClosestPointWithAFaceHintMatchesBruteForce) {
       ASSERT_TRUE(closest) << "query " << i;
       EXPECT_NEAR(closest->distance, expected, 1e-12) << "query " << i << " hint " << hint;
       expectConsistent(sphere_, *closest, 1e-12);
-      EXPECT_NEAR(triangleDistance(query, corner(sphere_, closest->triangle, 0), corner(sphere_, closest->triangle, 1),
+      EXPECT_NEAR(triangleDistance(query, corner(sphere_, closest->triangle, 0),
+                                   corner(sphere_, closest->triangle, 1),
                                    corner(sphere_, closest->triangle, 2)),
                   expected, 1e-12);
     }
@@ -609,7 +612,8 @@ TEST(RayCasterCubeClosest, PointsWithinMatchBruteForceTriangleByTriangle) {
     std::vector<int> expected;
     for (std::size_t t = 0; t < sphere.triangles.size(); ++t) {
       Mesh one;
-      for (int k = 0; k < 3; ++k) one.vertices.push_back(sphere.vertices[static_cast<std::size_t>(sphere.triangles[t][k])]);
+      for (int k = 0; k < 3; ++k)
+        one.vertices.push_back(sphere.vertices[static_cast<std::size_t>(sphere.triangles[t][k])]);
       one.triangles.push_back(Eigen::Vector3i(0, 1, 2));
       if (bruteForceDistance(one, query) <= radius) expected.push_back(static_cast<int>(t));
     }

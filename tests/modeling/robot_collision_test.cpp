@@ -1,10 +1,10 @@
 // Arm capsules from the DH geometry, the displacement bound that sets the motion step, and the
 // robot-against-world checker, against geometry worked out by hand.
+#include "modeling/world/robot_collision.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/robots/hand_description.hpp"
 #include "modeling/robots/robot_description.hpp"
 #include "modeling/robots/robot_model.hpp"
-#include "modeling/world/robot_collision.hpp"
 #include "modeling/world/shape_distance.hpp"
 
 #include <gtest/gtest.h>
@@ -19,17 +19,21 @@ namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 
 RobotModel shipped() {
-  const RobotDescription d = loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
-  return RobotModel(d.chain, d.link_radii, loadHandModel(fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"));
+  const RobotDescription d =
+      loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
+  return RobotModel(d.chain, d.link_radii,
+                    loadHandModel(fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"));
 }
 
 TEST(RobotModel, BuiltInRadiiMatchTheShippedFile) {
-  EXPECT_EQ(loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml").link_radii, puma560LinkRadii());
+  EXPECT_EQ(loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml").link_radii,
+            puma560LinkRadii());
 }
 
 TEST(RobotModel, ArmCapsulesFollowTheDhOffsetsAtZero) {
   const RobotModel robot = shipped();
-  const std::vector<RobotBody> bodies = robot.bodies(PumaJoints::Zero(), robot.hand().openConfiguration());
+  const std::vector<RobotBody> bodies =
+      robot.bodies(PumaJoints::Zero(), robot.hand().openConfiguration());
   // At q = 0: the upper arm from the shoulder along x (a2), the elbow offset d3 along −y (z2 is
   // −y0 there) then a3 along x, the forearm d4 up along z to the wrist centre.
   ASSERT_GE(bodies.size(), 4u);
@@ -47,9 +51,13 @@ TEST(RobotModel, ArmCapsulesFollowTheDhOffsetsAtZero) {
   EXPECT_EQ(bodies[4].name, "PALM");
   // 12 phalanx capsules (a knuckle link and three phalanges per finger) and 3 fingertips.
   EXPECT_EQ(bodies.size(), 4u + 1u + 12u + 3u);
-  EXPECT_EQ(std::count_if(bodies.begin(), bodies.end(), [](const RobotBody& b) { return b.fingertip; }), 3);
+  EXPECT_EQ(
+      std::count_if(bodies.begin(), bodies.end(), [](const RobotBody& b) { return b.fingertip; }),
+      3);
   // The palm frame is the chain's tool: 30 mm above the flange.
-  EXPECT_TRUE(robot.world_T_palm(PumaJoints::Zero()).translation().isApprox(Eigen::Vector3d(0.4521, -0.15005, 0.4618), 1e-12));
+  EXPECT_TRUE(robot.world_T_palm(PumaJoints::Zero())
+                  .translation()
+                  .isApprox(Eigen::Vector3d(0.4521, -0.15005, 0.4618), 1e-12));
 }
 
 TEST(RobotModel, DisplacementBoundHoldsForEveryBodyPoint) {
@@ -101,7 +109,8 @@ TEST(RobotCollision, ArmAgainstABoxAndItself) {
   for (const RobotBody& b : robot.bodies(ready, open))
     if (b.fingertip) tip = std::get<Sphere>(b.shape).centre;
   CollisionWorld near;
-  const std::size_t cube = near.addMesh("cube", makeBox(tip - Eigen::Vector3d::Constant(0.005), tip + Eigen::Vector3d::Constant(0.005)));
+  const std::size_t cube = near.addMesh("cube", makeBox(tip - Eigen::Vector3d::Constant(0.005),
+                                                        tip + Eigen::Vector3d::Constant(0.005)));
   RobotCollisionChecker hand_checker(robot, near);
   const auto touching = hand_checker.check(ready, open, {});
   ASSERT_TRUE(touching);
@@ -127,15 +136,18 @@ TEST(RobotCollision, FingersCurledIntoEachOtherCollide) {
   for (auto& finger : fist.fingers) finger = FingerJoints(0.0, 1.7, 1.7, 1.7);
   const auto pair = checker.check(ready, fist, {});
   ASSERT_TRUE(pair);
-  EXPECT_NE(pair->first.substr(0, 2), pair->second.substr(0, 2)) << pair->first << " / " << pair->second;
+  EXPECT_NE(pair->first.substr(0, 2), pair->second.substr(0, 2))
+      << pair->first << " / " << pair->second;
 }
 
 TEST(RobotCollision, SelfCollisionsAreFoundAndReal) {
-  const RobotDescription d = loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
+  const RobotDescription d =
+      loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   std::vector<DhJoint> joints = d.chain.joints();
   joints[2].q_min = 45.0 * kPi / 180.0;
   joints[2].q_max = 170.0 * kPi / 180.0;
-  const RobotModel robot(DhChain(joints), d.link_radii, loadHandModel(fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"));
+  const RobotModel robot(DhChain(joints), d.link_radii,
+                         loadHandModel(fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"));
   CollisionWorld empty;
   RobotCollisionChecker checker(robot, empty);
   const HandConfiguration open = robot.hand().openConfiguration();
@@ -168,7 +180,8 @@ TEST(RobotCollision, SelfCollisionsAreFoundAndReal) {
         if (const auto* c = std::get_if<Capsule>(&other)) {
           gap = clearance(arm, *c);
         } else if (const auto* sphere = std::get_if<Sphere>(&other)) {
-          gap = segmentDistance(arm.a, arm.b, sphere->centre, sphere->centre) - arm.radius - sphere->radius;
+          gap = segmentDistance(arm.a, arm.b, sphere->centre, sphere->centre) - arm.radius -
+                sphere->radius;
         } else {
           // Some point of a 21³ grid over the box within the radius of the axis (the grid is at
           // most 13 mm coarse).
@@ -176,9 +189,10 @@ TEST(RobotCollision, SelfCollisionsAreFoundAndReal) {
           for (int ix = -10; ix <= 10; ++ix)
             for (int iy = -10; iy <= 10; ++iy)
               for (int iz = -10; iz <= 10; ++iz) {
-                const Eigen::Vector3d p = box.world_T_box * Eigen::Vector3d(box.half_extents.x() * ix / 10.0,
-                                                                             box.half_extents.y() * iy / 10.0,
-                                                                             box.half_extents.z() * iz / 10.0);
+                const Eigen::Vector3d p =
+                    box.world_T_box * Eigen::Vector3d(box.half_extents.x() * ix / 10.0,
+                                                      box.half_extents.y() * iy / 10.0,
+                                                      box.half_extents.z() * iz / 10.0);
                 gap = std::min(gap, segmentDistance(arm.a, arm.b, p, p) - arm.radius - 0.01);
               }
         }
@@ -197,12 +211,13 @@ TEST(RobotCollision, ShapesOverlapMatchesTheDistances) {
   box.world_T_box.translation() = Eigen::Vector3d(0.5, 0.0, 0.35);
   box.half_extents = Eigen::Vector3d(0.1, 0.1, 0.1);
   EXPECT_TRUE(shapesOverlap(c, box) == false);  // 0.25 − 0.1 = 0.15 above the axis
-  box.world_T_box.translation().z() = 0.19;      // 0.09 above: inside the radius
+  box.world_T_box.translation().z() = 0.19;     // 0.09 above: inside the radius
   EXPECT_TRUE(shapesOverlap(box, c));
   OrientedBox other = box;
   other.world_T_box.translation().x() += 0.19;
   EXPECT_TRUE(shapesOverlap(box, other));
-  other.world_T_box.linear() = Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  other.world_T_box.linear() =
+      Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   other.world_T_box.translation().x() = 0.5 + 0.1 + 0.1 * std::sqrt(2.0) + 0.001;
   EXPECT_FALSE(shapesOverlap(box, other));
 }

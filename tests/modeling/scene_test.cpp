@@ -50,7 +50,8 @@ TEST(Scene, MeshObjectsResolveAgainstTheSceneFileAndTakeTriangleRanges) {
                                        "  - {name: left, file: cams/left.yaml}\n";
   const Scene scene = loadScene(dir / "scene.yaml");
   ASSERT_EQ(scene.objects.size(), 1u);
-  EXPECT_EQ(std::count(scene.objects[0].touchable.begin(), scene.objects[0].touchable.end(), true), 6);
+  EXPECT_EQ(std::count(scene.objects[0].touchable.begin(), scene.objects[0].touchable.end(), true),
+            6);
   EXPECT_FALSE(scene.objects[0].touchable[4]);
   EXPECT_TRUE(scene.objects[0].touchable[11]);
   EXPECT_EQ(scene.cameras.at(0).file, dir / "cams/left.yaml");
@@ -69,29 +70,38 @@ std::string errorOf(const std::string& yaml) {
 
 TEST(Scene, ErrorsNameTheFileTheFieldAndTheLine) {
   EXPECT_EQ(errorOf("support: {plane: {height: 0}}\nobstacle: []\n"),
-            "bad.yaml: obstacle: unknown field (expected one of: robot, support, obstacles, objects, cameras) (line 2, column 1)");
-  EXPECT_THAT(errorOf("objects:\n  - name: a\n    box: {size: [0.1, -0.1, 0.1]}\n"),
-              HasSubstr("bad.yaml: objects[0].box.size[1]: expected a positive size in metres (line 3"));
+            "bad.yaml: obstacle: unknown field (expected one of: robot, support, obstacles, "
+            "objects, cameras) (line 2, column 1)");
+  EXPECT_THAT(
+      errorOf("objects:\n  - name: a\n    box: {size: [0.1, -0.1, 0.1]}\n"),
+      HasSubstr("bad.yaml: objects[0].box.size[1]: expected a positive size in metres (line 3"));
   EXPECT_THAT(errorOf("objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n    mu: -1\n"),
               HasSubstr("objects[0].mu: expected a friction coefficient ≥ 0 (line 4, column 9)"));
-  EXPECT_THAT(errorOf("objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n  - name: A\n    box: {size: [0.1, 0.1, 0.1]}\n"),
+  EXPECT_THAT(errorOf("objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n  - name: A\n    "
+                      "box: {size: [0.1, 0.1, 0.1]}\n"),
               HasSubstr("objects[1].name: the name 'A' is used twice (line 4"));
   EXPECT_THAT(errorOf("objects:\n  - name: a\n    mesh: missing.off\n"),
               HasSubstr("objects[0].mesh: cannot load the mesh: "));
-  EXPECT_THAT(errorOf("objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n    touchable: [[0, 12]]\n"),
-              HasSubstr("objects[0].touchable[0]: expected a range [first, last] of triangle indices with 0 ≤ first ≤ last < 12 (line 4"));
+  EXPECT_THAT(
+      errorOf(
+          "objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n    touchable: [[0, 12]]\n"),
+      HasSubstr("objects[0].touchable[0]: expected a range [first, last] of triangle indices with "
+                "0 ≤ first ≤ last < 12 (line 4"));
   EXPECT_THAT(errorOf("support: {plane: {height: 0}, box: {size: [1, 1, 1]}}\n"),
               HasSubstr("support: expected exactly one of 'plane' (a half-space) or 'box'"));
   EXPECT_THAT(errorOf("obstacles:\n  - name: post\n    cylinder: {radius: 0.1}\n"),
               HasSubstr("obstacles[0].cylinder.length: missing (line 3"));
-  EXPECT_THAT(errorOf("robot: {base: {translation: [0, 0], rpy: [0, 0, 0]}}\n"),
-              HasSubstr("robot.base.translation: expected a sequence of 3 numbers, got 2 entries (line 1"));
+  EXPECT_THAT(
+      errorOf("robot: {base: {translation: [0, 0], rpy: [0, 0, 0]}}\n"),
+      HasSubstr("robot.base.translation: expected a sequence of 3 numbers, got 2 entries (line 1"));
   EXPECT_THAT(errorOf("objects: [\n"), HasSubstr("bad.yaml: invalid YAML"));
   const std::string box = "objects:\n  - name: a\n    box: {size: [0.1, 0.1, 0.1]}\n";
-  EXPECT_THAT(errorOf(box + "    orientation_constraint: {axis: [0, 0, 0], max_angle: 15}\n"),
-              HasSubstr("objects[0].orientation_constraint.axis: expected a non-zero direction (line 4"));
+  EXPECT_THAT(
+      errorOf(box + "    orientation_constraint: {axis: [0, 0, 0], max_angle: 15}\n"),
+      HasSubstr("objects[0].orientation_constraint.axis: expected a non-zero direction (line 4"));
   EXPECT_THAT(errorOf(box + "    orientation_constraint: {axis: [0, 0, 1], max_angle: 0}\n"),
-              HasSubstr("objects[0].orientation_constraint.max_angle: expected an angle in degrees between 0 and 180"));
+              HasSubstr("objects[0].orientation_constraint.max_angle: expected an angle in degrees "
+                        "between 0 and 180"));
   EXPECT_THAT(errorOf(box + "    orientation_constraint: {axis: [0, 0, 1]}\n"),
               HasSubstr("objects[0].orientation_constraint.max_angle: missing"));
 }
@@ -99,16 +109,19 @@ TEST(Scene, ErrorsNameTheFileTheFieldAndTheLine) {
 TEST(Scene, AnOrientationConstraintIsAUnitAxisAndAnAngleInRadians) {
   const Scene scene = parseScene(
       "objects:\n  - name: cup\n    box: {size: [0.1, 0.1, 0.1]}\n"
-      "    orientation_constraint: {axis: [0, 0, 2], max_angle: 15}\n  - name: plate\n    box: {size: [0.1, 0.1, 0.1]}\n",
+      "    orientation_constraint: {axis: [0, 0, 2], max_angle: 15}\n  - name: plate\n    box: "
+      "{size: [0.1, 0.1, 0.1]}\n",
       "cups.yaml", ".");
   ASSERT_TRUE(scene.objects[0].orientation_constraint);
   EXPECT_EQ(scene.objects[0].orientation_constraint->axis, Eigen::Vector3d::UnitZ());
-  EXPECT_NEAR(scene.objects[0].orientation_constraint->max_angle, 15.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_NEAR(scene.objects[0].orientation_constraint->max_angle,
+              15.0 * 3.14159265358979323846 / 180.0, 1e-15);
   EXPECT_FALSE(scene.objects[1].orientation_constraint);
 }
 
 TEST(RobotDescription, CollisionRadiiAreReadAndCheckedStrictly) {
-  const RobotDescription shipped = loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
+  const RobotDescription shipped =
+      loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   ASSERT_EQ(shipped.link_radii.size(), 6u);
   EXPECT_DOUBLE_EQ(shipped.link_radii[1], 0.075);
   const fs::path dir = test::scratchDir("robot_collision");
@@ -124,7 +137,8 @@ TEST(RobotDescription, CollisionRadiiAreReadAndCheckedStrictly) {
     loadRobotDescription(dir / "robot.yaml");
     FAIL() << "a zero radius was accepted";
   } catch (const RobotDescriptionError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("robot.yaml: collision.link_radii[0]: expected a positive radius in metres, got '0.0' (line"));
+    EXPECT_THAT(e.what(), HasSubstr("robot.yaml: collision.link_radii[0]: expected a positive "
+                                    "radius in metres, got '0.0' (line"));
   }
 }
 

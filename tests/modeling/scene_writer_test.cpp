@@ -12,14 +12,17 @@
 namespace srps::modeling {
 namespace {
 
-void expectSamePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const std::string& what) {
+void expectSamePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                    const std::string& what) {
   EXPECT_LT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 1e-12) << what;
 }
 
 // Every field loadScene fills, compared between the scene written and the scene read back.
 void expectSameScene(const Scene& a, const Scene& b) {
-  EXPECT_EQ(std::filesystem::weakly_canonical(a.robot_file), std::filesystem::weakly_canonical(b.robot_file));
-  EXPECT_EQ(std::filesystem::weakly_canonical(a.hand_file), std::filesystem::weakly_canonical(b.hand_file));
+  EXPECT_EQ(std::filesystem::weakly_canonical(a.robot_file),
+            std::filesystem::weakly_canonical(b.robot_file));
+  EXPECT_EQ(std::filesystem::weakly_canonical(a.hand_file),
+            std::filesystem::weakly_canonical(b.hand_file));
   expectSamePose(a.world_T_base, b.world_T_base, "robot base");
   ASSERT_EQ(a.support.has_value(), b.support.has_value());
   if (a.support) {
@@ -36,9 +39,11 @@ void expectSameScene(const Scene& a, const Scene& b) {
     ASSERT_EQ(x.shape.index(), y.shape.index()) << x.name;
     if (const auto* box = std::get_if<OrientedBox>(&x.shape)) {
       expectSamePose(box->world_T_box, std::get<OrientedBox>(y.shape).world_T_box, x.name);
-      EXPECT_LT((box->half_extents - std::get<OrientedBox>(y.shape).half_extents).norm(), 1e-15) << x.name;
+      EXPECT_LT((box->half_extents - std::get<OrientedBox>(y.shape).half_extents).norm(), 1e-15)
+          << x.name;
     } else if (const auto* cylinder = std::get_if<Cylinder>(&x.shape)) {
-      expectSamePose(cylinder->world_T_cylinder, std::get<Cylinder>(y.shape).world_T_cylinder, x.name);
+      expectSamePose(cylinder->world_T_cylinder, std::get<Cylinder>(y.shape).world_T_cylinder,
+                     x.name);
       EXPECT_EQ(cylinder->radius, std::get<Cylinder>(y.shape).radius);
       EXPECT_EQ(cylinder->length, std::get<Cylinder>(y.shape).length);
     } else {
@@ -70,7 +75,8 @@ void expectSameScene(const Scene& a, const Scene& b) {
   ASSERT_EQ(a.cameras.size(), b.cameras.size());
   for (std::size_t i = 0; i < a.cameras.size(); ++i) {
     EXPECT_EQ(a.cameras[i].name, b.cameras[i].name);
-    EXPECT_EQ(std::filesystem::weakly_canonical(a.cameras[i].file), std::filesystem::weakly_canonical(b.cameras[i].file));
+    EXPECT_EQ(std::filesystem::weakly_canonical(a.cameras[i].file),
+              std::filesystem::weakly_canonical(b.cameras[i].file));
   }
 }
 
@@ -93,7 +99,8 @@ TEST(SceneWriter, EveryKindOfBodyAndObjectFieldReadsBackAsItself) {
   scene.support = floor;
   Cylinder post;
   post.world_T_cylinder.translation() = Eigen::Vector3d(0.4, 0.3, -0.1);
-  post.world_T_cylinder.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  post.world_T_cylinder.linear() =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   post.radius = 0.0125;
   post.length = 0.3;
   scene.obstacles.push_back({"post", post});
@@ -103,11 +110,13 @@ TEST(SceneWriter, EveryKindOfBodyAndObjectFieldReadsBackAsItself) {
   SceneObject& block = scene.objects.front();
   block.touchable.assign(block.touchable.size(), false);
   block.touchable[2] = block.touchable[3] = block.touchable[7] = true;
-  block.orientation_constraint = OrientationConstraint{Eigen::Vector3d(0, 0.6, 0.8), 12.5 * std::numbers::pi / 180.0};
+  block.orientation_constraint =
+      OrientationConstraint{Eigen::Vector3d(0, 0.6, 0.8), 12.5 * std::numbers::pi / 180.0};
   block.centre_of_gravity = Eigen::Vector3d(0.001, -0.002, 0.0371);
   scene.cameras.push_back({"left", std::string(SRPS_SOURCE_DIR) + "/data/scenes/table_block.yaml"});
 
-  const std::filesystem::path file = test::scratchDir("scene-writer-kinds") / "nested" / "cell.yaml";
+  const std::filesystem::path file =
+      test::scratchDir("scene-writer-kinds") / "nested" / "cell.yaml";
   std::filesystem::create_directories(file.parent_path());
   saveScene(scene, file);
   expectSameScene(scene, loadScene(file));

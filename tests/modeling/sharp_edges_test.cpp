@@ -19,7 +19,8 @@ TEST(SharpEdges, CubeCreasesAndTheirDistances) {
   EXPECT_EQ(edges.size(), 12u);
   EXPECT_NEAR(edges.distanceToNearest({0.5, 0.5, 1.0}, 2.0), 0.5, 1e-15);  // face centre
   EXPECT_NEAR(edges.distanceToNearest({0.9, 0.5, 1.0}, 2.0), 0.1, 1e-15);
-  EXPECT_NEAR(edges.distanceToNearest({0.5, 0.5, 1.0}, 0.2), 0.2, 0.0);  // nothing nearer than the limit
+  EXPECT_NEAR(edges.distanceToNearest({0.5, 0.5, 1.0}, 0.2), 0.2,
+              0.0);  // nothing nearer than the limit
   // Against the analytic distance to the cube's edges at random points on its faces.
   std::mt19937 random(3u);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -40,10 +41,13 @@ TEST(SharpEdges, AnyNearerThanAgreesWithTheAnalyticDistance) {
     for (int i = 0; i < 500; ++i) {
       const double x = u(random), y = u(random);
       const double expected = std::min({x, y, 1.0 - x, 1.0 - y});
-      EXPECT_EQ(edges.anyNearerThan({x, y, 1.0}, 0.1), expected < 0.1) << x << " " << y << " cell " << cell;
+      EXPECT_EQ(edges.anyNearerThan({x, y, 1.0}, 0.1), expected < 0.1)
+          << x << " " << y << " cell " << cell;
     }
-    EXPECT_FALSE(edges.anyNearerThan({0.5, 0.5, 0.5}, 0.45));  // the cube's centre, 0.707 from every edge
-    EXPECT_TRUE(edges.anyNearerThan({-0.05, -0.05, 0.5}, 0.08));  // outside, next to a vertical crease
+    EXPECT_FALSE(
+        edges.anyNearerThan({0.5, 0.5, 0.5}, 0.45));  // the cube's centre, 0.707 from every edge
+    EXPECT_TRUE(
+        edges.anyNearerThan({-0.05, -0.05, 0.5}, 0.08));  // outside, next to a vertical crease
     // Far outside the cells that hold edges (the occupancy flags' box), on every side.
     EXPECT_FALSE(edges.anyNearerThan({3.0, 3.0, 3.0}, 0.1));
     EXPECT_FALSE(edges.anyNearerThan({-2.0, 0.5, 0.5}, 0.1));

@@ -1,6 +1,6 @@
+#include "modeling/geometry/surface_samples.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
-#include "modeling/geometry/surface_samples.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,8 @@ TEST(SurfaceSamples, CountAndSpreadFollowTheArea) {
 
 TEST(SurfaceSamples, SameSeedSameSamplesAndBoundsAreChecked) {
   const modeling::Mesh cube = modeling::makeBox({0, 0, 0}, {0.1, 0.1, 0.1});
-  const auto a = modeling::sampleSurface(cube, 0.005, 3), b = modeling::sampleSurface(cube, 0.005, 3),
+  const auto a = modeling::sampleSurface(cube, 0.005, 3),
+             b = modeling::sampleSurface(cube, 0.005, 3),
              c = modeling::sampleSurface(cube, 0.005, 4);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].point, b[i].point);

@@ -75,7 +75,8 @@ TEST(InterpolatedNormal, AtAVertexIsThatVertexNormalsDirection) {
       bary[k] = 1.0;
       const Eigen::Vector3d s = interpolatedNormal(sphere, normals, static_cast<int>(t), bary);
       EXPECT_NEAR(s.norm(), 1.0, 1e-15);
-      EXPECT_TRUE(s.isApprox(normals[static_cast<std::size_t>(sphere.triangles[t][k])].normalized(), 1e-14));
+      EXPECT_TRUE(s.isApprox(normals[static_cast<std::size_t>(sphere.triangles[t][k])].normalized(),
+                             1e-14));
     }
 }
 
@@ -89,7 +90,8 @@ TEST(InterpolatedNormal, OnAFlatPatchEqualsTheFaceNormal) {
   for (int i = 0; i < 100; ++i) {
     double a = u(rng), b = u(rng);
     if (a + b > 1) a = 1 - a, b = 1 - b;
-    const Eigen::Vector3d s = interpolatedNormal(fan, normals, i % 4, Eigen::Vector3d(1 - a - b, a, b));
+    const Eigen::Vector3d s =
+        interpolatedNormal(fan, normals, i % 4, Eigen::Vector3d(1 - a - b, a, b));
     EXPECT_TRUE(s.isApprox(Eigen::Vector3d::UnitZ(), 1e-15));
   }
 }
@@ -103,11 +105,14 @@ TEST(InterpolatedNormal, MatchesThePapersDistanceWeights) {
     double a = u(rng), b = u(rng);
     if (a + b > 0.95) a *= 0.5, b *= 0.5;
     const Eigen::Vector3d bary(1 - a - b, a, b);
-    const Eigen::Vector3d corner[3] = {sphere.corner(t, 0), sphere.corner(t, 1), sphere.corner(t, 2)};
-    const Eigen::Vector3d normal[3] = {normals[sphere.triangles[t][0]], normals[sphere.triangles[t][1]],
+    const Eigen::Vector3d corner[3] = {sphere.corner(t, 0), sphere.corner(t, 1),
+                                       sphere.corner(t, 2)};
+    const Eigen::Vector3d normal[3] = {normals[sphere.triangles[t][0]],
+                                       normals[sphere.triangles[t][1]],
                                        normals[sphere.triangles[t][2]]};
     const Eigen::Vector3d x = bary[0] * corner[0] + bary[1] * corner[1] + bary[2] * corner[2];
-    EXPECT_TRUE(interpolatedNormal(sphere, normals, static_cast<int>(t), bary).isApprox(paperNormal(corner, normal, x), 1e-10))
+    EXPECT_TRUE(interpolatedNormal(sphere, normals, static_cast<int>(t), bary)
+                    .isApprox(paperNormal(corner, normal, x), 1e-10))
         << "triangle " << t;
   }
 }
@@ -119,7 +124,9 @@ TEST(CreasedCornerNormals, OnABoxEveryFaceKeepsItsOwnNormal) {
   std::uniform_real_distribution<double> u(0.0, 0.5);
   for (std::size_t t = 0; t < box.triangles.size(); ++t) {
     const Eigen::Vector3d bary(u(rng), u(rng), 0.0);
-    const Eigen::Vector3d s = interpolatedNormal(box, corners, static_cast<int>(t), Eigen::Vector3d(bary[0], bary[1], 1 - bary[0] - bary[1]));
+    const Eigen::Vector3d s =
+        interpolatedNormal(box, corners, static_cast<int>(t),
+                           Eigen::Vector3d(bary[0], bary[1], 1 - bary[0] - bary[1]));
     EXPECT_TRUE(s.isApprox(box.areaNormal(t).normalized(), 1e-14)) << "triangle " << t;
   }
 }
@@ -130,7 +137,8 @@ TEST(CreasedCornerNormals, WithNoCreaseAreThePapersVertexNormals) {
   const CornerNormals corners = creasedCornerNormals(box, std::numbers::pi);
   for (std::size_t t = 0; t < box.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      EXPECT_TRUE(corners[t][static_cast<std::size_t>(k)].isApprox(vertex_normals[static_cast<std::size_t>(box.triangles[t][k])]));
+      EXPECT_TRUE(corners[t][static_cast<std::size_t>(k)].isApprox(
+          vertex_normals[static_cast<std::size_t>(box.triangles[t][k])]));
 }
 
 TEST(InterpolatedNormal, RejectsATriangleOutsideTheMesh) {

@@ -23,7 +23,8 @@ ColorImage scene(const cv::Mat& object, std::uint64_t seed) {
       const double base = is_object ? 45 : 205;
       cv::Vec3b& p = image.at<cv::Vec3b>(y, x);
       for (int c = 0; c < 3; ++c)
-        p[c] = cv::saturate_cast<std::uint8_t>(base + (is_object ? 8 * (c == 1) : -4 * c) + noise(random));
+        p[c] = cv::saturate_cast<std::uint8_t>(base + (is_object ? 8 * (c == 1) : -4 * c) +
+                                               noise(random));
     }
   cv::Mat veins(object.size(), CV_8U, cv::Scalar(0));
   cv::line(veins, {0, 40}, {object.cols, 260}, cv::Scalar(255), 2);
@@ -49,7 +50,7 @@ TEST(BackdropClearing, ClearsTheHoleAndTheLooseEdgeOfARing) {
   const BackdropClearing cleared = clearBackdrop(toMask(contour), photo);
   EXPECT_LT(iou(toMask(contour), ring), 0.85);
   EXPECT_GT(iou(cleared.mask, ring), 0.975);
-  EXPECT_FALSE(cleared.mask.at(200, 200));  // the hole
+  EXPECT_FALSE(cleared.mask.at(200, 200));       // the hole
   EXPECT_FALSE(cleared.mask.at(200, 200 + 94));  // the loose edge
   EXPECT_TRUE(cleared.mask.at(200, 200 + 60));   // the ring itself
   // Only pixels of the contour are cleared, and about the hole and the band's area.

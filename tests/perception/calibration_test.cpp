@@ -35,22 +35,25 @@ bool sampleImagesPresent() {
   return fs::exists(kOpenCvData / "left_intrinsics.yml");
 }
 
-#define REQUIRE_SAMPLE_IMAGES()                                                                             \
-  do {                                                                                                      \
-    if (!sampleImagesPresent())                                                                             \
-      GTEST_SKIP() << "OpenCV's chessboard images (opencv-doc, left01..14.jpg) not found; install them with " \
-                      "scripts/install-deps.sh";                                                            \
+#define REQUIRE_SAMPLE_IMAGES()                                                             \
+  do {                                                                                      \
+    if (!sampleImagesPresent())                                                             \
+      GTEST_SKIP() << "OpenCV's chessboard images (opencv-doc, left01..14.jpg) not found; " \
+                      "install them with "                                                  \
+                      "scripts/install-deps.sh";                                            \
   } while (0)
 
 using test::fromMat;
 
 cv::Mat toMat(const ColorImage& image) {
-  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data())).clone();
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data()))
+      .clone();
 }
 
 Eigen::Isometry3d pose(const Eigen::Vector3d& rpy, const Eigen::Vector3d& t) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+  p.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   p.translation() = t;
@@ -68,11 +71,12 @@ Eigen::Vector3d boardCentre(const CalibrationBoard& board) {
 
 // A view of the board image through the pinhole K [r1 r2 t] (an independent homography), rendered
 // at 4× resolution and area-averaged down so that the edges are anti-aliased like a real photo.
-cv::Mat syntheticView(const BoardImage& board_image, const Eigen::Matrix3d& K, const Eigen::Isometry3d& camera_T_board,
-                      int width, int height) {
+cv::Mat syntheticView(const BoardImage& board_image, const Eigen::Matrix3d& K,
+                      const Eigen::Isometry3d& camera_T_board, int width, int height) {
   constexpr int kSuper = 4;
   Eigen::Matrix3d plane;
-  plane << camera_T_board.linear().col(0), camera_T_board.linear().col(1), camera_T_board.translation();
+  plane << camera_T_board.linear().col(0), camera_T_board.linear().col(1),
+      camera_T_board.translation();
   Eigen::Matrix3d super;  // pixel centres: x_fine = 4 x + 1.5
   super << kSuper, 0, (kSuper - 1) / 2.0, 0, kSuper, (kSuper - 1) / 2.0, 0, 0, 1;
   const Eigen::Matrix3d H = super * K * plane * board_image.pixel_T_board.inverse();
@@ -80,8 +84,8 @@ cv::Mat syntheticView(const BoardImage& board_image, const Eigen::Matrix3d& K, c
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) Hm.at<double>(r, c) = H(r, c);
   cv::Mat fine, out;
-  cv::warpPerspective(toMat(board_image.image), fine, Hm, cv::Size(width * kSuper, height * kSuper), cv::INTER_LINEAR,
-                      cv::BORDER_CONSTANT, cv::Scalar(150, 150, 150));
+  cv::warpPerspective(toMat(board_image.image), fine, Hm, cv::Size(width * kSuper, height * kSuper),
+                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(150, 150, 150));
   cv::resize(fine, out, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   return out;
 }
@@ -90,10 +94,12 @@ std::vector<Eigen::Isometry3d> ringOfViews(const CalibrationBoard& board, double
   const Eigen::Isometry3d centre_T_board = pose({0, 0, 0}, -boardCentre(board));
   std::vector<Eigen::Isometry3d> views;
   const double a = 0.45;
-  for (const Eigen::Vector3d& rpy : {Eigen::Vector3d(a, 0, 0.05), Eigen::Vector3d(-a, 0, -0.1), Eigen::Vector3d(0, a, 0.1),
-                                    Eigen::Vector3d(0, -a, 0), Eigen::Vector3d(a * 0.7, a * 0.7, 0.2),
-                                    Eigen::Vector3d(-a * 0.7, a * 0.7, -0.2)})
-    views.push_back(pose({0, 0, 0}, {0.01, -0.005, distance}) * pose(rpy, Eigen::Vector3d::Zero()) * centre_T_board);
+  for (const Eigen::Vector3d& rpy :
+       {Eigen::Vector3d(a, 0, 0.05), Eigen::Vector3d(-a, 0, -0.1), Eigen::Vector3d(0, a, 0.1),
+        Eigen::Vector3d(0, -a, 0), Eigen::Vector3d(a * 0.7, a * 0.7, 0.2),
+        Eigen::Vector3d(-a * 0.7, a * 0.7, -0.2)})
+    views.push_back(pose({0, 0, 0}, {0.01, -0.005, distance}) * pose(rpy, Eigen::Vector3d::Zero()) *
+                    centre_T_board);
   return views;
 }
 
@@ -104,7 +110,8 @@ TEST(Calibration, OpenCvSampleMatchesItsPublishedIntrinsics) {
   cv::Mat K_ref;
   reference["camera_matrix"] >> K_ref;
   const double rms_ref = static_cast<double>(reference["avg_reprojection_error"]);
-  const double fx_ref = K_ref.at<double>(0, 0), cx_ref = K_ref.at<double>(0, 2), cy_ref = K_ref.at<double>(1, 2);
+  const double fx_ref = K_ref.at<double>(0, 0), cx_ref = K_ref.at<double>(0, 2),
+               cy_ref = K_ref.at<double>(1, 2);
 
   CalibrationBoard board;  // 9x6 inner corners, 25 mm
   const CalibrationResult result = calibrateIntrinsics(sampleImages(), board);
@@ -155,14 +162,17 @@ TEST(Calibration, SyntheticChessboardGivesTheTrueCamera) {
   std::vector<DetectedView> views;
   const auto poses = ringOfViews(board, 0.55);
   for (std::size_t v = 0; v < poses.size(); ++v) {
-    const auto detection = detectBoard(fromMat(syntheticView(board_image, K, poses[v], 640, 480)), board);
+    const auto detection =
+        detectBoard(fromMat(syntheticView(board_image, K, poses[v], 640, 480)), board);
     ASSERT_TRUE(detection) << "view " << v;
     ASSERT_EQ(detection->ids.size(), 40u);
     // Independent check of every corner against the pinhole projection of the board: 8x5 inner
     // corners (9x6 squares) are told apart from a half turn by the colour of the corner squares.
     for (std::size_t i = 0; i < detection->ids.size(); ++i) {
-      const Eigen::Vector2d truth = (K * (poses[v] * board.corner(detection->ids[i]))).hnormalized();
-      EXPECT_LT((detection->image_points[i] - truth).norm(), 0.3) << "view " << v << " corner " << i;
+      const Eigen::Vector2d truth =
+          (K * (poses[v] * board.corner(detection->ids[i]))).hnormalized();
+      EXPECT_LT((detection->image_points[i] - truth).norm(), 0.3)
+          << "view " << v << " corner " << i;
     }
     // The same view turned by half a turn in the image is found in the same board order.
     const cv::Mat turned = [&] {
@@ -174,7 +184,8 @@ TEST(Calibration, SyntheticChessboardGivesTheTrueCamera) {
     ASSERT_TRUE(again);
     for (std::size_t i = 0; i < again->ids.size(); ++i) {
       const Eigen::Vector2d truth = (K * (poses[v] * board.corner(again->ids[i]))).hnormalized();
-      EXPECT_LT((Eigen::Vector2d(639, 479) - again->image_points[i] - truth).norm(), 0.3) << "turned view " << v;
+      EXPECT_LT((Eigen::Vector2d(639, 479) - again->image_points[i] - truth).norm(), 0.3)
+          << "turned view " << v;
     }
     views.push_back({"view" + std::to_string(v), *detection});
   }
@@ -204,13 +215,17 @@ TEST(Calibration, SyntheticCharucoBoardGivesTheTrueCamera) {
   std::vector<DetectedView> views;
   const auto poses = ringOfViews(board, 0.5);
   for (std::size_t v = 0; v < poses.size(); ++v) {
-    const auto detection = detectBoard(fromMat(syntheticView(board_image, K, poses[v], 640, 480)), board);
+    const auto detection =
+        detectBoard(fromMat(syntheticView(board_image, K, poses[v], 640, 480)), board);
     ASSERT_TRUE(detection) << "view " << v;
     EXPECT_GE(detection->ids.size(), 16u) << "view " << v;
     // ChArUco corners carry their identity: each must sit on its own projected corner.
     for (std::size_t i = 0; i < detection->ids.size(); ++i) {
-      const Eigen::Vector2d truth = (K * (poses[v] * board.corner(detection->ids[i]))).hnormalized();
-      EXPECT_LT((detection->image_points[i] - truth).norm(), 0.5) << "view " << v << " corner " << detection->ids[i] << " d " << (detection->image_points[i] - truth).transpose();
+      const Eigen::Vector2d truth =
+          (K * (poses[v] * board.corner(detection->ids[i]))).hnormalized();
+      EXPECT_LT((detection->image_points[i] - truth).norm(), 0.5)
+          << "view " << v << " corner " << detection->ids[i] << " d "
+          << (detection->image_points[i] - truth).transpose();
     }
     views.push_back({"view" + std::to_string(v), *detection});
   }
@@ -225,7 +240,8 @@ TEST(Calibration, SyntheticCharucoBoardGivesTheTrueCamera) {
   EXPECT_NEAR(result.camera.K(1, 2), 238, 3.0);
   // Each view's board pose is recovered too.
   for (std::size_t v = 0; v < poses.size(); ++v) {
-    EXPECT_LT((result.views[v].camera_T_board.translation() - poses[v].translation()).norm(), 0.005) << v;
+    EXPECT_LT((result.views[v].camera_T_board.translation() - poses[v].translation()).norm(), 0.005)
+        << v;
     EXPECT_LT(rotationAngle(result.views[v].camera_T_board.linear(), poses[v].linear()), 0.01) << v;
   }
 }
@@ -238,8 +254,9 @@ TEST(Calibration, PnpRecoversAKnownPose) {
   camera.height = 480;
   CalibrationBoard board;
   const Eigen::Isometry3d world_T_board = pose({0.1, -0.2, 0.7}, {0.4, -0.1, 0.02});
-  const Eigen::Isometry3d camera_T_board =
-      pose({0, 0, 0}, {0.02, 0.01, 0.5}) * pose({0.35, -0.25, 0.3}, Eigen::Vector3d::Zero()) * pose({0, 0, 0}, -boardCentre(board));
+  const Eigen::Isometry3d camera_T_board = pose({0, 0, 0}, {0.02, 0.01, 0.5}) *
+                                           pose({0.35, -0.25, 0.3}, Eigen::Vector3d::Zero()) *
+                                           pose({0, 0, 0}, -boardCentre(board));
   const Eigen::Isometry3d world_T_camera = world_T_board * camera_T_board.inverse();
 
   // Project the board with OpenCV, independently of our camera model.
@@ -301,8 +318,10 @@ TEST(Calibration, ExtrinsicsFromASyntheticImage) {
   const Eigen::Isometry3d camera_T_board = ringOfViews(board, 0.6)[2];
   const Eigen::Isometry3d world_T_camera = world_T_board * camera_T_board.inverse();
   const fs::path scratch = test::scratchDir("calibration_extrinsics");
-  cv::imwrite((scratch / "board.png").string(), syntheticView(board_image, camera.K, camera_T_board, 640, 480));
-  const ExtrinsicResult result = calibrateExtrinsics(camera, scratch / "board.png", board, world_T_board);
+  cv::imwrite((scratch / "board.png").string(),
+              syntheticView(board_image, camera.K, camera_T_board, 640, 480));
+  const ExtrinsicResult result =
+      calibrateExtrinsics(camera, scratch / "board.png", board, world_T_board);
   EXPECT_LT((result.world_T_camera.translation() - world_T_camera.translation()).norm(), 2e-3);
   EXPECT_LT(rotationAngle(result.world_T_camera.linear(), world_T_camera.linear()), 5e-3);
   EXPECT_LT(result.rms_px, 0.3);
@@ -327,7 +346,8 @@ TEST(Calibration, BadInputsNameTheFile) {
   EXPECT_NE(message.find("not found"), std::string::npos) << message;
 
   // No board in any image: every file is listed with its reason.
-  const fs::path blank = scratch / "blank.png", noise = scratch / "noise.png", text = scratch / "text.png";
+  const fs::path blank = scratch / "blank.png", noise = scratch / "noise.png",
+                 text = scratch / "text.png";
   cv::imwrite(blank.string(), cv::Mat(120, 160, CV_8UC3, cv::Scalar(200, 200, 200)));
   cv::Mat random(120, 160, CV_8UC3);
   cv::RNG(3).fill(random, cv::RNG::UNIFORM, 0, 255);
@@ -342,7 +362,8 @@ TEST(Calibration, BadInputsNameTheFile) {
   // Nonsense boards are refused before any image is read.
   CalibrationBoard tiny;
   tiny.columns = 1;
-  EXPECT_NE(errorOf([&] { calibrateIntrinsics({blank}, tiny); }).find("at least 2x2"), std::string::npos);
+  EXPECT_NE(errorOf([&] { calibrateIntrinsics({blank}, tiny); }).find("at least 2x2"),
+            std::string::npos);
   CalibrationBoard flat;
   flat.square = 0;
   EXPECT_NE(errorOf([&] { validateBoard(flat); }).find("square size"), std::string::npos);
@@ -352,7 +373,8 @@ TEST(Calibration, BadInputsNameTheFile) {
   EXPECT_NE(errorOf([&] { validateBoard(charuco); }).find("marker size"), std::string::npos);
   charuco.marker = 0.02;
   charuco.dictionary = "5X5_7";
-  EXPECT_NE(errorOf([&] { validateBoard(charuco); }).find("unknown ArUco dictionary '5X5_7'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { validateBoard(charuco); }).find("unknown ArUco dictionary '5X5_7'"),
+            std::string::npos);
   charuco.dictionary = "4x4_50";
   charuco.columns = 12;
   charuco.rows = 12;  // 72 markers, the dictionary has 50
@@ -367,19 +389,22 @@ TEST(Calibration, BadInputsNameTheFile) {
   camera.K << 150, 0, 80, 0, 150, 60, 0, 0, 1;
   camera.width = 160;
   camera.height = 120;
-  message = errorOf([&] { calibrateExtrinsics(camera, blank, board, Eigen::Isometry3d::Identity()); });
+  message =
+      errorOf([&] { calibrateExtrinsics(camera, blank, board, Eigen::Isometry3d::Identity()); });
   EXPECT_NE(message.find(blank.string() + ": board not found"), std::string::npos) << message;
   BoardDetection three;
   three.ids = {0, 1, 2};
   three.image_points.assign(3, Eigen::Vector2d(1, 1));
-  EXPECT_NE(errorOf([&] { calibrateExtrinsics(camera, three, board, Eigen::Isometry3d::Identity()); })
-                .find("at least 4"),
+  EXPECT_NE(errorOf([&] {
+              calibrateExtrinsics(camera, three, board, Eigen::Isometry3d::Identity());
+            }).find("at least 4"),
             std::string::npos);
   BoardDetection out_of_range;
   out_of_range.ids = {0, 1, 2, 54};
   out_of_range.image_points.assign(4, Eigen::Vector2d(1, 1));
-  EXPECT_NE(errorOf([&] { calibrateExtrinsics(camera, out_of_range, board, Eigen::Isometry3d::Identity()); })
-                .find("corner id 54"),
+  EXPECT_NE(errorOf([&] {
+              calibrateExtrinsics(camera, out_of_range, board, Eigen::Isometry3d::Identity());
+            }).find("corner id 54"),
             std::string::npos);
   fs::remove_all(scratch);
 }
@@ -409,7 +434,8 @@ TEST(Calibration, WrongBoardSizeOnTheSampleIsRejectedPerFile) {
   EXPECT_EQ(result.rejected[0].image, scratch / "broken.jpg");
   EXPECT_EQ(result.rejected[0].reason, "cannot read image");
   EXPECT_EQ(result.rejected[1].image, scratch / "small.png");
-  EXPECT_NE(result.rejected[1].reason.find("320x240"), std::string::npos) << result.rejected[1].reason;
+  EXPECT_NE(result.rejected[1].reason.find("320x240"), std::string::npos)
+      << result.rejected[1].reason;
   fs::remove_all(scratch);
 }
 

@@ -31,7 +31,8 @@ Camera sampleCamera(std::mt19937& rng) {
   K(1, 1) = 800 + 200 * u(rng);
   K(0, 2) = 320 + 20 * u(rng);
   K(1, 2) = 240 + 20 * u(rng);
-  Camera camera = cameraFromKRt(K, randomRotation(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)), 640, 480);
+  Camera camera =
+      cameraFromKRt(K, randomRotation(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)), 640, 480);
   camera.distortion << 0.1 * u(rng), 0.05 * u(rng), 0.002 * u(rng), 0.002 * u(rng), 0.01 * u(rng);
   return camera;
 }
@@ -62,7 +63,8 @@ TEST(Camera, ProjectionMatchesOpenCvProjectPointsWithDistortion) {
     std::vector<Eigen::Vector3d> eigen_points;
     for (int i = 0; i < 20; ++i) {
       eigen_points.push_back(pointInFront(camera, rng));
-      points.emplace_back(eigen_points.back().x(), eigen_points.back().y(), eigen_points.back().z());
+      points.emplace_back(eigen_points.back().x(), eigen_points.back().y(),
+                          eigen_points.back().z());
     }
     std::vector<cv::Point2d> distorted, ideal;
     cv::projectPoints(points, rvec, tvec, toCv(camera.K), toCv(camera.distortion), distorted);
@@ -134,8 +136,9 @@ TEST(Camera, DecompositionMatchesOpenCvDecomposeProjectionMatrix) {
     refR = d_signs.asDiagonal() * refR;
     if (refR.determinant() < 0) refR = -refR;
     refK /= refK(2, 2);
-    const Eigen::Vector3d refC = Eigen::Vector3d(cvC.at<double>(0), cvC.at<double>(1), cvC.at<double>(2)) /
-                                 cvC.at<double>(3);
+    const Eigen::Vector3d refC =
+        Eigen::Vector3d(cvC.at<double>(0), cvC.at<double>(1), cvC.at<double>(2)) /
+        cvC.at<double>(3);
 
     EXPECT_LT((d.K - K).norm() / K.norm(), 1e-9) << "trial " << trial;
     EXPECT_LT((d.R - R).norm(), 1e-9) << "trial " << trial;
@@ -176,26 +179,32 @@ TEST(Camera, InconsistentCamerasAreRefusedWithTheReason) {
 
   Eigen::Matrix3d scaled = I;
   scaled(0, 0) = 1.001;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(K, scaled, t, 640, 480); }).find("R is not a rotation"), std::string::npos);
+  EXPECT_NE(errorOf([&] { cameraFromKRt(K, scaled, t, 640, 480); }).find("R is not a rotation"),
+            std::string::npos);
   const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
-  EXPECT_NE(errorOf([&] { cameraFromKRt(K, reflection, t, 640, 480); }).find("det R = -1"), std::string::npos);
+  EXPECT_NE(errorOf([&] { cameraFromKRt(K, reflection, t, 640, 480); }).find("det R = -1"),
+            std::string::npos);
 
   Eigen::Matrix3d skewed = K;
   skewed(0, 1) = 0.5;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(skewed, I, t, 640, 480); }).find("skew"), std::string::npos);
+  EXPECT_NE(errorOf([&] { cameraFromKRt(skewed, I, t, 640, 480); }).find("skew"),
+            std::string::npos);
   CameraCheck allow;
   allow.allow_skew = true;
   EXPECT_NO_THROW(cameraFromKRt(skewed, I, t, 640, 480, allow));
 
   Eigen::Matrix3d negative = K;
   negative(1, 1) = -810;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(negative, I, t, 640, 480); }).find("non-positive focal length"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { cameraFromKRt(negative, I, t, 640, 480); }).find("non-positive focal length"),
+      std::string::npos);
   Eigen::Matrix3d nan = K;
   nan(0, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(errorOf([&] { cameraFromKRt(nan, I, t, 640, 480); }).find("non-finite"), std::string::npos);
+  EXPECT_NE(errorOf([&] { cameraFromKRt(nan, I, t, 640, 480); }).find("non-finite"),
+            std::string::npos);
   Eigen::Matrix3d unnormalised = 2 * K;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(unnormalised, I, t, 640, 480); }).find("K(2,2)"), std::string::npos);
+  EXPECT_NE(errorOf([&] { cameraFromKRt(unnormalised, I, t, 640, 480); }).find("K(2,2)"),
+            std::string::npos);
   EXPECT_NE(errorOf([&] { cameraFromKRt(K, I, t, 0, 480); }).find("image size"), std::string::npos);
 
   Camera camera = cameraFromKRt(K, I, t, 640, 480);
@@ -248,7 +257,8 @@ TEST(CameraYaml, APoseNobodyMeasuredIsNeitherWrittenNorAssumed) {
     loadCameraYaml(file);
     ADD_FAILURE() << "a camera without a pose was placed at the world origin";
   } catch (const CameraFileError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": no 'world_T_camera'", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": no 'world_T_camera'", 0), 0u)
+        << e.what();
   }
   saveCameraYaml(camera, file);
   EXPECT_TRUE(readCameraYaml(file).has_pose);
@@ -262,7 +272,8 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
     return dir / name;
   };
   const std::string good_K =
-      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 320., 0., 800., 240., "
+      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., "
+      "320., 0., 800., 240., "
       "0., 0., 1. ]\n";
   const auto expectError = [&](const fs::path& file, const std::string& needle) {
     try {
@@ -275,31 +286,42 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
     }
   };
   expectError(dir / "absent.yaml", "cannot open");
-  expectError(write("no_k.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"), "missing 'camera_matrix'");
+  expectError(write("no_k.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"),
+              "missing 'camera_matrix'");
   expectError(write("no_size.yaml", "%YAML:1.0\n" + good_K), "missing 'image_width'");
   expectError(write("garbage.yaml", "%YAML:1.0\nimage_width: [1, 2\n"), "cannot parse");
-  expectError(write("skew.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
-                                 "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 3., 320., 0., 800., 240., 0., "
-                                 "0., 1. ]\n"),
-              "skew");
-  expectError(write("pose.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n" + good_K +
-                                     "world_T_camera: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n   data: [ "
-                                     "2., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1. ]\n"),
-              "not a rotation");
+  expectError(
+      write("skew.yaml",
+            "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
+            "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 3., 320., 0., 800., 240., 0., "
+            "0., 1. ]\n"),
+      "skew");
+  expectError(
+      write("pose.yaml",
+            "%YAML:1.0\nimage_width: 640\nimage_height: 480\n" + good_K +
+                "world_T_camera: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n   data: [ "
+                "2., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1. ]\n"),
+      "not a rotation");
   // A matrix size is checked before anything is allocated (found by the camera fuzzer: OpenCV's
   // reader sized a 2 GB buffer from a corrupt `cols`).
-  expectError(write("huge.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n" + good_K +
-                                     "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 200000000\n"
-                                     "   dt: d\n   data: [ 0.1, -0.2, 0., 0., 0. ]\n"),
-              "'distortion_coefficients' is 1x200000000, not a camera's matrix (at most 16 entries)");
-  expectError(write("short.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
-                                  "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 320. ]\n"),
-              "'camera_matrix' has 3 entries in 'data', but rows x cols = 9");
+  expectError(
+      write("huge.yaml",
+            "%YAML:1.0\nimage_width: 640\nimage_height: 480\n" + good_K +
+                "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 200000000\n"
+                "   dt: d\n   data: [ 0.1, -0.2, 0., 0., 0. ]\n"),
+      "'distortion_coefficients' is 1x200000000, not a camera's matrix (at most 16 entries)");
+  expectError(
+      write("short.yaml",
+            "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
+            "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 320. ]\n"),
+      "'camera_matrix' has 3 entries in 'data', but rows x cols = 9");
   // OpenCV's reader throws std::length_error on this one (found by the camera fuzzer).
-  expectError(write("length.yaml", "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: "
-                                   "!!opeicv-matrix\n   rows: 6\n   cols: 3\n   dt: cols: 4\n   dt: d\n   :ata: [ 1., 0., "
-                                   "0.,, 1. ]"),
-              "cannot parse");
+  expectError(
+      write("length.yaml",
+            "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: "
+            "!!opeicv-matrix\n   rows: 6\n   cols: 3\n   dt: cols: 4\n   dt: d\n   :ata: [ 1., 0., "
+            "0.,, 1. ]"),
+      "cannot parse");
   fs::remove_all(dir);
 }
 

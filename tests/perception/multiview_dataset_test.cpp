@@ -1,5 +1,5 @@
-#include "perception/camera_yaml.hpp"
 #include "perception/multiview_dataset.hpp"
+#include "perception/camera_yaml.hpp"
 
 #include "tests/support/test_data.hpp"
 
@@ -29,7 +29,8 @@ struct Box {
   std::vector<Eigen::Vector3d> corners() const {
     std::vector<Eigen::Vector3d> out;
     for (int i = 0; i < 8; ++i)
-      out.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(), i & 4 ? max.z() : min.z());
+      out.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(),
+                       i & 4 ? max.z() : min.z());
     return out;
   }
 };
@@ -114,8 +115,10 @@ TEST(MultiViewDataset, MiddleburyDinoRingHas48ValidViewsAndTheBoxIsInEveryGoodVi
   const Box shared_readme_box{{-0.061897, -0.018874, -0.057845}, {0.010897, 0.068227, 0.015495}};
   int centre_outside = 0;
   for (const View& view : dataset.views)
-    centre_outside += !view.camera.inImage(*view.camera.project((shared_readme_box.min + shared_readme_box.max) / 2));
-  EXPECT_GT(centre_outside, 0) << "the shared README's box was expected to be dinoSparseRing's, not dinoRing's";
+    centre_outside += !view.camera.inImage(
+        *view.camera.project((shared_readme_box.min + shared_readme_box.max) / 2));
+  EXPECT_GT(centre_outside, 0)
+      << "the shared README's box was expected to be dinoSparseRing's, not dinoRing's";
 }
 
 TEST(MultiViewDataset, MiddleburyDinoSparseRingMatchesTheSharedReadmeBox) {
@@ -127,7 +130,8 @@ TEST(MultiViewDataset, MiddleburyDinoSparseRingMatchesTheSharedReadmeBox) {
   for (const View& view : dataset.views) good += view.good_silhouette;
   EXPECT_EQ(good, 15);
   // The box quoted in ../shared/data/README.md and in this folder's README.txt: its centre is
-  // inside every view, its corners within 100 px of the image (partly outside, as the README warns).
+  // inside every view, its corners within 100 px of the image (partly outside, as the README
+  // warns).
   const Box box{{-0.061897, -0.018874, -0.057845}, {0.010897, 0.068227, 0.015495}};
   const auto own = readmeBox(*folder / "README.txt");
   ASSERT_TRUE(own);
@@ -159,11 +163,13 @@ TEST(MultiViewDataset, EpvhAlienProjectionMatricesGive24ValidViews) {
   check.allow_skew = true;
   for (std::size_t v = 0; v < dataset.views.size(); ++v) {
     const View& view = dataset.views[v];
-    EXPECT_EQ(view.image.filename().string(), (std::ostringstream() << std::setw(4) << std::setfill('0') << v << ".jpg").str());
+    EXPECT_EQ(view.image.filename().string(),
+              (std::ostringstream() << std::setw(4) << std::setfill('0') << v << ".jpg").str());
     const std::array<int, 3> widths{1900, 1600, 1400}, heights{1600, 1400, 1400};
     EXPECT_EQ(view.camera.width, widths[v / 8]) << view.image;
     EXPECT_EQ(view.camera.height, heights[v / 8]) << view.image;
-    EXPECT_TRUE(view.camera.inImage(view.camera.K.block<2, 1>(0, 2))) << view.image << ": principal point";
+    EXPECT_TRUE(view.camera.inImage(view.camera.K.block<2, 1>(0, 2)))
+        << view.image << ": principal point";
     EXPECT_NO_THROW(validateCamera(view.camera, check));
     ProjectionMatrix P;
     for (int k = 0; k < 12; ++k) in >> P(k / 4, k % 4);
@@ -197,9 +203,11 @@ class BrokenDataset : public ::testing::Test {
     } catch (const DatasetError& e) {
       const std::string what = e.what();
       const fs::path named = file.empty() ? dir_ : dir_ / file;
-      const std::string where = named.string() + (line > 0 ? ":" + std::to_string(line) + ":" : ":");
+      const std::string where =
+          named.string() + (line > 0 ? ":" + std::to_string(line) + ":" : ":");
       EXPECT_EQ(what.rfind(where, 0), 0u) << what << "\n  expected to start with " << where;
-      EXPECT_NE(what.find(needle), std::string::npos) << what << "\n  expected to contain " << needle;
+      EXPECT_NE(what.find(needle), std::string::npos)
+          << what << "\n  expected to contain " << needle;
     }
   }
 

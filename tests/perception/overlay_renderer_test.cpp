@@ -14,7 +14,8 @@ namespace srps::perception {
 namespace {
 
 // world_T_camera of a camera at `eye` looking at `target`, OpenCV axes (x right, y down, z ahead).
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                         const Eigen::Vector3d& up) {
   const Eigen::Vector3d z = (target - eye).normalized();
   const Eigen::Vector3d x = z.cross(up).normalized();
   const Eigen::Vector3d y = z.cross(x);
@@ -34,7 +35,8 @@ Camera makeCamera(const Eigen::Isometry3d& world_T_camera) {
 }
 
 // OpenCV's projection of world points, independent of our camera model and renderer.
-std::vector<cv::Point2d> cvProject(const Camera& camera, const std::vector<Eigen::Vector3d>& world) {
+std::vector<cv::Point2d> cvProject(const Camera& camera,
+                                   const std::vector<Eigen::Vector3d>& world) {
   const Eigen::Isometry3d camera_T_world = camera.world_T_camera.inverse();
   cv::Mat R(3, 3, CV_64F), rvec, tvec(3, 1, CV_64F), K(3, 3, CV_64F), dist(1, 5, CV_64F);
   for (int r = 0; r < 3; ++r) {
@@ -72,19 +74,22 @@ TEST(OverlayRenderer, BoxCoversTheHullOfItsProjectedCorners) {
   const Camera camera = makeCamera(lookAt({0.35, -0.42, 0.3}, {0.01, 0.02, 0.0}, {0, 0, 1}));
   const modeling::Mesh box = modeling::makeBox({-0.05, -0.03, -0.02}, {0.06, 0.05, 0.04});
   const Eigen::Isometry3d pose(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
-  const RenderResult r = renderOverlay(ColorImage(640, 480), camera, {item(box, {255, 255, 255}, 1, false, pose)});
+  const RenderResult r =
+      renderOverlay(ColorImage(640, 480), camera, {item(box, {255, 255, 255}, 1, false, pose)});
 
   std::vector<Eigen::Vector3d> corners;
   for (const auto& v : box.vertices) corners.push_back(pose * v);
   std::vector<cv::Point2f> projected, hull;
-  for (const auto& p : cvProject(camera, corners)) projected.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  for (const auto& p : cvProject(camera, corners))
+    projected.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
   cv::convexHull(projected, hull);
   // Pixel centres more than half a pixel inside the projected outline are drawn, those more than
   // half a pixel outside are not.
   int inside = 0, wrong = 0, drawn = 0;
   for (int y = 0; y < 480; ++y)
     for (int x = 0; x < 640; ++x) {
-      const double d = cv::pointPolygonTest(hull, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), true);
+      const double d = cv::pointPolygonTest(
+          hull, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), true);
       const bool on = r.item[static_cast<std::size_t>(y) * 640 + x] == 0;
       drawn += on;
       if (d > 0.5) ++inside;
@@ -106,7 +111,8 @@ TEST(OverlayRenderer, LensDistortionMatchesProjectPoints) {
     for (int i = -1; i <= 1; ++i) {
       const Eigen::Vector3d c(i * 0.33, j * 0.24, 0.0);
       centres.push_back(c);
-      cubes.push_back(modeling::makeBox(c - Eigen::Vector3d::Constant(0.004), c + Eigen::Vector3d::Constant(0.004)));
+      cubes.push_back(modeling::makeBox(c - Eigen::Vector3d::Constant(0.004),
+                                        c + Eigen::Vector3d::Constant(0.004)));
     }
   std::vector<OverlayItem> items;
   for (const auto& cube : cubes) items.push_back(item(cube, {255, 0, 0}));
@@ -120,12 +126,15 @@ TEST(OverlayRenderer, LensDistortionMatchesProjectPoints) {
     int n = 0;
     for (int y = 0; y < 480; ++y)
       for (int x = 0; x < 640; ++x)
-        if (r.item[static_cast<std::size_t>(y) * 640 + x] == static_cast<int>(k)) sx += x, sy += y, ++n;
+        if (r.item[static_cast<std::size_t>(y) * 640 + x] == static_cast<int>(k))
+          sx += x, sy += y, ++n;
     ASSERT_GT(n, 10) << "cube " << k;
     const Eigen::Vector2d centroid(sx / n, sy / n);
-    EXPECT_LT((centroid - Eigen::Vector2d(expected[k].x, expected[k].y)).norm(), 0.5) << "cube " << k;
+    EXPECT_LT((centroid - Eigen::Vector2d(expected[k].x, expected[k].y)).norm(), 0.5)
+        << "cube " << k;
     if (k != 4) {  // off-centre cubes move by many pixels under this lens
-      EXPECT_GT((centroid - Eigen::Vector2d(undistorted[k].x, undistorted[k].y)).norm(), 5.0) << "cube " << k;
+      EXPECT_GT((centroid - Eigen::Vector2d(undistorted[k].x, undistorted[k].y)).norm(), 5.0)
+          << "cube " << k;
     }
   }
 }
@@ -165,8 +174,10 @@ TEST(OverlayRenderer, DistortedEdgesFollowTheLens) {
 
 TEST(OverlayRenderer, TheNearBoxHidesTheFarBoxInEitherOrder) {
   const Camera camera = makeCamera(lookAt({0, 0, 1.0}, {0, 0, 0}, {0, 1, 0}));
-  const modeling::Mesh far_box = modeling::makeBox({-0.1, -0.1, -0.3}, {0.1, 0.1, -0.1});  // front face z = -0.1
-  const modeling::Mesh near_box = modeling::makeBox({0.0, -0.05, 0.1}, {0.08, 0.05, 0.2});  // front face z = 0.2
+  const modeling::Mesh far_box =
+      modeling::makeBox({-0.1, -0.1, -0.3}, {0.1, 0.1, -0.1});  // front face z = -0.1
+  const modeling::Mesh near_box =
+      modeling::makeBox({0.0, -0.05, 0.1}, {0.08, 0.05, 0.2});  // front face z = 0.2
   for (bool near_first : {false, true}) {
     std::vector<OverlayItem> items{item(far_box, {0, 0, 255}), item(near_box, {255, 0, 0})};
     if (near_first) std::swap(items[0], items[1]);
@@ -175,19 +186,23 @@ TEST(OverlayRenderer, TheNearBoxHidesTheFarBoxInEitherOrder) {
     // The near box's centre pixel: camera at z = 1 looks down -z, near front face 0.8 m away.
     const auto centre = camera.project({0.04, 0, 0.2});
     ASSERT_TRUE(centre);
-    const std::size_t p = static_cast<std::size_t>(std::lround(centre->y())) * 640 + std::lround(centre->x());
+    const std::size_t p =
+        static_cast<std::size_t>(std::lround(centre->y())) * 640 + std::lround(centre->x());
     EXPECT_EQ(r.item[p], near_id);
     EXPECT_NEAR(r.depth[p], 0.8, 1e-5);
-    const std::uint8_t* bgr = r.image.pixel(static_cast<int>(std::lround(centre->x())), static_cast<int>(std::lround(centre->y())));
+    const std::uint8_t* bgr = r.image.pixel(static_cast<int>(std::lround(centre->x())),
+                                            static_cast<int>(std::lround(centre->y())));
     EXPECT_GT(bgr[2], 200);
     EXPECT_EQ(bgr[0], 0);
     // Where only the far box is, it is seen at its own depth.
     const auto left = camera.project({-0.06, 0, -0.1});
-    const std::size_t q = static_cast<std::size_t>(std::lround(left->y())) * 640 + std::lround(left->x());
+    const std::size_t q =
+        static_cast<std::size_t>(std::lround(left->y())) * 640 + std::lround(left->x());
     EXPECT_EQ(r.item[q], far_id);
     EXPECT_NEAR(r.depth[q], 1.1, 1e-5);
     // Nowhere is the far box drawn over a pixel the near box covers when drawn alone.
-    const RenderResult alone = renderOverlay(ColorImage(640, 480), camera, {item(near_box, {255, 0, 0})});
+    const RenderResult alone =
+        renderOverlay(ColorImage(640, 480), camera, {item(near_box, {255, 0, 0})});
     int near_pixels = 0;
     for (std::size_t k = 0; k < alone.item.size(); ++k)
       if (alone.item[k] == 0) {
@@ -199,7 +214,8 @@ TEST(OverlayRenderer, TheNearBoxHidesTheFarBoxInEitherOrder) {
 }
 
 TEST(OverlayRenderer, GeometryBehindTheCameraIsNotDrawnAndTheNearPlaneClips) {
-  const Camera camera = makeCamera(Eigen::Isometry3d::Identity());  // looks along +z from the origin
+  const Camera camera =
+      makeCamera(Eigen::Isometry3d::Identity());  // looks along +z from the origin
   ColorImage photo(640, 480, 17);
   modeling::Mesh behind;
   behind.vertices = {{-1, -1, -0.5}, {1, -1, -0.5}, {0, 1, -0.2}};
@@ -215,7 +231,8 @@ TEST(OverlayRenderer, GeometryBehindTheCameraIsNotDrawnAndTheNearPlaneClips) {
   crossing.triangles = {{0, 1, 2}};
   RenderOptions options;
   options.near = 0.05;
-  const RenderResult some = renderOverlay(photo, camera, {item(crossing, {255, 255, 255})}, options);
+  const RenderResult some =
+      renderOverlay(photo, camera, {item(crossing, {255, 255, 255})}, options);
   const int drawn = countItem(some, 0);
   EXPECT_GT(drawn, 100);
   for (std::size_t k = 0; k < some.item.size(); ++k)
@@ -224,8 +241,10 @@ TEST(OverlayRenderer, GeometryBehindTheCameraIsNotDrawnAndTheNearPlaneClips) {
     }
   const auto tip = camera.project({0.0, 0.2, 0.99});
   ASSERT_TRUE(tip);
-  EXPECT_EQ(some.item[static_cast<std::size_t>(std::lround(tip->y())) * 640 + std::lround(tip->x())], 0);
-  // The rows above the plane's horizon line (y = 0.2 ahead, so image rows below the centre) stay empty.
+  EXPECT_EQ(
+      some.item[static_cast<std::size_t>(std::lround(tip->y())) * 640 + std::lround(tip->x())], 0);
+  // The rows above the plane's horizon line (y = 0.2 ahead, so image rows below the centre) stay
+  // empty.
   for (int y = 0; y < 240; ++y)
     for (int x = 0; x < 640; ++x) EXPECT_NE(some.item[static_cast<std::size_t>(y) * 640 + x], 0);
 }
@@ -235,11 +254,13 @@ TEST(OverlayRenderer, FlatShadingAndAlphaBlending) {
   // Put the principal point on the face's centre so that the centre pixel is seen face-on.
   const modeling::Mesh box = modeling::makeBox({-0.1, -0.1, -0.1}, {0.1, 0.1, 0.0});
   ColorImage photo(640, 480);
-  for (std::size_t k = 0; k < photo.bgr.size(); k += 3) photo.bgr[k] = 10, photo.bgr[k + 1] = 20, photo.bgr[k + 2] = 30;
+  for (std::size_t k = 0; k < photo.bgr.size(); k += 3)
+    photo.bgr[k] = 10, photo.bgr[k + 1] = 20, photo.bgr[k + 2] = 30;
   const Rgb colour{200, 100, 50};
   const RenderResult opaque = renderOverlay(photo, camera, {item(box, colour)});
   const auto centre = camera.project({0, 0, 0});
-  const int cx = static_cast<int>(std::lround(centre->x())), cy = static_cast<int>(std::lround(centre->y()));
+  const int cx = static_cast<int>(std::lround(centre->x())),
+            cy = static_cast<int>(std::lround(centre->y()));
   const std::uint8_t* p = opaque.image.pixel(cx, cy);
   EXPECT_EQ(p[0], 50);
   EXPECT_EQ(p[1], 100);
@@ -267,10 +288,12 @@ TEST(OverlayRenderer, FlatShadingAndAlphaBlending) {
   // A transparent box in front of an opaque one tints it; behind it, it is hidden.
   const modeling::Mesh front = modeling::makeBox({-0.05, -0.05, 0.1}, {0.05, 0.05, 0.2});
   const modeling::Mesh back = modeling::makeBox({-0.05, -0.05, -0.4}, {0.05, 0.05, -0.3});
-  const RenderResult tint = renderOverlay(photo, camera, {item(box, colour), item(front, {0, 0, 255}, 0.5)});
+  const RenderResult tint =
+      renderOverlay(photo, camera, {item(box, colour), item(front, {0, 0, 255}, 0.5)});
   EXPECT_NEAR(tint.image.pixel(cx, cy)[0], 0.5 * 50 + 0.5 * 255, 1.0);
   EXPECT_EQ(tint.item[static_cast<std::size_t>(cy) * 640 + cx], 1);
-  const RenderResult hidden = renderOverlay(photo, camera, {item(box, colour), item(back, {0, 0, 255}, 0.5)});
+  const RenderResult hidden =
+      renderOverlay(photo, camera, {item(box, colour), item(back, {0, 0, 255}, 0.5)});
   EXPECT_EQ(hidden.image.bgr, opaque.image.bgr);
 }
 
@@ -278,8 +301,10 @@ TEST(OverlayRenderer, OutlinesDarkenTheSilhouette) {
   const Camera camera = makeCamera(lookAt({0.3, -0.4, 0.5}, {0, 0, 0}, {0, 0, 1}));
   const modeling::Mesh box = modeling::makeBox({-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05});
   const Rgb colour{200, 200, 200};
-  const RenderResult plain = renderOverlay(ColorImage(640, 480), camera, {item(box, colour, 1, false)});
-  const RenderResult lined = renderOverlay(ColorImage(640, 480), camera, {item(box, colour, 1, true)});
+  const RenderResult plain =
+      renderOverlay(ColorImage(640, 480), camera, {item(box, colour, 1, false)});
+  const RenderResult lined =
+      renderOverlay(ColorImage(640, 480), camera, {item(box, colour, 1, true)});
   EXPECT_EQ(plain.item, lined.item);
   const int dark = static_cast<int>(std::lround(200 * RenderOptions{}.outline_darkness));
   int silhouette = 0, crease = 0;
@@ -287,7 +312,8 @@ TEST(OverlayRenderer, OutlinesDarkenTheSilhouette) {
     for (int x = 1; x < 639; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * 640 + x;
       if (lined.item[p] != 0) continue;
-      const bool border = lined.item[p - 1] < 0 || lined.item[p + 1] < 0 || lined.item[p - 640] < 0 || lined.item[p + 640] < 0;
+      const bool border = lined.item[p - 1] < 0 || lined.item[p + 1] < 0 ||
+                          lined.item[p - 640] < 0 || lined.item[p + 640] < 0;
       const bool is_dark = lined.image.pixel(x, y)[0] == dark;
       if (border) {
         EXPECT_TRUE(is_dark) << x << "," << y;
@@ -307,8 +333,10 @@ TEST(OverlayRenderer, SameInputSameBytes) {
   const modeling::Mesh box = modeling::makeBox({-0.1, -0.1, -0.03}, {0.1, 0.1, -0.01});
   const modeling::Mesh cone = makeFrictionCone({0.05, 0, 0.02}, {-1, 0, 0}, 0.5, 0.05);
   ColorImage photo(640, 480);
-  for (std::size_t k = 0; k < photo.bgr.size(); ++k) photo.bgr[k] = static_cast<std::uint8_t>((k * 7919) % 251);
-  const std::vector<OverlayItem> items{item(box, {90, 90, 90}, 1, true), item(ball, {250, 200, 20}, 0.6, true),
+  for (std::size_t k = 0; k < photo.bgr.size(); ++k)
+    photo.bgr[k] = static_cast<std::uint8_t>((k * 7919) % 251);
+  const std::vector<OverlayItem> items{item(box, {90, 90, 90}, 1, true),
+                                       item(ball, {250, 200, 20}, 0.6, true),
                                        item(cone, {20, 200, 20}, 0.5, true)};
   const RenderResult a = renderOverlay(photo, camera, items);
   const RenderResult b = renderOverlay(photo, camera, items);
@@ -322,16 +350,20 @@ TEST(OverlayRenderer, BadItemsAreRefused) {
   const modeling::Mesh box = modeling::makeBox({0, 0, 1}, {0.1, 0.1, 1.1});
   OverlayItem no_mesh;
   EXPECT_THROW(renderOverlay(ColorImage(640, 480), camera, {no_mesh}), std::invalid_argument);
-  EXPECT_THROW(renderOverlay(ColorImage(640, 480), camera, {item(box, {1, 1, 1}, 1.5)}), std::invalid_argument);
+  EXPECT_THROW(renderOverlay(ColorImage(640, 480), camera, {item(box, {1, 1, 1}, 1.5)}),
+               std::invalid_argument);
   EXPECT_THROW(renderOverlay(ColorImage(), camera, {item(box, {1, 1, 1})}), std::invalid_argument);
-  EXPECT_THROW(renderOverlay(ColorImage(320, 240), camera, {item(box, {1, 1, 1})}), std::invalid_argument);
+  EXPECT_THROW(renderOverlay(ColorImage(320, 240), camera, {item(box, {1, 1, 1})}),
+               std::invalid_argument);
   modeling::Mesh broken = box;
   broken.triangles[5][1] = 8;
   try {
     renderOverlay(ColorImage(640, 480), camera, {item(box, {1, 1, 1}), item(broken, {1, 1, 1})});
     ADD_FAILURE() << "no error for a triangle index out of range";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("item 1 triangle 5 refers to vertex 8 of 8"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("item 1 triangle 5 refers to vertex 8 of 8"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -355,7 +387,8 @@ TEST(OverlayMeshes, FrictionConeHasTheFrictionAngle) {
     EXPECT_NEAR(d.dot(-n), h, 1e-12);
   }
   const double r = mu * h;
-  EXPECT_NEAR(signedVolume(cone), h / 3 * segments / 2.0 * r * r * std::sin(2 * M_PI / segments), 1e-12);
+  EXPECT_NEAR(signedVolume(cone), h / 3 * segments / 2.0 * r * r * std::sin(2 * M_PI / segments),
+              1e-12);
   EXPECT_THROW(makeFrictionCone(p, Eigen::Vector3d::Zero(), mu, h), std::invalid_argument);
 }
 

@@ -21,10 +21,11 @@ namespace {
 
 const fs::path kData = "/usr/share/doc/opencv-doc/examples/data";
 
-#define SRPS_REQUIRE_BOX_IMAGES()                                                                        \
-  do {                                                                                                   \
-    if (!fs::exists(kData / "box_in_scene.png"))                                                         \
-      GTEST_SKIP() << "opencv-doc's box.png / box_in_scene.png not found; install it with scripts/install-deps.sh"; \
+#define SRPS_REQUIRE_BOX_IMAGES()                                                           \
+  do {                                                                                      \
+    if (!fs::exists(kData / "box_in_scene.png"))                                            \
+      GTEST_SKIP() << "opencv-doc's box.png / box_in_scene.png not found; install it with " \
+                      "scripts/install-deps.sh";                                            \
   } while (0)
 
 }  // namespace
@@ -48,21 +49,26 @@ TEST(PlanarRecognition, FindsTheBoxInTheClutteredScene) {
   const auto found = perception::findPlanarTarget(reference, scene);
   ASSERT_TRUE(found.has_value());
   const Eigen::Vector2d in_box[4] = {{3.5, 2.5}, {140.5, 18.8}, {139.5, 203.5}, {279.5, 203.5}};
-  const Eigen::Vector2d in_scene[4] = {{119.5, 161.5}, {185.0, 177.5}, {166.0, 271.5}, {243.5, 282.5}};
+  const Eigen::Vector2d in_scene[4] = {
+      {119.5, 161.5}, {185.0, 177.5}, {166.0, 271.5}, {243.5, 282.5}};
   for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d mapped = (found->scene_H_reference * in_box[k].homogeneous()).hnormalized();
-    EXPECT_LT((mapped - in_scene[k]).norm(), 2.5) << "point " << k << " maps to " << mapped.transpose();
+    const Eigen::Vector2d mapped =
+        (found->scene_H_reference * in_box[k].homogeneous()).hnormalized();
+    EXPECT_LT((mapped - in_scene[k]).norm(), 2.5)
+        << "point " << k << " maps to " << mapped.transpose();
   }
-  const Eigen::Vector2d corners_by_hand[4] = {{118.1, 160.2}, {278.2, 180.6}, {267.4, 297.5}, {87.4, 271.6}};
+  const Eigen::Vector2d corners_by_hand[4] = {
+      {118.1, 160.2}, {278.2, 180.6}, {267.4, 297.5}, {87.4, 271.6}};
   for (int k = 0; k < 4; ++k) {
     const double off = (found->corners[static_cast<std::size_t>(k)] - corners_by_hand[k]).norm();
-    std::cout << "corner " << k << ": " << found->corners[static_cast<std::size_t>(k)].transpose() << ", " << off
-              << " px from the hand extrapolation\n";
+    std::cout << "corner " << k << ": " << found->corners[static_cast<std::size_t>(k)].transpose()
+              << ", " << off << " px from the hand extrapolation\n";
     if (k != 1) {
       EXPECT_LT(off, 5.0) << "corner " << k;
     }
   }
-  std::cout << found->matches << " matches, " << found->inliers << " inliers, RMS " << found->inlier_rms_px << " px\n";
+  std::cout << found->matches << " matches, " << found->inliers << " inliers, RMS "
+            << found->inlier_rms_px << " px\n";
   EXPECT_GE(found->inliers, 20u);
   EXPECT_LT(found->inlier_rms_px, 2.0);
 }
@@ -87,7 +93,8 @@ TEST(PlanarRecognition, RecoversTheTargetPoseWithACalibratedCamera) {
   camera.height = 480;
   const double width_m = 0.10, metres_per_px = width_m / box.cols;
   Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
-  truth.linear() = Eigen::AngleAxisd(35.0 * M_PI / 180, Eigen::Vector3d(1, 0.5, 0.2).normalized()).toRotationMatrix();
+  truth.linear() = Eigen::AngleAxisd(35.0 * M_PI / 180, Eigen::Vector3d(1, 0.5, 0.2).normalized())
+                       .toRotationMatrix();
   truth.translation() = Eigen::Vector3d(-0.04, -0.02, 0.40);
   Eigen::Matrix3d plane;
   plane.col(0) = truth.linear().col(0) * metres_per_px;
@@ -100,12 +107,14 @@ TEST(PlanarRecognition, RecoversTheTargetPoseWithACalibratedCamera) {
   cv::Mat scene(480, 640, CV_8UC3, cv::Scalar(90, 110, 120));
   cv::warpPerspective(box, scene, Hcv, scene.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
 
-  const auto found = perception::findPlanarTarget(test::fromMat(box), test::fromMat(scene), {}, &camera, width_m);
+  const auto found =
+      perception::findPlanarTarget(test::fromMat(box), test::fromMat(scene), {}, &camera, width_m);
   ASSERT_TRUE(found.has_value());
   ASSERT_TRUE(found->camera_T_target.has_value());
   const Eigen::Isometry3d error = truth.inverse() * *found->camera_T_target;
   std::cout << "pose error " << 1000 * error.translation().norm() << " mm, "
-            << Eigen::AngleAxisd(error.linear()).angle() * 180 / M_PI << " deg, RMS " << found->pose_rms_px << " px\n";
+            << Eigen::AngleAxisd(error.linear()).angle() * 180 / M_PI << " deg, RMS "
+            << found->pose_rms_px << " px\n";
   EXPECT_LT(error.translation().norm(), 0.001);
   EXPECT_LT(Eigen::AngleAxisd(error.linear()).angle(), M_PI / 180);
   EXPECT_LT(found->pose_rms_px, 1.0);

@@ -1,6 +1,6 @@
+#include "perception/pose_consensus.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/geometry/surface_samples.hpp"
-#include "perception/pose_consensus.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,8 @@ perception::OrientedPoints boxSamples() {
   const modeling::Mesh arm = modeling::makeBox({0, 0.04, 0}, {0.03, 0.09, 0.05});
   const int offset = static_cast<int>(mesh.vertices.size());
   mesh.vertices.insert(mesh.vertices.end(), arm.vertices.begin(), arm.vertices.end());
-  for (const Eigen::Vector3i& t : arm.triangles) mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+  for (const Eigen::Vector3i& t : arm.triangles)
+    mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
   perception::OrientedPoints points;
   for (const auto& s : modeling::sampleSurface(mesh, 0.006, 5)) {
     points.points.push_back(s.point);

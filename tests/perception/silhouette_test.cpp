@@ -39,7 +39,8 @@ TEST(Silhouette, MiddleburyRecipeClosesShadowsAndGrowsTheDiscByThreePixels) {
   cv::circle(image, {150, 110}, 6, cv::Scalar(20, 20, 20), cv::FILLED);  // a dark shadow inside
   const Mask mask = thresholdSilhouette(fromMat(image));
   EXPECT_TRUE(mask.at(150, 110)) << "shadow not closed";
-  // Dilating by 10 then eroding by 7 moves a convex boundary out by 3 px (±1 for the discrete discs).
+  // Dilating by 10 then eroding by 7 moves a convex boundary out by 3 px (±1 for the discrete
+  // discs).
   const double area = mask.fraction() * 320 * 240;
   EXPECT_GT(area, std::numbers::pi * (radius + 2) * (radius + 2));
   EXPECT_LT(area, std::numbers::pi * (radius + 4) * (radius + 4));
@@ -99,7 +100,8 @@ TEST(Silhouette, QualityFlagsEmptyBorderAndNearlyFull) {
   mask.pixels[9 * 10 + 3] = 255;  // bottom row
   EXPECT_EQ(assessSilhouette(mask).flags(), std::vector<std::string>{"touches_border"});
   std::fill(mask.pixels.begin(), mask.pixels.end(), 255);
-  EXPECT_EQ(assessSilhouette(mask).flags(), (std::vector<std::string>{"touches_border", "nearly_full"}));
+  EXPECT_EQ(assessSilhouette(mask).flags(),
+            (std::vector<std::string>{"touches_border", "nearly_full"}));
 }
 
 TEST(Silhouette, GivenMasksAreReadAndCheckedAgainstTheCamera) {
@@ -134,7 +136,8 @@ TEST(Silhouette, DinoRingBoxCentreIsInsideEveryGoodSilhouetteAndTheSilhouetteIns
   const auto data = test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "shared data folder");
   const fs::path folder = *data / "middlebury_dinoRing";
-  SRPS_REQUIRE_DATA(fs::is_directory(folder) ? std::optional<fs::path>(folder) : std::nullopt, folder.string());
+  SRPS_REQUIRE_DATA(fs::is_directory(folder) ? std::optional<fs::path>(folder) : std::nullopt,
+                    folder.string());
   const MultiViewDataset dataset = loadDataset(folder);
   const Eigen::Vector3d lo(-0.021897, 0.021126, -0.017845), hi(0.050897, 0.108227, 0.055495);
   int good = 0;
@@ -146,14 +149,15 @@ TEST(Silhouette, DinoRingBoxCentreIsInsideEveryGoodSilhouetteAndTheSilhouetteIns
     EXPECT_FALSE(s.quality.nearly_full) << view.image;
     const auto centre = view.camera.project((lo + hi) / 2);
     ASSERT_TRUE(centre);
-    EXPECT_TRUE(s.mask.at(static_cast<int>(std::lround(centre->x())), static_cast<int>(std::lround(centre->y()))))
+    EXPECT_TRUE(s.mask.at(static_cast<int>(std::lround(centre->x())),
+                          static_cast<int>(std::lround(centre->y()))))
         << view.image << ": box centre " << centre->transpose() << " outside the silhouette";
     // The box is tight, so object pixels lie inside the convex hull of its projected corners
     // (grown by the recipe's 3 px and a little calibration slack).
     std::vector<cv::Point2f> corners, hull;
     for (int i = 0; i < 8; ++i) {
-      const auto p = view.camera.project(
-          Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()));
+      const auto p = view.camera.project(Eigen::Vector3d(
+          i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()));
       ASSERT_TRUE(p);
       corners.emplace_back(static_cast<float>(p->x()), static_cast<float>(p->y()));
     }
@@ -163,10 +167,12 @@ TEST(Silhouette, DinoRingBoxCentreIsInsideEveryGoodSilhouetteAndTheSilhouetteIns
       for (int x = 0; x < s.mask.width; ++x) {
         if (!s.mask.at(x, y)) continue;
         ++total;
-        outside += cv::pointPolygonTest(hull, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), true) < -6;
+        outside += cv::pointPolygonTest(
+                       hull, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), true) < -6;
       }
     EXPECT_LT(static_cast<double>(outside), 0.001 * static_cast<double>(total))
-        << view.image << ": " << outside << " of " << total << " silhouette pixels outside the projected box";
+        << view.image << ": " << outside << " of " << total
+        << " silhouette pixels outside the projected box";
   }
   EXPECT_EQ(good, 43);
 }

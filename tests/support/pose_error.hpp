@@ -20,10 +20,13 @@ namespace srps::test {
 // Nearest-neighbour queries among fixed points through a uniform hash grid of `cell`.
 class PointGrid {
  public:
-  PointGrid(std::vector<Eigen::Vector3d> points, double cell) : points_(std::move(points)), cell_(cell) {
+  PointGrid(std::vector<Eigen::Vector3d> points, double cell)
+      : points_(std::move(points)), cell_(cell) {
     for (std::size_t i = 0; i < points_.size(); ++i) cells_[key(cellOf(points_[i]))].push_back(i);
   }
-  bool anyWithin(const Eigen::Vector3d& q, double radius) const { return nearest(q, radius) <= radius; }
+  bool anyWithin(const Eigen::Vector3d& q, double radius) const {
+    return nearest(q, radius) <= radius;
+  }
   // Distance to the nearest point, searching rings of cells outward up to `reach`; infinity when
   // there is none that near.
   double nearest(const Eigen::Vector3d& q, double reach) const {
@@ -41,9 +44,12 @@ class PointGrid {
   }
 
  private:
-  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
+    return (p / cell_).array().floor().cast<int>();
+  }
   static long long key(const Eigen::Vector3i& c) {
-    return (static_cast<long long>(c.x()) * 73856093LL) ^ (static_cast<long long>(c.y()) * 19349663LL) ^
+    return (static_cast<long long>(c.x()) * 73856093LL) ^
+           (static_cast<long long>(c.y()) * 19349663LL) ^
            (static_cast<long long>(c.z()) * 83492791LL);
   }
   std::vector<Eigen::Vector3d> points_;
@@ -54,7 +60,8 @@ class PointGrid {
 // The symmetric average distance ADD-S (Hodaň et al. 2016, used by the BOP benchmark): the mean,
 // over the object's vertices placed by the estimate, of the distance to the nearest vertex placed
 // by the truth. An object symmetric under some turn scores the same for either pose.
-inline double addS(const modeling::Mesh& mesh, const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+inline double addS(const modeling::Mesh& mesh, const Eigen::Isometry3d& estimate,
+                   const Eigen::Isometry3d& truth) {
   std::vector<Eigen::Vector3d> placed;
   for (const Eigen::Vector3d& v : mesh.vertices) placed.push_back(truth * v);
   const PointGrid grid(placed, 0.005);
@@ -62,7 +69,8 @@ inline double addS(const modeling::Mesh& mesh, const Eigen::Isometry3d& estimate
   for (const Eigen::Vector3d& v : mesh.vertices) {
     const Eigen::Vector3d p = estimate * v;
     double distance = grid.nearest(p, 0.02);
-    for (double reach = 0.05; !std::isfinite(distance); reach *= 2) distance = grid.nearest(p, reach);
+    for (double reach = 0.05; !std::isfinite(distance); reach *= 2)
+      distance = grid.nearest(p, reach);
     sum += distance;
   }
   return sum / static_cast<double>(mesh.vertices.size());
@@ -77,8 +85,10 @@ struct ScanAgreement {
   std::size_t seen = 0, near = 0, covered = 0, near_and_covered = 0;
 };
 
-inline ScanAgreement agreementWithScan(const perception::PointCloud& model, const modeling::Mesh& model_mesh,
-                                const Eigen::Isometry3d& pose, const modeling::Mesh& scene, double radius) {
+inline ScanAgreement agreementWithScan(const perception::PointCloud& model,
+                                       const modeling::Mesh& model_mesh,
+                                       const Eigen::Isometry3d& pose, const modeling::Mesh& scene,
+                                       double radius) {
   modeling::Mesh placed = model_mesh;
   for (Eigen::Vector3d& v : placed.vertices) v = pose * v;
   const modeling::RayCaster model_caster(placed), scene_caster(scene);
@@ -88,7 +98,9 @@ inline ScanAgreement agreementWithScan(const perception::PointCloud& model, cons
     const Eigen::Vector3d p = pose * model.points[i];
     if ((pose.linear() * model.normals[i]).dot(-p) <= 0.0) continue;
     const Eigen::Vector3d start = p + radius * (-p).normalized();
-    if (model_caster.firstHit(start, -start, start.norm()) || scene_caster.firstHit(start, -start, start.norm())) continue;
+    if (model_caster.firstHit(start, -start, start.norm()) ||
+        scene_caster.firstHit(start, -start, start.norm()))
+      continue;
     ++agreement.seen;
     const bool near = grid.anyWithin(p, radius), covered = grid.anyWithin(p, 0.010);
     agreement.near += near;

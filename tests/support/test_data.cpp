@@ -18,7 +18,9 @@ std::optional<fs::path> existingDir(const char* env_name, const fs::path& fallba
 }
 }  // namespace
 
-std::optional<fs::path> cgalMeshDir() { return existingDir("SRPS_CGAL_MESHES", SRPS_DEFAULT_CGAL_MESHES); }
+std::optional<fs::path> cgalMeshDir() {
+  return existingDir("SRPS_CGAL_MESHES", SRPS_DEFAULT_CGAL_MESHES);
+}
 
 std::optional<fs::path> cgalMesh(const std::string& name) {
   auto dir = cgalMeshDir();
@@ -34,7 +36,8 @@ std::optional<fs::path> sharedDataDir() {
 }
 
 fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("srps-test-" + name + "-" + std::to_string(::getpid()));
+  fs::path dir =
+      fs::temp_directory_path() / ("srps-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

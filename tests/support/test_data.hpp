@@ -22,7 +22,7 @@ std::filesystem::path scratchDir(const std::string& name);
 }  // namespace srps::test
 
 // Skip the current test with a clear message when an optional data folder is missing.
-#define SRPS_REQUIRE_DATA(opt, what)                                                   \
-  do {                                                                                 \
+#define SRPS_REQUIRE_DATA(opt, what)                                                           \
+  do {                                                                                         \
     if (!(opt)) GTEST_SKIP() << what << " not found; install it with scripts/install-deps.sh"; \
   } while (0)
