@@ -27,16 +27,16 @@ endif()
 if(SRPS_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SRPS_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
 endif()
-# libFuzzer steers by coverage, so every library the targets reach is instrumented for it: `full`
-# (edges, comparisons, calls: what real fuzzing wants) or `edges` (edge counters alone, cheap
-# enough for a build that also runs the whole suite and only smoke-tests the fuzz targets).
-set(SRPS_FUZZ_COVERAGE "full" CACHE STRING "Coverage instrumentation for the fuzz targets: full or edges")
+# libFuzzer steers by coverage: `full` instruments every library the targets reach (edges,
+# comparisons, calls: what real fuzzing wants, scripts/fuzz.sh); `harness` only the fuzz targets'
+# own sources, enough for libFuzzer to run its seeds and blind mutations of them, for the build
+# that also runs the whole suite and smoke-tests the targets for seconds (instrumenting every
+# library for that made its compiles about 9 % slower: recognition.cpp 64.6 s against 59.4 s).
+set(SRPS_FUZZ_COVERAGE "full" CACHE STRING "Coverage instrumentation for the fuzz targets: full or harness")
 if(SRPS_BUILD_FUZZERS AND SRPS_FUZZ_COVERAGE STREQUAL "full")
   add_compile_options(-fsanitize=fuzzer-no-link)
-elseif(SRPS_BUILD_FUZZERS AND SRPS_FUZZ_COVERAGE STREQUAL "edges")
-  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
-elseif(SRPS_BUILD_FUZZERS)
-  message(FATAL_ERROR "SRPS_FUZZ_COVERAGE is full or edges, not '${SRPS_FUZZ_COVERAGE}'")
+elseif(SRPS_BUILD_FUZZERS AND NOT SRPS_FUZZ_COVERAGE STREQUAL "harness")
+  message(FATAL_ERROR "SRPS_FUZZ_COVERAGE is full or harness, not '${SRPS_FUZZ_COVERAGE}'")
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -51,11 +51,13 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(fcl 0.7 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Warnings are errors on our own targets only; third-party headers come in as SYSTEM.
-# GCC 12 reports false -Wrestrict overlaps inside libstdc++'s string concatenation at -O3
-# (GCC bug 105329), so that one warning is off.
+# Warnings on our own targets only; third-party headers come in as SYSTEM. They are errors when
+# SRPS_WERROR is on, as CI builds: off by default, so that a newer compiler's new warnings do not
+# stop a user's build. GCC 12 reports false -Wrestrict overlaps inside libstdc++'s string
+# concatenation at -O3 (GCC bug 105329), so that one warning is off.
+option(SRPS_WERROR "Treat warnings in srps's own code as errors" OFF)
 function(srps_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${SRPS_WERROR}>:-Werror>
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 

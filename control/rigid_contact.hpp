@@ -1,7 +1,7 @@
 #pragma once
 
 #include "modeling/geometry/fingertip_contact.hpp"
-#include "modeling/world/shapes.hpp"
+#include "modeling/geometry/shapes.hpp"
 
 #include <optional>
 

@@ -46,6 +46,7 @@ srps_library(modeling
     world/scene_writer.cpp
     world/robot_collision.cpp
     world/robot_clearance.cpp
+    world/robot_urdf.cpp
     robots/robot_model.cpp
     geometry/sharp_edges.cpp
     geometry/surface_samples.cpp

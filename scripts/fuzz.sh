@@ -8,7 +8,7 @@
 #
 # --build  a clang build with SRPS_BUILD_FUZZERS=ON (default build-fuzz: AddressSanitizer and
 #          UndefinedBehaviorSanitizer, every library instrumented for coverage; configured when
-#          missing). scripts/test.sh's smoke run uses build-sanitize, without coverage.
+#          missing). scripts/test.sh's smoke run uses build-sanitize, whose libraries carry no coverage.
 # --time   seconds per target (default 60); targets run side by side, one per core
 # --seed   libFuzzer's random seed (default 1: the same run twice mutates alike)
 # TARGET   fuzz_program, fuzz_mesh_ply, ... (default: all)

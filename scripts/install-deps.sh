@@ -20,9 +20,11 @@ packages=(
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing
   libtinygltf-dev      # glTF 2.0 (scene.glb) that Blender and other viewers open
+  liburdfdom-dev       # the tests read `srps robot urdf` back with ROS's own URDF parser
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev # sanitizer builds of the suite and the libFuzzer targets (tests/fuzz)
   llvm                 # llvm-symbolizer: sanitizer reports with file and line
+  clang-format-14      # the format check of scripts/test.sh (.clang-format)
   opencv-doc           # real chessboard images and clouds read in place by tests
   libcgal-demo         # real meshes (data.tar.gz) read in place by tests
   chromium             # headless screenshots: the tests look at report.html as a person does

@@ -7,14 +7,15 @@
 # full -g made the compiles about 7 % slower (recognition.cpp, address build: 64.6 s against 60.1 s).
 # Benchmarks are left out: they are never part of a test run.
 sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-gline-tables-only -O2"
-                  "-DCMAKE_CXX_FLAGS_DEBUG=-gline-tables-only -O2" -DSRPS_BUILD_BENCHMARKS=OFF)
+                  "-DCMAKE_CXX_FLAGS_DEBUG=-gline-tables-only -O2" -DSRPS_BUILD_BENCHMARKS=OFF
+                  -DSRPS_WERROR=ON)
 
 # AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer for the whole suite, with
-# the fuzz targets built for a smoke run (edge coverage only: comparison tracing would slow the
-# suite).
+# the fuzz targets built for a smoke run (coverage of their own sources only: instrumenting the
+# libraries would slow the whole suite's build and run).
 configure_address_build() {
   CC=clang CXX=clang++ cmake -S . -B "$1" "${sanitizer_common[@]}" -DSRPS_SANITIZE=address,undefined \
-    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=edges >/dev/null
+    -DSRPS_BUILD_FUZZERS=ON -DSRPS_FUZZ_COVERAGE=harness >/dev/null
 }
 
 # The fuzz targets alone, every library instrumented for coverage, for scripts/fuzz.sh's long runs.

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# The whole test suite, as CI runs it, in four parts:
+# The whole test suite, as CI runs it, in five parts:
+#   format   every tracked C++ source is as clang-format writes it (.clang-format)
 #   release  Release build (benchmarks built, not run) and every test
 #   address  AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer Debug build (clang)
 #            and every test
 #   thread   ThreadSanitizer Debug build and the tests of the code that runs threads
 #   fuzz     every libFuzzer target a few seconds on its seeds (scripts/fuzz.sh runs them longer)
 #
-#   scripts/test.sh [PART...]      (default: all four, in that order)
+#   scripts/test.sh [PART...]      (default: all five, in that order)
+#
+# Every build treats warnings as errors (SRPS_WERROR).
 #
 # Build folders: build (SRPS_BUILD_DIR), build-sanitize, build-thread.
 set -euo pipefail
@@ -15,7 +18,7 @@ source scripts/sanitizer-builds.sh
 
 jobs=$(nproc)
 parts=("$@")
-[ ${#parts[@]} -eq 0 ] && parts=(release address thread fuzz)
+[ ${#parts[@]} -eq 0 ] && parts=(format release address thread fuzz)
 
 # The Middlebury dino's pick (the pipeline test and the regression manifest's dino run) succeeds
 # in GCC's Release build but not in clang's: there the planner places 4 grasps instead of 3
@@ -26,9 +29,11 @@ clang_fragile_tests='SrpsPipelineCli.TheDinoRingBecomesAProgramThatPicksTheDinoU
 for part in "${parts[@]}"; do
   start=$SECONDS
   case "$part" in
+    format)
+      git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format-14 --dry-run --Werror ;;
     release)
       build=${SRPS_BUILD_DIR:-build}
-      cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+      cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSRPS_WERROR=ON >/dev/null
       cmake --build "$build" --parallel "$jobs"
       ctest --test-dir "$build" --output-on-failure --parallel "$jobs" ;;
     address)
@@ -43,7 +48,7 @@ for part in "${parts[@]}"; do
       [ -f build-sanitize/CMakeCache.txt ] || configure_address_build build-sanitize
       scripts/fuzz.sh --build build-sanitize --time 5 ;;
     *)
-      echo "test.sh: unknown part '$part' (release, address, thread, fuzz)" >&2
+      echo "test.sh: unknown part '$part' (format, release, address, thread, fuzz)" >&2
       exit 2 ;;
   esac
   echo "test.sh: $part passed in $((SECONDS - start)) s" >&2

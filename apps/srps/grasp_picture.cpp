@@ -1,5 +1,6 @@
 #include "apps/srps/grasp_picture.hpp"
 
+#include "apps/srps/number_text.hpp"
 #include "apps/srps/scene_drawing.hpp"
 
 #include "modeling/geometry/mesh_measures.hpp"
@@ -23,12 +24,6 @@ constexpr double kHalfFov = 0.42;  // rad, vertical
 
 const perception::Rgb kContactColour{200, 30, 30}, kConeColour{240, 200, 40},
     kHandColour{60, 90, 200};
-
-std::string fixed(double v, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
 // A camera looking at `target` from `direction`, far enough for a ball of `radius` to fit.
 perception::Camera viewCamera(const Eigen::Vector3d& target, double radius) {
@@ -117,11 +112,11 @@ perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::H
   perception::fillRect(tile, 0, 0, kTileWidth - 1, 44, 255, 255, 255, 0.75);
   perception::drawText(tile, 8, 19,
                        "rank " + std::to_string(rank) + "   " + grasping::toString(planned.type) +
-                           "   epsilon " + fixed(planned.quality.epsilon, 4),
+                           "   epsilon " + fixedDecimals(planned.quality.epsilon, 4),
                        13, 20, 20, 20);
   perception::drawText(tile, 8, 38,
-                       "clearance " + fixed(1000.0 * planned.hand.min_clearance, 1) + " mm", 11, 60,
-                       60, 60);
+                       "clearance " + fixedDecimals(1000.0 * planned.hand.min_clearance, 1) + " mm",
+                       11, 60, 60, 60);
   const double focal = 0.5 * kTileHeight / std::tan(kHalfFov);
   const double depth = radius / std::sin(kHalfFov);
   const int bar = static_cast<int>(std::lround(focal * 0.02 / depth));
@@ -142,17 +137,17 @@ void drawLegend(perception::ColorImage& sheet, int top, double mu,
     x += 20 + perception::textWidth(label, 12) + 22;
   };
   swatch(kContactColour, "contact");
-  swatch(kConeColour, "friction cone, mu " + fixed(mu, 2));
+  swatch(kConeColour, "friction cone, mu " + fixedDecimals(mu, 2));
   swatch(kHandColour, "hand");
   std::string against = "planned in free space";
   if (context.scene) {
     against = "against: ";
     against += context.scene->support
-                   ? "support z = " + fixed(context.scene->support->height, 3) + " m"
+                   ? "support z = " + fixedDecimals(context.scene->support->height, 3) + " m"
                    : "no support";
     against += ", " + std::to_string(context.scene->obstacles.size()) + " obstacles (brown, grey)";
   } else if (context.support_z) {
-    against = "against: support plane z = " + fixed(*context.support_z, 3) + " m (brown)";
+    against = "against: support plane z = " + fixedDecimals(*context.support_z, 3) + " m (brown)";
   }
   perception::drawText(sheet, 10, top + 50, against, 12, 30, 30, 30);
 }

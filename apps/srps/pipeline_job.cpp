@@ -4,6 +4,7 @@
 #include "apps/srps/grasp_picture.hpp"
 #include "apps/srps/grasp_planning_job.hpp"
 #include "apps/srps/json_output.hpp"
+#include "apps/srps/number_text.hpp"
 #include "apps/srps/pipeline_report.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/robot_overlays.hpp"
@@ -53,12 +54,6 @@ constexpr const char* kObjectName = "carved";
 constexpr double kReleaseHeightMm = 1.0;
 // ... after coming over it this high, round whatever is on the support (mm).
 constexpr double kApproachHeightMm = 30.0;
-
-std::string fixed(double value, int digits) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
-}
 
 // The object as the scene holds it: its frame level with the world, its origin at the centre of
 // its footprint on the support's top; the mesh moved into that frame.
@@ -114,24 +109,26 @@ std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::
   std::string turn = "0 0 0";
   if (!object.world_T_object.linear().isIdentity(1e-12)) {
     const Eigen::Vector3d rpy = modeling::rpyFromRotation(object.world_T_object.linear()) / kDegree;
-    turn = fixed(rpy.x(), 6) + " " + fixed(rpy.y(), 6) + " " + fixed(rpy.z(), 6);
+    turn = fixedDecimals(rpy.x(), 6) + " " + fixedDecimals(rpy.y(), 6) + " " +
+           fixedDecimals(rpy.z(), 6);
   }
   std::ostringstream text;
   text << "; Written by srps pipeline for " << options.dataset.filename().string() << ": pick "
        << describedObject(object) << " up and set it down "
-       << fixed(1000.0 * options.place_shift.norm(), 0) << " mm away on the support.\n"
+       << fixedDecimals(1000.0 * options.place_shift.norm(), 0) << " mm away on the support.\n"
        << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' "
           "is the\n"
        << "; spot on the support (world, mm, deg) where the object's frame goes.\n\n"
        << "GRASPIN " << object.name << "\n"
-       << "FRAME place = " << fixed(1000.0 * place.x(), 3) << " " << fixed(1000.0 * place.y(), 3)
-       << " " << fixed(1000.0 * place.z(), 3) << " " << turn << "\n"
-       << "GOIN HELD 0 0 " << fixed(kApproachHeightMm, 0) << " 0 0 0\n"
-       << "GOS HELD 0 0 " << fixed(kReleaseHeightMm, 0) << " 0 0 0\n"
+       << "FRAME place = " << fixedDecimals(1000.0 * place.x(), 3) << " "
+       << fixedDecimals(1000.0 * place.y(), 3) << " " << fixedDecimals(1000.0 * place.z(), 3) << " "
+       << turn << "\n"
+       << "GOIN HELD 0 0 " << fixedDecimals(kApproachHeightMm, 0) << " 0 0 0\n"
+       << "GOS HELD 0 0 " << fixedDecimals(kReleaseHeightMm, 0) << " 0 0 0\n"
        << "OPEN\n"
        << "UNFRAME place\n"
        << "GOIN J";
-  for (int k = 0; k < 6; ++k) text << " " << fixed(home[k] / kDegree, 6);
+  for (int k = 0; k < 6; ++k) text << " " << fixedDecimals(home[k] / kDegree, 6);
   text << "\n";
   return text.str();
 }

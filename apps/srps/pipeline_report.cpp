@@ -1,5 +1,8 @@
 #include "apps/srps/pipeline_report.hpp"
 
+#include "apps/srps/number_text.hpp"
+
+#include "modeling/markup_text.hpp"
 #include "perception/silhouette.hpp"
 
 #include <algorithm>
@@ -13,29 +16,6 @@ namespace srps::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string base64(const std::string& bytes) {
   static const char* const kAlphabet =
@@ -60,21 +40,15 @@ std::string readText(const fs::path& file) {
   return s.str();
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << v;
-  return out.str();
-}
-
 // An <img> of the picture scaled to `width` pixels, as a data URI.
 std::string image(const perception::ColorImage& picture, int width, const std::string& alt) {
   const int height = std::max(1, static_cast<int>(std::lround(static_cast<double>(picture.height) *
                                                               width / picture.width)));
   const perception::ColorImage thumb =
       picture.width > width ? perception::resizeImage(picture, width, height) : picture;
-  return "<img alt=\"" + escaped(alt) + "\" width=\"" + std::to_string(thumb.width) +
-         "\" height=\"" + std::to_string(thumb.height) + "\" src=\"data:image/png;base64," +
-         base64(perception::encodeImage(thumb, ".png")) + "\">";
+  return "<img alt=\"" + modeling::markupEscaped(alt) + "\" width=\"" +
+         std::to_string(thumb.width) + "\" height=\"" + std::to_string(thumb.height) +
+         "\" src=\"data:image/png;base64," + base64(perception::encodeImage(thumb, ".png")) + "\">";
 }
 
 std::string imageFile(const fs::path& file, int width, const std::string& alt) {
@@ -92,16 +66,17 @@ std::string barChart(const std::string& title,
   const int height = kTop + static_cast<int>(bars.size()) * (kBar + 6) + 8;
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height
-      << "\" role=\"img\" aria-label=\"" << escaped(title)
-      << "\"><text x=\"0\" y=\"18\" class=\"plot-title\">" << escaped(title) << "</text>";
+      << "\" role=\"img\" aria-label=\"" << modeling::markupEscaped(title)
+      << "\"><text x=\"0\" y=\"18\" class=\"plot-title\">" << modeling::markupEscaped(title)
+      << "</text>";
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const int y = kTop + static_cast<int>(i) * (kBar + 6);
     const double length = (kWidth - kLabel - 90) * bars[i].second / largest;
     svg << "<text x=\"" << kLabel - 6 << "\" y=\"" << y + 13 << "\" text-anchor=\"end\">"
-        << escaped(bars[i].first) << "</text><rect x=\"" << kLabel << "\" y=\"" << y
-        << "\" width=\"" << fixed(std::max(length, 1.0), 1) << "\" height=\"" << kBar
+        << modeling::markupEscaped(bars[i].first) << "</text><rect x=\"" << kLabel << "\" y=\"" << y
+        << "\" width=\"" << fixedDecimals(std::max(length, 1.0), 1) << "\" height=\"" << kBar
         << "\" class=\"bar\"/><text x=\"" << kLabel + length + 6 << "\" y=\"" << y + 13 << "\">"
-        << fixed(bars[i].second, digits) << unit << "</text>";
+        << fixedDecimals(bars[i].second, digits) << unit << "</text>";
   }
   svg << "</svg>";
   return svg.str();
@@ -125,20 +100,20 @@ std::string resultLine(const nlohmann::json& stage) {
   if (name == "carving")
     return std::to_string(r.value("views_used", 0)) + " views, " +
            std::to_string(r.value("leaves", 0)) + " leaves, " +
-           fixed(1e6 * r.value("volume_m3", 0.0), 1) + " cm³, least IoU " +
-           fixed(r.value("min_iou", 0.0), 3) + ", " + std::to_string(r.value("triangles", 0)) +
-           " triangles";
+           fixedDecimals(1e6 * r.value("volume_m3", 0.0), 1) + " cm³, least IoU " +
+           fixedDecimals(r.value("min_iou", 0.0), 3) + ", " +
+           std::to_string(r.value("triangles", 0)) + " triangles";
   if (name == "scene")
-    return "mass " + fixed(1000.0 * r.value("mass_kg", 0.0), 1) + " g, μ " +
-           fixed(r.value("mu", 0.0), 2);
+    return "mass " + fixedDecimals(1000.0 * r.value("mass_kg", 0.0), 1) + " g, μ " +
+           fixedDecimals(r.value("mu", 0.0), 2);
   if (name == "grasps") return std::to_string(r.value("count", 0)) + " force-closure grasps";
   if (name == "program" || name == "compile")
     return std::to_string(r.value("statements", 0)) + " statements";
   if (name == "simulate")
     return std::string(r.value("held", false) ? "held" : "not held") + ", lifted " +
-           fixed(1000.0 * r.value("lifted_m", 0.0), 0) + " mm, set down " +
-           fixed(1000.0 * r.value("place_error_m", 0.0), 1) + " mm from the place spot, " +
-           fixed(r.value("time_s", 0.0), 1) + " s of robot time";
+           fixedDecimals(1000.0 * r.value("lifted_m", 0.0), 0) + " mm, set down " +
+           fixedDecimals(1000.0 * r.value("place_error_m", 0.0), 1) + " mm from the place spot, " +
+           fixedDecimals(r.value("time_s", 0.0), 1) + " s of robot time";
   if (name == "overlays")
     return std::to_string(r.value("pictures", 0)) + " pictures, " +
            std::to_string(r.value("key_frames", 0)) + " key frames";
@@ -232,20 +207,22 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
   const std::string dataset = summary.value("dataset", std::string());
   const bool ok = summary.value("ok", false);
   html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>srps pipeline: "
-       << escaped(dataset) << "</title><style>" << kStyle
+       << modeling::markupEscaped(dataset) << "</title><style>" << kStyle
        << "</style></head>\n<body data-report=\"srps-pipeline\">\n";
-  html << "<h1>srps pipeline: " << escaped(fs::path(dataset).filename().string()) << "</h1>\n";
-  html << "<p>Data set <code>" << escaped(dataset) << "</code>, cell "
-       << escaped(summary.value("cell", std::string())) << ", seed " << summary.value("seed", 0)
-       << ", " << fixed(summary.value("seconds", 0.0), 1)
+  html << "<h1>srps pipeline: " << modeling::markupEscaped(fs::path(dataset).filename().string())
+       << "</h1>\n";
+  html << "<p>Data set <code>" << modeling::markupEscaped(dataset) << "</code>, cell "
+       << modeling::markupEscaped(summary.value("cell", std::string())) << ", seed "
+       << summary.value("seed", 0) << ", " << fixedDecimals(summary.value("seconds", 0.0), 1)
        << " s. <span id=\"images\"></span></p>\n";
   if (ok)
     html << "<p class=\"status ok\">Every stage passed: the compiled program picks the object up "
             "and sets it down.</p>\n";
   else
     html << "<p class=\"status failed\">Stage "
-         << escaped(summary.value("failed_stage", std::string("?")))
-         << " failed: " << escaped(summary.value("reason", std::string())) << "</p>\n";
+         << modeling::markupEscaped(summary.value("failed_stage", std::string("?")))
+         << " failed: " << modeling::markupEscaped(summary.value("reason", std::string()))
+         << "</p>\n";
 
   html << "<h2>Stages</h2>\n<table><tr><th>stage</th><th>status</th><th>seconds</th><th>result</"
           "th></tr>\n";
@@ -256,10 +233,10 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
          << (status == "ok"       ? ""
              : status == "failed" ? "failed"
                                   : "notrun")
-         << "\"><td>" << escaped(stage.value("name", "")) << "</td><td>" << escaped(status)
-         << "</td><td>"
-         << (stage.contains("seconds") ? fixed(stage["seconds"].get<double>(), 2) : "")
-         << "</td><td>" << escaped(resultLine(stage)) << "</td></tr>\n";
+         << "\"><td>" << modeling::markupEscaped(stage.value("name", "")) << "</td><td>"
+         << modeling::markupEscaped(status) << "</td><td>"
+         << (stage.contains("seconds") ? fixedDecimals(stage["seconds"].get<double>(), 2) : "")
+         << "</td><td>" << modeling::markupEscaped(resultLine(stage)) << "</td></tr>\n";
     if (stage.contains("seconds"))
       timings.emplace_back(stage.value("name", ""), stage["seconds"].get<double>());
   }
@@ -271,7 +248,8 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
             "IoU of the model's projection with it.</p>\n<div class=\"grid\">\n";
     for (const ReportView& view : views)
       html << "<figure>" << image(view.picture, 200, view.name) << "<figcaption>"
-           << escaped(view.name) << ", IoU " << fixed(view.iou, 3) << "</figcaption></figure>\n";
+           << modeling::markupEscaped(view.name) << ", IoU " << fixedDecimals(view.iou, 3)
+           << "</figcaption></figure>\n";
     html << "</div>\n";
   }
 
@@ -290,9 +268,10 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
     std::vector<std::pair<std::string, double>> epsilons;
     for (std::size_t k = 0; k < grasps.size(); ++k) {
       const fs::path picture = folder / "grasps" / ("rank_" + std::to_string(k + 1) + ".png");
-      html << "<tr><td>" << k + 1 << "</td><td>" << escaped(grasps[k].value("type", ""))
-           << "</td><td>" << fixed(grasps[k].value("epsilon", 0.0), 4) << "</td><td>"
-           << fixed(1000.0 * grasps[k].value("min_clearance", 0.0), 1) << " mm</td><td>"
+      html << "<tr><td>" << k + 1 << "</td><td>"
+           << modeling::markupEscaped(grasps[k].value("type", "")) << "</td><td>"
+           << fixedDecimals(grasps[k].value("epsilon", 0.0), 4) << "</td><td>"
+           << fixedDecimals(1000.0 * grasps[k].value("min_clearance", 0.0), 1) << " mm</td><td>"
            << (fs::exists(picture) ? imageFile(picture, 240, "grasp " + std::to_string(k + 1)) : "")
            << "</td></tr>\n";
       epsilons.emplace_back("grasp " + std::to_string(k + 1), grasps[k].value("epsilon", 0.0));
@@ -320,7 +299,8 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
     if (fs::exists(folder / file))
       html << "<h2>"
            << (std::string(file) == "program.srps" ? "The program" : "The compiled program") << " ("
-           << file << ")</h2>\n<pre>" << escaped(readText(folder / file)) << "</pre>\n";
+           << file << ")</h2>\n<pre>" << modeling::markupEscaped(readText(folder / file))
+           << "</pre>\n";
 
   const nlohmann::json* overlays = stageResult(summary, "overlays");
   if (overlays && fs::exists(folder / "overlays")) {
@@ -336,7 +316,7 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
     }
     for (auto& [view, files] : by_view) {
       std::sort(files.begin(), files.end());
-      html << "<div><b>" << escaped(view) << "</b><div class=\"strip\">";
+      html << "<div><b>" << modeling::markupEscaped(view) << "</b><div class=\"strip\">";
       for (const fs::path& file : files) html << imageFile(file, 120, file.stem().string());
       html << "</div></div>\n";
     }

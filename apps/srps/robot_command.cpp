@@ -1,13 +1,22 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/number_checks.hpp"
+#include "apps/srps/output_check.hpp"
+#include "apps/srps/scene_robot.hpp"
 
+#include "control/simulator.hpp"
+
+#include "modeling/atomic_file.hpp"
+#include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/robots/puma560.hpp"
 #include "modeling/robots/robot_description.hpp"
+#include "modeling/world/robot_urdf.hpp"
+#include "modeling/world/scene_description.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -28,6 +37,8 @@ struct RobotOptions {
   std::vector<double> pose;
   std::vector<double> near;
   bool degrees = false;  // angles at the command line in degrees rather than radians
+  std::string scene;     // urdf: the scene whose robot, base and fixed bodies are written
+  std::string out;       // urdf: the output folder
 };
 
 modeling::Puma560 robotOf(const RobotOptions& options) {
@@ -86,12 +97,38 @@ Eigen::Isometry3d poseFrom(const std::vector<double>& p, bool degrees) {
   return pose;
 }
 
+// srps robot urdf: the robot (and a scene's fixed bodies) for ROS tools, written as one set.
+int writeUrdf(const RobotOptions& options) {
+  StagedOutputFolder out(options.out);
+  modeling::Scene scene;
+  if (!options.scene.empty()) scene = modeling::loadScene(options.scene);
+  if (!options.robot.empty()) scene.robot_file = options.robot;
+  const modeling::RobotModel robot = robotForScene(scene);
+  const control::SimulationOptions simulation;
+  const modeling::UrdfDocument urdf =
+      modeling::robotUrdf(robot, options.scene.empty() ? nullptr : &scene,
+                          {.arm = simulation.joint_speed, .finger = simulation.finger_speed});
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const auto& [file, mesh] : urdf.meshes) {
+    std::filesystem::create_directories((out.path() / file).parent_path());
+    modeling::saveMesh(mesh, out.path() / file);
+    meshes.push_back(file);
+  }
+  modeling::writeFileAtomically(out.path() / "srps_robot.urdf", urdf.xml);
+  out.commit();
+  emitJson({{"urdf", (std::filesystem::path(options.out) / "srps_robot.urdf").string()},
+            {"links", urdf.links},
+            {"joints", urdf.joints},
+            {"meshes", meshes}});
+  return 0;
+}
+
 }  // namespace
 
 Command addRobotCommand(CLI::App& app) {
   auto options = std::make_shared<RobotOptions>();
   CLI::App* sub =
-      app.add_subcommand("robot", "PUMA 560 kinematics (standard DH, Corke's parameters)");
+      app.add_subcommand("robot", "PUMA 560 kinematics (standard DH, Corke's parameters) and URDF");
   sub->require_subcommand(1);
   sub->add_option("--robot", options->robot,
                   "robot description YAML (default: the built-in PUMA 560)");
@@ -113,10 +150,18 @@ Command addRobotCommand(CLI::App& app) {
   ik->add_option("--near", options->near, "also pick the within-limits solution nearest Q1..Q6")
       ->expected(6)
       ->check(finite());
+  CLI::App* urdf = sub->add_subcommand(
+      "urdf",
+      "the robot with its hand as URDF (srps_robot.urdf) for rviz, MoveIt, PyBullet and Gazebo");
+  urdf->add_option("--scene", options->scene,
+                   "scene YAML: its robot, its base pose and its fixed bodies (support, obstacles)")
+      ->check(CLI::ExistingFile);
+  urdf->add_option("--out", options->out, "output folder (srps_robot.urdf, meshes/)")->required();
   fk->add_flag("--degrees", options->degrees, "joint values in degrees (default radians)");
   ik->add_flag("--degrees", options->degrees, "RX RY RZ and --near in degrees (default radians)");
 
-  auto run = [options, fk]() {
+  auto run = [options, fk, urdf]() {
+    if (urdf->parsed()) return writeUrdf(*options);
     const modeling::Puma560 robot = robotOf(*options);
     if (fk->parsed()) {
       const modeling::PumaJoints q = jointsFrom(options->joints, options->degrees);

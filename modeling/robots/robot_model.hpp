@@ -1,8 +1,8 @@
 #pragma once
 
+#include "modeling/geometry/shapes.hpp"
 #include "modeling/robots/hand_model.hpp"
 #include "modeling/robots/puma560.hpp"
-#include "modeling/world/collision_world.hpp"
 
 #include <Eigen/Geometry>
 

@@ -2,7 +2,7 @@
 
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/geometry/ray_caster.hpp"
-#include "modeling/world/shapes.hpp"
+#include "modeling/geometry/shapes.hpp"
 
 #include <Eigen/Geometry>
 
@@ -12,9 +12,6 @@
 #include <variant>
 
 namespace srps::modeling {
-
-// A moving shape tested against the world: a robot link, a phalanx, a fingertip, the palm.
-using ProbeShape = std::variant<Capsule, Sphere, OrientedBox>;
 
 // How near a probe is to one body, or to the nearest of several.
 struct Proximity {

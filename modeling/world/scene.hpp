@@ -1,8 +1,8 @@
 #pragma once
 
 #include "modeling/geometry/mesh.hpp"
+#include "modeling/geometry/shapes.hpp"
 #include "modeling/world/collision_world.hpp"
-#include "modeling/world/shapes.hpp"
 
 #include <Eigen/Geometry>
 

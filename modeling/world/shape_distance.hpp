@@ -1,6 +1,6 @@
 #pragma once
 
-#include "modeling/world/shapes.hpp"
+#include "modeling/geometry/shapes.hpp"
 
 namespace srps::modeling {
 

@@ -283,6 +283,48 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
   EXPECT_NE(seven.err.find("give 16 numbers"), std::string::npos) << seven.err;
 }
 
+// srps robot urdf writes one file (and a mesh per mesh obstacle) as a set; its kinematics are
+// checked against urdfdom's reading in tests/modeling/robot_urdf_test.cpp.
+TEST_F(SrpsCli, RobotUrdfWritesTheRobotAndTheScenesFixedBodies) {
+  const fs::path out = scratch_ / "urdf";
+  const ProcessResult bare = srps("robot urdf --out " + out.string(), scratch_);
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  const nlohmann::json summary = nlohmann::json::parse(bare.out);
+  const std::string xml = slurp(out / "srps_robot.urdf");
+  std::size_t links = 0;
+  for (std::size_t at = xml.find("<link "); at != std::string::npos;
+       at = xml.find("<link ", at + 1))
+    ++links;
+  EXPECT_EQ(summary["links"].get<std::size_t>(), links);
+  EXPECT_EQ(links, 25u);  // world, base, six arm links, flange, palm, 3 × (base + 4 links)
+  EXPECT_NE(xml.find("<joint name=\"shoulder\" type=\"revolute\">"), std::string::npos);
+  EXPECT_NE(xml.find("<joint name=\"F2_flexion3\" type=\"revolute\">"), std::string::npos);
+
+  const fs::path scene_out = scratch_ / "urdf_scene";
+  const ProcessResult scene =
+      srps("robot urdf --scene " +
+               (fs::path(SRPS_SOURCE_DIR) / "data/scenes/cluttered_table.yaml").string() +
+               " --out " + scene_out.string(),
+           scratch_);
+  ASSERT_EQ(scene.exit_code, 0) << scene.err;
+  const std::string scene_xml = slurp(scene_out / "srps_robot.urdf");
+  for (const char* link :
+       {"support_table", "obstacle_lamp_arm", "obstacle_back_wall", "obstacle_shelf"})
+    EXPECT_NE(scene_xml.find(std::string("<link name=\"") + link + "\">"), std::string::npos)
+        << link;
+
+  // Into a place that cannot be written: an error that names it, and nothing written.
+  write(scratch_ / "a_file", "x");
+  const ProcessResult blocked =
+      srps("robot urdf --out " + (scratch_ / "a_file" / "urdf").string(), scratch_);
+  EXPECT_NE(blocked.exit_code, 0);
+  EXPECT_NE(blocked.err.find("a_file"), std::string::npos) << blocked.err;
+  const ProcessResult no_scene =
+      srps("robot urdf --scene nowhere.yaml --out " + out.string(), scratch_);
+  EXPECT_EQ(no_scene.exit_code, 2);
+  EXPECT_NE(no_scene.err.find("nowhere.yaml"), std::string::npos) << no_scene.err;
+}
+
 TEST_F(SrpsCli, CheckAcceptsTheExampleProgramAndLocatesErrors) {
   ProcessResult good =
       srps(std::string("check ") + SRPS_SOURCE_DIR + "/data/programs/pick.srps", scratch_);

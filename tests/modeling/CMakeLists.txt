@@ -1,3 +1,5 @@
+# ROS's URDF parser reads back what robotUrdf writes: an independent reader of the format.
+find_package(urdfdom REQUIRED)
 srps_test(modeling_tests
   SOURCES
     atomic_file_test.cpp
@@ -25,6 +27,7 @@ srps_test(modeling_tests
     scene_test.cpp
     scene_writer_test.cpp
     robot_collision_test.cpp
-  DEPS srps::modeling)
+    robot_urdf_test.cpp
+  DEPS srps::modeling urdfdom::urdfdom_model)
 # The robot description test reads the shipped data/robots/*.yaml.
 target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <variant>
+
 namespace srps::modeling {
 
 // The primitive collision shapes of srps's world, in world coordinates. Robot links, phalanges
@@ -38,5 +40,8 @@ struct HalfSpace {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double offset = 0.0;
 };
+
+// A moving shape tested against the world: a robot link, a phalanx, a fingertip, the palm.
+using ProbeShape = std::variant<Capsule, Sphere, OrientedBox>;
 
 }  // namespace srps::modeling
