@@ -26,11 +26,18 @@ inline Eigen::Isometry3d poseFromXyzRpyDegrees(double x, double y, double z, dou
   return pose;
 }
 
-// (roll, pitch, yaw) of a rotation, pitch in [−π/2, π/2]; at pitch = ±π/2 only roll ∓ yaw is
-// determined and yaw is reported for the whole turn.
+// (roll, pitch, yaw) of a rotation, pitch in [−π/2, π/2], with rotationFromRpy of them giving the
+// rotation back (to rounding) everywhere, pitch = ±π/2 included. There only roll ∓ yaw is
+// determined: yaw is read from the first column as far as it says anything (0 when it is exactly
+// (0, 0, ∓1)) and roll, read from the rotation with that yaw taken off, carries the rest. Reading
+// roll from the third row instead, as the textbook formula does, loses the turn at the lock:
+// both of its entries vanish there.
 inline Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& r) {
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double pitch = std::atan2(-r(2, 0), c * r(0, 0) + s * r(1, 0));
+  const double roll = std::atan2(s * r(0, 2) - c * r(1, 2), c * r(1, 1) - s * r(0, 1));
+  return {roll, pitch, yaw};
 }
 
 }  // namespace srps::modeling

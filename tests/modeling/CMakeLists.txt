@@ -28,6 +28,7 @@ srps_test(modeling_tests
     scene_writer_test.cpp
     robot_collision_test.cpp
     robot_urdf_test.cpp
+    roll_pitch_yaw_test.cpp
   DEPS srps::modeling urdfdom::urdfdom_model)
 # The robot description test reads the shipped data/robots/*.yaml.
 target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
