@@ -24,7 +24,7 @@ srps_library(perception
     recognition.cpp
     silhouette.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen
-  PRIVATE_DEPS ${OpenCV_LIBS} ${PCL_LIBRARIES})
+  PRIVATE_DEPS ${OpenCV_LIBS} ${PCL_LIBRARIES} yaml-cpp)
 target_include_directories(srps_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(srps_perception PRIVATE ${PCL_DEFINITIONS})
 # GCC 12 reports false -Warray-bounds inside Eigen's SSE loads of 3-float vectors that PCL's

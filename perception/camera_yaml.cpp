@@ -2,6 +2,7 @@
 
 #include "modeling/atomic_file.hpp"
 
+#include <yaml-cpp/yaml.h>
 #include <opencv2/core.hpp>
 
 #include <fstream>
@@ -104,6 +105,21 @@ CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   if (text.empty()) fail(path, "empty file");
+
+  // OpenCV 4.6's YAML reader never returns on some malformed files (fuzzing found
+  // "%YAML:1.0\n -N\n:\n-"), so yaml-cpp reads the document's structure first and a file that
+  // is not YAML is refused with its line and column. OpenCV's header "%YAML:1.0" is not a YAML
+  // directive: that line is blanked for yaml-cpp, keeping the line numbers.
+  {
+    std::string document = text;
+    if (document.rfind("%YAML", 0) == 0) document.replace(0, document.find('\n'), "");
+    try {
+      (void)YAML::Load(document);
+    } catch (const YAML::Exception& e) {
+      fail(path, "cannot parse: line " + std::to_string(e.mark.line + 1) + ", column " +
+                     std::to_string(e.mark.column + 1) + ": " + e.msg);
+    }
+  }
 
   Camera camera;
   try {

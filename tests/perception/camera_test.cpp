@@ -322,6 +322,9 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
             "!!opeicv-matrix\n   rows: 6\n   cols: 3\n   dt: cols: 4\n   dt: d\n   :ata: [ 1., 0., "
             "0.,, 1. ]"),
       "cannot parse");
+  // OpenCV 4.6's reader loops for ever on this one (found by the camera fuzzer's smoke run); the
+  // structure is checked first, and the error names where it breaks.
+  expectError(write("endless.yaml", "%YAML:1.\n -N\n:\n-"), "cannot parse: line 3");
   fs::remove_all(dir);
 }
 
