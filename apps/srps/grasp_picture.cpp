@@ -1,10 +1,10 @@
 #include "apps/srps/grasp_picture.hpp"
 
-#include "apps/srps/number_text.hpp"
 #include "apps/srps/scene_drawing.hpp"
 
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
+#include "modeling/number_text.hpp"
 #include "perception/camera.hpp"
 #include "perception/image.hpp"
 #include "perception/overlay_meshes.hpp"
@@ -112,11 +112,12 @@ perception::ColorImage drawGrasp(const modeling::Mesh& object, const modeling::H
   perception::fillRect(tile, 0, 0, kTileWidth - 1, 44, 255, 255, 255, 0.75);
   perception::drawText(tile, 8, 19,
                        "rank " + std::to_string(rank) + "   " + grasping::toString(planned.type) +
-                           "   epsilon " + fixedDecimals(planned.quality.epsilon, 4),
+                           "   epsilon " + modeling::fixedDecimals(planned.quality.epsilon, 4),
                        13, 20, 20, 20);
-  perception::drawText(tile, 8, 38,
-                       "clearance " + fixedDecimals(1000.0 * planned.hand.min_clearance, 1) + " mm",
-                       11, 60, 60, 60);
+  perception::drawText(
+      tile, 8, 38,
+      "clearance " + modeling::fixedDecimals(1000.0 * planned.hand.min_clearance, 1) + " mm", 11,
+      60, 60, 60);
   const double focal = 0.5 * kTileHeight / std::tan(kHalfFov);
   const double depth = radius / std::sin(kHalfFov);
   const int bar = static_cast<int>(std::lround(focal * 0.02 / depth));
@@ -137,17 +138,19 @@ void drawLegend(perception::ColorImage& sheet, int top, double mu,
     x += 20 + perception::textWidth(label, 12) + 22;
   };
   swatch(kContactColour, "contact");
-  swatch(kConeColour, "friction cone, mu " + fixedDecimals(mu, 2));
+  swatch(kConeColour, "friction cone, mu " + modeling::fixedDecimals(mu, 2));
   swatch(kHandColour, "hand");
   std::string against = "planned in free space";
   if (context.scene) {
     against = "against: ";
-    against += context.scene->support
-                   ? "support z = " + fixedDecimals(context.scene->support->height, 3) + " m"
-                   : "no support";
+    against +=
+        context.scene->support
+            ? "support z = " + modeling::fixedDecimals(context.scene->support->height, 3) + " m"
+            : "no support";
     against += ", " + std::to_string(context.scene->obstacles.size()) + " obstacles (brown, grey)";
   } else if (context.support_z) {
-    against = "against: support plane z = " + fixedDecimals(*context.support_z, 3) + " m (brown)";
+    against = "against: support plane z = " + modeling::fixedDecimals(*context.support_z, 3) +
+              " m (brown)";
   }
   perception::drawText(sheet, 10, top + 50, against, 12, 30, 30, 30);
 }

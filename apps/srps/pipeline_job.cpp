@@ -4,7 +4,6 @@
 #include "apps/srps/grasp_picture.hpp"
 #include "apps/srps/grasp_planning_job.hpp"
 #include "apps/srps/json_output.hpp"
-#include "apps/srps/number_text.hpp"
 #include "apps/srps/pipeline_report.hpp"
 #include "apps/srps/program_job.hpp"
 #include "apps/srps/robot_overlays.hpp"
@@ -22,6 +21,7 @@
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
+#include "modeling/number_text.hpp"
 #include "modeling/world/object_library.hpp"
 #include "modeling/world/scene_writer.hpp"
 #include "perception/multiview_dataset.hpp"
@@ -109,26 +109,27 @@ std::string pickAndPlaceProgram(const PipelineOptions& options, const modeling::
   std::string turn = "0 0 0";
   if (!object.world_T_object.linear().isIdentity(1e-12)) {
     const Eigen::Vector3d rpy = modeling::rpyFromRotation(object.world_T_object.linear()) / kDegree;
-    turn = fixedDecimals(rpy.x(), 6) + " " + fixedDecimals(rpy.y(), 6) + " " +
-           fixedDecimals(rpy.z(), 6);
+    turn = modeling::fixedDecimals(rpy.x(), 6) + " " + modeling::fixedDecimals(rpy.y(), 6) + " " +
+           modeling::fixedDecimals(rpy.z(), 6);
   }
   std::ostringstream text;
   text << "; Written by srps pipeline for " << options.dataset.filename().string() << ": pick "
        << describedObject(object) << " up and set it down "
-       << fixedDecimals(1000.0 * options.place_shift.norm(), 0) << " mm away on the support.\n"
+       << modeling::fixedDecimals(1000.0 * options.place_shift.norm(), 0)
+       << " mm away on the support.\n"
        << "; GRASPIN plans the grasp with the arm in the loop and lifts the object 100 mm; 'place' "
           "is the\n"
        << "; spot on the support (world, mm, deg) where the object's frame goes.\n\n"
        << "GRASPIN " << object.name << "\n"
-       << "FRAME place = " << fixedDecimals(1000.0 * place.x(), 3) << " "
-       << fixedDecimals(1000.0 * place.y(), 3) << " " << fixedDecimals(1000.0 * place.z(), 3) << " "
-       << turn << "\n"
-       << "GOIN HELD 0 0 " << fixedDecimals(kApproachHeightMm, 0) << " 0 0 0\n"
-       << "GOS HELD 0 0 " << fixedDecimals(kReleaseHeightMm, 0) << " 0 0 0\n"
+       << "FRAME place = " << modeling::fixedDecimals(1000.0 * place.x(), 3) << " "
+       << modeling::fixedDecimals(1000.0 * place.y(), 3) << " "
+       << modeling::fixedDecimals(1000.0 * place.z(), 3) << " " << turn << "\n"
+       << "GOIN HELD 0 0 " << modeling::fixedDecimals(kApproachHeightMm, 0) << " 0 0 0\n"
+       << "GOS HELD 0 0 " << modeling::fixedDecimals(kReleaseHeightMm, 0) << " 0 0 0\n"
        << "OPEN\n"
        << "UNFRAME place\n"
        << "GOIN J";
-  for (int k = 0; k < 6; ++k) text << " " << fixedDecimals(home[k] / kDegree, 6);
+  for (int k = 0; k < 6; ++k) text << " " << modeling::fixedDecimals(home[k] / kDegree, 6);
   text << "\n";
   return text.str();
 }

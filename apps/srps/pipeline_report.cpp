@@ -1,8 +1,7 @@
 #include "apps/srps/pipeline_report.hpp"
 
-#include "apps/srps/number_text.hpp"
-
 #include "modeling/markup_text.hpp"
+#include "modeling/number_text.hpp"
 #include "perception/silhouette.hpp"
 
 #include <algorithm>
@@ -74,9 +73,9 @@ std::string barChart(const std::string& title,
     const double length = (kWidth - kLabel - 90) * bars[i].second / largest;
     svg << "<text x=\"" << kLabel - 6 << "\" y=\"" << y + 13 << "\" text-anchor=\"end\">"
         << modeling::markupEscaped(bars[i].first) << "</text><rect x=\"" << kLabel << "\" y=\"" << y
-        << "\" width=\"" << fixedDecimals(std::max(length, 1.0), 1) << "\" height=\"" << kBar
-        << "\" class=\"bar\"/><text x=\"" << kLabel + length + 6 << "\" y=\"" << y + 13 << "\">"
-        << fixedDecimals(bars[i].second, digits) << unit << "</text>";
+        << "\" width=\"" << modeling::fixedDecimals(std::max(length, 1.0), 1) << "\" height=\""
+        << kBar << "\" class=\"bar\"/><text x=\"" << kLabel + length + 6 << "\" y=\"" << y + 13
+        << "\">" << modeling::fixedDecimals(bars[i].second, digits) << unit << "</text>";
   }
   svg << "</svg>";
   return svg.str();
@@ -100,20 +99,21 @@ std::string resultLine(const nlohmann::json& stage) {
   if (name == "carving")
     return std::to_string(r.value("views_used", 0)) + " views, " +
            std::to_string(r.value("leaves", 0)) + " leaves, " +
-           fixedDecimals(1e6 * r.value("volume_m3", 0.0), 1) + " cm³, least IoU " +
-           fixedDecimals(r.value("min_iou", 0.0), 3) + ", " +
+           modeling::fixedDecimals(1e6 * r.value("volume_m3", 0.0), 1) + " cm³, least IoU " +
+           modeling::fixedDecimals(r.value("min_iou", 0.0), 3) + ", " +
            std::to_string(r.value("triangles", 0)) + " triangles";
   if (name == "scene")
-    return "mass " + fixedDecimals(1000.0 * r.value("mass_kg", 0.0), 1) + " g, μ " +
-           fixedDecimals(r.value("mu", 0.0), 2);
+    return "mass " + modeling::fixedDecimals(1000.0 * r.value("mass_kg", 0.0), 1) + " g, μ " +
+           modeling::fixedDecimals(r.value("mu", 0.0), 2);
   if (name == "grasps") return std::to_string(r.value("count", 0)) + " force-closure grasps";
   if (name == "program" || name == "compile")
     return std::to_string(r.value("statements", 0)) + " statements";
   if (name == "simulate")
     return std::string(r.value("held", false) ? "held" : "not held") + ", lifted " +
-           fixedDecimals(1000.0 * r.value("lifted_m", 0.0), 0) + " mm, set down " +
-           fixedDecimals(1000.0 * r.value("place_error_m", 0.0), 1) + " mm from the place spot, " +
-           fixedDecimals(r.value("time_s", 0.0), 1) + " s of robot time";
+           modeling::fixedDecimals(1000.0 * r.value("lifted_m", 0.0), 0) + " mm, set down " +
+           modeling::fixedDecimals(1000.0 * r.value("place_error_m", 0.0), 1) +
+           " mm from the place spot, " + modeling::fixedDecimals(r.value("time_s", 0.0), 1) +
+           " s of robot time";
   if (name == "overlays")
     return std::to_string(r.value("pictures", 0)) + " pictures, " +
            std::to_string(r.value("key_frames", 0)) + " key frames";
@@ -213,7 +213,8 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
        << "</h1>\n";
   html << "<p>Data set <code>" << modeling::markupEscaped(dataset) << "</code>, cell "
        << modeling::markupEscaped(summary.value("cell", std::string())) << ", seed "
-       << summary.value("seed", 0) << ", " << fixedDecimals(summary.value("seconds", 0.0), 1)
+       << summary.value("seed", 0) << ", "
+       << modeling::fixedDecimals(summary.value("seconds", 0.0), 1)
        << " s. <span id=\"images\"></span></p>\n";
   if (ok)
     html << "<p class=\"status ok\">Every stage passed: the compiled program picks the object up "
@@ -235,7 +236,8 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
                                   : "notrun")
          << "\"><td>" << modeling::markupEscaped(stage.value("name", "")) << "</td><td>"
          << modeling::markupEscaped(status) << "</td><td>"
-         << (stage.contains("seconds") ? fixedDecimals(stage["seconds"].get<double>(), 2) : "")
+         << (stage.contains("seconds") ? modeling::fixedDecimals(stage["seconds"].get<double>(), 2)
+                                       : "")
          << "</td><td>" << modeling::markupEscaped(resultLine(stage)) << "</td></tr>\n";
     if (stage.contains("seconds"))
       timings.emplace_back(stage.value("name", ""), stage["seconds"].get<double>());
@@ -248,7 +250,7 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
             "IoU of the model's projection with it.</p>\n<div class=\"grid\">\n";
     for (const ReportView& view : views)
       html << "<figure>" << image(view.picture, 200, view.name) << "<figcaption>"
-           << modeling::markupEscaped(view.name) << ", IoU " << fixedDecimals(view.iou, 3)
+           << modeling::markupEscaped(view.name) << ", IoU " << modeling::fixedDecimals(view.iou, 3)
            << "</figcaption></figure>\n";
     html << "</div>\n";
   }
@@ -270,8 +272,9 @@ std::string pipelineReportHtml(const nlohmann::json& summary, const fs::path& fo
       const fs::path picture = folder / "grasps" / ("rank_" + std::to_string(k + 1) + ".png");
       html << "<tr><td>" << k + 1 << "</td><td>"
            << modeling::markupEscaped(grasps[k].value("type", "")) << "</td><td>"
-           << fixedDecimals(grasps[k].value("epsilon", 0.0), 4) << "</td><td>"
-           << fixedDecimals(1000.0 * grasps[k].value("min_clearance", 0.0), 1) << " mm</td><td>"
+           << modeling::fixedDecimals(grasps[k].value("epsilon", 0.0), 4) << "</td><td>"
+           << modeling::fixedDecimals(1000.0 * grasps[k].value("min_clearance", 0.0), 1)
+           << " mm</td><td>"
            << (fs::exists(picture) ? imageFile(picture, 240, "grasp " + std::to_string(k + 1)) : "")
            << "</td></tr>\n";
       epsilons.emplace_back("grasp " + std::to_string(k + 1), grasps[k].value("epsilon", 0.0));

@@ -2,11 +2,11 @@
 
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/markup_text.hpp"
+#include "modeling/number_text.hpp"
 
 #include <Eigen/Geometry>
 
 #include <array>
-#include <charconv>
 #include <string>
 #include <variant>
 #include <vector>
@@ -15,16 +15,8 @@ namespace srps::modeling {
 
 namespace {
 
-// 17 significant digits: every double reads back exactly.
-std::string number(double value) {
-  std::array<char, 32> text{};
-  const auto end =
-      std::to_chars(text.data(), text.data() + text.size(), value, std::chars_format::general, 17);
-  return std::string(text.data(), end.ptr);
-}
-
 std::string triple(const Eigen::Vector3d& v) {
-  return number(v.x()) + " " + number(v.y()) + " " + number(v.z());
+  return exactDecimal(v.x()) + " " + exactDecimal(v.y()) + " " + exactDecimal(v.z());
 }
 
 std::string originElement(const Eigen::Isometry3d& pose) {
@@ -45,7 +37,7 @@ struct LinkShape {
 };
 
 void addSphere(std::vector<LinkShape>& shapes, const Eigen::Vector3d& centre, double radius) {
-  shapes.push_back({translation(centre), "<sphere radius=\"" + number(radius) + "\"/>"});
+  shapes.push_back({translation(centre), "<sphere radius=\"" + exactDecimal(radius) + "\"/>"});
 }
 
 // A capsule as URDF can say it: the cylinder between the end centres and a sphere at each end.
@@ -58,8 +50,8 @@ void addCapsule(std::vector<LinkShape>& shapes, const Eigen::Vector3d& a, const 
     pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis)
                         .normalized()
                         .toRotationMatrix();
-    shapes.push_back(
-        {pose, "<cylinder radius=\"" + number(radius) + "\" length=\"" + number(length) + "\"/>"});
+    shapes.push_back({pose, "<cylinder radius=\"" + exactDecimal(radius) + "\" length=\"" +
+                                exactDecimal(length) + "\"/>"});
   }
   addSphere(shapes, a, radius);
   if (length > 0.0) addSphere(shapes, b, radius);
@@ -108,8 +100,8 @@ class UrdfWriter {
     xml_ += "  <joint name=\"" + markupEscaped(name) + "\" type=\"revolute\">" +
             originElement(parent_T_joint) + "<parent link=\"" + markupEscaped(parent) +
             "\"/><child link=\"" + markupEscaped(child) + "\"/><axis xyz=\"" + triple(axis) +
-            "\"/><limit lower=\"" + number(lower) + "\" upper=\"" + number(upper) +
-            "\" effort=\"0\" velocity=\"" + number(velocity) + "\"/></joint>\n";
+            "\"/><limit lower=\"" + exactDecimal(lower) + "\" upper=\"" + exactDecimal(upper) +
+            "\" effort=\"0\" velocity=\"" + exactDecimal(velocity) + "\"/></joint>\n";
   }
 
   UrdfDocument finish(std::vector<std::pair<std::string, Mesh>> meshes) {
@@ -235,9 +227,9 @@ void writeScene(UrdfWriter& urdf, const Scene& scene,
     if (const auto* box = std::get_if<OrientedBox>(&obstacle.shape)) {
       addBox(shapes, box->world_T_box, box->half_extents);
     } else if (const auto* cylinder = std::get_if<Cylinder>(&obstacle.shape)) {
-      shapes.push_back({cylinder->world_T_cylinder, "<cylinder radius=\"" +
-                                                        number(cylinder->radius) + "\" length=\"" +
-                                                        number(cylinder->length) + "\"/>"});
+      shapes.push_back({cylinder->world_T_cylinder,
+                        "<cylinder radius=\"" + exactDecimal(cylinder->radius) + "\" length=\"" +
+                            exactDecimal(cylinder->length) + "\"/>"});
     } else {
       const auto& placed = std::get<PlacedMesh>(obstacle.shape);
       const std::string file = "meshes/" + fileStem(obstacle.name, meshes.size()) + ".obj";

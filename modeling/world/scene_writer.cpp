@@ -3,6 +3,7 @@
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
+#include "modeling/number_text.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -14,15 +15,8 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
-
 std::string triple(const Eigen::Vector3d& v) {
-  return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+  return "[" + exactDecimal(v.x()) + ", " + exactDecimal(v.y()) + ", " + exactDecimal(v.z()) + "]";
 }
 
 std::string pose(const Eigen::Isometry3d& pose) {
@@ -78,7 +72,7 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
       out << "  box:\n    pose: " << pose(box->world_T_box)
           << "\n    size: " << triple(2.0 * box->half_extents) << "\n";
     else
-      out << "  plane: {height: " << number(support.height) << "}\n";
+      out << "  plane: {height: " << exactDecimal(support.height) << "}\n";
   }
 
   out << "\nobstacles:" << (scene.obstacles.empty() ? " []\n" : "\n");
@@ -89,8 +83,8 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
           << "\n    box: {size: " << triple(2.0 * box->half_extents) << "}\n";
     } else if (const auto* cylinder = std::get_if<Cylinder>(&obstacle.shape)) {
       out << "    pose: " << pose(cylinder->world_T_cylinder)
-          << "\n    cylinder: {radius: " << number(cylinder->radius)
-          << ", length: " << number(cylinder->length) << "}\n";
+          << "\n    cylinder: {radius: " << exactDecimal(cylinder->radius)
+          << ", length: " << exactDecimal(cylinder->length) << "}\n";
     } else {
       const auto& placed = std::get<PlacedMesh>(obstacle.shape);
       out << "    pose: " << pose(placed.world_T_mesh)
@@ -102,11 +96,11 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
   for (const SceneObject& object : scene.objects) {
     out << "  - name: " << quoted(object.name)
         << "\n    mesh: " << meshFile(object.name, object.mesh)
-        << "\n    pose: " << pose(object.world_T_object) << "\n    mu: " << number(object.mu)
-        << "\n    mass: " << number(object.mass)
+        << "\n    pose: " << pose(object.world_T_object) << "\n    mu: " << exactDecimal(object.mu)
+        << "\n    mass: " << exactDecimal(object.mass)
         << "\n    centre_of_gravity: " << triple(object.centre_of_gravity)
-        << "\n    stiffness: " << number(object.stiffness)
-        << "\n    damping: " << number(object.damping) << "\n    touchable: ";
+        << "\n    stiffness: " << exactDecimal(object.stiffness)
+        << "\n    damping: " << exactDecimal(object.damping) << "\n    touchable: ";
     bool all = true;
     for (const bool t : object.touchable) all = all && t;
     if (all) {
@@ -130,7 +124,8 @@ void saveScene(const Scene& scene, const std::filesystem::path& file) {
     }
     if (object.orientation_constraint)
       out << "    orientation_constraint: {axis: " << triple(object.orientation_constraint->axis)
-          << ", max_angle: " << number(object.orientation_constraint->max_angle / kDegree) << "}\n";
+          << ", max_angle: " << exactDecimal(object.orientation_constraint->max_angle / kDegree)
+          << "}\n";
   }
 
   out << "\ncameras:" << (scene.cameras.empty() ? " []\n" : "\n");
