@@ -12,9 +12,19 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+include(GNUInstallDirs)
+
+# Shared libraries by default: an installed srps::grasping then carries its private dependencies
+# (PCL, VTK, OpenCV, FCL, Embree, OctoMap, Qhull, OpenMesh, CGAL) inside itself, so that a project
+# linking it needs none of them found again, and the Python module can link the same libraries.
+option(BUILD_SHARED_LIBS "Build srps's libraries as shared libraries" ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # object libraries that go into the shared ones
+# Installed programs and libraries find srps's libraries beside them wherever the tree is moved.
+file(RELATIVE_PATH SRPS_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 
 option(SRPS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRPS_BUILD_BENCHMARKS "Build the Google Benchmark targets (never run by ctest)" ON)
+option(SRPS_BUILD_PYTHON "Build the srps Python module (pybind11)" ON)
 option(SRPS_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 set(SRPS_SANITIZE "" CACHE STRING
     "Sanitizers every target is built with: address,undefined or thread (empty: none)")
@@ -66,9 +76,21 @@ function(srps_library module)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(srps_${module} ${ARG_SOURCES})
   add_library(srps::${module} ALIAS srps_${module})
-  target_include_directories(srps_${module} PUBLIC ${PROJECT_SOURCE_DIR})
+  # Sources include each other as "module/...": from the source tree while building, and from
+  # include/srps once installed, where <srps/module/...> works as well.
+  target_include_directories(srps_${module} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/srps>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(srps_${module} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(srps_${module} PROPERTIES EXPORT_NAME ${module} VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                        INSTALL_RPATH "$ORIGIN")
   srps_warnings(srps_${module})
+  install(TARGETS srps_${module} EXPORT srpsTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # Headers under detail/ are the module's own business and are included by no installed header.
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srps/${module}
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
 endfunction()
 
 add_subdirectory(modeling)
@@ -77,6 +99,23 @@ add_subdirectory(carving)
 add_subdirectory(grasping)
 add_subdirectory(control)
 add_subdirectory(apps/srps)
+# Sanitizer builds leave the module out: Python would have to preload the sanitizer runtime.
+if(SRPS_BUILD_PYTHON AND NOT SRPS_SANITIZE)
+  add_subdirectory(apps/python)
+endif()
+
+# The package: `find_package(srps)` gives srps::modeling, ::perception, ::carving, ::grasping and
+# ::control; their public headers expose only Eigen and nlohmann/json of the dependencies.
+include(CMakePackageConfigHelpers)
+set(SRPS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/srps)
+install(EXPORT srpsTargets NAMESPACE srps:: DESTINATION ${SRPS_CMAKE_DIR})
+configure_package_config_file(cmake/srpsConfig.cmake.in ${PROJECT_BINARY_DIR}/srpsConfig.cmake
+                              INSTALL_DESTINATION ${SRPS_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/srpsConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/srpsConfig.cmake ${PROJECT_BINARY_DIR}/srpsConfigVersion.cmake
+        DESTINATION ${SRPS_CMAKE_DIR})
+install(DIRECTORY data/robots data/scenes data/programs DESTINATION ${CMAKE_INSTALL_DATADIR}/srps)
 
 if(SRPS_BUILD_TESTS)
   enable_testing()

@@ -19,6 +19,7 @@ srps_library(control
     goin_expansion.cpp
     graspin_expansion.cpp
     program_compiler.cpp
+    scene_program.cpp
   PUBLIC_DEPS srps::grasping srps::modeling Eigen3::Eigen
   PRIVATE_DEPS ${SRPS_OMPL_LIBRARY})
 # OMPL's headers stay inside path_planner.cpp.

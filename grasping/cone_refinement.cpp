@@ -18,6 +18,22 @@
 
 namespace srps::grasping {
 
+std::string_view statusName(ExactConeStatus status) {
+  switch (status) {
+    case ExactConeStatus::converged:
+      return "converged";
+    case ExactConeStatus::no_force_closure:
+      return "no_force_closure";
+    case ExactConeStatus::undecided:
+      return "undecided";
+    case ExactConeStatus::not_converged:
+      return "not_converged";
+    case ExactConeStatus::degenerate:
+      return "degenerate";
+  }
+  return "unknown";
+}
+
 // Why lower ≤ true ≤ upper holds with the unit-force normalisation of DESIGN.md.
 //
 // Contact i's true set is the disc D_i of the header: it lies in the plane f·n = c with

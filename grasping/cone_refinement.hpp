@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace srps::grasping {
@@ -36,6 +37,10 @@ enum class ExactConeStatus {
   not_converged,     // a cap was hit with force closure certified but upper − lower > tolerance
   degenerate,        // the grasp is malformed (`reason` says why)
 };
+
+// "converged", "no_force_closure", ...: the status as the grasp files and the Python module
+// spell it.
+std::string_view statusName(ExactConeStatus status);
 
 struct ExactConeResult {
   ExactConeStatus status = ExactConeStatus::degenerate;

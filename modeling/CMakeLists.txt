@@ -10,6 +10,10 @@ add_library(srps_modeling_cgal OBJECT geometry/mesh_self_intersection.cpp geomet
 target_include_directories(srps_modeling_cgal PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(srps_modeling_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support Eigen3::Eigen)
 srps_warnings(srps_modeling_cgal)
+# The default hand is built into the library, so that planning works from any folder.
+file(READ ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml SRPS_HAND_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml)
+configure_file(robots/built_in_hand.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/built_in_hand.cpp @ONLY)
 srps_library(modeling
   SOURCES
     atomic_file.cpp
@@ -37,6 +41,7 @@ srps_library(modeling
     robots/hand_model.cpp
     robots/hand_description.cpp
     robots/finger_ik.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/built_in_hand.cpp
     world/collision_world.cpp
     world/shape_distance.cpp
     world/scene.cpp
@@ -47,6 +52,7 @@ srps_library(modeling
     world/robot_collision.cpp
     world/robot_clearance.cpp
     world/robot_urdf.cpp
+    world/scene_robot.cpp
     robots/robot_model.cpp
     geometry/sharp_edges.cpp
     geometry/surface_samples.cpp

@@ -21,7 +21,9 @@ packages=(
   libcli11-dev         # command-line parsing
   libtinygltf-dev      # glTF 2.0 (scene.glb) that Blender and other viewers open
   liburdfdom-dev       # the tests read `srps robot urdf` back with ROS's own URDF parser
+  pybind11-dev python3-dev python3-numpy # the srps Python module (NumPy arrays in and out)
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-pytest       # the Python module's tests
   clang libclang-rt-14-dev # sanitizer builds of the suite and the libFuzzer targets (tests/fuzz)
   llvm                 # llvm-symbolizer: sanitizer reports with file and line
   clang-format-14      # the format check of scripts/test.sh (.clang-format)

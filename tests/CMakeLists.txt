@@ -51,6 +51,26 @@ elseif(NOT SRPS_TEST_SET STREQUAL "all")
   message(FATAL_ERROR "SRPS_TEST_SET is all or concurrency, not '${SRPS_TEST_SET}'")
 endif()
 
+# A project of its own builds against the installed package and uses it (tests/cmake_consumer).
+# Sanitizer builds leave it out: their libraries need the sanitizer runtime in every program.
+if(NOT SRPS_SANITIZE)
+  add_test(NAME package.cmake_consumer
+           COMMAND ${CMAKE_COMMAND} -DSRPS_BUILD=${PROJECT_BINARY_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -DGENERATOR=${CMAKE_GENERATOR}
+                   -DCXX=${CMAKE_CXX_COMPILER} -DCUBE=${SRPS_TEST_DATA_DIR}/cgal/data/meshes/cube.off
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/run_consumer.cmake)
+  set_tests_properties(package.cmake_consumer PROPERTIES SKIP_REGULAR_EXPRESSION "consumer skipped:")
+endif()
+
+# The Python module's tests (pytest), on the module as built, beside the command they compare with.
+if(TARGET srps_python)
+  add_test(NAME python.pytest
+           COMMAND ${SRPS_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${SRPS_PYTHON_DIR};SRPS_SOURCE_DIR=${PROJECT_SOURCE_DIR};SRPS_BIN=$<TARGET_FILE:srps>;SRPS_CGAL_MESHES=${SRPS_TEST_DATA_DIR}/cgal/data/meshes")
+endif()
+
 add_subdirectory(modeling)
 add_subdirectory(perception)
 add_subdirectory(carving)

@@ -1,8 +1,3 @@
-# The default hand is built into the program, so that planning works from any directory.
-file(READ ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml SRPS_HAND_YAML)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml)
-configure_file(embedded_hand.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp @ONLY)
-
 add_executable(srps
   main.cpp
   json_output.cpp
@@ -37,12 +32,12 @@ add_executable(srps
   run_command.cpp
   compile_command.cpp
   program_job.cpp
-  scene_robot.cpp
-  scene_drawing.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_hand.cpp)
+  scene_drawing.cpp)
 target_link_libraries(srps PRIVATE srps::modeling srps::perception srps::carving srps::grasping srps::control CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp TinyGLTF::TinyGLTF)
 target_compile_definitions(srps PRIVATE SRPS_VERSION="${PROJECT_VERSION}")
 srps_warnings(srps)
 # Every command includes CLI11 and nlohmann/json, whose inline code each file would compile again:
 # compiled in batches of eight files the command builds in 73 s instead of 103 s on two cores.
 set_target_properties(srps PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+set_target_properties(srps PROPERTIES INSTALL_RPATH "$ORIGIN/${SRPS_BIN_TO_LIB}")
+install(TARGETS srps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,12 +1,13 @@
 #include "apps/srps/command.hpp"
-#include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/output_check.hpp"
 #include "apps/srps/program_job.hpp"
-#include "apps/srps/scene_robot.hpp"
+#include "modeling/robots/built_in_hand.hpp"
+#include "modeling/world/scene_robot.hpp"
 
 #include "control/checker.hpp"
 #include "control/parser.hpp"
+#include "control/scene_program.hpp"
 #include "control/simulator.hpp"
 #include "modeling/robots/hand_description.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -63,10 +64,10 @@ Command addCheckCommand(CLI::App& app) {
     std::vector<control::Diagnostic> diagnostics = parsed.diagnostics;
     if (parsed.ok()) {
       control::CheckContext context;
-      context.hand = modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml");
+      context.hand = modeling::builtInHand();
       if (!options->scene.empty()) {
         const modeling::Scene scene = modeling::loadScene(options->scene);
-        context = checkContextFor(scene, robotForScene(scene));
+        context = control::checkContextFor(scene, modeling::robotForScene(scene));
       }
       const std::vector<control::Diagnostic> checked =
           control::checkProgram(parsed.program, context);

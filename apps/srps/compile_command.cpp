@@ -2,10 +2,11 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/output_check.hpp"
 #include "apps/srps/program_job.hpp"
-#include "apps/srps/scene_robot.hpp"
+#include "modeling/world/scene_robot.hpp"
 
 #include "control/interpreter.hpp"
 #include "control/parser.hpp"
+#include "control/scene_program.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/world/scene_description.hpp"
 
@@ -43,9 +44,10 @@ Command addCompileCommand(CLI::App& app) {
     if (!options->out.empty()) checkOutputFile(options->out);
     const modeling::Scene scene = modeling::loadScene(options->scene);
     const std::optional<control::Program> program =
-        parseAndCheck(options->program, scene, robotForScene(scene));
+        parseAndCheck(options->program, scene, modeling::robotForScene(scene));
     if (!program) return 1;
-    const control::CompileResult compiled = compileInScene(*program, scene, options->planning);
+    const control::CompileResult compiled =
+        control::compileInScene(*program, scene, compileOptions(options->planning));
     for (const auto& w : compiled.run.warnings) std::cerr << control::formatRunWarning(w) << '\n';
     if (!compiled.ok()) {
       std::cerr << control::formatRunError(*compiled.run.error) << '\n';

@@ -36,22 +36,6 @@ struct EvalOptions {
   std::optional<std::size_t> index;
 };
 
-std::string statusName(grasping::ExactConeStatus status) {
-  switch (status) {
-    case grasping::ExactConeStatus::converged:
-      return "converged";
-    case grasping::ExactConeStatus::no_force_closure:
-      return "no_force_closure";
-    case grasping::ExactConeStatus::undecided:
-      return "undecided";
-    case grasping::ExactConeStatus::not_converged:
-      return "not_converged";
-    case grasping::ExactConeStatus::degenerate:
-      return "degenerate";
-  }
-  return "unknown";
-}
-
 nlohmann::json equilibriumJson(const grasping::Grasp& grasp) {
   const auto check = grasping::checkStarEquilibrium(grasp);
   if (!check) return nullptr;
@@ -155,7 +139,7 @@ Command addEvalCommand(CLI::App& app) {
       result["pyramid_epsilon"] = quality.epsilon;
       result["force_closure"] = exact.force_closure;
       result["epsilon"] = exact.epsilon;
-      result["exact_cone"] = {{"status", statusName(exact.status)},
+      result["exact_cone"] = {{"status", std::string(grasping::statusName(exact.status))},
                               {"lower", exact.lower},
                               {"upper", exact.upper},
                               {"primitives", exact.primitives},

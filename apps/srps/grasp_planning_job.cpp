@@ -1,9 +1,9 @@
 #include "apps/srps/grasp_planning_job.hpp"
 
-#include "apps/srps/embedded_hand.hpp"
 #include "apps/srps/json_output.hpp"
 #include "grasping/grasp_plan_file.hpp"
 #include "grasping/scene_grasp_planning.hpp"
+#include "modeling/robots/built_in_hand.hpp"
 #include "modeling/robots/hand_description.hpp"
 
 #include <iostream>
@@ -13,9 +13,8 @@ namespace srps::app {
 namespace {
 
 modeling::HandModel handOf(const GraspPlanRequest& request) {
-  return request.hand_file.empty()
-             ? modeling::parseHandModel(embeddedHandDescription(), "built-in hand.yaml")
-             : modeling::loadHandModel(request.hand_file);
+  return request.hand_file.empty() ? modeling::builtInHand()
+                                   : modeling::loadHandModel(request.hand_file);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 #include "apps/srps/number_checks.hpp"
 #include "apps/srps/output_check.hpp"
 #include "apps/srps/robot_overlays.hpp"
-#include "apps/srps/scene_robot.hpp"
 #include "apps/srps/trace_json.hpp"
+#include "modeling/world/scene_robot.hpp"
 
 #include "control/simulator.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -149,7 +149,7 @@ Command addOverlayCommand(CLI::App& app) {
     constexpr double kDegree = M_PI / 180.0;
     if (!options->scene.empty()) {
       scene = modeling::loadScene(options->scene);
-      robot = robotForScene(*scene);
+      robot = modeling::robotForScene(*scene);
       if (!options->trace.empty()) {
         frames = traceFramesOfFile(options->trace);
       } else {

@@ -9,13 +9,14 @@
 #include "apps/srps/robot_overlays.hpp"
 #include "apps/srps/scene_drawing.hpp"
 #include "apps/srps/scene_gltf.hpp"
-#include "apps/srps/scene_robot.hpp"
 #include "apps/srps/stage_progress.hpp"
 #include "apps/srps/trace_json.hpp"
+#include "modeling/world/scene_robot.hpp"
 
 #include "control/interpreter.hpp"
 #include "control/parser.hpp"
 #include "control/program_compiler.hpp"
+#include "control/scene_program.hpp"
 #include "control/simulator.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_io.hpp"
@@ -337,7 +338,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
       placed.object.world_T_object = world_T_dataset * recognised->input_T_object;
     }
     scene.objects.push_back(std::move(placed.object));
-    robot = robotForScene(scene);
+    robot = modeling::robotForScene(scene);
     modeling::saveScene(scene, out / "scene.yaml");
     const modeling::SceneObject& object = scene.objects.back();
     return nlohmann::json{{"object_pose", poseRows(object.world_T_object)},
@@ -404,15 +405,12 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     ProgramPlanning planning;
     planning.seed = options.seed;
     planning.plan_time = options.plan_time;
-    const control::CompileResult compiled = compileInScene(*program, scene, planning);
+    const control::CompileResult compiled =
+        control::compileInScene(*program, scene, compileOptions(planning));
     if (!compiled.ok()) throw StageFailed(control::formatRunError(*compiled.run.error));
-    const std::string text = control::printCompiledProgram(*program, compiled);
-    modeling::writeFileAtomically(out / "program.low.srps", text);
-    control::ParseResult reparsed = control::parseProgram(text, "program.low.srps");
-    if (!reparsed.ok())
-      throw std::logic_error("the compiled program does not parse: " +
-                             control::formatDiagnostic(reparsed.diagnostics.front()));
-    compiled_program = std::move(reparsed.program);
+    modeling::writeFileAtomically(out / "program.low.srps",
+                                  control::printCompiledProgram(*program, compiled));
+    compiled_program = control::compiledProgramText(*program, compiled, "program.low.srps");
     return nlohmann::json{{"file", "program.low.srps"},
                           {"statements", compiled_program->statements.size()}};
   });

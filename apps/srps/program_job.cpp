@@ -1,9 +1,8 @@
 #include "apps/srps/program_job.hpp"
 
 #include "apps/srps/number_checks.hpp"
-#include "apps/srps/scene_robot.hpp"
 #include "control/parser.hpp"
-#include "control/simulator.hpp"
+#include "control/scene_program.hpp"
 #include "modeling/input_file.hpp"
 
 #include <algorithm>
@@ -37,18 +36,6 @@ std::string readProgramText(const std::string& path) {
   return program;
 }
 
-control::CheckContext checkContextFor(const modeling::Scene& scene,
-                                      const modeling::RobotModel& robot) {
-  control::CheckContext context;
-  context.robot = robot.arm();
-  context.hand = robot.hand();
-  std::vector<control::SceneObject> objects;
-  for (const auto& object : scene.objects) objects.push_back({object.name, object.world_T_object});
-  context.objects = std::move(objects);
-  context.start = control::SimulationOptions{}.start;
-  return context;
-}
-
 std::optional<control::Program> parseAndCheck(const std::string& path, const modeling::Scene& scene,
                                               const modeling::RobotModel& robot,
                                               const std::string& shown_as) {
@@ -59,7 +46,7 @@ std::optional<control::Program> parseAndCheck(const std::string& path, const mod
     return std::nullopt;
   }
   const std::vector<control::Diagnostic> checked =
-      control::checkProgram(parsed.program, checkContextFor(scene, robot));
+      control::checkProgram(parsed.program, control::checkContextFor(scene, robot));
   for (const auto& d : checked)
     if (d.severity != control::Severity::Note) std::cerr << control::formatDiagnostic(d) << '\n';
   if (control::hasErrors(checked)) return std::nullopt;
@@ -78,13 +65,11 @@ void addPlanningOptions(CLI::App& command, ProgramPlanning& planning) {
       ->capture_default_str();
 }
 
-control::CompileResult compileInScene(const control::Program& program, const modeling::Scene& scene,
-                                      const ProgramPlanning& planning) {
-  control::Simulator simulator(scene, robotForScene(scene));
+control::CompileOptions compileOptions(const ProgramPlanning& planning) {
   control::CompileOptions options;
   options.seed = planning.seed;
   options.path.plan_time = planning.plan_time;
-  return control::compileProgram(program, simulator, options);
+  return options;
 }
 
 }  // namespace srps::app

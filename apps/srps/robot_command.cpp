@@ -2,7 +2,7 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/number_checks.hpp"
 #include "apps/srps/output_check.hpp"
-#include "apps/srps/scene_robot.hpp"
+#include "modeling/world/scene_robot.hpp"
 
 #include "control/simulator.hpp"
 
@@ -103,7 +103,7 @@ int writeUrdf(const RobotOptions& options) {
   modeling::Scene scene;
   if (!options.scene.empty()) scene = modeling::loadScene(options.scene);
   if (!options.robot.empty()) scene.robot_file = options.robot;
-  const modeling::RobotModel robot = robotForScene(scene);
+  const modeling::RobotModel robot = modeling::robotForScene(scene);
   const control::SimulationOptions simulation;
   const modeling::UrdfDocument urdf =
       modeling::robotUrdf(robot, options.scene.empty() ? nullptr : &scene,

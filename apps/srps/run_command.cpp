@@ -2,12 +2,13 @@
 #include "apps/srps/json_output.hpp"
 #include "apps/srps/output_check.hpp"
 #include "apps/srps/program_job.hpp"
-#include "apps/srps/scene_robot.hpp"
 #include "apps/srps/trace_json.hpp"
+#include "modeling/world/scene_robot.hpp"
 
 #include "control/checker.hpp"
 #include "control/interpreter.hpp"
 #include "control/parser.hpp"
+#include "control/scene_program.hpp"
 #include "control/simulator.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/world/scene_description.hpp"
@@ -50,7 +51,7 @@ Command addRunCommand(CLI::App& app) {
     if (!options->trace.empty()) checkOutputFile(options->trace);
     const modeling::Scene scene = modeling::loadScene(options->scene);
     std::optional<control::Program> program =
-        parseAndCheck(options->program, scene, robotForScene(scene));
+        parseAndCheck(options->program, scene, modeling::robotForScene(scene));
     if (!program) return 1;
     std::size_t high_level = 0;
     for (const auto& statement : program->statements) high_level += control::isHighLevel(statement);
@@ -58,22 +59,18 @@ Command addRunCommand(CLI::App& app) {
       // The run is of the compiled program, exactly as `srps compile` writes it.
       std::cerr << "srps run: " << options->program << " has " << high_level
                 << " high-level lines (GOIN, GRASPIN): compiling it first\n";
-      const control::CompileResult compiled = compileInScene(*program, scene, options->planning);
+      const control::CompileResult compiled =
+          control::compileInScene(*program, scene, compileOptions(options->planning));
       if (!compiled.ok()) {
         for (const auto& w : compiled.run.warnings)
           std::cerr << control::formatRunWarning(w) << '\n';
         std::cerr << control::formatRunError(*compiled.run.error) << '\n';
         return 1;
       }
-      control::ParseResult reparsed = control::parseProgram(
-          control::printCompiledProgram(*program, compiled), options->program + " (compiled)");
-      if (!reparsed.ok())
-        throw std::logic_error("the compiled program does not parse: " +
-                               control::formatDiagnostic(reparsed.diagnostics.front()));
-      program = std::move(reparsed.program);
+      program = control::compiledProgramText(*program, compiled, options->program + " (compiled)");
     }
     control::SimulationOptions simulation;
-    modeling::RobotModel robot = robotForScene(scene);
+    modeling::RobotModel robot = modeling::robotForScene(scene);
     control::Simulator simulator(scene, std::move(robot), simulation);
     const control::RunResult result = control::runProgram(*program, simulator);
     for (const auto& w : result.warnings) std::cerr << control::formatRunWarning(w) << '\n';

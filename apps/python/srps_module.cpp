@@ -1,0 +1,22 @@
+// The srps Python module: meshes, grasp evaluation and planning, the PUMA 560's kinematics,
+// carving of a data set and SRPS programs, with NumPy arrays in and out (docs/python.md).
+#include "apps/python/python_bindings.hpp"
+
+#include "modeling/geometry/mesh_io.hpp"
+#include "perception/multiview_dataset.hpp"
+
+PYBIND11_MODULE(srps, module) {
+  module.doc() = "srps: images in, verified dextrous grasp and robot program out";
+  module.attr("__version__") = SRPS_VERSION;
+  // Input files that cannot be read are an error of the input, as in the commands.
+  pybind11::register_exception<srps::modeling::MeshFileError>(module, "MeshFileError",
+                                                              PyExc_ValueError);
+  pybind11::register_exception<srps::perception::DatasetError>(module, "DatasetError",
+                                                               PyExc_ValueError);
+  srps::python::bindMeshes(module);
+  srps::python::bindGraspEvaluation(module);
+  srps::python::bindGraspPlanning(module);
+  srps::python::bindRobot(module);
+  srps::python::bindCarving(module);
+  srps::python::bindPrograms(module);
+}
