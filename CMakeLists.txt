@@ -18,7 +18,9 @@ include(GNUInstallDirs)
 # (PCL, VTK, OpenCV, FCL, Embree, OctoMap, Qhull, OpenMesh, CGAL) inside itself, so that a project
 # linking it needs none of them found again, and the Python module can link the same libraries.
 option(BUILD_SHARED_LIBS "Build srps's libraries as shared libraries" ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # object libraries that go into the shared ones
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # object libraries that go into the shared ones
+endif()
 # Installed programs and libraries find srps's libraries beside them wherever the tree is moved.
 file(RELATIVE_PATH SRPS_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 
@@ -86,11 +88,12 @@ function(srps_library module)
                         SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                         INSTALL_RPATH "$ORIGIN")
   srps_warnings(srps_${module})
-  install(TARGETS srps_${module} EXPORT srpsTargets
-          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  # Headers under detail/ are the module's own business and are included by no installed header.
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srps/${module}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
+  if(BUILD_SHARED_LIBS)
+    install(TARGETS srps_${module} EXPORT srpsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    # Headers under detail/ are the module's own business and are included by no installed header.
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srps/${module}
+            FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
+  endif()
 endfunction()
 
 add_subdirectory(modeling)
@@ -99,23 +102,28 @@ add_subdirectory(carving)
 add_subdirectory(grasping)
 add_subdirectory(control)
 add_subdirectory(apps/srps)
-# Sanitizer builds leave the module out: Python would have to preload the sanitizer runtime.
-if(SRPS_BUILD_PYTHON AND NOT SRPS_SANITIZE)
+# The module links the shared libraries; sanitizer builds (static) leave it out, as Python would
+# have to preload the sanitizer runtime.
+if(SRPS_BUILD_PYTHON AND BUILD_SHARED_LIBS AND NOT SRPS_SANITIZE)
   add_subdirectory(apps/python)
 endif()
 
 # The package: `find_package(srps)` gives srps::modeling, ::perception, ::carving, ::grasping and
-# ::control; their public headers expose only Eigen and nlohmann/json of the dependencies.
-include(CMakePackageConfigHelpers)
-set(SRPS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/srps)
-install(EXPORT srpsTargets NAMESPACE srps:: DESTINATION ${SRPS_CMAKE_DIR})
-configure_package_config_file(cmake/srpsConfig.cmake.in ${PROJECT_BINARY_DIR}/srpsConfig.cmake
-                              INSTALL_DESTINATION ${SRPS_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/srpsConfigVersion.cmake
-                                 COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/srpsConfig.cmake ${PROJECT_BINARY_DIR}/srpsConfigVersion.cmake
-        DESTINATION ${SRPS_CMAKE_DIR})
-install(DIRECTORY data/robots data/scenes data/programs DESTINATION ${CMAKE_INSTALL_DATADIR}/srps)
+# ::control; their public headers expose only Eigen and nlohmann/json of the dependencies. It is
+# made of the shared libraries: static ones would need every private dependency found again by
+# the user's project.
+if(BUILD_SHARED_LIBS)
+  include(CMakePackageConfigHelpers)
+  set(SRPS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/srps)
+  install(EXPORT srpsTargets NAMESPACE srps:: DESTINATION ${SRPS_CMAKE_DIR})
+  configure_package_config_file(cmake/srpsConfig.cmake.in ${PROJECT_BINARY_DIR}/srpsConfig.cmake
+                                INSTALL_DESTINATION ${SRPS_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/srpsConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/srpsConfig.cmake ${PROJECT_BINARY_DIR}/srpsConfigVersion.cmake
+          DESTINATION ${SRPS_CMAKE_DIR})
+  install(DIRECTORY data/robots data/scenes data/programs DESTINATION ${CMAKE_INSTALL_DATADIR}/srps)
+endif()
 
 if(SRPS_BUILD_TESTS)
   enable_testing()

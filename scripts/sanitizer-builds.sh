@@ -5,10 +5,12 @@
 # (carving the Middlebury and EPVH sets, the YCB programs) need the speed to stay within CI's time.
 # Line tables are the debug information a sanitizer report needs (file and line of each frame);
 # full -g made the compiles about 7 % slower (recognition.cpp, address build: 64.6 s against 60.1 s).
-# Benchmarks are left out: they are never part of a test run.
+# Benchmarks are left out: they are never part of a test run. The libraries are static there:
+# position-independent code would only slow the sanitized suite, and neither the installed package
+# nor the Python module is built with sanitizers.
 sanitizer_common=(-G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_C_FLAGS_DEBUG=-gline-tables-only -O2"
                   "-DCMAKE_CXX_FLAGS_DEBUG=-gline-tables-only -O2" -DSRPS_BUILD_BENCHMARKS=OFF
-                  -DSRPS_WERROR=ON)
+                  -DSRPS_WERROR=ON -DBUILD_SHARED_LIBS=OFF)
 
 # AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer for the whole suite, with
 # the fuzz targets built for a smoke run (coverage of their own sources only: instrumenting the

@@ -52,8 +52,8 @@ elseif(NOT SRPS_TEST_SET STREQUAL "all")
 endif()
 
 # A project of its own builds against the installed package and uses it (tests/cmake_consumer).
-# Sanitizer builds leave it out: their libraries need the sanitizer runtime in every program.
-if(NOT SRPS_SANITIZE)
+# It needs the package, which is built of shared libraries (the sanitizer builds are static).
+if(BUILD_SHARED_LIBS)
   add_test(NAME package.cmake_consumer
            COMMAND ${CMAKE_COMMAND} -DSRPS_BUILD=${PROJECT_BINARY_DIR}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -DGENERATOR=${CMAKE_GENERATOR}
