@@ -73,26 +73,39 @@ function(srps_warnings target)
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
-# srps_library(NAME module SOURCES ... DEPS ...) defines srps_<module> and its alias srps::<module>.
-function(srps_library module)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  add_library(srps_${module} ${ARG_SOURCES})
-  add_library(srps::${module} ALIAS srps_${module})
+# srps_library(NAME FOLDER folder SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...) defines srps_<name>
+# and its alias srps::<name>, the library of one folder of the source tree (a module, or a sub-area
+# of one with its own folder). Its public headers are the folder's own *.hpp; a detail/ folder
+# beside them holds the headers that only the folder's sources include.
+function(srps_library name)
+  cmake_parse_arguments(ARG "" "FOLDER" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(srps_${name} ${ARG_SOURCES})
+  add_library(srps::${name} ALIAS srps_${name})
   # Sources include each other as "module/...": from the source tree while building, and from
   # include/srps once installed, where <srps/module/...> works as well.
-  target_include_directories(srps_${module} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  target_include_directories(srps_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/srps>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(srps_${module} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
-  set_target_properties(srps_${module} PROPERTIES EXPORT_NAME ${module} VERSION ${PROJECT_VERSION}
+  target_link_libraries(srps_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(srps_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION}
                         SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                         INSTALL_RPATH "$ORIGIN")
-  srps_warnings(srps_${module})
+  srps_warnings(srps_${name})
   if(BUILD_SHARED_LIBS)
-    install(TARGETS srps_${module} EXPORT srpsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-    # Headers under detail/ are the module's own business and are included by no installed header.
-    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srps/${module}
-            FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
+    install(TARGETS srps_${name} EXPORT srpsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${ARG_FOLDER}/*.hpp)
+    install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/srps/${ARG_FOLDER})
+  endif()
+endfunction()
+
+# srps_module(NAME PARTS ...): srps::<name>, a module made of the libraries of its sub-areas.
+function(srps_module name)
+  add_library(srps_${name} INTERFACE)
+  add_library(srps::${name} ALIAS srps_${name})
+  target_link_libraries(srps_${name} INTERFACE ${ARGN})
+  set_target_properties(srps_${name} PROPERTIES EXPORT_NAME ${name})
+  if(BUILD_SHARED_LIBS)
+    install(TARGETS srps_${name} EXPORT srpsTargets)
   endif()
 endfunction()
 

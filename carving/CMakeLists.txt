@@ -2,15 +2,16 @@
 find_package(octomap 1.9 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 srps_library(carving
+  FOLDER carving
   SOURCES
     visual_hull.cpp
-    model_silhouette.cpp
+    detail/model_silhouette.cpp
     camera_refinement.cpp
     surface_colours.cpp
-    silhouette_distance.cpp
+    detail/silhouette_distance.cpp
     carving_input.cpp
-    silhouette_coverage.cpp
-    octree_export.cpp
+    detail/silhouette_coverage.cpp
+    detail/octree_export.cpp
     cross_sections.cpp
     photo_hull.cpp
     carve_model.cpp

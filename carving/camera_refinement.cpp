@@ -1,6 +1,6 @@
 #include "carving/camera_refinement.hpp"
 
-#include "carving/model_silhouette.hpp"
+#include "carving/detail/model_silhouette.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 
 #include <Eigen/Dense>

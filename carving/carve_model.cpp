@@ -1,8 +1,8 @@
 #include "carving/carve_model.hpp"
 
-#include "carving/model_silhouette.hpp"
-#include "carving/octree_export.hpp"
-#include "carving/silhouette_coverage.hpp"
+#include "carving/detail/model_silhouette.hpp"
+#include "carving/detail/octree_export.hpp"
+#include "carving/detail/silhouette_coverage.hpp"
 #include "modeling/atomic_file.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 

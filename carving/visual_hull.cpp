@@ -1,6 +1,6 @@
 #include "carving/visual_hull.hpp"
 
-#include "carving/silhouette_distance.hpp"
+#include "carving/detail/silhouette_distance.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "perception/camera.hpp"
@@ -17,9 +19,9 @@ namespace srps::carving {
 
 // Inconsistent carving input: no views, a mask that does not match its camera, a working volume
 // that is empty or too large for the octree's key range.
-class CarvingError : public std::runtime_error {
+class CarvingError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // A camera with its silhouette (same size as the camera's image).

@@ -3,20 +3,21 @@
 find_package(ompl 1.5 REQUIRED)
 find_library(SRPS_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
 srps_library(control
+  FOLDER control
   SOURCES
-    lexer.cpp
+    detail/lexer.cpp
     parser.cpp
-    printer.cpp
+    detail/printer.cpp
     checker.cpp
     contact_force.cpp
     holding.cpp
-    rigid_contact.cpp
-    nonnegative_least_squares.cpp
+    detail/rigid_contact.cpp
+    detail/nonnegative_least_squares.cpp
     simulator.cpp
     interpreter.cpp
     motion_certificate.cpp
     path_planner.cpp
-    goin_expansion.cpp
+    detail/goin_expansion.cpp
     graspin_expansion.cpp
     program_compiler.cpp
     scene_program.cpp

@@ -1,7 +1,7 @@
 #include "control/checker.hpp"
 
-#include "control/lexer.hpp"
-#include "control/printer.hpp"
+#include "control/detail/lexer.hpp"
+#include "control/detail/printer.hpp"
 
 #include <cstdio>
 #include <exception>

@@ -1,10 +1,10 @@
 #include "control/graspin_expansion.hpp"
 
-#include "control/goin_expansion.hpp"
+#include "control/detail/goin_expansion.hpp"
+#include "control/detail/lexer.hpp"
 #include "control/holding.hpp"
-#include "control/lexer.hpp"
 
-#include "grasping/scene_grasp_planning.hpp"
+#include "grasping/planning/scene_grasp_planning.hpp"
 #include "modeling/robots/finger_ik.hpp"
 
 #include <algorithm>

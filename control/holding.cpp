@@ -1,6 +1,6 @@
 #include "control/holding.hpp"
 
-#include "control/nonnegative_least_squares.hpp"
+#include "control/detail/nonnegative_least_squares.hpp"
 
 #include <Eigen/Dense>
 

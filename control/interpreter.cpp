@@ -1,6 +1,6 @@
 #include "control/interpreter.hpp"
 
-#include "control/lexer.hpp"
+#include "control/detail/lexer.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 #include "control/parser.hpp"
 
-#include "control/lexer.hpp"
+#include "control/detail/lexer.hpp"
 
 #include <algorithm>
 #include <cstddef>

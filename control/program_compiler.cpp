@@ -1,8 +1,8 @@
 #include "control/program_compiler.hpp"
 
-#include "control/goin_expansion.hpp"
+#include "control/detail/goin_expansion.hpp"
+#include "control/detail/printer.hpp"
 #include "control/graspin_expansion.hpp"
-#include "control/printer.hpp"
 
 #include <chrono>
 

@@ -1,6 +1,6 @@
 #include "control/simulator.hpp"
 
-#include "control/rigid_contact.hpp"
+#include "control/detail/rigid_contact.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/world/robot_collision.hpp"
 

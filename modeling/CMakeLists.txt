@@ -3,10 +3,10 @@ find_package(OpenMesh REQUIRED)
 # CGAL (Polygon Mesh Processing, header-only) stays private, inside the two files that use it.
 # They are built as objects of their own so that CGAL's compile options (-frounding-math, which
 # its exact predicates need under GCC) and its defines reach them alone, not every file of the
-# library; the objects go into srps_modeling.
+# library; the objects go into srps_modeling_geometry.
 find_package(CGAL 5.5 REQUIRED)
 include(CGAL_Eigen3_support)  # the sparse solver that fairs filled holes
-add_library(srps_modeling_cgal OBJECT geometry/mesh_self_intersection.cpp geometry/hole_filling.cpp)
+add_library(srps_modeling_cgal OBJECT geometry/detail/mesh_self_intersection.cpp geometry/hole_filling.cpp)
 target_include_directories(srps_modeling_cgal PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(srps_modeling_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support Eigen3::Eigen)
 srps_warnings(srps_modeling_cgal)
@@ -14,17 +14,23 @@ srps_warnings(srps_modeling_cgal)
 file(READ ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml SRPS_HAND_YAML)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/robots/hand.yaml)
 configure_file(robots/built_in_hand.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/built_in_hand.cpp @ONLY)
-srps_library(modeling
+# modeling is four libraries in a one-way order, each of its folder: files and text ← geometry ←
+# robots ← world (collision, scenes, URDF, which use both).
+srps_library(modeling_io
+  FOLDER modeling
   SOURCES
     atomic_file.cpp
-    input_file.cpp
+    input_file.cpp)
+srps_library(modeling_geometry
+  FOLDER modeling/geometry
+  SOURCES
     geometry/mesh_io.cpp
-    geometry/off_format.cpp
-    geometry/ply_format.cpp
-    geometry/obj_format.cpp
-    geometry/stl_format.cpp
-    geometry/polygon_triangulation.cpp
-    geometry/text_cursor.cpp
+    geometry/detail/off_format.cpp
+    geometry/detail/ply_format.cpp
+    geometry/detail/obj_format.cpp
+    geometry/detail/stl_format.cpp
+    geometry/detail/polygon_triangulation.cpp
+    geometry/detail/text_cursor.cpp
     geometry/mesh_topology.cpp
     geometry/mesh_measures.cpp
     geometry/vertex_normals.cpp
@@ -34,27 +40,39 @@ srps_library(modeling
     geometry/primitive_meshes.cpp
     geometry/mesh_from_occupancy.cpp
     geometry/mesh_report.cpp
+    geometry/sharp_edges.cpp
+    geometry/surface_samples.cpp
+  PUBLIC_DEPS srps::modeling_io Eigen3::Eigen
+  PRIVATE_DEPS embree OpenMeshTools srps_modeling_cgal)
+srps_library(modeling_robots
+  FOLDER modeling/robots
+  SOURCES
+    robots/detail/description_reader.cpp
     robots/dh_chain.cpp
     robots/puma560.cpp
-    robots/description_reader.cpp
     robots/robot_description.cpp
     robots/hand_model.cpp
     robots/hand_description.cpp
     robots/finger_ik.cpp
+    robots/robot_model.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/built_in_hand.cpp
+  PUBLIC_DEPS srps::modeling_geometry Eigen3::Eigen
+  PRIVATE_DEPS yaml-cpp)
+srps_library(modeling_world
+  FOLDER modeling/world
+  SOURCES
     world/collision_world.cpp
     world/shape_distance.cpp
     world/scene.cpp
-    world/scene_entry_reader.cpp
+    world/detail/scene_entry_reader.cpp
     world/scene_description.cpp
     world/object_library.cpp
     world/scene_writer.cpp
+    world/scene_robot.cpp
     world/robot_collision.cpp
     world/robot_clearance.cpp
     world/robot_urdf.cpp
-    world/scene_robot.cpp
-    robots/robot_model.cpp
-    geometry/sharp_edges.cpp
-    geometry/surface_samples.cpp
-  PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS embree yaml-cpp fcl OpenMeshTools srps_modeling_cgal)
+  PUBLIC_DEPS srps::modeling_robots srps::modeling_geometry Eigen3::Eigen
+  PRIVATE_DEPS yaml-cpp fcl)
+srps_module(modeling srps::modeling_io srps::modeling_geometry srps::modeling_robots
+            srps::modeling_world)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -9,9 +11,9 @@
 
 namespace srps::modeling {
 
-class FileWriteError : public std::runtime_error {
+class FileWriteError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // Writes a file so that readers see either the old content or the complete new one, never a

@@ -6,21 +6,22 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d feature
 find_package(MPI COMPONENTS C)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters registration sample_consensus segmentation)
 srps_library(perception
+  FOLDER perception
   SOURCES
     calibration.cpp
     camera.cpp
     camera_yaml.cpp
     image.cpp
-    backdrop_clearing.cpp
+    detail/backdrop_clearing.cpp
     contour_masks.cpp
     multiview_dataset.cpp
-    colmap_dataset.cpp
-    pmvs_dataset.cpp
+    detail/colmap_dataset.cpp
+    detail/pmvs_dataset.cpp
     overlay_meshes.cpp
     overlay_renderer.cpp
     point_cloud.cpp
     planar_recognition.cpp
-    pose_consensus.cpp
+    detail/pose_consensus.cpp
     recognition.cpp
     silhouette.cpp
   PUBLIC_DEPS srps::modeling Eigen3::Eigen

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "perception/camera.hpp"
 #include "perception/image.hpp"
 
@@ -15,9 +17,9 @@ namespace srps::perception {
 
 // Calibration that cannot proceed: a missing image file, no usable view, a board that makes no
 // sense. The message names the file (or every file tried, with the reason each was rejected).
-class CalibrationError : public std::runtime_error {
+class CalibrationError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 enum class BoardType {

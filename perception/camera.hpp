@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include <Eigen/Geometry>
 
 #include <optional>
@@ -9,9 +11,9 @@ namespace srps::perception {
 
 // A camera that contradicts itself (R not a rotation, skewed or negative focal lengths, NaN, a
 // singular projection). The message says which entry is wrong and by how much.
-class CameraError : public std::runtime_error {
+class CameraError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // OpenCV's five-parameter Brown–Conrady model, in OpenCV's order: k1 k2 p1 p2 k3.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "perception/camera.hpp"
 
 #include <filesystem>
@@ -8,9 +10,9 @@
 namespace srps::perception {
 
 // An unreadable or inconsistent camera file; the message starts with the file's path.
-class CameraFileError : public std::runtime_error {
+class CameraFileError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // OpenCV FileStorage YAML with the keys OpenCV's calibration samples use (camera_matrix,

@@ -1,6 +1,6 @@
 #include "perception/contour_masks.hpp"
 
-#include "perception/backdrop_clearing.hpp"
+#include "perception/detail/backdrop_clearing.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -30,9 +32,9 @@ struct ColorImage {
 };
 
 // An image that cannot be encoded or written; the message starts with the path.
-class ImageWriteError : public std::runtime_error {
+class ImageWriteError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // The image encoded in the format of `extension` (".png", ".jpg", ...). Throws ImageWriteError

@@ -1,8 +1,8 @@
 #include "perception/multiview_dataset.hpp"
 
 #include "modeling/ascii_case.hpp"
-#include "perception/colmap_dataset.hpp"
-#include "perception/pmvs_dataset.hpp"
+#include "perception/detail/colmap_dataset.hpp"
+#include "perception/detail/pmvs_dataset.hpp"
 
 #include "perception/camera_yaml.hpp"
 #include "perception/image.hpp"

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "perception/camera.hpp"
 
 #include <filesystem>
@@ -12,9 +14,9 @@ namespace srps::perception {
 
 // An inconsistent or unreadable data set. The message names the file and, for text files, the
 // line: "dinoR_par.txt:7: R is not a rotation: |R^T R - I| = 0.02, ...".
-class DatasetError : public std::runtime_error {
+class DatasetError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 enum class CameraFormat {

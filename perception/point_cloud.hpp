@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "modeling/geometry/mesh.hpp"
 
 #include <Eigen/Core>
@@ -21,9 +23,9 @@ struct PointCloud {
 };
 
 // An unreadable point cloud: the message names the file and what is wrong with it.
-class PointCloudError : public std::runtime_error {
+class PointCloudError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // Reads a PLY (the vertex element's x, y, z and, when present, nx, ny, nz; faces are ignored) or

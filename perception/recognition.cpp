@@ -1,6 +1,6 @@
 #include "perception/recognition.hpp"
 
-#include "perception/pose_consensus.hpp"
+#include "perception/detail/pose_consensus.hpp"
 
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/ray_caster.hpp"

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "modeling/world/object_library.hpp"
 #include "perception/point_cloud.hpp"
 
@@ -14,8 +16,8 @@ namespace srps::perception {
 
 // 3-D recognition of known objects in a point cloud (docs/recognition.md): both sides are
 // thinned on a voxel grid, described by FPFH features (Rusu et al. 2009), registered by PCL's
-// consensus over feature matches (perception/pose_consensus.hpp), refined by point-to-plane ICP
-// and verified by how much of the object's surface that the input could show lies on the input.
+// consensus over feature matches (perception/detail/pose_consensus.hpp), refined by point-to-plane
+// ICP and verified by how much of the object's surface that the input could show lies on the input.
 struct RecognitionOptions {
   double leaf = 0.0;  // voxel edge, m; 0: 1/64 of the median object's diameter
   double inlier_distance =
@@ -57,9 +59,9 @@ struct RecognitionResult {
 
 // A cloud or library recognition cannot work with (no points, a leaf that would make millions of
 // voxels or none); the message says which and why.
-class RecognitionError : public std::runtime_error {
+class RecognitionError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // A library made ready for recognition at one leaf: each object's surface samples, features and

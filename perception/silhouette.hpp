@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "perception/image.hpp"
 #include "perception/multiview_dataset.hpp"
 
@@ -28,9 +30,9 @@ struct Mask {
 };
 
 // Unreadable images or masks, or inputs of different sizes; the message names the file.
-class SilhouetteError : public std::runtime_error {
+class SilhouetteError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 enum class SilhouetteMethod {
@@ -54,8 +56,8 @@ struct SilhouetteOptions {
   int grabcut_iterations = 3;
   int grabcut_band_px = 15;  // pixels this far outside the threshold mask are certainly background
   // Polygon contours (a data set's *contour.txt) are cleared where the view's photograph shows the
-  // backdrop inside them (perception/backdrop_clearing.hpp): the holes and loose edges the polygon
-  // format cannot express.
+  // backdrop inside them (perception/detail/backdrop_clearing.hpp): the holes and loose edges the
+  // polygon format cannot express.
   bool clear_contour_backdrop = true;
   // Quality flags: a mask covering more than this share of the image is suspicious.
   double nearly_full_fraction = 0.9;

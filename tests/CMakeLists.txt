@@ -38,13 +38,13 @@ if(SRPS_TEST_SET STREQUAL "concurrency")
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
   srps_test(concurrency_tests
     SOURCES
-      modeling/ray_caster_test.cpp
+      modeling/geometry/ray_caster_test.cpp
       perception/recognition_test.cpp
       carving/visual_hull_test.cpp
       carving/camera_refinement_test.cpp
       carving/carved_recognition_test.cpp
-      grasping/l1_three_contacts_test.cpp
-      grasping/linf_incremental_test.cpp
+      grasping/evaluation/l1_three_contacts_test.cpp
+      grasping/evaluation/linf_incremental_test.cpp
     DEPS srps::carving srps::perception srps::grasping ${OpenCV_LIBS})
   return()
 elseif(NOT SRPS_TEST_SET STREQUAL "all")

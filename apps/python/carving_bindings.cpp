@@ -28,7 +28,7 @@ py::array_t<std::uint8_t> occupancyArray(const modeling::VoxelGrid& grid) {
 }  // namespace
 
 void bindCarving(py::module_& module) {
-  py::register_exception<carving::CarvingError>(module, "CarvingError", PyExc_RuntimeError);
+  py::register_exception<carving::CarvingError>(module, "CarvingError", module.attr("Error"));
   module.def(
       "carve",
       [](const std::filesystem::path& dataset_path, int resolution, bool photo, bool refine_cameras,

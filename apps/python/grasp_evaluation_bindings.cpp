@@ -1,8 +1,8 @@
 #include "apps/python/numpy_conversion.hpp"
 #include "apps/python/python_bindings.hpp"
 
-#include "grasping/cone_refinement.hpp"
-#include "grasping/grasp_evaluator.hpp"
+#include "grasping/evaluation/cone_refinement.hpp"
+#include "grasping/evaluation/grasp_evaluator.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>

@@ -1,7 +1,7 @@
 #include "apps/python/python_bindings.hpp"
 
-#include "grasping/grasp_plan_file.hpp"
-#include "grasping/scene_grasp_planning.hpp"
+#include "grasping/planning/grasp_plan_file.hpp"
+#include "grasping/planning/scene_grasp_planning.hpp"
 #include "modeling/robots/built_in_hand.hpp"
 #include "modeling/robots/hand_description.hpp"
 

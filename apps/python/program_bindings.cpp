@@ -6,6 +6,7 @@
 #include "control/parser.hpp"
 #include "control/scene_program.hpp"
 #include "control/simulator.hpp"
+#include "modeling/error.hpp"
 #include "modeling/robots/built_in_hand.hpp"
 #include "modeling/world/scene_description.hpp"
 #include "modeling/world/scene_robot.hpp"
@@ -25,9 +26,9 @@ namespace {
 
 // A program that does not parse, check or compile: the message holds every error as
 // `file:line:col: ...`, one per line. Raised in Python as srps.ProgramError.
-class ProgramError : public std::runtime_error {
+class ProgramError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 py::dict diagnosticDict(const control::Diagnostic& d) {
@@ -79,7 +80,7 @@ control::Program checkedProgram(const std::string& text, const std::string& sour
 }  // namespace
 
 void bindPrograms(py::module_& module) {
-  py::register_exception<ProgramError>(module, "ProgramError", PyExc_ValueError);
+  py::register_exception<ProgramError>(module, "ProgramError", module.attr("Error"));
   module.def(
       "check_program",
       [](const std::string& text, const std::string& source,

@@ -8,11 +8,13 @@
 PYBIND11_MODULE(srps, module) {
   module.doc() = "srps: images in, verified dextrous grasp and robot program out";
   module.attr("__version__") = SRPS_VERSION;
-  // Input files that cannot be read are an error of the input, as in the commands.
+  // The library's errors of bad input are srps.Error (a ValueError); those a caller may want to
+  // tell apart are its subclasses.
+  pybind11::register_exception<srps::Error>(module, "Error", PyExc_ValueError);
   pybind11::register_exception<srps::modeling::MeshFileError>(module, "MeshFileError",
-                                                              PyExc_ValueError);
+                                                              module.attr("Error"));
   pybind11::register_exception<srps::perception::DatasetError>(module, "DatasetError",
-                                                               PyExc_ValueError);
+                                                               module.attr("Error"));
   srps::python::bindMeshes(module);
   srps::python::bindGraspEvaluation(module);
   srps::python::bindGraspPlanning(module);

@@ -1,12 +1,12 @@
 #include "apps/srps/command.hpp"
 #include "apps/srps/json_output.hpp"
 
-#include "grasping/cone_refinement.hpp"
-#include "grasping/grasp_evaluator.hpp"
-#include "grasping/grasp_file.hpp"
-#include "grasping/grasp_plan_file.hpp"
-#include "grasping/grasp_quality.hpp"
-#include "grasping/star_equilibrium.hpp"
+#include "grasping/evaluation/cone_refinement.hpp"
+#include "grasping/evaluation/grasp_evaluator.hpp"
+#include "grasping/evaluation/grasp_file.hpp"
+#include "grasping/evaluation/grasp_quality.hpp"
+#include "grasping/evaluation/star_equilibrium.hpp"
+#include "grasping/planning/grasp_plan_file.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,8 +1,8 @@
 #include "apps/srps/grasp_planning_job.hpp"
 
 #include "apps/srps/json_output.hpp"
-#include "grasping/grasp_plan_file.hpp"
-#include "grasping/scene_grasp_planning.hpp"
+#include "grasping/planning/grasp_plan_file.hpp"
+#include "grasping/planning/scene_grasp_planning.hpp"
 #include "modeling/robots/built_in_hand.hpp"
 #include "modeling/robots/hand_description.hpp"
 

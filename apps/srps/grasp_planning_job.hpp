@@ -1,6 +1,6 @@
 #pragma once
 
-#include "grasping/grasp_planner.hpp"
+#include "grasping/planning/grasp_planner.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/robots/hand_model.hpp"

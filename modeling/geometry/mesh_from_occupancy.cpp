@@ -1,6 +1,6 @@
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 
-#include "modeling/geometry/mesh_self_intersection.hpp"
+#include "modeling/geometry/detail/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>

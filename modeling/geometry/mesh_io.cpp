@@ -3,9 +3,9 @@
 #include "modeling/atomic_file.hpp"
 #include "modeling/input_file.hpp"
 
-#include "modeling/geometry/mesh_formats.hpp"
-#include "modeling/geometry/polygon_triangulation.hpp"
-#include "modeling/geometry/text_cursor.hpp"
+#include "modeling/geometry/detail/mesh_formats.hpp"
+#include "modeling/geometry/detail/polygon_triangulation.hpp"
+#include "modeling/geometry/detail/text_cursor.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "modeling/geometry/mesh.hpp"
 
 #include <filesystem>
@@ -11,9 +13,9 @@ namespace srps::modeling {
 // Corrupt or unreadable mesh input. The message names the file and, where there is one, the
 // line (text formats) or byte offset (binary formats) and the element: "bunny.off:17: face 12
 // refers to vertex 900 but the file has 850 vertices".
-class MeshFileError : public std::runtime_error {
+class MeshFileError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // Reads OFF, PLY (ASCII and binary), OBJ and STL (ASCII and binary); the format is chosen by

@@ -1,7 +1,7 @@
 #include "modeling/geometry/mesh_report.hpp"
 
+#include "modeling/geometry/detail/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
-#include "modeling/geometry/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 

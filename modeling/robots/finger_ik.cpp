@@ -1,6 +1,6 @@
 #include "modeling/robots/finger_ik.hpp"
 
-#include "modeling/robots/angle_wrap.hpp"
+#include "modeling/robots/detail/angle_wrap.hpp"
 
 #include <algorithm>
 #include <array>

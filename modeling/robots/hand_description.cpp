@@ -1,6 +1,6 @@
 #include "modeling/robots/hand_description.hpp"
 
-#include "modeling/robots/description_reader.hpp"
+#include "modeling/robots/detail/description_reader.hpp"
 
 #include <sstream>
 #include <stdexcept>

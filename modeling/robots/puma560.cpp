@@ -1,6 +1,6 @@
 #include "modeling/robots/puma560.hpp"
 
-#include "modeling/robots/angle_wrap.hpp"
+#include "modeling/robots/detail/angle_wrap.hpp"
 
 #include <algorithm>
 #include <cmath>

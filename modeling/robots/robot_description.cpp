@@ -1,6 +1,6 @@
 #include "modeling/robots/robot_description.hpp"
 
-#include "modeling/robots/description_reader.hpp"
+#include "modeling/robots/detail/description_reader.hpp"
 
 #include <cerrno>
 #include <cmath>

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "modeling/robots/dh_chain.hpp"
 
 #include <filesystem>
@@ -11,9 +13,9 @@ namespace srps::modeling {
 // A robot description file that cannot be read or does not describe a valid chain. The message
 // names the file and the field, and the line and column where there is one:
 //   "data/robots/puma560.yaml: joints[2].a: expected a number, got 'abc' (line 31, column 8)".
-class RobotDescriptionError : public std::runtime_error {
+class RobotDescriptionError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 // Reads a serial chain from a YAML robot description (the format is documented in

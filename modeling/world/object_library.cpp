@@ -3,7 +3,7 @@
 #include "modeling/ascii_case.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
-#include "modeling/world/scene_entry_reader.hpp"
+#include "modeling/world/detail/scene_entry_reader.hpp"
 
 #include <algorithm>
 #include <map>

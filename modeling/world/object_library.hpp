@@ -1,5 +1,7 @@
 #pragma once
 
+#include "modeling/error.hpp"
+
 #include "modeling/world/scene.hpp"
 
 #include <Eigen/Geometry>
@@ -50,9 +52,9 @@ struct ObjectLibrary {
 // A library that cannot be used: the folder is missing or holds no mesh, a mesh cannot be read
 // or has no area, two objects share a name, or the index is malformed. The message names the
 // file and, for the index, the field and line.
-class ObjectLibraryError : public std::runtime_error {
+class ObjectLibraryError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 ObjectLibrary loadObjectLibrary(const std::filesystem::path& folder);

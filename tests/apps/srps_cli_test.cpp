@@ -284,7 +284,7 @@ TEST_F(SrpsCli, RobotForwardAndInverseKinematics) {
 }
 
 // srps robot urdf writes one file (and a mesh per mesh obstacle) as a set; its kinematics are
-// checked against urdfdom's reading in tests/modeling/robot_urdf_test.cpp.
+// checked against urdfdom's reading in tests/modeling/world/robot_urdf_test.cpp.
 TEST_F(SrpsCli, RobotUrdfWritesTheRobotAndTheScenesFixedBodies) {
   const fs::path out = scratch_ / "urdf";
   const ProcessResult bare = srps("robot urdf --out " + out.string(), scratch_);

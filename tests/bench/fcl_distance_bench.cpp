@@ -2,7 +2,7 @@
 // (a phalanx, 8 mm radius, 40 mm long) 1-30 mm from a 5,120-triangle ball (radius 40 mm) and from
 // a 12-triangle box. Timed side by side; each run also reports the largest difference between the
 // solvers over the poses (µm). The grasp-planning tests measure each solver's error against an
-// exact feature-by-feature distance (tests/grasping/planning_fixture.cpp).
+// exact feature-by-feature distance (tests/grasping/planning/planning_fixture.cpp).
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/world/collision_world.hpp"
 

@@ -41,12 +41,12 @@
 //   --benchmark_min_time=0.5
 //       --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //       --benchmark_report_aggregates_only=true
-#include "grasping/fingertip_seat.hpp"
-#include "grasping/force_closure_certificate.hpp"
-#include "grasping/grasp_evaluator.hpp"
-#include "grasping/grasp_planner.hpp"
-#include "grasping/star_family.hpp"
-#include "grasping/star_search.hpp"
+#include "grasping/evaluation/force_closure_certificate.hpp"
+#include "grasping/evaluation/grasp_evaluator.hpp"
+#include "grasping/planning/fingertip_seat.hpp"
+#include "grasping/planning/grasp_planner.hpp"
+#include "grasping/planning/star_family.hpp"
+#include "grasping/planning/star_search.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/sharp_edges.hpp"

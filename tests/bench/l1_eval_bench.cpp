@@ -4,9 +4,9 @@
 // grasp and on a generic asymmetric one. Run by hand, e.g.
 //   <build>/bin/l1_eval_bench --benchmark_filter=BM_L1 --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
-#include "grasping/contact_wrenches.hpp"
-#include "grasping/grasp_quality.hpp"
-#include "grasping/l1_three_contacts.hpp"
+#include "grasping/evaluation/detail/contact_wrenches.hpp"
+#include "grasping/evaluation/detail/l1_three_contacts.hpp"
+#include "grasping/evaluation/grasp_quality.hpp"
 
 #include "tests/grasping/reference_grasps.hpp"
 

@@ -1,13 +1,13 @@
 // ε of the L∞ grasp wrench space (eq. 8): the one-call hull of all (m+1)^k Minkowski sums against
-// the hull grown by support sums (grasping/linf_incremental.*), on the same grasps in the same
-// binary. Run by hand, e.g.
+// the hull grown by support sums (grasping/evaluation/detail/linf_incremental.*), on the same
+// grasps in the same binary. Run by hand, e.g.
 //   <build>/bin/linf_eval_bench --benchmark_filter='BM_Linf(OneCall|Incremental)/8'
 // (Results are kept in objects, not doubles: this Google Benchmark's DoNotOptimize may hand a
 // double in a general register back garbled under GCC -O3.)
 // The "sums" counter is how many of the (m+1)^k sums ("of") the incremental hull was given.
-#include "grasping/contact_wrenches.hpp"
-#include "grasping/grasp_quality.hpp"
-#include "grasping/linf_incremental.hpp"
+#include "grasping/evaluation/detail/contact_wrenches.hpp"
+#include "grasping/evaluation/detail/linf_incremental.hpp"
+#include "grasping/evaluation/grasp_quality.hpp"
 
 #include "tests/grasping/reference_grasps.hpp"
 

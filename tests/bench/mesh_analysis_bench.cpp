@@ -4,9 +4,9 @@
 // bunny and on a carved-like mesh of the demo's size. Run by hand:
 //   <build>/bin/modeling_bench --benchmark_filter='Topology|ConcaveCorners|SelfIntersections'
 #include "modeling/geometry/concave_corners.hpp"
+#include "modeling/geometry/detail/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_io.hpp"
-#include "modeling/geometry/mesh_self_intersection.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/geometry/vertex_normals.hpp"
 #include "tests/support/test_data.hpp"

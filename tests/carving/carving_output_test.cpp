@@ -1,5 +1,5 @@
 #include "carving/cross_sections.hpp"
-#include "carving/octree_export.hpp"
+#include "carving/detail/octree_export.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_io.hpp"
@@ -8,7 +8,9 @@
 #include "perception/contour_masks.hpp"
 #include "tests/carving/synthetic_views.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <octomap/ColorOcTree.h>
 
@@ -120,12 +122,9 @@ TEST(ContourMasks, PolygonsAreReadAndFilledAndBadLinesNamed) {
     std::ofstream out(dir / "x-contour.txt");
     out << "0 4\n1 1 8 1 8 6 1\n";
   }
-  try {
-    perception::loadContours(dir / "x-contour.txt");
-    FAIL() << "no error";
-  } catch (const perception::DatasetError& e) {
-    EXPECT_NE(std::string(e.what()).find("x-contour.txt:2:"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT(srps::test::thrownMessage<perception::DatasetError>(
+                  [&] { perception::loadContours(dir / "x-contour.txt"); }),
+              ::testing::HasSubstr("x-contour.txt:2:"));
 }
 
 TEST(MeshOfTheHull, ElephantHullGivesAClosedOutwardMeshThatCoversTheSolid) {

@@ -5,8 +5,8 @@
 
 #include "carving/camera_refinement.hpp"
 #include "carving/carving_input.hpp"
-#include "carving/model_silhouette.hpp"
-#include "carving/silhouette_coverage.hpp"
+#include "carving/detail/model_silhouette.hpp"
+#include "carving/detail/silhouette_coverage.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_measures.hpp"

@@ -1,6 +1,6 @@
-#include "carving/silhouette_coverage.hpp"
+#include "carving/detail/silhouette_coverage.hpp"
 
-#include "carving/model_silhouette.hpp"
+#include "carving/detail/model_silhouette.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "tests/carving/synthetic_views.hpp"

@@ -1,4 +1,4 @@
-#include "carving/silhouette_distance.hpp"
+#include "carving/detail/silhouette_distance.hpp"
 
 #include <gtest/gtest.h>
 

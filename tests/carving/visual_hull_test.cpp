@@ -5,7 +5,9 @@
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "tests/carving/synthetic_views.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -180,12 +182,8 @@ TEST(VisualHull, BadInputIsAClearError) {
   view.silhouette.width = 32;
   view.silhouette.height = 48;
   view.silhouette.pixels.assign(32 * 48, 255);
-  try {
-    carveVisualHull({view}, lattice);
-    FAIL() << "no error";
-  } catch (const CarvingError& e) {
-    EXPECT_NE(std::string(e.what()).find("view 0"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT(srps::test::thrownMessage<CarvingError>([&] { carveVisualHull({view}, lattice); }),
+              ::testing::HasSubstr("view 0"));
 }
 
 }  // namespace

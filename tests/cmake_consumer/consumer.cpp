@@ -1,6 +1,6 @@
 // Loads a mesh and evaluates a grasp through the installed srps package, and checks both against
 // values known without srps: exit 0 when they agree, 1 (with the reason) when not.
-#include <srps/grasping/grasp_evaluator.hpp>
+#include <srps/grasping/evaluation/grasp_evaluator.hpp>
 #include <srps/modeling/geometry/mesh_io.hpp>
 #include <srps/modeling/geometry/mesh_measures.hpp>
 

@@ -4,8 +4,8 @@
 // arm's reach by construction).
 #include "control/checker.hpp"
 
+#include "control/detail/printer.hpp"
 #include "control/parser.hpp"
-#include "control/printer.hpp"
 #include "modeling/robots/hand_description.hpp"
 
 #include <gmock/gmock.h>

@@ -1,6 +1,6 @@
 // The SRPS lexer: token kinds, exact source locations (line and byte column, from 1), numbers
 // read exactly, comments and every line-break convention.
-#include "control/lexer.hpp"
+#include "control/detail/lexer.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Lawson-Hanson against the definition: the optimum over x ≥ 0 is the best of the unconstrained
 // least-squares solutions on each support that come out non-negative (enumerated here), and it
 // satisfies the Kuhn-Tucker conditions.
-#include "control/nonnegative_least_squares.hpp"
+#include "control/detail/nonnegative_least_squares.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/Dense>

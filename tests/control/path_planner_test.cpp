@@ -3,7 +3,7 @@
 #include "tests/control/arm_motion_support.hpp"
 #include "tests/control/simulation_support.hpp"
 
-#include "control/goin_expansion.hpp"
+#include "control/detail/goin_expansion.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The SRPS printer: canonical text, and parse(print(p)) == p bit for bit, over the example
 // program and over programs drawn at random (values as written and values made from SI, as the
 // GOIN/GRASPIN expansion will make them).
-#include "control/printer.hpp"
+#include "control/detail/printer.hpp"
 
 #include "control/parser.hpp"
 

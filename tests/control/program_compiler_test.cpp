@@ -4,7 +4,7 @@
 #include "tests/control/simulation_support.hpp"
 
 #include "control/checker.hpp"
-#include "control/goin_expansion.hpp"
+#include "control/detail/goin_expansion.hpp"
 #include "control/parser.hpp"
 #include "modeling/geometry/roll_pitch_yaw.hpp"
 

@@ -1,6 +1,6 @@
 // A grasp file or a planner's grasps file (DESIGN.md), read from a file as srps eval reads it:
 // the best grasp, and the second one.
-#include "grasping/grasp_file.hpp"
+#include "grasping/evaluation/grasp_file.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

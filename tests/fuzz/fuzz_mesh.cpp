@@ -1,7 +1,7 @@
 // One mesh format's reader (SRPS_FUZZ_MESH_READER: readOff, readPly, readObj or readStl) on bytes,
 // then what srps mesh-info does with what it read: topology, outward orientation, measures,
 // concave corners.
-#include "modeling/geometry/mesh_formats.hpp"
+#include "modeling/geometry/detail/mesh_formats.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_report.hpp"
 #include "tests/fuzz/fuzz_support.hpp"

@@ -1,8 +1,8 @@
 // SRPS text through the lexer, parser and checker, and the printer's promise that its text reads
 // back to the same program: parse(print(p)) prints as print(p).
 #include "control/checker.hpp"
+#include "control/detail/printer.hpp"
 #include "control/parser.hpp"
-#include "control/printer.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 #include <cstdio>

@@ -2,7 +2,7 @@
 
 // An object set up for grasp planning as `srps plan` sets it up, for tests and benchmarks.
 
-#include "grasping/grasp_planner.hpp"
+#include "grasping/planning/grasp_planner.hpp"
 #include "modeling/geometry/fingertip_contact.hpp"
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/robots/hand_model.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "grasping/contact.hpp"
+#include "grasping/evaluation/contact.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -4,31 +4,31 @@ srps_test(modeling_tests
   SOURCES
     atomic_file_test.cpp
     input_file_test.cpp
-    object_library_test.cpp
-    surface_samples_test.cpp
-    mesh_io_test.cpp
-    ray_caster_test.cpp
-    mesh_topology_test.cpp
-    mesh_self_intersection_test.cpp
-    hole_filling_test.cpp
-    mesh_measures_test.cpp
-    vertex_normals_test.cpp
-    concave_corners_test.cpp
-    mesh_from_occupancy_test.cpp
-    fingertip_contact_test.cpp
-    mesh_corpus_test.cpp
-    dh_chain_test.cpp
-    puma560_test.cpp
-    robot_description_test.cpp
-    hand_model_test.cpp
-    finger_ik_test.cpp
-    collision_world_test.cpp
-    sharp_edges_test.cpp
-    scene_test.cpp
-    scene_writer_test.cpp
-    robot_collision_test.cpp
-    robot_urdf_test.cpp
-    roll_pitch_yaw_test.cpp
+    world/object_library_test.cpp
+    geometry/surface_samples_test.cpp
+    geometry/mesh_io_test.cpp
+    geometry/ray_caster_test.cpp
+    geometry/mesh_topology_test.cpp
+    geometry/mesh_self_intersection_test.cpp
+    geometry/hole_filling_test.cpp
+    geometry/mesh_measures_test.cpp
+    geometry/vertex_normals_test.cpp
+    geometry/concave_corners_test.cpp
+    geometry/mesh_from_occupancy_test.cpp
+    geometry/fingertip_contact_test.cpp
+    geometry/mesh_corpus_test.cpp
+    robots/dh_chain_test.cpp
+    robots/puma560_test.cpp
+    robots/robot_description_test.cpp
+    robots/hand_model_test.cpp
+    robots/finger_ik_test.cpp
+    world/collision_world_test.cpp
+    geometry/sharp_edges_test.cpp
+    world/scene_test.cpp
+    world/scene_writer_test.cpp
+    world/robot_collision_test.cpp
+    world/robot_urdf_test.cpp
+    geometry/roll_pitch_yaw_test.cpp
   DEPS srps::modeling urdfdom::urdfdom_model)
 # The robot description test reads the shipped data/robots/*.yaml.
 target_compile_definitions(modeling_tests PRIVATE SRPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,9 @@
 #include "modeling/atomic_file.hpp"
 
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -35,13 +37,9 @@ TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
 TEST(AtomicFile, AMissingFolderIsNamedAndTheOldFileSurvives) {
   const fs::path dir = test::scratchDir("atomic-missing");
   const fs::path nowhere = dir / "no" / "such" / "out.json";
-  try {
-    writeFileAtomically(nowhere, "data");
-    FAIL() << "expected FileWriteError";
-  } catch (const FileWriteError& e) {
-    EXPECT_NE(std::string(e.what()).find(nowhere.string() + ": cannot write:"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT(
+      srps::test::thrownMessage<FileWriteError>([&] { writeFileAtomically(nowhere, "data"); }),
+      ::testing::HasSubstr(nowhere.string() + ": cannot write:"));
   // A folder in the way of the target: the rename fails, the temporary file is cleaned up.
   fs::create_directories(dir / "taken" / "inner");
   EXPECT_THROW(writeFileAtomically(dir / "taken", "data"), FileWriteError);
@@ -57,15 +55,11 @@ TEST(AtomicFile, ASetOfFilesAppearsWholeOrNotAtAll) {
   EXPECT_EQ(slurp(dir / "grasps.json"), "{}");
   EXPECT_EQ(slurp(dir / "grasps.png"), "png");
   // The second cannot be written: the first keeps its old content, and nothing is left behind.
-  try {
-    writeFilesAtomically({{dir / "grasps.json", "new"}, {dir / "missing" / "grasps.png", "png"}});
-    FAIL() << "expected FileWriteError";
-  } catch (const FileWriteError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find((dir / "missing" / "grasps.png").string() + ": cannot write:"),
-        std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT(srps::test::thrownMessage<FileWriteError>([&] {
+                writeFilesAtomically(
+                    {{dir / "grasps.json", "new"}, {dir / "missing" / "grasps.png", "png"}});
+              }),
+              ::testing::HasSubstr((dir / "missing" / "grasps.png").string() + ": cannot write:"));
   EXPECT_EQ(slurp(dir / "grasps.json"), "{}");
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;

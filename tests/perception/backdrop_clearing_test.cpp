@@ -1,4 +1,4 @@
-#include "perception/backdrop_clearing.hpp"
+#include "perception/detail/backdrop_clearing.hpp"
 
 #include "tests/perception/opencv_images.hpp"
 

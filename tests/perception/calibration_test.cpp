@@ -2,6 +2,7 @@
 
 #include "tests/perception/opencv_images.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
@@ -329,12 +330,7 @@ TEST(Calibration, ExtrinsicsFromASyntheticImage) {
 }
 
 std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const CalibrationError& e) {
-    return e.what();
-  }
-  return "";
+  return srps::test::thrownMessage<CalibrationError>(f);
 }
 
 TEST(Calibration, BadInputsNameTheFile) {

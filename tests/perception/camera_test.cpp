@@ -2,6 +2,7 @@
 #include "perception/camera_yaml.hpp"
 
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
@@ -163,12 +164,7 @@ TEST(Camera, DecompositionRefusesSingularAndNonFiniteMatrices) {
 }
 
 std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const CameraError& e) {
-    return e.what();
-  }
-  return "";
+  return srps::test::thrownMessage<CameraError>(f);
 }
 
 TEST(Camera, InconsistentCamerasAreRefusedWithTheReason) {
@@ -253,13 +249,10 @@ TEST(CameraYaml, APoseNobodyMeasuredIsNeitherWrittenNorAssumed) {
   const CameraFile intrinsics = readCameraYaml(file);
   EXPECT_FALSE(intrinsics.has_pose);
   EXPECT_LT((intrinsics.camera.K - camera.K).norm(), 1e-12 * camera.K.norm());
-  try {
-    loadCameraYaml(file);
-    ADD_FAILURE() << "a camera without a pose was placed at the world origin";
-  } catch (const CameraFileError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": no 'world_T_camera'", 0), 0u)
-        << e.what();
-  }
+  // A camera without a pose is not placed at the world origin.
+  const std::string no_pose =
+      srps::test::thrownMessage<CameraFileError>([&] { loadCameraYaml(file); });
+  EXPECT_EQ(no_pose.rfind(file.string() + ": no 'world_T_camera'", 0), 0u) << no_pose;
   saveCameraYaml(camera, file);
   EXPECT_TRUE(readCameraYaml(file).has_pose);
   fs::remove_all(dir);
@@ -276,14 +269,10 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
       "320., 0., 800., 240., "
       "0., 0., 1. ]\n";
   const auto expectError = [&](const fs::path& file, const std::string& needle) {
-    try {
-      loadCameraYaml(file);
-      ADD_FAILURE() << file << ": expected an error containing '" << needle << "'";
-    } catch (const CameraFileError& e) {
-      const std::string what = e.what();
-      EXPECT_EQ(what.rfind(file.string(), 0), 0u) << what;
-      EXPECT_NE(what.find(needle), std::string::npos) << what;
-    }
+    const std::string what =
+        srps::test::thrownMessage<CameraFileError>([&] { loadCameraYaml(file); });
+    EXPECT_EQ(what.rfind(file.string(), 0), 0u) << what;
+    EXPECT_NE(what.find(needle), std::string::npos) << file << ": " << what;
   };
   expectError(dir / "absent.yaml", "cannot open");
   expectError(write("no_k.yaml", "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"),

@@ -2,6 +2,7 @@
 #include "perception/camera_yaml.hpp"
 
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -197,18 +198,11 @@ class BrokenDataset : public ::testing::Test {
   }
   // Expects loadDataset to fail with a message starting "<file>:<line>:" (line 0: no line).
   void expectError(const std::string& file, int line, const std::string& needle) {
-    try {
-      loadDataset(dir_);
-      ADD_FAILURE() << "expected an error containing '" << needle << "'";
-    } catch (const DatasetError& e) {
-      const std::string what = e.what();
-      const fs::path named = file.empty() ? dir_ : dir_ / file;
-      const std::string where =
-          named.string() + (line > 0 ? ":" + std::to_string(line) + ":" : ":");
-      EXPECT_EQ(what.rfind(where, 0), 0u) << what << "\n  expected to start with " << where;
-      EXPECT_NE(what.find(needle), std::string::npos)
-          << what << "\n  expected to contain " << needle;
-    }
+    const std::string what = srps::test::thrownMessage<DatasetError>([&] { loadDataset(dir_); });
+    const fs::path named = file.empty() ? dir_ : dir_ / file;
+    const std::string where = named.string() + (line > 0 ? ":" + std::to_string(line) + ":" : ":");
+    EXPECT_EQ(what.rfind(where, 0), 0u) << what << "\n  expected to start with " << where;
+    EXPECT_NE(what.find(needle), std::string::npos) << what << "\n  expected to contain " << needle;
   }
 
   fs::path dir_;

@@ -3,6 +3,9 @@
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "perception/overlay_meshes.hpp"
 
+#include "tests/support/thrown_message.hpp"
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -357,14 +360,11 @@ TEST(OverlayRenderer, BadItemsAreRefused) {
                std::invalid_argument);
   modeling::Mesh broken = box;
   broken.triangles[5][1] = 8;
-  try {
-    renderOverlay(ColorImage(640, 480), camera, {item(box, {1, 1, 1}), item(broken, {1, 1, 1})});
-    ADD_FAILURE() << "no error for a triangle index out of range";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("item 1 triangle 5 refers to vertex 8 of 8"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT(srps::test::thrownMessage<std::invalid_argument>([&] {
+                renderOverlay(ColorImage(640, 480), camera,
+                              {item(box, {1, 1, 1}), item(broken, {1, 1, 1})});
+              }),
+              ::testing::HasSubstr("item 1 triangle 5 refers to vertex 8 of 8"));
 }
 
 // Signed volume by the divergence theorem, written here independently of the mesh library.

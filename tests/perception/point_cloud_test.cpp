@@ -1,6 +1,7 @@
 #include "perception/point_cloud.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,12 +17,8 @@ namespace {
 void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
 std::string cloudError(const fs::path& file) {
-  try {
-    perception::loadPointCloud(file);
-  } catch (const perception::PointCloudError& error) {
-    return error.what();
-  }
-  return "";
+  return srps::test::thrownMessage<perception::PointCloudError>(
+      [&] { perception::loadPointCloud(file); });
 }
 
 }  // namespace

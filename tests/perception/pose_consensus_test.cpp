@@ -1,4 +1,4 @@
-#include "perception/pose_consensus.hpp"
+#include "perception/detail/pose_consensus.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/geometry/surface_samples.hpp"
 

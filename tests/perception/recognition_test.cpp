@@ -10,6 +10,7 @@
 #include "modeling/world/object_library.hpp"
 #include "tests/support/pose_error.hpp"
 #include "tests/support/test_data.hpp"
+#include "tests/support/thrown_message.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -213,12 +214,9 @@ TEST(Recognition, SameSeedSamePoseAndBadInputsAreErrors) {
   EXPECT_THROW(perception::recognizeObjects(empty, *library), perception::RecognitionError);
   perception::PointCloud few;
   few.points = {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
-  try {
-    perception::recognizeObjects(few, *library);
-    ADD_FAILURE() << "two points were recognised";
-  } catch (const perception::RecognitionError& error) {
-    EXPECT_THAT(std::string(error.what()), ::testing::HasSubstr("recognition needs at least 10"));
-  }
+  EXPECT_THAT(srps::test::thrownMessage<perception::RecognitionError>(
+                  [&] { perception::recognizeObjects(few, *library); }),
+              ::testing::HasSubstr("recognition needs at least 10"));
   perception::RecognitionOptions tiny;
   tiny.leaf = 1e-9;
   EXPECT_THROW(perception::recognizeObjects(input, *library, tiny), perception::RecognitionError);

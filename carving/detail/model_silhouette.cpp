@@ -1,0 +1,95 @@
+#include "carving/detail/model_silhouette.hpp"
+
+#include "carving/visual_hull.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace srps::carving {
+
+namespace {
+
+perception::Mask toMask(const cv::Mat& image) {
+  perception::Mask mask;
+  mask.width = image.cols;
+  mask.height = image.rows;
+  mask.pixels.assign(image.datastart, image.dataend);
+  return mask;
+}
+
+// Fixed point with 8 fractional bits, pixel centres at integers as in Camera.
+constexpr int kShift = 8;
+cv::Point fixedPoint(const Eigen::Vector2d& pixel) {
+  return {cvRound(pixel.x() * (1 << kShift)), cvRound(pixel.y() * (1 << kShift))};
+}
+
+}  // namespace
+
+perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
+                                  const perception::Camera& camera) {
+  cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
+  const double s = grid.voxel_size;
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        if (!grid.at(i, j, k)) continue;
+        if (grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) &&
+            grid.at(i, j + 1, k) && grid.at(i, j, k - 1) && grid.at(i, j, k + 1))
+          continue;
+        std::vector<cv::Point2f> corners;
+        bool behind = false;
+        for (int c = 0; c < 8 && !behind; ++c) {
+          const Eigen::Vector3d p =
+              grid.origin +
+              s * Eigen::Vector3d(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+          const auto pixel = camera.project(p);
+          if (!pixel)
+            behind = true;
+          else
+            corners.emplace_back(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
+        }
+        if (behind) continue;
+        std::vector<cv::Point2f> hull;
+        cv::convexHull(corners, hull);
+        std::vector<cv::Point> fixed;
+        for (const auto& q : hull) fixed.push_back(fixedPoint({q.x, q.y}));
+        cv::fillConvexPoly(image, fixed, cv::Scalar(255), cv::LINE_8, kShift);
+      }
+  return toMask(image);
+}
+
+perception::Mask projectMesh(const modeling::Mesh& mesh, const perception::Camera& camera) {
+  cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
+  std::vector<std::optional<cv::Point>> corners(mesh.vertexCount());
+  for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
+    if (const auto pixel = camera.project(mesh.vertices[v])) corners[v] = fixedPoint(*pixel);
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const auto& a = corners[static_cast<std::size_t>(t[0])];
+    const auto& b = corners[static_cast<std::size_t>(t[1])];
+    const auto& c = corners[static_cast<std::size_t>(t[2])];
+    if (!a || !b || !c) continue;
+    const cv::Point triangle[3] = {*a, *b, *c};
+    cv::fillConvexPoly(image, triangle, 3, cv::Scalar(255), cv::LINE_8, kShift);
+  }
+  return toMask(image);
+}
+
+double maskIoU(const perception::Mask& a, const perception::Mask& b) {
+  if (a.width != b.width || a.height != b.height)
+    throw CarvingError("maskIoU: masks of different sizes " + std::to_string(a.width) + "x" +
+                       std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+                       std::to_string(b.height));
+  std::size_t both = 0, either = 0;
+  for (std::size_t p = 0; p < a.pixels.size(); ++p) {
+    const bool x = a.pixels[p] != 0, y = b.pixels[p] != 0;
+    both += x && y;
+    either += x || y;
+  }
+  return either ? static_cast<double>(both) / static_cast<double>(either) : 1.0;
+}
+
+}  // namespace srps::carving
