@@ -13,6 +13,7 @@ srps_library(control
     holding.cpp
     detail/rigid_contact.cpp
     detail/nonnegative_least_squares.cpp
+    motion_result.cpp
     simulator.cpp
     interpreter.cpp
     motion_certificate.cpp

@@ -169,9 +169,10 @@ class GraspTrial {
     modeling::HandConfiguration preshape_written;
     const Statement preshape_line = graspH(handPosture(preshape, preshape_written), std::nullopt);
     std::vector<std::string> warnings;
-    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(preshape_line), preshape_written,
-                                   sim_.options().default_force),
-                   warnings))
+    if (!sim_.grasp(graspRequestFor(std::get<GraspCommand>(preshape_line), preshape_written,
+                                    sim_.options().default_force),
+                    warnings)
+             .ok())
       return fail(Stage::pre_grasp);
 
     // A proven path to the pre-grasp configuration, run.
@@ -185,12 +186,12 @@ class GraspTrial {
     if (!certifyArmMotion(sim_.armWorld(), written, path.certificate).proven())
       return fail(Stage::no_path);
     for (std::size_t i = 1; i < written.size(); ++i)
-      if (sim_.moveJoints(written[i])) return fail(Stage::no_path);
+      if (!sim_.moveJoints(written[i]).ok()) return fail(Stage::no_path);
     attempt.statements.push_back(preshape_line);
     attempt.statements.insert(attempt.statements.end(), go.begin(), go.end());
 
     // The straight approach, as `GOS J q_grasp` runs it, proven free.
-    if (sim_.moveStraight(sim_.robot().world_T_palm(q_grasp))) return fail(Stage::approach);
+    if (!sim_.moveStraight(sim_.robot().world_T_palm(q_grasp)).ok()) return fail(Stage::approach);
     if (!certifyArmMotion(sim_.armWorld(), sim_.lastMotion(), path.certificate).proven())
       return fail(Stage::approach);
     attempt.statements.push_back(gosJ(q_grasp));
@@ -202,9 +203,10 @@ class GraspTrial {
         graspH(handPosture(closing, closing_written),
                pressingForces(grasp, sim_.objectPose(object_) * object.centre_of_gravity,
                               object.mass, mu_, sim_.options().gravity, force_));
-    if (sim_.grasp(graspRequestFor(std::get<GraspCommand>(closing_line), closing_written,
-                                   sim_.options().default_force),
-                   warnings))
+    if (!sim_.grasp(graspRequestFor(std::get<GraspCommand>(closing_line), closing_written,
+                                    sim_.options().default_force),
+                    warnings)
+             .ok())
       return fail(Stage::closing);
     if (sim_.heldObject() != object_) return fail(Stage::not_held);
     attempt.statements.push_back(closing_line);
@@ -223,7 +225,7 @@ class GraspTrial {
     const modeling::NearestIkResult ik = arm.nearestSolution(arm.flangePoseFor(lifted), sim_.arm());
     if (!ik.solution) return fail(Stage::lift);
     const modeling::PumaJoints q_lift = asWritten(ik.solution->q);
-    if (sim_.moveStraight(sim_.robot().world_T_palm(q_lift))) return fail(Stage::lift);
+    if (!sim_.moveStraight(sim_.robot().world_T_palm(q_lift)).ok()) return fail(Stage::lift);
     if (carrying.carried) carrying.carried->ignore_support = true;
     if (!certifyArmMotion(carrying, sim_.lastMotion(), path.certificate).proven())
       return fail(Stage::lift);

@@ -59,11 +59,11 @@ class Interpreter {
 
   RunResult run() {
     sim_.setCommand("START", 0);
-    if (auto error = sim_.checkStart()) {
+    if (const MotionResult start = sim_.checkStart(); !start.ok()) {
       RunMessage message;
       message.location.file = program_.file;
       message.command = "START";
-      message.message = *error;
+      message.message = start.message;
       result_.error = std::move(message);
       return result_;
     }
@@ -131,13 +131,13 @@ class Interpreter {
   std::optional<std::string> operator()(const GoCommand& c) {
     modeling::PumaJoints q;
     if (auto error = jointsFor(c.target, q)) return error;
-    return sim_.moveJoints(q);
+    return failure(sim_.moveJoints(q));
   }
 
   std::optional<std::string> operator()(const GosCommand& c) {
     Eigen::Isometry3d world_T_palm;
     if (auto error = poseFor(c.target, world_T_palm)) return error;
-    return sim_.moveStraight(world_T_palm);
+    return failure(sim_.moveStraight(world_T_palm));
   }
 
   std::optional<std::string> operator()(const GraspCommand& c) {
@@ -212,9 +212,9 @@ class Interpreter {
 
   std::optional<std::string> operator()(const OpenCommand&) {
     std::vector<std::string> warnings;
-    auto error = sim_.open(warnings);
+    const MotionResult opened = sim_.open(warnings);
     warn(warnings);
-    return error;
+    return failure(opened);
   }
 
   std::optional<std::string> operator()(const GoinCommand& c) {
@@ -277,9 +277,15 @@ class Interpreter {
 
   std::optional<std::string> grasp(const GraspRequest& request) {
     std::vector<std::string> warnings;
-    auto error = sim_.grasp(request, warnings);
+    const MotionResult grasped = sim_.grasp(request, warnings);
     warn(warnings);
-    return error;
+    return failure(grasped);
+  }
+
+  // A statement's error is what stopped its motion.
+  static std::optional<std::string> failure(const MotionResult& motion) {
+    if (motion.ok()) return std::nullopt;
+    return motion.message;
   }
 
   void warn(const std::vector<std::string>& warnings) {

@@ -109,16 +109,14 @@ modeling::CollisionQuery Simulator::armQuery() const {
   return query;
 }
 
-std::optional<std::string> Simulator::collisionAt(const modeling::PumaJoints& q,
-                                                  const modeling::HandConfiguration& hand) {
+std::optional<modeling::CollisionPair> Simulator::collisionAt(
+    const modeling::PumaJoints& q, const modeling::HandConfiguration& hand) {
   modeling::CollisionQuery query = armQuery();
   if (held_) query.world_T_held = robot_.world_T_palm(q) * palm_T_held_;
-  const auto pair = checker_->check(q, hand, query);
-  if (!pair) return std::nullopt;
-  return collisionMessage(*pair);
+  return checker_->check(q, hand, query);
 }
 
-std::optional<std::string> Simulator::collisionMessage(const modeling::CollisionPair& pair) const {
+std::string Simulator::collisionMessage(const modeling::CollisionPair& pair) const {
   std::string message = "collision between " + pair.first + " and " + pair.second;
   if (!held_ && !contacts_.empty())
     message += " (the hand touches '" + scene_.objects[contacts_.front().object].name +
@@ -126,11 +124,27 @@ std::optional<std::string> Simulator::collisionMessage(const modeling::Collision
   return message;
 }
 
-std::optional<std::string> Simulator::checkStart() {
+MotionResult Simulator::stopped(MotionStatus status, std::string message,
+                                std::optional<modeling::CollisionPair> bodies) const {
+  return {status, std::move(message), std::move(bodies), q_};
+}
+
+MotionResult Simulator::collidedAt(const modeling::PumaJoints& q,
+                                   const modeling::CollisionPair& pair) {
   record(true);
-  if (auto collision = collisionAt(q_, hand_))
-    return *collision + " at " + describeArm() + " (the start)";
-  return std::nullopt;
+  modeling::PumaJoints shown = q_;
+  q_ = q;
+  const std::string at = describeArm();
+  q_ = shown;
+  return stopped(MotionStatus::collision, collisionMessage(pair) + " at " + at, pair);
+}
+
+MotionResult Simulator::checkStart() {
+  record(true);
+  if (auto pair = collisionAt(q_, hand_))
+    return stopped(MotionStatus::collision,
+                   collisionMessage(*pair) + " at " + describeArm() + " (the start)", *pair);
+  return stopped(MotionStatus::completed, "");
 }
 
 void Simulator::record(bool always) {
@@ -206,7 +220,7 @@ void Simulator::updateHolding() {
   }
 }
 
-std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& target) {
+MotionResult Simulator::moveJoints(const modeling::PumaJoints& target) {
   const modeling::PumaJoints start = q_;
   last_motion_.assign(1, start);
   const double bound = robot_.displacementBound(start, target);
@@ -214,14 +228,7 @@ std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& tar
   const double duration = (target - start).cwiseAbs().maxCoeff() / options_.joint_speed;
   for (int k = 1; k <= steps; ++k) {
     const modeling::PumaJoints q = start + (target - start) * (static_cast<double>(k) / steps);
-    if (auto collision = collisionAt(q, hand_)) {
-      record(true);
-      modeling::PumaJoints shown = q_;
-      q_ = q;
-      const std::string at = describeArm();
-      q_ = shown;
-      return *collision + " at " + at;
-    }
+    if (auto pair = collisionAt(q, hand_)) return collidedAt(q, *pair);
     q_ = q;
     last_motion_.push_back(q);
     time_ += duration / steps;
@@ -232,10 +239,10 @@ std::optional<std::string> Simulator::moveJoints(const modeling::PumaJoints& tar
     releaseSettled();
     record(k == steps);
   }
-  return std::nullopt;
+  return stopped(MotionStatus::completed, "");
 }
 
-std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& world_T_goal) {
+MotionResult Simulator::moveStraight(const Eigen::Isometry3d& world_T_goal) {
   const Eigen::Isometry3d world_T_start = world_T_palm();
   const Eigen::Quaterniond r_start(world_T_start.linear()), r_goal(world_T_goal.linear());
   const double distance = (world_T_goal.translation() - world_T_start.translation()).norm();
@@ -266,9 +273,10 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
     const modeling::NearestIkResult ik = arm.nearestSolution(arm.flangePoseFor(pose), q_);
     if (!ik.solution) {
       record(true);
-      return "the straight line leaves the reachable workspace " + fixed(100.0 * next, 0) +
-             "% of the way, palm at " + millimetres(pose.translation()) +
-             " (IK: " + std::string(modeling::describe(ik.status)) + ")";
+      return stopped(MotionStatus::unreachable,
+                     "the straight line leaves the reachable workspace " + fixed(100.0 * next, 0) +
+                         "% of the way, palm at " + millimetres(pose.translation()) +
+                         " (IK: " + std::string(modeling::describe(ik.status)) + ")");
     }
     const modeling::PumaJoints q = ik.solution->q;
     const double moved = robot_.displacementBound(q_, q);
@@ -289,8 +297,9 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
                  " mm from it";
         else
           near = "the joints would jump to another branch";
-        return "the straight line cannot be followed continuously at palm " +
-               millimetres(pose.translation()) + " (" + near + ") at " + describeArm();
+        return stopped(MotionStatus::singularity,
+                       "the straight line cannot be followed continuously at palm " +
+                           millimetres(pose.translation()) + " (" + near + ") at " + describeArm());
       }
       continue;
     }
@@ -301,28 +310,25 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
                           : to.elbow != branch->elbow     ? "elbow"
                                                           : "wrist";
       record(true);
-      return std::string("the straight line passes a ") + which +
-             " singularity: it needs a branch switch (" + describe(*branch) + " to " +
-             describe(to) + ") at palm " + millimetres(pose.translation()) + ", " + describeArm();
+      return stopped(MotionStatus::singularity, std::string("the straight line passes a ") + which +
+                                                    " singularity: it needs a branch switch (" +
+                                                    describe(*branch) + " to " + describe(to) +
+                                                    ") at palm " + millimetres(pose.translation()) +
+                                                    ", " + describeArm());
     }
     // Ending on a singular pose (a J target such as "ready") is allowed; passing one is not.
     if (ik.solution->singularity.any() && next < 1.0) {
       record(true);
       const auto& sing = ik.solution->singularity;
-      return std::string("the straight line passes a ") +
-             (sing.wrist   ? "wrist"
-              : sing.elbow ? "elbow"
-                           : "shoulder") +
-             " singularity at palm " + millimetres(pose.translation()) + ", " + describeArm();
+      return stopped(MotionStatus::singularity, std::string("the straight line passes a ") +
+                                                    (sing.wrist   ? "wrist"
+                                                     : sing.elbow ? "elbow"
+                                                                  : "shoulder") +
+                                                    " singularity at palm " +
+                                                    millimetres(pose.translation()) + ", " +
+                                                    describeArm());
     }
-    if (auto collision = collisionAt(q, hand_)) {
-      record(true);
-      const modeling::PumaJoints shown = q_;
-      q_ = q;
-      const std::string at = describeArm();
-      q_ = shown;
-      return *collision + " at " + at;
-    }
+    if (auto pair = collisionAt(q, hand_)) return collidedAt(q, *pair);
     if (!ik.solution->singularity.any()) branch = ik.solution->configuration;
     q_ = q;
     last_motion_.push_back(q);
@@ -336,12 +342,14 @@ std::optional<std::string> Simulator::moveStraight(const Eigen::Isometry3d& worl
     record(s >= 1.0);
     if (moved < 0.5 * options_.max_step) ds *= 1.5;
   }
-  return std::nullopt;
+  return stopped(MotionStatus::completed, "");
 }
 
 // One finger's bodies against the world: what it touches and what it collides with.
 struct Simulator::FingerProbe {
-  std::optional<std::string> collision;   // with an obstacle, the support or a body not allowed
+  std::optional<std::string> collision;  // with an obstacle, the support or a body not allowed
+  bool disallowed = false;         // the collision is a contact TOUCH or the scene does not allow
+  modeling::CollisionPair bodies;  // of the collision
   std::optional<std::string> blocked_by;  // another finger or the palm in the finger's way
   int phalanx_contact = 0;  // the most proximal phalanx overlapping an object (0: none)
   std::size_t phalanx_object = 0;
@@ -349,14 +357,14 @@ struct Simulator::FingerProbe {
   std::size_t tip_object = 0;
 };
 
-std::optional<std::string> Simulator::grasp(const GraspRequest& request,
-                                            std::vector<std::string>& warnings) {
+MotionResult Simulator::grasp(const GraspRequest& request, std::vector<std::string>& warnings) {
   released_.reset();  // the hand closes again: its contacts are what it touches now
   const modeling::HandModel& hand = robot_.hand();
   const std::size_t fingers = hand.fingerCount();
   if (request.target.fingers.size() != fingers)
-    return "the posture has " + std::to_string(request.target.fingers.size()) +
-           " fingers, the hand " + std::to_string(fingers);
+    return stopped(MotionStatus::invalid_request,
+                   "the posture has " + std::to_string(request.target.fingers.size()) +
+                       " fingers, the hand " + std::to_string(fingers));
   const Eigen::Isometry3d world_T_palm_now = world_T_palm();
   // Contacts made earlier by fingers that do not move stay; the moving fingers start afresh.
   std::vector<ActiveContact> kept;
@@ -382,10 +390,13 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request,
         const auto object = objectOfWorldBody(w);
         if (!object) {
           result.collision = "collision between " + name + " and " + world_.name(w);
+          result.bodies = {name, world_.name(w)};
           break;
         }
         if (!request.allowed[1 + 3 * f + static_cast<std::size_t>(k - 1)]) {
           result.collision = name + " touches '" + world_.name(w) + "' (TOUCH does not allow it)";
+          result.bodies = {name, world_.name(w)};
+          result.disallowed = true;
           break;
         }
         if (result.phalanx_contact == 0 || k < result.phalanx_contact) {
@@ -414,6 +425,7 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request,
       const auto object = objectOfWorldBody(w);
       if (!object) {
         result.collision = "collision between " + body.name + " (fingertip) and " + world_.name(w);
+        result.bodies = {body.name, world_.name(w)};
         return result;
       }
       const modeling::SceneObject& model = scene_.objects[*object];
@@ -426,6 +438,8 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request,
         if (!touchable.empty() && triangle < touchable.size() && !touchable[triangle]) {
           result.collision = body.name + " (fingertip) touches '" + model.name + "' on triangle " +
                              std::to_string(triangle) + ", which the scene marks untouchable";
+          result.bodies = {body.name, model.name};
+          result.disallowed = true;
           result.tip.reset();
           return result;
         }
@@ -488,7 +502,8 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request,
       FingerProbe p = probe(f, q);
       if (p.collision) {
         record(true);
-        return *p.collision + " at " + describeArm() + ", " + describeHand();
+        return stopped(p.disallowed ? MotionStatus::disallowed_contact : MotionStatus::collision,
+                       *p.collision + " at " + describeArm() + ", " + describeHand(), p.bodies);
       }
       if (p.blocked_by) {
         // The step that overlapped is not taken; the finger rests where it is.
@@ -616,10 +631,10 @@ std::optional<std::string> Simulator::grasp(const GraspRequest& request,
                            " closed to its posture without touching anything");
   updateHolding();
   record(true);
-  return std::nullopt;
+  return stopped(MotionStatus::completed, "");
 }
 
-std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
+MotionResult Simulator::open(std::vector<std::string>& warnings) {
   const modeling::HandModel& hand = robot_.hand();
   const modeling::HandConfiguration start = hand_;
   // A segment touching an object when OPEN starts may go on touching it while it withdraws.
@@ -640,7 +655,7 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
   };
   // The first collision of the opening motion to `goal`, at step `at` of `steps`.
   const auto collisionOnTheWay = [&](const modeling::HandConfiguration& goal,
-                                     int& at) -> std::optional<std::string> {
+                                     int& at) -> std::optional<modeling::CollisionPair> {
     const int steps = stepsTo(goal);
     for (int k = 1; k <= steps; ++k) {
       for (const modeling::RobotBody& body :
@@ -650,7 +665,7 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
           const auto object = objectOfWorldBody(w);
           if (object && touching.count({body.name, *object})) continue;
           at = k;
-          return "collision between " + body.name + " and " + world_.name(w);
+          return modeling::CollisionPair{body.name, world_.name(w)};
         }
     }
     return std::nullopt;
@@ -692,14 +707,17 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
                                                          : straight;
   const int steps = stepsTo(goal);
   int collided_at = steps + 1;
-  const std::optional<std::string> collision = collisionOnTheWay(goal, collided_at);
+  const std::optional<modeling::CollisionPair> collision = collisionOnTheWay(goal, collided_at);
   double largest = 0.0;
   for (std::size_t f = 0; f < hand.fingerCount(); ++f)
     largest = std::max(largest, (goal.fingers[f] - start.fingers[f]).cwiseAbs().maxCoeff());
   for (int k = 1; k <= steps; ++k) {
     if (k == collided_at) {
       record(true);
-      return *collision + " while opening, at " + describeArm() + ", " + describeHand();
+      return stopped(MotionStatus::collision,
+                     "collision between " + collision->first + " and " + collision->second +
+                         " while opening, at " + describeArm() + ", " + describeHand(),
+                     *collision);
     }
     hand_ = postureAt(goal, k, steps);
     time_ += largest / options_.finger_speed / steps;
@@ -774,7 +792,7 @@ std::optional<std::string> Simulator::open(std::vector<std::string>& warnings) {
     }
   updateHolding();
   record(true);
-  return std::nullopt;
+  return stopped(MotionStatus::completed, "");
 }
 
 bool Simulator::handTouches(std::size_t object) const {

@@ -2,6 +2,7 @@
 
 #include "control/contact_force.hpp"
 #include "control/holding.hpp"
+#include "control/motion_result.hpp"
 #include "control/path_planner.hpp"
 
 #include "modeling/geometry/fingertip_contact.hpp"
@@ -80,9 +81,10 @@ struct GraspRequest {
 
 // The world the SRPS commands act on: the arm and hand of RobotModel in a Scene, moved with
 // collision checks, the fingers closing onto objects with the contact forces of eq. (2), and
-// objects carried while they are held. Each motion returns an error message (without the
-// source position) or nullopt; after an error the robot stays at the last collision-free
-// configuration. Deterministic: the same calls give the same trace.
+// objects carried while they are held. Each motion returns a MotionResult: completed, or why
+// it stopped (the message without the source position, the bodies, where the arm is); after a
+// stop the robot stays at the last collision-free configuration. Deterministic: the same calls
+// give the same trace.
 class Simulator {
  public:
   Simulator(const modeling::Scene& scene, modeling::RobotModel robot,
@@ -114,20 +116,20 @@ class Simulator {
   // Labels the trace steps that follow.
   void setCommand(std::string name, int line);
   // The starting configuration must be free of collisions.
-  std::optional<std::string> checkStart();
+  MotionResult checkStart();
 
   // GO: joint interpolation.
-  std::optional<std::string> moveJoints(const modeling::PumaJoints& target);
+  MotionResult moveJoints(const modeling::PumaJoints& target);
   // GOS: the palm along a straight line (position linear, orientation by slerp), each IK step
   // nearest the previous configuration.
-  std::optional<std::string> moveStraight(const Eigen::Isometry3d& world_T_palm);
+  MotionResult moveStraight(const Eigen::Isometry3d& world_T_palm);
   // The configurations the last moveJoints or moveStraight passed through, from its start to
   // where it stopped: the motion a planner proves free, segment by segment.
   const std::vector<modeling::PumaJoints>& lastMotion() const { return last_motion_; }
   // GRASP and its simplified forms; warnings (fingers that touched nothing) are appended.
-  std::optional<std::string> grasp(const GraspRequest& request, std::vector<std::string>& warnings);
+  MotionResult grasp(const GraspRequest& request, std::vector<std::string>& warnings);
   // OPEN: every finger back to the open configuration, releasing what the hand held.
-  std::optional<std::string> open(std::vector<std::string>& warnings);
+  MotionResult open(std::vector<std::string>& warnings);
 
   // The world the arm moves in as it is now, for the planners: the scene's bodies with the objects
   // where they are, the hand's posture, the held object with its orientation constraint. It
@@ -177,9 +179,14 @@ class Simulator {
   struct FingerProbe;
 
   modeling::CollisionQuery armQuery() const;
-  std::optional<std::string> collisionAt(const modeling::PumaJoints& q,
-                                         const modeling::HandConfiguration& hand);
-  std::optional<std::string> collisionMessage(const modeling::CollisionPair& pair) const;
+  std::optional<modeling::CollisionPair> collisionAt(const modeling::PumaJoints& q,
+                                                     const modeling::HandConfiguration& hand);
+  std::string collisionMessage(const modeling::CollisionPair& pair) const;
+  // The result of a motion that ends here, the arm at q_.
+  MotionResult stopped(MotionStatus status, std::string message,
+                       std::optional<modeling::CollisionPair> bodies = std::nullopt) const;
+  // A motion stopped by `pair` colliding at q, before the arm moved there.
+  MotionResult collidedAt(const modeling::PumaJoints& q, const modeling::CollisionPair& pair);
   void record(bool always);
   void updateHolding();
   std::optional<std::size_t> objectOfWorldBody(std::size_t body) const;

@@ -79,7 +79,7 @@ constexpr double kRetreatDistances[] = {0.02, 0.035, 0.05, 0.1};
 std::optional<Statement> straightLeg(Simulator& simulator, const Eigen::Isometry3d& world_T_palm,
                                      const MotionCertificateOptions& certificate) {
   const Simulator::Snapshot before = simulator.snapshot();
-  if (simulator.moveStraight(world_T_palm)) {
+  if (!simulator.moveStraight(world_T_palm).ok()) {
     simulator.restore(before);
     return std::nullopt;
   }
@@ -87,7 +87,7 @@ std::optional<Statement> straightLeg(Simulator& simulator, const Eigen::Isometry
   const JointPosition end = JointPosition::fromRadians(simulator.arm());
   simulator.restore(before);
   const ArmWorld arm = simulator.armWorld();
-  if (simulator.moveStraight(simulator.robot().world_T_palm(end.radians())) ||
+  if (!simulator.moveStraight(simulator.robot().world_T_palm(end.radians())).ok() ||
       !certifyArmMotion(arm, simulator.lastMotion(), certificate).proven()) {
     simulator.restore(before);
     return std::nullopt;
@@ -203,8 +203,8 @@ Expansion expandGoin(const std::vector<ResolvedTarget>& legs, Simulator& simulat
                       std::string(describe(proof.status)) + " (" + proof.what + ")",
                   leg.column);
     for (std::size_t i = 1; i < written.size(); ++i)
-      if (auto error = simulator.moveJoints(written[i]))
-        return fail("the planned path collides when run: " + *error, leg.column);
+      if (const MotionResult moved = simulator.moveJoints(written[i]); !moved.ok())
+        return fail("the planned path collides when run: " + moved.message, leg.column);
     expansion.statements.insert(expansion.statements.end(), lines.begin(), lines.end());
   }
   simulator.restore(start);

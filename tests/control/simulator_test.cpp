@@ -32,6 +32,52 @@ Eigen::Isometry3d palmDown() {
   return world_T_palm;
 }
 
+TEST(Simulator, MotionsReportHowTheyEndedWithTheBodiesAndWhereTheArmStopped) {
+  Simulator sim(test::tableAndBlock(), test::shippedRobot());
+  const MotionResult start = sim.checkStart();
+  ASSERT_TRUE(start.ok()) << start.message;
+  EXPECT_EQ(start.configuration, sim.arm());
+
+  // The palm 50 mm below the table top, beside the block: the joint motion there meets the table.
+  Eigen::Isometry3d under = palmDown();
+  under.translation() = Eigen::Vector3d(0.6, 0.1, -0.35);
+  const modeling::Puma560& arm = sim.robot().arm();
+  const auto ik = arm.nearestSolution(arm.flangePoseFor(under), sim.arm());
+  ASSERT_TRUE(ik.solution);
+  const MotionResult into = sim.moveJoints(ik.solution->q);
+  ASSERT_EQ(into.status, MotionStatus::collision) << into.message;
+  ASSERT_TRUE(into.bodies);
+  EXPECT_EQ(into.bodies->second, "table");
+  EXPECT_THAT(into.message, HasSubstr("collision between " + into.bodies->first + " and table"));
+  EXPECT_EQ(into.configuration, sim.arm());  // the last free step, short of the target
+  EXPECT_GT((into.configuration - ik.solution->q).norm(), 1e-3);
+
+  // Three metres away: the line leaves the arm's reach part of the way, where the arm stops.
+  const modeling::PumaJoints before = sim.arm();
+  Eigen::Isometry3d far = palmDown();
+  far.translation() = Eigen::Vector3d(3.0, 0.0, 0.0);
+  const MotionResult reach = sim.moveStraight(far);
+  EXPECT_EQ(reach.status, MotionStatus::unreachable) << reach.message;
+  EXPECT_FALSE(reach.bodies);
+  EXPECT_EQ(reach.configuration, sim.arm());
+  EXPECT_GT((reach.configuration - before).norm(), 1e-3);
+  EXPECT_LT((sim.robot().world_T_palm(sim.arm()).translation() - far.translation()).norm(), 2.9);
+  EXPECT_EQ(statusName(reach.status), "unreachable");
+
+  // A posture of a two-fingered hand does not fit this one.
+  GraspRequest two;
+  two.target.fingers.resize(2);
+  std::vector<std::string> warnings;
+  const MotionResult wrong = sim.grasp(two, warnings);
+  EXPECT_EQ(wrong.status, MotionStatus::invalid_request);
+  EXPECT_THAT(wrong.message, HasSubstr("the posture has 2 fingers, the hand 3"));
+
+  // Back to where the program started: completed, at the target.
+  const MotionResult back = sim.moveJoints(start.configuration);
+  EXPECT_TRUE(back.ok()) << back.message;
+  EXPECT_EQ(back.configuration, start.configuration);
+}
+
 TEST(Simulator, GraspOnABoxClosesUntilContactAndHoldsThenOpenReleases) {
   Simulator sim(test::tableAndBlock(), test::shippedRobot());
   const RunResult approach =
