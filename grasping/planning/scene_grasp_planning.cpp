@@ -1,6 +1,7 @@
 #include "grasping/planning/scene_grasp_planning.hpp"
 
 #include "grasping/planning/detail/plan_diagnosis.hpp"
+#include "modeling/error.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 
@@ -27,7 +28,7 @@ MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& sour
           << ") m lies outside the " << kMaxCoordinate
           << " m the planner works in around the world's origin"
           << " (a corrupt coordinate, or a mesh in other units than metres: --scale converts)";
-      throw std::runtime_error(why.str());
+      throw Error(why.str());
     }
   }
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
@@ -39,20 +40,19 @@ MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& sour
         source + ": the mesh is not closed (" + std::to_string(topology.boundary_edges.size()) +
         " boundary and " + std::to_string(topology.nonmanifold_edges.size()) +
         " non-manifold edges): grasp stars need a solid";
-    if (!fill_holes || !topology.nonmanifold_edges.empty()) throw std::runtime_error(not_closed);
+    if (!fill_holes || !topology.nonmanifold_edges.empty()) throw Error(not_closed);
     try {
       modeling::HoleFilling filled = modeling::fillHoles(mesh, *fill_holes);
       mesh = std::move(filled.mesh);
       filled_holes = std::move(filled.holes);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(not_closed + ", and its holes cannot be filled: " + e.what());
+      throw Error(not_closed + ", and its holes cannot be filled: " + e.what());
     }
     modeling::orientOutward(mesh);
   }
   const auto centre = modeling::volumeCentroid(mesh);
-  if (!centre) throw std::runtime_error(source + ": the mesh encloses no volume");
-  if (!(options.mu >= 0.0))
-    throw std::runtime_error("the friction coefficient must be non-negative");
+  if (!centre) throw Error(source + ": the mesh encloses no volume");
+  if (!(options.mu >= 0.0)) throw Error("the friction coefficient must be non-negative");
 
   MeshGraspPlan result;
   result.filled_holes = filled_holes;

@@ -89,5 +89,5 @@ def test_planned_grasps_touch_the_box_and_evaluate_as_planned():
 
 def test_planning_an_open_mesh_is_an_error_naming_it():
     v, t = box([0, 0, 0], [0.05, 0.05, 0.05])
-    with pytest.raises(Exception, match="open_box"):
+    with pytest.raises(srps.Error, match="open_box: the mesh is not closed"):
         srps.plan_grasps(srps.Mesh(v, t[:-2]), source="open_box")

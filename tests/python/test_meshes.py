@@ -46,6 +46,7 @@ def test_bad_meshes_are_errors_that_say_what_is_wrong(tmp_path):
         srps.Mesh(v, t)
     with pytest.raises(ValueError, match=r"\(n, 3\)"):
         srps.Mesh(np.zeros((4, 2)), t)
+    assert issubclass(srps.MeshFileError, srps.Error) and issubclass(srps.Error, ValueError)
     with pytest.raises(srps.MeshFileError, match="nothing.off"):
         srps.load_mesh(tmp_path / "nothing.off")
     (tmp_path / "broken.off").write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n")
