@@ -4,6 +4,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 srps_library(carving
   FOLDER carving
   SOURCES
+    carving_view.cpp
+    leaf_lattice.cpp
+    working_volume.cpp
     visual_hull.cpp
     detail/model_silhouette.cpp
     camera_refinement.cpp

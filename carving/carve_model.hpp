@@ -6,6 +6,7 @@
 #include "carving/photo_hull.hpp"
 #include "carving/surface_colours.hpp"
 #include "carving/visual_hull.hpp"
+#include "carving/working_volume.hpp"
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "perception/multiview_dataset.hpp"

@@ -20,8 +20,6 @@ namespace srps::carving {
 
 namespace {
 
-// OctoMap keys are 16 bits centred on 0: world leaf indices must stay in [-32768, 32767].
-constexpr long kKeyHalfRange = 32768;
 // Round-off between a corner's projection and a centre's: rectangles are widened by this much
 // before rounding to pixels, which can only make a node test more cautious.
 constexpr double kRoundingMarginPx = 1e-6;
@@ -115,23 +113,6 @@ class ViewTester {
   bool distorted_ = false;
   SilhouetteDistanceMap map_;
 };
-
-void checkViews(const std::vector<CarvingView>& views) {
-  if (views.empty()) throw CarvingError("carving needs at least one view");
-  for (std::size_t v = 0; v < views.size(); ++v) {
-    const auto& view = views[v];
-    if (view.silhouette.empty() ||
-        view.silhouette.pixels.size() !=
-            static_cast<std::size_t>(view.silhouette.width) * view.silhouette.height)
-      throw CarvingError("view " + std::to_string(v) + ": empty or inconsistent silhouette mask");
-    if (view.camera.width != view.silhouette.width || view.camera.height != view.silhouette.height)
-      throw CarvingError("view " + std::to_string(v) + ": the silhouette is " +
-                         std::to_string(view.silhouette.width) + "x" +
-                         std::to_string(view.silhouette.height) + " but the camera is " +
-                         std::to_string(view.camera.width) + "x" +
-                         std::to_string(view.camera.height));
-  }
-}
 
 // The views still to test below a node, on the stack: no allocation per node.
 constexpr std::size_t kMaxViews = 1024;
@@ -308,48 +289,6 @@ long floorDiv(long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 }  // namespace
 
-modeling::AlignedBox LeafLattice::box() const {
-  modeling::AlignedBox b;
-  b.min = leaf_size * first.cast<double>();
-  b.max = leaf_size * (first + count).cast<double>();
-  return b;
-}
-
-modeling::VoxelGrid LeafLattice::emptyGrid() const {
-  return modeling::VoxelGrid(count.x(), count.y(), count.z(), leaf_size, box().min);
-}
-
-LeafLattice makeLattice(const modeling::AlignedBox& volume, int resolution) {
-  if (!volume.min.allFinite() || !volume.max.allFinite() ||
-      (volume.max.array() <= volume.min.array()).any()) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "working volume (" << volume.min.transpose() << ") .. (" << volume.max.transpose()
-      << ") is empty or not finite";
-    throw CarvingError(s.str());
-  }
-  if (resolution < 1)
-    throw CarvingError("resolution must be at least 1, got " + std::to_string(resolution));
-  LeafLattice lattice;
-  lattice.leaf_size = (volume.max - volume.min).maxCoeff() / resolution;
-  for (int a = 0; a < 3; ++a) {
-    const double lo = std::floor(volume.min[a] / lattice.leaf_size);
-    const double hi = std::ceil(volume.max[a] / lattice.leaf_size);
-    if (lo < -kKeyHalfRange || hi > kKeyHalfRange)
-      throw CarvingError("working volume is beyond the octree's key range at leaf size " +
-                         std::to_string(lattice.leaf_size) +
-                         " m (more than 32768 leaves from the origin)");
-    lattice.first[a] = static_cast<int>(lo);
-    lattice.count[a] = std::max(1, static_cast<int>(hi - lo));
-  }
-  // Top-level blocks a quarter of the longest side or so: enough blocks for the threads to share,
-  // large enough for the hierarchy to pay.
-  int level = 0;
-  while ((2 << level) * 4 <= lattice.count.maxCoeff()) ++level;
-  lattice.block_level = level;
-  return lattice;
-}
-
 bool leafInsideHull(const std::vector<CarvingView>& views, const Eigen::Vector3d& centre) {
   for (const auto& view : views)
     if (!viewAccepts(view, view.camera.projectionMatrix(), hasDistortion(view.camera), centre))
@@ -359,7 +298,7 @@ bool leafInsideHull(const std::vector<CarvingView>& views, const Eigen::Vector3d
 
 VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLattice& lattice,
                            const VisualHullOptions& options) {
-  checkViews(views);
+  checkCarvingViews(views);
   const unsigned requested = options.threads > 0
                                  ? static_cast<unsigned>(options.threads)
                                  : std::max(1u, std::thread::hardware_concurrency());
@@ -448,7 +387,7 @@ VisualHull carveVisualHull(const std::vector<CarvingView>& views, const LeafLatt
 
 modeling::VoxelGrid denseVisualHull(const std::vector<CarvingView>& views,
                                     const LeafLattice& lattice) {
-  checkViews(views);
+  checkCarvingViews(views);
   std::vector<perception::ProjectionMatrix> P;
   std::vector<bool> distorted;
   for (const auto& view : views) {
@@ -494,94 +433,6 @@ std::size_t countUnseenLeaves(const modeling::VoxelGrid& occupancy, const LeafLa
 
 std::size_t countOccupied(const modeling::VoxelGrid& grid) {
   return static_cast<std::size_t>(std::count(grid.occupied.begin(), grid.occupied.end(), true));
-}
-
-modeling::AlignedBox workingVolumeFromViews(const std::vector<CarvingView>& views) {
-  checkViews(views);
-  struct Cone {
-    perception::ProjectionMatrix P;
-    int x0, y0, x1, y1;  // silhouette bounding rectangle, pixels
-    // Linear functions of the homogeneous point, positive on the cone's side.
-    std::array<Eigen::Vector4d, 5> planes;
-  };
-  std::vector<Cone> cones;
-  Eigen::Vector3d centres_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d centres_max = -centres_min;
-  for (const auto& view : views) {
-    centres_min = centres_min.cwiseMin(view.camera.world_T_camera.translation());
-    centres_max = centres_max.cwiseMax(view.camera.world_T_camera.translation());
-    const auto quality = perception::assessSilhouette(view.silhouette);
-    if (quality.empty || quality.touches_border) continue;
-    Cone cone{
-        view.camera.projectionMatrix(), view.silhouette.width, view.silhouette.height, -1, -1, {}};
-    for (int y = 0; y < view.silhouette.height; ++y)
-      for (int x = 0; x < view.silhouette.width; ++x)
-        if (view.silhouette.at(x, y)) {
-          cone.x0 = std::min(cone.x0, x);
-          cone.y0 = std::min(cone.y0, y);
-          cone.x1 = std::max(cone.x1, x);
-          cone.y1 = std::max(cone.y1, y);
-        }
-    const Eigen::Vector4d u = cone.P.row(0).transpose(), v = cone.P.row(1).transpose(),
-                          w = cone.P.row(2).transpose();
-    cone.planes = {w, u - (cone.x0 - 1) * w, (cone.x1 + 1) * w - u, v - (cone.y0 - 1) * w,
-                   (cone.y1 + 1) * w - v};
-    cones.push_back(cone);
-  }
-  if (cones.size() < 2)
-    throw CarvingError(
-        "cannot find the working volume from the views: fewer than two silhouettes lie wholly "
-        "inside their images; give it with --bbox");
-  // The cameras look at the object, so it lies within the cameras' spread around their centroid.
-  const Eigen::Vector3d middle = 0.5 * (centres_min + centres_max);
-  const double reach = std::max((centres_max - centres_min).maxCoeff(), 1e-9);
-  modeling::AlignedBox box{middle - Eigen::Vector3d::Constant(reach),
-                           middle + Eigen::Vector3d::Constant(reach)};
-  constexpr int kCells = 48;
-  for (int round = 0; round < 6; ++round) {
-    const Eigen::Vector3d cell = (box.max - box.min) / kCells;
-    Eigen::Vector3i lo = Eigen::Vector3i::Constant(kCells), hi = Eigen::Vector3i::Constant(-1);
-    for (int k = 0; k < kCells; ++k)
-      for (int j = 0; j < kCells; ++j)
-        for (int i = 0; i < kCells; ++i) {
-          const Eigen::Vector3d a = box.min + cell.cwiseProduct(Eigen::Vector3d(i, j, k));
-          const Eigen::Vector3d b = a + cell;
-          bool possible = true;
-          for (const auto& cone : cones) {
-            // The cone is the intersection of half-spaces through the camera centre: in front of
-            // it, and inside each edge of the rectangle (one pixel grown). A cell wholly outside
-            // one of them holds no point of the object; unlike a test on projected corners this
-            // also settles cells that straddle the camera's principal plane.
-            for (const auto& plane : cone.planes) {
-              bool outside = true;
-              for (int c = 0; c < 8 && outside; ++c) {
-                const Eigen::Vector3d p((c & 1) ? b.x() : a.x(), (c & 2) ? b.y() : a.y(),
-                                        (c & 4) ? b.z() : a.z());
-                outside = plane.head<3>().dot(p) + plane[3] <= 0;
-              }
-              if (outside) {
-                possible = false;
-                break;
-              }
-            }
-            if (!possible) break;
-          }
-          if (!possible) continue;
-          lo = lo.cwiseMin(Eigen::Vector3i(i, j, k));
-          hi = hi.cwiseMax(Eigen::Vector3i(i, j, k));
-        }
-    if ((hi.array() < 0).any())
-      throw CarvingError("the silhouettes' viewing cones do not intersect: the cameras disagree");
-    modeling::AlignedBox next;
-    // One coarse cell of margin keeps every possible point inside.
-    next.min = box.min + cell.cwiseProduct((lo.array() - 1).matrix().cast<double>());
-    next.max = box.min + cell.cwiseProduct((hi.array() + 2).matrix().cast<double>());
-    const bool stable = ((next.max - next.min) - (box.max - box.min)).cwiseAbs().maxCoeff() <
-                        0.02 * (box.max - box.min).maxCoeff();
-    box = next;
-    if (stable) break;
-  }
-  return box;
 }
 
 }  // namespace srps::carving

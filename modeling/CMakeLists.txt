@@ -36,6 +36,9 @@ srps_library(modeling_geometry
     geometry/vertex_normals.cpp
     geometry/concave_corners.cpp
     geometry/ray_caster.cpp
+    geometry/detail/embree_errors.cpp
+    geometry/detail/triangle_closest_point.cpp
+    geometry/detail/morton_order.cpp
     geometry/fingertip_contact.cpp
     geometry/primitive_meshes.cpp
     geometry/mesh_from_occupancy.cpp

@@ -1,5 +1,9 @@
 #include "modeling/geometry/ray_caster.hpp"
 
+#include "modeling/geometry/detail/embree_errors.hpp"
+#include "modeling/geometry/detail/morton_order.hpp"
+#include "modeling/geometry/detail/triangle_closest_point.hpp"
+
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -47,9 +51,6 @@ constexpr double kGrazingCosine = 1e-12;
 // Barycentric weights this far below zero mean the double ray misses the triangle Embree reported:
 // a float false positive that really belongs to a neighbour (double rounding stays far below it).
 constexpr double kOutsideWeight = 1e-9;
-// A triangle whose doubled area is below this fraction of its squared longest edge is treated as
-// a segment (or point) by the closest-point search, where the region test would divide by ~0.
-constexpr double kDegenerateRatio = 1e-10;
 
 constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
 // Coordinates Embree can trace from (see kMaxMeshCoordinate).
@@ -68,206 +69,6 @@ float toFloatUp(double value) {
   float result = toFloat(value);
   if (static_cast<double>(result) < value) result = std::nextafter(result, kFloatInfinity);
   return result;
-}
-
-// ---- Embree error plumbing ---------------------------------------------------------------------
-
-// Embree reports errors through a C callback called from inside its own API frames (and, during
-// a BVH build, possibly from TBB worker tasks), so throwing from the callback would unwind through
-// foreign code. Instead the callback parks the first error of the calling thread here and the
-// caster re-raises it as std::runtime_error once control is back in this file. A fixed buffer
-// keeps the callback allocation-free and therefore safe to call from anywhere.
-struct EmbreeError {
-  bool pending = false;
-  RTCError code = RTC_ERROR_NONE;
-  char message[256] = {};
-};
-thread_local EmbreeError threadEmbreeError;
-
-void recordEmbreeError(void* /*user*/, RTCError code, const char* message) noexcept {
-  EmbreeError& error = threadEmbreeError;
-  if (error.pending) return;  // later errors are usually fallout of the first
-  error.pending = true;
-  error.code = code;
-  std::snprintf(error.message, sizeof(error.message), "%s", message != nullptr ? message : "");
-}
-
-const char* embreeErrorName(RTCError code) {
-  switch (code) {
-    case RTC_ERROR_NONE:
-      return "no error";
-    case RTC_ERROR_UNKNOWN:
-      return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT:
-      return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION:
-      return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY:
-      return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU:
-      return "unsupported CPU";
-    case RTC_ERROR_CANCELLED:
-      return "cancelled";
-  }
-  return "unrecognised error";
-}
-
-[[noreturn]] void throwEmbreeError(const char* step, RTCError code, const char* detail) {
-  std::string text = "RayCaster: Embree failed to ";
-  text += step;
-  text += " (";
-  text += embreeErrorName(code);
-  text += ")";
-  if (detail != nullptr && detail[0] != '\0') {
-    text += ": ";
-    text += detail;
-  }
-  throw std::runtime_error(text);
-}
-
-// Used while building, where the extra device query is affordable.
-void checkEmbree(RTCDevice device, const char* step) {
-  const RTCError deviceCode = rtcGetDeviceError(device);  // also clears Embree's per-thread code
-  EmbreeError& parked = threadEmbreeError;
-  if (!parked.pending && deviceCode == RTC_ERROR_NONE) return;
-  const RTCError code = parked.pending ? parked.code : deviceCode;
-  const std::string detail = parked.pending ? parked.message : "";
-  parked = EmbreeError{};
-  throwEmbreeError(step, code, detail.c_str());
-}
-
-// Used after queries: only the thread-local flag, nothing that takes a lock inside Embree.
-void checkEmbreeQuery(const char* step) {
-  EmbreeError& parked = threadEmbreeError;
-  if (!parked.pending) return;
-  const RTCError code = parked.code;
-  const std::string detail = parked.message;
-  parked = EmbreeError{};
-  throwEmbreeError(step, code, detail.c_str());
-}
-
-// ---- Closest point on a triangle ---------------------------------------------------------------
-
-// Barycentric weights of the point of segment pq nearest x, as (weight of p, weight of q).
-std::pair<double, double> closestOnSegment(const Vector3d& x, const Vector3d& p,
-                                           const Vector3d& q) {
-  const Vector3d pq = q - p;
-  const double lengthSquared = pq.squaredNorm();
-  if (!(lengthSquared > 0.0)) return {1.0, 0.0};
-  const double s = std::clamp((x - p).dot(pq) / lengthSquared, 0.0, 1.0);
-  return {1.0 - s, s};
-}
-
-// Nearest point of a (near-)degenerate triangle: it is a segment or a point, so its boundary is
-// all of it.
-Vector3d closestWeightsOnEdges(const Vector3d& x, const Vector3d& a, const Vector3d& b,
-                               const Vector3d& c) {
-  const auto [ab0, ab1] = closestOnSegment(x, a, b);
-  const auto [bc0, bc1] = closestOnSegment(x, b, c);
-  const auto [ca0, ca1] = closestOnSegment(x, c, a);
-  const Vector3d candidates[3] = {{ab0, ab1, 0.0}, {0.0, bc0, bc1}, {ca1, 0.0, ca0}};
-  Vector3d best = candidates[0];
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (const Vector3d& w : candidates) {
-    const double d = (w[0] * a + w[1] * b + w[2] * c - x).squaredNorm();
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = w;
-    }
-  }
-  return best;
-}
-
-// Barycentric weights of the point of triangle abc nearest x. Ericson's region method (Real-Time
-// Collision Detection, §5.1.5): the plane of the triangle is split into the Voronoi regions of its
-// three corners, three edges and its face; the dot products below locate x in one of them, testing
-// the cheap corner regions first, and only the face region needs the full projection.
-Vector3d closestTriangleWeights(const Vector3d& x, const Vector3d& a, const Vector3d& b,
-                                const Vector3d& c) {
-  const Vector3d ab = b - a;
-  const Vector3d ac = c - a;
-  const double longestSquared =
-      std::max({ab.squaredNorm(), ac.squaredNorm(), (c - b).squaredNorm()});
-  if (!(ab.cross(ac).norm() > kDegenerateRatio * longestSquared)) {
-    return closestWeightsOnEdges(x, a, b, c);
-  }
-
-  const Vector3d ax = x - a;
-  const double abAx = ab.dot(ax);
-  const double acAx = ac.dot(ax);
-  if (abAx <= 0.0 && acAx <= 0.0) return {1.0, 0.0, 0.0};
-
-  const Vector3d bx = x - b;
-  const double abBx = ab.dot(bx);
-  const double acBx = ac.dot(bx);
-  if (abBx >= 0.0 && acBx <= abBx) return {0.0, 1.0, 0.0};
-
-  // Each "area" below is the signed doubled area (times |n|) of the sub-triangle opposite one
-  // corner; a non-positive one means x lies outside the corresponding edge.
-  const double areaC = abAx * acBx - abBx * acAx;
-  if (areaC <= 0.0 && abAx >= 0.0 && abBx <= 0.0) {
-    const double s = abAx / (abAx - abBx);
-    return {1.0 - s, s, 0.0};
-  }
-
-  const Vector3d cx = x - c;
-  const double abCx = ab.dot(cx);
-  const double acCx = ac.dot(cx);
-  if (acCx >= 0.0 && abCx <= acCx) return {0.0, 0.0, 1.0};
-
-  const double areaB = abCx * acAx - abAx * acCx;
-  if (areaB <= 0.0 && acAx >= 0.0 && acCx <= 0.0) {
-    const double s = acAx / (acAx - acCx);
-    return {1.0 - s, 0.0, s};
-  }
-
-  const double areaA = abBx * acCx - abCx * acBx;
-  const double alongB = acBx - abBx;
-  const double alongC = abCx - acCx;
-  if (areaA <= 0.0 && alongB >= 0.0 && alongC >= 0.0) {
-    const double s = alongB / (alongB + alongC);
-    return {0.0, 1.0 - s, s};
-  }
-
-  const double total = areaA + areaB + areaC;
-  const Vector3d weights(areaA / total, areaB / total, areaC / total);
-  // Cancellation in nearly flat triangles can push the face-region weights out of [0, 1]; the
-  // edge search is exact enough there because the face is then almost an edge anyway.
-  if (!(weights.minCoeff() >= 0.0 && weights.maxCoeff() <= 1.0)) {
-    return closestWeightsOnEdges(x, a, b, c);
-  }
-  return weights;
-}
-
-// The bits of a 21-bit integer spread to every third bit of a 64-bit one.
-std::uint64_t spreadBits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-// The mesh's triangles in the order of the Morton codes of their centroids in the box
-// [lower, upper] (ties by mesh number, so the order is a function of the mesh alone).
-std::vector<unsigned> mortonOrder(const Mesh& mesh, const Vector3d& lower, const Vector3d& upper) {
-  constexpr double kCells = 2097151.0;  // 2^21 - 1
-  const Vector3d extent = (upper - lower).cwiseMax(std::numeric_limits<double>::min());
-  std::vector<std::pair<std::uint64_t, unsigned>> keyed(mesh.triangles.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Vector3d centroid = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
-    const Vector3d unit = ((centroid - lower).cwiseQuotient(extent)).cwiseMax(0.0).cwiseMin(1.0);
-    std::uint64_t code = 0;
-    for (int k = 0; k < 3; ++k)
-      code |= spreadBits(static_cast<std::uint64_t>(unit[k] * kCells)) << k;
-    keyed[t] = {code, static_cast<unsigned>(t)};
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<unsigned> order(keyed.size());
-  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
-  return order;
 }
 
 }  // namespace
@@ -441,7 +242,7 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
       upper = upper.cwiseMax(p);
     }
   }
-  meshTriangle_ = mortonOrder(mesh, lower, upper);
+  meshTriangle_ = detail::mortonOrder(mesh, lower, upper);
   casterTriangle_.resize(mesh.triangles.size());
   indexBuffer_.reserve(mesh.triangles.size() * 3);
   corners_.reserve(mesh.triangles.size());
@@ -455,7 +256,7 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
     const Vector3d area = (f.b - f.a).cross(f.c - f.a);
     const double longestSquared =
         std::max({(f.b - f.a).squaredNorm(), (f.c - f.a).squaredNorm(), (f.c - f.b).squaredNorm()});
-    const Vector3d normal = area.norm() > kDegenerateRatio * longestSquared
+    const Vector3d normal = area.norm() > detail::kDegenerateTriangleRatio * longestSquared
                                 ? Vector3d(area.normalized())
                                 : Vector3d::Zero();
     const double radius =
@@ -479,27 +280,27 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
   }
 
   device_.reset(rtcNewDevice(nullptr));
-  if (!device_) throwEmbreeError("create a device", rtcGetDeviceError(nullptr), nullptr);
+  if (!device_) detail::throwEmbreeError("create a device", rtcGetDeviceError(nullptr), nullptr);
   RTCDevice device = device_.get();
-  rtcSetDeviceErrorFunction(device, &recordEmbreeError, nullptr);
-  checkEmbree(device, "install the error handler");
+  rtcSetDeviceErrorFunction(device, &detail::recordEmbreeError, nullptr);
+  detail::checkEmbree(device, "install the error handler");
   if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) == 0) {
     throw std::runtime_error(
         "RayCaster: this Embree build lacks filter functions, which allHits needs");
   }
 
   scene_.reset(rtcNewScene(device));
-  checkEmbree(device, "create a scene");
+  detail::checkEmbree(device, "create a scene");
   RTCScene scene = scene_.get();
   // ROBUST keeps the triangle test watertight: a ray through a shared edge hits at least one of
   // the two triangles, which allHits relies on to never lose a crossing. The context filter flag
   // lets a per-call filter run without paying for a geometry filter on every plain firstHit.
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-  checkEmbree(device, "configure the scene");
+  detail::checkEmbree(device, "configure the scene");
 
   const GeometryHandle geometryHandle(rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE));
-  checkEmbree(device, "create the triangle geometry");
+  detail::checkEmbree(device, "create the triangle geometry");
   RTCGeometry geometry = geometryHandle.get();
   rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -509,9 +310,9 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
   rtcCommitGeometry(geometry);
   // Geometry id 0 and primitive ids equal to caster triangle numbers: nothing else is attached.
   rtcAttachGeometry(scene, geometry);
-  checkEmbree(device, "set up the triangle geometry");
+  detail::checkEmbree(device, "set up the triangle geometry");
   rtcCommitScene(scene);
-  checkEmbree(device, "build the BVH");
+  detail::checkEmbree(device, "build the BVH");
 }
 
 bool RayCaster::Impl::prepare(const Vector3d& origin, const Vector3d& direction, double maxDistance,
@@ -645,7 +446,7 @@ std::optional<RayHit> RayCaster::Impl::firstHit(const Vector3d& origin, const Ve
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(scene_.get(), &context, &ray.rayHit);
-  checkEmbreeQuery("intersect a ray");
+  detail::checkEmbreeQuery("intersect a ray");
   if (ray.rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   Refined nearest =
       refine(ray.rayHit.hit.primID, ray.origin, ray.direction, ray.rayHit.hit.u, ray.rayHit.hit.v);
@@ -665,7 +466,7 @@ std::optional<RayHit> RayCaster::Impl::firstHit(const Vector3d& origin, const Ve
   query.slack = ray.slack;
   ray.rayHit = initial;
   rtcIntersect1(scene_.get(), &query.context, &ray.rayHit);
-  checkEmbreeQuery("intersect a ray");
+  detail::checkEmbreeQuery("intersect a ray");
   if (ray.rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   nearest =
       refine(ray.rayHit.hit.primID, ray.origin, ray.direction, ray.rayHit.hit.u, ray.rayHit.hit.v);
@@ -692,7 +493,7 @@ std::vector<RayHit> RayCaster::Impl::allHits(const Vector3d& origin, const Vecto
   query.slack = ray.slack;
   query.collected = &candidates;
   rtcIntersect1(scene_.get(), &query.context, &ray.rayHit);
-  checkEmbreeQuery("intersect a ray");
+  detail::checkEmbreeQuery("intersect a ray");
   if (query.outOfMemory) throw std::bad_alloc();
 
   // The high-quality builder uses spatial splits, so a triangle referenced from several BVH
@@ -752,7 +553,7 @@ bool RayCaster::Impl::visitTriangle(RTCPointQueryFunctionArguments* args) {
   const double above = std::max(0.0, std::abs(height) - impl.diskMargin_);
   if (above * above + along * along >= state->bestDistance * state->bestDistance) return false;
   const auto& [a, b, c] = impl.corners_[args->primID];
-  const Vector3d weights = closestTriangleWeights(x, a, b, c);
+  const Vector3d weights = detail::closestTriangleWeights(x, a, b, c);
   const double distance = (weights[0] * a + weights[1] * b + weights[2] * c - x).norm();
   if (!(distance < state->bestDistance)) return false;
   state->bestDistance = distance;
@@ -788,7 +589,7 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
   if (nearTriangle >= 0 && static_cast<std::size_t>(nearTriangle) < corners_.size()) {
     nearTriangle = static_cast<int>(casterTriangle_[static_cast<std::size_t>(nearTriangle)]);
     const auto& [a, b, c] = corners_[static_cast<std::size_t>(nearTriangle)];
-    const Vector3d weights = closestTriangleWeights(query, a, b, c);
+    const Vector3d weights = detail::closestTriangleWeights(query, a, b, c);
     const double distance = (weights[0] * a + weights[1] * b + weights[2] * c - query).norm();
     if (distance < state.bestDistance) {
       state.bestDistance = distance;
@@ -807,7 +608,7 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene_.get(), &embreeQuery, &context, &Impl::visitTriangle, &state);
-  checkEmbreeQuery("run a closest-point query");
+  detail::checkEmbreeQuery("run a closest-point query");
 
   if (state.bestTriangle < 0 || state.bestDistance > maxDistance) return std::nullopt;
   const auto& [a, b, c] = corners_[static_cast<std::size_t>(state.bestTriangle)];
@@ -822,7 +623,7 @@ std::optional<ClosestPoint> RayCaster::Impl::closestPoint(const Vector3d& query,
 bool RayCaster::Impl::collectTriangle(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<RadiusQuery*>(args->userPtr);
   const auto& [a, b, c] = state->impl->corners_[args->primID];
-  const Vector3d weights = closestTriangleWeights(state->query, a, b, c);
+  const Vector3d weights = detail::closestTriangleWeights(state->query, a, b, c);
   const Vector3d point = weights[0] * a + weights[1] * b + weights[2] * c;
   const double distance = (point - state->query).norm();
   if (distance <= state->radius) {
@@ -851,7 +652,7 @@ std::vector<ClosestPoint> RayCaster::Impl::pointsWithin(const Vector3d& query,
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene_.get(), &embreeQuery, &context, &Impl::collectTriangle, &state);
-  checkEmbreeQuery("run a radius query");
+  detail::checkEmbreeQuery("run a radius query");
   for (ClosestPoint& point : found) point.triangle = meshNumber(point.triangle);
   std::sort(found.begin(), found.end(), [](const ClosestPoint& l, const ClosestPoint& r) {
     return l.distance < r.distance || (l.distance == r.distance && l.triangle < r.triangle);

@@ -8,6 +8,7 @@
 #include "carving/detail/model_silhouette.hpp"
 #include "carving/detail/silhouette_coverage.hpp"
 #include "carving/visual_hull.hpp"
+#include "carving/working_volume.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"

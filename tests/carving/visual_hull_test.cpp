@@ -1,4 +1,5 @@
 #include "carving/visual_hull.hpp"
+#include "carving/working_volume.hpp"
 
 #include "modeling/geometry/mesh_io.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
