@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it, in five parts:
 #   format   every tracked C++ source is as clang-format writes it (.clang-format)
-#   release  Release build (benchmarks built, not run) and every test
+#   release  Release build (benchmarks built, not run) and every test: GoogleTest, the Python
+#            module's pytest suite, a project built against the installed package
 #   address  AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer Debug build (clang)
-#            and every test
+#            and every GoogleTest test (static libraries: no Python module, no package there)
 #   thread   ThreadSanitizer Debug build and the tests of the code that runs threads
 #   fuzz     every libFuzzer target a few seconds on its seeds (scripts/fuzz.sh runs them longer)
 #
