@@ -51,7 +51,9 @@ double CarvedModel::volumeM3() const {
   return static_cast<double>(occupiedLeaves()) * std::pow(lattice.leaf_size, 3);
 }
 
-CarvedModel carveModel(const perception::MultiViewDataset& dataset,
+namespace {
+
+CarvedModel carveViews(const perception::MultiViewDataset& dataset,
                        const CarveModelOptions& options) {
   CarvedModel model;
   StageClock clock(model, options);
@@ -151,6 +153,18 @@ CarvedModel carveModel(const perception::MultiViewDataset& dataset,
   }
   clock.stop();
   return model;
+}
+
+}  // namespace
+
+CarvedModel carveModel(const perception::MultiViewDataset& dataset,
+                       const CarveModelOptions& options) {
+  // The carving names views by number; the data set is named here, once for every caller.
+  try {
+    return carveViews(dataset, options);
+  } catch (const CarvingError& e) {
+    throw CarvingError(dataset.folder.string() + ": " + e.what());
+  }
 }
 
 void writeCarvedModelFiles(const CarvedModel& model, const std::filesystem::path& folder) {

@@ -82,8 +82,9 @@ struct CarvedModel {
 
 // Silhouettes, working volume, optional camera refinement, visual hull, optional photo hull,
 // surface colours, mesh, cross-sections and each view's agreement with the model. Throws
-// CarvingError when the hull (or the photo hull) is empty, DatasetError / SilhouetteError for
-// unreadable views.
+// CarvingError, its message starting with the data set's folder, when the views cannot be carved
+// (no working volume, cameras that disagree, an empty hull or photo hull); DatasetError /
+// SilhouetteError for unreadable views.
 CarvedModel carveModel(const perception::MultiViewDataset& dataset,
                        const CarveModelOptions& options = {});
 

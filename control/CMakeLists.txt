@@ -12,6 +12,7 @@ srps_library(control
     contact_force.cpp
     holding.cpp
     detail/rigid_contact.cpp
+    detail/finger_closing.cpp
     detail/nonnegative_least_squares.cpp
     motion_result.cpp
     simulator.cpp

@@ -36,4 +36,29 @@ Program compiledProgramText(const Program& program, const CompileResult& compile
   return std::move(reparsed.program);
 }
 
+std::size_t highLevelLineCount(const Program& program) {
+  std::size_t count = 0;
+  for (const Statement& statement : program.statements) count += isHighLevel(statement);
+  return count;
+}
+
+SceneRun runInScene(const Program& program, const modeling::Scene& scene,
+                    const CompileOptions& options, const std::string& source) {
+  SceneRun run;
+  const Program* runs = &program;
+  Program compiled_text;
+  if (highLevelLineCount(program) > 0) {
+    CompileResult compiled = compileInScene(program, scene, options);
+    if (!compiled.ok()) {
+      run.compile_failure = std::move(compiled.run);
+      return run;
+    }
+    compiled_text = compiledProgramText(program, compiled, source + " (compiled)");
+    runs = &compiled_text;
+  }
+  run.simulator = std::make_unique<Simulator>(scene, modeling::robotForScene(scene));
+  run.result = runProgram(*runs, *run.simulator);
+  return run;
+}
+
 }  // namespace srps::control

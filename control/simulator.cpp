@@ -1,6 +1,6 @@
 #include "control/simulator.hpp"
 
-#include "control/detail/rigid_contact.hpp"
+#include "control/detail/finger_closing.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/world/robot_collision.hpp"
 
@@ -87,15 +87,7 @@ std::string Simulator::describeHand() const {
 }
 
 std::string Simulator::segmentName(int finger, int phalanx) const {
-  if (finger < 0) return "PALM";
-  return robot_.hand().finger(static_cast<std::size_t>(finger)).name + "." +
-         std::to_string(phalanx);
-}
-
-std::optional<std::size_t> Simulator::objectOfWorldBody(std::size_t body) const {
-  for (std::size_t i = 0; i < bodies_.objects.size(); ++i)
-    if (bodies_.objects[i] == body) return i;
-  return std::nullopt;
+  return control::segmentName(robot_.hand(), finger, phalanx);
 }
 
 modeling::CollisionQuery Simulator::armQuery() const {
@@ -345,18 +337,6 @@ MotionResult Simulator::moveStraight(const Eigen::Isometry3d& world_T_goal) {
   return stopped(MotionStatus::completed, "");
 }
 
-// One finger's bodies against the world: what it touches and what it collides with.
-struct Simulator::FingerProbe {
-  std::optional<std::string> collision;  // with an obstacle, the support or a body not allowed
-  bool disallowed = false;         // the collision is a contact TOUCH or the scene does not allow
-  modeling::CollisionPair bodies;  // of the collision
-  std::optional<std::string> blocked_by;  // another finger or the palm in the finger's way
-  int phalanx_contact = 0;  // the most proximal phalanx overlapping an object (0: none)
-  std::size_t phalanx_object = 0;
-  std::optional<FingertipForce> tip;
-  std::size_t tip_object = 0;
-};
-
 MotionResult Simulator::grasp(const GraspRequest& request, std::vector<std::string>& warnings) {
   released_.reset();  // the hand closes again: its contacts are what it touches now
   const modeling::HandModel& hand = robot_.hand();
@@ -365,89 +345,15 @@ MotionResult Simulator::grasp(const GraspRequest& request, std::vector<std::stri
     return stopped(MotionStatus::invalid_request,
                    "the posture has " + std::to_string(request.target.fingers.size()) +
                        " fingers, the hand " + std::to_string(fingers));
-  const Eigen::Isometry3d world_T_palm_now = world_T_palm();
+  const HandSurroundings around{scene_,    robot_,        world_, *checker_,     bodies_.objects,
+                                surfaces_, object_poses_, q_,     world_T_palm()};
   // Contacts made earlier by fingers that do not move stay; the moving fingers start afresh.
   std::vector<ActiveContact> kept;
   for (const ActiveContact& c : contacts_)
     if (c.finger >= 0 && !request.moving[static_cast<std::size_t>(c.finger)]) kept.push_back(c);
   contacts_ = kept;
-
   const auto probe = [&](std::size_t f, const modeling::FingerJoints& q) {
-    FingerProbe result;
-    modeling::HandConfiguration configuration = hand_;
-    configuration.fingers[f] = q;
-    const modeling::HandBodies bodies = hand.bodies(world_T_palm_now, configuration);
-    // Four capsules per finger: the knuckle link and the proximal phalanx (both segment 1),
-    // the middle (2) and the distal (3) phalanges.
-    const std::size_t per_finger = bodies.phalanges.size() / hand.fingerCount();
-    for (std::size_t j = 0; j < per_finger && !result.collision; ++j) {
-      const int k = std::max(static_cast<int>(j) - static_cast<int>(per_finger) + 4, 1);
-      const modeling::Capsule& capsule = bodies.phalanges[per_finger * f + j].capsule;
-      const std::string name = segmentName(static_cast<int>(f), k);
-      for (std::size_t w = 0; w < world_.size(); ++w) {
-        const modeling::RobotBody body{name, capsule, modeling::RobotModel::kHandLink};
-        if (!checker_->overlaps(body, w)) continue;
-        const auto object = objectOfWorldBody(w);
-        if (!object) {
-          result.collision = "collision between " + name + " and " + world_.name(w);
-          result.bodies = {name, world_.name(w)};
-          break;
-        }
-        if (!request.allowed[1 + 3 * f + static_cast<std::size_t>(k - 1)]) {
-          result.collision = name + " touches '" + world_.name(w) + "' (TOUCH does not allow it)";
-          result.bodies = {name, world_.name(w)};
-          result.disallowed = true;
-          break;
-        }
-        if (result.phalanx_contact == 0 || k < result.phalanx_contact) {
-          result.phalanx_contact = k;
-          result.phalanx_object = *object;
-        }
-      }
-    }
-    if (result.collision) return result;
-    // The other fingers and the palm: a finger closing onto them stops there, as on an object.
-    const std::vector<modeling::RobotBody> robot_bodies = robot_.bodies(q_, configuration);
-    for (const modeling::RobotBody& u : robot_bodies) {
-      if (u.link != modeling::RobotModel::kHandLink || u.finger != static_cast<int>(f)) continue;
-      for (const modeling::RobotBody& v : robot_bodies)
-        if (v.link == modeling::RobotModel::kHandLink && v.finger != static_cast<int>(f) &&
-            modeling::handPartsMustStayApart(u, v) && modeling::shapesOverlap(u.shape, v.shape)) {
-          result.blocked_by = u.name + " against " + v.name;
-          return result;
-        }
-    }
-    const modeling::Sphere& tip = bodies.fingertips[f].sphere;
-    for (std::size_t w = 0; w < world_.size(); ++w) {
-      const modeling::RobotBody body{segmentName(static_cast<int>(f), 3), tip,
-                                     modeling::RobotModel::kHandLink};
-      if (!checker_->overlaps(body, w)) continue;
-      const auto object = objectOfWorldBody(w);
-      if (!object) {
-        result.collision = "collision between " + body.name + " (fingertip) and " + world_.name(w);
-        result.bodies = {body.name, world_.name(w)};
-        return result;
-      }
-      const modeling::SceneObject& model = scene_.objects[*object];
-      const Eigen::Isometry3d object_T_world = object_poses_[*object].inverse();
-      result.tip = fingertipForce(*surfaces_[*object], {object_T_world * tip.centre, tip.radius},
-                                  {model.stiffness, model.damping});
-      if (result.tip) {
-        const std::vector<bool>& touchable = model.touchable;
-        const auto triangle = static_cast<std::size_t>(result.tip->contact.triangle);
-        if (!touchable.empty() && triangle < touchable.size() && !touchable[triangle]) {
-          result.collision = body.name + " (fingertip) touches '" + model.name + "' on triangle " +
-                             std::to_string(triangle) + ", which the scene marks untouchable";
-          result.bodies = {body.name, model.name};
-          result.disallowed = true;
-          result.tip.reset();
-          return result;
-        }
-        result.tip_object = *object;
-        break;
-      }
-    }
-    return result;
+    return probeFinger(around, hand_, f, q, request.allowed);
   };
 
   struct FingerState {
@@ -525,23 +431,10 @@ MotionResult Simulator::grasp(const GraspRequest& request, std::vector<std::stri
         // Where it touches: the finger stays at `previous`, the step that overlapped not taken.
         modeling::HandConfiguration stopped = hand_;
         stopped.fingers[f] = previous;
-        const modeling::HandBodies at = hand.bodies(world_T_palm_now, stopped);
-        const std::size_t per_finger = at.phalanges.size() / fingers;
-        const Eigen::Isometry3d object_T_world = object_poses_[c.object].inverse();
-        std::optional<RigidTouch> nearest;
-        for (std::size_t j = 0; j < per_finger; ++j) {
-          if (std::max(static_cast<int>(j) - static_cast<int>(per_finger) + 4, 1) != c.phalanx)
-            continue;
-          const modeling::Capsule& capsule = at.phalanges[per_finger * f + j].capsule;
-          const auto touch = touchOfSegment(*surfaces_[c.object], object_T_world * capsule.a,
-                                            object_T_world * capsule.b);
-          if (touch && (!nearest || touch->surface.distance < nearest->surface.distance))
-            nearest = touch;
-        }
-        if (nearest) {
-          c.contact.surface_point = nearest->surface.point;
-          c.contact.triangle = nearest->surface.triangle;
-          c.contact.normal = nearest->outward;
+        if (const auto touch = phalanxTouch(around, stopped, f, c.phalanx, c.object)) {
+          c.contact.surface_point = touch->surface.point;
+          c.contact.triangle = touch->surface.triangle;
+          c.contact.normal = touch->outward;
         }
         phalanges[f] = c;
         if (std::none_of(s.active.begin(), s.active.end(), [](bool a) { return a; })) {
@@ -605,25 +498,17 @@ MotionResult Simulator::grasp(const GraspRequest& request, std::vector<std::stri
     }
   // The palm, where the grasp lets it touch (GRIP), bears on an object it rests against: one
   // finger step away or nearer (the closing fingers stop as near).
-  if (request.allowed[0]) {
-    const modeling::OrientedBox palm = hand.bodies(world_T_palm_now, hand_).palm;
-    for (std::size_t object = 0; object < scene_.objects.size(); ++object) {
-      if (world_.proximity(palm, bodies_.objects[object]).distance > options_.finger_step) continue;
-      const Eigen::Isometry3d object_T_world = object_poses_[object].inverse();
-      modeling::OrientedBox local = palm;
-      local.world_T_box = object_T_world * palm.world_T_box;
-      const auto touch = touchOfBoxFace(*surfaces_[object], local);
-      if (!touch) continue;
+  if (request.allowed[0])
+    for (const PalmTouch& palm : palmTouches(around, hand_, options_.finger_step)) {
       ActiveContact c;
       c.finger = -1;
-      c.object = object;
-      c.contact.surface_point = touch->surface.point;
-      c.contact.triangle = touch->surface.triangle;
-      c.contact.normal = touch->outward;
+      c.object = palm.object;
+      c.contact.surface_point = palm.touch.surface.point;
+      c.contact.triangle = palm.touch.surface.triangle;
+      c.contact.normal = palm.touch.outward;
       c.max_force = std::numeric_limits<double>::infinity();
       contacts_.push_back(c);
     }
-  }
   if (request.expect_contact)
     for (std::size_t f = 0; f < fingers; ++f)
       if (request.moving[f] && !state[f].touched)
@@ -662,7 +547,7 @@ MotionResult Simulator::open(std::vector<std::string>& warnings) {
            handParts(hand, palm, postureAt(goal, k, steps), false))
         for (std::size_t w = 0; w < world_.size(); ++w) {
           if (!checker_->overlaps(body, w)) continue;
-          const auto object = objectOfWorldBody(w);
+          const auto object = objectOfWorldBody(bodies_.objects, w);
           if (object && touching.count({body.name, *object})) continue;
           at = k;
           return modeling::CollisionPair{body.name, world_.name(w)};
@@ -725,63 +610,7 @@ MotionResult Simulator::open(std::vector<std::string>& warnings) {
     record(k == steps);
   }
   contacts_.clear();
-  if (held_) {
-    const std::size_t object = *held_;
-    held_.reset();
-    holding_ = HoldingResult{};
-    holding_.reason = "released";
-    // Released, the object stays where it is; in the air it falls onto the support.
-    const modeling::SceneObject& model = scene_.objects[object];
-    if (scene_.support) {
-      const Eigen::Vector3d up = scene_.support->up;
-      double lowest = std::numeric_limits<double>::infinity();
-      for (const Eigen::Vector3d& v : model.mesh.vertices)
-        lowest = std::min(lowest, up.dot(object_poses_[object] * v) - scene_.support->height);
-      if (lowest > modeling::RobotCollisionChecker::kRestTolerance) {
-        // It falls straight down onto the first body below it (a shelf, another object), or the
-        // support: found in 1 mm steps, then bisected to 0.1 mm.
-        const std::size_t body = bodies_.objects[object];
-        const Eigen::Isometry3d released = object_poses_[object];
-        const auto landsOn = [&](double drop) -> std::optional<std::size_t> {
-          Eigen::Isometry3d pose = released;
-          pose.pretranslate(-drop * up);
-          world_.setPose(body, pose);
-          for (std::size_t w = 0; w < world_.size(); ++w)
-            if (w != body && (!bodies_.support || w != *bodies_.support) &&
-                world_.bodiesOverlap(body, w))
-              return w;
-          return std::nullopt;
-        };
-        double drop = lowest;
-        std::string onto = scene_.support->name;
-        double free = 0.0;
-        for (double d = 0.0;; d = std::min(d + 0.001, lowest)) {
-          if (const auto hit = landsOn(d)) {
-            double lo = free, hi = d;
-            while (hi - lo > 1e-4) {
-              const double mid = 0.5 * (lo + hi);
-              (landsOn(mid) ? hi : lo) = mid;
-            }
-            drop = lo;
-            onto = world_.name(*hit);
-            break;
-          }
-          free = d;
-          if (d >= lowest) break;
-        }
-        if (drop > modeling::RobotCollisionChecker::kRestTolerance)
-          warnings.push_back("'" + model.name + "' was released " + fixed(drop * 1e3, 1) +
-                             " mm above '" + onto + "' and dropped onto it");
-        object_poses_[object] = released;
-        object_poses_[object].pretranslate(-drop * up);
-        world_.setPose(body, object_poses_[object]);
-      }
-    } else {
-      warnings.push_back("'" + model.name +
-                         "' was released with no support below it; it stays where it is");
-    }
-    checker_->refreshBounds();
-  }
+  if (held_) letGo(warnings);
   // A finger that pressed on an object may still touch it once open: the arm's next motion may
   // go on touching it until the hand is clear (releaseSettled), as a hand backs out of a place.
   released_.reset();
@@ -793,6 +622,64 @@ MotionResult Simulator::open(std::vector<std::string>& warnings) {
   updateHolding();
   record(true);
   return stopped(MotionStatus::completed, "");
+}
+
+void Simulator::letGo(std::vector<std::string>& warnings) {
+  const std::size_t object = *held_;
+  held_.reset();
+  holding_ = HoldingResult{};
+  holding_.reason = "released";
+  // Released, the object stays where it is; in the air it falls onto the support.
+  const modeling::SceneObject& model = scene_.objects[object];
+  if (scene_.support) {
+    const Eigen::Vector3d up = scene_.support->up;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& v : model.mesh.vertices)
+      lowest = std::min(lowest, up.dot(object_poses_[object] * v) - scene_.support->height);
+    if (lowest > modeling::RobotCollisionChecker::kRestTolerance) {
+      // It falls straight down onto the first body below it (a shelf, another object), or the
+      // support: found in 1 mm steps, then bisected to 0.1 mm.
+      const std::size_t body = bodies_.objects[object];
+      const Eigen::Isometry3d released = object_poses_[object];
+      const auto landsOn = [&](double drop) -> std::optional<std::size_t> {
+        Eigen::Isometry3d pose = released;
+        pose.pretranslate(-drop * up);
+        world_.setPose(body, pose);
+        for (std::size_t w = 0; w < world_.size(); ++w)
+          if (w != body && (!bodies_.support || w != *bodies_.support) &&
+              world_.bodiesOverlap(body, w))
+            return w;
+        return std::nullopt;
+      };
+      double drop = lowest;
+      std::string onto = scene_.support->name;
+      double free = 0.0;
+      for (double d = 0.0;; d = std::min(d + 0.001, lowest)) {
+        if (const auto hit = landsOn(d)) {
+          double lo = free, hi = d;
+          while (hi - lo > 1e-4) {
+            const double mid = 0.5 * (lo + hi);
+            (landsOn(mid) ? hi : lo) = mid;
+          }
+          drop = lo;
+          onto = world_.name(*hit);
+          break;
+        }
+        free = d;
+        if (d >= lowest) break;
+      }
+      if (drop > modeling::RobotCollisionChecker::kRestTolerance)
+        warnings.push_back("'" + model.name + "' was released " + fixed(drop * 1e3, 1) +
+                           " mm above '" + onto + "' and dropped onto it");
+      object_poses_[object] = released;
+      object_poses_[object].pretranslate(-drop * up);
+      world_.setPose(body, object_poses_[object]);
+    }
+  } else {
+    warnings.push_back("'" + model.name +
+                       "' was released with no support below it; it stays where it is");
+  }
+  checker_->refreshBounds();
 }
 
 bool Simulator::handTouches(std::size_t object) const {

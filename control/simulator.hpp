@@ -176,8 +176,6 @@ class Simulator {
   std::string describeHand() const;
 
  private:
-  struct FingerProbe;
-
   modeling::CollisionQuery armQuery() const;
   std::optional<modeling::CollisionPair> collisionAt(const modeling::PumaJoints& q,
                                                      const modeling::HandConfiguration& hand);
@@ -189,7 +187,6 @@ class Simulator {
   MotionResult collidedAt(const modeling::PumaJoints& q, const modeling::CollisionPair& pair);
   void record(bool always);
   void updateHolding();
-  std::optional<std::size_t> objectOfWorldBody(std::size_t body) const;
   Eigen::Isometry3d world_T_palm() const { return robot_.world_T_palm(q_); }
   std::string segmentName(int finger, int phalanx) const;
 
@@ -209,6 +206,8 @@ class Simulator {
   std::optional<std::size_t> held_;
   std::optional<std::size_t> released_;
   bool handTouches(std::size_t object) const;
+  // OPEN lets go of the held object: it stays where it is, or falls onto what is below it.
+  void letGo(std::vector<std::string>& warnings);
   void releaseSettled();
   Eigen::Isometry3d palm_T_held_ = Eigen::Isometry3d::Identity();
   HoldingResult holding_;

@@ -24,6 +24,7 @@ srps_library(modeling_io
 srps_library(modeling_geometry
   FOLDER modeling/geometry
   SOURCES
+    geometry/mesh.cpp
     geometry/mesh_io.cpp
     geometry/detail/off_format.cpp
     geometry/detail/ply_format.cpp

@@ -445,18 +445,8 @@ void renderOverlay(const ColorImage& background, const Camera& camera,
       throw std::invalid_argument("renderOverlay: item " + std::to_string(i) +
                                   " has a non-finite pose");
     const modeling::Mesh& mesh = *items[i].mesh;
-    const int vertices = static_cast<int>(mesh.vertices.size());
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-      for (int k = 0; k < 3; ++k)
-        if (mesh.triangles[f][k] < 0 || mesh.triangles[f][k] >= vertices)
-          throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " triangle " +
-                                      std::to_string(f) + " refers to vertex " +
-                                      std::to_string(mesh.triangles[f][k]) + " of " +
-                                      std::to_string(vertices));
-    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-      if (!mesh.vertices[v].allFinite())
-        throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + " vertex " +
-                                    std::to_string(v) + " is not finite");
+    if (const std::string problem = modeling::meshDataProblem(mesh); !problem.empty())
+      throw std::invalid_argument("renderOverlay: item " + std::to_string(i) + ": " + problem);
   }
   if (camera.width > 0 && (camera.width != background.width || camera.height != background.height))
     throw std::invalid_argument("renderOverlay: the camera is calibrated for " +

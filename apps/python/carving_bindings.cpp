@@ -46,11 +46,7 @@ void bindCarving(py::module_& module) {
         const perception::MultiViewDataset dataset = perception::loadDataset(dataset_path);
         carving::CarvedModel model = [&] {
           py::gil_scoped_release release;
-          try {
-            return carving::carveModel(dataset, options);
-          } catch (const carving::CarvingError& e) {
-            throw carving::CarvingError(dataset_path.string() + ": " + e.what());
-          }
+          return carving::carveModel(dataset, options);
         }();
         py::dict out;
         out["mesh"] = std::move(model.mesh);

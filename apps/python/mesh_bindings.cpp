@@ -14,18 +14,15 @@
 namespace srps::python {
 namespace {
 
-// A mesh's vertices must index in range: the library's algorithms assume it of every mesh.
+// A mesh's triangles must index its vertices and its coordinates be ones srps holds: the
+// library's algorithms assume it of every mesh.
 modeling::Mesh meshFrom(const py::array_t<double, py::array::forcecast>& vertices,
                         const py::array_t<int, py::array::forcecast>& triangles) {
   modeling::Mesh mesh;
   mesh.vertices = pointsFrom(vertices, "vertices");
   mesh.triangles = trianglesFrom(triangles, "triangles");
-  const auto n = static_cast<int>(mesh.vertices.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      if (mesh.triangles[t][k] < 0 || mesh.triangles[t][k] >= n)
-        throw py::value_error("triangle " + std::to_string(t) + " indexes vertex " +
-                              std::to_string(mesh.triangles[t][k]) + " of " + std::to_string(n));
+  if (const std::string problem = modeling::meshDataProblem(mesh); !problem.empty())
+    throw py::value_error(problem);
   return mesh;
 }
 

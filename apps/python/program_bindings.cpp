@@ -125,21 +125,16 @@ void bindPrograms(py::module_& module) {
       [](const std::string& text, const std::filesystem::path& scene_file,
          const std::string& source, std::uint64_t seed, double plan_time) {
         const modeling::Scene scene = modeling::loadScene(scene_file);
-        control::Program program = checkedProgram(text, source, scene);
+        const control::Program program = checkedProgram(text, source, scene);
         const control::CompileOptions options = compileOptions(seed, plan_time);
-        py::gil_scoped_release release;
-        bool high_level = false;
-        for (const auto& statement : program.statements)
-          high_level = high_level || control::isHighLevel(statement);
-        if (high_level) {
-          // What runs is the compiled program, as `srps run` does.
-          const control::CompileResult compiled = control::compileInScene(program, scene, options);
-          if (!compiled.ok()) throw ProgramError(control::formatRunError(*compiled.run.error));
-          program = control::compiledProgramText(program, compiled, source + " (compiled)");
-        }
-        control::Simulator simulator(scene, modeling::robotForScene(scene));
-        const control::RunResult result = control::runProgram(program, simulator);
-        py::gil_scoped_acquire acquire;
+        const control::SceneRun run = [&] {
+          py::gil_scoped_release release;
+          return control::runInScene(program, scene, options, source);
+        }();
+        if (run.compile_failure)
+          throw ProgramError(control::formatRunError(*run.compile_failure->error));
+        const control::RunResult& result = run.result;
+        const control::Simulator& simulator = *run.simulator;
         py::dict out;
         out["ok"] = result.ok();
         out["error"] = result.error ? py::cast(control::formatRunError(*result.error)) : py::none();

@@ -85,14 +85,7 @@ Command addCarveCommand(CLI::App& app) {
       (*progress)(stage, fraction);
     };
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
-    // The carving names views by number; the data set is named here.
-    const carving::CarvedModel model = [&] {
-      try {
-        return carving::carveModel(dataset, carve);
-      } catch (const carving::CarvingError& e) {
-        throw carving::CarvingError(options->dataset + ": " + e.what());
-      }
-    }();
+    const carving::CarvedModel model = carving::carveModel(dataset, carve);
     progress.reset();
     std::cerr << "carve: " << model.views_used << " of " << model.views_total << " views\n";
     for (const std::string& warning : model.warnings)

@@ -53,26 +53,19 @@ Command addRunCommand(CLI::App& app) {
     std::optional<control::Program> program =
         parseAndCheck(options->program, scene, modeling::robotForScene(scene));
     if (!program) return 1;
-    std::size_t high_level = 0;
-    for (const auto& statement : program->statements) high_level += control::isHighLevel(statement);
-    if (high_level > 0) {
-      // The run is of the compiled program, exactly as `srps compile` writes it.
+    if (const std::size_t high_level = control::highLevelLineCount(*program); high_level > 0)
       std::cerr << "srps run: " << options->program << " has " << high_level
                 << " high-level lines (GOIN, GRASPIN): compiling it first\n";
-      const control::CompileResult compiled =
-          control::compileInScene(*program, scene, compileOptions(options->planning));
-      if (!compiled.ok()) {
-        for (const auto& w : compiled.run.warnings)
-          std::cerr << control::formatRunWarning(w) << '\n';
-        std::cerr << control::formatRunError(*compiled.run.error) << '\n';
-        return 1;
-      }
-      program = control::compiledProgramText(*program, compiled, options->program + " (compiled)");
+    const control::SceneRun run =
+        control::runInScene(*program, scene, compileOptions(options->planning), options->program);
+    if (run.compile_failure) {
+      for (const auto& w : run.compile_failure->warnings)
+        std::cerr << control::formatRunWarning(w) << '\n';
+      std::cerr << control::formatRunError(*run.compile_failure->error) << '\n';
+      return 1;
     }
-    control::SimulationOptions simulation;
-    modeling::RobotModel robot = modeling::robotForScene(scene);
-    control::Simulator simulator(scene, std::move(robot), simulation);
-    const control::RunResult result = control::runProgram(*program, simulator);
+    const control::RunResult& result = run.result;
+    const control::Simulator& simulator = *run.simulator;
     for (const auto& w : result.warnings) std::cerr << control::formatRunWarning(w) << '\n';
     if (result.error) std::cerr << control::formatRunError(*result.error) << '\n';
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace srps::modeling {
@@ -31,6 +32,15 @@ struct Mesh {
         .cross(corner(triangle, 2) - corner(triangle, 0));
   }
 };
+
+// What makes a mesh's data unusable by srps's algorithms, or an empty string: the first triangle
+// that refers to a vertex the mesh does not have ("triangle 3 refers to vertex 9 but the mesh has
+// 8 vertices"), else the first vertex with a non-finite coordinate or one beyond
+// kMaxMeshCoordinate ("vertex 2 has a non-finite coordinate (nan)"). The readers never produce
+// such a mesh; one built in code (the Python module, a caller of the libraries) may be. The ray
+// caster (and so every query and planner over a mesh), the collision world, the overlay renderer,
+// saveMesh and the Python module's Mesh check with this first.
+std::string meshDataProblem(const Mesh& mesh);
 
 struct AlignedBox {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();

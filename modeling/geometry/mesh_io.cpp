@@ -131,21 +131,8 @@ void checkSavable(const Mesh& mesh, const std::string& shown) {
     throw MeshFileError(
         cat(shown, ": cannot save: ", mesh.vertices.size(), " vertices do not fit 32-bit indices"));
   }
-  const auto vertex_count = static_cast<int>(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (const std::string bad = detail::nonFiniteDefect(mesh.vertices[i]); !bad.empty()) {
-      throw MeshFileError(cat(shown, ": cannot save: vertex ", i, " has ", bad));
-    }
-  }
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int index = mesh.triangles[t][k];
-      if (index < 0 || index >= vertex_count) {
-        throw MeshFileError(cat(shown, ": cannot save: triangle ", t, " refers to vertex ", index,
-                                " but the mesh has ", vertex_count, " vertices"));
-      }
-    }
-  }
+  if (const std::string problem = meshDataProblem(mesh); !problem.empty())
+    throw MeshFileError(cat(shown, ": cannot save: ", problem));
 }
 
 template <class T>

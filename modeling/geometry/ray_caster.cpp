@@ -223,25 +223,15 @@ RayCaster::Impl::Impl(const Mesh& mesh) {
     throw std::invalid_argument("RayCaster: mesh too large for 32-bit Embree indices");
   }
 
+  if (const std::string problem = meshDataProblem(mesh); !problem.empty())
+    throw std::invalid_argument("RayCaster: " + problem);
   Vector3d lower = Vector3d::Constant(std::numeric_limits<double>::infinity());
   Vector3d upper = -lower;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
-      const int index = mesh.triangles[t][k];
-      if (index < 0 || static_cast<std::size_t>(index) >= mesh.vertices.size()) {
-        throw std::invalid_argument("RayCaster: triangle " + std::to_string(t) +
-                                    " refers to missing vertex " + std::to_string(index));
-      }
-      const Vector3d& p = mesh.vertices[static_cast<std::size_t>(index)];
-      if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kFloatRange) {
-        throw std::invalid_argument("RayCaster: triangle " + std::to_string(t) + " uses vertex " +
-                                    std::to_string(index) +
-                                    ", which is not finite or beyond ±1e18 (kMaxMeshCoordinate)");
-      }
-      lower = lower.cwiseMin(p);
-      upper = upper.cwiseMax(p);
+      lower = lower.cwiseMin(mesh.corner(t, k));
+      upper = upper.cwiseMax(mesh.corner(t, k));
     }
-  }
   meshTriangle_ = detail::mortonOrder(mesh, lower, upper);
   casterTriangle_.resize(mesh.triangles.size());
   indexBuffer_.reserve(mesh.triangles.size() * 3);

@@ -100,23 +100,15 @@ std::size_t CollisionWorld::addMesh(const std::string& name, const Mesh& mesh,
   if (mesh.triangles.empty())
     throw std::invalid_argument("collision body '" + name + "': the mesh has no triangles");
   requireFinite(world_T_mesh, "collision body '" + name + "'");
+  if (const std::string problem = meshDataProblem(mesh); !problem.empty())
+    throw std::invalid_argument("collision body '" + name + "': " + problem);
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   model->beginModel(static_cast<int>(mesh.triangles.size()),
                     static_cast<int>(mesh.vertices.size()));
   std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(mesh.triangles.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Eigen::Vector3i& tri = mesh.triangles[t];
-    for (int k = 0; k < 3; ++k)
-      if (tri[k] < 0 || static_cast<std::size_t>(tri[k]) >= mesh.vertices.size())
-        throw std::invalid_argument("collision body '" + name + "': triangle " + std::to_string(t) +
-                                    " has a vertex index out of range");
-    triangles.emplace_back(tri[0], tri[1], tri[2]);
-  }
-  for (const auto& p : points)
-    if (!p.allFinite())
-      throw std::invalid_argument("collision body '" + name + "': a vertex is not finite");
+  for (const Eigen::Vector3i& tri : mesh.triangles) triangles.emplace_back(tri[0], tri[1], tri[2]);
   model->addSubModel(points, triangles);
   model->endModel();
   const std::size_t index = impl_->add(name, model, world_T_mesh);

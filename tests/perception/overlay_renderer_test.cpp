@@ -360,11 +360,12 @@ TEST(OverlayRenderer, BadItemsAreRefused) {
                std::invalid_argument);
   modeling::Mesh broken = box;
   broken.triangles[5][1] = 8;
-  EXPECT_THAT(srps::test::thrownMessage<std::invalid_argument>([&] {
-                renderOverlay(ColorImage(640, 480), camera,
-                              {item(box, {1, 1, 1}), item(broken, {1, 1, 1})});
-              }),
-              ::testing::HasSubstr("item 1 triangle 5 refers to vertex 8 of 8"));
+  EXPECT_THAT(
+      srps::test::thrownMessage<std::invalid_argument>([&] {
+        renderOverlay(ColorImage(640, 480), camera,
+                      {item(box, {1, 1, 1}), item(broken, {1, 1, 1})});
+      }),
+      ::testing::HasSubstr("item 1: triangle 5 refers to vertex 8 but the mesh has 8 vertices"));
 }
 
 // Signed volume by the divergence theorem, written here independently of the mesh library.

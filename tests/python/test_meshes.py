@@ -39,7 +39,7 @@ def test_an_open_mesh_is_reported_open():
 
 def test_bad_meshes_are_errors_that_say_what_is_wrong(tmp_path):
     v, t = box([0, 0, 0], [1, 1, 1])
-    with pytest.raises(ValueError, match="triangle 0 indexes vertex 8 of 8"):
+    with pytest.raises(ValueError, match="triangle 0 refers to vertex 8 but the mesh has 8 vertices"):
         srps.Mesh(v, np.vstack([[[0, 1, 8]], t]))
     v[3, 1] = np.nan
     with pytest.raises(ValueError, match="vertices row 3 is not finite"):

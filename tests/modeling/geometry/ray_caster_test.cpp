@@ -3,6 +3,8 @@
 #include "modeling/geometry/mesh.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 
+#include "tests/support/thrown_message.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -705,12 +707,26 @@ TEST(RayCasterEdgeCases, DegenerateTrianglesDoNotBreakQueries) {
   }
 }
 
-TEST(RayCasterEdgeCases, InvalidIndicesAreRejected) {
+TEST(RayCasterEdgeCases, InvalidIndicesAndCoordinatesAreRejectedByName) {
+  const auto refusal = [](const Mesh& mesh) {
+    return srps::test::thrownMessage<std::invalid_argument>([&] { RayCaster caster(mesh); });
+  };
   Mesh mesh = unitCube();
+  const std::size_t last = mesh.triangles.size();
   mesh.triangles.emplace_back(0, 1, 8);
-  EXPECT_THROW(RayCaster{mesh}, std::invalid_argument);
+  EXPECT_EQ(refusal(mesh), "RayCaster: triangle " + std::to_string(last) +
+                               " refers to vertex 8 but the mesh has 8 vertices");
   mesh.triangles.back() = Vector3i(0, -1, 2);
-  EXPECT_THROW(RayCaster{mesh}, std::invalid_argument);
+  EXPECT_EQ(refusal(mesh), "RayCaster: triangle " + std::to_string(last) +
+                               " refers to vertex -1 but the mesh has 8 vertices");
+  mesh = unitCube();
+  mesh.vertices[5].z() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(mesh), "RayCaster: vertex 5 has a non-finite coordinate (nan)");
+  // Embree traces only within ±1.844e18; kMaxMeshCoordinate is the bound.
+  mesh = unitCube();
+  mesh.vertices[2].x() = -4e18;
+  EXPECT_EQ(refusal(mesh),
+            "RayCaster: vertex 2 has a coordinate beyond 1e+18 in magnitude (-4e+18)");
 }
 
 TEST(RayCasterEdgeCases, CasterOwnsItsGeometryAndMoves) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -62,9 +63,14 @@ TEST(CollisionWorld, RejectsBodiesThatCannotExist) {
   EXPECT_THROW(world.addMesh("empty", Mesh{}), std::invalid_argument);
   Mesh broken = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
   broken.triangles[3] = Eigen::Vector3i(0, 1, 99);
-  EXPECT_THAT(
+  EXPECT_EQ(
       srps::test::thrownMessage<std::invalid_argument>([&] { world.addMesh("broken", broken); }),
-      ::testing::HasSubstr("'broken': triangle 3"));
+      "collision body 'broken': triangle 3 refers to vertex 99 but the mesh has 8 vertices");
+  broken = makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  broken.vertices[6].y() = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(
+      srps::test::thrownMessage<std::invalid_argument>([&] { world.addMesh("broken", broken); }),
+      "collision body 'broken': vertex 6 has a non-finite coordinate (-inf)");
   EXPECT_THROW(world.addBox("flat", OrientedBox{Eigen::Isometry3d::Identity(), {1.0, 0.0, 1.0}}),
                std::invalid_argument);
   EXPECT_THROW(world.addHalfSpace("none", HalfSpace{{0.0, 0.0, 0.0}, 1.0}), std::invalid_argument);
