@@ -38,13 +38,14 @@ struct Projected {
   double depth;
 };
 
-// `camera_T_world` is the camera's, computed once per view rather than once per leaf.
+// `camera_T_world` and `projector` are the camera's, made once per view rather than once per leaf.
 std::optional<Projected> projectCentre(const perception::Camera& camera,
+                                       const perception::CameraProjector& projector,
                                        const Eigen::Isometry3d& camera_T_world,
                                        const Eigen::Vector3d& centre) {
   const double depth = (camera_T_world * centre).z();
   if (!(depth > 0)) return std::nullopt;
-  const auto pixel = camera.project(centre);
+  const auto pixel = projector.project(centre);
   // inImage: the pixel the centre rounds to lies on the image.
   if (!pixel || !camera.inImage(*pixel)) return std::nullopt;
   return Projected{static_cast<int>(std::floor(pixel->x() + 0.5)),
@@ -75,8 +76,9 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
     // half-diagonal around its centre's pixel.
     const double focal = std::max(camera.K(0, 0), camera.K(1, 1));
     const Eigen::Isometry3d camera_T_world = camera.cameraTWorld();
+    const perception::CameraProjector projector(camera);
     for (std::size_t l = 0; l < leaves.size(); ++l) {
-      where[l] = projectCentre(camera, camera_T_world, leaves[l].centre);
+      where[l] = projectCentre(camera, projector, camera_T_world, leaves[l].centre);
       if (!where[l]) continue;
       const int r = static_cast<int>(std::ceil(0.5 * diagonal * focal / where[l]->depth));
       const int x0 = std::max(where[l]->x - r, 0), x1 = std::min(where[l]->x + r, camera.width - 1);

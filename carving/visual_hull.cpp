@@ -31,13 +31,15 @@ bool hasDistortion(const perception::Camera& camera) {
 // Pixel a coordinate rounds to: pixel x covers [x - 0.5, x + 0.5).
 int pixelOf(double u) { return static_cast<int>(std::floor(u + 0.5)); }
 
-// The centre rule for one view, the pixel asked of `isObject(x, y)` (on the image).
-template <typename IsObject>
+// The centre rule for one view, the pixel asked of `isObject(x, y)` (on the image); a distorted
+// camera's pixel is `project(p)` (Camera::project).
+template <typename Project, typename IsObject>
 bool viewAccepts(const perception::Camera& camera, const perception::ProjectionMatrix& P,
-                 bool distorted, const Eigen::Vector3d& p, const IsObject& isObject) {
+                 bool distorted, const Project& project, const Eigen::Vector3d& p,
+                 const IsObject& isObject) {
   double u = 0, v = 0;
   if (distorted) {
-    const auto pixel = camera.project(p);
+    const auto pixel = project(p);
     if (!pixel) return true;
     u = pixel->x();
     v = pixel->y();
@@ -56,7 +58,8 @@ bool viewAccepts(const perception::Camera& camera, const perception::ProjectionM
 bool viewAccepts(const CarvingView& view, const perception::ProjectionMatrix& P, bool distorted,
                  const Eigen::Vector3d& p) {
   const auto& mask = view.silhouette;
-  return viewAccepts(view.camera, P, distorted, p, [&](int x, int y) {
+  const auto project = [&](const Eigen::Vector3d& q) { return view.camera.project(q); };
+  return viewAccepts(view.camera, P, distorted, project, p, [&](int x, int y) {
     return mask.pixels[static_cast<std::size_t>(y) * mask.width + x] != 0;
   });
 }
@@ -66,13 +69,15 @@ class ViewTester {
  public:
   explicit ViewTester(const CarvingView& view)
       : camera_(&view.camera),
+        projector_(view.camera),
         P_(view.camera.projectionMatrix()),
         distorted_(hasDistortion(view.camera)),
         map_(view.silhouette) {}
 
   // The centre rule (leafInsideHull) for this view, read from the distance map (the same pixels).
   bool accepts(const Eigen::Vector3d& p) const {
-    return viewAccepts(*camera_, P_, distorted_, p,
+    const auto project = [this](const Eigen::Vector3d& q) { return projector_.project(q); };
+    return viewAccepts(*camera_, P_, distorted_, project, p,
                        [this](int x, int y) { return map_.object(x, y); });
   }
 
@@ -109,6 +114,7 @@ class ViewTester {
 
  private:
   const perception::Camera* camera_;
+  perception::CameraProjector projector_;
   perception::ProjectionMatrix P_;
   bool distorted_ = false;
   SilhouetteDistanceMap map_;

@@ -39,9 +39,9 @@ std::string formatNumber(double value) {
 
 [[noreturn]] void fail(const std::string& message) { throw CameraError(message); }
 
-std::optional<Eigen::Vector3d> toCameraFrame(const Camera& camera,
+std::optional<Eigen::Vector3d> toCameraFrame(const Eigen::Isometry3d& camera_T_world,
                                              const Eigen::Vector3d& world_point) {
-  const Eigen::Vector3d p = camera.cameraTWorld() * world_point;
+  const Eigen::Vector3d p = camera_T_world * world_point;
   if (!p.allFinite() || !(p.z() > 0)) return std::nullopt;
   return p;
 }
@@ -59,24 +59,36 @@ ProjectionMatrix Camera::projectionMatrix() const {
 
 std::optional<Eigen::Vector2d> Camera::projectUndistorted(
     const Eigen::Vector3d& world_point) const {
-  const auto p = toCameraFrame(*this, world_point);
-  if (!p) return std::nullopt;
-  const Eigen::Vector3d h = K * (*p / p->z());
-  return Eigen::Vector2d(h.x(), h.y());
+  return CameraProjector(*this).projectUndistorted(world_point);
 }
 
 std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& world_point) const {
-  const auto p = toCameraFrame(*this, world_point);
+  return CameraProjector(*this).project(world_point);
+}
+
+CameraProjector::CameraProjector(const Camera& camera)
+    : camera_(&camera), camera_T_world_(camera.cameraTWorld()) {}
+
+std::optional<Eigen::Vector2d> CameraProjector::projectUndistorted(
+    const Eigen::Vector3d& world_point) const {
+  const auto p = toCameraFrame(camera_T_world_, world_point);
+  if (!p) return std::nullopt;
+  const Eigen::Vector3d h = camera_->K * (*p / p->z());
+  return Eigen::Vector2d(h.x(), h.y());
+}
+
+std::optional<Eigen::Vector2d> CameraProjector::project(const Eigen::Vector3d& world_point) const {
+  const auto p = toCameraFrame(camera_T_world_, world_point);
   if (!p) return std::nullopt;
   const double x = p->x() / p->z();
   const double y = p->y() / p->z();
-  const double k1 = distortion[0], k2 = distortion[1], p1 = distortion[2], p2 = distortion[3],
-               k3 = distortion[4];
+  const Distortion& d = camera_->distortion;
+  const double k1 = d[0], k2 = d[1], p1 = d[2], p2 = d[3], k3 = d[4];
   const double r2 = x * x + y * y;
   const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
   const double xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
   const double yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
-  const Eigen::Vector3d h = K * Eigen::Vector3d(xd, yd, 1);
+  const Eigen::Vector3d h = camera_->K * Eigen::Vector3d(xd, yd, 1);
   return Eigen::Vector2d(h.x(), h.y());
 }
 

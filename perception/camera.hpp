@@ -45,6 +45,20 @@ struct Camera {
   bool inImage(const Eigen::Vector2d& pixel) const;
 };
 
+// Camera::project and projectUndistorted for many points through one camera: the world-to-camera
+// transform is computed once, when the projector is made, instead of once a point (the same
+// numbers). It refers to the camera, which must outlive it and not change meanwhile.
+class CameraProjector {
+ public:
+  explicit CameraProjector(const Camera& camera);
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& world_point) const;
+  std::optional<Eigen::Vector2d> projectUndistorted(const Eigen::Vector3d& world_point) const;
+
+ private:
+  const Camera* camera_;
+  Eigen::Isometry3d camera_T_world_;
+};
+
 struct CameraCheck {
   // Skew is legitimate for a camera recovered from a general 3×4 projection matrix (11 degrees of
   // freedom include it); for formats that state K explicitly it almost always means a typo.

@@ -32,7 +32,12 @@ cv::Point fixedPoint(const Eigen::Vector2d& pixel) {
 perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
                                   const perception::Camera& camera) {
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
+  const perception::CameraProjector projector(camera);
   const double s = grid.voxel_size;
+  // Reused from leaf to leaf: a model has hundreds of thousands of surface leaves.
+  std::vector<cv::Point2f> corners;
+  std::vector<cv::Point2f> hull;
+  std::vector<cv::Point> fixed;
   for (int k = 0; k < grid.nz; ++k)
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
@@ -40,22 +45,21 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
         if (grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) &&
             grid.at(i, j + 1, k) && grid.at(i, j, k - 1) && grid.at(i, j, k + 1))
           continue;
-        std::vector<cv::Point2f> corners;
+        corners.clear();
         bool behind = false;
         for (int c = 0; c < 8 && !behind; ++c) {
           const Eigen::Vector3d p =
               grid.origin +
               s * Eigen::Vector3d(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-          const auto pixel = camera.project(p);
+          const auto pixel = projector.project(p);
           if (!pixel)
             behind = true;
           else
             corners.emplace_back(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
         }
         if (behind) continue;
-        std::vector<cv::Point2f> hull;
         cv::convexHull(corners, hull);
-        std::vector<cv::Point> fixed;
+        fixed.clear();
         for (const auto& q : hull) fixed.push_back(fixedPoint({q.x, q.y}));
         cv::fillConvexPoly(image, fixed, cv::Scalar(255), cv::LINE_8, kShift);
       }
@@ -64,9 +68,10 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
 
 perception::Mask projectMesh(const modeling::Mesh& mesh, const perception::Camera& camera) {
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
+  const perception::CameraProjector projector(camera);
   std::vector<std::optional<cv::Point>> corners(mesh.vertexCount());
   for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
-    if (const auto pixel = camera.project(mesh.vertices[v])) corners[v] = fixedPoint(*pixel);
+    if (const auto pixel = projector.project(mesh.vertices[v])) corners[v] = fixedPoint(*pixel);
   for (const Eigen::Vector3i& t : mesh.triangles) {
     const auto& a = corners[static_cast<std::size_t>(t[0])];
     const auto& b = corners[static_cast<std::size_t>(t[1])];
