@@ -5,8 +5,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace srps::carving {
@@ -34,11 +36,34 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
   const perception::CameraProjector projector(camera);
   const double s = grid.voxel_size;
+  // A lattice corner is shared by up to eight leaves: it is projected once, when a surface leaf
+  // first needs it. Two planes of corners are kept, z = k (`lower`) and z = k + 1 (`upper`).
+  const std::size_t plane = static_cast<std::size_t>(grid.nx + 1) * (grid.ny + 1);
+  std::vector<std::optional<cv::Point2f>> lower(plane), upper(plane);
+  std::vector<unsigned char> lower_known(plane, 0), upper_known(plane, 0);
+  const auto cornerPixel = [&](int i, int j, int k, bool top) -> const std::optional<cv::Point2f>& {
+    const std::size_t at = static_cast<std::size_t>(j) * (grid.nx + 1) + i;
+    std::vector<std::optional<cv::Point2f>>& pixels = top ? upper : lower;
+    unsigned char& known = (top ? upper_known : lower_known)[at];
+    if (!known) {
+      const Eigen::Vector3d p = grid.origin + s * Eigen::Vector3d(i, j, k + (top ? 1 : 0));
+      if (const auto pixel = projector.project(p))
+        pixels[at] = cv::Point2f(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
+      known = 1;
+    }
+    return pixels[at];
+  };
   // Reused from leaf to leaf: a model has hundreds of thousands of surface leaves.
   std::vector<cv::Point2f> corners;
   std::vector<cv::Point2f> hull;
   std::vector<cv::Point> fixed;
-  for (int k = 0; k < grid.nz; ++k)
+  for (int k = 0; k < grid.nz; ++k) {
+    if (k > 0) {
+      std::swap(lower, upper);
+      std::swap(lower_known, upper_known);
+      std::fill(upper_known.begin(), upper_known.end(), 0);
+      std::fill(upper.begin(), upper.end(), std::nullopt);
+    }
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
         if (!grid.at(i, j, k)) continue;
@@ -48,14 +73,11 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
         corners.clear();
         bool behind = false;
         for (int c = 0; c < 8 && !behind; ++c) {
-          const Eigen::Vector3d p =
-              grid.origin +
-              s * Eigen::Vector3d(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-          const auto pixel = projector.project(p);
+          const auto& pixel = cornerPixel(i + (c & 1), j + ((c >> 1) & 1), k, (c >> 2) & 1);
           if (!pixel)
             behind = true;
           else
-            corners.emplace_back(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
+            corners.push_back(*pixel);
         }
         if (behind) continue;
         cv::convexHull(corners, hull);
@@ -63,6 +85,7 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
         for (const auto& q : hull) fixed.push_back(fixedPoint({q.x, q.y}));
         cv::fillConvexPoly(image, fixed, cv::Scalar(255), cv::LINE_8, kShift);
       }
+  }
   return toMask(image);
 }
 
