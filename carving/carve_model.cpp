@@ -135,9 +135,10 @@ CarvedModel carveViews(const perception::MultiViewDataset& dataset,
   model.sections = crossSections(model.occupancy);
 
   clock.start("silhouette_consistency");
+  const OccupancySilhouette occupancy_silhouette(model.occupancy);
   for (std::size_t v = 0; v < input.views.size(); ++v) {
     const perception::Mask& silhouette = input.views[v].silhouette;
-    const perception::Mask leaves = projectOccupancy(model.occupancy, input.views[v].camera);
+    const perception::Mask leaves = occupancy_silhouette.inView(input.views[v].camera);
     ViewAgreement view;
     view.image = dataset.views[input.dataset_index[v]].image.filename().string();
     view.photograph = dataset.views[input.dataset_index[v]].image;

@@ -31,22 +31,34 @@ cv::Point fixedPoint(const Eigen::Vector2d& pixel) {
 
 }  // namespace
 
-perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
-                                  const perception::Camera& camera) {
+OccupancySilhouette::OccupancySilhouette(const modeling::VoxelGrid& grid) : grid_(&grid) {
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i)
+        if (grid.at(i, j, k) &&
+            !(grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) &&
+              grid.at(i, j + 1, k) && grid.at(i, j, k - 1) && grid.at(i, j, k + 1)))
+          surface_.emplace_back(i, j, k);
+}
+
+perception::Mask OccupancySilhouette::inView(const perception::Camera& camera) const {
+  const modeling::VoxelGrid& grid = *grid_;
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
   const perception::CameraProjector projector(camera);
-  const double s = grid.voxel_size;
   // A lattice corner is shared by up to eight leaves: it is projected once, when a surface leaf
-  // first needs it. Two planes of corners are kept, z = k (`lower`) and z = k + 1 (`upper`).
+  // first needs it. Two planes of corners are kept, z = k (`lower`) and z = k + 1 (`upper`), for
+  // the plane of leaves `plane_k` (the surface leaves come in k, j, i order).
   const std::size_t plane = static_cast<std::size_t>(grid.nx + 1) * (grid.ny + 1);
   std::vector<std::optional<cv::Point2f>> lower(plane), upper(plane);
   std::vector<unsigned char> lower_known(plane, 0), upper_known(plane, 0);
-  const auto cornerPixel = [&](int i, int j, int k, bool top) -> const std::optional<cv::Point2f>& {
+  int plane_k = -2;
+  const auto cornerPixel = [&](int i, int j, bool top) -> const std::optional<cv::Point2f>& {
     const std::size_t at = static_cast<std::size_t>(j) * (grid.nx + 1) + i;
     std::vector<std::optional<cv::Point2f>>& pixels = top ? upper : lower;
     unsigned char& known = (top ? upper_known : lower_known)[at];
     if (!known) {
-      const Eigen::Vector3d p = grid.origin + s * Eigen::Vector3d(i, j, k + (top ? 1 : 0));
+      const Eigen::Vector3d p =
+          grid.origin + grid.voxel_size * Eigen::Vector3d(i, j, plane_k + (top ? 1 : 0));
       if (const auto pixel = projector.project(p))
         pixels[at] = cv::Point2f(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
       known = 1;
@@ -57,36 +69,40 @@ perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
   std::vector<cv::Point2f> corners;
   std::vector<cv::Point2f> hull;
   std::vector<cv::Point> fixed;
-  for (int k = 0; k < grid.nz; ++k) {
-    if (k > 0) {
-      std::swap(lower, upper);
-      std::swap(lower_known, upper_known);
+  for (const Eigen::Vector3i& leaf : surface_) {
+    if (leaf.z() != plane_k) {
+      if (leaf.z() == plane_k + 1) {
+        std::swap(lower, upper);
+        std::swap(lower_known, upper_known);
+      } else {
+        std::fill(lower_known.begin(), lower_known.end(), 0);
+        std::fill(lower.begin(), lower.end(), std::nullopt);
+      }
       std::fill(upper_known.begin(), upper_known.end(), 0);
       std::fill(upper.begin(), upper.end(), std::nullopt);
+      plane_k = leaf.z();
     }
-    for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i) {
-        if (!grid.at(i, j, k)) continue;
-        if (grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) &&
-            grid.at(i, j + 1, k) && grid.at(i, j, k - 1) && grid.at(i, j, k + 1))
-          continue;
-        corners.clear();
-        bool behind = false;
-        for (int c = 0; c < 8 && !behind; ++c) {
-          const auto& pixel = cornerPixel(i + (c & 1), j + ((c >> 1) & 1), k, (c >> 2) & 1);
-          if (!pixel)
-            behind = true;
-          else
-            corners.push_back(*pixel);
-        }
-        if (behind) continue;
-        cv::convexHull(corners, hull);
-        fixed.clear();
-        for (const auto& q : hull) fixed.push_back(fixedPoint({q.x, q.y}));
-        cv::fillConvexPoly(image, fixed, cv::Scalar(255), cv::LINE_8, kShift);
-      }
+    corners.clear();
+    bool behind = false;
+    for (int c = 0; c < 8 && !behind; ++c) {
+      const auto& pixel = cornerPixel(leaf.x() + (c & 1), leaf.y() + ((c >> 1) & 1), (c >> 2) & 1);
+      if (!pixel)
+        behind = true;
+      else
+        corners.push_back(*pixel);
+    }
+    if (behind) continue;
+    cv::convexHull(corners, hull);
+    fixed.clear();
+    for (const auto& q : hull) fixed.push_back(fixedPoint({q.x, q.y}));
+    cv::fillConvexPoly(image, fixed, cv::Scalar(255), cv::LINE_8, kShift);
   }
   return toMask(image);
+}
+
+perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
+                                  const perception::Camera& camera) {
+  return OccupancySilhouette(grid).inView(camera);
 }
 
 perception::Mask projectMesh(const modeling::Mesh& mesh, const perception::Camera& camera) {

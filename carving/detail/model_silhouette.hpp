@@ -5,6 +5,10 @@
 #include "perception/camera.hpp"
 #include "perception/silhouette.hpp"
 
+#include <Eigen/Core>
+
+#include <vector>
+
 namespace srps::carving {
 
 // A carved model's silhouette in a view, to compare with the image's (silhouette consistency).
@@ -16,6 +20,19 @@ namespace srps::carving {
 // projected diagonal, so at a leaf of several pixels this mask is wider than the object's.
 perception::Mask projectOccupancy(const modeling::VoxelGrid& grid,
                                   const perception::Camera& camera);
+
+// projectOccupancy for many views of one grid: the leaves with an empty face neighbour are found
+// once, not once a view (a scan of the whole lattice each time). It refers to the grid, which
+// must outlive it and not change meanwhile.
+class OccupancySilhouette {
+ public:
+  explicit OccupancySilhouette(const modeling::VoxelGrid& grid);
+  perception::Mask inView(const perception::Camera& camera) const;
+
+ private:
+  const modeling::VoxelGrid* grid_;
+  std::vector<Eigen::Vector3i> surface_;  // in k, j, i order
+};
 
 // The B-Rep model's: every triangle of the (closed) mesh filled. Triangles with a corner behind
 // the camera are left out.

@@ -70,9 +70,10 @@ ViewConsistency checkGoodViews(const perception::MultiViewDataset& dataset,
                                double max_band_px) {
   ViewConsistency result;
   const modeling::Mesh mesh = modeling::meshFromOccupancy(hull.occupancy);
+  const OccupancySilhouette occupancy_silhouette(hull.occupancy);
   for (std::size_t v = 0; v < views.size(); ++v) {
     const auto& view = views[v];
-    const perception::Mask leaves = projectOccupancy(hull.occupancy, view.camera);
+    const perception::Mask leaves = occupancy_silhouette.inView(view.camera);
     const double band = silhouetteCoverage(view.silhouette, leaves).uncoveredBandPx();
     const std::string image = dataset.views[input.dataset_index[v]].image.filename().string();
     if (band > max_band_px) {
