@@ -4,7 +4,8 @@
 #   release  Release build (benchmarks built, not run) and every test: GoogleTest, the Python
 #            module's pytest suite, a project built against the installed package
 #   address  AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer Debug build (clang)
-#            and every GoogleTest test (static libraries: no Python module, no package there)
+#            and every GoogleTest test but four named below (static libraries: no Python
+#            module, no package there)
 #   thread   ThreadSanitizer Debug build and the tests of the code that runs threads
 #   fuzz     every libFuzzer target a few seconds on its seeds (scripts/fuzz.sh runs them longer)
 #
@@ -27,6 +28,14 @@ parts=("$@")
 # reports anything on them; they run in the release part.
 clang_fragile_tests='SrpsPipelineCli.TheDinoRingBecomesAProgramThatPicksTheDinoUp|regression.pipeline_manifest'
 
+# Two statistics over many runs take a quarter of the address part's test time (221 and 130 CPU
+# seconds of 1,419, build-sanitize/Testing/Temporary/CTestCostData.txt) and keep CI near its
+# budget: recognition of the five YCB objects carved at random poses, and the pipeline run twice
+# for byte equality. The code they run is sanitized in other tests (Recognition.*,
+# RecognizeCli.CarvesADataSetFolderAndScoresEveryObject, SrpsCli.DemoRunsThePipelineOnItsEmbeddedData,
+# the carving regression); they run in the release part, and the first also under ThreadSanitizer.
+address_long_tests='CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy'
+
 for part in "${parts[@]}"; do
   start=$SECONDS
   case "$part" in
@@ -40,7 +49,8 @@ for part in "${parts[@]}"; do
     address)
       configure_address_build build-sanitize
       cmake --build build-sanitize --parallel "$jobs"
-      ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -E "$clang_fragile_tests" ;;
+      ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" \
+        -E "$clang_fragile_tests|$address_long_tests" ;;
     thread)
       configure_thread_build build-thread
       cmake --build build-thread --parallel "$jobs" --target concurrency_tests
