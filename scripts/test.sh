@@ -33,7 +33,7 @@ clang_fragile_tests='SrpsPipelineCli.TheDinoRingBecomesAProgramThatPicksTheDinoU
 # budget: recognition of the five YCB objects carved at random poses, and the pipeline run twice
 # for byte equality. The code they run is sanitized in other tests (Recognition.*,
 # RecognizeCli.CarvesADataSetFolderAndScoresEveryObject, SrpsCli.DemoRunsThePipelineOnItsEmbeddedData,
-# the carving regression); they run in the release part, and the first also under ThreadSanitizer.
+# the carving regression); they run in the release part.
 address_long_tests='CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy'
 
 for part in "${parts[@]}"; do
