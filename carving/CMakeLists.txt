@@ -17,6 +17,7 @@ srps_library(carving
     detail/octree_export.cpp
     cross_sections.cpp
     photo_hull.cpp
+    model_accuracy.cpp
     carve_model.cpp
   PUBLIC_DEPS srps::perception srps::modeling Eigen3::Eigen
   PRIVATE_DEPS ${OCTOMAP_LIBRARIES} ${OpenCV_LIBS} Threads::Threads)

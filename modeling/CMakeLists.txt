@@ -1,5 +1,7 @@
 # OpenMesh (quadric decimation) stays private, inside mesh_from_occupancy.cpp.
 find_package(OpenMesh REQUIRED)
+# Qhull stays private, inside convex_hull.cpp.
+find_package(Qhull 8 REQUIRED)
 # CGAL (Polygon Mesh Processing, header-only) stays private, inside the two files that use it.
 # They are built as objects of their own so that CGAL's compile options (-frounding-math, which
 # its exact predicates need under GCC) and its defines reach them alone, not every file of the
@@ -46,8 +48,9 @@ srps_library(modeling_geometry
     geometry/mesh_report.cpp
     geometry/sharp_edges.cpp
     geometry/surface_samples.cpp
+    geometry/convex_hull.cpp
   PUBLIC_DEPS srps::modeling_io Eigen3::Eigen
-  PRIVATE_DEPS embree OpenMeshTools srps_modeling_cgal)
+  PRIVATE_DEPS embree OpenMeshTools srps_modeling_cgal Qhull::qhull_r)
 srps_library(modeling_robots
   FOLDER modeling/robots
   SOURCES

@@ -6,11 +6,14 @@
 #include "apps/srps/stage_progress.hpp"
 
 #include "carving/carve_model.hpp"
+#include "carving/model_accuracy.hpp"
+#include "modeling/geometry/mesh_io.hpp"
 #include "perception/multiview_dataset.hpp"
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,7 @@ struct CarveOptions {
   std::string dataset;
   carving::CarveModelOptions carving;
   std::vector<double> bbox;
+  std::string reference;
   std::string out = "srps-carve";
 };
 
@@ -70,6 +74,9 @@ Command addCarveCommand(CLI::App& app) {
   sub->add_option("--threads", options->carving.threads, "carving threads (0: one per core)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
+  sub->add_option("--reference", options->reference,
+                  "closed mesh of the true object in the data set's frame (m): carve.json then "
+                  "reports the model's accuracy, completeness, volume ratio and concavity carved");
   sub->add_option("--out", options->out, "output folder")->capture_default_str();
 
   auto run = [options]() {
@@ -84,6 +91,16 @@ Command addCarveCommand(CLI::App& app) {
     carve.progress = [progress](const std::string& stage, double fraction) {
       (*progress)(stage, fraction);
     };
+    // The reference is read and checked before the carving, which takes far longer.
+    std::optional<modeling::Mesh> reference;
+    if (!options->reference.empty()) {
+      reference = modeling::loadMesh(options->reference);
+      try {
+        carving::checkReferenceMesh(*reference);
+      } catch (const carving::CarvingError& error) {
+        throw carving::CarvingError(options->reference + ": " + error.what());
+      }
+    }
     const perception::MultiViewDataset dataset = perception::loadDataset(options->dataset);
     const carving::CarvedModel model = carving::carveModel(dataset, carve);
     progress.reset();
@@ -91,7 +108,13 @@ Command addCarveCommand(CLI::App& app) {
     for (const std::string& warning : model.warnings)
       std::cerr << "carve: warning: " << warning << "\n";
     writeCarveOutputs(model, out.path());
-    emitJson(carveReportJson(model, dataset.folder.string(), carve), out.path() / "carve.json");
+    nlohmann::json report = carveReportJson(model, dataset.folder.string(), carve);
+    if (reference) {
+      report["reference"] = modelAccuracyJson(
+          carving::compareWithReference(model.mesh, model.occupancy, model.lattice, *reference));
+      report["reference"]["file"] = options->reference;
+    }
+    emitJson(report, out.path() / "carve.json");
     out.commit();
     return 0;
   };

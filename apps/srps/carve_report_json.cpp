@@ -20,6 +20,27 @@ nlohmann::json sectionsJson(const carving::CarvedModel& model) {
   return {{"units", "m"}, {"thickness", model.lattice.leaf_size}, {"slices", slices}};
 }
 
+nlohmann::json modelAccuracyJson(const carving::ModelAccuracy& a) {
+  nlohmann::json concavities = nlohmann::json::array();
+  for (const carving::ConcavityRegion& region : a.concavities)
+    concavities.push_back({{"leaves", region.leaves},
+                           {"volume_m3", region.volume_m3},
+                           {"carved_share", region.carved_share},
+                           {"centre", vec(region.centre)}});
+  return {{"accuracy_m", a.accuracy_m},
+          {"accuracy_share", a.accuracy_share},
+          {"completeness", a.completeness},
+          {"completeness_distance_m", a.completeness_distance_m},
+          {"samples", {{"model", a.model_samples}, {"reference", a.reference_samples}}},
+          {"model_volume_m3", a.model_volume_m3},
+          {"reference_volume_m3", a.reference_volume_m3},
+          {"volume_ratio", a.volume_ratio},
+          {"solid_carved_share", a.solid_carved_share},
+          {"concavity_volume_m3", a.concavity_volume_m3},
+          {"concavity_carved_share", a.concavity_carved_share},
+          {"concavities", concavities}};
+}
+
 void writeCarveOutputs(const carving::CarvedModel& model, const std::filesystem::path& folder) {
   carving::writeCarvedModelFiles(model, folder);
   modeling::writeFileAtomically(folder / "sections.json", sectionsJson(model).dump(1) + "\n");

@@ -22,7 +22,7 @@ struct DemoOptions {
 
 // The pipeline on the embedded data: photographs of a known object from calibrated cameras
 // (views/), then every stage of `srps pipeline` in the default cell, the object 0.6 m in front
-// of the robot; summary.json also compares the carved model with the true block.
+// of the robot; carve.json and summary.json also compare the carved model with the true block.
 int runDemo(const DemoOptions& options) {
   const std::filesystem::path out = options.out;
   const DemoDataset truth = writeDemoDataset(out / "views");
@@ -33,6 +33,7 @@ int runDemo(const DemoOptions& options) {
   pipeline.dataset = out / "views";
   pipeline.out = out;
   pipeline.carving.resolution = options.resolution;
+  pipeline.reference = truth.object;
   // The cell's workspace: the table top z = 0 under the cameras, up to 12 cm above it. (From the
   // views alone the working volume would also keep what no camera sees: the space above them.)
   pipeline.setWorkingVolume({-0.05, -0.05, 0.0, 0.11, 0.11, 0.12});

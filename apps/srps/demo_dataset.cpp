@@ -1,5 +1,7 @@
 #include "apps/srps/demo_dataset.hpp"
 
+#include "modeling/geometry/mesh_io.hpp"
+
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "perception/camera.hpp"
 #include "perception/camera_yaml.hpp"
@@ -82,6 +84,7 @@ DemoDataset writeDemoDataset(const std::filesystem::path& folder) {
     perception::saveCameraYaml(cameras[v], folder / (std::string(stem) + ".yaml"));
     ++dataset.views;
   }
+  modeling::saveMesh(dataset.object, folder / "reference.ply");
   return dataset;
 }
 

@@ -282,20 +282,28 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
     for (const std::string& warning : model->warnings)
       std::cerr << "pipeline: warning: " << warning << "\n";
     writeCarveOutputs(*model, out);
-    const nlohmann::json report = carveReportJson(*model, dataset->folder.string(), carve);
+    nlohmann::json report = carveReportJson(*model, dataset->folder.string(), carve);
+    if (options.reference && model->mesh.triangleCount() > 0)
+      report["reference"] = modelAccuracyJson(carving::compareWithReference(
+          model->mesh, model->occupancy, model->lattice, *options.reference));
     modeling::writeFileAtomically(out / "carve.json", report.dump(2) + "\n");
     if (!model->mesh_report.closed)
       throw StageFailed(
           "the carved mesh is not closed, so it has no inside to grasp (see carve.json)");
-    return nlohmann::json{{"views_used", model->views_used},
-                          {"leaves", model->occupiedLeaves()},
-                          {"volume_m3", model->volumeM3()},
-                          {"min_iou", model->min_mesh_iou},
-                          {"triangles", model->mesh.triangleCount()},
-                          {"closed", model->mesh_report.closed},
-                          {"manifold", model->mesh_report.manifold},
-                          {"pieces", model->mesh_report.pieces},
-                          {"self_intersections", model->mesh_report.self_intersections}};
+    nlohmann::json stage{{"views_used", model->views_used},
+                         {"leaves", model->occupiedLeaves()},
+                         {"volume_m3", model->volumeM3()},
+                         {"min_iou", model->min_mesh_iou},
+                         {"triangles", model->mesh.triangleCount()},
+                         {"closed", model->mesh_report.closed},
+                         {"manifold", model->mesh_report.manifold},
+                         {"pieces", model->mesh_report.pieces},
+                         {"self_intersections", model->mesh_report.self_intersections}};
+    if (report.contains("reference"))
+      for (const char* key :
+           {"accuracy_m", "completeness", "volume_ratio", "concavity_carved_share"})
+        stage["reference_" + std::string(key)] = report["reference"][key];
+    return stage;
   });
 
   if (!options.library.empty())

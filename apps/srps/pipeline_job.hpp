@@ -37,6 +37,9 @@ struct PipelineOptions {
   // recognised object takes the carved model's place in the scene with its own mesh, pose and
   // properties; an unrecognised one leaves the carved model in place. Empty: no recognition.
   std::filesystem::path library;
+  // The true object (data set frame, m, closed): carve.json and the carving stage then report the
+  // model's accuracy against it (carving::compareWithReference).
+  std::optional<modeling::Mesh> reference;
 
   // world_T_dataset from X Y Z (m) ROLL PITCH YAW (deg), as --object-pose and scene files write it.
   void setObjectPose(const std::vector<double>& xyz_rpy_degrees);

@@ -644,6 +644,44 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   EXPECT_GT(summary["demo"]["model_volume"].get<double>(), 0.97 * true_volume);
   EXPECT_LT(summary["demo"]["model_volume"].get<double>(), 1.35 * true_volume);
   EXPECT_GT(carve["min_iou"].get<double>(), 0.9);
+  // Against the true block (carving::compareWithReference): the silhouettes carve none of the
+  // solid, and the volumes are those of the two meshes as the summary measures them.
+  const nlohmann::json& reference = carve["reference"];
+  EXPECT_EQ(reference["solid_carved_share"].get<double>(), 0.0);
+  EXPECT_NEAR(reference["volume_ratio"].get<double>(),
+              summary["demo"]["model_volume"].get<double>() / true_volume, 1e-9);
+  EXPECT_NEAR(reference["reference_volume_m3"].get<double>(), true_volume, 1e-12);
+  EXPECT_GT(reference["completeness"].get<double>(), 0.5);
+  EXPECT_LT(reference["accuracy_m"].get<double>(), 0.006);  // of a 6 cm block, leaves of 1.25 mm
+  // The notch: the L-block's convex hull less the block, a 3 × 3 × 6 cm prism less the leaf
+  // centres on the hull's faces.
+  ASSERT_EQ(reference["concavities"].size(), 1u);
+  EXPECT_NEAR(reference["concavity_volume_m3"].get<double>(), 0.03 * 0.03 * 0.06 / 2, 0.3e-5);
+  EXPECT_EQ(summary["stages"][1]["result"]["reference_volume_ratio"], reference["volume_ratio"]);
+  // The data set carries its true solid: carve compares with it when asked, and refuses, before
+  // carving and writing anything, a reference that has no inside.
+  const fs::path coarse = scratch_ / "demo-carve";
+  ProcessResult against =
+      srps("carve " + (out / "views").string() + " --resolution 32 --reference " +
+               (out / "views" / "reference.ply").string() + " --out " + coarse.string(),
+           scratch_);
+  ASSERT_EQ(against.exit_code, 0) << against.err;
+  const nlohmann::json coarse_reference = nlohmann::json::parse(against.out)["reference"];
+  EXPECT_EQ(coarse_reference["file"], (out / "views" / "reference.ply").string());
+  EXPECT_EQ(coarse_reference["solid_carved_share"].get<double>(), 0.0);
+  EXPECT_NEAR(coarse_reference["completeness_distance_m"].get<double>(),
+              1.25 * nlohmann::json::parse(against.out)["leaf_size"].get<double>(), 1e-15);
+  const fs::path open = scratch_ / "open.off";
+  write(open, "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n");
+  ProcessResult refused = srps("carve " + (out / "views").string() + " --reference " +
+                                   open.string() + " --out " + (scratch_ / "refused").string(),
+                               scratch_);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find(open.string() + ": the reference mesh is not closed"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(refused.err.find("visual_hull"), std::string::npos) << "carved before refusing";
+  EXPECT_FALSE(fs::exists(scratch_ / "refused"));
   ProcessResult mesh = srps("mesh-info " + (out / "model.ply").string(), scratch_);
   ASSERT_EQ(mesh.exit_code, 0) << mesh.err;
   EXPECT_EQ(nlohmann::json::parse(mesh.out)["closed"], true);

@@ -9,6 +9,7 @@ srps_test(carving_tests
     surface_colours_test.cpp
     carving_output_test.cpp
     photo_hull_test.cpp
+    model_accuracy_test.cpp
     carving_regression_test.cpp
     silhouette_coverage_test.cpp
     camera_refinement_test.cpp

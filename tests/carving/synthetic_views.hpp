@@ -101,7 +101,8 @@ inline modeling::Mesh normalised(modeling::Mesh mesh, double size) {
 }
 
 // Leaves whose centre lies inside the closed mesh, by the parity of crossings of a vertical ray
-// through each column of centres (brute force over all triangles).
+// through each column of centres (brute force over all triangles; for meshes that do not fold
+// over a column, where two triangles meeting at one height would be two crossings).
 inline modeling::VoxelGrid solidLeaves(const modeling::Mesh& mesh, const LeafLattice& lattice) {
   modeling::VoxelGrid grid = lattice.emptyGrid();
   for (int j = 0; j < lattice.count.y(); ++j)
@@ -122,6 +123,11 @@ inline modeling::VoxelGrid solidLeaves(const modeling::Mesh& mesh, const LeafLat
         hits.push_back(w0 * a.z() + w1 * b.z() + w2 * d.z());
       }
       std::sort(hits.begin(), hits.end());
+      // A column through an edge or corner shared by triangles meets each of them at one height:
+      // one crossing.
+      hits.erase(std::unique(hits.begin(), hits.end(),
+                             [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                 hits.end());
       for (int k = 0; k < lattice.count.z(); ++k) {
         const double z = lattice.leafCentre(i, j, k).z();
         const auto below = std::lower_bound(hits.begin(), hits.end(), z) - hits.begin();

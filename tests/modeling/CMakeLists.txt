@@ -6,6 +6,7 @@ srps_test(modeling_tests
     input_file_test.cpp
     world/object_library_test.cpp
     geometry/surface_samples_test.cpp
+    geometry/convex_hull_test.cpp
     geometry/mesh_io_test.cpp
     geometry/ray_caster_test.cpp
     geometry/mesh_topology_test.cpp
