@@ -73,7 +73,8 @@ modeling::VoxelGrid leavesInsideMesh(const modeling::Mesh& mesh, const LeafLatti
       int winding = 0;
       for (int k = 0; k < lattice.count.z(); ++k) {
         const double z = lattice.leafCentre(i, j, k).z();
-        while (next < crossings.size() && crossings[next].first < z) winding += crossings[next++].second;
+        while (next < crossings.size() && crossings[next].first < z)
+          winding += crossings[next++].second;
         if (winding > 0) inside.set(i, j, k, true);
       }
     }
@@ -123,10 +124,9 @@ std::vector<ConcavityRegion> concavityRegions(const modeling::VoxelGrid& concavi
         region.carved_share = static_cast<double>(carved) / static_cast<double>(region.leaves);
         regions.push_back(region);
       }
-  std::stable_sort(regions.begin(), regions.end(),
-                   [](const ConcavityRegion& x, const ConcavityRegion& y) {
-                     return x.leaves > y.leaves;
-                   });
+  std::stable_sort(
+      regions.begin(), regions.end(),
+      [](const ConcavityRegion& x, const ConcavityRegion& y) { return x.leaves > y.leaves; });
   return regions;
 }
 
@@ -146,8 +146,8 @@ void checkReferenceMesh(const modeling::Mesh& reference) {
 }
 
 ModelAccuracy compareWithReference(const modeling::Mesh& model_mesh,
-                                   const modeling::VoxelGrid& occupancy,
-                                   const LeafLattice& lattice, const modeling::Mesh& reference) {
+                                   const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                                   const modeling::Mesh& reference) {
   if (occupancy.nx != lattice.count.x() || occupancy.ny != lattice.count.y() ||
       occupancy.nz != lattice.count.z())
     throw CarvingError("reference comparison: the occupancy grid does not match the lattice");
@@ -178,11 +178,10 @@ ModelAccuracy compareWithReference(const modeling::Mesh& model_mesh,
   result.completeness_distance_m = 1.25 * lattice.leaf_size;
   const std::vector<double> reference_to_model = distancesTo(
       modeling::RayCaster(model_mesh), reference_samples, 2 * result.completeness_distance_m);
-  result.completeness =
-      static_cast<double>(std::count_if(
-          reference_to_model.begin(), reference_to_model.end(),
-          [&](double d) { return d <= result.completeness_distance_m; })) /
-      static_cast<double>(reference_to_model.size());
+  result.completeness = static_cast<double>(std::count_if(
+                            reference_to_model.begin(), reference_to_model.end(),
+                            [&](double d) { return d <= result.completeness_distance_m; })) /
+                        static_cast<double>(reference_to_model.size());
 
   const modeling::VoxelGrid solid = leavesInsideMesh(reference, lattice);
   modeling::ConvexHull hull;

@@ -39,8 +39,8 @@ struct ModelAccuracy {
   double volume_ratio = 0.0;         // model / reference
   // Of the leaves whose centre lies inside the reference, the share the model leaves free.
   double solid_carved_share = 0.0;
-  double concavity_volume_m3 = 0.0;     // leaves inside the hull, outside the reference
-  double concavity_carved_share = 0.0;  // of them, the share the model leaves free
+  double concavity_volume_m3 = 0.0;          // leaves inside the hull, outside the reference
+  double concavity_carved_share = 0.0;       // of them, the share the model leaves free
   std::vector<ConcavityRegion> concavities;  // of at least 27 leaves, largest first
 };
 
@@ -56,7 +56,7 @@ void checkReferenceMesh(const modeling::Mesh& reference);
 // Compares the model (its mesh, and its leaves on `lattice`) with a closed reference mesh in the
 // same frame. Throws CarvingError as checkReferenceMesh does, and when the model's mesh is empty.
 ModelAccuracy compareWithReference(const modeling::Mesh& model_mesh,
-                                   const modeling::VoxelGrid& occupancy,
-                                   const LeafLattice& lattice, const modeling::Mesh& reference);
+                                   const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                                   const modeling::Mesh& reference);
 
 }  // namespace srps::carving

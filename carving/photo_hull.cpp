@@ -89,7 +89,7 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
         for (int s = 0; s < n; ++s) {
           const int layer = step > 0 ? s : n - 1 - s;
           std::vector<std::pair<Eigen::Vector3d, std::vector<int>>>
-              kept;  // centre, views that saw it
+              kept;  // centre, views it hides the later planes from
           // Decided on the layer as it was when the sweep reached it, applied after: a removal does
           // not expose its neighbours in the same layer to views the layer's own leaves still hide.
           std::vector<std::array<int, 3>> removals;
@@ -110,13 +110,17 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
                                   !grid.at(i0, j0, k0 + 1) - !grid.at(i0, j0, k0 - 1));
               const double normal_length = normal.norm();
               const double front = step > 0 ? centre[axis] - h : centre[axis] + h;
-              std::vector<int> seen_by;
+              // A kept leaf hides what lies behind it from every camera behind the plane, also from
+              // those that do not judge it (grazing its faces, or hidden in its layer).
+              std::vector<int> hides_from;
+              std::size_t seen = 0;
               Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
               for (std::size_t v = 0; v < sweep_views.size(); ++v) {
                 const auto& sv = sweep_views[v];
                 // Cameras behind the plane only: the leaves beyond it cannot hide this one from
                 // them.
                 if (step > 0 ? !(sv.centre[axis] < front) : !(sv.centre[axis] > front)) continue;
+                hides_from.push_back(static_cast<int>(v));
                 const Eigen::Vector3d to_camera = sv.centre - centre;
                 if (normal_length > 0 &&
                     normal.dot(to_camera) < cos_max_angle * normal_length * to_camera.norm())
@@ -140,11 +144,11 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
                 mean /= (2 * r + 1) * (2 * r + 1);
                 sum += mean;
                 sum2 += mean.cwiseProduct(mean);
-                seen_by.push_back(static_cast<int>(v));
+                ++seen;
               }
-              if (static_cast<int>(seen_by.size()) >= options.min_views) {
+              if (static_cast<int>(seen) >= options.min_views) {
                 ++result.stats.checked;
-                const double count = static_cast<double>(seen_by.size());
+                const double count = static_cast<double>(seen);
                 const Eigen::Vector3d variance =
                     (sum2 / count - (sum / count).cwiseProduct(sum / count)).cwiseMax(0.0);
                 if (std::sqrt(variance.mean()) > options.max_std_dev) {
@@ -152,14 +156,14 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
                   continue;
                 }
               }
-              kept.emplace_back(centre, std::move(seen_by));
+              kept.emplace_back(centre, std::move(hides_from));
             }
           for (const auto& leaf : removals) grid.set(leaf[0], leaf[1], leaf[2], false);
           result.stats.removed += removals.size();
           removed_in_pass += removals.size();
           // The plane's kept surface leaves hide what lies behind them, for the later planes.
-          for (const auto& [centre, seen_by] : kept)
-            for (const int v : seen_by) {
+          for (const auto& [centre, hidden_views] : kept)
+            for (const int v : hidden_views) {
               auto& sv = sweep_views[static_cast<std::size_t>(v)];
               double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
               bool behind = false;

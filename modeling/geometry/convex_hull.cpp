@@ -23,7 +23,8 @@ ConvexHull convexHull(const std::vector<Eigen::Vector3d>& points) {
                           std::to_string(points.size()));
   std::vector<coordT> coordinates;
   coordinates.reserve(3 * points.size());
-  for (const Eigen::Vector3d& p : points) coordinates.insert(coordinates.end(), {p.x(), p.y(), p.z()});
+  for (const Eigen::Vector3d& p : points)
+    coordinates.insert(coordinates.end(), {p.x(), p.y(), p.z()});
 
   // Qhull reports into a FILE: an in-memory one keeps its text for the error message and off the
   // user's terminal.

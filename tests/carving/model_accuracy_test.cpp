@@ -40,7 +40,8 @@ TEST(ModelAccuracy, AModelLargerByADistanceIsThatAccurateAndCompleteWithinIt) {
 
   // Leaves of 2 mm: 1.25 leaves is 2.5 mm, nearer than the model's 4 mm.
   const LeafLattice fine = makeLattice({{-0.12, -0.12, -0.12}, {0.12, 0.12, 0.12}}, 120);
-  const ModelAccuracy b = compareWithReference(model, leavesInsideMesh(model, fine), fine, reference);
+  const ModelAccuracy b =
+      compareWithReference(model, leavesInsideMesh(model, fine), fine, reference);
   EXPECT_DOUBLE_EQ(b.completeness, 0.0);
   EXPECT_NEAR(b.accuracy_m, 0.004, 1e-9);
 }
@@ -148,9 +149,9 @@ TEST(ModelAccuracy, AReferenceWithoutAnInsideIsAClearError) {
   for (auto& t : inward.triangles) std::swap(t[1], t[2]);
   EXPECT_NE(message(inward).find("bounds no volume"), std::string::npos) << message(inward);
   EXPECT_NE(message(modeling::Mesh{}).find("not closed"), std::string::npos);
-  EXPECT_THROW(compareWithReference(model, modeling::VoxelGrid(2, 2, 2, 0.1, {0, 0, 0}), lattice,
-                                    model),
-               CarvingError);
+  EXPECT_THROW(
+      compareWithReference(model, modeling::VoxelGrid(2, 2, 2, 0.1, {0, 0, 0}), lattice, model),
+      CarvingError);
 }
 
 }  // namespace

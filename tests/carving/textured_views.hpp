@@ -40,11 +40,43 @@ inline Eigen::Vector3d albedo(const Eigen::Vector3d& p) {
           128 + 100 * std::sin(k * (0.7 * p.x() + 0.7 * p.y() + p.z()) + 2.0)};
 }
 
+// Value noise: grey levels drawn per corner of a cubic lattice of `cell` (a hash of the corner),
+// interpolated trilinearly; features about a cell wide, as a printed or natural texture has.
+inline double valueNoise(const Eigen::Vector3d& p, double cell) {
+  const Eigen::Vector3d q = p / cell;
+  const Eigen::Vector3d floor(std::floor(q.x()), std::floor(q.y()), std::floor(q.z()));
+  const Eigen::Vector3d f = q - floor;
+  const auto corner = [&](int dx, int dy, int dz) {
+    std::uint32_t h =
+        static_cast<std::uint32_t>(static_cast<std::int64_t>(floor.x()) + dx) * 73856093u ^
+        static_cast<std::uint32_t>(static_cast<std::int64_t>(floor.y()) + dy) * 19349663u ^
+        static_cast<std::uint32_t>(static_cast<std::int64_t>(floor.z()) + dz) * 83492791u;
+    h ^= h >> 13;
+    h *= 0x5bd1e995u;
+    h ^= h >> 15;
+    return static_cast<double>(h & 0xffffu) / 65535.0;
+  };
+  double value = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+    value += (dx ? f.x() : 1 - f.x()) * (dy ? f.y() : 1 - f.y()) * (dz ? f.z() : 1 - f.z()) *
+             corner(dx, dy, dz);
+  }
+  return value;
+}
+
+// The smooth albedo with value noise of 3 cm cells over it (±60 grey levels).
+inline Eigen::Vector3d speckledAlbedo(const Eigen::Vector3d& p) {
+  const double speckle = 120 * (valueNoise(p, 0.03) - 0.5);
+  return (0.6 * albedo(p) + Eigen::Vector3d::Constant(51 + speckle)).cwiseMax(0.0).cwiseMin(255.0);
+}
+
 // Ray-cast colour image; pixels of the (grown) mask that no ray hits take a hit neighbour's colour,
 // the way a real lens mixes the rim with the object.
-inline perception::ColorImage renderColour(const modeling::RayCaster& caster,
-                                    const perception::Camera& camera,
-                                    const perception::Mask& mask) {
+inline perception::ColorImage renderColour(
+    const modeling::RayCaster& caster, const perception::Camera& camera,
+    const perception::Mask& mask,
+    Eigen::Vector3d (*surface_albedo)(const Eigen::Vector3d&) = albedo) {
   perception::ColorImage image(camera.width, camera.height, 0);
   std::vector<bool> hit(static_cast<std::size_t>(camera.width) * camera.height, false);
   const Eigen::Matrix3d world_R_camera = camera.world_T_camera.linear();
@@ -54,7 +86,7 @@ inline perception::ColorImage renderColour(const modeling::RayCaster& caster,
     for (int x = 0; x < camera.width; ++x) {
       const auto h = caster.firstHit(eye, world_R_camera * (K_inv * Eigen::Vector3d(x, y, 1)));
       if (!h) continue;
-      const Eigen::Vector3d c = albedo(h->point);
+      const Eigen::Vector3d c = surface_albedo(h->point);
       const std::size_t p = static_cast<std::size_t>(y) * camera.width + x;
       image.bgr[3 * p] = static_cast<std::uint8_t>(std::lround(c.z()));
       image.bgr[3 * p + 1] = static_cast<std::uint8_t>(std::lround(c.y()));
