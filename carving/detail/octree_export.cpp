@@ -3,6 +3,7 @@
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -11,6 +12,7 @@ namespace srps::carving {
 namespace {
 
 constexpr int kKeyOffset = 32768;  // OctoMap's key of world leaf index 0
+constexpr int kTreeDepth = 16;     // OctoMap's: keys of 16 bits
 
 octomap::OcTreeKey keyOf(const LeafLattice& lattice, int i, int j, int k) {
   return octomap::OcTreeKey(static_cast<octomap::key_type>(lattice.first.x() + i + kKeyOffset),
@@ -18,22 +20,112 @@ octomap::OcTreeKey keyOf(const LeafLattice& lattice, int i, int j, int k) {
                             static_cast<octomap::key_type>(lattice.first.z() + k + kKeyOffset));
 }
 
+// What a block of leaves holds, or-ed together from its leaves.
+enum : std::uint8_t { kFree = 1, kOccupied = 2, kUnknown = 4, kColoured = 8 };
+
+// The states of the octree's blocks at every depth, from the lattice's leaves (level 0) up to the
+// root (level 16: one block of 2^16 leaves a side). Outside the lattice is unknown. A block
+// of one state, fully inside the lattice and with no coloured leaf, becomes one octree leaf: the
+// tree comes out as OctoMap's prune() would leave it, without a node per lattice leaf first.
+class BlockStates {
+ public:
+  BlockStates(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice, bool with_free,
+              const std::vector<LeafColour>& colours) {
+    Level base;
+    base.first = lattice.first + Eigen::Vector3i::Constant(kKeyOffset);
+    base.count = lattice.count;
+    base.states.resize(occupancy.occupied.size());
+    for (std::size_t p = 0; p < base.states.size(); ++p)
+      base.states[p] = occupancy.occupied[p] ? kOccupied : with_free ? kFree : kUnknown;
+    for (const LeafColour& colour : colours) base.states[colour.leaf] |= kColoured;
+    levels_.push_back(std::move(base));
+    for (int level = 1; level <= kTreeDepth; ++level) {
+      const Level& below = levels_.back();
+      Level up;
+      up.first = below.first.unaryExpr([](int v) { return v >> 1; });
+      const Eigen::Vector3i last =
+          (below.first + below.count - Eigen::Vector3i::Ones()).unaryExpr([](int v) {
+            return v >> 1;
+          });
+      up.count = last - up.first + Eigen::Vector3i::Ones();
+      up.states.assign(static_cast<std::size_t>(up.count.prod()), 0);
+      for (int z = 0; z < up.count.z(); ++z)
+        for (int y = 0; y < up.count.y(); ++y)
+          for (int x = 0; x < up.count.x(); ++x) {
+            std::uint8_t state = 0;
+            const Eigen::Vector3i block = up.first + Eigen::Vector3i(x, y, z);
+            for (int c = 0; c < 8; ++c) state |= stateOf(below, childBlock(block, c));
+            up.states[static_cast<std::size_t>(x + up.count.x() * (y + up.count.y() * z))] = state;
+          }
+      levels_.push_back(std::move(up));
+    }
+  }
+
+  std::uint8_t state(int level, const Eigen::Vector3i& block) const {
+    return stateOf(levels_[static_cast<std::size_t>(level)], block);
+  }
+
+  // OctoMap's child index: bit 0 x, bit 1 y, bit 2 z.
+  static Eigen::Vector3i childBlock(const Eigen::Vector3i& block, int child) {
+    return 2 * block + Eigen::Vector3i(child & 1, (child >> 1) & 1, (child >> 2) & 1);
+  }
+
+ private:
+  struct Level {
+    Eigen::Vector3i first = Eigen::Vector3i::Zero();  // in blocks of this level, key space
+    Eigen::Vector3i count = Eigen::Vector3i::Zero();
+    std::vector<std::uint8_t> states;
+  };
+
+  static std::uint8_t stateOf(const Level& level, const Eigen::Vector3i& block) {
+    const Eigen::Vector3i p = block - level.first;
+    if ((p.array() < 0).any() || (p.array() >= level.count.array()).any()) return kUnknown;
+    return level.states[static_cast<std::size_t>(p.x() + level.count.x() *
+                                                             (p.y() + level.count.y() * p.z()))];
+  }
+
+  std::vector<Level> levels_;
+};
+
+// An OctoMap tree grown top-down from the block states (OctoMap's own insertion walks from the
+// root once per leaf and keeps every leaf until prune()).
 template <typename Tree>
-void insertLeaves(Tree& tree, const modeling::VoxelGrid& occupancy, const LeafLattice& lattice) {
-  std::size_t index = 0;
-  for (int k = 0; k < occupancy.nz; ++k)
-    for (int j = 0; j < occupancy.ny; ++j)
-      for (int i = 0; i < occupancy.nx; ++i, ++index)
-        if (occupancy.occupied[index]) tree.updateNode(keyOf(lattice, i, j, k), true, true);
-  tree.updateInnerOccupancy();
-}
+class LatticeTree : public Tree {
+ public:
+  using Node = typename Tree::NodeType;
+  using Tree::Tree;
+
+  void grow(const BlockStates& states) {
+    this->clear();
+    if (states.state(kTreeDepth, Eigen::Vector3i::Zero()) == kUnknown) return;
+    this->root = new Node();
+    ++this->tree_size;
+    growBelow(this->root, kTreeDepth, Eigen::Vector3i::Zero(), states);
+    this->size_changed = true;
+    this->updateInnerOccupancy();
+  }
+
+ private:
+  void growBelow(Node* node, int level, const Eigen::Vector3i& block, const BlockStates& states) {
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3i child_block = BlockStates::childBlock(block, c);
+      const std::uint8_t state = states.state(level - 1, child_block);
+      if (state == kUnknown) continue;
+      Node* child = this->createNodeChild(node, static_cast<unsigned>(c));
+      if (state == kFree || state == kOccupied || level - 1 == 0)
+        // One observation's worth of evidence, as updateNode gives a leaf.
+        child->setLogOdds((state & kOccupied) ? this->getProbHitLog() : this->getProbMissLog());
+      else
+        growBelow(child, level - 1, child_block, states);
+    }
+  }
+};
 
 }  // namespace
 
 std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice) {
-  octomap::OcTree tree(lattice.leaf_size);
-  insertLeaves(tree, occupancy, lattice);
-  tree.prune();
+  LatticeTree<octomap::OcTree> tree(lattice.leaf_size);
+  tree.grow(BlockStates(occupancy, lattice, true, {}));
   std::ostringstream out(std::ios::binary);
   out.precision(17);  // the header's "res" line: the default 6 digits would move the leaves
   tree.writeBinary(out);
@@ -42,8 +134,8 @@ std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice
 
 std::string colorOctree(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
                         const std::vector<LeafColour>& colours) {
-  octomap::ColorOcTree tree(lattice.leaf_size);
-  insertLeaves(tree, occupancy, lattice);
+  LatticeTree<octomap::ColorOcTree> tree(lattice.leaf_size);
+  tree.grow(BlockStates(occupancy, lattice, false, colours));
   const std::size_t nx = static_cast<std::size_t>(occupancy.nx),
                     ny = static_cast<std::size_t>(occupancy.ny);
   for (const auto& c : colours) {

@@ -12,12 +12,14 @@
 
 namespace srps::carving {
 
-// The occupied leaves as an octomap::OcTree of resolution lattice.leaf_size in world coordinates,
-// pruned, serialised with writeBinary (the .bt format).
+// The lattice as an octomap::OcTree of resolution lattice.leaf_size in world coordinates: the
+// occupied leaves occupied, the others free (carved), the space outside the lattice unknown (no
+// node); pruned, serialised with writeBinary (the .bt format).
 std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice);
 
-// The same as an octomap::ColorOcTree with the given leaf colours, serialised with write (the .ot
-// format). Interior leaves keep OctoMap's default colour.
+// The occupied leaves as an octomap::ColorOcTree with the given leaf colours, pruned (blocks of
+// uncoloured leaves are one node), serialised with write (the .ot format). Uncoloured leaves keep
+// OctoMap's default colour.
 std::string colorOctree(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
                         const std::vector<LeafColour>& colours);
 

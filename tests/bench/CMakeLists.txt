@@ -17,9 +17,13 @@ add_executable(perception_bench overlay_bench.cpp)
 target_link_libraries(perception_bench PRIVATE srps::perception srps_test_support benchmark::benchmark_main)
 srps_warnings(perception_bench)
 
-# Visual hull: hierarchical against the dense loop on the same leaves; the photo hull's time.
-add_executable(carving_bench visual_hull_bench.cpp)
-target_link_libraries(carving_bench PRIVATE srps::carving srps_test_support benchmark::benchmark_main)
+# Visual hull: hierarchical against the dense loop on the same leaves; the photo hull's time;
+# model.bt grown from block states against OctoMap's insertion and prune().
+find_package(octomap 1.9 REQUIRED)
+add_executable(carving_bench visual_hull_bench.cpp octree_export_bench.cpp)
+target_link_libraries(carving_bench PRIVATE srps::carving srps_test_support ${OCTOMAP_LIBRARIES}
+                      benchmark::benchmark_main)
+target_include_directories(carving_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 srps_warnings(carving_bench)
 
 # FK + full collision check of the arm and hand against a 20-body scene (goal ≤ 20 µs); PUMA IK (goal ≤ 2 µs).

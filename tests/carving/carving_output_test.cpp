@@ -13,6 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
 
 #include <memory>
 #include <sstream>
@@ -67,6 +68,87 @@ TEST(OctreeExport, BinaryTreeHoldsExactlyTheOccupiedLeaves) {
     if (colour_tree->isNodeOccupied(*it))
       leaves += std::size_t{1} << (3 * (colour_tree->getTreeDepth() - it.getDepth()));
   EXPECT_EQ(leaves, countOccupied(grid));
+}
+
+// A ball of leaves in its lattice: model.bt holds every leaf of the lattice, occupied or free
+// (carved), nothing outside it (unknown), and is as pruned as OctoMap's own insertion and prune()
+// make it; model.ot holds the occupied leaves with their colours, blocks of uncoloured leaves
+// merged.
+TEST(OctreeExport, TreesHoldFreeSpaceAndArePrunedAsOctoMapPrunesThem) {
+  const LeafLattice lattice = makeLattice({{-0.3, -0.25, 0.1}, {0.3, 0.35, 0.62}}, 40);
+  modeling::VoxelGrid ball = lattice.emptyGrid();
+  const Eigen::Vector3d middle(0.0, 0.05, 0.36);
+  std::vector<LeafColour> colours;
+  for (int k = 0; k < ball.nz; ++k)
+    for (int j = 0; j < ball.ny; ++j)
+      for (int i = 0; i < ball.nx; ++i)
+        if ((lattice.leafCentre(i, j, k) - middle).norm() < 0.2) ball.set(i, j, k, true);
+  for (int k = 0; k < ball.nz; ++k)
+    for (int j = 0; j < ball.ny; ++j)
+      for (int i = 0; i < ball.nx; ++i)
+        if (ball.at(i, j, k) && !ball.at(i + 1, j, k))  // the +x side of the ball's surface
+          colours.push_back({static_cast<std::size_t>(i + ball.nx * (j + ball.ny * k)),
+                             {static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j),
+                              static_cast<std::uint8_t>(k)}});
+
+  std::istringstream bt(octreeBinary(ball, lattice), std::ios::binary);
+  octomap::OcTree tree(lattice.leaf_size);
+  ASSERT_TRUE(tree.readBinary(bt));
+  octomap::OcTree reference(lattice.leaf_size);
+  std::size_t free_leaves = 0, wrong = 0;
+  for (int k = 0; k < ball.nz; ++k)
+    for (int j = 0; j < ball.ny; ++j)
+      for (int i = 0; i < ball.nx; ++i) {
+        const Eigen::Vector3d c = lattice.leafCentre(i, j, k);
+        reference.updateNode(c.x(), c.y(), c.z(), ball.at(i, j, k));
+        const octomap::OcTreeNode* node = tree.search(c.x(), c.y(), c.z());
+        wrong += !node || tree.isNodeOccupied(node) != ball.at(i, j, k);
+        free_leaves += node && !tree.isNodeOccupied(node);
+      }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(free_leaves, lattice.leafCount() - countOccupied(ball));
+  const Eigen::Vector3d outside = lattice.box().max + Eigen::Vector3d::Constant(lattice.leaf_size);
+  EXPECT_EQ(tree.search(outside.x(), outside.y(), outside.z()), nullptr);
+  reference.prune();
+  EXPECT_EQ(tree.getNumLeafNodes(), reference.getNumLeafNodes());
+  EXPECT_LT(tree.getNumLeafNodes(), lattice.leafCount() / 4);
+
+  std::istringstream ot(colorOctree(ball, lattice, colours));
+  std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(ot));
+  auto* colour_tree = dynamic_cast<octomap::ColorOcTree*>(read.get());
+  ASSERT_NE(colour_tree, nullptr);
+  octomap::ColorOcTree colour_reference(lattice.leaf_size);
+  for (int k = 0; k < ball.nz; ++k)
+    for (int j = 0; j < ball.ny; ++j)
+      for (int i = 0; i < ball.nx; ++i)
+        if (ball.at(i, j, k)) {
+          const Eigen::Vector3d c = lattice.leafCentre(i, j, k);
+          colour_reference.updateNode(c.x(), c.y(), c.z(), true);
+        }
+  for (const LeafColour& colour : colours) {
+    const int f = static_cast<int>(colour.leaf);
+    const Eigen::Vector3d c =
+        lattice.leafCentre(f % ball.nx, (f / ball.nx) % ball.ny, f / (ball.nx * ball.ny));
+    colour_reference.setNodeColor(c.x(), c.y(), c.z(), colour.rgb[0], colour.rgb[1], colour.rgb[2]);
+    const octomap::ColorOcTreeNode* node = colour_tree->search(c.x(), c.y(), c.z());
+    ASSERT_NE(node, nullptr);
+    EXPECT_EQ(node->getColor(),
+              octomap::ColorOcTreeNode::Color(colour.rgb[0], colour.rgb[1], colour.rgb[2]));
+  }
+  // OctoMap's prune() of a ColorOcTree merges leaves of one occupancy whatever their colours
+  // (keeping one), so it merges more than the export, which keeps every coloured leaf.
+  colour_reference.prune();
+  EXPECT_GT(colour_tree->getNumLeafNodes(), colour_reference.getNumLeafNodes());
+  EXPECT_LT(colour_tree->getNumLeafNodes(), countOccupied(ball) / 2);
+  std::size_t occupied_volume = 0, unoccupied_nodes = 0;
+  for (auto it = colour_tree->begin_leafs(); it != colour_tree->end_leafs(); ++it) {
+    if (colour_tree->isNodeOccupied(*it))
+      occupied_volume += std::size_t{1} << (3 * (colour_tree->getTreeDepth() - it.getDepth()));
+    else
+      ++unoccupied_nodes;
+  }
+  EXPECT_EQ(occupied_volume, countOccupied(ball));
+  EXPECT_EQ(unoccupied_nodes, 0u);
 }
 
 TEST(CrossSections, AreasAddUpToTheVolumeAndDiagonalLeavesStayApart) {
