@@ -11,6 +11,7 @@ srps_library(carving
     detail/model_silhouette.cpp
     camera_refinement.cpp
     surface_colours.cpp
+    face_observation.cpp
     detail/silhouette_distance.cpp
     carving_input.cpp
     detail/silhouette_coverage.cpp

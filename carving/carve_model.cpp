@@ -130,6 +130,11 @@ CarvedModel carveViews(const perception::MultiViewDataset& dataset,
 
   clock.start("mesh");
   model.mesh = modeling::meshFromOccupancy(model.occupancy, options.mesh, &model.mesh_report);
+  std::vector<Eigen::Vector3d> camera_centres;
+  for (const CarvingView& view : input.views)
+    camera_centres.push_back(view.camera.world_T_camera.translation());
+  model.observed_faces =
+      observedFaces(model.mesh, model.occupancy, model.lattice, model.colours, camera_centres);
 
   clock.start("sections");
   model.sections = crossSections(model.occupancy);

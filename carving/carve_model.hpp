@@ -3,6 +3,7 @@
 #include "carving/camera_refinement.hpp"
 #include "carving/carving_input.hpp"
 #include "carving/cross_sections.hpp"
+#include "carving/face_observation.hpp"
 #include "carving/photo_hull.hpp"
 #include "carving/surface_colours.hpp"
 #include "carving/visual_hull.hpp"
@@ -66,6 +67,9 @@ struct CarvedModel {
   modeling::VoxelGrid occupancy{1, 1, 1, 1.0, Eigen::Vector3d::Zero()};
   std::vector<LeafColour> colours;
   modeling::Mesh mesh;  // B-Rep of the occupancy, data set frame, m
+  // Per triangle of `mesh`: seen by at least two views (observedFaces); the others were never
+  // measured.
+  std::vector<bool> observed_faces;
   modeling::OccupancyMeshReport mesh_report;
   std::vector<CrossSection> sections;
   std::vector<ViewAgreement> views;

@@ -62,7 +62,7 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
   if (colours.size() != views.size()) return out;
   const std::vector<SurfaceLeaf> leaves = surfaceLeaves(occupancy, lattice);
   std::vector<Eigen::Vector3d> sums(leaves.size(), Eigen::Vector3d::Zero());
-  std::vector<int> seen(leaves.size(), 0);
+  std::vector<std::vector<std::uint16_t>> seen(leaves.size());
   const double diagonal = std::sqrt(3.0) * lattice.leaf_size;
   std::vector<float> depth;
   std::vector<std::optional<Projected>> where(leaves.size());
@@ -100,16 +100,17 @@ std::vector<LeafColour> surfaceColours(const modeling::VoxelGrid& occupancy,
       if (where[l]->depth > depth[pixel] + diagonal) continue;  // another part is in front
       const std::uint8_t* bgr = &image.bgr[3 * pixel];
       sums[l] += Eigen::Vector3d(bgr[2], bgr[1], bgr[0]);
-      ++seen[l];
+      seen[l].push_back(static_cast<std::uint16_t>(v));
     }
   }
   for (std::size_t l = 0; l < leaves.size(); ++l) {
-    if (seen[l] == 0) continue;
-    const Eigen::Vector3d mean = sums[l] / seen[l];
+    if (seen[l].empty()) continue;
+    const Eigen::Vector3d mean = sums[l] / static_cast<double>(seen[l].size());
     out.push_back({leaves[l].index,
                    {static_cast<std::uint8_t>(std::lround(mean.x())),
                     static_cast<std::uint8_t>(std::lround(mean.y())),
-                    static_cast<std::uint8_t>(std::lround(mean.z()))}});
+                    static_cast<std::uint8_t>(std::lround(mean.z()))},
+                   std::move(seen[l])});
   }
   return out;
 }

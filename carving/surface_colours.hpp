@@ -15,6 +15,8 @@ namespace srps::carving {
 struct LeafColour {
   std::size_t leaf = 0;
   std::array<std::uint8_t, 3> rgb{};
+  std::vector<std::uint16_t> views;  // that saw the leaf (indices into the views): the colour is
+                                     // their mean
 };
 
 // The mean colour of every surface leaf (an occupied leaf with an empty face neighbour) over the

@@ -109,6 +109,10 @@ Command addPipelineCommand(CLI::App& app) {
   sub->add_option(
       "--library", options->pipeline.library,
       "model library (docs/recognition.md): a recognised object takes the carved model's place");
+  sub->add_flag("--avoid-unobserved", options->pipeline.avoid_unobserved,
+                "let the hand touch the carved model only where at least two views saw its "
+                "surface (carve.json: mesh.observed_faces); elsewhere the silhouettes only "
+                "guessed it");
   sub->add_option("--seed", options->pipeline.seed, "seed of every random choice")
       ->capture_default_str();
   sub->add_option("--plan-time", options->pipeline.plan_time, "seconds per GOIN leg at most")

@@ -63,7 +63,8 @@ struct PlacedObject {
   Eigen::Isometry3d world_T_dataset = Eigen::Isometry3d::Identity();  // after setting it down
 };
 
-PlacedObject placeOnSupport(const modeling::Mesh& carved, const Eigen::Isometry3d& world_T_dataset,
+PlacedObject placeOnSupport(const modeling::Mesh& carved, const std::vector<bool>& observed_faces,
+                            const Eigen::Isometry3d& world_T_dataset,
                             const modeling::Support& support, const PipelineOptions& options) {
   if ((support.up - Eigen::Vector3d::UnitZ()).norm() > 1e-9)
     throw std::runtime_error(
@@ -88,6 +89,8 @@ PlacedObject placeOnSupport(const modeling::Mesh& carved, const Eigen::Isometry3
   object.centre_of_gravity = *modeling::volumeCentroid(object.mesh);
   object.damping = 50.0;
   object.touchable.assign(object.mesh.triangleCount(), true);
+  if (options.avoid_unobserved && observed_faces.size() == object.touchable.size())
+    object.touchable = observed_faces;
   placed.world_T_dataset =
       Eigen::Translation3d(0.0, 0.0, support.height - origin.z()) * world_T_dataset;
   return placed;
@@ -337,8 +340,8 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
       throw StageFailed(options.cell_source + " already has an object named '" + name + "'");
     // The carved model decides where the object stands on the support; a recognised object
     // takes its place at the recognised pose, carried along by the same placement.
-    PlacedObject placed =
-        placeOnSupport(model->mesh, options.world_T_dataset, *scene.support, options);
+    PlacedObject placed = placeOnSupport(model->mesh, model->observed_faces,
+                                         options.world_T_dataset, *scene.support, options);
     world_T_dataset = placed.world_T_dataset;
     if (recognised) {
       for (const modeling::LibraryObject& entry : library->objects)

@@ -1,4 +1,5 @@
 // The srps command line as a user meets it: real processes, real files, exit codes and messages.
+#include "modeling/world/scene_description.hpp"
 #include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
 
@@ -658,6 +659,26 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   ASSERT_EQ(reference["concavities"].size(), 1u);
   EXPECT_NEAR(reference["concavity_volume_m3"].get<double>(), 0.03 * 0.03 * 0.06 / 2, 0.3e-5);
   EXPECT_EQ(summary["stages"][1]["result"]["reference_volume_ratio"], reference["volume_ratio"]);
+  // The block's underside stands on the table: no view sees it, nor the hull's skirt beside it
+  // (the underside alone is 14 % of the block's area).
+  EXPECT_LT(carve["mesh"]["observed_faces"].get<std::size_t>(),
+            carve["mesh"]["triangles"].get<std::size_t>());
+  EXPECT_GT(carve["mesh"]["unobserved_area_share"].get<double>(), 0.12);
+  EXPECT_LT(carve["mesh"]["unobserved_area_share"].get<double>(), 0.3);
+  // --avoid-unobserved: the carved object's touchable faces in scene.yaml are the observed ones
+  // (whether a grasp then holds is the later stages' business).
+  const fs::path avoiding = scratch_ / "demo-avoiding";
+  srps("pipeline " + (out / "views").string() +
+           " --resolution 48 --bbox -0.05 -0.05 0.0 0.11 0.11 0.12 --avoid-unobserved --out " +
+           avoiding.string(),
+       scratch_);
+  const modeling::Scene avoiding_scene = modeling::loadScene(avoiding / "scene.yaml");
+  const modeling::SceneObject* carved_object = avoiding_scene.findObject("carved");
+  ASSERT_NE(carved_object, nullptr);
+  EXPECT_EQ(static_cast<std::size_t>(
+                std::count(carved_object->touchable.begin(), carved_object->touchable.end(), true)),
+            nlohmann::json::parse(slurp(avoiding / "carve.json"))["mesh"]["observed_faces"]
+                .get<std::size_t>());
   // The data set carries its true solid: carve compares with it when asked, and refuses, before
   // carving and writing anything, a reference that has no inside.
   const fs::path coarse = scratch_ / "demo-carve";

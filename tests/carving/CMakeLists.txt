@@ -10,6 +10,7 @@ srps_test(carving_tests
     carving_output_test.cpp
     photo_hull_test.cpp
     model_accuracy_test.cpp
+    face_observation_test.cpp
     carving_regression_test.cpp
     silhouette_coverage_test.cpp
     camera_refinement_test.cpp

@@ -49,7 +49,7 @@ TEST(OctreeExport, BinaryTreeHoldsExactlyTheOccupiedLeaves) {
   const auto first_on = static_cast<std::size_t>(
       std::find(grid.occupied.begin(), grid.occupied.end(), true) - grid.occupied.begin());
   ASSERT_LT(first_on, grid.occupied.size());
-  const std::string colour = colorOctree(grid, lattice, {{first_on, {10, 20, 30}}});
+  const std::string colour = colorOctree(grid, lattice, {{first_on, {10, 20, 30}, {}}});
   EXPECT_EQ(colour.rfind("# Octomap OcTree file", 0), 0u);
   EXPECT_NE(colour.find("ColorOcTree"), std::string::npos);
   // OctoMap itself reads the coloured tree back, with the leaf colour where it was put.
@@ -89,7 +89,8 @@ TEST(OctreeExport, TreesHoldFreeSpaceAndArePrunedAsOctoMapPrunesThem) {
         if (ball.at(i, j, k) && !ball.at(i + 1, j, k))  // the +x side of the ball's surface
           colours.push_back({static_cast<std::size_t>(i + ball.nx * (j + ball.ny * k)),
                              {static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j),
-                              static_cast<std::uint8_t>(k)}});
+                              static_cast<std::uint8_t>(k)},
+                             {}});
 
   std::istringstream bt(octreeBinary(ball, lattice), std::ios::binary);
   octomap::OcTree tree(lattice.leaf_size);
