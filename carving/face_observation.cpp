@@ -50,4 +50,16 @@ std::vector<bool> observedFaces(const modeling::Mesh& mesh, const modeling::Voxe
   return observed;
 }
 
+double unobservedAreaShare(const modeling::Mesh& mesh, const std::vector<bool>& observed) {
+  double total = 0.0, unobserved = 0.0;
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const double area =
+        0.5 *
+        (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0)).norm();
+    total += area;
+    if (t >= observed.size() || !observed[t]) unobserved += area;
+  }
+  return total > 0 ? unobserved / total : 0.0;
+}
+
 }  // namespace srps::carving

@@ -21,4 +21,7 @@ std::vector<bool> observedFaces(const modeling::Mesh& mesh, const modeling::Voxe
                                 const std::vector<Eigen::Vector3d>& camera_centres,
                                 int min_views = 2);
 
+// The share of the mesh's area on triangles not marked observed (0 for a mesh without area).
+double unobservedAreaShare(const modeling::Mesh& mesh, const std::vector<bool>& observed);
+
 }  // namespace srps::carving

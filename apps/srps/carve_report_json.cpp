@@ -3,7 +3,7 @@
 #include "apps/srps/json_output.hpp"
 #include "modeling/atomic_file.hpp"
 
-#include <Eigen/Geometry>
+#include <algorithm>
 
 namespace srps::app {
 
@@ -99,29 +99,19 @@ nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::str
                             {"passes", model.photo->passes},
                             {"max_std_dev", options.photo_hull.max_std_dev}};
   const modeling::OccupancyMeshReport& mesh = model.mesh_report;
-  std::size_t observed = 0;
-  double total_area = 0.0, unobserved_area = 0.0;
-  for (std::size_t t = 0; t < model.mesh.triangleCount(); ++t) {
-    const double area = 0.5 * (model.mesh.corner(t, 1) - model.mesh.corner(t, 0))
-                                  .cross(model.mesh.corner(t, 2) - model.mesh.corner(t, 0))
-                                  .norm();
-    total_area += area;
-    if (t < model.observed_faces.size() && model.observed_faces[t])
-      ++observed;
-    else
-      unobserved_area += area;
-  }
-  result["mesh"] = {{"triangles", model.mesh.triangleCount()},
-                    {"vertices", model.mesh.vertexCount()},
-                    {"voxel_triangles", mesh.voxel_triangles},
-                    {"filled_voxels", mesh.filled_voxels},
-                    {"removed_voxels", mesh.removed_voxels},
-                    {"closed", mesh.closed},
-                    {"manifold", mesh.manifold},
-                    {"pieces", mesh.pieces},
-                    {"self_intersections", mesh.self_intersections},
-                    {"observed_faces", observed},
-                    {"unobserved_area_share", total_area > 0 ? unobserved_area / total_area : 0.0}};
+  result["mesh"] = {
+      {"triangles", model.mesh.triangleCount()},
+      {"vertices", model.mesh.vertexCount()},
+      {"voxel_triangles", mesh.voxel_triangles},
+      {"filled_voxels", mesh.filled_voxels},
+      {"removed_voxels", mesh.removed_voxels},
+      {"closed", mesh.closed},
+      {"manifold", mesh.manifold},
+      {"pieces", mesh.pieces},
+      {"self_intersections", mesh.self_intersections},
+      {"observed_faces",
+       std::count(model.observed_faces.begin(), model.observed_faces.end(), true)},
+      {"unobserved_area_share", carving::unobservedAreaShare(model.mesh, model.observed_faces)}};
   result["sections"] = model.sections.size();
   result["cameras_refined"] = options.refine_cameras;
   result["views"] = views;
