@@ -4,7 +4,7 @@
 #   release  Release build (benchmarks built, not run) and every test: GoogleTest, the Python
 #            module's pytest suite, a project built against the installed package
 #   address  AddressSanitizer + LeakSanitizer + UndefinedBehaviorSanitizer Debug build (clang)
-#            and every GoogleTest test but four named below (static libraries: no Python
+#            and every GoogleTest test but seven named below (static libraries: no Python
 #            module, no package there)
 #   thread   ThreadSanitizer Debug build and the tests of the code that runs threads
 #   fuzz     every libFuzzer target a few seconds on its seeds (scripts/fuzz.sh runs them longer)
@@ -28,13 +28,15 @@ parts=("$@")
 # reports anything on them; they run in the release part.
 clang_fragile_tests='SrpsPipelineCli.TheDinoRingBecomesAProgramThatPicksTheDinoUp|regression.pipeline_manifest'
 
-# Two statistics over many runs take a quarter of the address part's test time (221 and 130 CPU
-# seconds of 1,419, build-sanitize/Testing/Temporary/CTestCostData.txt) and keep CI near its
-# budget: recognition of the five YCB objects carved at random poses, and the pipeline run twice
-# for byte equality. The code they run is sanitized in other tests (Recognition.*,
-# RecognizeCli.CarvesADataSetFolderAndScoresEveryObject, SrpsCli.DemoRunsThePipelineOnItsEmbeddedData,
-# the carving regression); they run in the release part.
-address_long_tests='CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy'
+# The longest runs of real data sets end to end take half of the address part's test time
+# (CPU seconds under AddressSanitizer, build-sanitize/Testing/Temporary/CTestCostData.txt) and kept
+# CI past its 45 minutes: recognition of the five YCB objects carved at random poses (221), the
+# pipeline run twice for byte equality (130), the carving regression over every real data set
+# (155), the alien carved with camera refinement (100) and a data set folder recognised (79). The
+# code they run is sanitized in other tests (Recognition.*, CameraRefinement.*, VisualHull.*,
+# CarvingRegression.InTheDataSetsOwnBoxTheModelStaysInsideIt on the same data sets,
+# SrpsCli.DemoRunsThePipelineOnItsEmbeddedData); they run in the release part.
+address_long_tests='CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy|CarvingRegression.RealDataSetsMeetTheManifestTolerances|SrpsCli.CarveClearsTheBackdropAndRefinesTheAliensCameras|RecognizeCli.CarvesADataSetFolderAndScoresEveryObject'
 
 for part in "${parts[@]}"; do
   start=$SECONDS

@@ -11,11 +11,24 @@ if(EXISTS ${SRPS_CGAL_DATA_TARBALL} AND NOT EXISTS ${SRPS_TEST_DATA_DIR}/cgal/da
 endif()
 
 # srps_test(NAME SOURCES ... DEPS ...): one GoogleTest executable, its cases registered in ctest.
+# The headers nearly every test includes are precompiled once per executable instead of parsed
+# once per source file. GCC 12 then reports libstdc++'s own inlined string copies as out of bounds
+# or overflowing (false positives it does not report without the precompiled header), so those
+# two warnings are off in the tests. The tests' own code is assertions and small reference
+# computations: at -O1 it compiles in about two thirds of -O3's time and the suite runs as fast;
+# the code under test keeps its build's level. Together: test compile time 700 → 414 CPU s
+# (Release, GCC 12).
 function(srps_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} srps_test_support GTest::gtest_main GTest::gmock)
   srps_warnings(${name})
+  target_precompile_headers(${name} PRIVATE
+    <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry>
+    <algorithm> <array> <cmath> <cstddef> <cstdint> <filesystem> <fstream> <limits> <memory>
+    <numbers> <optional> <random> <sstream> <stdexcept> <string> <vector>)
+  target_compile_options(${name} PRIVATE -O1
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
