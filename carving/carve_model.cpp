@@ -4,11 +4,14 @@
 #include "carving/detail/octree_export.hpp"
 #include "carving/detail/silhouette_coverage.hpp"
 #include "modeling/atomic_file.hpp"
+#include "modeling/available_memory.hpp"
 #include "modeling/geometry/mesh_io.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <sstream>
 
 namespace srps::carving {
@@ -43,6 +46,32 @@ class StageClock {
   std::chrono::steady_clock::time_point started_;
 };
 
+// The least the carving of `lattice` allocates per leaf at once, from its dense structures alone:
+// while meshing, the model's and the mesher's occupancy bits and, for the largest component, a
+// 4-byte label per leaf; while writing the octrees, the model's bits and a byte per leaf with an
+// seventh more for the coarser levels (octree_export's block states). The surface's mesh and
+// colours come on top.
+std::uint64_t leastCarvingBytes(const LeafLattice& lattice, const CarveModelOptions& options) {
+  const double meshing = 2.0 / 8.0 + (options.mesh.largest_component_only ? 4.0 : 0.0);
+  const double exporting = 1.0 / 8.0 + 8.0 / 7.0;
+  return static_cast<std::uint64_t>(static_cast<double>(lattice.leafCount()) *
+                                    std::max(meshing, exporting));
+}
+
+// Refuses a lattice whose dense structures alone exceed the memory the process may still use,
+// before any of it is allocated.
+void checkCarvingMemory(const LeafLattice& lattice, const CarveModelOptions& options) {
+  const std::optional<std::uint64_t> available = modeling::availableMemoryBytes();
+  const std::uint64_t needed = leastCarvingBytes(lattice, options);
+  if (!available || needed <= *available) return;
+  std::ostringstream why;
+  why << "resolution " << options.resolution << " makes a lattice of " << lattice.count.x() << " x "
+      << lattice.count.y() << " x " << lattice.count.z() << " leaves, which needs at least "
+      << modeling::formatBytes(needed) << " to carve; " << modeling::formatBytes(*available)
+      << " of memory is available (lower --resolution)";
+  throw CarvingError(why.str());
+}
+
 }  // namespace
 
 std::size_t CarvedModel::occupiedLeaves() const { return countOccupied(occupancy); }
@@ -71,6 +100,7 @@ CarvedModel carveViews(const perception::MultiViewDataset& dataset,
   model.volume_from_views = !options.volume;
   model.volume = options.volume ? *options.volume : workingVolumeFromViews(input.views);
   model.lattice = makeLattice(model.volume, options.resolution);
+  checkCarvingMemory(model.lattice, options);
 
   std::vector<ViewCorrection> corrections;
   if (options.refine_cameras) {

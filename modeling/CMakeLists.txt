@@ -22,6 +22,7 @@ srps_library(modeling_io
   FOLDER modeling
   SOURCES
     atomic_file.cpp
+    available_memory.cpp
     input_file.cpp)
 srps_library(modeling_geometry
   FOLDER modeling/geometry

@@ -10,7 +10,9 @@ if(EXISTS ${SRPS_CGAL_DATA_TARBALL} AND NOT EXISTS ${SRPS_TEST_DATA_DIR}/cgal/da
        PATTERNS data/meshes)
 endif()
 
-# srps_test(NAME SOURCES ... DEPS ...): one GoogleTest executable, its cases registered in ctest.
+# srps_test(NAME [COST C] SOURCES ... DEPS ...): one GoogleTest executable, its cases registered
+# in ctest. ctest starts tests of a higher COST first; a fresh build has no timings of its own, so
+# executables whose tests are long give a COST, lest the longest run last with one core idle.
 # The headers nearly every test includes are precompiled once per executable instead of parsed
 # once per source file. GCC 12 then reports libstdc++'s own inlined string copies as out of bounds
 # or overflowing (false positives it does not report without the precompiled header), so those
@@ -19,7 +21,7 @@ endif()
 # the code under test keeps its build's level. Together: test compile time 700 → 414 CPU s
 # (Release, GCC 12).
 function(srps_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} srps_test_support GTest::gtest_main GTest::gmock)
   srps_warnings(${name})
@@ -29,7 +31,10 @@ function(srps_test name)
     <numbers> <optional> <random> <sstream> <stdexcept> <string> <vector>)
   target_compile_options(${name} PRIVATE -O1
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${ARG_COST})
 endfunction()
 
 add_library(srps_test_support STATIC support/test_data.cpp)

@@ -1,4 +1,5 @@
 // The srps command line as a user meets it: real processes, real files, exit codes and messages.
+#include "modeling/available_memory.hpp"
 #include "modeling/world/scene_description.hpp"
 #include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
@@ -9,8 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -804,6 +807,31 @@ TEST_F(SrpsCli, CarveClearsTheBackdropAndRefinesTheAliensCameras) {
     EXPECT_EQ(view["backdrop_cleared_px"].get<int>(), 0);
     EXPECT_FALSE(view.contains("camera_correction"));
   }
+}
+
+// A lattice whose dense structures alone pass the memory left is refused before carving, naming
+// the bound and what is available, and leaves no output.
+TEST_F(SrpsCli, CarveRefusesALatticeBeyondTheAvailableMemory) {
+  const auto data = test::sharedDataDir();
+  SRPS_REQUIRE_DATA(data, "shared data folder ($SRPS_DATA)");
+  if (!fs::exists(*data / "middlebury_dinoSparseRing"))
+    GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
+  // 4096 leaves along the dino's box: 3278 x 4097 x 3287 leaves, at least 1.27 bytes each.
+  const std::optional<std::uint64_t> available = modeling::availableMemoryBytes();
+  if (!available || *available > (std::uint64_t{50} << 30))
+    GTEST_SKIP() << "this machine has the memory for the lattice";
+  const fs::path out = scratch_ / "too-fine";
+  ProcessResult run = srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
+                               " --resolution 4096 --out " + out.string(),
+                           scratch_);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("resolution 4096 makes a lattice of 3278 x 4097 x 3287 leaves, which "
+                         "needs at least 52.1 GiB to carve; "),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("of memory is available (lower --resolution)"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {

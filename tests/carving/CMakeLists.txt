@@ -2,7 +2,9 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 # OctoMap reads the written trees back in the tests: the library's own reader as the reference.
 find_package(octomap 1.9 REQUIRED)
+# The real data sets are carved here, among the suite's longest tests: they start first.
 srps_test(carving_tests
+  COST 10
   SOURCES
     visual_hull_test.cpp
     silhouette_distance_test.cpp

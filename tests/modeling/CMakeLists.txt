@@ -3,6 +3,7 @@ find_package(urdfdom REQUIRED)
 srps_test(modeling_tests
   SOURCES
     atomic_file_test.cpp
+    available_memory_test.cpp
     input_file_test.cpp
     world/object_library_test.cpp
     geometry/surface_samples_test.cpp
