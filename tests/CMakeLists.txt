@@ -17,9 +17,9 @@ endif()
 # once per source file. GCC 12 then reports libstdc++'s own inlined string copies as out of bounds
 # or overflowing (false positives it does not report without the precompiled header), so those
 # two warnings are off in the tests. The tests' own code is assertions and small reference
-# computations: at -O1 it compiles in about two thirds of -O3's time and the suite runs as fast;
-# the code under test keeps its build's level. Together: test compile time 700 → 414 CPU s
-# (Release, GCC 12).
+# computations, built at -O1; the suite runs as fast and the code under test keeps its build's
+# level. Measured (Release, GCC 12, CPU s): modeling_tests 156 → 124 with the precompiled header,
+# → 100 with -O1 too; all test executables 700 → 414.
 function(srps_test name)
   cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
