@@ -19,7 +19,11 @@ endif()
 # two warnings are off in the tests. The tests' own code is assertions and small reference
 # computations, built at -O1; the suite runs as fast and the code under test keeps its build's
 # level. Measured (Release, GCC 12, CPU s): modeling_tests 156 → 124 with the precompiled header,
-# → 100 with -O1 too; all test executables 700 → 414.
+# → 100 with -O1 too; all test executables 700 → 414. They are also compiled as unity builds,
+# eight files to a translation unit, so that the code each file's headers instantiate is built
+# once per batch: the test objects 347 → 183 CPU s. A file's helpers in its anonymous namespace
+# therefore need names no other file of its executable uses; helpers several files share live
+# in headers (tests/support, simulation_support.hpp).
 function(srps_test name)
   cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -31,6 +35,7 @@ function(srps_test name)
     <numbers> <optional> <random> <sstream> <stdexcept> <string> <vector>)
   target_compile_options(${name} PRIVATE -O1
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   if(NOT ARG_COST)
     set(ARG_COST 0)
   endif()

@@ -2,6 +2,8 @@
 
 // Running the srps program as a user does, for the command-line tests.
 
+#include "tests/support/test_data.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,18 +14,14 @@
 
 namespace srps::test {
 
+// The source tree, whose data/ the commands' tests read.
+inline const std::string kSource = SRPS_SOURCE_DIR;
+
 struct ProcessResult {
   int exit_code = -1;
   bool signalled = false;
   std::string out, err;
 };
-
-inline std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // `srps ARGS` with stdout and stderr captured through files in `scratch`, run from `folder` when
 // one is given (relative paths in ARGS then start there), stopped after `timeout_s` seconds when

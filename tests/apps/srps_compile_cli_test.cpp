@@ -14,8 +14,8 @@ namespace srps {
 namespace {
 
 namespace fs = std::filesystem;
+using test::kSource;
 
-const std::string kSource = SRPS_SOURCE_DIR;
 const std::string kScene = kSource + "/data/scenes/table_block.yaml";
 
 // Pick the block with GRASPIN, carry it 200 mm to the left with GOIN HELD, put it down.

@@ -18,8 +18,7 @@ namespace srps {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kSource = SRPS_SOURCE_DIR;
+using test::kSource;
 
 nlohmann::json stage(const nlohmann::json& summary, const std::string& name) {
   for (const auto& s : summary["stages"])

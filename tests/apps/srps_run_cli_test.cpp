@@ -18,13 +18,12 @@ namespace srps {
 namespace {
 
 namespace fs = std::filesystem;
+using test::kSource;
 
 using Outcome = test::ProcessResult;
 
 std::string read(const fs::path& file) { return test::slurp(file); }
 Outcome run(const std::string& args, const fs::path& scratch) { return test::srps(args, scratch); }
-
-const std::string kSource = SRPS_SOURCE_DIR;
 
 TEST(SrpsRunCli, ThePickExampleRunsAndWritesATrace) {
   const fs::path scratch = test::scratchDir("srps_run_pick");

@@ -7,6 +7,8 @@
 #include "control/detail/printer.hpp"
 #include "control/parser.hpp"
 #include "modeling/robots/hand_description.hpp"
+#include "tests/support/degrees.hpp"
+#include "tests/support/test_data.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -28,7 +30,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using srps::test::kDeg;
 
 std::vector<Diagnostic> check(const std::string& text, const CheckContext& context = {}) {
   const ParseResult r = parseProgram(text, "c.srps");
@@ -51,13 +53,6 @@ std::vector<std::string> errors(const std::string& text, const CheckContext& con
   return formatted(only);
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // "P x y z roll pitch yaw" for a world pose, in the language's units, R = Rz Ry Rx.
 std::string poseText(const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d r = pose.linear();
@@ -71,7 +66,8 @@ std::string poseText(const Eigen::Isometry3d& pose) {
 }
 
 TEST(Checker, ExampleProgramIsClean) {
-  const std::string text = readFile(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
+  const std::string text =
+      srps::test::slurp(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
   ASSERT_FALSE(text.empty());
   EXPECT_THAT(formatted(check(text)), IsEmpty());
 }
@@ -430,7 +426,8 @@ TEST(Checker, RandomProgramsNeverThrow) {
 }
 
 TEST(Checker, TruncatedExampleProgramsNeverThrow) {
-  const std::string text = readFile(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
+  const std::string text =
+      srps::test::slurp(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
   ASSERT_FALSE(text.empty());
   for (std::size_t cut = 0; cut <= text.size(); cut += 7) {
     const ParseResult r = parseProgram(text.substr(0, cut), "cut.srps");

@@ -18,21 +18,15 @@
 namespace srps::control {
 namespace {
 
-std::string fileText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(ExampleProgram, PicksTheBottleAmongTheClutterAndStandsItUprightOnTheShelf) {
   const auto data = srps::test::sharedDataDir();
   SRPS_REQUIRE_DATA(data, "the shared data folder (ycb_meshes)");
   const std::filesystem::path scene_file = test::sourceDir() / "data/scenes/cluttered_table.yaml";
   const modeling::Scene scene = modeling::loadScene(scene_file);
   ASSERT_GE(scene.obstacles.size(), 10u);
-  const ParseResult source = parseProgram(
-      fileText(test::sourceDir() / "data/programs/pick_place_ycb.srps"), "pick_place_ycb.srps");
+  const ParseResult source =
+      parseProgram(srps::test::slurp(test::sourceDir() / "data/programs/pick_place_ycb.srps"),
+                   "pick_place_ycb.srps");
   ASSERT_TRUE(source.ok());
   EXPECT_TRUE(
       std::any_of(source.program.statements.begin(), source.program.statements.end(),

@@ -13,8 +13,6 @@
 namespace srps::control {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 class GraspinOnYcb : public ::testing::TestWithParam<test::YcbObject> {};
 
 TEST_P(GraspinOnYcb, HoldsLiftsAndKeepsTheObjectUpright) {
@@ -49,7 +47,7 @@ TEST_P(GraspinOnYcb, HoldsLiftsAndKeepsTheObjectUpright) {
     if (!step.held) continue;
     ++held_steps;
     const Eigen::Vector3d axis = step.objects[0].linear() * Eigen::Vector3d::UnitZ();
-    EXPECT_LE(std::acos(std::clamp(axis.z(), -1.0, 1.0)), 15.0 * kPi / 180.0)
+    EXPECT_LE(std::acos(std::clamp(axis.z(), -1.0, 1.0)), 15.0 * std::numbers::pi / 180.0)
         << "at t = " << step.time;
   }
   EXPECT_GT(held_steps, 0u);

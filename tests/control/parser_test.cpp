@@ -2,6 +2,8 @@
 // error at its exact file:line:col, all errors of a program in one pass, and no input that
 // makes it throw or crash.
 #include "control/parser.hpp"
+#include "tests/support/degrees.hpp"
+#include "tests/support/test_data.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,8 +18,8 @@
 namespace srps::control {
 namespace {
 
+using srps::test::kDeg;
 using ::testing::HasSubstr;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // The single statement of a one-line program, which must parse cleanly.
 template <class Command>
@@ -40,13 +42,6 @@ std::string error(const std::string& text) {
   EXPECT_EQ(r.diagnostics.size(), 1u) << text;
   EXPECT_TRUE(r.program.statements.empty()) << text;
   return r.diagnostics.empty() ? "" : formatDiagnostic(r.diagnostics[0]);
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 TEST(Parser, LoadJointsInRadians) {
@@ -325,7 +320,7 @@ TEST(Parser, ReservedWords) {
 
 TEST(Parser, ExampleProgramParses) {
   const std::string path = std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps";
-  const std::string text = readFile(path);
+  const std::string text = srps::test::slurp(path);
   ASSERT_FALSE(text.empty()) << path;
   const ParseResult r = parseProgram(text, "pick.srps");
   EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : formatDiagnostic(r.diagnostics[0]));
@@ -390,7 +385,8 @@ TEST(Parser, RandomTokenSoupNeverCrashes) {
 }
 
 TEST(Parser, TruncatedProgramsNeverCrash) {
-  const std::string text = readFile(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
+  const std::string text =
+      srps::test::slurp(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
   ASSERT_FALSE(text.empty());
   for (std::size_t cut = 0; cut <= text.size(); ++cut) {
     const std::string prefix = text.substr(0, cut);

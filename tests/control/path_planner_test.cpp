@@ -13,43 +13,16 @@
 namespace srps::control {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-modeling::PumaJoints ready() { return SimulationOptions{}.start; }
-
-// Palm 350 mm above the table top, over the block, facing down.
-Eigen::Isometry3d abovePose() {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(0.6, -0.15, 0.05);
-  pose.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
-  return pose;
-}
-
-modeling::PumaJoints aboveJoints(const modeling::RobotModel& robot) {
-  return palmPoseConfigurations(robot.arm(), abovePose(), ready()).front();
-}
-
-// A 120 mm cube where the wrist passes halfway along the straight joint motion from `ready` to
-// above the block, so that the direct GO collides and a path must go round it.
-modeling::Scene blockedScene(const modeling::RobotModel& robot) {
-  modeling::Scene scene = test::tableAndBlock();
-  const modeling::PumaJoints middle = 0.5 * (ready() + aboveJoints(robot));
-  modeling::Obstacle cube;
-  cube.name = "cube";
-  modeling::OrientedBox box;
-  box.world_T_box.translation() = robot.arm().chain().world_T_tool(middle).translation();
-  box.half_extents = Eigen::Vector3d::Constant(0.06);
-  cube.shape = box;
-  scene.obstacles.push_back(cube);
-  return scene;
-}
+using test::aboveBlock;
+using test::blockedScene;
+using test::ready;
 
 TEST(PathPlanner, GoesRoundAnObstacleTheDirectMotionHits) {
   const modeling::RobotModel robot = test::shippedRobot();
   const modeling::Scene scene = blockedScene(robot);
   Simulator simulator(scene, robot);
   const ArmWorld arm = simulator.armWorld();
-  const modeling::PumaJoints goal = aboveJoints(simulator.robot());
+  const modeling::PumaJoints goal = aboveBlock(simulator.robot());
   ASSERT_FALSE(armCollision(arm, ready()));
   ASSERT_FALSE(armCollision(arm, goal));
   const auto direct = test::fineCollision(arm, {ready(), goal});
@@ -71,7 +44,7 @@ TEST(PathPlanner, GoesRoundAnObstacleTheDirectMotionHits) {
 TEST(PathPlanner, TheSameSeedGivesTheSamePath) {
   const modeling::RobotModel robot = test::shippedRobot();
   Simulator simulator(blockedScene(robot), robot);
-  const modeling::PumaJoints goal = aboveJoints(simulator.robot());
+  const modeling::PumaJoints goal = aboveBlock(simulator.robot());
   PathPlanningOptions options;
   options.seed = 42;
   const PathPlanResult first = planArmPath(simulator.armWorld(), ready(), {goal}, options);
@@ -98,11 +71,11 @@ TEST(PathPlanner, NamesTheBodiesOfAStartOrGoalInCollision) {
   scene.obstacles.push_back(post);
   Simulator simulator(scene, robot);
   const PathPlanResult from_inside =
-      planArmPath(simulator.armWorld(), ready(), {aboveJoints(simulator.robot())});
+      planArmPath(simulator.armWorld(), ready(), {aboveBlock(simulator.robot())});
   EXPECT_EQ(from_inside.status, PathStatus::start_in_collision);
   EXPECT_NE(from_inside.message.find("post"), std::string::npos) << from_inside.message;
 
-  const modeling::PumaJoints elsewhere = aboveJoints(simulator.robot());
+  const modeling::PumaJoints elsewhere = aboveBlock(simulator.robot());
   const PathPlanResult into = planArmPath(simulator.armWorld(), elsewhere, {ready()});
   EXPECT_EQ(into.status, PathStatus::goal_in_collision);
   EXPECT_NE(into.message.find("post"), std::string::npos) << into.message;
@@ -112,7 +85,7 @@ TEST(PathPlanner, ProvesAnOpenMotionWithoutPlanning) {
   const modeling::RobotModel robot = test::shippedRobot();
   Simulator simulator(test::tableAndBlock(), robot);
   const PathPlanResult planned =
-      planArmPath(simulator.armWorld(), ready(), {aboveJoints(simulator.robot())});
+      planArmPath(simulator.armWorld(), ready(), {aboveBlock(simulator.robot())});
   ASSERT_EQ(planned.status, PathStatus::found);
   EXPECT_TRUE(planned.statistics.direct);
   EXPECT_EQ(planned.waypoints.size(), 2u);
@@ -125,7 +98,7 @@ TEST(MotionCertifier, AWaistSwingIsProvenOnlyWhenThePlateIsOutOfReach) {
   const modeling::RobotModel robot = test::shippedRobot();
   const modeling::PumaJoints from = ready();
   modeling::PumaJoints to = from;
-  to[0] = kPi / 2;
+  to[0] = std::numbers::pi / 2;
   // The forearm stands upright at the shoulder offset from the joint-1 axis and swings on a
   // circle about it: the plate stands radially across that circle halfway, thin along it, at the
   // forearm's height.

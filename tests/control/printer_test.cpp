@@ -4,6 +4,7 @@
 #include "control/detail/printer.hpp"
 
 #include "control/parser.hpp"
+#include "tests/support/test_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,13 +19,6 @@
 
 namespace srps::control {
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::uint64_t bits(double value) {
   std::uint64_t b;
@@ -107,7 +101,8 @@ TEST(Printer, RadiansSurviveTheTripThroughDegrees) {
 }
 
 TEST(Printer, ExampleProgramRoundTrips) {
-  const std::string text = readFile(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
+  const std::string text =
+      srps::test::slurp(std::string(SRPS_SOURCE_DIR) + "/data/programs/pick.srps");
   ASSERT_FALSE(text.empty());
   const ParseResult first = parseProgram(text, "pick.srps");
   ASSERT_TRUE(first.ok());

@@ -15,9 +15,9 @@
 namespace srps::control {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-modeling::PumaJoints ready() { return SimulationOptions{}.start; }
+using test::aboveBlock;
+using test::blockedScene;
+using test::ready;
 
 Program parsed(const std::string& text) {
   ParseResult result = parseProgram(text, "goin.srps");
@@ -25,14 +25,6 @@ Program parsed(const std::string& text) {
                                    ? ""
                                    : formatDiagnostic(result.diagnostics.front()));
   return result.program;
-}
-
-// The arm with its palm 350 mm above the block, facing down (the IK solution nearest `ready`).
-modeling::PumaJoints aboveBlock(const modeling::RobotModel& robot) {
-  Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
-  above.translation() = Eigen::Vector3d(0.6, -0.15, 0.05);
-  above.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
-  return palmPoseConfigurations(robot.arm(), above, ready()).front();
 }
 
 modeling::Obstacle cubeAt(const std::string& name, const Eigen::Vector3d& centre, double half) {
@@ -43,16 +35,6 @@ modeling::Obstacle cubeAt(const std::string& name, const Eigen::Vector3d& centre
   box.half_extents = Eigen::Vector3d::Constant(half);
   cube.shape = box;
   return cube;
-}
-
-// The block scene with a 120 mm cube where the wrist passes halfway along the straight motion from
-// `ready` to aboveBlock.
-modeling::Scene blockedScene(const modeling::RobotModel& robot) {
-  modeling::Scene scene = test::tableAndBlock();
-  const modeling::PumaJoints goal = aboveBlock(robot);
-  scene.obstacles.push_back(
-      cubeAt("cube", robot.arm().chain().world_T_tool(0.5 * (ready() + goal)).translation(), 0.06));
-  return scene;
 }
 
 CheckContext contextFor(const modeling::Scene& scene, const modeling::RobotModel& robot) {
@@ -71,7 +53,7 @@ CheckContext contextFor(const modeling::Scene& scene, const modeling::RobotModel
 std::string detourProgram(const modeling::RobotModel& robot) {
   std::string text = "LOAD above = J";
   const modeling::PumaJoints q = aboveBlock(robot);
-  for (int i = 0; i < 6; ++i) text += " " + std::to_string(q[i] * 180.0 / kPi);
+  for (int i = 0; i < 6; ++i) text += " " + std::to_string(q[i] * 180.0 / std::numbers::pi);
   return text + "\nFRAME block = OBJECT block\nGOIN above\nUNFRAME block\nGOIN J 0 90 -90 0 0 0\n";
 }
 

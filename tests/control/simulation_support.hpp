@@ -2,16 +2,19 @@
 
 // Scenes and robots shared by the simulation tests: the shipped PUMA 560 and hand, a table and
 // a block built in code so that every number the tests rely on is visible here.
+#include "control/detail/goin_expansion.hpp"
 #include "control/interpreter.hpp"
 #include "control/parser.hpp"
 #include "control/simulator.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
+#include "modeling/geometry/roll_pitch_yaw.hpp"
 #include "modeling/robots/hand_description.hpp"
 #include "modeling/robots/robot_description.hpp"
 #include "modeling/robots/robot_model.hpp"
 #include "modeling/world/scene.hpp"
 
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 namespace srps::control::test {
@@ -51,6 +54,33 @@ inline modeling::Scene tableAndBlock() {
   block.damping = 0.0;
   block.touchable.assign(block.mesh.triangleCount(), true);
   scene.objects.push_back(block);
+  return scene;
+}
+
+// The arm's start configuration in the simulator.
+inline modeling::PumaJoints ready() { return SimulationOptions{}.start; }
+
+// The arm with its palm 350 mm above tableAndBlock's block, facing down (the IK solution
+// nearest `ready`).
+inline modeling::PumaJoints aboveBlock(const modeling::RobotModel& robot) {
+  Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
+  above.translation() = Eigen::Vector3d(0.6, -0.15, 0.05);
+  above.linear() = modeling::rotationFromRpy(std::numbers::pi, 0.0, 0.0);
+  return palmPoseConfigurations(robot.arm(), above, ready()).front();
+}
+
+// tableAndBlock with a 120 mm cube where the wrist passes halfway along the straight joint motion
+// from `ready` to aboveBlock, so that the direct GO collides and a path must go round it.
+inline modeling::Scene blockedScene(const modeling::RobotModel& robot) {
+  modeling::Scene scene = tableAndBlock();
+  modeling::Obstacle cube;
+  cube.name = "cube";
+  modeling::OrientedBox box;
+  box.world_T_box.translation() =
+      robot.arm().chain().world_T_tool(0.5 * (ready() + aboveBlock(robot))).translation();
+  box.half_extents = Eigen::Vector3d::Constant(0.06);
+  cube.shape = box;
+  scene.obstacles.push_back(cube);
   return scene;
 }
 

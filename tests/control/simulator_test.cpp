@@ -5,6 +5,7 @@
 #include "modeling/geometry/mesh_topology.hpp"
 #include "modeling/world/robot_collision.hpp"
 #include "modeling/world/scene_description.hpp"
+#include "tests/support/test_data.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 namespace srps::control {
@@ -22,13 +24,11 @@ using test::kApproach;
 using test::runText;
 using ::testing::HasSubstr;
 
-constexpr double kPi = 3.14159265358979323846;
-
 // The palm of `GO P 600 -150 0 180 0 0`: at (0.6, −0.15, 0) m, facing down.
 Eigen::Isometry3d palmDown() {
   Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
   world_T_palm.translation() = Eigen::Vector3d(0.6, -0.15, 0.0);
-  world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  world_T_palm.linear() = modeling::rotationFromRpy(std::numbers::pi, 0.0, 0.0);
   return world_T_palm;
 }
 
@@ -215,12 +215,12 @@ TEST(Simulator, ASegmentOutsideTouchIsAnError) {
   const RunResult ok = runText("GO P 600 -150 0 180 0 0\nGRASP tripod TOUCH F1.1 F2.3\n", allowed);
   ASSERT_TRUE(ok.ok()) << formatRunError(*ok.error);
   const modeling::FingerJoints f1 = allowed.hand().fingers[0];
-  EXPECT_LT(f1[1], 40.0 * kPi / 180.0 - 1e-3);  // stopped short of the posture
+  EXPECT_LT(f1[1], 40.0 * std::numbers::pi / 180.0 - 1e-3);  // stopped short of the posture
   // The joints beyond went on past where the phalanx's stop found them (all joints move in
   // proportion, 30/40 of the proximal one), until the fingertips met below the palm.
   EXPECT_GT(f1[2], 30.0 / 40.0 * f1[1] + 0.1);
   EXPECT_EQ(f1[2], f1[3]);
-  EXPECT_LE(f1[2], 30.0 * kPi / 180.0 + 1e-9);
+  EXPECT_LE(f1[2], 30.0 * std::numbers::pi / 180.0 + 1e-9);
   ASSERT_FALSE(allowed.contacts().empty());
   EXPECT_EQ(allowed.contacts().front().segment, "F1.1");
 }
@@ -246,7 +246,7 @@ TEST(Simulator, MovingThroughAnObstacleStopsAtItsLineWithTheCollision) {
   EXPECT_THAT(result.error->message, HasSubstr(" and wall at J "));
   // The arm stopped short of the wall.
   EXPECT_GT(sim.arm()[0], 0.0);
-  EXPECT_LT(sim.arm()[0], 0.5 * kPi);
+  EXPECT_LT(sim.arm()[0], 0.5 * std::numbers::pi);
 }
 
 // A thin plate that a fixed joint-space resolution steps over. The waist turns 30 deg with the
@@ -260,13 +260,13 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   const modeling::Puma560& arm = robot.arm();
   Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
   world_T_palm.translation() = Eigen::Vector3d(0.7, -0.15, -0.05);
-  world_T_palm.linear() = modeling::rotationFromRpy(kPi, 0.0, 0.0);
+  world_T_palm.linear() = modeling::rotationFromRpy(std::numbers::pi, 0.0, 0.0);
   const auto start =
       arm.nearestSolution(arm.flangePoseFor(world_T_palm), SimulationOptions{}.start);
   ASSERT_TRUE(start.solution);
   const modeling::PumaJoints qa = start.solution->q;
   modeling::PumaJoints qb = qa;
-  qb[0] += 30.0 * kPi / 180.0;
+  qb[0] += 30.0 * std::numbers::pi / 180.0;
   const modeling::HandConfiguration open = robot.hand().openConfiguration();
 
   // Fingertip positions at qa: the lowest one and its radius from the waist axis.
@@ -326,9 +326,12 @@ TEST(Simulator, AFiveMillimetrePlateBetweenCoarseJointStepsIsStillCaught) {
   char program[512];
   std::snprintf(program, sizeof program,
                 "GO J %.9f %.9f %.9f %.9f %.9f %.9f\nGO J %.9f %.9f %.9f %.9f %.9f %.9f\n",
-                qa[0] * 180 / kPi, qa[1] * 180 / kPi, qa[2] * 180 / kPi, qa[3] * 180 / kPi,
-                qa[4] * 180 / kPi, qa[5] * 180 / kPi, qb[0] * 180 / kPi, qb[1] * 180 / kPi,
-                qb[2] * 180 / kPi, qb[3] * 180 / kPi, qb[4] * 180 / kPi, qb[5] * 180 / kPi);
+                qa[0] * 180 / std::numbers::pi, qa[1] * 180 / std::numbers::pi,
+                qa[2] * 180 / std::numbers::pi, qa[3] * 180 / std::numbers::pi,
+                qa[4] * 180 / std::numbers::pi, qa[5] * 180 / std::numbers::pi,
+                qb[0] * 180 / std::numbers::pi, qb[1] * 180 / std::numbers::pi,
+                qb[2] * 180 / std::numbers::pi, qb[3] * 180 / std::numbers::pi,
+                qb[4] * 180 / std::numbers::pi, qb[5] * 180 / std::numbers::pi);
   const RunResult result = runText(program, sim);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error->location.line, 2);
@@ -355,10 +358,8 @@ TEST(Simulator, TheExampleProgramRunsOnTheExampleSceneAndTheTraceIsDeterministic
     const modeling::Scene scene =
         modeling::loadScene(test::sourceDir() / "data/scenes/table_block.yaml");
     auto sim = std::make_unique<Simulator>(scene, test::shippedRobot());
-    std::ifstream in(test::sourceDir() / "data/programs/pick.srps");
-    std::stringstream text;
-    text << in.rdbuf();
-    const ParseResult parsed = parseProgram(text.str(), "pick.srps");
+    const ParseResult parsed =
+        parseProgram(srps::test::slurp(test::sourceDir() / "data/programs/pick.srps"), "pick.srps");
     EXPECT_TRUE(parsed.ok());
     const RunResult result = runProgram(parsed.program, *sim);
     EXPECT_TRUE(result.ok()) << formatRunError(*result.error);
@@ -397,15 +398,17 @@ TEST(Simulator, GosStopsWhereTheLineLeavesTheWorkspaceOrPassesASingularity) {
   // From θ5 = +20 deg to the pose of θ5 = −20 deg (the rest alike): the line's wrist passes θ5 = 0.
   Simulator wrist(test::tableAndBlock(), test::shippedRobot());
   const modeling::PumaJoints q =
-      (modeling::PumaJoints() << 0.3, 0.6, -2.6, 0.4, -20.0 * kPi / 180.0, 0.2).finished();
+      (modeling::PumaJoints() << 0.3, 0.6, -2.6, 0.4, -20.0 * std::numbers::pi / 180.0, 0.2)
+          .finished();
   const Eigen::Isometry3d goal = wrist.robot().world_T_palm(q);
-  const Eigen::Vector3d rpy = modeling::rpyFromRotation(goal.linear()) * 180.0 / kPi;
+  const Eigen::Vector3d rpy = modeling::rpyFromRotation(goal.linear()) * 180.0 / std::numbers::pi;
   char program[256];
   std::snprintf(program, sizeof program,
                 "GO J %.6f 34.3774677 -148.9690267 22.9183118 20 11.4591559\nGOS P %.6f %.6f %.6f "
                 "%.9f %.9f %.9f\n",
-                0.3 * 180 / kPi, goal.translation().x() * 1e3, goal.translation().y() * 1e3,
-                goal.translation().z() * 1e3, rpy.x(), rpy.y(), rpy.z());
+                0.3 * 180 / std::numbers::pi, goal.translation().x() * 1e3,
+                goal.translation().y() * 1e3, goal.translation().z() * 1e3, rpy.x(), rpy.y(),
+                rpy.z());
   const RunResult through = runText(program, wrist);
   ASSERT_FALSE(through.ok());
   EXPECT_EQ(through.error->location.line, 2);
@@ -432,7 +435,7 @@ modeling::Mesh cylinderAlongY(double radius, double length) {
   constexpr int kSides = 64;
   for (const double y : {-0.5 * length, 0.5 * length})
     for (int k = 0; k < kSides; ++k) {
-      const double a = 2.0 * kPi * k / kSides;
+      const double a = 2.0 * std::numbers::pi * k / kSides;
       mesh.vertices.emplace_back(radius * std::cos(a), y, radius * std::sin(a));
     }
   mesh.vertices.emplace_back(0.0, -0.5 * length, 0.0);
@@ -459,7 +462,7 @@ TEST(Simulator, APowerGraspIsHeldByWhatTouchesNotByTheFingertipsAlone) {
   can.name = "can";
   can.mesh = cylinderAlongY(0.035, 0.2);
   can.world_T_object = world_T_palm * Eigen::Translation3d(0.0, 0.0, 0.12) *
-                       Eigen::AngleAxisd(0.5 * kPi, Eigen::Vector3d::UnitX());
+                       Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitX());
   can.touchable.assign(can.mesh.triangleCount(), true);
   can.mass = 2.0;
   can.mu = 0.5;
@@ -515,7 +518,7 @@ TEST(Simulator, ClosingFingersStopAtEachOther) {
   const RunResult result = runText("GO P 600 -150 200 180 0 0\nGRIP\n", sim);
   ASSERT_TRUE(result.ok()) << formatRunError(*result.error);
   for (std::size_t f = 0; f < 3; ++f)
-    EXPECT_LT(sim.hand().fingers[f][3], 0.5 * kPi - 0.1) << "finger " << f;
+    EXPECT_LT(sim.hand().fingers[f][3], 0.5 * std::numbers::pi - 0.1) << "finger " << f;
   // The hand as it stands passes the arm's own collision check.
   const RunResult next = runText("GO P 600 -150 250 180 0 0\n", sim);
   EXPECT_TRUE(next.ok()) << formatRunError(*next.error);

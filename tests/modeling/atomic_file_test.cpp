@@ -14,12 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using srps::test::slurp;
 
 TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
   const fs::path dir = test::scratchDir("atomic");

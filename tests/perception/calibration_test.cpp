@@ -329,7 +329,7 @@ TEST(Calibration, ExtrinsicsFromASyntheticImage) {
   fs::remove_all(scratch);
 }
 
-std::string errorOf(const std::function<void()>& f) {
+std::string calibrationErrorOf(const std::function<void()>& f) {
   return srps::test::thrownMessage<CalibrationError>(f);
 }
 
@@ -337,7 +337,7 @@ TEST(Calibration, BadInputsNameTheFile) {
   const fs::path scratch = test::scratchDir("calibration_bad_inputs");
   CalibrationBoard board;
   const fs::path missing = scratch / "missing.png";
-  std::string message = errorOf([&] { calibrateIntrinsics({missing}, board); });
+  std::string message = calibrationErrorOf([&] { calibrateIntrinsics({missing}, board); });
   EXPECT_NE(message.find(missing.string()), std::string::npos) << message;
   EXPECT_NE(message.find("not found"), std::string::npos) << message;
 
@@ -349,7 +349,7 @@ TEST(Calibration, BadInputsNameTheFile) {
   cv::RNG(3).fill(random, cv::RNG::UNIFORM, 0, 255);
   cv::imwrite(noise.string(), random);
   std::ofstream(text) << "not an image\n";
-  message = errorOf([&] { calibrateIntrinsics({blank, noise, text}, board); });
+  message = calibrationErrorOf([&] { calibrateIntrinsics({blank, noise, text}, board); });
   EXPECT_NE(message.find("no 9x6 chessboard"), std::string::npos) << message;
   EXPECT_NE(message.find(blank.string() + ": board not found"), std::string::npos) << message;
   EXPECT_NE(message.find(noise.string() + ": board not found"), std::string::npos) << message;
@@ -358,47 +358,52 @@ TEST(Calibration, BadInputsNameTheFile) {
   // Nonsense boards are refused before any image is read.
   CalibrationBoard tiny;
   tiny.columns = 1;
-  EXPECT_NE(errorOf([&] { calibrateIntrinsics({blank}, tiny); }).find("at least 2x2"),
+  EXPECT_NE(calibrationErrorOf([&] { calibrateIntrinsics({blank}, tiny); }).find("at least 2x2"),
             std::string::npos);
   CalibrationBoard flat;
   flat.square = 0;
-  EXPECT_NE(errorOf([&] { validateBoard(flat); }).find("square size"), std::string::npos);
+  EXPECT_NE(calibrationErrorOf([&] { validateBoard(flat); }).find("square size"),
+            std::string::npos);
   CalibrationBoard charuco;
   charuco.type = BoardType::charuco;
   charuco.marker = 0.03;  // larger than the 25 mm square
-  EXPECT_NE(errorOf([&] { validateBoard(charuco); }).find("marker size"), std::string::npos);
+  EXPECT_NE(calibrationErrorOf([&] { validateBoard(charuco); }).find("marker size"),
+            std::string::npos);
   charuco.marker = 0.02;
   charuco.dictionary = "5X5_7";
-  EXPECT_NE(errorOf([&] { validateBoard(charuco); }).find("unknown ArUco dictionary '5X5_7'"),
-            std::string::npos);
+  EXPECT_NE(
+      calibrationErrorOf([&] { validateBoard(charuco); }).find("unknown ArUco dictionary '5X5_7'"),
+      std::string::npos);
   charuco.dictionary = "4x4_50";
   charuco.columns = 12;
   charuco.rows = 12;  // 72 markers, the dictionary has 50
-  EXPECT_NE(errorOf([&] { validateBoard(charuco); }).find("has 50 markers"), std::string::npos);
+  EXPECT_NE(calibrationErrorOf([&] { validateBoard(charuco); }).find("has 50 markers"),
+            std::string::npos);
 
   EXPECT_EQ(parseBoardSize("9x6"), std::make_pair(9, 6));
-  EXPECT_NE(errorOf([] { parseBoardSize("9*6"); }).find("'9*6'"), std::string::npos);
-  EXPECT_NE(errorOf([] { parseBoardSize("x6"); }).find("COLUMNSxROWS"), std::string::npos);
+  EXPECT_NE(calibrationErrorOf([] { parseBoardSize("9*6"); }).find("'9*6'"), std::string::npos);
+  EXPECT_NE(calibrationErrorOf([] { parseBoardSize("x6"); }).find("COLUMNSxROWS"),
+            std::string::npos);
 
   // Extrinsics: an image without the board is named.
   Camera camera;
   camera.K << 150, 0, 80, 0, 150, 60, 0, 0, 1;
   camera.width = 160;
   camera.height = 120;
-  message =
-      errorOf([&] { calibrateExtrinsics(camera, blank, board, Eigen::Isometry3d::Identity()); });
+  message = calibrationErrorOf(
+      [&] { calibrateExtrinsics(camera, blank, board, Eigen::Isometry3d::Identity()); });
   EXPECT_NE(message.find(blank.string() + ": board not found"), std::string::npos) << message;
   BoardDetection three;
   three.ids = {0, 1, 2};
   three.image_points.assign(3, Eigen::Vector2d(1, 1));
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(calibrationErrorOf([&] {
               calibrateExtrinsics(camera, three, board, Eigen::Isometry3d::Identity());
             }).find("at least 4"),
             std::string::npos);
   BoardDetection out_of_range;
   out_of_range.ids = {0, 1, 2, 54};
   out_of_range.image_points.assign(4, Eigen::Vector2d(1, 1));
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(calibrationErrorOf([&] {
               calibrateExtrinsics(camera, out_of_range, board, Eigen::Isometry3d::Identity());
             }).find("corner id 54"),
             std::string::npos);
@@ -412,7 +417,7 @@ TEST(Calibration, WrongBoardSizeOnTheSampleIsRejectedPerFile) {
   wrong.rows = 5;
   std::vector<fs::path> images = sampleImages();
   images.resize(4);
-  const std::string message = errorOf([&] { calibrateIntrinsics(images, wrong); });
+  const std::string message = calibrationErrorOf([&] { calibrateIntrinsics(images, wrong); });
   EXPECT_NE(message.find("no 7x5 chessboard"), std::string::npos) << message;
   for (const auto& image : images)
     EXPECT_NE(message.find(image.string() + ": board not found"), std::string::npos) << message;

@@ -163,7 +163,7 @@ TEST(Camera, DecompositionRefusesSingularAndNonFiniteMatrices) {
   EXPECT_THROW(decomposeProjection(P), CameraError);
 }
 
-std::string errorOf(const std::function<void()>& f) {
+std::string cameraErrorOf(const std::function<void()>& f) {
   return srps::test::thrownMessage<CameraError>(f);
 }
 
@@ -175,15 +175,16 @@ TEST(Camera, InconsistentCamerasAreRefusedWithTheReason) {
 
   Eigen::Matrix3d scaled = I;
   scaled(0, 0) = 1.001;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(K, scaled, t, 640, 480); }).find("R is not a rotation"),
-            std::string::npos);
+  EXPECT_NE(
+      cameraErrorOf([&] { cameraFromKRt(K, scaled, t, 640, 480); }).find("R is not a rotation"),
+      std::string::npos);
   const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
-  EXPECT_NE(errorOf([&] { cameraFromKRt(K, reflection, t, 640, 480); }).find("det R = -1"),
+  EXPECT_NE(cameraErrorOf([&] { cameraFromKRt(K, reflection, t, 640, 480); }).find("det R = -1"),
             std::string::npos);
 
   Eigen::Matrix3d skewed = K;
   skewed(0, 1) = 0.5;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(skewed, I, t, 640, 480); }).find("skew"),
+  EXPECT_NE(cameraErrorOf([&] { cameraFromKRt(skewed, I, t, 640, 480); }).find("skew"),
             std::string::npos);
   CameraCheck allow;
   allow.allow_skew = true;
@@ -191,21 +192,23 @@ TEST(Camera, InconsistentCamerasAreRefusedWithTheReason) {
 
   Eigen::Matrix3d negative = K;
   negative(1, 1) = -810;
-  EXPECT_NE(
-      errorOf([&] { cameraFromKRt(negative, I, t, 640, 480); }).find("non-positive focal length"),
-      std::string::npos);
+  EXPECT_NE(cameraErrorOf([&] {
+              cameraFromKRt(negative, I, t, 640, 480);
+            }).find("non-positive focal length"),
+            std::string::npos);
   Eigen::Matrix3d nan = K;
   nan(0, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(errorOf([&] { cameraFromKRt(nan, I, t, 640, 480); }).find("non-finite"),
+  EXPECT_NE(cameraErrorOf([&] { cameraFromKRt(nan, I, t, 640, 480); }).find("non-finite"),
             std::string::npos);
   Eigen::Matrix3d unnormalised = 2 * K;
-  EXPECT_NE(errorOf([&] { cameraFromKRt(unnormalised, I, t, 640, 480); }).find("K(2,2)"),
+  EXPECT_NE(cameraErrorOf([&] { cameraFromKRt(unnormalised, I, t, 640, 480); }).find("K(2,2)"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { cameraFromKRt(K, I, t, 0, 480); }).find("image size"), std::string::npos);
+  EXPECT_NE(cameraErrorOf([&] { cameraFromKRt(K, I, t, 0, 480); }).find("image size"),
+            std::string::npos);
 
   Camera camera = cameraFromKRt(K, I, t, 640, 480);
   camera.distortion[1] = std::numeric_limits<double>::infinity();
-  EXPECT_NE(errorOf([&] { validateCamera(camera); }).find("distortion"), std::string::npos);
+  EXPECT_NE(cameraErrorOf([&] { validateCamera(camera); }).find("distortion"), std::string::npos);
 }
 
 TEST(CameraYaml, RoundTripKeepsEveryNumberAndIsReadableByOpenCv) {

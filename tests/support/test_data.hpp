@@ -19,6 +19,9 @@ std::optional<std::filesystem::path> sharedDataDir();
 // A fresh empty temporary folder for one test.
 std::filesystem::path scratchDir(const std::string& name);
 
+// The whole content of `file`, byte for byte; empty when it cannot be read.
+std::string slurp(const std::filesystem::path& file);
+
 }  // namespace srps::test
 
 // Skip the current test with a clear message when an optional data folder is missing.

@@ -21,7 +21,7 @@ using test::equatorGrasp;
 
 // Contacts at random points of the unit sphere, pushing towards its centre, with μ in [0.3, 1]
 // and the centre of mass somewhat off the centre.
-Grasp randomGrasp(std::mt19937& random, int contacts) {
+Grasp randomGraspOf(std::mt19937& random, int contacts) {
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> mu(0.3, 1.0), offset(-0.2, 0.2);
   Grasp grasp;
@@ -133,7 +133,7 @@ TEST(EpsilonBracket, ContainsTheTrueConeEpsilonOnRandomGrasps) {
   std::mt19937 random(20240607);
   int closures = 0;
   for (int t = 0; t < 8; ++t) {
-    const Grasp grasp = randomGrasp(random, t % 2 == 0 ? 3 : 4);
+    const Grasp grasp = randomGraspOf(random, t % 2 == 0 ? 3 : 4);
     const ExactConeResult exact = exactConeEpsilon(grasp, WrenchSpaceKind::l1, 1e-6);
     ASSERT_TRUE(exact.status == ExactConeStatus::converged ||
                 exact.status == ExactConeStatus::no_force_closure)
@@ -167,7 +167,7 @@ TEST(EpsilonBracket, ContainsTheTrueConeEpsilonOnRandomGraspsLinf) {
   std::mt19937 random(7);
   int closures = 0, decided = 0;
   for (int t = 0; t < 6; ++t) {
-    const Grasp grasp = randomGrasp(random, 3);
+    const Grasp grasp = randomGraspOf(random, 3);
     const ExactConeResult exact = exactConeEpsilon(grasp, WrenchSpaceKind::linf, 1e-2);
     ASSERT_TRUE(exact.status == ExactConeStatus::converged ||
                 exact.status == ExactConeStatus::no_force_closure)

@@ -19,14 +19,12 @@
 namespace srps::grasping {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Three contacts at 120° on a circle of radius r about the z axis, normals towards the axis
 // tilted by `tilt` (rad) up out of the plane.
 std::vector<Contact> ringContacts(double r, double tilt, double mu) {
   std::vector<Contact> contacts;
   for (int i = 0; i < 3; ++i) {
-    const double a = 2.0 * kPi * i / 3.0;
+    const double a = 2.0 * std::numbers::pi * i / 3.0;
     const Eigen::Vector3d p(r * std::cos(a), r * std::sin(a), 0.0);
     const Eigen::Vector3d n =
         (std::cos(tilt) * -p.normalized() + std::sin(tilt) * Eigen::Vector3d::UnitZ()).normalized();
@@ -49,7 +47,7 @@ TEST(ForceClosureCertificate, ThreePushesToTheCentreOfARingHaveTheInscribedPyram
   ASSERT_TRUE(certificate);
   // Each force is a third of the total along its normal; the inscribed pyramid's faces lie at
   // atan(μ cos(π/m)) from its axis.
-  const double c = mu * std::cos(kPi / 8.0);
+  const double c = mu * std::cos(std::numbers::pi / 8.0);
   EXPECT_NEAR(certificate->margin, (1.0 / 3.0) * c / std::sqrt(1.0 + c * c), 1e-12);
   for (const Eigen::Vector3d& f : certificate->forces) EXPECT_NEAR(f.norm(), 1.0 / 3.0, 1e-12);
   EXPECT_TRUE(evaluatedForceClosure(ringContacts(0.04, 0.0, mu), Eigen::Vector3d::Zero()));
@@ -57,13 +55,13 @@ TEST(ForceClosureCertificate, ThreePushesToTheCentreOfARingHaveTheInscribedPyram
 
 TEST(ForceClosureCertificate, NormalsTiltedBeyondTheConesCannotBalanceAndAreNotCertified) {
   // Every cone points 25° upwards with a half-angle of atan 0.3 = 16.7°: all forces push up.
-  const std::vector<Contact> contacts = ringContacts(0.04, 25.0 * kPi / 180.0, 0.3);
+  const std::vector<Contact> contacts = ringContacts(0.04, 25.0 * std::numbers::pi / 180.0, 0.3);
   EXPECT_FALSE(certifyStarForceClosure(contacts, Eigen::Vector3d::Zero(), 8));
   EXPECT_FALSE(certifyForceClosure(
       contacts, {contacts[0].normal, contacts[1].normal, contacts[2].normal}, 8));
   EXPECT_FALSE(evaluatedForceClosure(contacts, Eigen::Vector3d::Zero()));
   // At 15° the cones still hold the forces of the plane.
-  EXPECT_TRUE(certifyStarForceClosure(ringContacts(0.04, 15.0 * kPi / 180.0, 0.3),
+  EXPECT_TRUE(certifyStarForceClosure(ringContacts(0.04, 15.0 * std::numbers::pi / 180.0, 0.3),
                                       Eigen::Vector3d::Zero(), 8));
 }
 
@@ -133,8 +131,9 @@ void checkStarsOf(const modeling::Mesh& mesh, const std::string& name) {
   std::mt19937_64 random(3);
   int stars = 0, closed = 0, certified = 0;
   for (int start = 0; start < 400 && stars < 60; ++start) {
-    const auto begun = search.startAtFace(
-        face(random), 2.0 * kPi * std::uniform_real_distribution<double>(0, 1)(random));
+    const auto begun =
+        search.startAtFace(face(random), 2.0 * std::numbers::pi *
+                                             std::uniform_real_distribution<double>(0, 1)(random));
     if (!begun) continue;
     const auto found = search.anneal(*begun, random);
     if (!found) continue;

@@ -16,7 +16,7 @@ namespace {
 
 // Random grasps of every kind a planner or a hand-written file can produce, degenerate ones
 // included.
-Grasp randomGrasp(std::mt19937& rng, int kind) {
+Grasp randomGraspOfKind(std::mt19937& rng, int kind) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), mu(0.0, 1.2);
   std::normal_distribution<double> g;
   auto unit = [&]() { return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized(); };
@@ -63,7 +63,7 @@ TEST(GraspEvaluator, AutomaticEqualsOneCallOnTenThousandGraspsOfEveryKind) {
   std::mt19937 rng(2026);
   int force_closure = 0;
   for (int i = 0; i < 10000; ++i) {
-    Grasp grasp = randomGrasp(rng, i % 8);
+    Grasp grasp = randomGraspOfKind(rng, i % 8);
     // The one-call reference costs 0.1 ms at m = 4, 1.2 ms at m = 8 and, for L∞ ((m+1)^k sums),
     // 5 ms at m = 3: a mix that keeps the battery to seconds.
     const bool linf = i % 20 == 0;
@@ -82,7 +82,7 @@ TEST(GraspEvaluator, AutomaticEqualsOneCallOnTenThousandGraspsOfEveryKind) {
 TEST(GraspEvaluator, HullMeasuresComeWithTheSameEpsilon) {
   std::mt19937 rng(7);
   for (int i = 0; i < 50; ++i) {
-    const Grasp grasp = randomGrasp(rng, 0);
+    const Grasp grasp = randomGraspOfKind(rng, 0);
     const GraspQuality full = evaluateGrasp(grasp, {8, WrenchSpaceKind::l1, true});
     const GraspQuality quick = evaluateGrasp(grasp, {8, WrenchSpaceKind::l1, false});
     expectSame(quick, full, "grasp " + std::to_string(i));

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 class GraspFile : public ::testing::Test {
  protected:
-  void SetUp() override { dir_ = test::scratchDir("grasp-file"); }
+  void SetUp() override { dir_ = srps::test::scratchDir("grasp-file"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;

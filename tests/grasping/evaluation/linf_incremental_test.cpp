@@ -31,9 +31,9 @@ Primitive primitiveOf(const Grasp& grasp, int m) {
 }
 
 // The grasps the comparison runs over, all from one fixed seed.
-class GraspSource {
+class RandomGrasps {
  public:
-  explicit GraspSource(unsigned seed) : rng_(seed) {}
+  explicit RandomGrasps(unsigned seed) : rng_(seed) {}
 
   Eigen::Vector3d unitVector() {
     Eigen::Vector3d v;
@@ -162,7 +162,7 @@ TEST(LinfIncremental, MatchesTheOneCallHullOnTwoThousandRandomGrasps) {
   // cases, each of which costs the reference about 100 ms.
   const Batch batches[] = {{3, 3, 1150}, {3, 4, 200}, {3, 6, 20}, {3, 8, 5},  {2, 3, 220},
                            {2, 4, 180},  {2, 6, 120}, {2, 8, 80}, {4, 3, 30}, {4, 4, 6}};
-  GraspSource source(20240611u);
+  RandomGrasps source(20240611u);
   Tally tally;
   for (const Batch& batch : batches)
     for (int i = 0; i < batch.count; ++i) {
@@ -177,7 +177,7 @@ TEST(LinfIncremental, MatchesTheOneCallHullOnTwoThousandRandomGrasps) {
 }
 
 TEST(LinfIncremental, MatchesTheOneCallHullOnForceClosureSphereGrasps) {
-  GraspSource source(77u);
+  RandomGrasps source(77u);
   Tally tally;
   for (int i = 0; i < 100; ++i) {
     const int m = i % 3 == 0 ? 4 : 3;
@@ -265,7 +265,7 @@ TEST(LinfIncremental, UsesFewSumsAtEightEdges) {
 TEST(LinfIncremental, LinfEpsilonIsAtLeastTheL1Epsilon) {
   // Every primitive wrench alone is one of the sums, so the L1 space of eq. (7) lies inside the
   // L∞ space of eq. (8).
-  GraspSource source(5u);
+  RandomGrasps source(5u);
   int force_closure = 0;
   for (int i = 0; i < 300; ++i) {
     const int contacts = i % 4 == 0 ? 4 : 3;
@@ -302,7 +302,7 @@ TEST(LinfIncremental, EquatorEpsilonGrowsWithFriction) {
 }
 
 TEST(LinfIncremental, StaysBelowEverySupportingHyperplane) {
-  GraspSource source(11u);
+  RandomGrasps source(11u);
   for (int i = 0; i < 100; ++i) {
     const Primitive primitive = primitiveOf(source.onSphere(3 + i % 3), 3 + i % 6);
     const auto result = linfIncrementalEpsilon(primitive);
@@ -318,7 +318,7 @@ TEST(LinfIncremental, StaysBelowEverySupportingHyperplane) {
 
 TEST(LinfIncremental, HandlesMoreContactsThanTheOneCallHullCan) {
   // Eight contacts at m = 8 make 9⁸ ≈ 43 million sums, past what the one-call hull enumerates.
-  GraspSource source(3u);
+  RandomGrasps source(3u);
   Grasp grasp = source.onSphere(8);
   for (Contact& c : grasp.contacts) c.mu = 0.5;
   const Primitive primitive = primitiveOf(grasp, 8);
@@ -350,7 +350,7 @@ TEST(LinfIncremental, RefusesDegenerateInputWithoutThrowing) {
   not_finite[1][2][4] = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(linfIncrementalEpsilon(not_finite).has_value());
   // A contact with no wrenches contributes only the origin; the other three still span R⁶.
-  GraspSource source(9u);
+  RandomGrasps source(9u);
   Primitive with_empty = primitiveOf(source.onSphere(3), 4);
   with_empty.push_back({});
   const auto result = linfIncrementalEpsilon(with_empty);
@@ -364,7 +364,7 @@ TEST(LinfIncremental, RefusesDegenerateInputWithoutThrowing) {
 }
 
 TEST(LinfIncremental, IsThreadSafe) {
-  GraspSource source(13u);
+  RandomGrasps source(13u);
   std::vector<Primitive> grasps;
   for (int i = 0; i < 24; ++i) grasps.push_back(primitiveOf(source.onSphere(3), 4 + i % 3));
   std::vector<std::optional<EpsilonResult>> serial;

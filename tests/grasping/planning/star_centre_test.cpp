@@ -10,13 +10,11 @@
 namespace srps::grasping {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Three contacts 120° apart on a circle of radius 5 cm in the plane z = 1 cm.
 std::array<Eigen::Vector3d, 3> circleContacts() {
   std::array<Eigen::Vector3d, 3> points;
   for (int i = 0; i < 3; ++i) {
-    const double angle = 2.0 * kPi * i / 3.0 + 0.3;
+    const double angle = 2.0 * std::numbers::pi * i / 3.0 + 0.3;
     points[static_cast<std::size_t>(i)] =
         Eigen::Vector3d(0.05 * std::cos(angle), 0.05 * std::sin(angle), 0.01);
   }
@@ -83,7 +81,7 @@ TEST(CentreWithinCones, WhenTheNormalsMissEachOtherCIsNearestTheirLines) {
   const double at_centre = squaredDistances(*centre);
   EXPECT_LT(at_centre, squaredDistances(Eigen::Vector3d(0.0, 0.0, 0.01)));
   for (int k = 0; k < 8; ++k) {
-    const double angle = kPi * k / 4.0;
+    const double angle = std::numbers::pi * k / 4.0;
     const Eigen::Vector3d nearby =
         *centre + 1e-3 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
     EXPECT_GT(squaredDistances(nearby), at_centre) << "direction " << k;
@@ -109,10 +107,11 @@ TEST(CentreWithinCones, ForcesThatCannotMeetInsideTheTriangleGiveNone) {
   const auto points = circleContacts();
   std::array<Eigen::Vector3d, 3> inward;
   for (std::size_t i = 0; i < 3; ++i)
-    inward[i] = turned((Eigen::Vector3d(0.0, 0.0, 0.01) - points[i]).normalized(), kPi / 4.0);
-  EXPECT_FALSE(centreWithinCones(points, inward, 10.0 * kPi / 180.0));
+    inward[i] =
+        turned((Eigen::Vector3d(0.0, 0.0, 0.01) - points[i]).normalized(), std::numbers::pi / 4.0);
+  EXPECT_FALSE(centreWithinCones(points, inward, 10.0 * std::numbers::pi / 180.0));
   // With 50° cones every wedge holds the direction towards the centre.
-  EXPECT_TRUE(centreWithinCones(points, inward, 50.0 * kPi / 180.0));
+  EXPECT_TRUE(centreWithinCones(points, inward, 50.0 * std::numbers::pi / 180.0));
 }
 
 TEST(CentreWithinCones, WhereTheNormalsMeetOutsideTheTriangleCStaysInsideIt) {

@@ -11,9 +11,9 @@
 namespace srps::grasping {
 namespace {
 
-constexpr double kRadius = test::StarBall::kRadius;
+constexpr double kBallRadius = test::StarBall::kRadius;
 
-struct Ball : test::StarBall {
+struct FamilyBall : test::StarBall {
   // The moved stars alone.
   std::vector<StarGrasp> familyOfCentred(int steps) const {
     StarFamilyOptions options;
@@ -37,7 +37,7 @@ bool allNear(const std::array<FingertipSeat, 3>& a, const std::array<FingertipSe
 }
 
 TEST(StarFamily, EveryTurnOfAStarThroughTheBallsCentreIsAMember) {
-  const Ball ball;
+  const FamilyBall ball;
   const std::vector<StarGrasp> family = ball.familyOfCentred(3);
   int turned = 0;
   for (const StarGrasp& member : family) turned += member.star.centre.norm() < 1e-12;
@@ -47,12 +47,12 @@ TEST(StarFamily, EveryTurnOfAStarThroughTheBallsCentreIsAMember) {
 }
 
 TEST(StarFamily, ShiftsAlongThePlaneNormalEndWhereTheArmsLeaveTheirCones) {
-  const Ball ball;
+  const FamilyBall ball;
   const std::vector<StarGrasp> family = ball.familyOfCentred(5);
   // C at height h over the star's plane: every arm meets the sphere at asin(h / R) from its
   // normal, inside the cone while h ≤ R sin(0.85 atan μ) = 15.3 mm. Steps of 6 mm: ±6 and ±12.
   const double limit =
-      kRadius * std::sin(ball.options.cone_fraction * std::atan(ball.options.seat.mu));
+      kBallRadius * std::sin(ball.options.cone_fraction * std::atan(ball.options.seat.mu));
   ASSERT_GT(limit, 0.012);
   ASSERT_LT(limit, 0.018);
   std::vector<double> heights;
@@ -74,7 +74,7 @@ TEST(StarFamily, AStarShiftedOutOfItsConesIsRecentredOnTheContactsItMakes) {
   // sphere asin(20 / 40) = 30° off its normal, outside the 22.6° cone. Recentred, C goes back to
   // where the normals meet (the ball's centre, to the facets' normals) and the arms are aimed at
   // the same contacts.
-  const Ball ball;
+  const FamilyBall ball;
   const Eigen::Vector3d first(1.0, 0.4, 0.1);
   const GraspStar centred = regularStar(Eigen::Vector3d::Zero(), ball.plane_normal, first);
   const Eigen::Vector3d across = ball.plane_normal.cross(centred.directions[0]).normalized();
@@ -105,7 +105,7 @@ TEST(StarFamily, AStarShiftedOutOfItsConesIsRecentredOnTheContactsItMakes) {
 TEST(StarFamily, RecentringLetsTheShiftsAcrossTheFirstArmGoOn) {
   // Across the first arm, shifts of 18 and 24 mm leave the cones (26.7° and 36.9°); recentred, they
   // are grasps with C back at the ball's centre. Without recentring the family has none such.
-  const Ball ball;
+  const FamilyBall ball;
   const StarGrasp found = ball.centred();
   StarFamilyOptions options;
   options.region_steps = 0;
@@ -125,7 +125,7 @@ TEST(StarFamily, RecentringLetsTheShiftsAcrossTheFirstArmGoOn) {
 }
 
 TEST(StarFamily, MembersAreDistinctGraspsWithArmsInTheirCones) {
-  const Ball ball;
+  const FamilyBall ball;
   const StarGrasp found = ball.centred();
   const StarFamilyOptions options;
   const std::vector<StarGrasp> family = starFamily(ball.search, found, options);
@@ -142,17 +142,17 @@ TEST(StarFamily, MembersAreDistinctGraspsWithArmsInTheirCones) {
       // On the sphere, pushed towards its centre (to the facets' sag), within the cone of the
       // sphere's own normal there, the fingertip resting outside.
       const Eigen::Vector3d& p = member.seats[i].contacts.front().position;
-      EXPECT_NEAR(p.norm(), kRadius, 2e-4) << "member " << m << " arm " << i;
+      EXPECT_NEAR(p.norm(), kBallRadius, 2e-4) << "member " << m << " arm " << i;
       EXPECT_LE(angleBetween(member.star.directions[i], p), cone + 0.01)
           << "member " << m << " arm " << i;
-      EXPECT_NEAR(member.seats[i].centre.norm(), kRadius + r, 2e-4)
+      EXPECT_NEAR(member.seats[i].centre.norm(), kBallRadius + r, 2e-4)
           << "member " << m << " arm " << i;
     }
   }
 }
 
 TEST(StarFamily, SameStarSameFamily) {
-  const Ball ball;
+  const FamilyBall ball;
   const StarGrasp found = ball.centred();
   const std::vector<StarGrasp> a = starFamily(ball.search, found);
   const std::vector<StarGrasp> b = starFamily(ball.search, found);
@@ -164,7 +164,7 @@ TEST(StarFamily, SameStarSameFamily) {
 }
 
 TEST(StarFamily, NoStepsOrNoStepLengthGiveNoMembers) {
-  const Ball ball;
+  const FamilyBall ball;
   const StarGrasp found = ball.centred();
   StarFamilyOptions options;
   options.steps = 0;

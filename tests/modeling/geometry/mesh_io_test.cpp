@@ -107,7 +107,7 @@ double totalArea(const Mesh& mesh) {
   return area;
 }
 
-double signedVolume(const Mesh& mesh) {
+double tetrahedraVolume(const Mesh& mesh) {
   double volume = 0.0;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
     volume += mesh.corner(t, 0).dot(mesh.corner(t, 1).cross(mesh.corner(t, 2))) / 6.0;
@@ -347,7 +347,7 @@ TEST_F(MeshIoTest, OffQuadCubeIsTriangulatedOutward) {
   ASSERT_EQ(mesh.vertexCount(), 8u);
   ASSERT_EQ(mesh.triangleCount(), 12u);
   EXPECT_NEAR(totalArea(mesh), 6.0, 1e-12);
-  EXPECT_NEAR(signedVolume(mesh), 1.0, 1e-12);
+  EXPECT_NEAR(tetrahedraVolume(mesh), 1.0, 1e-12);
   EXPECT_TRUE(isClosedAndConsistentlyWound(mesh));
 }
 
@@ -778,7 +778,7 @@ TEST_F(MeshIoTest, AsciiStlTetrahedronMergesCorners) {
   ASSERT_EQ(mesh.vertexCount(), 4u);
   ASSERT_EQ(mesh.triangleCount(), 4u);
   EXPECT_TRUE(isClosedAndConsistentlyWound(mesh));
-  EXPECT_NEAR(signedVolume(mesh), 1.0 / 6.0, 1e-15);
+  EXPECT_NEAR(tetrahedraVolume(mesh), 1.0 / 6.0, 1e-15);
   EXPECT_EQ(mesh.corner(0, 1), c);  // corners stay in file order
 }
 
@@ -789,7 +789,7 @@ TEST_F(MeshIoTest, BinaryStlStartingWithSolidIsReadAsBinaryAndMerged) {
   ASSERT_EQ(mesh.triangleCount(), 12u);
   EXPECT_EQ(mesh.vertexCount(), 8u);
   EXPECT_TRUE(isClosedAndConsistentlyWound(mesh));
-  EXPECT_NEAR(signedVolume(mesh), 1.0, 1e-12);
+  EXPECT_NEAR(tetrahedraVolume(mesh), 1.0, 1e-12);
 }
 
 TEST_F(MeshIoTest, StlNegativeZeroMergesWithZero) {

@@ -29,7 +29,7 @@ constexpr double kTight = 1e-12;
 
 // The unit cube [0,1]^3; vertex i sits at (i & 1, i >> 1 & 1, i >> 2 & 1). Each face is split
 // along the diagonal through its lowest-numbered vertex; triangles are wound outward.
-Mesh unitCube() {
+Mesh numberedUnitCube() {
   Mesh mesh;
   for (int i = 0; i < 8; ++i) mesh.vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
   mesh.triangles = {
@@ -43,7 +43,7 @@ Mesh unitCube() {
   return mesh;
 }
 
-// Which cube face (as "axis * 2 + side") a triangle of unitCube() lies on.
+// Which cube face (as "axis * 2 + side") a triangle of numberedUnitCube() lies on.
 int cubeFace(int triangle) {
   static const int faces[12] = {4, 4, 5, 5, 2, 2, 3, 3, 0, 0, 1, 1};
   return faces[triangle];
@@ -140,7 +140,7 @@ double bruteForceDistance(const Mesh& mesh, const Vector3d& p) {
 // ---- Cube: rays ---------------------------------------------------------------------------------
 
 TEST(RayCasterCube, FirstHitOnFaceHasDistancePointTriangleAndWeights) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const auto hit = caster.firstHit(Vector3d(0.25, 0.75, -2.0), Vector3d(0, 0, 1));
   ASSERT_TRUE(hit);
@@ -153,7 +153,7 @@ TEST(RayCasterCube, FirstHitOnFaceHasDistancePointTriangleAndWeights) {
 }
 
 TEST(RayCasterCube, DirectionNeedNotBeUnitLength) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const auto hit = caster.firstHit(Vector3d(3.0, 0.4, 0.6), Vector3d(-7.5, 0, 0));
   ASSERT_TRUE(hit);
@@ -164,7 +164,7 @@ TEST(RayCasterCube, DirectionNeedNotBeUnitLength) {
 }
 
 TEST(RayCasterCube, ObliqueRayHitsAnalyticPoint) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const Vector3d origin(0.1, 0.2, 2.0);
   const Vector3d direction = Vector3d(0.3, 0.4, -1.0).normalized();
@@ -179,7 +179,7 @@ TEST(RayCasterCube, ObliqueRayHitsAnalyticPoint) {
 }
 
 TEST(RayCasterCube, MissesReturnNothing) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   EXPECT_FALSE(caster.firstHit(Vector3d(2, 2, 2), Vector3d(1, 0, 0)));
   EXPECT_FALSE(caster.firstHit(Vector3d(0.5, 0.5, -1), Vector3d(0, 0, -1)));  // points away
@@ -192,7 +192,7 @@ TEST(RayCasterCube, MissesReturnNothing) {
 }
 
 TEST(RayCasterCube, MaxDistanceIsHonoured) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const Vector3d origin(0.4, 0.7, -1.0);
   const Vector3d up(0, 0, 1);
@@ -212,7 +212,7 @@ TEST(RayCasterCube, MaxDistanceIsHonoured) {
 }
 
 TEST(RayCasterCube, AllHitsThroughFacesGivesEntryAndExit) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const auto hits = caster.allHits(Vector3d(0.2, 0.7, -0.5), Vector3d(0, 0, 1));
   ASSERT_EQ(hits.size(), 2u);
@@ -226,7 +226,7 @@ TEST(RayCasterCube, AllHitsThroughFacesGivesEntryAndExit) {
 }
 
 TEST(RayCasterCube, AllHitsThroughFaceDiagonalsCountsEachCrossingOnce) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   // x = y lies on the diagonals of both the z = 0 and the z = 1 face.
   for (const double s : {0.1, 0.3, 0.5, 0.77}) {
@@ -244,7 +244,7 @@ TEST(RayCasterCube, AllHitsThroughFaceDiagonalsCountsEachCrossingOnce) {
 }
 
 TEST(RayCasterCube, AllHitsThroughCubeCornersCountsEachCrossingOnce) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   // The main diagonal enters at vertex 0 and leaves at vertex 7, each shared by six triangles.
   const Vector3d direction = Vector3d(1, 1, 1).normalized();
@@ -262,7 +262,7 @@ TEST(RayCasterCube, AllHitsThroughCubeCornersCountsEachCrossingOnce) {
 }
 
 TEST(RayCasterCube, AllHitsThroughCubeEdgesCountsEachCrossingOnce) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   // Enters through the edge x = y = 0 and leaves through x = y = 1, at height z.
   for (const double z : {0.5, 0.25, 0.9}) {
@@ -283,7 +283,7 @@ TEST(RayCasterCube, AllHitsThroughCubeEdgesCountsEachCrossingOnce) {
 }
 
 TEST(RayCasterCube, RayGrazingAnEdgeTouchesOnce) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   // x - y = 1 touches the cube only along the edge x = 1, y = 0.
   // Both faces at the edge report it; it is one touching point, not an entry and an exit.
@@ -294,7 +294,7 @@ TEST(RayCasterCube, RayGrazingAnEdgeTouchesOnce) {
 }
 
 TEST(RayCasterCube, RayLeavingTheSurfaceIgnoresItsStartingTriangle) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   // From a face point straight into the cube: the next crossing is the opposite face.
   const Vector3d onFace(0.3, 0.6, 0.0);
@@ -328,7 +328,7 @@ TEST(RayCasterCube, RayLeavingTheSurfaceIgnoresItsStartingTriangle) {
 }
 
 TEST(RayCasterCube, RayFromInsideHitsTheWallOnce) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const auto hits = caster.allHits(Vector3d(0.5, 0.4, 0.3), Vector3d(1, 0, 0));
   ASSERT_EQ(hits.size(), 1u);
@@ -541,7 +541,7 @@ TEST_F(RayCasterSphere, ClosestPointWithAFaceHintMatchesBruteForce) {
 // ---- Cube: closest point ------------------------------------------------------------------------
 
 TEST(RayCasterCubeClosest, MatchesAnalyticClosestPointInEveryRegion) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   struct Case {
     Vector3d query;
@@ -569,7 +569,7 @@ TEST(RayCasterCubeClosest, MatchesAnalyticClosestPointInEveryRegion) {
 }
 
 TEST(RayCasterCubeClosest, MaxDistanceIsHonoured) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   const Vector3d query(0.3, 0.4, -0.5);
   EXPECT_FALSE(caster.closestPoint(query, 0.4));
@@ -583,7 +583,7 @@ TEST(RayCasterCubeClosest, MaxDistanceIsHonoured) {
 }
 
 TEST(RayCasterCubeClosest, MatchesBruteForceOnRandomBattery) {
-  const Mesh cube = unitCube();
+  const Mesh cube = numberedUnitCube();
   const RayCaster caster(cube);
   std::mt19937 random(99u);
   std::uniform_real_distribution<double> box(-1.0, 2.0);
@@ -647,7 +647,7 @@ TEST(RayCasterEdgeCases, EmptyMeshNeverHits) {
 }
 
 TEST(RayCasterEdgeCases, DegenerateTrianglesDoNotBreakQueries) {
-  Mesh mesh = unitCube();
+  Mesh mesh = numberedUnitCube();
   const int first = static_cast<int>(mesh.vertices.size());
   // A needle: three collinear points above the cube.
   mesh.vertices.emplace_back(0.5, 0.5, 2.0);
@@ -711,7 +711,7 @@ TEST(RayCasterEdgeCases, InvalidIndicesAndCoordinatesAreRejectedByName) {
   const auto refusal = [](const Mesh& mesh) {
     return srps::test::thrownMessage<std::invalid_argument>([&] { RayCaster caster(mesh); });
   };
-  Mesh mesh = unitCube();
+  Mesh mesh = numberedUnitCube();
   const std::size_t last = mesh.triangles.size();
   mesh.triangles.emplace_back(0, 1, 8);
   EXPECT_EQ(refusal(mesh), "RayCaster: triangle " + std::to_string(last) +
@@ -719,18 +719,18 @@ TEST(RayCasterEdgeCases, InvalidIndicesAndCoordinatesAreRejectedByName) {
   mesh.triangles.back() = Vector3i(0, -1, 2);
   EXPECT_EQ(refusal(mesh), "RayCaster: triangle " + std::to_string(last) +
                                " refers to vertex -1 but the mesh has 8 vertices");
-  mesh = unitCube();
+  mesh = numberedUnitCube();
   mesh.vertices[5].z() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(refusal(mesh), "RayCaster: vertex 5 has a non-finite coordinate (nan)");
   // Embree traces only within ±1.844e18; kMaxMeshCoordinate is the bound.
-  mesh = unitCube();
+  mesh = numberedUnitCube();
   mesh.vertices[2].x() = -4e18;
   EXPECT_EQ(refusal(mesh),
             "RayCaster: vertex 2 has a coordinate beyond 1e+18 in magnitude (-4e+18)");
 }
 
 TEST(RayCasterEdgeCases, CasterOwnsItsGeometryAndMoves) {
-  auto mesh = std::make_unique<Mesh>(unitCube());
+  auto mesh = std::make_unique<Mesh>(numberedUnitCube());
   RayCaster caster(*mesh);
   mesh.reset();
   RayCaster moved(std::move(caster));

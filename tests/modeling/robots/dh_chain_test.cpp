@@ -15,8 +15,6 @@ namespace srps::modeling {
 namespace {
 
 using ::testing::HasSubstr;
-constexpr double kPi = std::numbers::pi;
-
 // The definition itself, A_i = Rz(θ) Tz(d) Tx(a) Rx(α), as a product of elementary motions.
 Eigen::Isometry3d dhByDefinition(double theta, double d, double a, double alpha) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -28,7 +26,7 @@ Eigen::Isometry3d dhByDefinition(double theta, double d, double a, double alpha)
 }
 
 DhJoint revolute(double a, double alpha, double d, double offset = 0.0) {
-  return DhJoint{"", a, alpha, d, offset, -kPi, kPi};
+  return DhJoint{"", a, alpha, d, offset, -std::numbers::pi, std::numbers::pi};
 }
 
 TEST(DhChain, PlanarTwoLinkArmMatchesItsClosedForm) {
@@ -44,13 +42,14 @@ TEST(DhChain, PlanarTwoLinkArmMatchesItsClosedForm) {
       EXPECT_LT((frames.base_T_flange.translation() - tip).norm(), 1e-15);
       EXPECT_NEAR(
           std::atan2(frames.base_T_flange.linear()(1, 0), frames.base_T_flange.linear()(0, 0)),
-          std::remainder(q1 + q2, 2 * kPi), 1e-14);
+          std::remainder(q1 + q2, 2 * std::numbers::pi), 1e-14);
     }
 }
 
 TEST(DhChain, EveryLinkFrameIsTheProductOfDefinitionTransforms) {
   std::mt19937_64 rng(20240611);
-  std::uniform_real_distribution<double> length(-0.5, 0.5), angle(-kPi, kPi);
+  std::uniform_real_distribution<double> length(-0.5, 0.5),
+      angle(-std::numbers::pi, std::numbers::pi);
   for (int trial = 0; trial < 200; ++trial) {
     std::vector<DhJoint> joints;
     const int n = 1 + trial % 7;

@@ -11,12 +11,12 @@
 namespace srps::modeling {
 namespace {
 
-HandModel shippedHand() {
+HandModel shippedHandModel() {
   return loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
 }
 
 TEST(FingerIk, RecoversRandomConfigurationsWithinTheLimits) {
-  const HandModel hand = shippedHand();
+  const HandModel hand = shippedHandModel();
   std::mt19937 random(20261213);
   int solved = 0;
   for (int trial = 0; trial < 2000; ++trial) {
@@ -47,7 +47,7 @@ TEST(FingerIk, RecoversConfigurationsOnTheirJointLimits) {
   // the scan's screen rules distal angles out only with a margin of 1e-6 rad, so poses on the
   // limits' edges come back exactly. (Exactly on them, with all three flexions at a limit, the
   // pose is the only one left and rounding may put it outside.)
-  const HandModel hand = shippedHand();
+  const HandModel hand = shippedHandModel();
   for (std::size_t finger = 0; finger < hand.fingerCount(); ++finger) {
     const FingerDescription& f = hand.finger(finger);
     for (int code = 0; code < 81; ++code) {
@@ -72,7 +72,7 @@ TEST(FingerIk, RecoversConfigurationsOnTheirJointLimits) {
 }
 
 TEST(FingerIk, ApproachOutOfTheFlexionPlaneIsMatchedAsCloselyAsPossible) {
-  const HandModel hand = shippedHand();
+  const HandModel hand = shippedHandModel();
   const FingerJoints q(0.0, 0.6, 0.5, 0.4);
   const FingerFrames frames = hand.fingerFrames(0, q);
   const Eigen::Vector3d axis = frames.link_end[3].linear().col(2);
@@ -86,7 +86,7 @@ TEST(FingerIk, ApproachOutOfTheFlexionPlaneIsMatchedAsCloselyAsPossible) {
 }
 
 TEST(FingerIk, ReportsPointsItCannotReach) {
-  const HandModel hand = shippedHand();
+  const HandModel hand = shippedHandModel();
   const FingerDescription& f = hand.finger(0);
   const Eigen::Vector3d z = f.palm_T_base.linear().col(2);
   const Eigen::Vector3d y = f.palm_T_base.linear().col(1);

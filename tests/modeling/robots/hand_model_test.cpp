@@ -17,12 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-constexpr double kPi = std::numbers::pi;
-
-fs::path shippedHand() { return fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"; }
+fs::path shippedHandFile() { return fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"; }
 
 TEST(HandModel, ShippedDescriptionHasThreeAnthropomorphicFingers) {
-  const HandModel hand = loadHandModel(shippedHand());
+  const HandModel hand = loadHandModel(shippedHandFile());
   ASSERT_EQ(hand.fingerCount(), 3u);
   EXPECT_DOUBLE_EQ(hand.tipRadius(), 0.012);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -37,7 +35,9 @@ TEST(HandModel, ShippedDescriptionHasThreeAnthropomorphicFingers) {
     const Eigen::Vector3d base = f.palm_T_base.translation();
     EXPECT_NEAR(base.norm(), 0.05, 1e-6);
     EXPECT_NEAR(std::atan2(base.y(), base.x()),
-                std::remainder(2.0 * kPi * static_cast<double>(i) / 3.0, 2.0 * kPi), 1e-5);
+                std::remainder(2.0 * std::numbers::pi * static_cast<double>(i) / 3.0,
+                               2.0 * std::numbers::pi),
+                1e-5);
     const Eigen::Vector3d curl = f.palm_T_base.linear().col(0);
     EXPECT_NEAR(curl.dot(-base.normalized()), 1.0, 1e-6);
     EXPECT_NEAR(f.palm_T_base.linear().col(2).z(), 1.0, 1e-12);
@@ -45,7 +45,7 @@ TEST(HandModel, ShippedDescriptionHasThreeAnthropomorphicFingers) {
 }
 
 TEST(HandModel, ForwardKinematicsMatchesHandWorkedPoses) {
-  const HandModel hand = loadHandModel(shippedHand());
+  const HandModel hand = loadHandModel(shippedHandFile());
   const FingerDescription& f = hand.finger(0);
   const double l0 = f.lengths[0], l1 = f.lengths[1], l2 = f.lengths[2], l3 = f.lengths[3];
   const auto inPalm = [&](const Eigen::Vector3d& base_point) -> Eigen::Vector3d {
@@ -56,13 +56,15 @@ TEST(HandModel, ForwardKinematicsMatchesHandWorkedPoses) {
   EXPECT_LT((hand.tipCentre(0, FingerJoints::Zero()) - inPalm({0, 0, l0 + l1 + l2 + l3})).norm(),
             1e-15);
   // Proximal flexion of 90°: the rest of the finger lies along the curl direction x.
-  EXPECT_LT(
-      (hand.tipCentre(0, FingerJoints(0, kPi / 2, 0, 0)) - inPalm({l1 + l2 + l3, 0, l0})).norm(),
-      1e-15);
+  EXPECT_LT((hand.tipCentre(0, FingerJoints(0, std::numbers::pi / 2, 0, 0)) -
+             inPalm({l1 + l2 + l3, 0, l0}))
+                .norm(),
+            1e-15);
   // 90° at the middle joint only: proximal up, middle and distal along x.
-  EXPECT_LT(
-      (hand.tipCentre(0, FingerJoints(0, 0, kPi / 2, 0)) - inPalm({l2 + l3, 0, l0 + l1})).norm(),
-      1e-15);
+  EXPECT_LT((hand.tipCentre(0, FingerJoints(0, 0, std::numbers::pi / 2, 0)) -
+             inPalm({l2 + l3, 0, l0 + l1}))
+                .norm(),
+            1e-15);
   // Abduction turns the straight finger about x, towards −y for positive values.
   const double a = 0.3;
   EXPECT_LT((hand.tipCentre(0, FingerJoints(a, 0, 0, 0)) -
@@ -78,7 +80,7 @@ TEST(HandModel, ForwardKinematicsMatchesHandWorkedPoses) {
 }
 
 TEST(HandModel, BodiesCoverPalmPhalangesAndTips) {
-  const HandModel hand = loadHandModel(shippedHand());
+  const HandModel hand = loadHandModel(shippedHandFile());
   Eigen::Isometry3d world_T_palm = Eigen::Isometry3d::Identity();
   world_T_palm.translation() = Eigen::Vector3d(0.1, 0.2, 0.3);
   HandConfiguration configuration = hand.openConfiguration();
@@ -102,7 +104,7 @@ TEST(HandModel, BodiesCoverPalmPhalangesAndTips) {
 TEST(HandModel, ReleaseTurnsTheStraightFingersOutPastThePalmEdge) {
   // data/robots/hand.yaml: bases on a circle of 50 mm, links 16.4 (before the first flexion),
   // 54, 38.4 and 38.7 mm, flexion limits -17.2 deg .. 97.4 deg, palm 130 mm square.
-  const HandModel hand = loadHandModel(shippedHand());
+  const HandModel hand = loadHandModel(shippedHandFile());
   const HandConfiguration release = hand.releaseConfiguration();
   const double turned_out = 17.2 * std::numbers::pi / 180.0;
   const double beyond_knuckle = 0.054 + 0.0384 + 0.0387;
@@ -123,7 +125,7 @@ class HandDescriptionFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::scratchDir("hand-description");
-    std::ifstream in(shippedHand());
+    std::ifstream in(shippedHandFile());
     shipped_.assign(std::istreambuf_iterator<char>(in), {});
   }
   void TearDown() override { fs::remove_all(dir_); }

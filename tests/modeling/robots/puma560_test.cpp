@@ -16,7 +16,6 @@ namespace srps::modeling {
 namespace {
 
 using ::testing::HasSubstr;
-constexpr double kPi = std::numbers::pi;
 constexpr double kA2 = 0.4318, kA3 = 0.0203, kD3 = 0.15005, kD4 = 0.4318;
 
 PumaJoints joints(double q1, double q2, double q3, double q4, double q5, double q6) {
@@ -35,7 +34,7 @@ double translationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) 
 double wrappedDistance(const PumaJoints& a, const PumaJoints& b) {
   double worst = 0.0;
   for (int i = 0; i < 6; ++i)
-    worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * kPi)));
+    worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * std::numbers::pi)));
   return worst;
 }
 
@@ -44,7 +43,7 @@ const IkSolution* findMatch(const IkResult& ik, const PumaJoints& q, int count =
   for (const IkSolution& solution : ik.solutions) {
     bool same = true;
     for (int i = 0; i < count; ++i)
-      same = same && std::abs(std::remainder(solution.q[i] - q[i], 2 * kPi)) < 1e-9;
+      same = same && std::abs(std::remainder(solution.q[i] - q[i], 2 * std::numbers::pi)) < 1e-9;
     if (same) return &solution;
   }
   return nullptr;
@@ -73,7 +72,8 @@ TEST(Puma560Kinematics, ZeroPoseQz) {
 TEST(Puma560Kinematics, ReadyPoseQr) {
   // q = (0, π/2, −π/2, 0, 0, 0), the arm straight up: q23 = 0, so X = a3, Y = a2 + d4, R = I.
   // Toolbox: [1 0 0 0.0203; 0 1 0 -0.1500; 0 0 1 0.8636].
-  const Eigen::Isometry3d pose = Puma560().base_T_flange(joints(0, kPi / 2, -kPi / 2, 0, 0, 0));
+  const Eigen::Isometry3d pose =
+      Puma560().base_T_flange(joints(0, std::numbers::pi / 2, -std::numbers::pi / 2, 0, 0, 0));
   expectPose(pose, Eigen::Matrix3d::Identity(), {kA3, -kD3, kA2 + kD4}, 1e-15);
   expectPose(pose, Eigen::Matrix3d::Identity(), {0.0203, -0.1500, 0.8636}, 6e-5);
 }
@@ -83,7 +83,8 @@ TEST(Puma560Kinematics, StretchedPoseQs) {
   // R = Ry(π/2). Toolbox: [0 0 1 0.8636; 0 1 0 -0.1500; -1 0 0 -0.0203].
   Eigen::Matrix3d ry90;
   ry90 << 0, 0, 1, 0, 1, 0, -1, 0, 0;
-  const Eigen::Isometry3d pose = Puma560().base_T_flange(joints(0, 0, -kPi / 2, 0, 0, 0));
+  const Eigen::Isometry3d pose =
+      Puma560().base_T_flange(joints(0, 0, -std::numbers::pi / 2, 0, 0, 0));
   expectPose(pose, ry90, {kA2 + kD4, -kD3, -kA3}, 1e-15);
   expectPose(pose, ry90, {0.8636, -0.1500, -0.0203}, 6e-5);
 }
@@ -94,7 +95,8 @@ TEST(Puma560Kinematics, NominalPoseQnAndItsInverse) {
   Eigen::Matrix3d ry90;
   ry90 << 0, 0, 1, 0, 1, 0, -1, 0, 0;
   const Puma560 robot;
-  const PumaJoints qn = joints(0, kPi / 4, kPi, 0, kPi / 4, 0);
+  const PumaJoints qn =
+      joints(0, std::numbers::pi / 4, std::numbers::pi, 0, std::numbers::pi / 4, 0);
   const Eigen::Isometry3d pose = robot.base_T_flange(qn);
   const double r2 = std::sqrt(2.0);
   expectPose(pose, ry90, {(kA2 - kA3 + kD4) / r2, -kD3, (kA2 - kA3 - kD4) / r2}, 1e-15);
@@ -311,7 +313,7 @@ TEST(Puma560Singularities, ShoulderSingularityWristCentreOverTheShoulder) {
   // plane of the joint-1 and joint-2 axes, at distance d3 from z0 (as near as it gets).
   const Puma560 robot;
   const double q23 = std::atan2(kA3, kD4);
-  const PumaJoints q = joints(0.2, kPi / 2, q23 - kPi / 2, 0.3, 0.8, 0.1);
+  const PumaJoints q = joints(0.2, std::numbers::pi / 2, q23 - std::numbers::pi / 2, 0.3, 0.8, 0.1);
   const SingularityReport report = robot.singularities(q);
   EXPECT_TRUE(report.shoulder);
   EXPECT_LT(report.shoulder_distance, 1e-15);
@@ -328,7 +330,8 @@ TEST(Puma560Singularities, ShoulderSingularityWristCentreOverTheShoulder) {
     EXPECT_LT(rotationError(robot.base_T_flange(solution.q), frames.base_T_flange), 1e-12);
   }
   // Left and right merge: the same joint-1 angle.
-  EXPECT_NEAR(std::remainder(ik.solutions[0].q[0] - ik.solutions[4].q[0], 2 * kPi), 0.0, 1e-7);
+  EXPECT_NEAR(std::remainder(ik.solutions[0].q[0] - ik.solutions[4].q[0], 2 * std::numbers::pi),
+              0.0, 1e-7);
   const NearestIkResult nearest = robot.nearestSolution(frames.base_T_flange, q);
   ASSERT_TRUE(nearest.solution.has_value());
   EXPECT_LT(wrappedDistance(nearest.solution->q, q), 1e-7);
@@ -368,13 +371,13 @@ TEST(Puma560Singularities, ElbowSingularityArmStretched) {
 
 TEST(Puma560Limits, JointSixTakesTheRepresentativeNearestTheReference) {
   const Puma560 robot;
-  const double q6 = 250.0 * kPi / 180.0;  // within ±266°, and so is q6 − 2π
+  const double q6 = 250.0 * std::numbers::pi / 180.0;  // within ±266°, and so is q6 − 2π
   const PumaJoints q = joints(0.1, 0.5, -1.0, 0.2, 0.6, q6);
   const Eigen::Isometry3d pose = robot.base_T_flange(q);
   const IkResult ik = robot.inverseKinematics(pose);
   const IkSolution* match = findMatch(ik, q);
   ASSERT_NE(match, nullptr);
-  EXPECT_NEAR(match->q[5], q6 - 2 * kPi, 1e-12);  // the smaller magnitude unless told
+  EXPECT_NEAR(match->q[5], q6 - 2 * std::numbers::pi, 1e-12);  // the smaller magnitude unless told
   EXPECT_TRUE(match->within_limits);
   const NearestIkResult nearest = robot.nearestSolution(pose, q);
   ASSERT_TRUE(nearest.solution.has_value());
@@ -384,7 +387,8 @@ TEST(Puma560Limits, JointSixTakesTheRepresentativeNearestTheReference) {
 TEST(Puma560Limits, OutOfLimitSolutionsAreFlaggedNotDropped) {
   const Puma560 robot;
   // q5 = 150° is beyond ±100°; the pose is reachable, so every solution is still returned.
-  const PumaJoints q = joints(0.0, kPi / 4, kPi, 0.0, 150.0 * kPi / 180.0, 0.0);
+  const PumaJoints q = joints(0.0, std::numbers::pi / 4, std::numbers::pi, 0.0,
+                              150.0 * std::numbers::pi / 180.0, 0.0);
   const IkResult ik = robot.inverseKinematics(robot.base_T_flange(q));
   ASSERT_EQ(ik.solutions.size(), 8u);
   EXPECT_LT(wrappedDistance(ik.solutions[0].q, q), 1e-12);
@@ -399,11 +403,12 @@ TEST(Puma560Limits, NoSolutionWithinLimitsIsAStatus) {
   std::vector<DhJoint> narrow = puma560Chain().joints();
   narrow[0].q_min = -0.2;
   narrow[0].q_max = 0.2;
-  narrow[2].q_max = -kPi / 2;
+  narrow[2].q_max = -std::numbers::pi / 2;
   narrow[4].q_min = -0.2;
   narrow[4].q_max = 0.2;
   const Puma560 robot{DhChain(narrow)};
-  const Eigen::Isometry3d pose = robot.base_T_flange(joints(0.0, kPi / 4, kPi, 0.0, kPi / 3, 0.0));
+  const Eigen::Isometry3d pose = robot.base_T_flange(
+      joints(0.0, std::numbers::pi / 4, std::numbers::pi, 0.0, std::numbers::pi / 3, 0.0));
   const IkResult ik = robot.inverseKinematics(pose);
   ASSERT_TRUE(ik.reachable());
   for (const IkSolution& solution : ik.solutions) EXPECT_FALSE(solution.within_limits);
@@ -416,7 +421,8 @@ TEST(Puma560Limits, WeightedDistanceFromTheReference) {
   // A reference with q's arm (nudged) and the flipped solution's wrist picks the flipped one;
   // without wrist weights only the arm's nudge counts.
   const Puma560 robot;
-  const PumaJoints q = joints(0.0, kPi / 4, -kPi, -0.3, 0.5, 0.2);  // q3 = +π is beyond 45°
+  const PumaJoints q = joints(0.0, std::numbers::pi / 4, -std::numbers::pi, -0.3, 0.5,
+                              0.2);  // q3 = +π is beyond 45°
   const Eigen::Isometry3d pose = robot.base_T_flange(q);
   const IkResult ik = robot.inverseKinematics(pose);
   const PumaJoints flipped = ik.solutions[1].q;  // left, up, flip
@@ -454,7 +460,7 @@ TEST(Puma560Frames, BaseAndToolAreAccountedFor) {
 
 TEST(Puma560Misuse, NonPumaChainsAndNonRigidPosesThrow) {
   std::vector<DhJoint> bent = puma560Chain().joints();
-  bent[2].alpha = kPi / 2;
+  bent[2].alpha = std::numbers::pi / 2;
   EXPECT_THAT(
       srps::test::thrownMessage<std::invalid_argument>([&] { Puma560 robot{DhChain(bent)}; }),
       HasSubstr("joint 3 alpha"));

@@ -18,8 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-constexpr double kPi = std::numbers::pi;
-
 fs::path shippedPuma() { return fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml"; }
 
 TEST(RobotDescription, ShippedPumaFileIsTheBuiltInChain) {
@@ -42,7 +40,7 @@ TEST(RobotDescription, ShippedPumaFileIsTheBuiltInChain) {
   EXPECT_TRUE(loaded.flange_T_tool().isApprox(built_in.flange_T_tool(), 1e-15));
 
   std::mt19937_64 rng(17);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   for (int trial = 0; trial < 100; ++trial) {
     PumaJoints q;
     for (int i = 0; i < 6; ++i) q[i] = angle(rng);
@@ -88,7 +86,7 @@ TEST_F(RobotDescriptionFiles, MinimalFileDefaultsBaseToolAndOffset) {
   EXPECT_EQ(chain.dof(), 3u);
   EXPECT_TRUE(chain.world_T_base().isApprox(Eigen::Isometry3d::Identity()));
   EXPECT_EQ(chain.joint(2).theta_offset, 0.0);
-  EXPECT_NEAR(chain.joint(2).q_max, kPi / 2, 1e-15);
+  EXPECT_NEAR(chain.joint(2).q_max, std::numbers::pi / 2, 1e-15);
 }
 
 TEST_F(RobotDescriptionFiles, BasePoseUsesFixedAxisRollPitchYawInDegrees) {
@@ -113,12 +111,13 @@ TEST_F(RobotDescriptionFiles, BasePoseUsesFixedAxisRollPitchYawInDegrees) {
     m << std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t), 0, 0, 0, 1;
     return m;
   };
-  const double deg = kPi / 180;
+  const double deg = std::numbers::pi / 180;
   const Eigen::Matrix3d expected = rz(75 * deg) * ry(-20 * deg) * rx(30 * deg);
   EXPECT_LT((chain.world_T_base().linear() - expected).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_TRUE(chain.world_T_base().translation() == Eigen::Vector3d(0.5, -0.25, 1.0));
-  EXPECT_LT((chain.flange_T_tool().linear() - ry(kPi / 2)).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_NEAR(chain.joint(0).alpha, kPi / 4, 1e-15);
+  EXPECT_LT((chain.flange_T_tool().linear() - ry(std::numbers::pi / 2)).cwiseAbs().maxCoeff(),
+            1e-15);
+  EXPECT_NEAR(chain.joint(0).alpha, std::numbers::pi / 4, 1e-15);
   EXPECT_NEAR(chain.joint(0).theta_offset, 10 * deg, 1e-15);
 }
 

@@ -10,15 +10,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <random>
 
 namespace srps::modeling {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
-
-RobotModel shipped() {
+RobotModel shippedPuma() {
   const RobotDescription d =
       loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   return RobotModel(d.chain, d.link_radii,
@@ -31,7 +30,7 @@ TEST(RobotModel, BuiltInRadiiMatchTheShippedFile) {
 }
 
 TEST(RobotModel, ArmCapsulesFollowTheDhOffsetsAtZero) {
-  const RobotModel robot = shipped();
+  const RobotModel robot = shippedPuma();
   const std::vector<RobotBody> bodies =
       robot.bodies(PumaJoints::Zero(), robot.hand().openConfiguration());
   // At q = 0: the upper arm from the shoulder along x (a2), the elbow offset d3 along −y (z2 is
@@ -61,10 +60,11 @@ TEST(RobotModel, ArmCapsulesFollowTheDhOffsetsAtZero) {
 }
 
 TEST(RobotModel, DisplacementBoundHoldsForEveryBodyPoint) {
-  const RobotModel robot = shipped();
+  const RobotModel robot = shippedPuma();
   const HandConfiguration open = robot.hand().openConfiguration();
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> angle(-kPi, kPi), small(-0.05, 0.05);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi),
+      small(-0.05, 0.05);
   for (int trial = 0; trial < 200; ++trial) {
     PumaJoints q, dq;
     for (int i = 0; i < 6; ++i) {
@@ -88,7 +88,7 @@ TEST(RobotModel, DisplacementBoundHoldsForEveryBodyPoint) {
 }
 
 TEST(RobotCollision, ArmAgainstABoxAndItself) {
-  const RobotModel robot = shipped();
+  const RobotModel robot = shippedPuma();
   CollisionWorld world;
   OrientedBox box;
   box.world_T_box.translation() = Eigen::Vector3d(0.2, 0.0, 0.0);
@@ -102,7 +102,8 @@ TEST(RobotCollision, ArmAgainstABoxAndItself) {
   EXPECT_EQ(hit->first, "shoulder");
   EXPECT_EQ(hit->second, "crate");
   // Straight up ("ready") the arm is clear of it.
-  const PumaJoints ready = (PumaJoints() << 0, kPi / 2, -kPi / 2, 0, 0, 0).finished();
+  const PumaJoints ready =
+      (PumaJoints() << 0, std::numbers::pi / 2, -std::numbers::pi / 2, 0, 0, 0).finished();
   EXPECT_FALSE(checker.check(ready, open, {}));
   // The hand may touch a body on the allowed list, the arm never.
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();
@@ -126,10 +127,11 @@ TEST(RobotCollision, ArmAgainstABoxAndItself) {
 // pair is one the rules allow (links two apart, or the hand against links 1–3), and each really
 // overlaps by an independent distance computation.
 TEST(RobotCollision, FingersCurledIntoEachOtherCollide) {
-  const RobotModel robot = shipped();
+  const RobotModel robot = shippedPuma();
   CollisionWorld empty;
   RobotCollisionChecker checker(robot, empty);
-  const PumaJoints ready = (PumaJoints() << 0.0, kPi / 2, -kPi / 2, 0.0, 0.0, 0.0).finished();
+  const PumaJoints ready =
+      (PumaJoints() << 0.0, std::numbers::pi / 2, -std::numbers::pi / 2, 0.0, 0.0, 0.0).finished();
   EXPECT_FALSE(checker.check(ready, robot.hand().openConfiguration(), {}));
   // Every finger fully flexed: the fingertips meet over the palm centre.
   HandConfiguration fist = robot.hand().openConfiguration();
@@ -144,8 +146,8 @@ TEST(RobotCollision, SelfCollisionsAreFoundAndReal) {
   const RobotDescription d =
       loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   std::vector<DhJoint> joints = d.chain.joints();
-  joints[2].q_min = 45.0 * kPi / 180.0;
-  joints[2].q_max = 170.0 * kPi / 180.0;
+  joints[2].q_min = 45.0 * std::numbers::pi / 180.0;
+  joints[2].q_max = 170.0 * std::numbers::pi / 180.0;
   const RobotModel robot(DhChain(joints), d.link_radii,
                          loadHandModel(fs::path(SRPS_SOURCE_DIR) / "data/robots/hand.yaml"));
   CollisionWorld empty;
@@ -217,7 +219,7 @@ TEST(RobotCollision, ShapesOverlapMatchesTheDistances) {
   other.world_T_box.translation().x() += 0.19;
   EXPECT_TRUE(shapesOverlap(box, other));
   other.world_T_box.linear() =
-      Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   other.world_T_box.translation().x() = 0.5 + 0.1 + 0.1 * std::sqrt(2.0) + 0.001;
   EXPECT_FALSE(shapesOverlap(box, other));
 }

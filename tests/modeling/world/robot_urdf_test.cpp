@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace srps::modeling;
 
-RobotModel shipped(const Eigen::Isometry3d& world_T_base = Eigen::Isometry3d::Identity()) {
+RobotModel shippedRobot(const Eigen::Isometry3d& world_T_base = Eigen::Isometry3d::Identity()) {
   RobotDescription d = loadRobotDescription(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   d.chain.setWorldTBase(world_T_base);
   return RobotModel(d.chain, d.link_radii,
@@ -172,7 +172,7 @@ bool sameBox(const OrientedBox& u, const OrientedBox& v) {
 
 TEST(RobotUrdf, ParsesAndItsFramesAreTheRobotsAtRandomConfigurations) {
   const Eigen::Isometry3d world_T_base = poseFromXyzRpyDegrees(0.2, -0.1, 0.3, 5.0, -10.0, 30.0);
-  const RobotModel robot = shipped(world_T_base);
+  const RobotModel robot = shippedRobot(world_T_base);
   const UrdfDocument document = robotUrdf(robot);
   const urdf::ModelInterfaceSharedPtr model = parsed(document);
   ASSERT_TRUE(model);
@@ -215,7 +215,7 @@ TEST(RobotUrdf, ParsesAndItsFramesAreTheRobotsAtRandomConfigurations) {
 }
 
 TEST(RobotUrdf, CollisionShapesAreTheSimulatorsBodies) {
-  const RobotModel robot = shipped(poseFromXyzRpyDegrees(-0.1, 0.05, 0.0, 0.0, 0.0, 45.0));
+  const RobotModel robot = shippedRobot(poseFromXyzRpyDegrees(-0.1, 0.05, 0.0, 0.0, 0.0, 45.0));
   const urdf::ModelInterfaceSharedPtr model = parsed(robotUrdf(robot));
   ASSERT_TRUE(model);
   std::mt19937 rng(7);
@@ -258,7 +258,7 @@ TEST(RobotUrdf, ASceneAddsItsFixedBodiesWhereTheSceneHasThem) {
       makeBox(Eigen::Vector3d(-0.02, -0.02, 0.0), Eigen::Vector3d(0.02, 0.02, 0.1)),
       poseFromXyzRpyDegrees(0.6, -0.3, -0.3, 0.0, 0.0, 10.0)};
   scene.obstacles = {{"back wall", wall}, {"post", post}, {"block/1", block}};
-  const UrdfDocument document = robotUrdf(shipped(), &scene);
+  const UrdfDocument document = robotUrdf(shippedRobot(), &scene);
   const urdf::ModelInterfaceSharedPtr model = parsed(document);
   ASSERT_TRUE(model);
   for (const char* link :

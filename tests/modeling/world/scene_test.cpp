@@ -122,10 +122,7 @@ TEST(RobotDescription, CollisionRadiiAreReadAndCheckedStrictly) {
   ASSERT_EQ(shipped.link_radii.size(), 6u);
   EXPECT_DOUBLE_EQ(shipped.link_radii[1], 0.075);
   const fs::path dir = test::scratchDir("robot_collision");
-  std::ifstream in(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = test::slurp(fs::path(SRPS_SOURCE_DIR) / "data/robots/puma560.yaml");
   const std::size_t at = yaml.find("link_radii: [0.08");
   ASSERT_NE(at, std::string::npos);
   yaml.replace(at, std::string("link_radii: [0.08").size(), "link_radii: [0.0");
