@@ -72,6 +72,43 @@ void checkCarvingMemory(const LeafLattice& lattice, const CarveModelOptions& opt
   throw CarvingError(why.str());
 }
 
+// What meshing allocates per triangle of the voxel surface at its peak: the surface and its
+// corner map, the smoothing's neighbour lists, and OpenMesh's half-edge mesh with its quadrics
+// while decimating. Measured as the peak resident set over the voxel grid's: 216 to 228 bytes per
+// triangle for balls with a pit of 64 k to 1.02 M voxel triangles (10 Taubin iterations,
+// decimated to 20,000). The bound takes a little less, so that it refuses only what cannot fit.
+constexpr std::uint64_t kMeshingBytesPerVoxelTriangle = 200;
+
+// The model's mesh, its voxel surface bounded by the memory the process may still use (and by
+// options.mesh.max_voxel_triangles when that is lower), refused before the surface is built.
+modeling::Mesh meshWithinMemory(const modeling::VoxelGrid& occupancy,
+                                const CarveModelOptions& options,
+                                modeling::OccupancyMeshReport* report) {
+  modeling::OccupancyMeshOptions mesh_options = options.mesh;
+  const std::optional<std::uint64_t> available = modeling::availableMemoryBytes();
+  std::size_t memory_limit = 0;
+  if (available) {
+    memory_limit = static_cast<std::size_t>(
+        std::max<std::uint64_t>(1, *available / kMeshingBytesPerVoxelTriangle));
+    if (mesh_options.max_voxel_triangles == 0 || memory_limit < mesh_options.max_voxel_triangles)
+      mesh_options.max_voxel_triangles = memory_limit;
+  }
+  try {
+    return modeling::meshFromOccupancy(occupancy, mesh_options, report);
+  } catch (const modeling::VoxelSurfaceTooLarge& too_large) {
+    std::ostringstream why;
+    why << "the model's voxel surface has " << too_large.triangles << " triangles";
+    if (too_large.limit == memory_limit)
+      why << ", which need at least "
+          << modeling::formatBytes(too_large.triangles * kMeshingBytesPerVoxelTriangle)
+          << " to mesh; " << modeling::formatBytes(*available)
+          << " of memory is available (lower --resolution)";
+    else
+      why << ", more than the " << too_large.limit << " allowed (lower --resolution)";
+    throw CarvingError(why.str());
+  }
+}
+
 }  // namespace
 
 std::size_t CarvedModel::occupiedLeaves() const { return countOccupied(occupancy); }
@@ -159,7 +196,7 @@ CarvedModel carveViews(const perception::MultiViewDataset& dataset,
   model.colours = surfaceColours(model.occupancy, model.lattice, input.views, input.colours);
 
   clock.start("mesh");
-  model.mesh = modeling::meshFromOccupancy(model.occupancy, options.mesh, &model.mesh_report);
+  model.mesh = meshWithinMemory(model.occupancy, options, &model.mesh_report);
   std::vector<Eigen::Vector3d> camera_centres;
   for (const CarvingView& view : input.views)
     camera_centres.push_back(view.camera.world_T_camera.translation());

@@ -268,12 +268,23 @@ std::size_t keepLargestComponent(VoxelGrid& grid) {
   return removed;
 }
 
+VoxelSurfaceTooLarge::VoxelSurfaceTooLarge(std::size_t triangles_, std::size_t limit_)
+    : std::length_error("the voxel surface has " + std::to_string(triangles_) +
+                        " triangles, more than the " + std::to_string(limit_) + " allowed"),
+      triangles(triangles_),
+      limit(limit_) {}
+
 Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options,
                        OccupancyMeshReport* report) {
   VoxelGrid composed = grid;
   OccupancyMeshReport r;
   if (options.largest_component_only) r.removed_voxels = keepLargestComponent(composed);
   r.filled_voxels = makeWellComposed(composed);
+  if (options.max_voxel_triangles > 0) {
+    const std::size_t triangles = voxelSurfaceTriangleCount(composed);
+    if (triangles > options.max_voxel_triangles)
+      throw VoxelSurfaceTooLarge(triangles, options.max_voxel_triangles);
+  }
   Mesh mesh = makeVoxelSurface(composed);
   r.voxel_triangles = mesh.triangleCount();
   taubinSmooth(mesh, options.smoothing_iterations, options.taubin_lambda, options.taubin_mu);

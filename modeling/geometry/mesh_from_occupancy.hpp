@@ -4,6 +4,7 @@
 #include "modeling/geometry/primitive_meshes.hpp"
 
 #include <cstddef>
+#include <stdexcept>
 
 namespace srps::modeling {
 
@@ -41,6 +42,18 @@ struct OccupancyMeshOptions {
   double taubin_mu = -0.53;
   std::size_t target_triangles = 0;     // 0: no decimation
   bool largest_component_only = false;  // keepLargestComponent first
+  // The most triangles the voxel surface may have (0: no bound). Its smoothing and decimation
+  // take memory in proportion to it, so a caller that knows what it may allocate bounds it; a
+  // larger surface throws VoxelSurfaceTooLarge before any of it is built.
+  std::size_t max_voxel_triangles = 0;
+};
+
+// Thrown by meshFromOccupancy when the voxel surface would pass max_voxel_triangles.
+class VoxelSurfaceTooLarge : public std::length_error {
+ public:
+  VoxelSurfaceTooLarge(std::size_t triangles, std::size_t limit);
+  std::size_t triangles;  // of the voxel surface after the well-composed fill
+  std::size_t limit;      // max_voxel_triangles
 };
 
 struct OccupancyMeshReport {
@@ -55,10 +68,10 @@ struct OccupancyMeshReport {
   std::size_t self_intersections = 0;  // pairs of crossing triangles (findSelfIntersections)
 };
 
-// Well-composed fill, voxel surface, Taubin smoothing, decimation, orientOutward, and a check by
-// analyzeTopology and findSelfIntersections reported in `report` (smoothing and decimation move
-// vertices, so a closed manifold result can still cross itself where the model is thin). An empty
-// grid gives an empty mesh.
+// Well-composed fill, the bound on the voxel surface, voxel surface, Taubin smoothing, decimation,
+// orientOutward, and a check by analyzeTopology and findSelfIntersections reported in `report`
+// (smoothing and decimation move vertices, so a closed manifold result can still cross itself where
+// the model is thin). An empty grid gives an empty mesh.
 Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options = {},
                        OccupancyMeshReport* report = nullptr);
 

@@ -112,4 +112,16 @@ Mesh makeVoxelSurface(const VoxelGrid& grid) {
   return mesh;
 }
 
+std::size_t voxelSurfaceTriangleCount(const VoxelGrid& grid) {
+  std::size_t faces = 0;
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        if (!grid.at(i, j, k)) continue;
+        faces += !grid.at(i - 1, j, k) + !grid.at(i + 1, j, k) + !grid.at(i, j - 1, k) +
+                 !grid.at(i, j + 1, k) + !grid.at(i, j, k - 1) + !grid.at(i, j, k + 1);
+      }
+  return 2 * faces;
+}
+
 }  // namespace srps::modeling

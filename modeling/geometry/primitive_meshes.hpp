@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <vector>
 
 namespace srps::modeling {
@@ -40,5 +41,9 @@ struct VoxelGrid {
   void set(int i, int j, int k, bool value);
 };
 Mesh makeVoxelSurface(const VoxelGrid& grid);
+// The triangle count of makeVoxelSurface(grid) without building it (two per face between an
+// occupied voxel and an empty one or the outside), for a caller to bound the surface's memory
+// before it is allocated.
+std::size_t voxelSurfaceTriangleCount(const VoxelGrid& grid);
 
 }  // namespace srps::modeling

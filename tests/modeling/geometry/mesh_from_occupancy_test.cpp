@@ -2,6 +2,7 @@
 
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
+#include "tests/support/thrown_message.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 namespace srps::modeling {
 namespace {
@@ -127,6 +129,44 @@ TEST(MeshFromOccupancy, DecimationRefusesANonManifoldMeshWithAClearError) {
   grid.set(1, 1, 0, true);
   EXPECT_THROW(decimateMesh(makeVoxelSurface(grid), 4), std::invalid_argument);
   EXPECT_TRUE(meshFromOccupancy(VoxelGrid(2, 2, 2, 1.0, Eigen::Vector3d::Zero())).empty());
+}
+
+TEST(MeshFromOccupancy, VoxelSurfaceTrianglesAreCountedWithoutBuildingTheSurface) {
+  // A block of 3 x 4 x 5 voxels has 2 (3·4 + 4·5 + 3·5) = 94 square faces, two triangles each,
+  // inside the grid or against its border (the outside counts as empty).
+  for (const int offset : {1, 0}) {
+    VoxelGrid grid(5, 6, 7, 0.01, Eigen::Vector3d::Zero());
+    for (int k = 0; k < 5; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 3; ++i) grid.set(i + offset, j + offset, k + offset, true);
+    EXPECT_EQ(voxelSurfaceTriangleCount(grid), 188u) << "offset " << offset;
+    EXPECT_EQ(makeVoxelSurface(grid).triangleCount(), 188u) << "offset " << offset;
+  }
+  for (const unsigned seed : {5u, 6u, 7u})
+    for (const double density : {0.1, 0.5, 0.9}) {
+      const VoxelGrid grid = randomGrid(11, density, seed);
+      EXPECT_EQ(voxelSurfaceTriangleCount(grid), makeVoxelSurface(grid).triangleCount())
+          << "seed " << seed << " density " << density;
+    }
+}
+
+TEST(MeshFromOccupancy, AVoxelSurfaceBeyondItsBoundIsRefusedWithItsSize) {
+  const VoxelGrid grid = ball(40, 15.0);
+  VoxelGrid composed = grid;
+  makeWellComposed(composed);
+  const std::size_t triangles = makeVoxelSurface(composed).triangleCount();
+  OccupancyMeshOptions options;
+  options.target_triangles = 2000;
+  options.max_voxel_triangles = triangles - 1;
+  const std::string message =
+      test::thrownMessage<VoxelSurfaceTooLarge>([&] { (void)meshFromOccupancy(grid, options); });
+  EXPECT_EQ(message, "the voxel surface has " + std::to_string(triangles) +
+                         " triangles, more than the " + std::to_string(triangles - 1) + " allowed");
+  options.max_voxel_triangles = triangles;
+  OccupancyMeshReport report;
+  EXPECT_EQ(meshFromOccupancy(grid, options, &report).triangleCount(), report.triangles);
+  EXPECT_EQ(report.voxel_triangles, triangles);
+  EXPECT_LE(report.triangles, 2000u);
 }
 
 }  // namespace
