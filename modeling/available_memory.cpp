@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include <sys/resource.h>
+
 namespace srps::modeling {
 namespace {
 
@@ -19,17 +21,21 @@ std::optional<std::uint64_t> readNumber(const std::string& path) {
   return value;
 }
 
-std::optional<std::uint64_t> memAvailable() {
-  std::ifstream in("/proc/meminfo");
+// A field in kibibytes of a /proc file such as /proc/meminfo ("MemAvailable:  123 kB"), in
+// bytes; nullopt when the file or the field is missing.
+std::optional<std::uint64_t> procField(const std::string& path, const std::string& name) {
+  std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream fields(line);
     std::string key;
     std::uint64_t kib = 0;
-    if (fields >> key >> kib && key == "MemAvailable:") return kib * 1024;
+    if (fields >> key >> kib && key == name) return kib * 1024;
   }
   return std::nullopt;
 }
+
+std::optional<std::uint64_t> memAvailable() { return procField("/proc/meminfo", "MemAvailable:"); }
 
 // The process's control group folders, from /proc/self/cgroup: the "0::" line names its cgroup v2
 // folder under /sys/fs/cgroup, a "N:memory:" line its v1 memory folder under
@@ -67,13 +73,25 @@ std::optional<std::uint64_t> cgroupHeadroom() {
   return std::nullopt;
 }
 
+// What the address-space limit (`ulimit -v`, RLIMIT_AS) leaves beside what the process has
+// mapped already (VmSize in /proc/self/status); nullopt when there is no limit.
+std::optional<std::uint64_t> addressSpaceHeadroom() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return std::nullopt;
+  const auto bound = static_cast<std::uint64_t>(limit.rlim_cur);
+  const std::optional<std::uint64_t> mapped = procField("/proc/self/status", "VmSize:");
+  if (!mapped) return bound;
+  return bound > *mapped ? bound - *mapped : 0;
+}
+
 }  // namespace
 
 std::optional<std::uint64_t> availableMemoryBytes() {
-  const std::optional<std::uint64_t> machine = memAvailable();
-  const std::optional<std::uint64_t> group = cgroupHeadroom();
-  if (machine && group) return std::min(*machine, *group);
-  return machine ? machine : group;
+  std::optional<std::uint64_t> least;
+  for (const std::optional<std::uint64_t> bound :
+       {memAvailable(), cgroupHeadroom(), addressSpaceHeadroom()})
+    if (bound && (!least || *bound < *least)) least = bound;
+  return least;
 }
 
 std::string formatBytes(std::uint64_t bytes) {

@@ -83,6 +83,10 @@ struct GraspPlanningOptions {
   std::size_t max_pinch_starts = 1600;
   // Two grasps whose fingertips are all within this distance of each other are one (m).
   double duplicate_distance = 0.005;
+  // The memory planning on a mesh may take (bytes; 0: what the process may still allocate,
+  // modeling::availableMemoryBytes). planGraspsOnWorldMesh refuses a mesh that needs more
+  // (planningBytes) before it builds anything for it.
+  std::uint64_t memory_limit_bytes = 0;
 };
 
 struct GraspPlanStatistics {

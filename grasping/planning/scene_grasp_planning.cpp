@@ -1,14 +1,25 @@
 #include "grasping/planning/scene_grasp_planning.hpp"
 
 #include "grasping/planning/detail/plan_diagnosis.hpp"
+#include "modeling/available_memory.hpp"
 #include "modeling/error.hpp"
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 
+#include <cstdint>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 namespace srps::grasping {
+
+// Measured as the peak resident set of `srps plan` on closed spheres of 0.25 M and 1.0 M
+// triangles: 1,310 bytes more per triangle. The bound takes a little less, so that it refuses
+// only what cannot fit.
+std::uint64_t planningBytes(std::size_t triangles) {
+  constexpr std::uint64_t kBytesPerTriangle = 1200;
+  return static_cast<std::uint64_t>(triangles) * kBytesPerTriangle;
+}
 
 MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& source,
                                     const modeling::HandModel& hand, GraspPlanningOptions options,
@@ -31,6 +42,16 @@ MeshGraspPlan planGraspsOnWorldMesh(modeling::Mesh mesh, const std::string& sour
       throw Error(why.str());
     }
   }
+  const std::optional<std::uint64_t> available =
+      options.memory_limit_bytes > 0 ? std::optional<std::uint64_t>(options.memory_limit_bytes)
+                                     : modeling::availableMemoryBytes();
+  if (available && planningBytes(mesh.triangleCount()) > *available)
+    throw Error(source + ": the mesh's " + std::to_string(mesh.triangleCount()) +
+                " triangles need at least " +
+                modeling::formatBytes(planningBytes(mesh.triangleCount())) + " to plan on; " +
+                modeling::formatBytes(*available) +
+                (options.memory_limit_bytes > 0 ? " is the limit" : " of memory is available") +
+                " (decimate the mesh first)");
   const modeling::MeshTopology topology = modeling::analyzeTopology(mesh);
   modeling::orientOutward(mesh);
   const std::size_t measured_triangles = mesh.triangleCount();

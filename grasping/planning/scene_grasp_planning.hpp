@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,14 +39,19 @@ struct MeshGraspPlan {
   std::vector<modeling::FilledHole> filled_holes;  // closed before planning, when asked to
 };
 
+// The least memory planning on a mesh of `triangles` takes at its peak: the collision world's
+// and the ray caster's bounding-volume trees, the contact surface's adjacency and the planner's
+// grids, about 1.3 kB per triangle (measured).
+std::uint64_t planningBytes(std::size_t triangles);
+
 // §4 on a mesh given in world coordinates (metres): checks that it is a solid (closed, with
-// volume; errors name `source`), orients it outward, puts it with its surroundings into a
-// collision world (a scene object keeps its centre of gravity and touchable faces; the scene's
-// support, when horizontal, becomes the support plane) and runs planGrasps, with the reason
-// when it finds none. With `fill_holes`, an open mesh whose holes are small (fillHoles) is
-// closed first, and the patches' triangles are untouchable: they were never measured, so no
-// fingertip is planned onto them. A mesh that stays open is refused, naming why its holes could
-// not be filled.
+// volume, within options.memory_limit_bytes; errors name `source`), orients it outward, puts it
+// with its surroundings into a collision world (a scene object keeps its centre of gravity and
+// touchable faces; the scene's support, when horizontal, becomes the support plane) and runs
+// planGrasps, with the reason when it finds none. With `fill_holes`, an open mesh whose holes are
+// small (fillHoles) is closed first, and the patches' triangles are untouchable: they were never
+// measured, so no fingertip is planned onto them. A mesh that stays open is refused, naming why its
+// holes could not be filled.
 MeshGraspPlan planGraspsOnWorldMesh(
     modeling::Mesh mesh, const std::string& source, const modeling::HandModel& hand,
     GraspPlanningOptions options, const GraspSurroundings& surroundings = {},

@@ -46,6 +46,26 @@ TEST(SceneGraspPlanning, CoordinatesOutsideTheCellAreAnInputErrorNamingTheVertex
       GraspPlanningOptions{}, GraspSurroundings{}));
 }
 
+TEST(SceneGraspPlanning, AMeshBeyondTheMemoryLimitIsRefusedBeforeAnythingIsBuilt) {
+  // A valid sphere of 2 M triangles took 2.6 GB; the bound is checked on the count alone.
+  const modeling::Mesh ball = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.04, 2);
+  ASSERT_EQ(ball.triangleCount(), 320u);
+  const modeling::HandModel hand =
+      modeling::loadHandModel(std::string(SRPS_SOURCE_DIR) + "/data/robots/hand.yaml");
+  GraspPlanningOptions options;
+  options.memory_limit_bytes = planningBytes(320) - 1;
+  const std::string message = srps::test::thrownMessage<std::runtime_error>(
+      [&] { planGraspsOnWorldMesh(ball, "m.ply", hand, options, GraspSurroundings{}); });
+  EXPECT_EQ(message.rfind("m.ply: the mesh's 320 triangles need at least ", 0), 0u) << message;
+  EXPECT_NE(message.find(" to plan on; "), std::string::npos) << message;
+  EXPECT_NE(message.find(" is the limit (decimate the mesh first)"), std::string::npos) << message;
+  options.memory_limit_bytes = planningBytes(320);
+  EXPECT_NO_THROW(planGraspsOnWorldMesh(ball, "m.ply", hand, options, GraspSurroundings{}));
+  // Linear in the triangles, at the measured kilobyte and more per triangle.
+  EXPECT_EQ(planningBytes(2'000'000), 2 * planningBytes(1'000'000));
+  EXPECT_GT(planningBytes(1'000'000), 1'000'000'000u);
+}
+
 TEST(SceneGraspPlanning, SmallHolesAreFilledOnlyWhenAskedAndTheirPatchesAreNotTouched) {
   modeling::Mesh ball = modeling::makeIcosphere(Eigen::Vector3d::Zero(), 0.04, 2);
   ball.triangles.pop_back();
