@@ -1,5 +1,6 @@
 #include "perception/recognition.hpp"
 
+#include "perception/detail/nearest_points.hpp"
 #include "perception/detail/pose_consensus.hpp"
 
 #include "modeling/geometry/mesh_measures.hpp"
@@ -11,7 +12,6 @@
 #include <pcl/features/fpfh_omp.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
@@ -93,11 +93,82 @@ Cloud::Ptr thin(const Cloud::Ptr& cloud, double leaf) {
   return out;
 }
 
+// The positions of a cloud's points, for the nearest-point queries.
+NearestPoints positionsOf(const Cloud& cloud) {
+  std::vector<float> values;
+  values.reserve(3 * cloud.size());
+  for (const Point& p : cloud.points) values.insert(values.end(), {p.x, p.y, p.z});
+  return NearestPoints(values, 3);
+}
+
+// The input point nearest to `p` within `tree` (of the input's positions): its index and squared
+// distance, or nullopt for an empty input.
+std::optional<std::pair<int, float>> nearestTo(const NearestPoints& tree, const Point& p) {
+  const float query[3] = {p.x, p.y, p.z};
+  int index = 0;
+  float squared = 0.0f;
+  if (tree.nearest(query, 1, &index, &squared) < 1) return std::nullopt;
+  return std::pair<int, float>{index, squared};
+}
+
+// PCL's search interface over NearestPoints, for PCL's normals, features, clustering and ICP to
+// search with; its queries are const, so one serves several threads.
+class NearestPointSearch : public pcl::search::KdTree<Point> {
+ public:
+  explicit NearestPointSearch(const Cloud::ConstPtr& cloud) { setInputCloud(cloud); }
+  // With `indices`, among those points only (PCL's clustering passes every index).
+  void setInputCloud(const Cloud::ConstPtr& cloud,
+                     const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override {
+    input_ = cloud;
+    indices_ = indices;
+    if (!indices) {
+      points_ = positionsOf(*cloud);
+      return;
+    }
+    Cloud subset;
+    for (const pcl::index_t i : *indices) subset.push_back((*cloud)[static_cast<std::size_t>(i)]);
+    points_ = positionsOf(subset);
+  }
+  int nearestKSearch(const Point& point, int k, pcl::Indices& indices,
+                     std::vector<float>& squared) const override {
+    indices.resize(static_cast<std::size_t>(std::max(k, 0)));
+    squared.resize(indices.size());
+    const float query[3] = {point.x, point.y, point.z};
+    const int found = points_.nearest(query, k, indices.data(), squared.data());
+    indices.resize(static_cast<std::size_t>(found));
+    squared.resize(indices.size());
+    toCloudIndices(indices);
+    return found;
+  }
+  // Nearest first; at most `max_nn` of them unless it is 0.
+  int radiusSearch(const Point& point, double radius, pcl::Indices& indices,
+                   std::vector<float>& squared, unsigned int max_nn = 0) const override {
+    const float query[3] = {point.x, point.y, point.z};
+    points_.within(query, static_cast<float>(radius), indices, squared);
+    if (max_nn > 0 && indices.size() > max_nn) {
+      indices.resize(max_nn);
+      squared.resize(max_nn);
+    }
+    toCloudIndices(indices);
+    return static_cast<int>(indices.size());
+  }
+
+ private:
+  // Positions in the searched subset to indices of the cloud.
+  void toCloudIndices(pcl::Indices& found) const {
+    if (indices_)
+      for (pcl::index_t& i : found) i = (*indices_)[static_cast<std::size_t>(i)];
+  }
+
+  NearestPoints points_;
+};
+
 // Normals from the neighbourhood, turned towards the viewpoint (a scan) or away from the
 // cloud's centroid (samples around a whole object).
 void estimateNormals(Cloud& cloud, double leaf, const std::optional<Eigen::Vector3d>& viewpoint) {
   Cloud::Ptr input(new Cloud(cloud));
   pcl::NormalEstimationOMP<Point, Point> estimation;
+  estimation.setSearchMethod(std::make_shared<NearestPointSearch>(input));
   estimation.setRadiusSearch(kNormalRadius * leaf);
   estimation.setInputCloud(input);
   Eigen::Vector4f centre;
@@ -128,6 +199,7 @@ Cloud::Ptr withNormals(const Cloud::Ptr& cloud) {
 Features::Ptr describe(const Cloud::Ptr& cloud, double leaf, unsigned threads) {
   Features::Ptr features(new Features);
   pcl::FPFHEstimationOMP<Point, Point, Feature> estimation;
+  estimation.setSearchMethod(std::make_shared<NearestPointSearch>(cloud));
   estimation.setNumberOfThreads(threads);
   estimation.setRadiusSearch(kFeatureRadius * leaf);
   estimation.setInputCloud(cloud);
@@ -170,8 +242,9 @@ struct PreparedInput {
   Cloud::Ptr cloud;
   OrientedPoints oriented;  // the same points for the consensus
   Features::Ptr features;
-  pcl::KdTreeFLANN<Feature> feature_tree;
-  pcl::KdTreeFLANN<Point> tree;
+  NearestPoints feature_tree;                  // of the features' histograms
+  NearestPoints tree;                          // of the points' positions
+  std::shared_ptr<NearestPointSearch> search;  // the same, for PCL's ICP
   std::optional<Eigen::Vector3d> viewpoint;
   std::vector<std::size_t> cluster_of;     // per point
   std::vector<std::size_t> cluster_sizes;  // points per cluster
@@ -247,15 +320,14 @@ Candidate verify(const PreparedObject& object, const PreparedInput& input,
   d.input_T_object = input_T_object;
   const std::vector<int> visible = visibleSamples(object, input_T_object, input.viewpoint, leaf);
   d.visible_samples = visible.size();
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
   double sum = 0.0;
   const Cloud::Ptr placed = placedSamples(object, input_T_object);
   for (const int i : visible) {
     const Point& q = (*placed)[static_cast<std::size_t>(i)];
-    if (input.tree.nearestKSearch(q, 1, index, squared) < 1) continue;
-    if (const auto gap = surfaceGap(q, (*input.cloud)[static_cast<std::size_t>(index[0])], leaf,
-                                    surface_distance)) {
+    const auto nearest = nearestTo(input.tree, q);
+    if (!nearest) continue;
+    if (const auto gap = surfaceGap(q, (*input.cloud)[static_cast<std::size_t>(nearest->first)],
+                                    leaf, surface_distance)) {
       ++d.inlier_samples;
       sum += *gap * *gap;
     }
@@ -274,19 +346,17 @@ Candidate verify(const PreparedObject& object, const PreparedInput& input,
 void explainInput(Candidate& candidate, const PreparedObject& object, const PreparedInput& input,
                   double leaf, double surface_distance) {
   Cloud::Ptr placed = placedSamples(object, candidate.detection.input_T_object);
-  pcl::KdTreeFLANN<Point> object_tree;
-  object_tree.setInputCloud(placed);
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
+  const NearestPoints object_tree = positionsOf(*placed);
   candidate.explained.assign(input.cloud->size(), 0);
   std::vector<std::size_t> explained_in(input.cluster_sizes.size(), 0);
-  for (std::size_t i = 0; i < input.cloud->size(); ++i)
-    if (object_tree.nearestKSearch((*input.cloud)[i], 1, index, squared) == 1 &&
-        surfaceGap((*placed)[static_cast<std::size_t>(index[0])], (*input.cloud)[i], leaf,
-                   surface_distance)) {
+  for (std::size_t i = 0; i < input.cloud->size(); ++i) {
+    const auto nearest = nearestTo(object_tree, (*input.cloud)[i]);
+    if (nearest && surfaceGap((*placed)[static_cast<std::size_t>(nearest->first)],
+                              (*input.cloud)[i], leaf, surface_distance)) {
       candidate.explained[i] = 1;
       ++explained_in[input.cluster_of[i]];
     }
+  }
   std::size_t explained = 0, touched = 0;
   for (std::size_t c = 0; c < explained_in.size(); ++c)
     if (20 * explained_in[c] >= input.cluster_sizes[c]) {
@@ -302,13 +372,11 @@ void explainInput(Candidate& candidate, const PreparedObject& object, const Prep
 // Each input point's cluster: points closer than `tolerance` are in one (PCL's Euclidean
 // clustering); the cloud's separate objects, when nothing joins them.
 void clusterInput(PreparedInput& input, double tolerance) {
-  pcl::search::KdTree<Point>::Ptr tree(new pcl::search::KdTree<Point>);
-  tree->setInputCloud(input.cloud);
   pcl::EuclideanClusterExtraction<Point> extraction;
   extraction.setClusterTolerance(tolerance);
   extraction.setMinClusterSize(1);
   extraction.setMaxClusterSize(std::numeric_limits<int>::max());
-  extraction.setSearchMethod(tree);
+  extraction.setSearchMethod(input.search);
   extraction.setInputCloud(input.cloud);
   std::vector<pcl::PointIndices> clusters;
   extraction.extract(clusters);
@@ -333,11 +401,10 @@ Eigen::Isometry3d toIsometry(const Eigen::Matrix4f& matrix) {
 
 // Point-to-plane ICP of the object's samples that the input can show (the far side of a scanned
 // object has no partner) onto `target`, reaching out `reaches` in turn.
-Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
-                         const std::optional<Eigen::Vector3d>& viewpoint,
+Eigen::Isometry3d refine(const PreparedObject& object, const PreparedInput& input,
                          const Eigen::Isometry3d& guess, double leaf,
                          std::initializer_list<double> reaches) {
-  const std::vector<int> visible = visibleSamples(object, guess, viewpoint, leaf);
+  const std::vector<int> visible = visibleSamples(object, guess, input.viewpoint, leaf);
   if (visible.size() < 10) return guess;
   // Every step of ICP searches the input once per source point; an even subset of at most this
   // many constrains the six degrees of freedom as well.
@@ -350,7 +417,8 @@ Eigen::Isometry3d refine(const PreparedObject& object, const Cloud::Ptr& target,
   for (const double reach : reaches) {
     pcl::IterativeClosestPointWithNormals<Point, Point> icp;
     icp.setInputSource(source);
-    icp.setInputTarget(target);
+    icp.setInputTarget(input.cloud);
+    icp.setSearchMethodTarget(input.search, true);
     icp.setMaxCorrespondenceDistance(reach);
     icp.setMaximumIterations(15);
     icp.setTransformationEpsilon(1e-8);
@@ -372,8 +440,6 @@ Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput
   constexpr std::size_t kMaxSamples = 1500;
   const std::size_t stride = (object.cloud->size() + kMaxSamples - 1) / kMaxSamples;
   Eigen::Isometry3d pose = guess;
-  std::vector<int> index(1);
-  std::vector<float> squared(1);
   for (int iteration = 0; iteration < 30; ++iteration) {
     Eigen::Matrix<double, 6, 6> normal_matrix = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
@@ -383,9 +449,9 @@ Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput
       const Eigen::Vector3d q = pose * sample.getVector3fMap().cast<double>();
       Point query;
       query.getVector3fMap() = q.cast<float>();
-      if (input.tree.nearestKSearch(query, 1, index, squared) < 1 || squared[0] > 4.0 * leaf * leaf)
-        continue;
-      const Point& wall = (*input.cloud)[static_cast<std::size_t>(index[0])];
+      const auto nearest = nearestTo(input.tree, query);
+      if (!nearest || nearest->second > 4.0 * leaf * leaf) continue;
+      const Point& wall = (*input.cloud)[static_cast<std::size_t>(nearest->first)];
       const Eigen::Vector3d n = wall.getNormalVector3fMap().cast<double>();
       if ((pose.linear() * sample.getNormalVector3fMap().cast<double>()).dot(n) < 0.5) continue;
       const double gap = n.dot(q - wall.getVector3fMap().cast<double>());
@@ -421,15 +487,15 @@ OrientedPoints orientedPoints(const Cloud& cloud) {
 
 // Each object point matched to the input points of the `per_point` most similar features
 // (FPFH histograms compared by Euclidean distance, as PCL's own registration does).
-std::vector<PointMatch> featureMatches(const Features& object,
-                                       const pcl::KdTreeFLANN<Feature>& input_features,
+std::vector<PointMatch> featureMatches(const Features& object, const NearestPoints& input_features,
                                        int per_point) {
   std::vector<PointMatch> matches;
   std::vector<int> index(static_cast<std::size_t>(per_point));
   std::vector<float> squared(static_cast<std::size_t>(per_point));
   for (std::size_t i = 0; i < object.size(); ++i) {
     if (!std::isfinite(object[i].histogram[0])) continue;  // too few neighbours to describe
-    const int found = input_features.nearestKSearch(object[i], per_point, index, squared);
+    const int found =
+        input_features.nearest(object[i].histogram, per_point, index.data(), squared.data());
     for (int k = 0; k < found; ++k)
       matches.push_back({static_cast<int>(i), index[static_cast<std::size_t>(k)]});
   }
@@ -474,8 +540,8 @@ Candidate bestPose(const PreparedObject& object, const PreparedInput& input,
                    double inlier_distance) {
   Candidate best = scored.front();
   for (std::size_t k = 0; refined && k < scored.size() && k < kRefinedHypotheses; ++k) {
-    Eigen::Isometry3d pose = refine(object, input.cloud, input.viewpoint,
-                                    scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
+    Eigen::Isometry3d pose =
+        refine(object, input, scored[k].detection.input_T_object, leaf, {2.0 * leaf, leaf});
     if (!input.viewpoint) pose = refineInside(object, input, pose, leaf);
     Candidate candidate = verify(object, input, pose, leaf, inlier_distance);
     if (candidate.detection.score < scored[k].detection.score) candidate = std::move(scored[k]);
@@ -604,14 +670,18 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
         " m grid; recognition needs at least 10 (is the leaf or the unit right?)");
   const unsigned threads = threadCount(options.threads);
   prepared.features = describe(prepared.cloud, leaf, threads);
-  prepared.tree.setInputCloud(prepared.cloud);
+  prepared.tree = positionsOf(*prepared.cloud);
+  prepared.search = std::make_shared<NearestPointSearch>(prepared.cloud);
   prepared.oriented = orientedPoints(*prepared.cloud);
   clusterInput(prepared, 2.0 * leaf);
   // Matching in the 33-dimensional feature space is the costliest search; a neighbour within
   // twice the true nearest distance serves as well (measured: the same detections and poses on
   // the surface-matching scans, half the matching time).
-  prepared.feature_tree.setEpsilon(1.0f);
-  prepared.feature_tree.setInputCloud(prepared.features);
+  std::vector<float> histograms;
+  histograms.reserve(33 * prepared.features->size());
+  for (const Feature& f : prepared.features->points)
+    histograms.insert(histograms.end(), std::begin(f.histogram), std::end(f.histogram));
+  prepared.feature_tree = NearestPoints(histograms, 33, 1.0f);
 
   // The objects are registered in parallel, one per thread (each with its own seed, so the
   // outcome does not depend on the order); the input is shared read-only. ICP, the costliest

@@ -11,6 +11,7 @@ srps_test(perception_tests
     silhouette_test.cpp
     recognition_test.cpp
     pose_consensus_test.cpp
+    nearest_points_test.cpp
     point_cloud_test.cpp
     planar_recognition_test.cpp
   DEPS srps::perception ${OpenCV_LIBS})
