@@ -101,8 +101,8 @@ NearestPoints positionsOf(const Cloud& cloud) {
   return NearestPoints(values, 3);
 }
 
-// The input point nearest to `p` within `tree` (of the input's positions): its index and squared
-// distance, or nullopt for an empty input.
+// The point of `tree` nearest to `p`: its index and squared distance, or nullopt for an empty
+// tree.
 std::optional<std::pair<int, float>> nearestTo(const NearestPoints& tree, const Point& p) {
   const float query[3] = {p.x, p.y, p.z};
   int index = 0;
@@ -116,12 +116,16 @@ std::optional<std::pair<int, float>> nearestTo(const NearestPoints& tree, const 
 class NearestPointSearch : public pcl::search::KdTree<Point> {
  public:
   explicit NearestPointSearch(const Cloud::ConstPtr& cloud) { setInputCloud(cloud); }
-  // With `indices`, among those points only (PCL's clustering passes every index).
+  // With `indices`, among those points only (PCL's clustering passes every index, in order: the
+  // same as none; PCL reads them back, so they are kept).
   void setInputCloud(const Cloud::ConstPtr& cloud,
                      const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override {
     input_ = cloud;
     indices_ = indices;
-    if (!indices) {
+    bool every_point = !indices || indices->size() == cloud->size();
+    for (std::size_t k = 0; every_point && indices && k < indices->size(); ++k)
+      every_point = (*indices)[k] == static_cast<pcl::index_t>(k);
+    if (every_point) {
       points_ = positionsOf(*cloud);
       return;
     }
@@ -152,6 +156,9 @@ class NearestPointSearch : public pcl::search::KdTree<Point> {
     toCloudIndices(indices);
     return static_cast<int>(indices.size());
   }
+  // The searched points, for queries of srps's own: their indices are the cloud's when the
+  // search is of every point.
+  const NearestPoints& points() const { return points_; }
 
  private:
   // Positions in the searched subset to indices of the cloud.
@@ -243,8 +250,7 @@ struct PreparedInput {
   OrientedPoints oriented;  // the same points for the consensus
   Features::Ptr features;
   NearestPoints feature_tree;                  // of the features' histograms
-  NearestPoints tree;                          // of the points' positions
-  std::shared_ptr<NearestPointSearch> search;  // the same, for PCL's ICP
+  std::shared_ptr<NearestPointSearch> search;  // of the points' positions
   std::optional<Eigen::Vector3d> viewpoint;
   std::vector<std::size_t> cluster_of;     // per point
   std::vector<std::size_t> cluster_sizes;  // points per cluster
@@ -324,7 +330,7 @@ Candidate verify(const PreparedObject& object, const PreparedInput& input,
   const Cloud::Ptr placed = placedSamples(object, input_T_object);
   for (const int i : visible) {
     const Point& q = (*placed)[static_cast<std::size_t>(i)];
-    const auto nearest = nearestTo(input.tree, q);
+    const auto nearest = nearestTo(input.search->points(), q);
     if (!nearest) continue;
     if (const auto gap = surfaceGap(q, (*input.cloud)[static_cast<std::size_t>(nearest->first)],
                                     leaf, surface_distance)) {
@@ -449,7 +455,7 @@ Eigen::Isometry3d refineInside(const PreparedObject& object, const PreparedInput
       const Eigen::Vector3d q = pose * sample.getVector3fMap().cast<double>();
       Point query;
       query.getVector3fMap() = q.cast<float>();
-      const auto nearest = nearestTo(input.tree, query);
+      const auto nearest = nearestTo(input.search->points(), query);
       if (!nearest || nearest->second > 4.0 * leaf * leaf) continue;
       const Point& wall = (*input.cloud)[static_cast<std::size_t>(nearest->first)];
       const Eigen::Vector3d n = wall.getNormalVector3fMap().cast<double>();
@@ -670,7 +676,6 @@ RecognitionResult recognizeObjects(const PointCloud& input, const PreparedLibrar
         " m grid; recognition needs at least 10 (is the leaf or the unit right?)");
   const unsigned threads = threadCount(options.threads);
   prepared.features = describe(prepared.cloud, leaf, threads);
-  prepared.tree = positionsOf(*prepared.cloud);
   prepared.search = std::make_shared<NearestPointSearch>(prepared.cloud);
   prepared.oriented = orientedPoints(*prepared.cloud);
   clusterInput(prepared, 2.0 * leaf);
