@@ -62,13 +62,8 @@ TEST(PathPlanner, TheSameSeedGivesTheSamePath) {
 TEST(PathPlanner, NamesTheBodiesOfAStartOrGoalInCollision) {
   const modeling::RobotModel robot = test::shippedRobot();
   modeling::Scene scene = test::tableAndBlock();
-  modeling::Obstacle post;
-  post.name = "post";
-  modeling::OrientedBox box;
-  box.world_T_box.translation() = robot.arm().chain().world_T_tool(ready()).translation();
-  box.half_extents = Eigen::Vector3d::Constant(0.03);
-  post.shape = box;
-  scene.obstacles.push_back(post);
+  scene.obstacles.push_back(
+      test::cubeAt("post", robot.arm().chain().world_T_tool(ready()).translation(), 0.03));
   Simulator simulator(scene, robot);
   const PathPlanResult from_inside =
       planArmPath(simulator.armWorld(), ready(), {aboveBlock(simulator.robot())});

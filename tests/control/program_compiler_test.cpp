@@ -17,6 +17,7 @@ namespace {
 
 using test::aboveBlock;
 using test::blockedScene;
+using test::cubeAt;
 using test::ready;
 
 Program parsed(const std::string& text) {
@@ -25,16 +26,6 @@ Program parsed(const std::string& text) {
                                    ? ""
                                    : formatDiagnostic(result.diagnostics.front()));
   return result.program;
-}
-
-modeling::Obstacle cubeAt(const std::string& name, const Eigen::Vector3d& centre, double half) {
-  modeling::Obstacle cube;
-  cube.name = name;
-  modeling::OrientedBox box;
-  box.world_T_box.translation() = centre;
-  box.half_extents = Eigen::Vector3d::Constant(half);
-  cube.shape = box;
-  return cube;
 }
 
 CheckContext contextFor(const modeling::Scene& scene, const modeling::RobotModel& robot) {

@@ -69,18 +69,25 @@ inline modeling::PumaJoints aboveBlock(const modeling::RobotModel& robot) {
   return palmPoseConfigurations(robot.arm(), above, ready()).front();
 }
 
+// An axis-aligned cube obstacle of half edge `half` (m) centred at `centre`.
+inline modeling::Obstacle cubeAt(const std::string& name, const Eigen::Vector3d& centre,
+                                 double half) {
+  modeling::Obstacle cube;
+  cube.name = name;
+  modeling::OrientedBox box;
+  box.world_T_box.translation() = centre;
+  box.half_extents = Eigen::Vector3d::Constant(half);
+  cube.shape = box;
+  return cube;
+}
+
 // tableAndBlock with a 120 mm cube where the wrist passes halfway along the straight joint motion
 // from `ready` to aboveBlock, so that the direct GO collides and a path must go round it.
 inline modeling::Scene blockedScene(const modeling::RobotModel& robot) {
   modeling::Scene scene = tableAndBlock();
-  modeling::Obstacle cube;
-  cube.name = "cube";
-  modeling::OrientedBox box;
-  box.world_T_box.translation() =
-      robot.arm().chain().world_T_tool(0.5 * (ready() + aboveBlock(robot))).translation();
-  box.half_extents = Eigen::Vector3d::Constant(0.06);
-  cube.shape = box;
-  scene.obstacles.push_back(cube);
+  scene.obstacles.push_back(cubeAt(
+      "cube", robot.arm().chain().world_T_tool(0.5 * (ready() + aboveBlock(robot))).translation(),
+      0.06));
   return scene;
 }
 
