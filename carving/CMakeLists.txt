@@ -1,6 +1,6 @@
 # OctoMap and OpenCV stay private: carving's headers expose only Eigen and our own types.
 find_package(octomap 1.9 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d)
 srps_library(carving
   FOLDER carving
   SOURCES
@@ -18,6 +18,8 @@ srps_library(carving
     detail/octree_export.cpp
     cross_sections.cpp
     photo_hull.cpp
+    depth_maps.cpp
+    depth_fusion.cpp
     model_accuracy.cpp
     carve_model.cpp
   PUBLIC_DEPS srps::perception srps::modeling Eigen3::Eigen

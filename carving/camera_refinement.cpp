@@ -2,6 +2,7 @@
 
 #include "carving/detail/model_silhouette.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
+#include "modeling/parallel_jobs.hpp"
 
 #include <Eigen/Dense>
 #include <opencv2/core.hpp>
@@ -9,13 +10,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <functional>
-#include <mutex>
 #include <string>
-#include <thread>
 
 namespace srps::carving {
 
@@ -180,30 +177,13 @@ CameraRefinement refineCameras(const std::vector<CarvingView>& views,
   const LeafLattice lattice = makeLattice(volume, options.resolution);
   CameraRefinement result{views, std::vector<ViewCorrection>(views.size())};
   std::vector<Eigen::Matrix3d> total(views.size(), Eigen::Matrix3d::Identity());
-  const int threads =
-      std::max(1, options.threads > 0 ? options.threads
-                                      : static_cast<int>(std::thread::hardware_concurrency()));
+  const unsigned threads = threadCount(options.threads);
 
   for (int round = 0; round < options.rounds; ++round) {
     std::vector<RoundResult> rounds(views.size());
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    auto work = [&] {
-      for (std::size_t v; (v = next.fetch_add(1)) < views.size();) {
-        try {
-          rounds[v] = correctView(result.views, v, lattice, options);
-        } catch (...) {
-          const std::lock_guard lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    forEachParallel(views.size(), threads, [&](std::size_t v) {
+      rounds[v] = correctView(result.views, v, lattice, options);
+    });
 
     for (std::size_t v = 0; v < views.size(); ++v) {
       if (round == 0) result.corrections[v].iou_before = rounds[v].iou_before;

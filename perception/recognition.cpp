@@ -1,5 +1,7 @@
 #include "perception/recognition.hpp"
 
+#include "modeling/parallel_jobs.hpp"
+
 #include "perception/detail/nearest_points.hpp"
 #include "perception/detail/pose_consensus.hpp"
 
@@ -18,17 +20,14 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <limits>
 #include <numbers>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 
 namespace srps::perception {
 namespace {
@@ -560,34 +559,6 @@ Candidate bestPose(const PreparedObject& object, const PreparedInput& input,
 double diameter(const modeling::Mesh& mesh) {
   const modeling::AlignedBox box = modeling::boundingBox(mesh);
   return (box.max - box.min).norm();
-}
-
-// Runs `job(k)` for k in [0, count) on `threads` threads (the caller's among them), each k
-// once; the first exception, by k, is rethrown after all have finished.
-template <typename Job>
-void forEachParallel(std::size_t count, unsigned threads, const Job& job) {
-  std::vector<std::exception_ptr> failures(count);
-  std::atomic<std::size_t> next{0};
-  const auto work = [&]() {
-    for (std::size_t k = next++; k < count; k = next++) {
-      try {
-        job(k);
-      } catch (...) {
-        failures[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned t = 1; t < std::min<std::size_t>(threads, count); ++t) workers.emplace_back(work);
-  work();
-  for (std::thread& worker : workers) worker.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
-}
-
-unsigned threadCount(int requested) {
-  return requested > 0 ? static_cast<unsigned>(requested)
-                       : std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ target_compile_definitions(srps_test_support PRIVATE
 srps_warnings(srps_test_support)
 
 # The ThreadSanitizer build needs only the tests of the code that runs threads: the visual hull,
-# camera refinement, recognition, the ray caster's concurrent queries and the evaluators'
+# camera refinement, the depth maps, recognition, the ray caster's concurrent queries and the evaluators'
 # concurrent calls. Building the rest there would double its compile time for nothing, so that
 # build asks for this set alone. The carved YCB recognition statistic is left out: it runs only
 # the visual hull's and recognition's threads, which the tests here run, and took 84 of the
@@ -67,6 +67,7 @@ if(SRPS_TEST_SET STREQUAL "concurrency")
       perception/recognition_test.cpp
       carving/visual_hull_test.cpp
       carving/camera_refinement_test.cpp
+      carving/depth_maps_test.cpp
       grasping/evaluation/l1_three_contacts_test.cpp
       grasping/evaluation/linf_incremental_test.cpp
     DEPS srps::carving srps::perception srps::grasping ${OpenCV_LIBS})

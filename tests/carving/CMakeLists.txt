@@ -11,6 +11,8 @@ srps_test(carving_tests
     surface_colours_test.cpp
     carving_output_test.cpp
     photo_hull_test.cpp
+    depth_fusion_test.cpp
+    depth_maps_test.cpp
     model_accuracy_test.cpp
     face_observation_test.cpp
     carving_regression_test.cpp

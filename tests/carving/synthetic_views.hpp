@@ -36,6 +36,23 @@ inline perception::Camera lookAt(const Eigen::Vector3d& eye, const Eigen::Vector
   return perception::cameraFromKRt(K, R, -R * eye, width, height);
 }
 
+// `count` cameras on a circle `elevation` (radians) above the horizontal plane through the
+// origin, all at `distance` from it and looking at it, the first at azimuth `phase`: a turntable
+// rig (the Middlebury rings are one such circle).
+inline std::vector<perception::Camera> ring(int count, double elevation, double distance,
+                                            double phase = 0, double focal = 420, int width = 320,
+                                            int height = 240) {
+  std::vector<perception::Camera> cameras;
+  for (int i = 0; i < count; ++i) {
+    const double a = phase + 2 * std::numbers::pi * i / count;
+    cameras.push_back(
+        lookAt(distance * Eigen::Vector3d(std::cos(elevation) * std::cos(a),
+                                          std::cos(elevation) * std::sin(a), std::sin(elevation)),
+               Eigen::Vector3d::Zero(), focal, width, height));
+  }
+  return cameras;
+}
+
 // `ring` cameras on a horizontal circle plus `sphere` on a Fibonacci sphere, all at `distance`.
 inline std::vector<perception::Camera> ringAndSphere(int ring, int sphere, double distance,
                                                      double focal = 420, int width = 320,

@@ -1,0 +1,148 @@
+#include "carving/depth_fusion.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace srps::carving {
+namespace {
+
+// A view's pinhole as the fusion projects through it (the depth maps are pinhole images).
+struct Pinhole {
+  Eigen::Matrix3d K, camera_R_world, world_R_camera;
+  Eigen::Vector3d eye;
+  int width = 0, height = 0;
+
+  explicit Pinhole(const perception::Camera& camera)
+      : K(camera.K),
+        camera_R_world(camera.world_T_camera.linear().transpose()),
+        world_R_camera(camera.world_T_camera.linear()),
+        eye(camera.world_T_camera.translation()),
+        width(camera.width),
+        height(camera.height) {}
+
+  // Camera-frame depth and rounded pixel of a world point; false behind the camera or off the
+  // image.
+  bool project(const Eigen::Vector3d& world, double& depth, int& x, int& y) const {
+    const Eigen::Vector3d c = camera_R_world * (world - eye);
+    if (!(c.z() > 0)) return false;
+    const Eigen::Vector3d p = K * c;
+    const double u = p.x() / p.z(), v = p.y() / p.z();
+    if (!(u >= -0.5 && v >= -0.5 && u < width - 0.5 && v < height - 0.5)) return false;
+    depth = c.z();
+    x = static_cast<int>(std::lround(u));
+    y = static_cast<int>(std::lround(v));
+    return true;
+  }
+  Eigen::Vector3d point(int x, int y, double depth) const {
+    return eye + world_R_camera * (depth * (K.inverse() * Eigen::Vector3d(x, y, 1.0)));
+  }
+};
+
+double logOdds(double p) { return std::log(p / (1.0 - p)); }
+
+}  // namespace
+
+DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
+                          const std::vector<CarvingView>& views,
+                          const std::vector<DepthMap>& depth_maps,
+                          const DepthFusionOptions& options) {
+  if (depth_maps.size() != views.size())
+    throw CarvingError("depth fusion got " + std::to_string(depth_maps.size()) +
+                       " depth maps for " + std::to_string(views.size()) + " views");
+  for (std::size_t v = 0; v < views.size(); ++v)
+    if (depth_maps[v].width != views[v].camera.width ||
+        depth_maps[v].height != views[v].camera.height)
+      throw CarvingError("view " + std::to_string(v) + ": its depth map does not match its camera");
+
+  DepthFusion result{occupancy, {}};
+  const double leaf = lattice.leaf_size;
+  std::vector<Pinhole> pinholes;
+  for (const CarvingView& view : views) pinholes.emplace_back(view.camera);
+
+  // The depths another view confirms.
+  std::vector<cv::Mat1f> consistent(views.size());
+  for (std::size_t r = 0; r < views.size(); ++r) {
+    const DepthMap& map = depth_maps[r];
+    result.stats.depths += map.depths;
+    consistent[r] = cv::Mat1f(map.height, map.width, 0.0f);
+    if (map.depths == 0) continue;
+    ++result.stats.views_with_depth;
+    for (int y = 0; y < map.height; ++y)
+      for (int x = 0; x < map.width; ++x) {
+        const float depth = map.at(x, y);
+        if (depth <= 0) continue;
+        const Eigen::Vector3d X = pinholes[r].point(x, y, depth);
+        int agree = 0;
+        for (std::size_t s = 0; s < views.size() && agree < options.min_consistent_views; ++s) {
+          if (s == r || depth_maps[s].depths == 0) continue;
+          double z = 0;
+          int u = 0, v = 0;
+          if (!pinholes[s].project(X, z, u, v)) continue;
+          const float other = depth_maps[s].at(u, v);
+          const double tolerance = options.consistency_leaves * leaf + depth_maps[s].plane_spacing;
+          if (other > 0 && std::abs(other - z) <= tolerance) ++agree;
+        }
+        if (agree >= options.min_consistent_views) {
+          consistent[r](y, x) = depth;
+          ++result.stats.consistent_depths;
+        }
+      }
+  }
+
+  // The nearest consistent depth over a leaf's footprint: a leaf is free along a ray only when it
+  // lies in front of every surface its projection covers (a leaf on the rim of a hole covers
+  // both the rim and the floor).
+  std::vector<cv::Mat1f> nearest(views.size());
+  for (std::size_t r = 0; r < views.size(); ++r) {
+    cv::Mat1f depth = consistent[r].clone();
+    double near = std::numeric_limits<double>::infinity();
+    for (float& d : depth) {
+      if (d > 0)
+        near = std::min(near, static_cast<double>(d));
+      else
+        d = std::numeric_limits<float>::infinity();
+    }
+    if (!std::isfinite(near)) continue;
+    const double focal = std::max(pinholes[r].K(0, 0), pinholes[r].K(1, 1));
+    const int radius = static_cast<int>(std::ceil(focal * leaf * std::sqrt(3.0) / 2 / near));
+    cv::erode(depth, nearest[r],
+              cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1}),
+              cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  }
+
+  const double hit = logOdds(options.probability_hit), miss = logOdds(options.probability_miss);
+  const auto& grid = occupancy;
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        if (!grid.at(i, j, k)) continue;
+        const Eigen::Vector3d centre = lattice.leafCentre(i, j, k);
+        int hits = 0, misses = 0;
+        for (std::size_t r = 0; r < views.size(); ++r) {
+          if (nearest[r].empty()) continue;
+          double z = 0;
+          int x = 0, y = 0;
+          if (!pinholes[r].project(centre, z, x, y)) continue;
+          const double margin = options.free_margin_leaves * leaf + 2 * depth_maps[r].plane_spacing;
+          const float in_front_of = nearest[r](y, x);
+          const float surface = consistent[r](y, x);
+          if (std::isfinite(in_front_of) && z < in_front_of - margin)
+            ++misses;
+          else if (surface > 0 && std::abs(z - surface) <= margin)
+            ++hits;
+        }
+        if (misses >= options.min_free_views && hit * hits + miss * misses < 0) {
+          result.occupancy.set(i, j, k, false);
+          ++result.stats.removed;
+        }
+      }
+  return result;
+}
+
+}  // namespace srps::carving

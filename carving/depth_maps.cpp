@@ -1,0 +1,311 @@
+#include "carving/depth_maps.hpp"
+
+#include "modeling/parallel_jobs.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+namespace srps::carving {
+namespace {
+
+// Half the span (pixels) over which a depth map's gradient gives the surface's normal: wide
+// enough that the depth's own noise does not tilt it.
+constexpr int kNormalBaselinePx = 2;
+
+cv::Matx33d toCv(const Eigen::Matrix3d& m) {
+  cv::Matx33d out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = m(r, c);
+  return out;
+}
+
+// A view as the sweep needs it: grey levels and silhouette through the ideal pinhole.
+struct PinholeView {
+  cv::Mat1f grey;
+  cv::Mat1b silhouette;  // 255 object
+  Eigen::Matrix3d K, K_inv;
+  Eigen::Matrix3d world_R_camera;
+  Eigen::Vector3d eye;
+};
+
+PinholeView pinholeView(const CarvingView& view, const perception::ColorImage& colour) {
+  const perception::Camera& camera = view.camera;
+  cv::Mat bgr(colour.height, colour.width, CV_8UC3, const_cast<std::uint8_t*>(colour.bgr.data()));
+  cv::Mat grey8;
+  cv::cvtColor(bgr, grey8, cv::COLOR_BGR2GRAY);
+  cv::Mat silhouette(view.silhouette.height, view.silhouette.width, CV_8U,
+                     const_cast<std::uint8_t*>(view.silhouette.pixels.data()));
+  silhouette = silhouette != 0;
+  PinholeView out;
+  if (!camera.distortion.isZero()) {
+    const cv::Matx33d K = toCv(camera.K);
+    std::vector<double> distortion(camera.distortion.data(), camera.distortion.data() + 5);
+    cv::Mat map_x, map_y;
+    cv::initUndistortRectifyMap(K, distortion, cv::noArray(), K, grey8.size(), CV_32FC1, map_x,
+                                map_y);
+    cv::remap(grey8, grey8, map_x, map_y, cv::INTER_LINEAR);
+    cv::remap(silhouette, silhouette, map_x, map_y, cv::INTER_NEAREST);
+  }
+  grey8.convertTo(out.grey, CV_32F);
+  out.silhouette = silhouette;
+  out.K = camera.K;
+  out.K_inv = camera.K.inverse();
+  out.world_R_camera = camera.world_T_camera.linear();
+  out.eye = camera.world_T_camera.translation();
+  return out;
+}
+
+Eigen::Vector3d viewingDirection(const perception::Camera& camera) {
+  return camera.world_T_camera.linear().col(2);
+}
+
+// The neighbours of view `r` nearest to it in viewing direction within the allowed angles.
+std::vector<std::size_t> neighboursOf(const std::vector<CarvingView>& views, std::size_t r,
+                                      const DepthMapOptions& options) {
+  std::vector<std::pair<double, std::size_t>> candidates;
+  const Eigen::Vector3d axis = viewingDirection(views[r].camera);
+  for (std::size_t n = 0; n < views.size(); ++n) {
+    if (n == r) continue;
+    const double angle =
+        std::acos(std::clamp(axis.dot(viewingDirection(views[n].camera)), -1.0, 1.0));
+    if (angle >= options.min_neighbour_angle && angle <= options.max_neighbour_angle)
+      candidates.emplace_back(angle, n);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < candidates.size() && static_cast<int>(i) < options.neighbours; ++i)
+    out.push_back(candidates[i].second);
+  return out;
+}
+
+// The homography taking a reference pixel to the neighbour's pixel of the point at camera depth
+// `depth` on its ray: H = depth · A + b e₃ᵀ.
+struct PlaneHomography {
+  Eigen::Matrix3d A;
+  Eigen::Vector3d b;
+  Eigen::Matrix3d at(double depth) const {
+    Eigen::Matrix3d H = depth * A;
+    H.col(2) += b;
+    return H;
+  }
+};
+
+PlaneHomography planeHomography(const PinholeView& ref, const PinholeView& neighbour) {
+  const Eigen::Matrix3d camera_R_world = neighbour.world_R_camera.transpose();
+  return {neighbour.K * camera_R_world * ref.world_R_camera * ref.K_inv,
+          neighbour.K * camera_R_world * (ref.eye - neighbour.eye)};
+}
+
+cv::Mat1f box(const cv::Mat1f& image, int radius) {
+  cv::Mat1f out;
+  cv::boxFilter(image, out, CV_32F, cv::Size(2 * radius + 1, 2 * radius + 1), cv::Point(-1, -1),
+                true, cv::BORDER_REPLICATE);
+  return out;
+}
+
+DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
+                   const std::vector<std::size_t>& neighbours, const modeling::AlignedBox& volume,
+                   const DepthMapOptions& options) {
+  const PinholeView& ref = pinholes[r];
+  DepthMap map;
+  map.width = ref.grey.cols;
+  map.height = ref.grey.rows;
+  const std::size_t pixels = static_cast<std::size_t>(map.width) * map.height;
+  map.depth.assign(pixels, 0.0f);
+  map.correlation.assign(pixels, 0.0f);
+  if (neighbours.size() < 2) return map;
+
+  // Pixels whose whole window is object, with texture enough to correlate.
+  const int radius = options.window_radius_px;
+  const cv::Mat kernel =
+      cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
+  cv::Mat1b inside;
+  cv::erode(ref.silhouette, inside, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+  const cv::Rect roi = cv::boundingRect(inside);
+  if (roi.empty()) return map;
+  const cv::Rect window_roi = (roi + cv::Size(2 * radius, 2 * radius)) - cv::Point(radius, radius);
+  const cv::Rect padded = window_roi & cv::Rect(0, 0, map.width, map.height);
+  const cv::Mat1f I = ref.grey(padded);
+  const cv::Mat1f mean_I = box(I, radius);
+  const cv::Mat1f mean_II = box(I.mul(I), radius);
+
+  // Depth range of the working volume seen from the view.
+  const Eigen::Matrix3d camera_R_world = ref.world_R_camera.transpose();
+  double near = std::numeric_limits<double>::infinity(), far = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1) ? volume.max.x() : volume.min.x(),
+                                 (c & 2) ? volume.max.y() : volume.min.y(),
+                                 (c & 4) ? volume.max.z() : volume.min.z());
+    const double z = (camera_R_world * (corner - ref.eye)).z();
+    near = std::min(near, z);
+    far = std::max(far, z);
+  }
+  if (far <= 0.0) return map;
+  near = std::max(near, 1e-3 * far);
+
+  std::vector<PlaneHomography> homographies;
+  for (std::size_t n : neighbours) homographies.push_back(planeHomography(ref, pinholes[n]));
+  // Planes uniform in inverse depth, as many as the largest image motion across the range needs.
+  double motion = 0.0;
+  for (const PlaneHomography& h : homographies)
+    for (const cv::Point& p :
+         {roi.tl(), roi.br(), cv::Point(roi.x + roi.width / 2, roi.y + roi.height / 2)}) {
+      const Eigen::Vector3d pixel(p.x, p.y, 1.0);
+      const Eigen::Vector3d a = h.at(near) * pixel, b = h.at(far) * pixel;
+      if (a.z() <= 0 || b.z() <= 0) continue;
+      motion = std::max(motion, (a.hnormalized() - b.hnormalized()).norm());
+    }
+  const int planes = std::clamp(static_cast<int>(std::ceil(motion / options.plane_step_px)) + 1, 2,
+                                options.max_planes);
+  map.plane_spacing = (far - near) / (planes - 1);
+
+  const std::size_t count = neighbours.size();
+  std::vector<cv::Mat1f> correlation(count);
+  std::vector<cv::Mat1b> valid(count), everywhere(count);
+  for (std::size_t n = 0; n < count; ++n)
+    everywhere[n] = cv::Mat1b(pinholes[neighbours[n]].grey.size(), 255);
+  // Per pixel: the best score, its plane, and the scores of the planes either side of it (for a
+  // parabola through the three: depth finer than the planes' spacing).
+  cv::Mat1f best(padded.size(), -1.0f), before_best(padded.size(), -1.0f),
+      after_best(padded.size(), -1.0f), last(padded.size(), -1.0f);
+  cv::Mat1i best_plane(padded.size(), -1);
+  const auto inverseDepth = [&](double plane) {
+    return 1.0 / far + (1.0 / near - 1.0 / far) * plane / (planes - 1);
+  };
+  const Eigen::Matrix3d to_padded =
+      (Eigen::Matrix3d() << 1, 0, padded.x, 0, 1, padded.y, 0, 0, 1).finished();
+  for (int plane = 0; plane < planes; ++plane) {
+    const double depth = 1.0 / inverseDepth(plane);
+    for (std::size_t n = 0; n < count; ++n) {
+      const PinholeView& other = pinholes[neighbours[n]];
+      const Eigen::Matrix3d H = homographies[n].at(depth) * to_padded;
+      cv::Mat1f J;
+      cv::Mat1b in_image;
+      cv::warpPerspective(other.grey, J, toCv(H), padded.size(),
+                          cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
+      cv::warpPerspective(everywhere[n], in_image, toCv(H), padded.size(),
+                          cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
+      cv::erode(in_image, valid[n], kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+      const cv::Mat1f mean_J = box(J, radius), mean_JJ = box(J.mul(J), radius),
+                      mean_IJ = box(I.mul(J), radius);
+      cv::Mat1f& ncc = correlation[n];
+      ncc.create(padded.size());
+      for (int y = 0; y < padded.height; ++y)
+        for (int x = 0; x < padded.width; ++x) {
+          const float var_I = mean_II(y, x) - mean_I(y, x) * mean_I(y, x);
+          const float var_J = mean_JJ(y, x) - mean_J(y, x) * mean_J(y, x);
+          const float cov = mean_IJ(y, x) - mean_I(y, x) * mean_J(y, x);
+          const float denominator = var_I * var_J;
+          ncc(y, x) = denominator > 1e-6f ? cov / std::sqrt(denominator) : -1.0f;
+        }
+    }
+    for (int y = 0; y < padded.height; ++y)
+      for (int x = 0; x < padded.width; ++x) {
+        float first = -2.0f, second = -2.0f;
+        for (std::size_t n = 0; n < count; ++n) {
+          if (!valid[n](y, x)) continue;
+          const float c = correlation[n](y, x);
+          if (c > first) {
+            second = first;
+            first = c;
+          } else if (c > second) {
+            second = c;
+          }
+        }
+        const float score = second < -1.5f ? -1.0f : 0.5f * (first + second);
+        if (score > best(y, x)) {
+          best(y, x) = score;
+          best_plane(y, x) = plane;
+          before_best(y, x) = last(y, x);
+          after_best(y, x) = -1.0f;
+        } else if (best_plane(y, x) == plane - 1) {
+          after_best(y, x) = score;
+        }
+        last(y, x) = score;
+      }
+  }
+
+  const float min_variance = static_cast<float>(options.min_texture * options.min_texture);
+  for (int y = 0; y < padded.height; ++y)
+    for (int x = 0; x < padded.width; ++x) {
+      const int ix = x + padded.x, iy = y + padded.y;
+      if (!inside(iy, ix)) continue;
+      if (mean_II(y, x) - mean_I(y, x) * mean_I(y, x) < min_variance) continue;
+      if (best(y, x) < options.min_correlation) continue;
+      const std::size_t p = static_cast<std::size_t>(iy) * map.width + ix;
+      double offset = 0.0;
+      const double a = before_best(y, x), b = best(y, x), c = after_best(y, x);
+      if (a > -1.0 && c > -1.0 && a - 2 * b + c < 0) offset = 0.5 * (a - c) / (a - 2 * b + c);
+      map.depth[p] =
+          static_cast<float>(1.0 / inverseDepth(best_plane(y, x) + std::clamp(offset, -0.5, 0.5)));
+      map.correlation[p] = best(y, x);
+    }
+
+  // The surface a depth map measures faces its camera; where the map's own gradient says that it
+  // is seen at a grazing angle, the fronto-parallel windows did not match it (a window there spans
+  // a long stretch of depth) and the depth is dropped.
+  const double min_cosine = std::cos(options.max_surface_angle);
+  const auto point = [&](int x, int y) -> Eigen::Vector3d {
+    const double depth = map.at(x, y);
+    return depth * (ref.K_inv.col(0) * x + ref.K_inv.col(1) * y + ref.K_inv.col(2));
+  };
+  std::vector<float> kept(pixels, 0.0f);
+  const int h = kNormalBaselinePx;
+  for (int y = h; y + h < map.height; ++y)
+    for (int x = h; x + h < map.width; ++x) {
+      if (map.at(x, y) <= 0 || map.at(x - h, y) <= 0 || map.at(x + h, y) <= 0 ||
+          map.at(x, y - h) <= 0 || map.at(x, y + h) <= 0)
+        continue;
+      const Eigen::Vector3d normal =
+          (point(x + h, y) - point(x - h, y)).cross(point(x, y + h) - point(x, y - h));
+      const Eigen::Vector3d ray = point(x, y);
+      if (std::abs(normal.dot(ray)) < min_cosine * normal.norm() * ray.norm()) continue;
+      kept[static_cast<std::size_t>(y) * map.width + x] = map.at(x, y);
+      ++map.depths;
+    }
+  for (std::size_t p = 0; p < pixels; ++p)
+    if (kept[p] <= 0) map.correlation[p] = 0.0f;
+  map.depth = std::move(kept);
+  return map;
+}
+
+}  // namespace
+
+std::vector<DepthMap> planeSweepDepthMaps(const std::vector<CarvingView>& views,
+                                          const std::vector<perception::ColorImage>& colours,
+                                          const modeling::AlignedBox& volume,
+                                          const DepthMapOptions& options) {
+  checkCarvingViews(views);
+  if (views.size() < 2)
+    throw CarvingError("stereo needs at least two views, got " + std::to_string(views.size()));
+  if (colours.size() != views.size())
+    throw CarvingError("stereo got " + std::to_string(colours.size()) + " colour images for " +
+                       std::to_string(views.size()) + " views");
+  for (std::size_t v = 0; v < views.size(); ++v)
+    if (colours[v].width != views[v].camera.width || colours[v].height != views[v].camera.height)
+      throw CarvingError("view " + std::to_string(v) + ": its colour image is " +
+                         std::to_string(colours[v].width) + "x" +
+                         std::to_string(colours[v].height) + ", its camera " +
+                         std::to_string(views[v].camera.width) + "x" +
+                         std::to_string(views[v].camera.height));
+
+  std::vector<PinholeView> pinholes(views.size());
+  std::vector<DepthMap> maps(views.size());
+  const unsigned threads = threadCount(options.threads);
+  forEachParallel(views.size(), threads,
+                  [&](std::size_t v) { pinholes[v] = pinholeView(views[v], colours[v]); });
+  forEachParallel(views.size(), threads, [&](std::size_t v) {
+    maps[v] = sweepView(pinholes, v, neighboursOf(views, v, options), volume, options);
+  });
+  return maps;
+}
+
+}  // namespace srps::carving
