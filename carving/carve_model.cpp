@@ -178,7 +178,22 @@ CarvedModel carveViews(const perception::MultiViewDataset& dataset,
                              "beyond the cameras' views");
   model.occupancy = std::move(hull.occupancy);
 
-  if (options.photo) {
+  if (options.photo && options.photo_method == PhotoMethod::stereo) {
+    clock.start("depth_maps");
+    DepthMapOptions map_options = options.depth_maps;
+    map_options.threads = options.threads;
+    const std::vector<DepthMap> maps = planeSweepDepthMaps(
+        input.views, input.colours, model.occupancy, model.lattice, map_options);
+    clock.start("depth_fusion");
+    DepthFusionOptions fusion_options = options.depth_fusion;
+    fusion_options.threads = options.threads;
+    DepthFusion fused =
+        fuseDepthMaps(model.occupancy, model.lattice, input.views, maps, fusion_options);
+    model.stereo = fused.stats;
+    model.occupancy = std::move(fused.occupancy);
+    if (countOccupied(model.occupancy) == 0)
+      throw CarvingError("the depth maps carved the whole visual hull away");
+  } else if (options.photo) {
     clock.start("photo_hull");
     PhotoHull photo = carvePhotoHull(model.occupancy, model.lattice, input.views, input.colours,
                                      options.photo_hull);

@@ -3,6 +3,8 @@
 #include "carving/camera_refinement.hpp"
 #include "carving/carving_input.hpp"
 #include "carving/cross_sections.hpp"
+#include "carving/depth_fusion.hpp"
+#include "carving/depth_maps.hpp"
 #include "carving/face_observation.hpp"
 #include "carving/photo_hull.hpp"
 #include "carving/surface_colours.hpp"
@@ -23,13 +25,21 @@
 
 namespace srps::carving {
 
+// How the photo-consistent model is carved inside the visual hull: multi-view stereo's depth maps
+// fused as free space (planeSweepDepthMaps, fuseDepthMaps), or Kutulakos–Seitz space carving by
+// colour variance (carvePhotoHull). docs/carving.md compares them.
+enum class PhotoMethod { stereo, colour_variance };
+
 // The carving job of `srps carve` and `srps pipeline`: a data set's views in, the model out.
 struct CarveModelOptions {
   int resolution = 128;  // leaves along the working volume's longest side
   // The working volume (data set frame, m); nullopt: from the views (workingVolumeFromViews).
   std::optional<modeling::AlignedBox> volume;
-  bool photo = false;  // also carve the photo hull inside the visual hull
+  bool photo = false;  // also carve the photo-consistent model inside the visual hull
+  PhotoMethod photo_method = PhotoMethod::stereo;
   PhotoHullOptions photo_hull;
+  DepthMapOptions depth_maps;
+  DepthFusionOptions depth_fusion;
   bool all_views = false;       // also carve with views the data set marks as bad silhouettes
   bool refine_cameras = false;  // silhouette coherence before carving (refineCameras)
   bool raw_contours =
@@ -61,9 +71,10 @@ struct CarvedModel {
   bool volume_from_views = true;
   LeafLattice lattice;
   VisualHullStats hull;
-  std::size_t unseen_leaves = 0;  // of the hull: seen by no view, kept
-  std::optional<PhotoHullStats> photo;
-  // The model's leaves: the photo hull when carved, else the visual hull.
+  std::size_t unseen_leaves = 0;           // of the hull: seen by no view, kept
+  std::optional<PhotoHullStats> photo;     // colour variance
+  std::optional<DepthFusionStats> stereo;  // depth maps fused
+  // The model's leaves: the photo-consistent model when carved, else the visual hull.
   modeling::VoxelGrid occupancy{1, 1, 1, 1.0, Eigen::Vector3d::Zero()};
   std::vector<LeafColour> colours;
   modeling::Mesh mesh;  // B-Rep of the occupancy, data set frame, m

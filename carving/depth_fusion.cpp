@@ -1,11 +1,16 @@
 #include "carving/depth_fusion.hpp"
 
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+#include "modeling/parallel_jobs.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -14,12 +19,13 @@ namespace {
 
 // A view's pinhole as the fusion projects through it (the depth maps are pinhole images).
 struct Pinhole {
-  Eigen::Matrix3d K, camera_R_world, world_R_camera;
+  Eigen::Matrix3d K, K_inv, camera_R_world, world_R_camera;
   Eigen::Vector3d eye;
   int width = 0, height = 0;
 
   explicit Pinhole(const perception::Camera& camera)
       : K(camera.K),
+        K_inv(camera.K.inverse()),
         camera_R_world(camera.world_T_camera.linear().transpose()),
         world_R_camera(camera.world_T_camera.linear()),
         eye(camera.world_T_camera.translation()),
@@ -40,11 +46,34 @@ struct Pinhole {
     return true;
   }
   Eigen::Vector3d point(int x, int y, double depth) const {
-    return eye + world_R_camera * (depth * (K.inverse() * Eigen::Vector3d(x, y, 1.0)));
+    return eye + world_R_camera * (depth * (K_inv * Eigen::Vector3d(x, y, 1.0)));
   }
 };
 
 double logOdds(double p) { return std::log(p / (1.0 - p)); }
+
+// Max (dilate) or min (erode) of `bits` over a cube of 2 radius + 1 voxels, one axis at a time;
+// beyond the grid the nearest voxel on it counts.
+void cubeFilter(std::vector<bool>& bits, int nx, int ny, int nz, int radius, bool dilate) {
+  const std::array<int, 3> size{nx, ny, nz};
+  const std::array<std::size_t, 3> stride{1, static_cast<std::size_t>(nx),
+                                          static_cast<std::size_t>(nx) * ny};
+  std::vector<int> count;  // trues on the line before each voxel
+  for (int axis = 0; axis < 3; ++axis) {
+    const int n = size[axis];
+    count.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (std::size_t start = 0; start < bits.size(); ++start) {
+      // Visit each line once, from its first voxel.
+      if ((start / stride[axis]) % n != 0) continue;
+      for (int t = 0; t < n; ++t) count[t + 1] = count[t] + bits[start + t * stride[axis]];
+      for (int t = 0; t < n; ++t) {
+        const int lo = std::max(0, t - radius), hi = std::min(n - 1, t + radius);
+        const int trues = count[hi + 1] - count[lo];
+        bits[start + t * stride[axis]] = dilate ? trues > 0 : trues == hi - lo + 1;
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -65,14 +94,14 @@ DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattic
   std::vector<Pinhole> pinholes;
   for (const CarvingView& view : views) pinholes.emplace_back(view.camera);
 
-  // The depths another view confirms.
+  // The depths another view confirms, a view to a job.
+  const unsigned threads = threadCount(options.threads);
   std::vector<cv::Mat1f> consistent(views.size());
-  for (std::size_t r = 0; r < views.size(); ++r) {
+  std::vector<std::size_t> confirmed(views.size(), 0);
+  forEachParallel(views.size(), threads, [&](std::size_t r) {
     const DepthMap& map = depth_maps[r];
-    result.stats.depths += map.depths;
     consistent[r] = cv::Mat1f(map.height, map.width, 0.0f);
-    if (map.depths == 0) continue;
-    ++result.stats.views_with_depth;
+    if (map.depths == 0) return;
     for (int y = 0; y < map.height; ++y)
       for (int x = 0; x < map.width; ++x) {
         const float depth = map.at(x, y);
@@ -90,9 +119,14 @@ DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattic
         }
         if (agree >= options.min_consistent_views) {
           consistent[r](y, x) = depth;
-          ++result.stats.consistent_depths;
+          ++confirmed[r];
         }
       }
+  });
+  for (std::size_t r = 0; r < views.size(); ++r) {
+    result.stats.depths += depth_maps[r].depths;
+    result.stats.consistent_depths += confirmed[r];
+    result.stats.views_with_depth += depth_maps[r].depths > 0;
   }
 
   // The nearest consistent depth over a leaf's footprint: a leaf is free along a ray only when it
@@ -118,7 +152,10 @@ DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattic
 
   const double hit = logOdds(options.probability_hit), miss = logOdds(options.probability_miss);
   const auto& grid = occupancy;
-  for (int k = 0; k < grid.nz; ++k)
+  // Leaves the evidence says are free, a layer of leaves to a job.
+  std::vector<std::uint8_t> free_evidence(grid.occupied.size(), 0);
+  forEachParallel(static_cast<std::size_t>(grid.nz), threads, [&](std::size_t layer) {
+    const int k = static_cast<int>(layer);
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
         if (!grid.at(i, j, k)) continue;
@@ -129,7 +166,7 @@ DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattic
           double z = 0;
           int x = 0, y = 0;
           if (!pinholes[r].project(centre, z, x, y)) continue;
-          const double margin = options.free_margin_leaves * leaf + 2 * depth_maps[r].plane_spacing;
+          const double margin = options.free_margin_leaves * leaf + depth_maps[r].plane_spacing;
           const float in_front_of = nearest[r](y, x);
           const float surface = consistent[r](y, x);
           if (std::isfinite(in_front_of) && z < in_front_of - margin)
@@ -137,11 +174,62 @@ DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattic
           else if (surface > 0 && std::abs(z - surface) <= margin)
             ++hits;
         }
-        if (misses >= options.min_free_views && hit * hits + miss * misses < 0) {
-          result.occupancy.set(i, j, k, false);
-          ++result.stats.removed;
-        }
+        if (misses >= options.min_free_views && hit * hits + miss * misses < 0)
+          free_evidence[static_cast<std::size_t>(i) +
+                        static_cast<std::size_t>(grid.nx) *
+                            (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * k)] =
+              1;
       }
+  });
+
+  // Space a camera saw through is connected to the cameras: a leaf is carved only when free
+  // leaves join it to the space outside the hull (the empty leaves joined to the lattice's
+  // border). A wrong depth deep inside the object would otherwise hollow it out, and an empty
+  // leaf enclosed by the hull (a pixel hole in one silhouette) would seed a cavity no view sees.
+  std::vector<bool> passable = grid.occupied;
+  for (std::size_t p = 0; p < passable.size(); ++p) passable[p] = !passable[p] || free_evidence[p];
+  const std::vector<bool> reached = modeling::reachableFromBorder(grid, passable);
+  for (std::size_t p = 0; p < reached.size(); ++p)
+    if (reached[p] && grid.occupied[p]) {
+      result.occupancy.occupied[p] = false;
+      ++result.stats.removed;
+    }
+
+  // Closing the model (a dilation, then an erosion, of its leaves by a cube) takes back the pits
+  // narrower than the cube that single wrong depths dug into the surface; it adds back only
+  // leaves of the hull.
+  if (options.closing_leaves > 0) {
+    std::vector<bool> closed = result.occupancy.occupied;
+    cubeFilter(closed, grid.nx, grid.ny, grid.nz, options.closing_leaves, true);
+    cubeFilter(closed, grid.nx, grid.ny, grid.nz, options.closing_leaves, false);
+    for (std::size_t p = 0; p < closed.size(); ++p)
+      if (closed[p] && grid.occupied[p] && !result.occupancy.occupied[p]) {
+        result.occupancy.occupied[p] = true;
+        ++result.stats.closed_back;
+      }
+  }
+
+  // An object is connected: where the carving split a component of the hull, the largest part is
+  // the object and the rest are fragments left between the rays (leaves that too few rays passed
+  // to decide, surrounded by carved space). They go too, counted apart.
+  const modeling::VoxelComponents hull_parts = modeling::labelVoxelComponents(grid);
+  const modeling::VoxelComponents parts = modeling::labelVoxelComponents(result.occupancy);
+  std::vector<int> largest_part(hull_parts.sizes.size(), -1);
+  for (std::size_t p = 0; p < parts.label.size(); ++p) {
+    const int part = parts.label[p];
+    if (part < 0) continue;
+    int& largest = largest_part[static_cast<std::size_t>(hull_parts.label[p])];
+    if (largest < 0 || parts.sizes[static_cast<std::size_t>(part)] >
+                           parts.sizes[static_cast<std::size_t>(largest)])
+      largest = part;
+  }
+  for (std::size_t p = 0; p < parts.label.size(); ++p) {
+    const int part = parts.label[p];
+    if (part >= 0 && part != largest_part[static_cast<std::size_t>(hull_parts.label[p])]) {
+      result.occupancy.occupied[p] = false;
+      ++result.stats.fragments_removed;
+    }
+  }
   return result;
 }
 

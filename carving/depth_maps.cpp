@@ -111,8 +111,46 @@ cv::Mat1f box(const cv::Mat1f& image, int radius) {
   return out;
 }
 
+// The depths between which the visual hull lies at each pixel of a view: the nearest and the
+// farthest surface leaf centre projected there, widened by half a leaf's diagonal and spread over
+// a leaf's footprint. Pixels no leaf covers have near = +inf, far = 0.
+struct HullDepths {
+  cv::Mat1f near, far;
+};
+
+HullDepths hullDepths(const PinholeView& view, const std::vector<Eigen::Vector3d>& surface,
+                      double leaf_size) {
+  HullDepths out{cv::Mat1f(view.grey.size(), std::numeric_limits<float>::infinity()),
+                 cv::Mat1f(view.grey.size(), 0.0f)};
+  const Eigen::Matrix3d camera_R_world = view.world_R_camera.transpose();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& centre : surface) {
+    const Eigen::Vector3d c = camera_R_world * (centre - view.eye);
+    if (!(c.z() > 0)) continue;
+    const Eigen::Vector3d p = view.K * c;
+    const int x = static_cast<int>(std::lround(p.x() / p.z()));
+    const int y = static_cast<int>(std::lround(p.y() / p.z()));
+    if (x < 0 || y < 0 || x >= out.near.cols || y >= out.near.rows) continue;
+    out.near(y, x) = std::min(out.near(y, x), static_cast<float>(c.z()));
+    out.far(y, x) = std::max(out.far(y, x), static_cast<float>(c.z()));
+    nearest = std::min(nearest, c.z());
+  }
+  if (!std::isfinite(nearest)) return out;
+  const double half_diagonal = leaf_size * std::sqrt(3.0) / 2;
+  const double focal = std::max(view.K(0, 0), view.K(1, 1));
+  const int radius = static_cast<int>(std::ceil(focal * half_diagonal / nearest)) + 1;
+  const cv::Mat kernel =
+      cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
+  cv::erode(out.near, out.near, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::dilate(out.far, out.far, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  out.near -= static_cast<float>(half_diagonal);
+  out.far += static_cast<float>(half_diagonal);
+  return out;
+}
+
 DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
-                   const std::vector<std::size_t>& neighbours, const modeling::AlignedBox& volume,
+                   const std::vector<std::size_t>& neighbours,
+                   const std::vector<Eigen::Vector3d>& surface, double leaf_size,
                    const DepthMapOptions& options) {
   const PinholeView& ref = pinholes[r];
   DepthMap map;
@@ -121,6 +159,7 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
   const std::size_t pixels = static_cast<std::size_t>(map.width) * map.height;
   map.depth.assign(pixels, 0.0f);
   map.correlation.assign(pixels, 0.0f);
+  for (std::size_t n : neighbours) map.neighbours.push_back(static_cast<int>(n));
   if (neighbours.size() < 2) return map;
 
   // Pixels whose whole window is object, with texture enough to correlate.
@@ -129,27 +168,23 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
       cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
   cv::Mat1b inside;
   cv::erode(ref.silhouette, inside, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+  const HullDepths hull = hullDepths(ref, surface, leaf_size);
+  inside.setTo(0, hull.near == std::numeric_limits<float>::infinity());
   const cv::Rect roi = cv::boundingRect(inside);
   if (roi.empty()) return map;
+  double near = 0, far = 0;
+  cv::minMaxLoc(hull.near, &near, nullptr, nullptr, nullptr, inside);
+  cv::minMaxLoc(hull.far, nullptr, &far, nullptr, nullptr, inside);
+  near = std::max(near, 1e-3 * far);
+  if (!(far > near)) return map;
+
   const cv::Rect window_roi = (roi + cv::Size(2 * radius, 2 * radius)) - cv::Point(radius, radius);
   const cv::Rect padded = window_roi & cv::Rect(0, 0, map.width, map.height);
   const cv::Mat1f I = ref.grey(padded);
   const cv::Mat1f mean_I = box(I, radius);
   const cv::Mat1f mean_II = box(I.mul(I), radius);
-
-  // Depth range of the working volume seen from the view.
-  const Eigen::Matrix3d camera_R_world = ref.world_R_camera.transpose();
-  double near = std::numeric_limits<double>::infinity(), far = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d corner((c & 1) ? volume.max.x() : volume.min.x(),
-                                 (c & 2) ? volume.max.y() : volume.min.y(),
-                                 (c & 4) ? volume.max.z() : volume.min.z());
-    const double z = (camera_R_world * (corner - ref.eye)).z();
-    near = std::min(near, z);
-    far = std::max(far, z);
-  }
-  if (far <= 0.0) return map;
-  near = std::max(near, 1e-3 * far);
+  const cv::Mat1f near_at = hull.near(padded), far_at = hull.far(padded);
+  const cv::Mat1b inside_at = inside(padded);
 
   std::vector<PlaneHomography> homographies;
   for (std::size_t n : neighbours) homographies.push_back(planeHomography(ref, pinholes[n]));
@@ -166,49 +201,67 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
   const int planes = std::clamp(static_cast<int>(std::ceil(motion / options.plane_step_px)) + 1, 2,
                                 options.max_planes);
   map.plane_spacing = (far - near) / (planes - 1);
+  map.planes = planes;
 
   const std::size_t count = neighbours.size();
   std::vector<cv::Mat1f> correlation(count);
-  std::vector<cv::Mat1b> valid(count), everywhere(count);
-  for (std::size_t n = 0; n < count; ++n)
-    everywhere[n] = cv::Mat1b(pinholes[neighbours[n]].grey.size(), 255);
+  std::vector<cv::Mat1b> valid(count);
   // Per pixel: the best score, its plane, and the scores of the planes either side of it (for a
   // parabola through the three: depth finer than the planes' spacing).
   cv::Mat1f best(padded.size(), -1.0f), before_best(padded.size(), -1.0f),
       after_best(padded.size(), -1.0f), last(padded.size(), -1.0f);
-  cv::Mat1i best_plane(padded.size(), -1);
+  cv::Mat1i best_plane(padded.size(), -1), last_plane(padded.size(), -2);
   const auto inverseDepth = [&](double plane) {
     return 1.0 / far + (1.0 / near - 1.0 / far) * plane / (planes - 1);
   };
-  const Eigen::Matrix3d to_padded =
-      (Eigen::Matrix3d() << 1, 0, padded.x, 0, 1, padded.y, 0, 0, 1).finished();
   for (int plane = 0; plane < planes; ++plane) {
-    const double depth = 1.0 / inverseDepth(plane);
+    const float depth = static_cast<float>(1.0 / inverseDepth(plane));
+    // Only the pixels where the plane passes through the hull are matched at it: the band of the
+    // view those are in, with the margin their windows need.
+    const cv::Mat1b active = inside_at & (near_at <= depth) & (far_at >= depth);
+    const cv::Rect band = cv::boundingRect(active);
+    if (band.empty()) continue;
+    const cv::Rect area = ((band + cv::Size(2 * radius, 2 * radius)) - cv::Point(radius, radius)) &
+                          cv::Rect(0, 0, padded.width, padded.height);
+    const Eigen::Matrix3d to_area =
+        (Eigen::Matrix3d() << 1, 0, padded.x + area.x, 0, 1, padded.y + area.y, 0, 0, 1).finished();
+    const cv::Mat1f I_area = I(area);
     for (std::size_t n = 0; n < count; ++n) {
       const PinholeView& other = pinholes[neighbours[n]];
-      const Eigen::Matrix3d H = homographies[n].at(depth) * to_padded;
+      const cv::Matx33d H = toCv(homographies[n].at(depth) * to_area);
       cv::Mat1f J;
-      cv::Mat1b in_image;
-      cv::warpPerspective(other.grey, J, toCv(H), padded.size(),
-                          cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
-      cv::warpPerspective(everywhere[n], in_image, toCv(H), padded.size(),
-                          cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
-      cv::erode(in_image, valid[n], kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+      cv::warpPerspective(other.grey, J, H, area.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                          cv::BORDER_CONSTANT, 0);
+      // A window is matched where the neighbour's image holds the whole of it: its centre's
+      // image lies a window's radius (and a pixel for the interpolation) inside the border.
+      valid[n].create(area.size());
+      const double lo = radius + 1, hi_x = other.grey.cols - radius - 2,
+                   hi_y = other.grey.rows - radius - 2;
+      for (int y = 0; y < area.height; ++y)
+        for (int x = 0; x < area.width; ++x) {
+          const double w = H(2, 0) * x + H(2, 1) * y + H(2, 2);
+          const double u = (H(0, 0) * x + H(0, 1) * y + H(0, 2)) / w;
+          const double v = (H(1, 0) * x + H(1, 1) * y + H(1, 2)) / w;
+          valid[n](y, x) = w > 0 && u >= lo && v >= lo && u <= hi_x && v <= hi_y;
+        }
       const cv::Mat1f mean_J = box(J, radius), mean_JJ = box(J.mul(J), radius),
-                      mean_IJ = box(I.mul(J), radius);
+                      mean_IJ = box(I_area.mul(J), radius);
       cv::Mat1f& ncc = correlation[n];
-      ncc.create(padded.size());
-      for (int y = 0; y < padded.height; ++y)
-        for (int x = 0; x < padded.width; ++x) {
-          const float var_I = mean_II(y, x) - mean_I(y, x) * mean_I(y, x);
+      ncc.create(area.size());
+      for (int y = 0; y < area.height; ++y)
+        for (int x = 0; x < area.width; ++x) {
+          const float mI = mean_I(y + area.y, x + area.x);
+          const float var_I = mean_II(y + area.y, x + area.x) - mI * mI;
           const float var_J = mean_JJ(y, x) - mean_J(y, x) * mean_J(y, x);
-          const float cov = mean_IJ(y, x) - mean_I(y, x) * mean_J(y, x);
+          const float cov = mean_IJ(y, x) - mI * mean_J(y, x);
           const float denominator = var_I * var_J;
           ncc(y, x) = denominator > 1e-6f ? cov / std::sqrt(denominator) : -1.0f;
         }
     }
-    for (int y = 0; y < padded.height; ++y)
-      for (int x = 0; x < padded.width; ++x) {
+    for (int y = 0; y < area.height; ++y)
+      for (int x = 0; x < area.width; ++x) {
+        const int py = y + area.y, px = x + area.x;
+        if (!active(py, px)) continue;
         float first = -2.0f, second = -2.0f;
         for (std::size_t n = 0; n < count; ++n) {
           if (!valid[n](y, x)) continue;
@@ -221,15 +274,16 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
           }
         }
         const float score = second < -1.5f ? -1.0f : 0.5f * (first + second);
-        if (score > best(y, x)) {
-          best(y, x) = score;
-          best_plane(y, x) = plane;
-          before_best(y, x) = last(y, x);
-          after_best(y, x) = -1.0f;
-        } else if (best_plane(y, x) == plane - 1) {
-          after_best(y, x) = score;
+        if (score > best(py, px)) {
+          best(py, px) = score;
+          best_plane(py, px) = plane;
+          before_best(py, px) = last_plane(py, px) == plane - 1 ? last(py, px) : -1.0f;
+          after_best(py, px) = -1.0f;
+        } else if (best_plane(py, px) == plane - 1) {
+          after_best(py, px) = score;
         }
-        last(y, x) = score;
+        last(py, px) = score;
+        last_plane(py, px) = plane;
       }
   }
 
@@ -281,7 +335,8 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
 
 std::vector<DepthMap> planeSweepDepthMaps(const std::vector<CarvingView>& views,
                                           const std::vector<perception::ColorImage>& colours,
-                                          const modeling::AlignedBox& volume,
+                                          const modeling::VoxelGrid& hull,
+                                          const LeafLattice& lattice,
                                           const DepthMapOptions& options) {
   checkCarvingViews(views);
   if (views.size() < 2)
@@ -297,13 +352,24 @@ std::vector<DepthMap> planeSweepDepthMaps(const std::vector<CarvingView>& views,
                          std::to_string(views[v].camera.width) + "x" +
                          std::to_string(views[v].camera.height));
 
+  // The hull's surface leaves bound every view's depths.
+  std::vector<Eigen::Vector3d> surface;
+  for (int k = 0; k < hull.nz; ++k)
+    for (int j = 0; j < hull.ny; ++j)
+      for (int i = 0; i < hull.nx; ++i)
+        if (hull.at(i, j, k) &&
+            (!hull.at(i - 1, j, k) || !hull.at(i + 1, j, k) || !hull.at(i, j - 1, k) ||
+             !hull.at(i, j + 1, k) || !hull.at(i, j, k - 1) || !hull.at(i, j, k + 1)))
+          surface.push_back(lattice.leafCentre(i, j, k));
+
   std::vector<PinholeView> pinholes(views.size());
   std::vector<DepthMap> maps(views.size());
   const unsigned threads = threadCount(options.threads);
   forEachParallel(views.size(), threads,
                   [&](std::size_t v) { pinholes[v] = pinholeView(views[v], colours[v]); });
   forEachParallel(views.size(), threads, [&](std::size_t v) {
-    maps[v] = sweepView(pinholes, v, neighboursOf(views, v, options), volume, options);
+    maps[v] = sweepView(pinholes, v, neighboursOf(views, v, options), surface, lattice.leaf_size,
+                        options);
   });
   return maps;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "carving/carving_view.hpp"
+#include "carving/leaf_lattice.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "perception/image.hpp"
 
@@ -25,7 +26,7 @@ struct DepthMapOptions {
   double max_surface_angle = 1.22;  // 70°
   // Depth planes are spaced so that the image of a reference pixel moves at most this far in any
   // neighbour from one plane to the next.
-  double plane_step_px = 1.0;
+  double plane_step_px = 2.0;
   int max_planes = 1024;
   int threads = 0;  // 0: one per core
 };
@@ -38,6 +39,8 @@ struct DepthMap {
   std::vector<float> depth;
   std::vector<float> correlation;  // of the depth kept, else 0
   double plane_spacing = 0.0;      // mean distance between the depth planes swept (m)
+  int planes = 0;                  // depth planes swept
+  std::vector<int> neighbours;     // the views matched against this one
   std::size_t depths = 0;          // pixels with a depth
 
   float at(int x, int y) const {
@@ -48,7 +51,8 @@ struct DepthMap {
 };
 
 // Plane-sweep stereo (Collins 1996) with normalised cross-correlation: for each view, planes
-// parallel to its image plane are swept through `volume` (its depth range seen from the view);
+// parallel to its image plane are swept through `hull` (the visual hull on `lattice`; at each
+// pixel only the depths between the hull's nearest and farthest surface leaves there are tried);
 // each neighbour's grey image is warped onto the view through the plane's homography, and the
 // correlation of the (2r + 1)² windows of the two best neighbours is averaged. A pixel inside the
 // view's silhouette (its whole window inside) takes the depth of the best plane when that mean
@@ -56,7 +60,8 @@ struct DepthMap {
 // CarvingError when the sizes disagree or fewer than two views are given.
 std::vector<DepthMap> planeSweepDepthMaps(const std::vector<CarvingView>& views,
                                           const std::vector<perception::ColorImage>& colours,
-                                          const modeling::AlignedBox& volume,
+                                          const modeling::VoxelGrid& hull,
+                                          const LeafLattice& lattice,
                                           const DepthMapOptions& options = {});
 
 }  // namespace srps::carving

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,9 +46,19 @@ Command addCarveCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(2, 4096));
   sub->add_flag("--photo", options->carving.photo,
-                "also carve the photo hull (space carving) inside the visual hull");
+                "also carve the photo-consistent model inside the visual hull");
+  sub->add_option("--photo-method", options->carving.photo_method,
+                  "stereo (depth maps fused as free space) or variance (space carving by colour "
+                  "variance)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, carving::PhotoMethod>{
+              {"stereo", carving::PhotoMethod::stereo},
+              {"variance", carving::PhotoMethod::colour_variance}},
+          CLI::ignore_case))
+      ->default_str("stereo");
   sub->add_option("--photo-threshold", options->carving.photo_hull.max_std_dev,
-                  "largest colour standard deviation (grey levels) of a photo-consistent leaf")
+                  "with --photo-method variance: largest colour standard deviation (grey "
+                  "levels) of a photo-consistent leaf")
       ->capture_default_str()
       ->check(finiteIn(0.0, 255.0));
   sub->add_option("--bbox", options->bbox,

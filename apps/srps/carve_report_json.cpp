@@ -98,12 +98,20 @@ nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::str
                             {"sweeps", model.photo->sweeps},
                             {"passes", model.photo->passes},
                             {"max_std_dev", options.photo_hull.max_std_dev}};
+  if (model.stereo)
+    result["stereo"] = {{"views_with_depth", model.stereo->views_with_depth},
+                        {"depths", model.stereo->depths},
+                        {"consistent_depths", model.stereo->consistent_depths},
+                        {"removed", model.stereo->removed},
+                        {"closed_back", model.stereo->closed_back},
+                        {"fragments_removed", model.stereo->fragments_removed}};
   const modeling::OccupancyMeshReport& mesh = model.mesh_report;
   result["mesh"] = {
       {"triangles", model.mesh.triangleCount()},
       {"vertices", model.mesh.vertexCount()},
       {"voxel_triangles", mesh.voxel_triangles},
       {"filled_voxels", mesh.filled_voxels},
+      {"void_voxels", mesh.void_voxels},
       {"removed_voxels", mesh.removed_voxels},
       {"closed", mesh.closed},
       {"manifold", mesh.manifold},

@@ -224,14 +224,16 @@ Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
   return out;
 }
 
-std::size_t keepLargestComponent(VoxelGrid& grid) {
+VoxelComponents labelVoxelComponents(const VoxelGrid& grid) {
   const auto index = [&](int i, int j, int k) {
     return static_cast<std::size_t>(i) +
            static_cast<std::size_t>(grid.nx) *
                (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * k);
   };
-  std::vector<int> label(grid.occupied.size(), -1);
-  std::vector<std::size_t> sizes;
+  VoxelComponents out;
+  std::vector<int>& label = out.label;
+  std::vector<std::size_t>& sizes = out.sizes;
+  label.assign(grid.occupied.size(), -1);
   std::vector<Eigen::Vector3i> stack;
   for (int k = 0; k < grid.nz; ++k)
     for (int j = 0; j < grid.ny; ++j)
@@ -256,6 +258,11 @@ std::size_t keepLargestComponent(VoxelGrid& grid) {
               }
         }
       }
+  return out;
+}
+
+std::size_t keepLargestComponent(VoxelGrid& grid) {
+  const auto [label, sizes] = labelVoxelComponents(grid);
   if (sizes.size() <= 1) return 0;
   const int largest =
       static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
@@ -266,6 +273,50 @@ std::size_t keepLargestComponent(VoxelGrid& grid) {
       ++removed;
     }
   return removed;
+}
+
+std::vector<bool> reachableFromBorder(const VoxelGrid& grid, const std::vector<bool>& passable) {
+  const std::size_t nx = grid.nx, ny = grid.ny;
+  std::vector<bool> reached(passable.size(), false);
+  std::vector<std::size_t> front;
+  const auto reach = [&](int i, int j, int k) {
+    if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return;
+    const std::size_t p = i + nx * (j + ny * static_cast<std::size_t>(k));
+    if (reached[p] || !passable[p]) return;
+    reached[p] = true;
+    front.push_back(p);
+  };
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i)
+        if (i == 0 || j == 0 || k == 0 || i + 1 == grid.nx || j + 1 == grid.ny || k + 1 == grid.nz)
+          reach(i, j, k);
+  while (!front.empty()) {
+    const std::size_t p = front.back();
+    front.pop_back();
+    const int i = static_cast<int>(p % nx), j = static_cast<int>((p / nx) % ny),
+              k = static_cast<int>(p / (nx * ny));
+    reach(i - 1, j, k);
+    reach(i + 1, j, k);
+    reach(i, j - 1, k);
+    reach(i, j + 1, k);
+    reach(i, j, k - 1);
+    reach(i, j, k + 1);
+  }
+  return reached;
+}
+
+std::size_t fillEnclosedVoids(VoxelGrid& grid) {
+  std::vector<bool> empty = grid.occupied;
+  empty.flip();
+  const std::vector<bool> outside = reachableFromBorder(grid, empty);
+  std::size_t filled = 0;
+  for (std::size_t p = 0; p < grid.occupied.size(); ++p)
+    if (!grid.occupied[p] && !outside[p]) {
+      grid.occupied[p] = true;
+      ++filled;
+    }
+  return filled;
 }
 
 VoxelSurfaceTooLarge::VoxelSurfaceTooLarge(std::size_t triangles_, std::size_t limit_)
@@ -280,6 +331,7 @@ Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& option
   OccupancyMeshReport r;
   if (options.largest_component_only) r.removed_voxels = keepLargestComponent(composed);
   r.filled_voxels = makeWellComposed(composed);
+  if (options.fill_enclosed_voids) r.void_voxels = fillEnclosedVoids(composed);
   if (options.max_voxel_triangles > 0) {
     const std::size_t triangles = voxelSurfaceTriangleCount(composed);
     if (triangles > options.max_voxel_triangles)

@@ -846,7 +846,7 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   // stderr is a file here, not a terminal: a plain line per stage, no bar redrawn with \r.
   EXPECT_NE(run.err.find("carve: visual_hull...\n"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("carve: photo_hull...\n"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("carve: depth_maps...\n"), std::string::npos) << run.err;
   EXPECT_EQ(run.err.find('\r'), std::string::npos) << "a progress bar in a log";
   const auto report = nlohmann::json::parse(run.out);
   EXPECT_EQ(report, nlohmann::json::parse(slurp(out / "carve.json")));
@@ -857,18 +857,38 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   EXPECT_EQ(report["voxels"]["unseen"].get<int>(), 0)
       << "the volume found from the views is all seen";
   EXPECT_EQ(report["views"].size(), 15u);
+  // Stereo is --photo's method: depth maps of the 15 views, fused.
+  EXPECT_EQ(report["stereo"]["views_with_depth"].get<int>(), 15);
+  EXPECT_GT(report["stereo"]["consistent_depths"].get<int>(), 0);
+  EXPECT_LE(report["stereo"]["consistent_depths"].get<int>(),
+            report["stereo"]["depths"].get<int>());
+  EXPECT_FALSE(report.contains("photo_hull"));
   // The dino's views agree: even the coarse photo hull leaves only a band a few pixels wide of
   // each silhouette uncovered (measured at most 4.0 px), never a region.
   for (const auto& view : report["views"]) {
     EXPECT_GE(view["uncovered_band_px"].get<double>(), 0) << view["image"];
     EXPECT_LT(view["uncovered_band_px"].get<double>(), 8) << view["image"];
   }
-  for (const char* stage : {"visual_hull", "photo_hull", "mesh", "sections"})
+  for (const char* stage : {"visual_hull", "depth_maps", "depth_fusion", "mesh", "sections"})
     EXPECT_TRUE(report["timings_s"].contains(stage)) << stage;
   for (const char* file : {"model.bt", "model.ot", "model.ply", "sections.json"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   EXPECT_EQ(slurp(out / "model.bt").rfind("# Octomap OcTree binary file", 0), 0u);
   EXPECT_FALSE(nlohmann::json::parse(slurp(out / "sections.json"))["slices"].empty());
+
+  ProcessResult variance = srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
+                                    " --resolution 32 --photo --photo-method variance --out " +
+                                    (scratch_ / "variance").string(),
+                                scratch_);
+  ASSERT_EQ(variance.exit_code, 0) << variance.err;
+  EXPECT_NE(variance.err.find("carve: photo_hull...\n"), std::string::npos) << variance.err;
+  EXPECT_TRUE(nlohmann::json::parse(variance.out).contains("photo_hull"));
+  ProcessResult unknown_method =
+      srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
+               " --photo --photo-method sharpie --out " + (scratch_ / "sharpie").string(),
+           scratch_);
+  EXPECT_EQ(unknown_method.exit_code, 2) << unknown_method.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "sharpie"));
 
   ProcessResult bad_box = srps("carve " + (*data / "middlebury_dinoSparseRing").string() +
                                    " --bbox 0 0 0 0 1 1 --out " + (scratch_ / "bad").string(),

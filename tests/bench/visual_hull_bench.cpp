@@ -1,9 +1,13 @@
 // The hierarchical visual hull against the naive dense loop (every leaf centre projected into the
 // views, stopping at the first that rejects it), on the same leaves: all 16 views of
 // dinoSparseRing, the README's tight box, 128³, 256³ and 512³ leaf-equivalent resolutions.
-// Occupancy is compared once, outside the timing; a mismatch fails the benchmark. Run by hand:
+// Occupancy is compared once, outside the timing; a mismatch fails the benchmark. Also the photo
+// hull and stereo's depth maps with their fusion. Run by hand:
 //   build/bin/carving_bench --benchmark_filter=Hull
+//   build/bin/carving_bench --benchmark_filter=Stereo
 #include "carving/carving_input.hpp"
+#include "carving/depth_fusion.hpp"
+#include "carving/depth_maps.hpp"
 #include "carving/photo_hull.hpp"
 #include "carving/visual_hull.hpp"
 #include "perception/multiview_dataset.hpp"
@@ -87,6 +91,28 @@ void BM_PhotoHull(benchmark::State& state) {
   }
 }
 
+// Stereo's photo-consistent model: the depth maps of the 16 views and their fusion into the hull
+// (both stages, 2 threads), from the visual hull of the same lattice.
+void BM_StereoFusion(benchmark::State& state) {
+  if (!dino()) return state.SkipWithError("shared data absent");
+  const LeafLattice lattice = makeLattice(dino()->box, static_cast<int>(state.range(0)));
+  const VisualHull hull =
+      carveVisualHull(dino()->input.views, lattice, {.threads = 2, .progress = {}});
+  DepthMapOptions map_options;
+  map_options.threads = 2;
+  DepthFusionOptions fusion_options;
+  fusion_options.threads = 2;
+  for (auto _ : state) {
+    const auto maps = planeSweepDepthMaps(dino()->input.views, dino()->input.colours,
+                                          hull.occupancy, lattice, map_options);
+    DepthFusion fused =
+        fuseDepthMaps(hull.occupancy, lattice, dino()->input.views, maps, fusion_options);
+    benchmark::DoNotOptimize(fused);
+    state.counters["removed"] = static_cast<double>(fused.stats.removed);
+    state.counters["consistent_depths"] = static_cast<double>(fused.stats.consistent_depths);
+  }
+}
+
 BENCHMARK(BM_HierarchicalHull)
     ->Arg(128)
     ->Arg(256)
@@ -106,6 +132,7 @@ BENCHMARK(BM_PhotoHull)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+BENCHMARK(BM_StereoFusion)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace srps::carving

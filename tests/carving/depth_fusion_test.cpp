@@ -3,6 +3,7 @@
 #include "carving/depth_maps.hpp"
 #include "carving/model_accuracy.hpp"
 #include "carving/visual_hull.hpp"
+#include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/geometry/ray_caster.hpp"
 #include "tests/carving/synthetic_views.hpp"
@@ -38,7 +39,7 @@ struct TurntableScene {
     for (const auto& view : views)
       colours.push_back(
           test::renderColour(caster, view.camera, view.silhouette, test::speckledAlbedo));
-    maps = planeSweepDepthMaps(views, colours, lattice.box());
+    maps = planeSweepDepthMaps(views, colours, carveVisualHull(views, lattice).occupancy, lattice);
   }
 };
 
@@ -88,7 +89,9 @@ TEST(DepthFusion, CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid) {
   for (std::size_t p = 0; p < fused.occupancy.occupied.size(); ++p)
     outside_hull += fused.occupancy.occupied[p] && !hull.occupancy.occupied[p];
   EXPECT_EQ(outside_hull, 0u);
-  EXPECT_EQ(fused.stats.removed, countOccupied(hull.occupancy) - countOccupied(fused.occupancy));
+  EXPECT_EQ(fused.stats.removed - fused.stats.closed_back + fused.stats.fragments_removed,
+            countOccupied(hull.occupancy) - countOccupied(fused.occupancy));
+  EXPECT_EQ(modeling::labelVoxelComponents(fused.occupancy).sizes.size(), 1u);
   EXPECT_LE(fused.stats.consistent_depths, fused.stats.depths);
 
   const ModelAccuracy before = compareWithReference(modeling::makeVoxelSurface(hull.occupancy),
@@ -109,11 +112,12 @@ TEST(DepthFusion, CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid) {
 
 TEST(DepthMaps, MismatchedInputIsAnError) {
   const TurntableScene& scene = turntableScene();
-  EXPECT_THROW(planeSweepDepthMaps(scene.views, {}, scene.lattice.box()), CarvingError);
-  EXPECT_THROW(planeSweepDepthMaps({scene.views[0]}, {scene.colours[0]}, scene.lattice.box()),
+  const LeafLattice coarse = makeLattice(scene.lattice.box(), 8);
+  const VisualHull hull = carveVisualHull(scene.views, coarse);
+  EXPECT_THROW(planeSweepDepthMaps(scene.views, {}, hull.occupancy, coarse), CarvingError);
+  EXPECT_THROW(planeSweepDepthMaps({scene.views[0]}, {scene.colours[0]}, hull.occupancy, coarse),
                CarvingError);
-  const VisualHull hull = carveVisualHull(scene.views, makeLattice(scene.lattice.box(), 8));
-  EXPECT_THROW(fuseDepthMaps(hull.occupancy, scene.lattice, scene.views, {}), CarvingError);
+  EXPECT_THROW(fuseDepthMaps(hull.occupancy, coarse, scene.views, {}), CarvingError);
 }
 
 }  // namespace

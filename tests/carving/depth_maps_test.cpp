@@ -1,5 +1,7 @@
 #include "carving/depth_maps.hpp"
 
+#include "carving/visual_hull.hpp"
+
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/geometry/ray_caster.hpp"
 #include "tests/carving/synthetic_views.hpp"
@@ -21,12 +23,13 @@ TEST(DepthMaps, SameMapsWhateverTheThreads) {
   for (const auto& view : views)
     colours.push_back(
         test::renderColour(caster, view.camera, view.silhouette, test::speckledAlbedo));
-  const modeling::AlignedBox volume{{-0.33, -0.33, -0.21}, {0.33, 0.33, 0.21}};
+  const LeafLattice lattice = makeLattice({{-0.33, -0.33, -0.21}, {0.33, 0.33, 0.21}}, 32);
+  const VisualHull hull = carveVisualHull(views, lattice);
   DepthMapOptions options;
   options.threads = 1;
-  const auto one = planeSweepDepthMaps(views, colours, volume, options);
+  const auto one = planeSweepDepthMaps(views, colours, hull.occupancy, lattice, options);
   options.threads = 3;
-  const auto three = planeSweepDepthMaps(views, colours, volume, options);
+  const auto three = planeSweepDepthMaps(views, colours, hull.occupancy, lattice, options);
   ASSERT_EQ(one.size(), views.size());
   ASSERT_EQ(three.size(), views.size());
   for (std::size_t v = 0; v < views.size(); ++v) {

@@ -169,6 +169,40 @@ TEST(MeshFromOccupancy, AVoxelSurfaceBeyondItsBoundIsRefusedWithItsSize) {
   EXPECT_LE(report.triangles, 2000u);
 }
 
+// A 7³ block with a 3³ cavity inside and a 2 × 1 × 1 pocket open to one face: the cavity is
+// filled (27 voxels), the pocket is not; the mesh is then one piece.
+TEST(FillEnclosedVoids, FillsOnlyWhatNoFacePathJoinsToTheOutside) {
+  VoxelGrid grid(9, 9, 9, 0.01, Eigen::Vector3d::Zero());
+  for (int k = 1; k < 8; ++k)
+    for (int j = 1; j < 8; ++j)
+      for (int i = 1; i < 8; ++i) grid.set(i, j, k, true);
+  for (int k = 3; k < 6; ++k)
+    for (int j = 3; j < 6; ++j)
+      for (int i = 3; i < 6; ++i) grid.set(i, j, k, false);
+  grid.set(1, 1, 4, false);  // pocket: open through the face x = 1 ...
+  grid.set(2, 1, 4, false);  // ... and two voxels deep
+  const std::size_t occupied_before = std::count(grid.occupied.begin(), grid.occupied.end(), true);
+  VoxelGrid filled = grid;
+  EXPECT_EQ(fillEnclosedVoids(filled), 27u);
+  EXPECT_TRUE(filled.at(4, 4, 4));
+  EXPECT_FALSE(filled.at(1, 1, 4));
+  EXPECT_FALSE(filled.at(2, 1, 4));
+  EXPECT_EQ(std::count(filled.occupied.begin(), filled.occupied.end(), true),
+            static_cast<std::ptrdiff_t>(occupied_before + 27));
+
+  OccupancyMeshReport report;
+  const Mesh with = meshFromOccupancy(grid, {.smoothing_iterations = 0}, &report);
+  EXPECT_EQ(report.void_voxels, 27u);
+  EXPECT_EQ(report.pieces, 1u);
+  OccupancyMeshOptions keep_voids;
+  keep_voids.smoothing_iterations = 0;
+  keep_voids.fill_enclosed_voids = false;
+  meshFromOccupancy(grid, keep_voids, &report);
+  EXPECT_EQ(report.void_voxels, 0u);
+  EXPECT_EQ(report.pieces, 2u) << "the cavity's own surface";
+  EXPECT_GT(with.triangleCount(), 0u);
+}
+
 }  // namespace
 }  // namespace srps::modeling
 
