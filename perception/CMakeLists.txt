@@ -21,6 +21,7 @@ srps_library(perception
     overlay_renderer.cpp
     point_cloud.cpp
     planar_recognition.cpp
+    procedural_texture.cpp
     detail/nearest_points.cpp
     detail/pose_consensus.cpp
     recognition.cpp

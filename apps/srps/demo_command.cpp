@@ -18,6 +18,7 @@ namespace {
 struct DemoOptions {
   std::string out = "srps-demo";
   int resolution = 128;
+  bool photo = false;
 };
 
 // The pipeline on the embedded data: photographs of a known object from calibrated cameras
@@ -33,6 +34,9 @@ int runDemo(const DemoOptions& options) {
   pipeline.dataset = out / "views";
   pipeline.out = out;
   pipeline.carving.resolution = options.resolution;
+  // The block is printed with a texture: with --photo, stereo carves the part of its notch that
+  // no silhouette shows.
+  pipeline.carving.photo = options.photo;
   pipeline.reference = truth.object;
   // The cell's workspace: the table top z = 0 under the cameras, up to 12 cm above it. (From the
   // views alone the working volume would also keep what no camera sees: the space above them.)
@@ -68,6 +72,9 @@ Command addDemoCommand(CLI::App& app) {
                   "leaf voxels along the working volume's longest side")
       ->capture_default_str()
       ->check(CLI::Range(8, 512));
+  sub->add_flag("--photo", options->photo,
+                "also carve the photo-consistent model by stereo inside the visual hull (as srps "
+                "pipeline --photo)");
   return {sub, [options] { return runDemo(*options); }};
 }
 

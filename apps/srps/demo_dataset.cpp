@@ -7,8 +7,11 @@
 #include "perception/camera_yaml.hpp"
 #include "perception/image.hpp"
 #include "perception/overlay_renderer.hpp"
+#include "perception/procedural_texture.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <string>
@@ -18,6 +21,7 @@ namespace srps::app {
 namespace {
 
 constexpr int kWidth = 640, kHeight = 480;
+constexpr int kRingViews = 10;
 
 modeling::Mesh demoObject() {
   // 2 × 2 × 2 cells of 3 cm with one column taken out: an L-shaped prism.
@@ -45,6 +49,27 @@ perception::Camera lookingAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
   return camera;
 }
 
+// The block's printed texture: value noise of 2 mm cells, so that multi-view stereo has
+// something to match on every face.
+constexpr double kTextureCell = 0.002;
+
+// Modulates the rendered object's shaded colour by the texture at the surface point each pixel
+// shows (from the renderer's depth).
+void printTexture(perception::RenderResult& render, const perception::Camera& camera) {
+  const Eigen::Matrix3d K_inv = camera.K.inverse();
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * camera.width + x;
+      if (render.item[p] < 0) continue;
+      const Eigen::Vector3d point =
+          camera.world_T_camera * (render.depth[p] * (K_inv * Eigen::Vector3d(x, y, 1.0)));
+      const double gain = 0.45 + 1.1 * perception::valueNoise(point, kTextureCell);
+      std::uint8_t* pixel = render.image.pixel(x, y);
+      for (int c = 0; c < 3; ++c)
+        pixel[c] = static_cast<std::uint8_t>(std::clamp(std::lround(pixel[c] * gain), 0L, 255L));
+    }
+}
+
 }  // namespace
 
 DemoDataset writeDemoDataset(const std::filesystem::path& folder) {
@@ -52,8 +77,8 @@ DemoDataset writeDemoDataset(const std::filesystem::path& folder) {
   DemoDataset dataset{demoObject(), 0};
   const Eigen::Vector3d target(0.03, 0.03, 0.03);
   std::vector<perception::Camera> cameras;
-  for (int k = 0; k < 10; ++k) {
-    const double azimuth = 2.0 * std::numbers::pi * k / 10.0,
+  for (int k = 0; k < kRingViews; ++k) {
+    const double azimuth = 2.0 * std::numbers::pi * k / kRingViews,
                  elevation = 35.0 * std::numbers::pi / 180.0;
     cameras.push_back(
         lookingAt(target + 0.4 * Eigen::Vector3d(std::cos(azimuth) * std::cos(elevation),
@@ -74,8 +99,8 @@ DemoDataset writeDemoDataset(const std::filesystem::path& folder) {
   for (std::size_t v = 0; v < cameras.size(); ++v) {
     char stem[32];
     std::snprintf(stem, sizeof stem, "view_%02zu", v);
-    const perception::RenderResult render =
-        perception::renderOverlay(background, cameras[v], items);
+    perception::RenderResult render = perception::renderOverlay(background, cameras[v], items);
+    printTexture(render, cameras[v]);
     perception::ColorImage mask(kWidth, kHeight, 0);
     for (std::size_t p = 0; p < render.item.size(); ++p)
       if (render.item[p] >= 0) std::fill_n(mask.bgr.data() + 3 * p, 3, 255);

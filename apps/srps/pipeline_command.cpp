@@ -109,6 +109,9 @@ Command addPipelineCommand(CLI::App& app) {
   sub->add_option(
       "--library", options->pipeline.library,
       "model library (docs/recognition.md): a recognised object takes the carved model's place");
+  sub->add_flag("--photo", options->pipeline.carving.photo,
+                "also carve the photo-consistent model by stereo inside the visual hull (as srps "
+                "carve --photo)");
   sub->add_flag("--avoid-unobserved", options->pipeline.avoid_unobserved,
                 "let the hand touch the carved model only where at least two views saw its "
                 "surface (carve.json: mesh.observed_faces); elsewhere the silhouettes only "

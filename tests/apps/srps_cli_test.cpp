@@ -695,6 +695,23 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
   EXPECT_EQ(coarse_reference["solid_carved_share"].get<double>(), 0.0);
   EXPECT_NEAR(coarse_reference["completeness_distance_m"].get<double>(),
               1.25 * nlohmann::json::parse(against.out)["leaf_size"].get<double>(), 1e-15);
+  // The block is printed with a texture: with --photo, stereo carves the hull's excess that the
+  // views see (measured at 128: volume ratio 1.195 → 1.163) and none of the block. The ring's 36°
+  // between views is too far for it to match inside the notch (65 % carved either way).
+  const fs::path stereo = scratch_ / "demo-stereo";
+  ProcessResult photo =
+      srps("carve " + (out / "views").string() +
+               " --photo --bbox -0.05 -0.05 0.0 0.11 0.11 0.12 --smoothing 40 --faces 4000 "
+               "--largest-component --reference " +
+               (out / "views" / "reference.ply").string() + " --out " + stereo.string(),
+           scratch_);
+  ASSERT_EQ(photo.exit_code, 0) << photo.err;
+  const nlohmann::json stereo_reference = nlohmann::json::parse(photo.out)["reference"];
+  EXPECT_GE(stereo_reference["concavity_carved_share"].get<double>(),
+            reference["concavity_carved_share"].get<double>());
+  EXPECT_LT(stereo_reference["volume_ratio"].get<double>(),
+            reference["volume_ratio"].get<double>() - 0.02);
+  EXPECT_LE(stereo_reference["solid_carved_share"].get<double>(), 0.001);
   const fs::path open = scratch_ / "open.off";
   write(open, "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n");
   ProcessResult refused = srps("carve " + (out / "views").string() + " --reference " +

@@ -2,6 +2,7 @@
 
 #include "carving/depth_maps.hpp"
 #include "carving/model_accuracy.hpp"
+#include "carving/photo_hull.hpp"
 #include "carving/visual_hull.hpp"
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/geometry/primitive_meshes.hpp"
@@ -108,6 +109,30 @@ TEST(DepthFusion, CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid) {
   EXPECT_GE(after.concavity_carved_share, 0.7);
   EXPECT_LE(after.solid_carved_share, 0.01);
   EXPECT_LT(after.volume_ratio, before.volume_ratio - 0.05);
+}
+
+// The other method on the same scene: colour variance carves nothing of the pit at its default
+// threshold (35 grey levels, set for real photographs: docs/carving.md), 59.8 % at 15 and 79.6 %
+// at 10, where it starts to carve the solid (0.014 %); on the Middlebury dino that threshold costs
+// the silhouettes about four times the IoU that stereo costs them (docs/carving.md).
+TEST(DepthFusion, ColourVarianceOnTheSamePitNeedsALowThreshold) {
+  const TurntableScene& scene = turntableScene();
+  const VisualHull hull = carveVisualHull(scene.views, scene.lattice);
+  std::vector<double> carved;
+  for (const double threshold : {35.0, 10.0}) {
+    PhotoHullOptions options;
+    options.max_std_dev = threshold;
+    const PhotoHull photo =
+        carvePhotoHull(hull.occupancy, scene.lattice, scene.views, scene.colours, options);
+    const ModelAccuracy variance = compareWithReference(
+        modeling::makeVoxelSurface(photo.occupancy), photo.occupancy, scene.lattice, scene.block);
+    std::printf("[ measured ] threshold %.0f: pit carved %.3f, solid %.5f\n", threshold,
+                variance.concavity_carved_share, variance.solid_carved_share);
+    carved.push_back(variance.concavity_carved_share);
+    EXPECT_LT(variance.solid_carved_share, 0.001) << "threshold " << threshold;
+  }
+  EXPECT_LT(carved[0], 0.05);
+  EXPECT_GT(carved[1], 0.7);
 }
 
 TEST(DepthMaps, MismatchedInputIsAnError) {

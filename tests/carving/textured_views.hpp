@@ -6,6 +6,7 @@
 #include "modeling/geometry/primitive_meshes.hpp"
 #include "modeling/geometry/ray_caster.hpp"
 #include "perception/camera.hpp"
+#include "perception/procedural_texture.hpp"
 #include "perception/silhouette.hpp"
 
 #include <Eigen/Core>
@@ -40,34 +41,9 @@ inline Eigen::Vector3d albedo(const Eigen::Vector3d& p) {
           128 + 100 * std::sin(k * (0.7 * p.x() + 0.7 * p.y() + p.z()) + 2.0)};
 }
 
-// Value noise: grey levels drawn per corner of a cubic lattice of `cell` (a hash of the corner),
-// interpolated trilinearly; features about a cell wide, as a printed or natural texture has.
-inline double valueNoise(const Eigen::Vector3d& p, double cell) {
-  const Eigen::Vector3d q = p / cell;
-  const Eigen::Vector3d floor(std::floor(q.x()), std::floor(q.y()), std::floor(q.z()));
-  const Eigen::Vector3d f = q - floor;
-  const auto corner = [&](int dx, int dy, int dz) {
-    std::uint32_t h =
-        static_cast<std::uint32_t>(static_cast<std::int64_t>(floor.x()) + dx) * 73856093u ^
-        static_cast<std::uint32_t>(static_cast<std::int64_t>(floor.y()) + dy) * 19349663u ^
-        static_cast<std::uint32_t>(static_cast<std::int64_t>(floor.z()) + dz) * 83492791u;
-    h ^= h >> 13;
-    h *= 0x5bd1e995u;
-    h ^= h >> 15;
-    return static_cast<double>(h & 0xffffu) / 65535.0;
-  };
-  double value = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-    value += (dx ? f.x() : 1 - f.x()) * (dy ? f.y() : 1 - f.y()) * (dz ? f.z() : 1 - f.z()) *
-             corner(dx, dy, dz);
-  }
-  return value;
-}
-
 // The smooth albedo with value noise of 3 cm cells over it (±60 grey levels).
 inline Eigen::Vector3d speckledAlbedo(const Eigen::Vector3d& p) {
-  const double speckle = 120 * (valueNoise(p, 0.03) - 0.5);
+  const double speckle = 120 * (perception::valueNoise(p, 0.03) - 0.5);
   return (0.6 * albedo(p) + Eigen::Vector3d::Constant(51 + speckle)).cwiseMax(0.0).cwiseMin(255.0);
 }
 

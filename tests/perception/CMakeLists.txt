@@ -14,4 +14,5 @@ srps_test(perception_tests
     nearest_points_test.cpp
     point_cloud_test.cpp
     planar_recognition_test.cpp
+    procedural_texture_test.cpp
   DEPS srps::perception ${OpenCV_LIBS})
