@@ -35,8 +35,10 @@ clang_fragile_tests='SrpsPipelineCli.TheDinoRingBecomesAProgramThatPicksTheDinoU
 # (155), the alien carved with camera refinement (100) and a data set folder recognised (79). The
 # code they run is sanitized in other tests (Recognition.*, CameraRefinement.*, VisualHull.*,
 # CarvingRegression.InTheDataSetsOwnBoxTheModelStaysInsideIt on the same data sets,
-# SrpsCli.DemoRunsThePipelineOnItsEmbeddedData); they run in the release part.
-address_long_tests='CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy|CarvingRegression.RealDataSetsMeetTheManifestTolerances|SrpsCli.CarveClearsTheBackdropAndRefinesTheAliensCameras|RecognizeCli.CarvesADataSetFolderAndScoresEveryObject'
+# SrpsCli.DemoRunsThePipelineOnItsEmbeddedData); they run in the release part. So do the stereo
+# tests on the turntable scene (24 ray-cast views of 640 x 480: 34 s to render and sweep under
+# AddressSanitizer, for each of the three), whose code DepthMaps.* runs sanitized on a small scene.
+address_long_tests='DepthMaps.MostDepthsLieWithinALeafOfTheTrueSurface|DepthFusion.CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid|DepthFusion.ColourVarianceOnTheSamePitNeedsALowThreshold|CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy|CarvingRegression.RealDataSetsMeetTheManifestTolerances|SrpsCli.CarveClearsTheBackdropAndRefinesTheAliensCameras|RecognizeCli.CarvesADataSetFolderAndScoresEveryObject'
 
 for part in "${parts[@]}"; do
   start=$SECONDS

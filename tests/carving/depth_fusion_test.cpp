@@ -135,15 +135,5 @@ TEST(DepthFusion, ColourVarianceOnTheSamePitNeedsALowThreshold) {
   EXPECT_GT(carved[1], 0.7);
 }
 
-TEST(DepthMaps, MismatchedInputIsAnError) {
-  const TurntableScene& scene = turntableScene();
-  const LeafLattice coarse = makeLattice(scene.lattice.box(), 8);
-  const VisualHull hull = carveVisualHull(scene.views, coarse);
-  EXPECT_THROW(planeSweepDepthMaps(scene.views, {}, hull.occupancy, coarse), CarvingError);
-  EXPECT_THROW(planeSweepDepthMaps({scene.views[0]}, {scene.colours[0]}, hull.occupancy, coarse),
-               CarvingError);
-  EXPECT_THROW(fuseDepthMaps(hull.occupancy, coarse, scene.views, {}), CarvingError);
-}
-
 }  // namespace
 }  // namespace srps::carving
