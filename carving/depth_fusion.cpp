@@ -1,5 +1,7 @@
 #include "carving/depth_fusion.hpp"
 
+#include "carving/detail/model_silhouette.hpp"
+
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/parallel_jobs.hpp"
 
@@ -73,6 +75,79 @@ void cubeFilter(std::vector<bool>& bits, int nx, int ny, int nz, int radius, boo
       }
     }
   }
+}
+
+// Every ray through a silhouette pixel meets the object: the carving may not uncover a pixel of a
+// view's silhouette that the hull covered there. The carved leaves whose projected cube (the
+// bounding rectangle of its corners) reaches such a pixel are put back.
+void keepSilhouettes(const modeling::VoxelGrid& hull, const std::vector<CarvingView>& views,
+                     unsigned threads, DepthFusion& result) {
+  const OccupancySilhouette hull_silhouette(hull), model_silhouette(result.occupancy);
+  std::vector<cv::Mat1i> lost_sum(views.size());  // integral image of the uncovered pixels
+  forEachParallel(views.size(), threads, [&](std::size_t v) {
+    const perception::Camera& camera = views[v].camera;
+    const perception::Mask covered = hull_silhouette.inView(camera);
+    const perception::Mask kept = model_silhouette.inView(camera);
+    cv::Mat1b lost(camera.height, camera.width, std::uint8_t{0});
+    std::size_t count = 0;
+    for (int y = 0; y < camera.height; ++y)
+      for (int x = 0; x < camera.width; ++x)
+        if (views[v].silhouette.at(x, y) && covered.at(x, y) && !kept.at(x, y)) {
+          lost(y, x) = 1;
+          ++count;
+        }
+    if (count > 0) cv::integral(lost, lost_sum[v], CV_32S);
+  });
+  if (std::all_of(lost_sum.begin(), lost_sum.end(), [](const cv::Mat1i& m) { return m.empty(); }))
+    return;
+  std::vector<perception::CameraProjector> projectors;
+  for (const CarvingView& view : views) projectors.emplace_back(view.camera);
+  const double size = hull.voxel_size;
+  std::vector<std::uint8_t> put_back(hull.occupied.size(), 0);
+  forEachParallel(static_cast<std::size_t>(hull.nz), threads, [&](std::size_t layer) {
+    const int k = static_cast<int>(layer);
+    for (int j = 0; j < hull.ny; ++j)
+      for (int i = 0; i < hull.nx; ++i) {
+        if (!hull.at(i, j, k) || result.occupancy.at(i, j, k)) continue;
+        const Eigen::Vector3d low = hull.origin + size * Eigen::Vector3d(i, j, k);
+        bool restore = false;
+        for (std::size_t v = 0; v < views.size() && !restore; ++v) {
+          if (lost_sum[v].empty()) continue;
+          double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+          bool visible = true;
+          for (int c = 0; c < 8 && visible; ++c) {
+            const auto pixel = projectors[v].project(
+                low + size * Eigen::Vector3d(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+            if (!pixel)
+              visible = false;
+            else {
+              x0 = std::min(x0, pixel->x());
+              y0 = std::min(y0, pixel->y());
+              x1 = std::max(x1, pixel->x());
+              y1 = std::max(y1, pixel->y());
+            }
+          }
+          if (!visible) continue;
+          const int width = lost_sum[v].cols - 1, height = lost_sum[v].rows - 1;
+          const int xa = std::clamp(static_cast<int>(std::floor(x0 + 0.5)), 0, width);
+          const int ya = std::clamp(static_cast<int>(std::floor(y0 + 0.5)), 0, height);
+          const int xb = std::clamp(static_cast<int>(std::floor(x1 + 0.5)) + 1, 0, width);
+          const int yb = std::clamp(static_cast<int>(std::floor(y1 + 0.5)) + 1, 0, height);
+          if (xb <= xa || yb <= ya) continue;
+          const cv::Mat1i& sum = lost_sum[v];
+          restore = sum(yb, xb) - sum(ya, xb) - sum(yb, xa) + sum(ya, xa) > 0;
+        }
+        if (restore)
+          put_back[static_cast<std::size_t>(i) +
+                   static_cast<std::size_t>(hull.nx) *
+                       (static_cast<std::size_t>(j) + static_cast<std::size_t>(hull.ny) * k)] = 1;
+      }
+  });
+  for (std::size_t p = 0; p < put_back.size(); ++p)
+    if (put_back[p]) {
+      result.occupancy.occupied[p] = true;
+      ++result.stats.silhouette_kept;
+    }
 }
 
 }  // namespace
@@ -194,6 +269,8 @@ DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattic
       result.occupancy.occupied[p] = false;
       ++result.stats.removed;
     }
+
+  if (options.keep_silhouettes) keepSilhouettes(grid, views, threads, result);
 
   // Closing the model (a dilation, then an erosion, of its leaves by a cube) takes back the pits
   // narrower than the cube that single wrong depths dug into the surface; it adds back only

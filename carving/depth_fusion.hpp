@@ -31,6 +31,9 @@ struct DepthFusionOptions {
   int min_free_views = 2;
   // The carved model is closed morphologically by a cube of 2 r + 1 leaves (0: not).
   int closing_leaves = 2;
+  // Carved leaves whose projection reaches a pixel of a view's silhouette that the carving would
+  // leave uncovered (and the hull covered) go back: the object lies along every silhouette ray.
+  bool keep_silhouettes = true;
   int threads = 0;  // 0: one per core
 };
 
@@ -40,6 +43,7 @@ struct DepthFusionStats {
   std::size_t removed = 0;            // leaves carved by the evidence
   std::size_t closed_back = 0;        // carved leaves the closing put back
   std::size_t fragments_removed = 0;  // leaves of the pieces the carving cut off the object
+  std::size_t silhouette_kept = 0;    // carved leaves put back to cover a silhouette
   std::size_t views_with_depth = 0;
 };
 
@@ -51,8 +55,8 @@ struct DepthFusion {
 // Carves from `occupancy` (the visual hull) the leaves that the depth maps see through: multi-view
 // stereo's free space fused along the rays, kept where it joins the space outside the hull (what
 // a camera saw through is connected to it); of the pieces that leaves of one hull component then
-// form, only the largest stays. Only removes leaves. `depth_maps` is parallel to
-// `views`; throws CarvingError when the sizes disagree.
+// form, only the largest stays; carved leaves a silhouette needs go back. Only removes leaves.
+// `depth_maps` is parallel to `views`; throws CarvingError when the sizes disagree.
 DepthFusion fuseDepthMaps(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
                           const std::vector<CarvingView>& views,
                           const std::vector<DepthMap>& depth_maps,

@@ -51,8 +51,11 @@ PinholeView pinholeView(const CarvingView& view, const perception::ColorImage& c
     cv::Mat map_x, map_y;
     cv::initUndistortRectifyMap(K, distortion, cv::noArray(), K, grey8.size(), CV_32FC1, map_x,
                                 map_y);
-    cv::remap(grey8, grey8, map_x, map_y, cv::INTER_LINEAR);
-    cv::remap(silhouette, silhouette, map_x, map_y, cv::INTER_NEAREST);
+    cv::Mat grey_pinhole, silhouette_pinhole;
+    cv::remap(grey8, grey_pinhole, map_x, map_y, cv::INTER_LINEAR);
+    cv::remap(silhouette, silhouette_pinhole, map_x, map_y, cv::INTER_NEAREST);
+    grey8 = grey_pinhole;
+    silhouette = silhouette_pinhole;
   }
   grey8.convertTo(out.grey, CV_32F);
   out.silhouette = silhouette;

@@ -37,8 +37,9 @@ clang_fragile_tests='SrpsPipelineCli.TheDinoRingBecomesAProgramThatPicksTheDinoU
 # CarvingRegression.InTheDataSetsOwnBoxTheModelStaysInsideIt on the same data sets,
 # SrpsCli.DemoRunsThePipelineOnItsEmbeddedData); they run in the release part. So do the stereo
 # tests on the turntable scene (24 ray-cast views of 640 x 480: 34 s to render and sweep under
-# AddressSanitizer, for each of the three), whose code DepthMaps.* runs sanitized on a small scene.
-address_long_tests='DepthMaps.MostDepthsLieWithinALeafOfTheTrueSurface|DepthFusion.CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid|DepthFusion.ColourVarianceOnTheSamePitNeedsALowThreshold|CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy|CarvingRegression.RealDataSetsMeetTheManifestTolerances|SrpsCli.CarveClearsTheBackdropAndRefinesTheAliensCameras|RecognizeCli.CarvesADataSetFolderAndScoresEveryObject'
+# AddressSanitizer, for each of the three) and on the dino (two carvings at 192), whose code
+# DepthMaps.* runs sanitized on a small scene.
+address_long_tests='DepthMaps.MostDepthsLieWithinALeafOfTheTrueSurface|DepthFusion.CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid|DepthFusion.ColourVarianceOnTheSamePitNeedsALowThreshold|StereoOnRealData.TheDinoStaysInsideItsHullKeepsItsSilhouettesAndLosesVolume|CarvedRecognition.YcbObjectsOnATableAreToldApartAndPlaced|SrpsPipelineCli.SameSeedSameProgramAndAFailedStageSaysWhy|CarvingRegression.RealDataSetsMeetTheManifestTolerances|SrpsCli.CarveClearsTheBackdropAndRefinesTheAliensCameras|RecognizeCli.CarvesADataSetFolderAndScoresEveryObject'
 
 for part in "${parts[@]}"; do
   start=$SECONDS

@@ -104,7 +104,8 @@ nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::str
                         {"consistent_depths", model.stereo->consistent_depths},
                         {"removed", model.stereo->removed},
                         {"closed_back", model.stereo->closed_back},
-                        {"fragments_removed", model.stereo->fragments_removed}};
+                        {"fragments_removed", model.stereo->fragments_removed},
+                        {"silhouette_kept", model.stereo->silhouette_kept}};
   const modeling::OccupancyMeshReport& mesh = model.mesh_report;
   result["mesh"] = {
       {"triangles", model.mesh.triangleCount()},

@@ -90,10 +90,11 @@ struct OccupancyMeshReport {
   std::size_t self_intersections = 0;  // pairs of crossing triangles (findSelfIntersections)
 };
 
-// Well-composed fill, the bound on the voxel surface, voxel surface, Taubin smoothing, decimation,
-// orientOutward, and a check by analyzeTopology and findSelfIntersections reported in `report`
-// (smoothing and decimation move vertices, so a closed manifold result can still cross itself where
-// the model is thin). An empty grid gives an empty mesh.
+// Well-composed fill, enclosed voids filled (fill_enclosed_voids), the bound on the voxel surface,
+// voxel surface, Taubin smoothing, decimation, orientOutward, and a check by analyzeTopology and
+// findSelfIntersections reported in `report` (smoothing and decimation move vertices, so a closed
+// manifold result can still cross itself where the model is thin). An empty grid gives an empty
+// mesh.
 Mesh meshFromOccupancy(const VoxelGrid& grid, const OccupancyMeshOptions& options = {},
                        OccupancyMeshReport* report = nullptr);
 

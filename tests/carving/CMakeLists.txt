@@ -13,6 +13,7 @@ srps_test(carving_tests
     photo_hull_test.cpp
     depth_fusion_test.cpp
     depth_maps_test.cpp
+    stereo_real_data_test.cpp
     model_accuracy_test.cpp
     face_observation_test.cpp
     carving_regression_test.cpp

@@ -90,7 +90,8 @@ TEST(DepthFusion, CarvesAConcavityTheViewsSeeIntoAndNoneOfTheSolid) {
   for (std::size_t p = 0; p < fused.occupancy.occupied.size(); ++p)
     outside_hull += fused.occupancy.occupied[p] && !hull.occupancy.occupied[p];
   EXPECT_EQ(outside_hull, 0u);
-  EXPECT_EQ(fused.stats.removed - fused.stats.closed_back + fused.stats.fragments_removed,
+  EXPECT_EQ(fused.stats.removed - fused.stats.closed_back + fused.stats.fragments_removed -
+                fused.stats.silhouette_kept,
             countOccupied(hull.occupancy) - countOccupied(fused.occupancy));
   EXPECT_EQ(modeling::labelVoxelComponents(fused.occupancy).sizes.size(), 1u);
   EXPECT_LE(fused.stats.consistent_depths, fused.stats.depths);
