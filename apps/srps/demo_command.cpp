@@ -34,8 +34,8 @@ int runDemo(const DemoOptions& options) {
   pipeline.dataset = out / "views";
   pipeline.out = out;
   pipeline.carving.resolution = options.resolution;
-  // The block is printed with a texture: with --photo, stereo carves the part of its notch that
-  // no silhouette shows.
+  // The block is printed with a texture, so that --photo's stereo can match it (on these twelve
+  // views it removes hull excess but not the notch's: docs/carving.md).
   pipeline.carving.photo = options.photo;
   pipeline.reference = truth.object;
   // The cell's workspace: the table top z = 0 under the cameras, up to 12 cm above it. (From the
