@@ -9,6 +9,7 @@ srps_library(carving
     working_volume.cpp
     visual_hull.cpp
     detail/model_silhouette.cpp
+    detail/pinhole.cpp
     camera_refinement.cpp
     surface_colours.cpp
     face_observation.cpp

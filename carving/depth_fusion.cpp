@@ -1,6 +1,7 @@
 #include "carving/depth_fusion.hpp"
 
 #include "carving/detail/model_silhouette.hpp"
+#include "carving/detail/pinhole.hpp"
 
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 #include "modeling/parallel_jobs.hpp"
@@ -19,39 +20,6 @@
 namespace srps::carving {
 namespace {
 
-// A view's pinhole as the fusion projects through it (the depth maps are pinhole images).
-struct Pinhole {
-  Eigen::Matrix3d K, K_inv, camera_R_world, world_R_camera;
-  Eigen::Vector3d eye;
-  int width = 0, height = 0;
-
-  explicit Pinhole(const perception::Camera& camera)
-      : K(camera.K),
-        K_inv(camera.K.inverse()),
-        camera_R_world(camera.world_T_camera.linear().transpose()),
-        world_R_camera(camera.world_T_camera.linear()),
-        eye(camera.world_T_camera.translation()),
-        width(camera.width),
-        height(camera.height) {}
-
-  // Camera-frame depth and rounded pixel of a world point; false behind the camera or off the
-  // image.
-  bool project(const Eigen::Vector3d& world, double& depth, int& x, int& y) const {
-    const Eigen::Vector3d c = camera_R_world * (world - eye);
-    if (!(c.z() > 0)) return false;
-    const Eigen::Vector3d p = K * c;
-    const double u = p.x() / p.z(), v = p.y() / p.z();
-    if (!(u >= -0.5 && v >= -0.5 && u < width - 0.5 && v < height - 0.5)) return false;
-    depth = c.z();
-    x = static_cast<int>(std::lround(u));
-    y = static_cast<int>(std::lround(v));
-    return true;
-  }
-  Eigen::Vector3d point(int x, int y, double depth) const {
-    return eye + world_R_camera * (depth * (K_inv * Eigen::Vector3d(x, y, 1.0)));
-  }
-};
-
 double logOdds(double p) { return std::log(p / (1.0 - p)); }
 
 // Max (dilate) or min (erode) of `bits` over a cube of 2 radius + 1 voxels, one axis at a time;
@@ -63,36 +31,63 @@ void cubeFilter(std::vector<bool>& bits, int nx, int ny, int nz, int radius, boo
   std::vector<int> count;  // trues on the line before each voxel
   for (int axis = 0; axis < 3; ++axis) {
     const int n = size[axis];
+    // The lines along `axis` start on the lattice's face where that coordinate is 0; the other
+    // two coordinates run over it.
+    const int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
     count.assign(static_cast<std::size_t>(n) + 1, 0);
-    for (std::size_t start = 0; start < bits.size(); ++start) {
-      // Visit each line once, from its first voxel.
-      if ((start / stride[axis]) % n != 0) continue;
-      for (int t = 0; t < n; ++t) count[t + 1] = count[t] + bits[start + t * stride[axis]];
-      for (int t = 0; t < n; ++t) {
-        const int lo = std::max(0, t - radius), hi = std::min(n - 1, t + radius);
-        const int trues = count[hi + 1] - count[lo];
-        bits[start + t * stride[axis]] = dilate ? trues > 0 : trues == hi - lo + 1;
+    for (int v = 0; v < size[b]; ++v)
+      for (int u = 0; u < size[a]; ++u) {
+        const std::size_t start = u * stride[a] + v * stride[b];
+        for (int t = 0; t < n; ++t) count[t + 1] = count[t] + bits[start + t * stride[axis]];
+        for (int t = 0; t < n; ++t) {
+          const int lo = std::max(0, t - radius), hi = std::min(n - 1, t + radius);
+          const int trues = count[hi + 1] - count[lo];
+          bits[start + t * stride[axis]] = dilate ? trues > 0 : trues == hi - lo + 1;
+        }
       }
-    }
   }
 }
 
 // Every ray through a silhouette pixel meets the object: the carving may not uncover a pixel of a
 // view's silhouette that the hull covered there. The carved leaves whose projected cube (the
 // bounding rectangle of its corners) reaches such a pixel are put back.
+//
+// A pixel the hull covers is covered by a leaf on the hull's surface (a ray into a solid crosses
+// its boundary), and the carving uncovered it only if every hull leaf it meets went, that surface
+// leaf too. So the pixels at stake are those the carved surface leaves cover: rendering those
+// instead of the whole hull took the dino's fusion at 256 from 3.5 s to 3.0 s.
 void keepSilhouettes(const modeling::VoxelGrid& hull, const std::vector<CarvingView>& views,
                      unsigned threads, DepthFusion& result) {
-  const OccupancySilhouette hull_silhouette(hull), model_silhouette(result.occupancy);
+  modeling::VoxelGrid carved_surface = hull;
+  for (int k = 0; k < hull.nz; ++k)
+    for (int j = 0; j < hull.ny; ++j)
+      for (int i = 0; i < hull.nx; ++i) {
+        const std::size_t p =
+            static_cast<std::size_t>(i) +
+            static_cast<std::size_t>(hull.nx) *
+                (static_cast<std::size_t>(j) + static_cast<std::size_t>(hull.ny) * k);
+        carved_surface.occupied[p] =
+            hull.occupied[p] && !result.occupancy.occupied[p] &&
+            !(hull.at(i - 1, j, k) && hull.at(i + 1, j, k) && hull.at(i, j - 1, k) &&
+              hull.at(i, j + 1, k) && hull.at(i, j, k - 1) && hull.at(i, j, k + 1));
+      }
+  const OccupancySilhouette carved_silhouette(carved_surface), model_silhouette(result.occupancy);
   std::vector<cv::Mat1i> lost_sum(views.size());  // integral image of the uncovered pixels
   forEachParallel(views.size(), threads, [&](std::size_t v) {
     const perception::Camera& camera = views[v].camera;
-    const perception::Mask covered = hull_silhouette.inView(camera);
+    perception::Mask at_stake = carved_silhouette.inView(camera);
+    bool any = false;
+    for (std::size_t p = 0; p < at_stake.pixels.size(); ++p) {
+      at_stake.pixels[p] = at_stake.pixels[p] && views[v].silhouette.pixels[p];
+      any = any || at_stake.pixels[p];
+    }
+    if (!any) return;
     const perception::Mask kept = model_silhouette.inView(camera);
     cv::Mat1b lost(camera.height, camera.width, std::uint8_t{0});
     std::size_t count = 0;
     for (int y = 0; y < camera.height; ++y)
       for (int x = 0; x < camera.width; ++x)
-        if (views[v].silhouette.at(x, y) && covered.at(x, y) && !kept.at(x, y)) {
+        if (at_stake.at(x, y) && !kept.at(x, y)) {
           lost(y, x) = 1;
           ++count;
         }

@@ -1,5 +1,6 @@
 #include "carving/depth_maps.hpp"
 
+#include "carving/detail/pinhole.hpp"
 #include "modeling/parallel_jobs.hpp"
 
 #include <opencv2/calib3d.hpp>
@@ -31,9 +32,7 @@ cv::Matx33d toCv(const Eigen::Matrix3d& m) {
 struct PinholeView {
   cv::Mat1f grey;
   cv::Mat1b silhouette;  // 255 object
-  Eigen::Matrix3d K, K_inv;
-  Eigen::Matrix3d world_R_camera;
-  Eigen::Vector3d eye;
+  Pinhole pinhole;
 };
 
 PinholeView pinholeView(const CarvingView& view, const perception::ColorImage& colour) {
@@ -44,7 +43,7 @@ PinholeView pinholeView(const CarvingView& view, const perception::ColorImage& c
   cv::Mat silhouette(view.silhouette.height, view.silhouette.width, CV_8U,
                      const_cast<std::uint8_t*>(view.silhouette.pixels.data()));
   silhouette = silhouette != 0;
-  PinholeView out;
+  PinholeView out{{}, {}, Pinhole(camera)};
   if (!camera.distortion.isZero()) {
     const cv::Matx33d K = toCv(camera.K);
     std::vector<double> distortion(camera.distortion.data(), camera.distortion.data() + 5);
@@ -59,10 +58,6 @@ PinholeView pinholeView(const CarvingView& view, const perception::ColorImage& c
   }
   grey8.convertTo(out.grey, CV_32F);
   out.silhouette = silhouette;
-  out.K = camera.K;
-  out.K_inv = camera.K.inverse();
-  out.world_R_camera = camera.world_T_camera.linear();
-  out.eye = camera.world_T_camera.translation();
   return out;
 }
 
@@ -101,10 +96,9 @@ struct PlaneHomography {
   }
 };
 
-PlaneHomography planeHomography(const PinholeView& ref, const PinholeView& neighbour) {
-  const Eigen::Matrix3d camera_R_world = neighbour.world_R_camera.transpose();
-  return {neighbour.K * camera_R_world * ref.world_R_camera * ref.K_inv,
-          neighbour.K * camera_R_world * (ref.eye - neighbour.eye)};
+PlaneHomography planeHomography(const Pinhole& ref, const Pinhole& neighbour) {
+  return {neighbour.K * neighbour.camera_R_world * ref.world_R_camera * ref.K_inv,
+          neighbour.K * neighbour.camera_R_world * (ref.eye - neighbour.eye)};
 }
 
 cv::Mat1f box(const cv::Mat1f& image, int radius) {
@@ -125,22 +119,18 @@ HullDepths hullDepths(const PinholeView& view, const std::vector<Eigen::Vector3d
                       double leaf_size) {
   HullDepths out{cv::Mat1f(view.grey.size(), std::numeric_limits<float>::infinity()),
                  cv::Mat1f(view.grey.size(), 0.0f)};
-  const Eigen::Matrix3d camera_R_world = view.world_R_camera.transpose();
   double nearest = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& centre : surface) {
-    const Eigen::Vector3d c = camera_R_world * (centre - view.eye);
-    if (!(c.z() > 0)) continue;
-    const Eigen::Vector3d p = view.K * c;
-    const int x = static_cast<int>(std::lround(p.x() / p.z()));
-    const int y = static_cast<int>(std::lround(p.y() / p.z()));
-    if (x < 0 || y < 0 || x >= out.near.cols || y >= out.near.rows) continue;
-    out.near(y, x) = std::min(out.near(y, x), static_cast<float>(c.z()));
-    out.far(y, x) = std::max(out.far(y, x), static_cast<float>(c.z()));
-    nearest = std::min(nearest, c.z());
+    double depth = 0;
+    int x = 0, y = 0;
+    if (!view.pinhole.project(centre, depth, x, y)) continue;
+    out.near(y, x) = std::min(out.near(y, x), static_cast<float>(depth));
+    out.far(y, x) = std::max(out.far(y, x), static_cast<float>(depth));
+    nearest = std::min(nearest, depth);
   }
   if (!std::isfinite(nearest)) return out;
   const double half_diagonal = leaf_size * std::sqrt(3.0) / 2;
-  const double focal = std::max(view.K(0, 0), view.K(1, 1));
+  const double focal = std::max(view.pinhole.K(0, 0), view.pinhole.K(1, 1));
   const int radius = static_cast<int>(std::ceil(focal * half_diagonal / nearest)) + 1;
   const cv::Mat kernel =
       cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
@@ -149,6 +139,17 @@ HullDepths hullDepths(const PinholeView& view, const std::vector<Eigen::Vector3d
   out.near -= static_cast<float>(half_diagonal);
   out.far += static_cast<float>(half_diagonal);
   return out;
+}
+
+// A window is matched where the neighbour's image holds the whole of it: the image of its centre
+// (x, y) through `H` lies a window's radius (and a pixel for the interpolation) inside the border.
+bool holdsWindow(const cv::Matx33d& H, int x, int y, const cv::Mat1f& image, int radius) {
+  const double w = H(2, 0) * x + H(2, 1) * y + H(2, 2);
+  if (!(w > 0)) return false;
+  const double u = (H(0, 0) * x + H(0, 1) * y + H(0, 2)) / w;
+  const double v = (H(1, 0) * x + H(1, 1) * y + H(1, 2)) / w;
+  const double lo = radius + 1;
+  return u >= lo && v >= lo && u <= image.cols - radius - 2 && v <= image.rows - radius - 2;
 }
 
 DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
@@ -190,7 +191,8 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
   const cv::Mat1b inside_at = inside(padded);
 
   std::vector<PlaneHomography> homographies;
-  for (std::size_t n : neighbours) homographies.push_back(planeHomography(ref, pinholes[n]));
+  for (std::size_t n : neighbours)
+    homographies.push_back(planeHomography(ref.pinhole, pinholes[n].pinhole));
   // Planes uniform in inverse depth, as many as the largest image motion across the range needs.
   double motion = 0.0;
   for (const PlaneHomography& h : homographies)
@@ -207,8 +209,11 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
   map.planes = planes;
 
   const std::size_t count = neighbours.size();
-  std::vector<cv::Mat1f> correlation(count);
-  std::vector<cv::Mat1b> valid(count);
+  // Per neighbour at the current plane: the homography from the area to its image, and the box
+  // means of its warped image, its square and its product with the reference.
+  std::vector<cv::Matx33d> to_other(count);
+  std::vector<unsigned char> all_inside(count);  // every window of the area lies in its image
+  std::vector<cv::Mat1f> mean_J(count), mean_JJ(count), mean_IJ(count);
   // Per pixel: the best score, its plane, and the scores of the planes either side of it (for a
   // parabola through the three: depth finer than the planes' spacing).
   cv::Mat1f best(padded.size(), -1.0f), before_best(padded.size(), -1.0f),
@@ -230,45 +235,39 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
         (Eigen::Matrix3d() << 1, 0, padded.x + area.x, 0, 1, padded.y + area.y, 0, 0, 1).finished();
     const cv::Mat1f I_area = I(area);
     for (std::size_t n = 0; n < count; ++n) {
-      const PinholeView& other = pinholes[neighbours[n]];
-      const cv::Matx33d H = toCv(homographies[n].at(depth) * to_area);
+      to_other[n] = toCv(homographies[n].at(depth) * to_area);
+      // The area's image is the convex quadrilateral of its corners' (where w > 0 at all four).
+      all_inside[n] = true;
+      for (const cv::Point& corner :
+           {cv::Point(0, 0), cv::Point(area.width - 1, 0), cv::Point(0, area.height - 1),
+            cv::Point(area.width - 1, area.height - 1)})
+        all_inside[n] = all_inside[n] && holdsWindow(to_other[n], corner.x, corner.y,
+                                                     pinholes[neighbours[n]].grey, radius);
       cv::Mat1f J;
-      cv::warpPerspective(other.grey, J, H, area.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                          cv::BORDER_CONSTANT, 0);
-      // A window is matched where the neighbour's image holds the whole of it: its centre's
-      // image lies a window's radius (and a pixel for the interpolation) inside the border.
-      valid[n].create(area.size());
-      const double lo = radius + 1, hi_x = other.grey.cols - radius - 2,
-                   hi_y = other.grey.rows - radius - 2;
-      for (int y = 0; y < area.height; ++y)
-        for (int x = 0; x < area.width; ++x) {
-          const double w = H(2, 0) * x + H(2, 1) * y + H(2, 2);
-          const double u = (H(0, 0) * x + H(0, 1) * y + H(0, 2)) / w;
-          const double v = (H(1, 0) * x + H(1, 1) * y + H(1, 2)) / w;
-          valid[n](y, x) = w > 0 && u >= lo && v >= lo && u <= hi_x && v <= hi_y;
-        }
-      const cv::Mat1f mean_J = box(J, radius), mean_JJ = box(J.mul(J), radius),
-                      mean_IJ = box(I_area.mul(J), radius);
-      cv::Mat1f& ncc = correlation[n];
-      ncc.create(area.size());
-      for (int y = 0; y < area.height; ++y)
-        for (int x = 0; x < area.width; ++x) {
-          const float mI = mean_I(y + area.y, x + area.x);
-          const float var_I = mean_II(y + area.y, x + area.x) - mI * mI;
-          const float var_J = mean_JJ(y, x) - mean_J(y, x) * mean_J(y, x);
-          const float cov = mean_IJ(y, x) - mI * mean_J(y, x);
-          const float denominator = var_I * var_J;
-          ncc(y, x) = denominator > 1e-6f ? cov / std::sqrt(denominator) : -1.0f;
-        }
+      cv::warpPerspective(pinholes[neighbours[n]].grey, J, to_other[n], area.size(),
+                          cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
+      mean_J[n] = box(J, radius);
+      mean_JJ[n] = box(J.mul(J), radius);
+      mean_IJ[n] = box(I_area.mul(J), radius);
     }
+    // The correlations are needed at the active pixels only, a fraction of the area the box
+    // filters need.
     for (int y = 0; y < area.height; ++y)
       for (int x = 0; x < area.width; ++x) {
         const int py = y + area.y, px = x + area.x;
         if (!active(py, px)) continue;
+        const float mI = mean_I(py, px);
+        const float var_I = mean_II(py, px) - mI * mI;
         float first = -2.0f, second = -2.0f;
         for (std::size_t n = 0; n < count; ++n) {
-          if (!valid[n](y, x)) continue;
-          const float c = correlation[n](y, x);
+          if (!all_inside[n] &&
+              !holdsWindow(to_other[n], x, y, pinholes[neighbours[n]].grey, radius))
+            continue;
+          const float mJ = mean_J[n](y, x);
+          const float var_J = mean_JJ[n](y, x) - mJ * mJ;
+          const float cov = mean_IJ[n](y, x) - mI * mJ;
+          const float denominator = var_I * var_J;
+          const float c = denominator > 1e-6f ? cov / std::sqrt(denominator) : -1.0f;
           if (c > first) {
             second = first;
             first = c;
@@ -311,8 +310,7 @@ DepthMap sweepView(const std::vector<PinholeView>& pinholes, std::size_t r,
   // a long stretch of depth) and the depth is dropped.
   const double min_cosine = std::cos(options.max_surface_angle);
   const auto point = [&](int x, int y) -> Eigen::Vector3d {
-    const double depth = map.at(x, y);
-    return depth * (ref.K_inv.col(0) * x + ref.K_inv.col(1) * y + ref.K_inv.col(2));
+    return ref.pinhole.cameraPoint(x, y, map.at(x, y));
   };
   std::vector<float> kept(pixels, 0.0f);
   const int h = kNormalBaselinePx;
@@ -365,7 +363,8 @@ std::vector<DepthMap> planeSweepDepthMaps(const std::vector<CarvingView>& views,
              !hull.at(i, j + 1, k) || !hull.at(i, j, k - 1) || !hull.at(i, j, k + 1)))
           surface.push_back(lattice.leafCentre(i, j, k));
 
-  std::vector<PinholeView> pinholes(views.size());
+  std::vector<PinholeView> pinholes;
+  for (const CarvingView& view : views) pinholes.push_back({{}, {}, Pinhole(view.camera)});
   std::vector<DepthMap> maps(views.size());
   const unsigned threads = threadCount(options.threads);
   forEachParallel(views.size(), threads,

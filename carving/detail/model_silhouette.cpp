@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -46,46 +47,39 @@ perception::Mask OccupancySilhouette::inView(const perception::Camera& camera) c
   cv::Mat image(camera.height, camera.width, CV_8U, cv::Scalar(0));
   const perception::CameraProjector projector(camera);
   // A lattice corner is shared by up to eight leaves: it is projected once, when a surface leaf
-  // first needs it. Two planes of corners are kept, z = k (`lower`) and z = k + 1 (`upper`), for
-  // the plane of leaves `plane_k` (the surface leaves come in k, j, i order).
+  // first needs it. The corners of the planes z = k and z = k + 1 are kept for the leaves of
+  // plane k (the surface leaves come in k, j, i order), plane z in the buffers of parity z & 1;
+  // an entry holds plane z's corner when its stamp is z, so moving on to the next plane clears
+  // nothing.
   const std::size_t plane = static_cast<std::size_t>(grid.nx + 1) * (grid.ny + 1);
-  std::vector<std::optional<cv::Point2f>> lower(plane), upper(plane);
-  std::vector<unsigned char> lower_known(plane, 0), upper_known(plane, 0);
-  int plane_k = -2;
-  const auto cornerPixel = [&](int i, int j, bool top) -> const std::optional<cv::Point2f>& {
+  std::array<std::vector<std::optional<cv::Point2f>>, 2> pixels{
+      std::vector<std::optional<cv::Point2f>>(plane),
+      std::vector<std::optional<cv::Point2f>>(plane)};
+  std::array<std::vector<int>, 2> stamp{std::vector<int>(plane, -1), std::vector<int>(plane, -1)};
+  const auto cornerPixel = [&](int i, int j, int z) -> const std::optional<cv::Point2f>& {
     const std::size_t at = static_cast<std::size_t>(j) * (grid.nx + 1) + i;
-    std::vector<std::optional<cv::Point2f>>& pixels = top ? upper : lower;
-    unsigned char& known = (top ? upper_known : lower_known)[at];
-    if (!known) {
-      const Eigen::Vector3d p =
-          grid.origin + grid.voxel_size * Eigen::Vector3d(i, j, plane_k + (top ? 1 : 0));
-      if (const auto pixel = projector.project(p))
-        pixels[at] = cv::Point2f(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
-      known = 1;
+    std::optional<cv::Point2f>& pixel = pixels[z & 1][at];
+    if (stamp[z & 1][at] != z) {
+      const Eigen::Vector3d p = grid.origin + grid.voxel_size * Eigen::Vector3d(i, j, z);
+      const auto projected = projector.project(p);
+      pixel = projected
+                  ? std::optional<cv::Point2f>(cv::Point2f(static_cast<float>(projected->x()),
+                                                           static_cast<float>(projected->y())))
+                  : std::nullopt;
+      stamp[z & 1][at] = z;
     }
-    return pixels[at];
+    return pixel;
   };
   // Reused from leaf to leaf: a model has hundreds of thousands of surface leaves.
   std::vector<cv::Point2f> corners;
   std::vector<cv::Point2f> hull;
   std::vector<cv::Point> fixed;
   for (const Eigen::Vector3i& leaf : surface_) {
-    if (leaf.z() != plane_k) {
-      if (leaf.z() == plane_k + 1) {
-        std::swap(lower, upper);
-        std::swap(lower_known, upper_known);
-      } else {
-        std::fill(lower_known.begin(), lower_known.end(), 0);
-        std::fill(lower.begin(), lower.end(), std::nullopt);
-      }
-      std::fill(upper_known.begin(), upper_known.end(), 0);
-      std::fill(upper.begin(), upper.end(), std::nullopt);
-      plane_k = leaf.z();
-    }
     corners.clear();
     bool behind = false;
     for (int c = 0; c < 8 && !behind; ++c) {
-      const auto& pixel = cornerPixel(leaf.x() + (c & 1), leaf.y() + ((c >> 1) & 1), (c >> 2) & 1);
+      const auto& pixel =
+          cornerPixel(leaf.x() + (c & 1), leaf.y() + ((c >> 1) & 1), leaf.z() + ((c >> 2) & 1));
       if (!pixel)
         behind = true;
       else

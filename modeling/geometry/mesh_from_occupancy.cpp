@@ -225,11 +225,19 @@ Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
 }
 
 VoxelComponents labelVoxelComponents(const VoxelGrid& grid) {
-  const auto index = [&](int i, int j, int k) {
-    return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(grid.nx) *
-               (static_cast<std::size_t>(j) + static_cast<std::size_t>(grid.ny) * k);
-  };
+  const std::size_t nx = grid.nx, nxy = nx * static_cast<std::size_t>(grid.ny);
+  // The 26 neighbours' index offsets, for the voxels off the grid's border (most of them): no
+  // bounds to check there.
+  std::vector<Eigen::Vector3i> steps;
+  std::vector<std::ptrdiff_t> offsets;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dx || dy || dz) {
+          steps.emplace_back(dx, dy, dz);
+          offsets.push_back(dx + dy * static_cast<std::ptrdiff_t>(nx) +
+                            dz * static_cast<std::ptrdiff_t>(nxy));
+        }
   VoxelComponents out;
   std::vector<int>& label = out.label;
   std::vector<std::size_t>& sizes = out.sizes;
@@ -238,22 +246,35 @@ VoxelComponents labelVoxelComponents(const VoxelGrid& grid) {
   for (int k = 0; k < grid.nz; ++k)
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
-        if (!grid.at(i, j, k) || label[index(i, j, k)] >= 0) continue;
+        const std::size_t start = i + nx * j + nxy * k;
+        if (!grid.occupied[start] || label[start] >= 0) continue;
         const int component = static_cast<int>(sizes.size());
         sizes.push_back(0);
         stack.assign(1, Eigen::Vector3i(i, j, k));
-        label[index(i, j, k)] = component;
+        label[start] = component;
         while (!stack.empty()) {
           const Eigen::Vector3i v = stack.back();
           stack.pop_back();
           ++sizes.back();
+          const std::size_t p = v.x() + nx * v.y() + nxy * v.z();
+          if (v.x() > 0 && v.y() > 0 && v.z() > 0 && v.x() + 1 < grid.nx && v.y() + 1 < grid.ny &&
+              v.z() + 1 < grid.nz) {
+            for (std::size_t d = 0; d < offsets.size(); ++d) {
+              const std::size_t n = p + offsets[d];
+              if (!grid.occupied[n] || label[n] >= 0) continue;
+              label[n] = component;
+              stack.push_back(v + steps[d]);
+            }
+            continue;
+          }
           for (int dz = -1; dz <= 1; ++dz)
             for (int dy = -1; dy <= 1; ++dy)
               for (int dx = -1; dx <= 1; ++dx) {
                 const Eigen::Vector3i n = v + Eigen::Vector3i(dx, dy, dz);
-                if (!grid.at(n.x(), n.y(), n.z()) || label[index(n.x(), n.y(), n.z())] >= 0)
-                  continue;
-                label[index(n.x(), n.y(), n.z())] = component;
+                if (!grid.at(n.x(), n.y(), n.z())) continue;
+                const std::size_t q = n.x() + nx * n.y() + nxy * n.z();
+                if (label[q] >= 0) continue;
+                label[q] = component;
                 stack.push_back(n);
               }
         }
@@ -277,31 +298,48 @@ std::size_t keepLargestComponent(VoxelGrid& grid) {
 
 std::vector<bool> reachableFromBorder(const VoxelGrid& grid, const std::vector<bool>& passable) {
   const std::size_t nx = grid.nx, ny = grid.ny;
+  const auto index = [&](int i, int j, int k) {
+    return i + nx * (j + ny * static_cast<std::size_t>(k));
+  };
   std::vector<bool> reached(passable.size(), false);
-  std::vector<std::size_t> front;
-  const auto reach = [&](int i, int j, int k) {
-    if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return;
-    const std::size_t p = i + nx * (j + ny * static_cast<std::size_t>(k));
-    if (reached[p] || !passable[p]) return;
-    reached[p] = true;
-    front.push_back(p);
+  // A span fill: a seed grows into the whole run of passable voxels along x through it, and the
+  // four rows beside the run get one seed per run of theirs it touches. Rows are contiguous in
+  // memory, so the fill walks them instead of jumping voxel by voxel (a lattice is mostly the
+  // empty space around the object, all of which is reached).
+  std::vector<Eigen::Vector3i> seeds;
+  const auto seedRow = [&](int i0, int i1, int j, int k) {
+    if (j < 0 || k < 0 || j >= grid.ny || k >= grid.nz) return;
+    const std::size_t row = index(0, j, k);
+    bool in_run = false;
+    for (int i = i0; i <= i1; ++i) {
+      const bool open = passable[row + i] && !reached[row + i];
+      if (open && !in_run) seeds.emplace_back(i, j, k);
+      in_run = open;
+    }
   };
   for (int k = 0; k < grid.nz; ++k)
-    for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i)
-        if (i == 0 || j == 0 || k == 0 || i + 1 == grid.nx || j + 1 == grid.ny || k + 1 == grid.nz)
-          reach(i, j, k);
-  while (!front.empty()) {
-    const std::size_t p = front.back();
-    front.pop_back();
-    const int i = static_cast<int>(p % nx), j = static_cast<int>((p / nx) % ny),
-              k = static_cast<int>(p / (nx * ny));
-    reach(i - 1, j, k);
-    reach(i + 1, j, k);
-    reach(i, j - 1, k);
-    reach(i, j + 1, k);
-    reach(i, j, k - 1);
-    reach(i, j, k + 1);
+    for (int j = 0; j < grid.ny; ++j) {
+      if (j == 0 || k == 0 || j + 1 == grid.ny || k + 1 == grid.nz)
+        seedRow(0, grid.nx - 1, j, k);
+      else {
+        seedRow(0, 0, j, k);
+        seedRow(grid.nx - 1, grid.nx - 1, j, k);
+      }
+    }
+  while (!seeds.empty()) {
+    const Eigen::Vector3i seed = seeds.back();
+    seeds.pop_back();
+    const int j = seed.y(), k = seed.z();
+    const std::size_t row = index(0, j, k);
+    if (reached[row + seed.x()] || !passable[row + seed.x()]) continue;
+    int i0 = seed.x(), i1 = seed.x();
+    while (i0 > 0 && passable[row + i0 - 1] && !reached[row + i0 - 1]) --i0;
+    while (i1 + 1 < grid.nx && passable[row + i1 + 1] && !reached[row + i1 + 1]) ++i1;
+    for (int i = i0; i <= i1; ++i) reached[row + i] = true;
+    seedRow(i0, i1, j - 1, k);
+    seedRow(i0, i1, j + 1, k);
+    seedRow(i0, i1, j, k - 1);
+    seedRow(i0, i1, j, k + 1);
   }
   return reached;
 }
