@@ -13,6 +13,7 @@ srps_library(carving
     camera_refinement.cpp
     surface_colours.cpp
     face_observation.cpp
+    leaf_states.cpp
     detail/silhouette_distance.cpp
     carving_input.cpp
     detail/silhouette_coverage.cpp

@@ -209,6 +209,7 @@ CarvedModel carveViews(const perception::MultiViewDataset& dataset,
 
   clock.start("octree_colours");
   model.colours = surfaceColours(model.occupancy, model.lattice, input.views, input.colours);
+  model.leaf_states = decideLeafStates(model.occupancy, model.colours);
 
   clock.start("mesh");
   model.mesh = meshWithinMemory(model.occupancy, options, &model.mesh_report);
@@ -256,7 +257,8 @@ CarvedModel carveModel(const perception::MultiViewDataset& dataset,
 }
 
 void writeCarvedModelFiles(const CarvedModel& model, const std::filesystem::path& folder) {
-  modeling::writeFileAtomically(folder / "model.bt", octreeBinary(model.occupancy, model.lattice));
+  modeling::writeFileAtomically(folder / "model.bt",
+                                octreeBinary(model.leaf_states, model.lattice));
   modeling::writeFileAtomically(folder / "model.ot",
                                 colorOctree(model.occupancy, model.lattice, model.colours));
   modeling::saveMesh(model.mesh, folder / "model.ply");

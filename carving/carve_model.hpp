@@ -6,6 +6,7 @@
 #include "carving/depth_fusion.hpp"
 #include "carving/depth_maps.hpp"
 #include "carving/face_observation.hpp"
+#include "carving/leaf_states.hpp"
 #include "carving/photo_hull.hpp"
 #include "carving/surface_colours.hpp"
 #include "carving/visual_hull.hpp"
@@ -77,6 +78,9 @@ struct CarvedModel {
   // The model's leaves: the photo-consistent model when carved, else the visual hull.
   modeling::VoxelGrid occupancy{1, 1, 1, 1.0, Eigen::Vector3d::Zero()};
   std::vector<LeafColour> colours;
+  // Per leaf of the lattice: free, occupied (seen on the surface by two views) or unknown
+  // (model.bt).
+  LeafStates leaf_states;
   modeling::Mesh mesh;  // B-Rep of the occupancy, data set frame, m
   // Per triangle of `mesh`: seen by at least two views (observedFaces); the others were never
   // measured.

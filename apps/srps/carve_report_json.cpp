@@ -91,7 +91,10 @@ nlohmann::json carveReportJson(const carving::CarvedModel& model, const std::str
                       {"inside_nodes", model.hull.inside_nodes},
                       {"node_tests", model.hull.node_tests},
                       {"leaf_tests", model.hull.leaf_tests},
-                      {"coloured_surface_leaves", model.colours.size()}};
+                      {"coloured_surface_leaves", model.colours.size()},
+                      {"occupied", model.leaf_states.occupied},
+                      {"free", model.leaf_states.free},
+                      {"unknown", model.leaf_states.unknown}};
   if (model.photo)
     result["photo_hull"] = {{"removed", model.photo->removed},
                             {"checked", model.photo->checked},

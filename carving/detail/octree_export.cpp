@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace srps::carving {
 
@@ -29,15 +30,12 @@ enum : std::uint8_t { kFree = 1, kOccupied = 2, kUnknown = 4, kColoured = 8 };
 // tree comes out as OctoMap's prune() would leave it, without a node per lattice leaf first.
 class BlockStates {
  public:
-  BlockStates(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice, bool with_free,
-              const std::vector<LeafColour>& colours) {
+  // `leaf_states`: kFree, kOccupied or kUnknown per leaf of the lattice, kColoured or-ed in.
+  BlockStates(std::vector<std::uint8_t> leaf_states, const LeafLattice& lattice) {
     Level base;
     base.first = lattice.first + Eigen::Vector3i::Constant(kKeyOffset);
     base.count = lattice.count;
-    base.states.resize(occupancy.occupied.size());
-    for (std::size_t p = 0; p < base.states.size(); ++p)
-      base.states[p] = occupancy.occupied[p] ? kOccupied : with_free ? kFree : kUnknown;
-    for (const LeafColour& colour : colours) base.states[colour.leaf] |= kColoured;
+    base.states = std::move(leaf_states);
     levels_.push_back(std::move(base));
     for (int level = 1; level <= kTreeDepth; ++level) {
       const Level& below = levels_.back();
@@ -123,9 +121,18 @@ class LatticeTree : public Tree {
 
 }  // namespace
 
-std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice) {
+std::string octreeBinary(const LeafStates& states, const LeafLattice& lattice) {
+  if (states.state.size() != lattice.leafCount())
+    throw CarvingError("octreeBinary: " + std::to_string(states.state.size()) +
+                       " leaf states for a lattice of " + std::to_string(lattice.leafCount()) +
+                       " leaves");
+  std::vector<std::uint8_t> leaf_states(states.state.size());
+  for (std::size_t p = 0; p < leaf_states.size(); ++p)
+    leaf_states[p] = states.state[p] == LeafState::occupied ? kOccupied
+                     : states.state[p] == LeafState::free   ? kFree
+                                                            : kUnknown;
   LatticeTree<octomap::OcTree> tree(lattice.leaf_size);
-  tree.grow(BlockStates(occupancy, lattice, true, {}));
+  tree.grow(BlockStates(std::move(leaf_states), lattice));
   std::ostringstream out(std::ios::binary);
   out.precision(17);  // the header's "res" line: the default 6 digits would move the leaves
   tree.writeBinary(out);
@@ -134,8 +141,12 @@ std::string octreeBinary(const modeling::VoxelGrid& occupancy, const LeafLattice
 
 std::string colorOctree(const modeling::VoxelGrid& occupancy, const LeafLattice& lattice,
                         const std::vector<LeafColour>& colours) {
+  std::vector<std::uint8_t> leaf_states(occupancy.occupied.size());
+  for (std::size_t p = 0; p < leaf_states.size(); ++p)
+    leaf_states[p] = occupancy.occupied[p] ? kOccupied : kUnknown;
+  for (const LeafColour& colour : colours) leaf_states[colour.leaf] |= kColoured;
   LatticeTree<octomap::ColorOcTree> tree(lattice.leaf_size);
-  tree.grow(BlockStates(occupancy, lattice, false, colours));
+  tree.grow(BlockStates(std::move(leaf_states), lattice));
   const std::size_t nx = static_cast<std::size_t>(occupancy.nx),
                     ny = static_cast<std::size_t>(occupancy.ny);
   for (const auto& c : colours) {
@@ -150,7 +161,7 @@ std::string colorOctree(const modeling::VoxelGrid& occupancy, const LeafLattice&
   return out.str();
 }
 
-modeling::VoxelGrid readOctreeBinary(const std::string& bytes, const LeafLattice& lattice) {
+LeafStates readOctreeBinary(const std::string& bytes, const LeafLattice& lattice) {
   std::istringstream in(bytes, std::ios::binary);
   octomap::OcTree tree(lattice.leaf_size);
   if (!tree.readBinary(in)) throw CarvingError("not an OctoMap binary tree");
@@ -158,14 +169,21 @@ modeling::VoxelGrid readOctreeBinary(const std::string& bytes, const LeafLattice
     throw CarvingError("the tree's resolution " + std::to_string(tree.getResolution()) +
                        " differs from the lattice's leaf size " +
                        std::to_string(lattice.leaf_size));
-  modeling::VoxelGrid grid = lattice.emptyGrid();
-  for (int k = 0; k < grid.nz; ++k)
-    for (int j = 0; j < grid.ny; ++j)
-      for (int i = 0; i < grid.nx; ++i) {
+  LeafStates states;
+  states.state.reserve(lattice.leafCount());
+  for (int k = 0; k < lattice.count.z(); ++k)
+    for (int j = 0; j < lattice.count.y(); ++j)
+      for (int i = 0; i < lattice.count.x(); ++i) {
         const octomap::OcTreeNode* node = tree.search(keyOf(lattice, i, j, k));
-        if (node && tree.isNodeOccupied(node)) grid.set(i, j, k, true);
+        const LeafState state = !node                       ? LeafState::unknown
+                                : tree.isNodeOccupied(node) ? LeafState::occupied
+                                                            : LeafState::free;
+        states.state.push_back(state);
+        states.free += state == LeafState::free;
+        states.occupied += state == LeafState::occupied;
+        states.unknown += state == LeafState::unknown;
       }
-  return grid;
+  return states;
 }
 
 }  // namespace srps::carving

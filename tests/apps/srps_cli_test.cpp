@@ -873,6 +873,16 @@ TEST_F(SrpsCli, CarveWritesTheModelFilesForTheMiddleburyRing) {
   EXPECT_LE(report["voxels"]["model"].get<int>(), report["voxels"]["visual_hull"].get<int>());
   EXPECT_EQ(report["voxels"]["unseen"].get<int>(), 0)
       << "the volume found from the views is all seen";
+  // The lattice's leaves in three states: what the carving removed is free, the model's surface
+  // the views saw is occupied, and the rest of the model (its inside at least) unknown.
+  const auto& leaves = report["lattice"]["leaves"];
+  const long lattice_leaves = leaves[0].get<long>() * leaves[1].get<long>() * leaves[2].get<long>();
+  EXPECT_EQ(report["voxels"]["free"].get<long>(),
+            lattice_leaves - report["voxels"]["model"].get<long>());
+  EXPECT_EQ(report["voxels"]["occupied"].get<long>() + report["voxels"]["unknown"].get<long>(),
+            report["voxels"]["model"].get<long>());
+  EXPECT_GT(report["voxels"]["occupied"].get<long>(), 0);
+  EXPECT_GT(report["voxels"]["unknown"].get<long>(), 0);
   EXPECT_EQ(report["views"].size(), 15u);
   // Stereo is --photo's method: depth maps of the 15 views, fused.
   EXPECT_EQ(report["stereo"]["views_with_depth"].get<int>(), 15);

@@ -22,6 +22,7 @@ namespace {
 struct DinoHull {
   LeafLattice lattice;
   modeling::VoxelGrid occupancy{1, 1, 1, 1.0, Eigen::Vector3d::Zero()};
+  LeafStates states;  // every leaf decided by the hull: occupied or free
 };
 
 const DinoHull* dinoHull(int resolution) {
@@ -38,6 +39,7 @@ const DinoHull* dinoHull(int resolution) {
       makeLattice({{-0.061897, -0.018874, -0.057845}, {0.010897, 0.068227, 0.015495}}, resolution);
   hull->occupancy =
       carveVisualHull(input.views, hull->lattice, {.threads = 2, .progress = {}}).occupancy;
+  hull->states = statesOfOccupancy(hull->occupancy);
   return (hulls[resolution] = std::move(hull)).get();
 }
 
@@ -63,7 +65,7 @@ bool sameTrees(int resolution) {
   static std::map<int, bool> checked;
   if (const auto it = checked.find(resolution); it != checked.end()) return it->second;
   const DinoHull& hull = *dinoHull(resolution);
-  return checked[resolution] = octreeBinary(hull.occupancy, hull.lattice) == insertAndPrune(hull);
+  return checked[resolution] = octreeBinary(hull.states, hull.lattice) == insertAndPrune(hull);
 }
 
 void BM_OctreeGrownFromBlocks(benchmark::State& state) {
@@ -72,7 +74,7 @@ void BM_OctreeGrownFromBlocks(benchmark::State& state) {
   if (!sameTrees(resolution)) return state.SkipWithError("the two trees differ");
   const DinoHull& hull = *dinoHull(resolution);
   for (auto _ : state) {
-    std::string bytes = octreeBinary(hull.occupancy, hull.lattice);
+    std::string bytes = octreeBinary(hull.states, hull.lattice);
     benchmark::DoNotOptimize(bytes);
     state.counters["bytes"] = static_cast<double>(bytes.size());
   }

@@ -34,18 +34,30 @@ modeling::VoxelGrid randomBlob(unsigned seed) {
   return grid;
 }
 
+std::vector<bool> occupiedIn(const LeafStates& states) {
+  std::vector<bool> out;
+  for (const LeafState s : states.state) out.push_back(s == LeafState::occupied);
+  return out;
+}
+
 TEST(OctreeExport, BinaryTreeHoldsExactlyTheOccupiedLeaves) {
   const LeafLattice lattice = makeLattice({{-0.31, 0.2, 1.0}, {0.1, 0.5, 1.3}}, 24);
   const modeling::VoxelGrid grid = randomBlob(7);
   ASSERT_EQ(grid.occupied.size(), lattice.leafCount());
-  const std::string bytes = octreeBinary(grid, lattice);
+  const std::string bytes = octreeBinary(statesOfOccupancy(grid), lattice);
   EXPECT_EQ(bytes.rfind("# Octomap OcTree binary file", 0), 0u);
-  const modeling::VoxelGrid back = readOctreeBinary(bytes, lattice);
-  EXPECT_EQ(back.occupied, grid.occupied);
+  const LeafStates back = readOctreeBinary(bytes, lattice);
+  EXPECT_EQ(occupiedIn(back), grid.occupied);
+  EXPECT_EQ(back.unknown, 0u);
+  EXPECT_EQ(back.occupied, countOccupied(grid));
   // A lattice shifted by one leaf reads different leaves: the keys are the world grid's.
   LeafLattice shifted = lattice;
   shifted.first.x() += 1;
-  EXPECT_NE(readOctreeBinary(bytes, shifted).occupied, grid.occupied);
+  EXPECT_NE(occupiedIn(readOctreeBinary(bytes, shifted)), grid.occupied);
+  // States that are not the lattice's are refused.
+  LeafStates short_states = statesOfOccupancy(grid);
+  short_states.state.pop_back();
+  EXPECT_THROW(octreeBinary(short_states, lattice), CarvingError);
   const auto first_on = static_cast<std::size_t>(
       std::find(grid.occupied.begin(), grid.occupied.end(), true) - grid.occupied.begin());
   ASSERT_LT(first_on, grid.occupied.size());
@@ -92,7 +104,7 @@ TEST(OctreeExport, TreesHoldFreeSpaceAndArePrunedAsOctoMapPrunesThem) {
                               static_cast<std::uint8_t>(k)},
                              {}});
 
-  std::istringstream bt(octreeBinary(ball, lattice), std::ios::binary);
+  std::istringstream bt(octreeBinary(statesOfOccupancy(ball), lattice), std::ios::binary);
   octomap::OcTree tree(lattice.leaf_size);
   ASSERT_TRUE(tree.readBinary(bt));
   octomap::OcTree reference(lattice.leaf_size);
