@@ -456,8 +456,27 @@ MotionResult Simulator::grasp(const GraspRequest& request, std::vector<std::stri
             const double force = m.tip ? model.stiffness * std::sqrt(m.tip->contact.depth) : 0.0;
             (force > request.max_force[f] ? hi : lo) = mid;
           }
-          q = previous + lo * (q - previous);
+          const modeling::FingerJoints step_end = q;
+          const std::size_t touched_object = p.tip_object;
+          q = previous + lo * (step_end - previous);
           p = probe(f, q);
+          if (!p.tip) {
+            // The contact appeared already deeper than the limit allows: the nearest point of
+            // the surface jumped (a crease, where two sheets of a carved mesh meet), so the depth
+            // is not continuous along the step. The finger stops at its first touching posture
+            // and presses there with the limit, as its force control would, instead of ending
+            // untouched.
+            const modeling::FingerJoints touching = previous + hi * (step_end - previous);
+            FingerProbe first = probe(f, touching);
+            if (first.tip && first.tip_object == touched_object && !first.collision &&
+                !first.blocked_by && first.phalanx_contact == 0) {
+              const double depth = std::pow(request.max_force[f] / model.stiffness, 2);
+              first.tip->contact.depth = depth;
+              first.tip->contact.penetration = -depth * first.tip->contact.normal;
+              q = touching;
+              p = first;
+            }
+          }
           s.done = true;
           s.stop = "force limit";
         }
