@@ -112,10 +112,10 @@ Command addPipelineCommand(CLI::App& app) {
   sub->add_flag("--photo", options->pipeline.carving.photo,
                 "also carve the photo-consistent model by stereo inside the visual hull (as srps "
                 "carve --photo)");
-  sub->add_flag("--avoid-unobserved", options->pipeline.avoid_unobserved,
-                "let the hand touch the carved model only where at least two views saw its "
-                "surface (carve.json: mesh.observed_faces); elsewhere the silhouettes only "
-                "guessed it");
+  sub->add_flag("--touch-unobserved", options->pipeline.touch_unobserved,
+                "let the hand also touch the carved model where no two views saw its surface "
+                "(by default only the faces carve.json counts in mesh.observed_faces are "
+                "touchable: elsewhere the silhouettes only guessed it)");
   sub->add_option("--seed", options->pipeline.seed, "seed of every random choice")
       ->capture_default_str();
   sub->add_option("--plan-time", options->pipeline.plan_time, "seconds per GOIN leg at most")

@@ -89,7 +89,7 @@ PlacedObject placeOnSupport(const modeling::Mesh& carved, const std::vector<bool
   object.centre_of_gravity = *modeling::volumeCentroid(object.mesh);
   object.damping = 50.0;
   object.touchable.assign(object.mesh.triangleCount(), true);
-  if (options.avoid_unobserved && observed_faces.size() == object.touchable.size())
+  if (!options.touch_unobserved && observed_faces.size() == object.touchable.size())
     object.touchable = observed_faces;
   placed.world_T_dataset =
       Eigen::Translation3d(0.0, 0.0, support.height - origin.z()) * world_T_dataset;
@@ -385,9 +385,16 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                         planned.surface->mesh(), planned.hand, {planned.plan.grasps[k]}, request.mu,
                         context);
     }
-    if (planned.plan.grasps.empty())
-      throw StageFailed("no grasp of " + what + ": " +
-                        planned.json.value("no_grasps_reason", std::string("see grasps.json")));
+    if (planned.plan.grasps.empty()) {
+      const bool some_untouchable =
+          std::count(object.touchable.begin(), object.touchable.end(), false) > 0;
+      throw StageFailed(
+          "no grasp of " + what + ": " +
+          planned.json.value("no_grasps_reason", std::string("see grasps.json")) +
+          (some_untouchable && !options.touch_unobserved && object.mesh_source == "carved"
+               ? " (the faces no two views saw are untouchable; --touch-unobserved allows them)"
+               : ""));
+    }
     for (const auto& grasp : planned.plan.grasps) {
       grasp_contacts.emplace_back();
       for (const auto& contact : grasp.grasp.contacts)

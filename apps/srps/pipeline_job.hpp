@@ -37,9 +37,10 @@ struct PipelineOptions {
   // recognised object takes the carved model's place in the scene with its own mesh, pose and
   // properties; an unrecognised one leaves the carved model in place. Empty: no recognition.
   std::filesystem::path library;
-  // Whether the hand may touch the carved model only where at least two views saw its surface
-  // (CarvedModel::observed_faces).
-  bool avoid_unobserved = false;
+  // Whether the hand may also touch the carved model where no two views saw its surface
+  // (CarvedModel::observed_faces): there the silhouettes only bound it, and a contact planned on
+  // it rests on a guess. Off: only observed faces are touchable.
+  bool touch_unobserved = false;
   // The true object (data set frame, m, closed): carve.json and the carving stage then report the
   // model's accuracy against it (carving::compareWithReference).
   std::optional<modeling::Mesh> reference;

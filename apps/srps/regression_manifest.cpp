@@ -97,8 +97,9 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
   for (const YAML::Node& node : root["runs"]) {
     if (!node.IsMap()) fail(file, node, "a run is a mapping (name, dataset, ..., expect)");
     for (const auto& field : node) {
-      static const std::set<std::string> known{"name", "dataset", "scene",      "object_pose",
-                                               "bbox", "seed",    "resolution", "expect"};
+      static const std::set<std::string> known{"name",  "dataset", "scene",      "object_pose",
+                                               "bbox",  "seed",    "resolution", "touch_unobserved",
+                                               "expect"};
       if (!known.count(field.first.Scalar()))
         fail(file, field.first, "unknown field '" + field.first.Scalar() + "'");
     }
@@ -120,6 +121,12 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
       run.seed = static_cast<std::uint64_t>(wholeNumber(file, node["seed"], "seed", 0.0));
     if (node["resolution"])
       run.resolution = static_cast<int>(wholeNumber(file, node["resolution"], "resolution", 8.0));
+    if (node["touch_unobserved"]) {
+      bool touch = false;
+      if (!YAML::convert<bool>::decode(node["touch_unobserved"], touch))
+        fail(file, node["touch_unobserved"], "touch_unobserved: true or false");
+      run.touch_unobserved = touch;
+    }
     if (node["expect"]) {
       if (!node["expect"].IsMap()) fail(file, node["expect"], "expect: a mapping of metric: value");
       for (const auto& item : node["expect"]) {
@@ -175,6 +182,7 @@ std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run, cons
   if (run.object_pose) options.setObjectPose(*run.object_pose);
   if (run.bbox) options.setWorkingVolume(*run.bbox);
   if (run.resolution) options.carving.resolution = *run.resolution;
+  options.touch_unobserved = run.touch_unobserved;
   return options;
 }
 

@@ -34,6 +34,7 @@ struct RegressionRun {
   std::optional<std::vector<double>> bbox;         // working volume, data set frame (m)
   std::uint64_t seed = 1;
   std::optional<int> resolution;
+  bool touch_unobserved = false;  // srps pipeline --touch-unobserved
   std::vector<Expectation> expect;
 };
 

@@ -25,13 +25,15 @@ runs:
       max_place_error_m: 0.002
 
   # Middlebury's dino ring (16 real photographs, 15 good silhouettes), stood on the table of the
-  # pipeline cell with the data set's -y up.
+  # pipeline cell with the data set's -y up. One ring of views sees 64 % of the dino's surface
+  # from two views; on that alone the hand fits no grasp, so the run lets it touch the rest.
   - name: dino_sparse_ring
     dataset: ../../../shared/data/middlebury_dinoSparseRing
     scene: ../scenes/pipeline_cell.yaml
     object_pose: [0.6, -0.1, 0.0, -90.0, 0.0, 0.0]
     bbox: [-0.07, -0.03, -0.07, 0.02, 0.08, 0.025]
     seed: 1
+    touch_unobserved: true
     expect:
       min_iou: 0.95
       min_grasps: 2

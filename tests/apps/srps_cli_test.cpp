@@ -668,20 +668,28 @@ TEST_F(SrpsCli, DemoRunsThePipelineOnItsEmbeddedData) {
             carve["mesh"]["triangles"].get<std::size_t>());
   EXPECT_GT(carve["mesh"]["unobserved_area_share"].get<double>(), 0.12);
   EXPECT_LT(carve["mesh"]["unobserved_area_share"].get<double>(), 0.3);
-  // --avoid-unobserved: the carved object's touchable faces in scene.yaml are the observed ones
-  // (whether a grasp then holds is the later stages' business).
-  const fs::path avoiding = scratch_ / "demo-avoiding";
-  srps("pipeline " + (out / "views").string() +
-           " --resolution 48 --bbox -0.05 -0.05 0.0 0.11 0.11 0.12 --avoid-unobserved --out " +
-           avoiding.string(),
-       scratch_);
-  const modeling::Scene avoiding_scene = modeling::loadScene(avoiding / "scene.yaml");
-  const modeling::SceneObject* carved_object = avoiding_scene.findObject("carved");
-  ASSERT_NE(carved_object, nullptr);
-  EXPECT_EQ(static_cast<std::size_t>(
-                std::count(carved_object->touchable.begin(), carved_object->touchable.end(), true)),
-            nlohmann::json::parse(slurp(avoiding / "carve.json"))["mesh"]["observed_faces"]
-                .get<std::size_t>());
+  // By default the carved object's touchable faces in scene.yaml are the observed ones (whether a
+  // grasp then holds is the later stages' business); --touch-unobserved makes every face
+  // touchable.
+  const auto touchableFaces = [](const fs::path& scene) {
+    const modeling::Scene loaded = modeling::loadScene(scene);
+    const modeling::SceneObject* carved_object = loaded.findObject("carved");
+    return carved_object
+               ? static_cast<std::size_t>(std::count(carved_object->touchable.begin(),
+                                                     carved_object->touchable.end(), true))
+               : std::size_t{0};
+  };
+  for (const bool touch_unobserved : {false, true}) {
+    const fs::path run = scratch_ / (touch_unobserved ? "demo-touching" : "demo-observed");
+    srps("pipeline " + (out / "views").string() +
+             " --resolution 48 --bbox -0.05 -0.05 0.0 0.11 0.11 0.12 --out " + run.string() +
+             (touch_unobserved ? " --touch-unobserved" : ""),
+         scratch_);
+    const nlohmann::json mesh = nlohmann::json::parse(slurp(run / "carve.json"))["mesh"];
+    EXPECT_EQ(touchableFaces(run / "scene.yaml"),
+              (touch_unobserved ? mesh["triangles"] : mesh["observed_faces"]).get<std::size_t>())
+        << run;
+  }
   // The data set carries its true solid: carve compares with it when asked, and refuses, before
   // carving and writing anything, a reference that has no inside.
   const fs::path coarse = scratch_ / "demo-carve";

@@ -60,7 +60,7 @@ TEST(SrpsPipelineCli, TheDinoRingBecomesAProgramThatPicksTheDinoUp) {
       test::srps("pipeline " + (*data / "middlebury_dinoSparseRing").string() + " --out " +
                      out.string() + " --scene " + kSource +
                      "/data/scenes/pipeline_cell.yaml --object-pose 0.6 -0.1 0 -90 0 0"
-                     " --bbox -0.07 -0.03 -0.07 0.02 0.08 0.025",
+                     " --bbox -0.07 -0.03 -0.07 0.02 0.08 0.025 --touch-unobserved",
                  scratch);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json summary = nlohmann::json::parse(run.out);
