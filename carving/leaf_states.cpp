@@ -1,6 +1,9 @@
 #include "carving/leaf_states.hpp"
 
 #include "carving/carving_view.hpp"
+#include "modeling/geometry/mesh_from_occupancy.hpp"
+
+#include <algorithm>
 
 #include <string>
 
@@ -34,6 +37,17 @@ LeafStates statesOfOccupancy(const modeling::VoxelGrid& occupancy) {
     out.state.push_back(occupied ? LeafState::occupied : LeafState::free);
     ++(occupied ? out.occupied : out.free);
   }
+  return out;
+}
+
+modeling::VoxelGrid unclearedSpaceBesideTheObject(const modeling::VoxelGrid& occupancy) {
+  const modeling::VoxelComponents parts = modeling::labelVoxelComponents(occupancy);
+  modeling::VoxelGrid out = occupancy;
+  if (parts.sizes.empty()) return out;
+  const int largest = static_cast<int>(std::max_element(parts.sizes.begin(), parts.sizes.end()) -
+                                       parts.sizes.begin());
+  for (std::size_t p = 0; p < out.occupied.size(); ++p)
+    out.occupied[p] = parts.label[p] >= 0 && parts.label[p] != largest;
   return out;
 }
 

@@ -35,6 +35,13 @@ LeafStates decideLeafStates(const modeling::VoxelGrid& occupancy,
 // comes with no views, such as a mesh voxelised or a test's grid).
 LeafStates statesOfOccupancy(const modeling::VoxelGrid& occupancy);
 
+// The model's leaves outside its largest 26-connected part, which is the object when the mesh
+// keeps only that part (OccupancyMeshOptions::largest_component_only): space the views could not
+// clear (pockets between their cones) that is not the object meshed. A planner that keeps the
+// robot out of what nobody saw free treats these as obstacles; the object's own unknown leaves
+// lie inside its mesh.
+modeling::VoxelGrid unclearedSpaceBesideTheObject(const modeling::VoxelGrid& occupancy);
+
 // The leaves in a state as a grid shaped like `occupancy` (for meshes, tests and the planners).
 modeling::VoxelGrid leavesIn(const LeafStates& states, LeafState which,
                              const modeling::VoxelGrid& shape);

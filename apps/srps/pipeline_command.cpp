@@ -116,6 +116,10 @@ Command addPipelineCommand(CLI::App& app) {
                 "let the hand also touch the carved model where no two views saw its surface "
                 "(by default only the faces carve.json counts in mesh.observed_faces are "
                 "touchable: elsewhere the silhouettes only guessed it)");
+  sub->add_flag("--ignore-uncleared", options->pipeline.ignore_uncleared,
+                "leave out of the scene the carved leaves beside the object that no view "
+                "cleared (pockets between the views' cones); by default they are the obstacle "
+                "uncleared_space, which the planners keep the robot out of");
   sub->add_option("--seed", options->pipeline.seed, "seed of every random choice")
       ->capture_default_str();
   sub->add_option("--plan-time", options->pipeline.plan_time, "seconds per GOIN leg at most")

@@ -50,6 +50,8 @@ namespace fs = std::filesystem;
 constexpr double kDegree = std::numbers::pi / 180.0;
 // The carved object's name in the scene and the program ("object" is an SRPS keyword).
 constexpr const char* kObjectName = "carved";
+// The obstacle made of the space beside the object that the views could not clear.
+constexpr const char* kUnclearedSpace = "uncleared_space";
 // The program lowers the object to this height above the place spot before OPEN (mm): it drops
 // the last millimetre, as a hand that cannot feel the support lets go a little above it.
 constexpr double kReleaseHeightMm = 1.0;
@@ -349,6 +351,19 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
       placed.object.world_T_object = world_T_dataset * recognised->input_T_object;
     }
     scene.objects.push_back(std::move(placed.object));
+    // What the views could not clear beside the object is an obstacle to the arm and the hand:
+    // nobody saw it free (carving::unclearedSpaceBesideTheObject).
+    const modeling::VoxelGrid uncleared = carving::unclearedSpaceBesideTheObject(model->occupancy);
+    const std::size_t uncleared_leaves = carving::countOccupied(uncleared);
+    if (uncleared_leaves > 0 && !options.ignore_uncleared) {
+      if (std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
+                      [](const modeling::Obstacle& o) { return o.name == kUnclearedSpace; }))
+        throw StageFailed(options.cell_source + " already has an obstacle named '" +
+                          kUnclearedSpace + "'");
+      scene.obstacles.push_back(
+          {kUnclearedSpace,
+           modeling::PlacedMesh{modeling::makeVoxelSurface(uncleared), world_T_dataset}});
+    }
     robot = modeling::robotForScene(scene);
     modeling::saveScene(scene, out / "scene.yaml");
     const modeling::SceneObject& object = scene.objects.back();
@@ -356,6 +371,7 @@ nlohmann::json runPipeline(const PipelineOptions& options) {
                           {"world_T_dataset", poseRows(world_T_dataset)},
                           {"mass_kg", object.mass},
                           {"mu", object.mu},
+                          {"uncleared_leaves", uncleared_leaves},
                           {"file", "scene.yaml"}};
   });
 

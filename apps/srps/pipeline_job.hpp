@@ -41,6 +41,10 @@ struct PipelineOptions {
   // (CarvedModel::observed_faces): there the silhouettes only bound it, and a contact planned on
   // it rests on a guess. Off: only observed faces are touchable.
   bool touch_unobserved = false;
+  // Whether the model's leaves beside the object (carving::unclearedSpaceBesideTheObject: space
+  // the views could not clear) are left out of the scene. Off: they are the obstacle
+  // "uncleared_space", which the grasp and path planners keep the robot out of.
+  bool ignore_uncleared = false;
   // The true object (data set frame, m, closed): carve.json and the carving stage then report the
   // model's accuracy against it (carving::compareWithReference).
   std::optional<modeling::Mesh> reference;

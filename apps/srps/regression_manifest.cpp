@@ -97,8 +97,15 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
   for (const YAML::Node& node : root["runs"]) {
     if (!node.IsMap()) fail(file, node, "a run is a mapping (name, dataset, ..., expect)");
     for (const auto& field : node) {
-      static const std::set<std::string> known{"name",  "dataset", "scene",      "object_pose",
-                                               "bbox",  "seed",    "resolution", "touch_unobserved",
+      static const std::set<std::string> known{"name",
+                                               "dataset",
+                                               "scene",
+                                               "object_pose",
+                                               "bbox",
+                                               "seed",
+                                               "resolution",
+                                               "touch_unobserved",
+                                               "ignore_uncleared",
                                                "expect"};
       if (!known.count(field.first.Scalar()))
         fail(file, field.first, "unknown field '" + field.first.Scalar() + "'");
@@ -121,12 +128,11 @@ std::vector<RegressionRun> loadManifest(const fs::path& file) {
       run.seed = static_cast<std::uint64_t>(wholeNumber(file, node["seed"], "seed", 0.0));
     if (node["resolution"])
       run.resolution = static_cast<int>(wholeNumber(file, node["resolution"], "resolution", 8.0));
-    if (node["touch_unobserved"]) {
-      bool touch = false;
-      if (!YAML::convert<bool>::decode(node["touch_unobserved"], touch))
-        fail(file, node["touch_unobserved"], "touch_unobserved: true or false");
-      run.touch_unobserved = touch;
-    }
+    for (const auto& [field, flag] :
+         {std::pair<const char*, bool*>{"touch_unobserved", &run.touch_unobserved},
+          std::pair<const char*, bool*>{"ignore_uncleared", &run.ignore_uncleared}})
+      if (node[field] && !YAML::convert<bool>::decode(node[field], *flag))
+        fail(file, node[field], std::string(field) + ": true or false");
     if (node["expect"]) {
       if (!node["expect"].IsMap()) fail(file, node["expect"], "expect: a mapping of metric: value");
       for (const auto& item : node["expect"]) {
@@ -183,6 +189,7 @@ std::optional<PipelineOptions> pipelineOptionsFor(const RegressionRun& run, cons
   if (run.bbox) options.setWorkingVolume(*run.bbox);
   if (run.resolution) options.carving.resolution = *run.resolution;
   options.touch_unobserved = run.touch_unobserved;
+  options.ignore_uncleared = run.ignore_uncleared;
   return options;
 }
 

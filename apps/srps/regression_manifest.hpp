@@ -35,6 +35,7 @@ struct RegressionRun {
   std::uint64_t seed = 1;
   std::optional<int> resolution;
   bool touch_unobserved = false;  // srps pipeline --touch-unobserved
+  bool ignore_uncleared = false;  // srps pipeline --ignore-uncleared
   std::vector<Expectation> expect;
 };
 

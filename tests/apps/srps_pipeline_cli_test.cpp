@@ -3,6 +3,7 @@
 #include "tests/apps/cli_process.hpp"
 #include "tests/support/test_data.hpp"
 
+#include "modeling/world/scene_description.hpp"
 #include "perception/silhouette.hpp"
 
 #include <gtest/gtest.h>
@@ -56,18 +57,24 @@ TEST(SrpsPipelineCli, TheDinoRingBecomesAProgramThatPicksTheDinoUp) {
     GTEST_SKIP() << "middlebury_dinoSparseRing not in " << *data;
   const fs::path scratch = test::scratchDir("srps_pipeline_dino");
   const fs::path out = scratch / "dino";
-  const test::ProcessResult run =
-      test::srps("pipeline " + (*data / "middlebury_dinoSparseRing").string() + " --out " +
-                     out.string() + " --scene " + kSource +
-                     "/data/scenes/pipeline_cell.yaml --object-pose 0.6 -0.1 0 -90 0 0"
-                     " --bbox -0.07 -0.03 -0.07 0.02 0.08 0.025 --touch-unobserved",
-                 scratch);
+  const test::ProcessResult run = test::srps(
+      "pipeline " + (*data / "middlebury_dinoSparseRing").string() + " --out " + out.string() +
+          " --scene " + kSource +
+          "/data/scenes/pipeline_cell.yaml --object-pose 0.6 -0.1 0 -90 0 0"
+          " --bbox -0.07 -0.03 -0.07 0.02 0.08 0.025 --touch-unobserved --ignore-uncleared",
+      scratch);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json summary = nlohmann::json::parse(run.out);
   EXPECT_EQ(summary, nlohmann::json::parse(test::slurp(out / "summary.json")));
   ASSERT_TRUE(summary["ok"].get<bool>()) << summary.dump(1);
   for (const auto& s : summary["stages"]) EXPECT_EQ(s["status"], "ok") << s["name"];
   expectEveryOutput(out);
+  // The ring leaves pockets beside the dino that no view cleared; --ignore-uncleared keeps them
+  // out of the scene (by default they are its obstacle uncleared_space).
+  EXPECT_GT(stage(summary, "scene")["result"]["uncleared_leaves"].get<int>(), 1000);
+  EXPECT_EQ(
+      modeling::loadScene(out / "scene.yaml").obstacles.size(),
+      modeling::loadScene(fs::path(kSource) / "data/scenes/pipeline_cell.yaml").obstacles.size());
   // Carved from the good views (15 of 16), closed, its silhouettes matching the photographs.
   const nlohmann::json carving = stage(summary, "carving")["result"];
   EXPECT_EQ(carving["views_used"], 15);

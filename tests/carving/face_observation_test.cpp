@@ -136,5 +136,31 @@ TEST(LeafStates, TheRegionBelowAnObjectPhotographedFromAboveIsUnknown) {
   EXPECT_EQ(back.unknown, states.unknown);
 }
 
+// Beside a block of 4³ leaves: a corner leaf touching it diagonally (26-connected: the object's)
+// and a 2³ pocket two leaves away, which is what the views did not clear beside the object.
+TEST(LeafStates, TheSpaceBesideTheObjectIsTheModelOutsideItsLargestPart) {
+  modeling::VoxelGrid grid(12, 10, 8, 0.01, Eigen::Vector3d::Zero());
+  for (int k = 1; k < 5; ++k)
+    for (int j = 1; j < 5; ++j)
+      for (int i = 1; i < 5; ++i) grid.set(i, j, k, true);
+  grid.set(5, 5, 5, true);
+  for (int k = 1; k < 3; ++k)
+    for (int j = 1; j < 3; ++j)
+      for (int i = 7; i < 9; ++i) grid.set(i, j, k, true);
+  const modeling::VoxelGrid beside = unclearedSpaceBesideTheObject(grid);
+  EXPECT_EQ(countOccupied(beside), 8u);
+  EXPECT_TRUE(beside.at(7, 1, 1));
+  EXPECT_TRUE(beside.at(8, 2, 2));
+  EXPECT_FALSE(beside.at(5, 5, 5));
+  EXPECT_FALSE(beside.at(2, 2, 2));
+  // A model of one part has nothing beside it, nor has an empty one.
+  grid.set(6, 2, 2, true);  // joins the pocket to the block
+  grid.set(5, 2, 2, true);
+  EXPECT_EQ(countOccupied(unclearedSpaceBesideTheObject(grid)), 0u);
+  EXPECT_EQ(countOccupied(unclearedSpaceBesideTheObject(
+                modeling::VoxelGrid(3, 3, 3, 0.01, Eigen::Vector3d::Zero()))),
+            0u);
+}
+
 }  // namespace
 }  // namespace srps::carving
