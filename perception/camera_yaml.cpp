@@ -6,6 +6,8 @@
 #include <opencv2/core.hpp>
 
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,43 +32,70 @@ cv::Mat toMat(const Eigen::MatrixXd& m) {
 // The largest matrix a camera file holds: OpenCV's 14 distortion coefficients.
 constexpr int kMaxMatrixEntries = 16;
 
-// An opencv-matrix node read entry by entry: OpenCV's own reader sizes its buffer from `rows` and
-// `cols` before it looks at `data`, so a corrupt size would allocate gigabytes.
-Eigen::MatrixXd readMatrix(const cv::FileStorage& fs, const fs::path& path, const char* key,
+// Where a node sits in the file, for messages: "line L, column C: ".
+std::string at(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return "";
+  return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1) +
+         ": ";
+}
+
+std::optional<long long> asInteger(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  long long value = 0;
+  if (!YAML::convert<long long>::decode(node, value)) return std::nullopt;
+  return value;
+}
+
+std::optional<double> asNumber(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  double value = 0;
+  if (!YAML::convert<double>::decode(node, value)) return std::nullopt;
+  return value;
+}
+
+// An opencv-matrix node (rows, cols, dt, data), its size checked before anything is allocated.
+Eigen::MatrixXd readMatrix(const YAML::Node& root, const fs::path& path, const char* key,
                            bool required) {
-  const cv::FileNode node = fs[key];
+  const YAML::Node node = root[key];
   const std::string name = std::string("'") + key + "'";
-  if (node.empty() || node.isNone()) {
+  if (!node.IsDefined() || node.IsNull()) {
     if (required) fail(path, "missing " + name);
     return {};
   }
-  if (!node.isMap()) fail(path, name + " is not a matrix (expected an opencv-matrix node)");
-  const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
-  if (!rows.isInt() || !cols.isInt()) fail(path, name + ": 'rows' and 'cols' must be integers");
-  const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+  if (!node.IsMap())
+    fail(path, at(node) + name + " is not a matrix (expected an opencv-matrix node)");
+  const YAML::Node data = node["data"];
+  const std::optional<long long> rows = asInteger(node["rows"]), cols = asInteger(node["cols"]);
+  if (!rows || !cols) fail(path, at(node) + name + ": 'rows' and 'cols' must be integers");
+  const long long r = *rows, c = *cols;
   if (r < 1 || c < 1 || r > kMaxMatrixEntries || c > kMaxMatrixEntries || r * c > kMaxMatrixEntries)
-    fail(path, name + " is " + std::to_string(r) + "x" + std::to_string(c) +
+    fail(path, at(node) + name + " is " + std::to_string(r) + "x" + std::to_string(c) +
                    ", not a camera's matrix (at most " + std::to_string(kMaxMatrixEntries) +
                    " entries)");
-  if (!data.isSeq()) fail(path, name + ": 'data' must be a list of numbers");
+  if (!data.IsSequence()) fail(path, at(node) + name + ": 'data' must be a list of numbers");
   if (data.size() != static_cast<std::size_t>(r * c))
-    fail(path, name + " has " + std::to_string(data.size()) +
+    fail(path, at(data) + name + " has " + std::to_string(data.size()) +
                    " entries in 'data', but rows x cols = " + std::to_string(r * c));
   Eigen::MatrixXd m(r, c);
-  for (int k = 0; k < r * c; ++k) {
-    const cv::FileNode entry = data[k];
-    if (!entry.isReal() && !entry.isInt())
-      fail(path, name + ": 'data' entry " + std::to_string(k) + " is not a number");
-    m(k / c, k % c) = static_cast<double>(entry);
+  for (long long k = 0; k < r * c; ++k) {
+    const YAML::Node entry = data[static_cast<std::size_t>(k)];
+    const std::optional<double> value = asNumber(entry);
+    if (!value)
+      fail(path, at(entry) + name + ": 'data' entry " + std::to_string(k) + " is not a number");
+    m(k / c, k % c) = *value;
   }
   return m;
 }
 
-int readSize(const cv::FileStorage& fs, const fs::path& path, const char* key) {
-  const cv::FileNode node = fs[key];
-  if (node.empty() || node.isNone()) fail(path, std::string("missing '") + key + "'");
-  if (!node.isInt()) fail(path, std::string("'") + key + "' is not an integer");
-  return static_cast<int>(node);
+int readSize(const YAML::Node& root, const fs::path& path, const char* key) {
+  const YAML::Node node = root[key];
+  if (!node.IsDefined() || node.IsNull()) fail(path, std::string("missing '") + key + "'");
+  const std::optional<long long> value = asInteger(node);
+  if (!value) fail(path, at(node) + "'" + key + "' is not an integer");
+  if (*value < std::numeric_limits<int>::min() || *value > std::numeric_limits<int>::max())
+    fail(path, at(node) + "'" + key + "' is " + std::to_string(*value) + ", out of range");
+  return static_cast<int>(*value);
 }
 
 }  // namespace
@@ -106,36 +135,34 @@ CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
   const std::string text = buffer.str();
   if (text.empty()) fail(path, "empty file");
 
-  // OpenCV 4.6's YAML reader never returns on some malformed files (fuzzing found
-  // "%YAML:1.0\n -N\n:\n-"), so yaml-cpp reads the document's structure first and a file that
-  // is not YAML is refused with its line and column. OpenCV's header "%YAML:1.0" is not a YAML
-  // directive: that line is blanked for yaml-cpp, keeping the line numbers.
-  {
-    std::string document = text;
-    if (document.rfind("%YAML", 0) == 0) document.replace(0, document.find('\n'), "");
-    try {
-      (void)YAML::Load(document);
-    } catch (const YAML::Exception& e) {
-      fail(path, "cannot parse: line " + std::to_string(e.mark.line + 1) + ", column " +
-                     std::to_string(e.mark.column + 1) + ": " + e.msg);
-    }
+  // The file is read with yaml-cpp, not OpenCV's FileStorage: OpenCV 4.6's YAML reader never
+  // returns on some malformed files (fuzzing found "%YAML:1.\n -N\n:\n-" and
+  // "%YAML:1.\n---h:0\nim--\n "), and sizes its buffers from `rows` and `cols` before it looks at
+  // `data`. OpenCV's header "%YAML:1.0" is not a YAML 1.2 directive: that line is blanked, keeping
+  // the line numbers of every message.
+  std::string document = text;
+  if (document.rfind("%YAML", 0) == 0) document.replace(0, document.find('\n'), "");
+  YAML::Node root;
+  try {
+    root = YAML::Load(document);
+  } catch (const YAML::Exception& e) {
+    fail(path, "cannot parse: line " + std::to_string(e.mark.line + 1) + ", column " +
+                   std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  if (!root.IsMap()) fail(path, "not an OpenCV YAML file (the document is not a map of keys)");
 
   Camera camera;
   try {
-    cv::FileStorage fs(
-        text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) fail(path, "not an OpenCV YAML file");
-    camera.width = readSize(fs, path, "image_width");
-    camera.height = readSize(fs, path, "image_height");
+    camera.width = readSize(root, path, "image_width");
+    camera.height = readSize(root, path, "image_height");
 
-    const Eigen::MatrixXd K = readMatrix(fs, path, "camera_matrix", true);
+    const Eigen::MatrixXd K = readMatrix(root, path, "camera_matrix", true);
     if (K.rows() != 3 || K.cols() != 3)
       fail(path, "'camera_matrix' is " + std::to_string(K.rows()) + "x" + std::to_string(K.cols()) +
                      ", expected 3x3");
     camera.K = K;
 
-    const Eigen::MatrixXd dist = readMatrix(fs, path, "distortion_coefficients", false);
+    const Eigen::MatrixXd dist = readMatrix(root, path, "distortion_coefficients", false);
     if (dist.size() > 0) {
       if (dist.rows() != 1 && dist.cols() != 1)
         fail(path, "'distortion_coefficients' is not a vector");
@@ -154,7 +181,7 @@ CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
       }
     }
 
-    const Eigen::MatrixXd pose = readMatrix(fs, path, "world_T_camera", false);
+    const Eigen::MatrixXd pose = readMatrix(root, path, "world_T_camera", false);
     if (pose.size() > 0) {
       if (pose.rows() != 4 || pose.cols() != 4)
         fail(path, "'world_T_camera' is " + std::to_string(pose.rows()) + "x" +
@@ -162,12 +189,10 @@ CameraFile readCameraYaml(const fs::path& path, const CameraCheck& check) {
       camera.world_T_camera.matrix() = pose;
       file.has_pose = true;
     }
-  } catch (const cv::Exception& e) {
-    // FileStorage's parser reports the line of a syntax error in its message.
-    fail(path, "cannot parse: " + e.msg);
-  } catch (const std::length_error& e) {
-    // FileStorage's parser lets a few corrupt inputs through to std::string (found by fuzzing).
-    fail(path, std::string("cannot parse: OpenCV's YAML reader failed (") + e.what() + ")");
+  } catch (const YAML::Exception& e) {
+    // A key looked up in a node that is not a map, for example.
+    fail(path, "cannot read: line " + std::to_string(e.mark.line + 1) + ", column " +
+                   std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
 
   try {

@@ -317,6 +317,21 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
   // OpenCV 4.6's reader loops for ever on this one (found by the camera fuzzer's smoke run); the
   // structure is checked first, and the error names where it breaks.
   expectError(write("endless.yaml", "%YAML:1.\n -N\n:\n-"), "cannot parse: line 3");
+  // OpenCV 4.6's reader loops for ever on this one too, which yaml-cpp parses (found by the
+  // camera fuzzer's long run: the file is read without OpenCV's parser now).
+  expectError(write("endless2.yaml", "%YAML:1.\n---h:0\nim--\n "), "not an OpenCV YAML file");
+  expectError(write("list.yaml", "%YAML:1.0\n- 1\n- 2\n"), "not an OpenCV YAML file");
+  expectError(write("width.yaml", "%YAML:1.0\nimage_width: 6.5\nimage_height: 480\n" + good_K),
+              "line 2, column 14: 'image_width' is not an integer");
+  expectError(
+      write("wide.yaml", "%YAML:1.0\nimage_width: 41222222222222222\nimage_height: 480\n" + good_K),
+      "'image_width' is 41222222222222222, out of range");
+  expectError(
+      write("word.yaml",
+            "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
+            "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 320., 0., x, 240., 0., "
+            "0., 1. ]\n"),
+      "line 8, column 32: 'camera_matrix': 'data' entry 4 is not a number");
   fs::remove_all(dir);
 }
 
