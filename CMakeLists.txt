@@ -15,7 +15,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 include(GNUInstallDirs)
 
 # Shared libraries by default: an installed srps::grasping then carries its private dependencies
-# (PCL, VTK, OpenCV, FCL, Embree, OctoMap, Qhull, OpenMesh, CGAL) inside itself, so that a project
+# (PCL, VTK, OpenCV, FCL, Embree, OctoMap, Qhull, CGAL) inside itself, so that a project
 # linking it needs none of them found again, and the Python module can link the same libraries.
 option(BUILD_SHARED_LIBS "Build srps's libraries as shared libraries" ON)
 if(BUILD_SHARED_LIBS)

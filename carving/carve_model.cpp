@@ -73,11 +73,13 @@ void checkCarvingMemory(const LeafLattice& lattice, const CarveModelOptions& opt
 }
 
 // What meshing allocates per triangle of the voxel surface at its peak: the surface and its
-// corner map, the smoothing's neighbour lists, and OpenMesh's half-edge mesh with its quadrics
-// while decimating. Measured as the peak resident set over the voxel grid's: 216 to 228 bytes per
-// triangle for balls with a pit of 64 k to 1.02 M voxel triangles (10 Taubin iterations,
-// decimated to 20,000). The bound takes a little less, so that it refuses only what cannot fit.
-constexpr std::uint64_t kMeshingBytesPerVoxelTriangle = 200;
+// corner map, the smoothing's neighbour lists, and the decimation's halfedge mesh with its edge
+// queue and crossing grid. Measured as the peak resident set over the voxel grid's: 216 to 228
+// bytes per triangle for balls with a pit of 64 k to 1.02 M voxel triangles (10 Taubin
+// iterations, decimated to 20,000) with the decimation of before, OpenMesh's; CGAL's with the
+// crossing test takes 16 bytes per triangle more (the demo at 512, 577 k triangles to 4,000: 134
+// against 125 MB). The bound takes a little less, so that it refuses only what cannot fit.
+constexpr std::uint64_t kMeshingBytesPerVoxelTriangle = 220;
 
 // The model's mesh, its voxel surface bounded by the memory the process may still use (and by
 // options.mesh.max_voxel_triangles when that is lower), refused before the surface is built.

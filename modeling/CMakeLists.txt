@@ -1,14 +1,14 @@
-# OpenMesh (quadric decimation) stays private, inside mesh_from_occupancy.cpp.
-find_package(OpenMesh REQUIRED)
 # Qhull stays private, inside convex_hull.cpp.
 find_package(Qhull 8 REQUIRED)
-# CGAL (Polygon Mesh Processing, header-only) stays private, inside the two files that use it.
+# CGAL (Polygon Mesh Processing and Surface Mesh Simplification, header-only) stays private, inside
+# the files that use it.
 # They are built as objects of their own so that CGAL's compile options (-frounding-math, which
 # its exact predicates need under GCC) and its defines reach them alone, not every file of the
 # library; the objects go into srps_modeling_geometry.
 find_package(CGAL 5.5 REQUIRED)
 include(CGAL_Eigen3_support)  # the sparse solver that fairs filled holes
-add_library(srps_modeling_cgal OBJECT geometry/detail/mesh_self_intersection.cpp geometry/hole_filling.cpp)
+add_library(srps_modeling_cgal OBJECT geometry/detail/cgal_mesh.cpp geometry/detail/mesh_self_intersection.cpp
+  geometry/hole_filling.cpp geometry/mesh_decimation.cpp)
 target_include_directories(srps_modeling_cgal PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(srps_modeling_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support Eigen3::Eigen)
 srps_warnings(srps_modeling_cgal)
@@ -51,7 +51,7 @@ srps_library(modeling_geometry
     geometry/surface_samples.cpp
     geometry/convex_hull.cpp
   PUBLIC_DEPS srps::modeling_io Eigen3::Eigen
-  PRIVATE_DEPS embree OpenMeshTools srps_modeling_cgal Qhull::qhull_r)
+  PRIVATE_DEPS embree srps_modeling_cgal Qhull::qhull_r)
 srps_library(modeling_robots
   FOLDER modeling/robots
   SOURCES

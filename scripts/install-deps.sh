@@ -14,8 +14,7 @@ packages=(
   libfcl-dev           # collision and distance queries (hand, robot links, scene)
   libompl-dev          # sampling-based joint-space path planning for GOIN
   liboctomap-dev       # occupancy octrees of visual hulls and carved models
-  libopenmesh-dev      # quadric mesh decimation that keeps carved meshes closed and manifold
-  libcgal-dev          # self-intersection checks and hole filling of meshes (Polygon Mesh Processing, header-only)
+  libcgal-dev          # self-intersection checks, hole filling and decimation of meshes (header-only)
   nlohmann-json3-dev   # JSON input and output
   libyaml-cpp-dev      # robot, hand and scene descriptions
   libcli11-dev         # command-line parsing

@@ -3,10 +3,10 @@
 #include "modeling/geometry/mesh_measures.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
 
+#include "modeling/geometry/detail/cgal_mesh.hpp"
+
 // CGAL stays inside this file: its headers take seconds to compile.
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <iterator>
 #include <map>
@@ -19,8 +19,8 @@ namespace srps::modeling {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using cgal::Kernel;
+using cgal::SurfaceMesh;
 
 // A hole's border as it runs beside the missing triangles: opposite to the winding of the
 // triangles that bound it.
@@ -87,20 +87,14 @@ std::vector<Border> borders(const Mesh& mesh, const MeshTopology& topo) {
 
 SurfaceMesh surfaceMesh(const Mesh& mesh) {
   SurfaceMesh surface;
-  for (const Eigen::Vector3d& v : mesh.vertices)
-    surface.add_vertex(Kernel::Point_3(v.x(), v.y(), v.z()));
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const Eigen::Vector3i& tri = mesh.triangles[t];
-    auto vertex = [&](int k) {
-      return SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(tri[k]));
-    };
-    if (surface.add_face(vertex(0), vertex(1), vertex(2)) == SurfaceMesh::null_face())
-      throw std::invalid_argument(
-          "triangle " + std::to_string(t) + " (" + std::to_string(tri[0]) + ", " +
-          std::to_string(tri[1]) + ", " + std::to_string(tri[2]) +
-          ") does not join its neighbours as a surface (a repeated vertex, a vertex where "
-          "separate fans of triangles meet, or a winding against theirs): hole filling "
-          "needs a manifold, consistently wound surface");
+  if (const std::optional<std::size_t> t = cgal::addToSurfaceMesh(mesh, surface)) {
+    const Eigen::Vector3i& tri = mesh.triangles[*t];
+    throw std::invalid_argument(
+        "triangle " + std::to_string(*t) + " (" + std::to_string(tri[0]) + ", " +
+        std::to_string(tri[1]) + ", " + std::to_string(tri[2]) +
+        ") does not join its neighbours as a surface (a repeated vertex, a vertex where "
+        "separate fans of triangles meet, or a winding against theirs): hole filling "
+        "needs a manifold, consistently wound surface");
   }
   return surface;
 }

@@ -1,12 +1,8 @@
 #include "modeling/geometry/mesh_from_occupancy.hpp"
 
 #include "modeling/geometry/detail/mesh_self_intersection.hpp"
+#include "modeling/geometry/mesh_decimation.hpp"
 #include "modeling/geometry/mesh_topology.hpp"
-
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
 #include <algorithm>
 #include <array>
@@ -20,12 +16,6 @@
 namespace srps::modeling {
 
 namespace {
-
-struct DoubleTraits : public OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-};
-using OpenTriMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
 
 // The cell at (i, j, k): the voxels [i, i + 1] × [j, j + 1] × [k, k + 1] (those outside the grid
 // count as empty). Its three 2×2 squares around the edges through (i, j, k), and its 2×2×2 block
@@ -171,57 +161,6 @@ void taubinSmooth(Mesh& mesh, int iterations, double lambda, double mu) {
     step(lambda);
     step(mu);
   }
-}
-
-Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles) {
-  if (target_triangles == 0 || mesh.triangleCount() <= target_triangles) return mesh;
-  OpenTriMesh om;
-  std::vector<OpenTriMesh::VertexHandle> handles;
-  handles.reserve(mesh.vertexCount());
-  for (const auto& v : mesh.vertices)
-    handles.push_back(om.add_vertex(OpenTriMesh::Point(v.x(), v.y(), v.z())));
-  // OpenMesh prints refused faces on its own error stream; our error says which one instead.
-  omerr().disable();
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    const auto face = om.add_face(handles[static_cast<std::size_t>(tri[0])],
-                                  handles[static_cast<std::size_t>(tri[1])],
-                                  handles[static_cast<std::size_t>(tri[2])]);
-    if (!face.is_valid()) {
-      omerr().enable();
-      throw std::invalid_argument(
-          "decimateMesh: triangle " + std::to_string(t) +
-          " makes a non-manifold edge or vertex; decimation needs a manifold mesh");
-    }
-  }
-  omerr().enable();
-  om.request_face_normals();
-  om.update_face_normals();
-  OpenMesh::Decimater::DecimaterT<OpenTriMesh> decimater(om);
-  OpenMesh::Decimater::ModQuadricT<OpenTriMesh>::Handle quadric;
-  OpenMesh::Decimater::ModNormalFlippingT<OpenTriMesh>::Handle flipping;
-  decimater.add(quadric);
-  decimater.add(flipping);
-  decimater.module(quadric).unset_max_err();  // priority only: the target count decides
-  decimater.module(flipping).set_max_normal_deviation(60.0);
-  decimater.initialize();
-  decimater.decimate_to_faces(0, target_triangles);
-  om.garbage_collection();
-
-  Mesh out;
-  out.vertices.reserve(om.n_vertices());
-  for (const auto vh : om.vertices()) {
-    const auto& p = om.point(vh);
-    out.vertices.emplace_back(p[0], p[1], p[2]);
-  }
-  out.triangles.reserve(om.n_faces());
-  for (const auto fh : om.faces()) {
-    Eigen::Vector3i tri;
-    int c = 0;
-    for (const auto vh : om.fv_range(fh)) tri[c++] = vh.idx();
-    out.triangles.push_back(tri);
-  }
-  return out;
 }
 
 VoxelComponents labelVoxelComponents(const VoxelGrid& grid) {

@@ -50,12 +50,6 @@ std::size_t fillEnclosedVoids(VoxelGrid& grid);
 // edge neighbours. Connectivity is unchanged.
 void taubinSmooth(Mesh& mesh, int iterations, double lambda = 0.5, double mu = -0.53);
 
-// Quadric-error edge collapses (OpenMesh's Decimater with ModQuadric, and ModNormalFlipping so
-// that no triangle turns over) down to about `target_triangles`. OpenMesh accepts a collapse only
-// when the link condition holds, so a closed manifold input stays closed and manifold. Throws
-// std::invalid_argument when the input has a non-manifold edge or vertex OpenMesh cannot take.
-Mesh decimateMesh(const Mesh& mesh, std::size_t target_triangles);
-
 struct OccupancyMeshOptions {
   int smoothing_iterations = 10;  // Taubin iterations; 0 keeps the voxel staircase
   double taubin_lambda = 0.5;

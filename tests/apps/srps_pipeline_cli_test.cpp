@@ -80,12 +80,11 @@ TEST(SrpsPipelineCli, TheDinoRingBecomesAProgramThatPicksTheDinoUp) {
   EXPECT_EQ(carving["views_used"], 15);
   EXPECT_TRUE(carving["closed"].get<bool>());
   EXPECT_EQ(carving["pieces"], 1);
-  // Smoothed 40 times and decimated to 4,000 triangles, the dino's model crosses itself at three
-  // pairs of triangles (found by the check, not yet fixed in the carving); carve.json says the
-  // same.
-  EXPECT_EQ(carving["self_intersections"], 3);
+  // Smoothed 40 times and decimated to 4,000 triangles, the dino's model does not cross itself
+  // (a decimation without the crossing test left three pairs); carve.json says the same.
+  EXPECT_EQ(carving["self_intersections"], 0);
   EXPECT_EQ(nlohmann::json::parse(test::slurp(out / "carve.json"))["mesh"]["self_intersections"],
-            3);
+            0);
   EXPECT_GT(carving["min_iou"].get<double>(), 0.9);
   // Standing on the table: the object's frame on its top plane.
   EXPECT_NEAR(stage(summary, "scene")["result"]["object_pose"][2][3].get<double>(), -0.3, 1e-12);

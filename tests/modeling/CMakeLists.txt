@@ -17,6 +17,7 @@ srps_test(modeling_tests
     geometry/vertex_normals_test.cpp
     geometry/concave_corners_test.cpp
     geometry/mesh_from_occupancy_test.cpp
+    geometry/mesh_decimation_test.cpp
     geometry/fingertip_contact_test.cpp
     geometry/mesh_corpus_test.cpp
     robots/dh_chain_test.cpp

@@ -1,9 +1,9 @@
 #include "modeling/geometry/detail/mesh_self_intersection.hpp"
 
+#include "modeling/geometry/detail/cgal_mesh.hpp"
+
 // CGAL stays inside this file: its headers take seconds to compile.
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
@@ -15,32 +15,9 @@ namespace srps::modeling {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using cgal::Point;
+using cgal::SurfaceMesh;
 using TrianglePair = std::pair<int, int>;
-
-std::vector<Point> cgalPoints(const Mesh& mesh) {
-  std::vector<Point> points;
-  points.reserve(mesh.vertexCount());
-  for (const Eigen::Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
-  return points;
-}
-
-// The mesh as a halfedge structure, face i being triangle i; empty when a triangle cannot be
-// added (a non-manifold edge or vertex, a winding against its neighbours', a repeated vertex).
-std::optional<SurfaceMesh> surfaceMesh(const Mesh& mesh, const std::vector<Point>& points) {
-  SurfaceMesh surface;
-  for (const Point& p : points) surface.add_vertex(p);
-  for (const Eigen::Vector3i& t : mesh.triangles) {
-    const auto face =
-        surface.add_face(SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[0])),
-                         SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[1])),
-                         SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(t[2])));
-    if (face == SurfaceMesh::null_face()) return std::nullopt;
-  }
-  return surface;
-}
 
 std::vector<TrianglePair> onSurfaceMesh(const SurfaceMesh& surface) {
   std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> faces;
@@ -51,38 +28,6 @@ std::vector<TrianglePair> onSurfaceMesh(const SurfaceMesh& surface) {
     // PMP lists a face with collinear corners as paired with itself: a degeneracy, not a crossing.
     if (f != g) pairs.emplace_back(static_cast<int>(f.idx()), static_cast<int>(g.idx()));
   return pairs;
-}
-
-// PMP's test of a face pair (self_intersections.h, do_faces_intersect) with adjacency read from
-// shared vertex indices instead of halfedges, so that it holds on meshes no halfedge structure
-// can represent.
-bool trianglesIntersect(const std::array<Point, 3>& p, const Eigen::Vector3i& s,
-                        const std::array<Point, 3>& q, const Eigen::Vector3i& t) {
-  std::array<int, 3> shared_in_s{}, shared_in_t{};
-  int shared = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (s[i] == t[j]) shared_in_s[shared] = i, shared_in_t[shared] = j, ++shared;
-  if (shared == 3) return true;  // the same triangle twice: they overlap everywhere
-  if (shared == 2) {
-    // Across a common edge: only a coplanar fold back onto the other triangle overlaps.
-    const Point& u = p[shared_in_s[0]];
-    const Point& v = p[shared_in_s[1]];
-    const Point& r = p[3 - shared_in_s[0] - shared_in_s[1]];
-    const Point& w = q[3 - shared_in_t[0] - shared_in_t[1]];
-    return CGAL::coplanar(u, v, r, w) && CGAL::coplanar_orientation(u, v, r, w) == CGAL::POSITIVE;
-  }
-  const Kernel::Triangle_3 first(p[0], p[1], p[2]);
-  const Kernel::Triangle_3 second(q[0], q[1], q[2]);
-  if (shared == 1) {
-    // At a common vertex: they cross when the side opposite it in one meets the other.
-    const int i = shared_in_s[0], j = shared_in_t[0];
-    const Kernel::Segment_3 opposite_in_first(p[(i + 1) % 3], p[(i + 2) % 3]);
-    const Kernel::Segment_3 opposite_in_second(q[(j + 1) % 3], q[(j + 2) % 3]);
-    return CGAL::do_intersect(first, opposite_in_second) ||
-           CGAL::do_intersect(second, opposite_in_first);
-  }
-  return CGAL::do_intersect(first, second);
 }
 
 // The same search as PMP's on the triangles as a soup: boxes of the non-degenerate triangles
@@ -110,8 +55,9 @@ std::vector<TrianglePair> onSoup(const Mesh& mesh, const std::vector<Point>& poi
   std::vector<TrianglePair> pairs;
   auto test = [&](const Box* a, const Box* b) {
     const int s = a->info(), t = b->info();
-    if (trianglesIntersect(corners(s), mesh.triangles[static_cast<std::size_t>(s)], corners(t),
-                           mesh.triangles[static_cast<std::size_t>(t)]))
+    const Eigen::Vector3i& u = mesh.triangles[static_cast<std::size_t>(s)];
+    const Eigen::Vector3i& v = mesh.triangles[static_cast<std::size_t>(t)];
+    if (cgal::trianglesCross(corners(s), {u[0], u[1], u[2]}, corners(t), {v[0], v[1], v[2]}))
       pairs.emplace_back(s, t);
   };
   constexpr std::ptrdiff_t kCutoff = 2000;  // PMP's: below it, boxes are compared all against all
@@ -123,9 +69,18 @@ std::vector<TrianglePair> onSoup(const Mesh& mesh, const std::vector<Point>& poi
 }  // namespace
 
 SelfIntersections findSelfIntersections(const Mesh& mesh, std::size_t pairs_kept) {
-  const std::vector<Point> points = cgalPoints(mesh);
-  const std::optional<SurfaceMesh> surface = surfaceMesh(mesh, points);
-  std::vector<TrianglePair> pairs = surface ? onSurfaceMesh(*surface) : onSoup(mesh, points);
+  // On a halfedge structure PMP's own search runs; a mesh it cannot represent is searched as a
+  // soup of triangles with the same test.
+  SurfaceMesh surface;
+  std::vector<TrianglePair> pairs;
+  if (!cgal::addToSurfaceMesh(mesh, surface)) {
+    pairs = onSurfaceMesh(surface);
+  } else {
+    std::vector<Point> points;
+    points.reserve(mesh.vertexCount());
+    for (const Eigen::Vector3d& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+    pairs = onSoup(mesh, points);
+  }
   for (auto& [a, b] : pairs)
     if (a > b) std::swap(a, b);
   std::sort(pairs.begin(), pairs.end());

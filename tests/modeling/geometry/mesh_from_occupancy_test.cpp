@@ -123,11 +123,7 @@ TEST(MeshFromOccupancy, DiagonalVoxelsAreJoinedNotLeftTouchingAlongAnEdge) {
   EXPECT_GT(signedVolume(mesh), 0);
 }
 
-TEST(MeshFromOccupancy, DecimationRefusesANonManifoldMeshWithAClearError) {
-  VoxelGrid grid(2, 2, 1, 1.0, Eigen::Vector3d::Zero());
-  grid.set(0, 0, 0, true);
-  grid.set(1, 1, 0, true);
-  EXPECT_THROW(decimateMesh(makeVoxelSurface(grid), 4), std::invalid_argument);
+TEST(MeshFromOccupancy, AnEmptyGridMakesAnEmptyMesh) {
   EXPECT_TRUE(meshFromOccupancy(VoxelGrid(2, 2, 2, 1.0, Eigen::Vector3d::Zero())).empty());
 }
 
