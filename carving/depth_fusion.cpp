@@ -66,10 +66,7 @@ void keepSilhouettes(const modeling::VoxelGrid& hull, const std::vector<CarvingV
             static_cast<std::size_t>(i) +
             static_cast<std::size_t>(hull.nx) *
                 (static_cast<std::size_t>(j) + static_cast<std::size_t>(hull.ny) * k);
-        carved_surface.occupied[p] =
-            hull.occupied[p] && !result.occupancy.occupied[p] &&
-            !(hull.at(i - 1, j, k) && hull.at(i + 1, j, k) && hull.at(i, j - 1, k) &&
-              hull.at(i, j + 1, k) && hull.at(i, j, k - 1) && hull.at(i, j, k + 1));
+        carved_surface.occupied[p] = !result.occupancy.occupied[p] && hull.onSurface(i, j, k);
       }
   const OccupancySilhouette carved_silhouette(carved_surface), model_silhouette(result.occupancy);
   std::vector<cv::Mat1i> lost_sum(views.size());  // integral image of the uncovered pixels

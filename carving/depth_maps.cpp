@@ -358,10 +358,7 @@ std::vector<DepthMap> planeSweepDepthMaps(const std::vector<CarvingView>& views,
   for (int k = 0; k < hull.nz; ++k)
     for (int j = 0; j < hull.ny; ++j)
       for (int i = 0; i < hull.nx; ++i)
-        if (hull.at(i, j, k) &&
-            (!hull.at(i - 1, j, k) || !hull.at(i + 1, j, k) || !hull.at(i, j - 1, k) ||
-             !hull.at(i, j + 1, k) || !hull.at(i, j, k - 1) || !hull.at(i, j, k + 1)))
-          surface.push_back(lattice.leafCentre(i, j, k));
+        if (hull.onSurface(i, j, k)) surface.push_back(lattice.leafCentre(i, j, k));
 
   std::vector<PinholeView> pinholes;
   for (const CarvingView& view : views) pinholes.push_back({{}, {}, Pinhole(view.camera)});

@@ -18,11 +18,6 @@ struct SweepView {
   std::vector<std::uint8_t> covered;  // the item buffer: pixels hidden behind kept leaves
 };
 
-bool surface(const modeling::VoxelGrid& g, int i, int j, int k) {
-  return g.at(i, j, k) && (!g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) ||
-                           !g.at(i, j + 1, k) || !g.at(i, j, k - 1) || !g.at(i, j, k + 1));
-}
-
 // Whether the ray from the leaf's centre towards the camera meets another occupied leaf before it
 // leaves the leaf's layer: the item buffer only knows the layers swept before, and a grazing ray
 // can cross its neighbours in the same layer.
@@ -99,7 +94,7 @@ PhotoHull carvePhotoHull(const modeling::VoxelGrid& occupancy, const LeafLattice
               idx[axis] = layer;
               idx[u] = a;
               idx[w] = b;
-              if (!surface(grid, idx[0], idx[1], idx[2])) continue;
+              if (!grid.onSurface(idx[0], idx[1], idx[2])) continue;
               const Eigen::Vector3d centre = lattice.leafCentre(idx[0], idx[1], idx[2]);
               // Outward normal of the leaf's exposed faces: views that graze them would see, at the
               // centre's pixel, surface points far from the leaf.

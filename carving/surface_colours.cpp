@@ -25,9 +25,7 @@ std::vector<SurfaceLeaf> surfaceLeaves(const modeling::VoxelGrid& g, const LeafL
         const Eigen::Vector3d outward(!g.at(i + 1, j, k) - !g.at(i - 1, j, k),
                                       !g.at(i, j + 1, k) - !g.at(i, j - 1, k),
                                       !g.at(i, j, k + 1) - !g.at(i, j, k - 1));
-        const bool exposed = !g.at(i - 1, j, k) || !g.at(i + 1, j, k) || !g.at(i, j - 1, k) ||
-                             !g.at(i, j + 1, k) || !g.at(i, j, k - 1) || !g.at(i, j, k + 1);
-        if (exposed) leaves.push_back({index, lattice.leafCentre(i, j, k), outward});
+        if (g.onSurface(i, j, k)) leaves.push_back({index, lattice.leafCentre(i, j, k), outward});
       }
   return leaves;
 }

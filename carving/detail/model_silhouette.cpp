@@ -36,10 +36,7 @@ OccupancySilhouette::OccupancySilhouette(const modeling::VoxelGrid& grid) : grid
   for (int k = 0; k < grid.nz; ++k)
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i)
-        if (grid.at(i, j, k) &&
-            !(grid.at(i - 1, j, k) && grid.at(i + 1, j, k) && grid.at(i, j - 1, k) &&
-              grid.at(i, j + 1, k) && grid.at(i, j, k - 1) && grid.at(i, j, k + 1)))
-          surface_.emplace_back(i, j, k);
+        if (grid.onSurface(i, j, k)) surface_.emplace_back(i, j, k);
 }
 
 perception::Mask OccupancySilhouette::inView(const perception::Camera& camera) const {

@@ -38,6 +38,12 @@ struct VoxelGrid {
                         (static_cast<std::size_t>(j) +
                          static_cast<std::size_t>(ny) * static_cast<std::size_t>(k))];
   }
+  // Occupied with an empty voxel (or the grid's outside) across one of its six faces: a voxel of
+  // the solid's boundary, the one a ray from outside meets first.
+  bool onSurface(int i, int j, int k) const {
+    return at(i, j, k) && (!at(i - 1, j, k) || !at(i + 1, j, k) || !at(i, j - 1, k) ||
+                           !at(i, j + 1, k) || !at(i, j, k - 1) || !at(i, j, k + 1));
+  }
   void set(int i, int j, int k, bool value);
 };
 Mesh makeVoxelSurface(const VoxelGrid& grid);
