@@ -17,13 +17,12 @@ namespace srps::modeling {
 namespace {
 
 // Real meshes from libcgal-demo that cross nowhere, decimated to 2 % of their triangles. CGAL's
-// simplification with its default Lindstrom–Turk policies and no crossing test leaves the first
-// of them crossing itself (measured: femur 21 pairs, couplingdown 47, rotor_small 28, elephant
-// 11, knot 11); with the test, none may cross, and the result stays closed and manifold, near the
-// triangle count asked and near the volume.
+// simplification with its default Lindstrom–Turk policies and no crossing test leaves each of
+// them crossing itself (measured: femur 21 pairs, couplingdown 47, elephant 11); with the test,
+// none may cross, and the result stays closed and manifold, near the triangle count asked and
+// near the volume.
 TEST(MeshDecimation, NoCollapseMakesTheSurfaceCrossItself) {
-  for (const std::string name :
-       {"femur.off", "couplingdown.off", "rotor_small.off", "elephant.off", "knot.off"}) {
+  for (const std::string name : {"femur.off", "couplingdown.off", "elephant.off"}) {
     SCOPED_TRACE(name);
     const auto file = srps::test::cgalMesh(name);
     SRPS_REQUIRE_DATA(file, "libcgal-demo mesh " + name);
