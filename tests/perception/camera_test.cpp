@@ -307,18 +307,18 @@ TEST(CameraYaml, BrokenFilesNameTheFileAndTheProblem) {
             "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n"
             "   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 320. ]\n"),
       "'camera_matrix' has 3 entries in 'data', but rows x cols = 9");
-  // OpenCV's reader throws std::length_error on this one (found by the camera fuzzer).
+  // OpenCV's reader threw std::length_error on this one (found by the camera fuzzer).
   expectError(
       write("length.yaml",
             "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: "
             "!!opeicv-matrix\n   rows: 6\n   cols: 3\n   dt: cols: 4\n   dt: d\n   :ata: [ 1., 0., "
             "0.,, 1. ]"),
       "cannot parse");
-  // OpenCV 4.6's reader loops for ever on this one (found by the camera fuzzer's smoke run); the
-  // structure is checked first, and the error names where it breaks.
+  // OpenCV 4.6's reader loops for ever on this one (found by the camera fuzzer's smoke run);
+  // yaml-cpp refuses it and names where it breaks.
   expectError(write("endless.yaml", "%YAML:1.\n -N\n:\n-"), "cannot parse: line 3");
-  // OpenCV 4.6's reader loops for ever on this one too, which yaml-cpp parses (found by the
-  // camera fuzzer's long run: the file is read without OpenCV's parser now).
+  // OpenCV 4.6's reader loops for ever on this one too, which is valid YAML (found by the camera
+  // fuzzer's long run): the file is read without OpenCV's parser.
   expectError(write("endless2.yaml", "%YAML:1.\n---h:0\nim--\n "), "not an OpenCV YAML file");
   expectError(write("list.yaml", "%YAML:1.0\n- 1\n- 2\n"), "not an OpenCV YAML file");
   expectError(write("width.yaml", "%YAML:1.0\nimage_width: 6.5\nimage_height: 480\n" + good_K),

@@ -46,8 +46,9 @@ bool trianglesCross(const std::array<Point, 3>& p, const std::array<int, 3>& s,
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (s[i] == t[j]) shared_in_s[shared] = i, shared_in_t[shared] = j, ++shared;
-  if (shared == 3) return true;
+  if (shared == 3) return true;  // the same triangle twice: they overlap everywhere
   if (shared == 2) {
+    // Across a common edge: only a coplanar fold back onto the other triangle overlaps.
     const Point& u = p[shared_in_s[0]];
     const Point& v = p[shared_in_s[1]];
     const Point& r = p[3 - shared_in_s[0] - shared_in_s[1]];
@@ -57,6 +58,7 @@ bool trianglesCross(const std::array<Point, 3>& p, const std::array<int, 3>& s,
   const Kernel::Triangle_3 first(p[0], p[1], p[2]);
   const Kernel::Triangle_3 second(q[0], q[1], q[2]);
   if (shared == 1) {
+    // At a common vertex: they cross when the side opposite it in one meets the other.
     const int i = shared_in_s[0], j = shared_in_t[0];
     const Kernel::Segment_3 opposite_in_first(p[(i + 1) % 3], p[(i + 2) % 3]);
     const Kernel::Segment_3 opposite_in_second(q[(j + 1) % 3], q[(j + 2) % 3]);
